@@ -1,0 +1,34 @@
+// Looks up embedded shader files, with an optional on-disk override for live editing.
+#include "core/shader_library.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "core/shader_library_table.h"
+
+namespace relevo {
+
+std::optional<std::string> shaderFile(std::string_view path) {
+    if (const char* dir = std::getenv("RELEVO_SHADER_DIR"); dir && *dir) {
+        std::ifstream in(std::string(dir) + "/" + std::string(path), std::ios::binary);
+        if (in) {
+            std::ostringstream text;
+            text << in.rdbuf();
+            return text.str();
+        }
+    }
+    for (const embedded::EmbeddedFile* f = embedded::files; f->path; ++f)
+        if (path == f->path) return std::string(f->data, f->size);
+    return std::nullopt;
+}
+
+std::vector<std::string> shaderFilePaths() {
+    std::vector<std::string> paths;
+    for (const embedded::EmbeddedFile* f = embedded::files; f->path; ++f) paths.emplace_back(f->path);
+    std::sort(paths.begin(), paths.end());
+    return paths;
+}
+
+}  // namespace relevo

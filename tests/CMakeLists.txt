@@ -1,0 +1,2 @@
+# Tests: GoogleTest executables run by CTest.
+add_subdirectory(gl)
