@@ -27,7 +27,8 @@ pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 if(NOT RELEVO_RENDER_ONLY)
   pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-  find_package(OpenImageIO REQUIRED)
+  # Debian 12's OpenImageIO CMake config demands the command-line tools; its pkg-config file does not.
+  pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 endif()
 
 add_subdirectory(shaders)

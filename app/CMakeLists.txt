@@ -1,2 +1,17 @@
 # app/: GL layer, renderer, image I/O, editor and the relevo command line.
 add_subdirectory(gl)
+
+if(NOT RELEVO_RENDER_ONLY)
+  add_library(relevo_image STATIC image/oiio_image_loader.cpp)
+  target_include_directories(relevo_image PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(relevo_image PUBLIC relevo_core PkgConfig::OIIO)
+  target_compile_options(relevo_image PRIVATE ${RELEVO_WARNINGS})
+
+  file(GLOB RELEVO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+  add_executable(relevo ${RELEVO_CLI_SOURCES})
+  target_link_libraries(relevo PRIVATE relevo_core relevo_image)
+  target_compile_definitions(relevo PRIVATE RELEVO_MATERIALS_DIR="${PROJECT_SOURCE_DIR}/materials")
+  target_compile_options(relevo PRIVATE ${RELEVO_WARNINGS})
+  # Put the executable at the top of the build folder: build/relevo.
+  set_target_properties(relevo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()

@@ -1,2 +1,19 @@
 # Tests: GoogleTest executables run by CTest.
+include(GoogleTest)
 add_subdirectory(gl)
+
+file(GLOB RELEVO_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_executable(relevo_core_tests ${RELEVO_CORE_TEST_SOURCES})
+target_link_libraries(relevo_core_tests PRIVATE relevo_core GTest::gtest_main)
+target_compile_definitions(relevo_core_tests PRIVATE
+  RELEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RELEVO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_options(relevo_core_tests PRIVATE ${RELEVO_WARNINGS})
+gtest_discover_tests(relevo_core_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(relevo_cli_tests cli/cli_test.cpp)
+target_link_libraries(relevo_cli_tests PRIVATE relevo_core GTest::gtest_main)
+target_compile_definitions(relevo_cli_tests PRIVATE
+  RELEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RELEVO_BINARY="$<TARGET_FILE:relevo>")
+target_compile_options(relevo_cli_tests PRIVATE ${RELEVO_WARNINGS})
+add_dependencies(relevo_cli_tests relevo)
+gtest_discover_tests(relevo_cli_tests DISCOVERY_TIMEOUT 60)

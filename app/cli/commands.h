@@ -1,0 +1,22 @@
+// The relevo commands: each is a name, a one-line summary, its usage text and a function.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace relevo::cli {
+
+struct Command {
+    const char* name;
+    const char* summary;
+    const char* usage;  // the full --help text after the summary
+    int (*run)(const std::vector<std::string>& args);
+};
+
+const std::vector<Command>& commands();
+
+int runValidate(const std::vector<std::string>& args);
+int runEval(const std::vector<std::string>& args);
+int runFormat(const std::vector<std::string>& args);
+int runMain(const std::vector<std::string>& args);  // relevo with no command
+
+}  // namespace relevo::cli

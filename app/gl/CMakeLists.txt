@@ -1,0 +1,10 @@
+# relevo_gl: headless EGL context, RAII GL objects, programs, timers and render targets; only libepoxy, no window or UI.
+add_library(relevo_gl STATIC
+  headless_context.cpp
+  program.cpp
+  gpu_timer.cpp
+  render_target.cpp)
+target_include_directories(relevo_gl PUBLIC ${PROJECT_SOURCE_DIR})
+# glm is header-only (uniform helpers take glm types); dl is used to probe for libEGL before epoxy would abort.
+target_link_libraries(relevo_gl PUBLIC PkgConfig::EPOXY glm::glm PRIVATE ${CMAKE_DL_LIBS})
+target_compile_options(relevo_gl PRIVATE ${RELEVO_WARNINGS})

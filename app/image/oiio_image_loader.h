@@ -1,0 +1,28 @@
+// Image files through OpenImageIO: the ImageLoader core/ uses for height maps, and 16-bit writing for bakes.
+#pragma once
+#include <map>
+#include <memory>
+#include <string>
+
+#include "core/image.h"
+
+namespace relevo {
+
+inline constexpr int kMaxImageDimension = 16384;
+inline constexpr int kMaxImageChannels = 4;
+
+class OiioImageLoader : public ImageLoader {
+public:
+    OiioImageLoader();
+    // Decodes the whole image to float, checking every step (open, spec limits, pixel read).
+    std::shared_ptr<const ImageSampler> load(const std::string& path, std::string& error) override;
+
+private:
+    std::map<std::string, std::shared_ptr<const ImageSampler>> cache_;
+};
+
+// Writes pixels (values in [0, 1], top row first) as an image whose format follows the extension;
+// 16-bit where the format allows. Atomic: a temporary file is renamed over the target.
+bool writeImage16(const std::string& path, const ImagePixels& pixels, std::string& error);
+
+}  // namespace relevo

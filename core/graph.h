@@ -1,0 +1,66 @@
+// The material graph: nodes with stable integer ids, typed pins and links. A plain model with no
+// knowledge of files, GL or UI; validation and evaluation live beside it.
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+
+namespace relevo {
+
+using NodeId = int;
+
+struct PinRef {
+    NodeId node = 0;
+    std::string pin;
+    bool operator==(const PinRef&) const = default;
+    auto operator<=>(const PinRef&) const = default;
+};
+
+struct Link {
+    PinRef from;  // an output pin
+    PinRef to;    // an input pin
+    bool operator==(const Link&) const = default;
+};
+
+struct Node {
+    NodeId id = 0;
+    std::string type;
+    std::map<std::string, ParamValue> params;  // by parameter name; missing ones take the default
+    bool operator==(const Node&) const = default;
+};
+
+// Material-level settings: how the material is displaced and previewed.
+enum class SurfaceKind { Sphere, Cylinder, Torus, Plane };
+struct MaterialSettings {
+    double heightScale = 1.0;
+    SurfaceKind surface = SurfaceKind::Sphere;
+    int tessInner = 64;
+    int tessOuter = 64;
+    int pomMinSamples = 8;
+    int pomMaxSamples = 50;
+    bool pomSoftShadows = false;
+    std::array<double, 3> lightDirection{0.4, 0.5, 0.77};  // towards the light, world space
+    bool operator==(const MaterialSettings&) const = default;
+};
+
+class Graph {
+public:
+    std::vector<Node> nodes;  // in file order; ids unique in a valid graph
+    std::vector<Link> links;
+    MaterialSettings settings;
+
+    const Node* findNode(NodeId id) const;
+    Node* findNode(NodeId id);
+    NodeId nextFreeId() const;  // one more than the largest id in use (1 for an empty graph)
+    NodeId addNode(std::string type);  // with default parameters; returns its id
+    // The parameter's value on the node, or its definition's default.
+    ParamValue param(const Node& node, std::string_view name) const;
+    bool operator==(const Graph&) const = default;
+};
+
+std::string_view surfaceName(SurfaceKind s);  // "sphere", ...
+bool parseSurface(std::string_view name, SurfaceKind& out);
+
+}  // namespace relevo

@@ -1,0 +1,33 @@
+// Bilinear, repeating image sampling matching GL_LINEAR + GL_REPEAT.
+#include "core/image.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace relevo {
+
+ImageSampler::ImageSampler(ImagePixels pixels) : pixels_(std::move(pixels)) {}
+
+double ImageSampler::texel(int x, int y, int channel) const {
+    const int w = pixels_.width, h = pixels_.height;
+    x = ((x % w) + w) % w;
+    y = ((y % h) + h) % h;
+    const int row = h - 1 - y;  // GL's t axis runs bottom-up; the pixels are stored top row first
+    const std::size_t index = (static_cast<std::size_t>(row) * w + x) * pixels_.channels + channel;
+    return pixels_.data[index];
+}
+
+double ImageSampler::sample(double u, double v, int channel) const {
+    if (pixels_.width <= 0 || pixels_.height <= 0 || pixels_.channels <= 0) return 0.0;
+    channel = std::clamp(channel, 0, pixels_.channels - 1);
+    // Texel centres sit at (i + 0.5) / size.
+    const double x = u * pixels_.width - 0.5, y = v * pixels_.height - 0.5;
+    const double x0 = std::floor(x), y0 = std::floor(y);
+    const double fx = x - x0, fy = y - y0;
+    const int ix = static_cast<int>(std::fmod(x0, pixels_.width)), iy = static_cast<int>(std::fmod(y0, pixels_.height));
+    const double a = texel(ix, iy, channel), b = texel(ix + 1, iy, channel);
+    const double c = texel(ix, iy + 1, channel), d = texel(ix + 1, iy + 1, channel);
+    return (a * (1 - fx) + b * fx) * (1 - fy) + (c * (1 - fx) + d * fx) * fy;
+}
+
+}  // namespace relevo

@@ -1,0 +1,17 @@
+// Limits on everything that comes from outside, checked before use (docs/LIMITS.md lists them).
+#pragma once
+#include <cstddef>
+
+namespace relevo::limits {
+
+inline constexpr std::size_t kPresetFileBytes = 4 * 1024 * 1024;
+inline constexpr int kJsonDepth = 32;
+inline constexpr std::size_t kNodes = 2048;
+inline constexpr std::size_t kLinks = 8192;
+inline constexpr std::size_t kStringBytes = 1024;  // any string in a preset; node definitions may set less
+inline constexpr int kMaxNodeId = 1'000'000;
+inline constexpr int kTessLevel = 64;  // also clamped to GL_MAX_TESS_GEN_LEVEL at draw time
+inline constexpr int kPomSamples = 256;
+inline constexpr double kHeightScale = 100.0;
+
+}  // namespace relevo::limits

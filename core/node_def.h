@@ -1,0 +1,80 @@
+// Node definitions as data: pins, parameters and behaviour of every node type, in one table that the
+// preset loader, validator, CPU evaluator, GLSL generator and the editor's inspector all read.
+#pragma once
+#include <array>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+
+namespace relevo {
+
+// What an unlinked input reads. Required inputs must be linked (validation reports it otherwise).
+enum class InputDefault { Required, Constant, Position, Uv, Normal };
+
+struct PinDef {
+    std::string name;
+    PinType type = PinType::Float;
+    std::string description;
+    InputDefault fallback = InputDefault::Required;
+    std::array<double, 3> constant{0.0, 0.0, 0.0};  // for InputDefault::Constant
+};
+
+struct ParamDef {
+    std::string name;
+    ParamType type = ParamType::Float;
+    ParamValue defaultValue;
+    double min = 0.0;  // inclusive range, per component; for String: max length in bytes
+    double max = 0.0;
+    std::string description;
+    std::vector<std::string> enumNames;  // Enum only
+};
+
+// The surface point a graph is evaluated at: the undisplaced object-space position, its uv, normal.
+struct SurfacePoint {
+    std::array<double, 3> position{0, 0, 0};
+    std::array<double, 2> uv{0, 0};
+    std::array<double, 3> normal{0, 0, 1};
+};
+
+class ImageSampler;
+
+// Everything a node's CPU implementation sees.
+struct NodeEvalContext {
+    const SurfacePoint& point;
+    std::span<const Value> inputs;        // converted to the pins' concrete types
+    std::span<const ParamValue> params;   // in the definition's order
+    PinType genericType;                  // the node's resolved generic type (Float when unused)
+    const ImageSampler* image;            // set for nodes that read an image, else null
+};
+using NodeEvalFunction = std::function<void(const NodeEvalContext&, std::span<Value> outputs)>;
+
+enum class NodeCategory { Input, Noise, Math, Vector, Image, Output };
+std::string_view categoryName(NodeCategory c);
+
+struct NodeDef {
+    std::string type;         // the preset's "type", e.g. "ridged_multifractal"
+    std::string title;        // shown in the editor, e.g. "Ridged multifractal"
+    NodeCategory category = NodeCategory::Math;
+    std::string description;  // one line
+    std::vector<PinDef> inputs;
+    std::vector<PinDef> outputs;
+    std::vector<ParamDef> params;
+    NodeEvalFunction evaluate;
+    bool readsImage = false;   // its "path" parameter names an image file
+
+    int inputIndex(std::string_view name) const;   // -1 when absent
+    int outputIndex(std::string_view name) const;
+    int paramIndex(std::string_view name) const;
+};
+
+// The node library, sorted by type name.
+const std::vector<NodeDef>& nodeLibrary();
+const NodeDef* findNodeDef(std::string_view type);
+
+// The material output node's type; a valid graph has exactly one.
+inline constexpr std::string_view kOutputNodeType = "output";
+
+}  // namespace relevo

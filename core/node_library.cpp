@@ -1,0 +1,383 @@
+// The node library: every node type Relevo knows, as data plus its double-precision reference behaviour.
+#include <algorithm>
+#include <cmath>
+
+#include "core/image.h"
+#include "core/node_def.h"
+#include "core/noise_functions.h"
+
+namespace relevo {
+namespace {
+
+// [SECTION] Table-building helpers
+PinDef required(std::string name, PinType type, std::string description) {
+    return {std::move(name), type, std::move(description), InputDefault::Required, {0, 0, 0}};
+}
+PinDef fallback(std::string name, PinType type, InputDefault source, std::string description) {
+    return {std::move(name), type, std::move(description), source, {0, 0, 0}};
+}
+PinDef constantFallback(std::string name, PinType type, std::array<double, 3> value, std::string description) {
+    return {std::move(name), type, std::move(description), InputDefault::Constant, value};
+}
+PinDef output(std::string name, PinType type, std::string description) {
+    return {std::move(name), type, std::move(description), InputDefault::Required, {0, 0, 0}};
+}
+ParamDef floatParam(std::string name, double value, double min, double max, std::string description) {
+    return {std::move(name), ParamType::Float, ParamValue::makeFloat(value), min, max, std::move(description), {}};
+}
+ParamDef intParam(std::string name, int value, int min, int max, std::string description) {
+    return {std::move(name), ParamType::Int, ParamValue::makeInt(value), double(min), double(max),
+            std::move(description), {}};
+}
+ParamDef vec2Param(std::string name, double x, double y, double min, double max, std::string description) {
+    return {std::move(name), ParamType::Vec2, ParamValue::makeVec2(x, y), min, max, std::move(description), {}};
+}
+ParamDef vec3Param(std::string name, std::array<double, 3> v, double min, double max, std::string description) {
+    return {std::move(name), ParamType::Vec3, ParamValue::makeVec3(v[0], v[1], v[2]), min, max,
+            std::move(description), {}};
+}
+ParamDef colorParam(std::string name, std::array<double, 3> v, std::string description) {
+    return {std::move(name), ParamType::Color, ParamValue::makeColor(v[0], v[1], v[2]), 0.0, 1.0,
+            std::move(description), {}};
+}
+ParamDef stringParam(std::string name, std::string value, int maxLength, std::string description) {
+    return {std::move(name), ParamType::String, ParamValue::makeString(std::move(value)), 0.0, double(maxLength),
+            std::move(description), {}};
+}
+ParamDef enumParam(std::string name, int value, std::vector<std::string> names, std::string description) {
+    const double last = double(names.size()) - 1;
+    return {std::move(name), ParamType::Enum, ParamValue::makeEnum(value), 0.0, last, std::move(description),
+            std::move(names)};
+}
+
+Vec3d vec3Of(const Value& v) { return {v[0], v[1], v[2]}; }
+Vec3d vec3Of(const ParamValue& v) { return {v.number[0], v.number[1], v.number[2]}; }
+double num(const NodeEvalContext& c, int param) { return c.params[static_cast<std::size_t>(param)].number[0]; }
+const Value& in(const NodeEvalContext& c, int input) { return c.inputs[static_cast<std::size_t>(input)]; }
+
+FractalParams fractalParams(const NodeEvalContext& c) {
+    // Shared parameter order of the fractal nodes: frequency, amplitude, octaves, lacunarity, gain.
+    return {num(c, 0), num(c, 1), c.params[2].asInt(), num(c, 3), num(c, 4)};
+}
+std::vector<ParamDef> fractalParamDefs(double frequency, double amplitude, int octaves) {
+    return {floatParam("frequency", frequency, 0.0, 1000.0, "Frequency of the first octave"),
+            floatParam("amplitude", amplitude, -100.0, 100.0, "Amplitude of the first octave"),
+            intParam("octaves", octaves, 1, 16, "Number of noise octaves summed"),
+            floatParam("lacunarity", 2.0, 1.0, 8.0, "Frequency multiplier from one octave to the next"),
+            floatParam("gain", 0.5, 0.0, 1.0, "Amplitude multiplier from one octave to the next")};
+}
+
+// A componentwise node over the generic type: out[i] = f(inputs[..][i], params).
+template <typename F>
+NodeEvalFunction componentwise(F f) {
+    return [f](const NodeEvalContext& c, std::span<Value> out) {
+        out[0].type = c.genericType;
+        for (int i = 0; i < dimension(c.genericType); ++i) out[0][i] = f(c, i);
+    };
+}
+
+PinDef genericIn(std::string name, std::string description) {
+    return required(std::move(name), PinType::Generic, std::move(description));
+}
+PinDef genericOut() { return output("out", PinType::Generic, "Result, of the inputs' type"); }
+
+NodeDef binaryMath(std::string type, std::string title, std::string description, double (*op)(double, double)) {
+    NodeDef d;
+    d.type = std::move(type);
+    d.title = std::move(title);
+    d.category = NodeCategory::Math;
+    d.description = std::move(description);
+    d.inputs = {genericIn("a", "First operand"), genericIn("b", "Second operand")};
+    d.outputs = {genericOut()};
+    d.evaluate = componentwise([op](const NodeEvalContext& c, int i) { return op(in(c, 0)[i], in(c, 1)[i]); });
+    return d;
+}
+
+NodeDef unaryMath(std::string type, std::string title, std::string description, std::vector<ParamDef> params,
+                  double (*op)(double, const NodeEvalContext&)) {
+    NodeDef d;
+    d.type = std::move(type);
+    d.title = std::move(title);
+    d.category = NodeCategory::Math;
+    d.description = std::move(description);
+    d.inputs = {genericIn("x", "Input")};
+    d.outputs = {genericOut()};
+    d.params = std::move(params);
+    d.evaluate = componentwise([op](const NodeEvalContext& c, int i) { return op(in(c, 0)[i], c); });
+    return d;
+}
+
+NodeDef sourceNode(std::string type, std::string title, std::string description, PinDef out,
+                   std::vector<ParamDef> params, NodeEvalFunction eval) {
+    NodeDef d;
+    d.type = std::move(type);
+    d.title = std::move(title);
+    d.category = NodeCategory::Input;
+    d.description = std::move(description);
+    d.outputs = {std::move(out)};
+    d.params = std::move(params);
+    d.evaluate = std::move(eval);
+    return d;
+}
+
+NodeDef noiseNode(std::string type, std::string title, std::string description, std::vector<ParamDef> params,
+                  NodeEvalFunction eval) {
+    NodeDef d;
+    d.type = std::move(type);
+    d.title = std::move(title);
+    d.category = NodeCategory::Noise;
+    d.description = std::move(description);
+    d.inputs = {fallback("p", PinType::Vec3, InputDefault::Position,
+                         "Point to sample (unlinked: the undisplaced object-space position)")};
+    d.outputs = {output("out", PinType::Float, "Noise value")};
+    d.params = std::move(params);
+    d.evaluate = std::move(eval);
+    return d;
+}
+
+// [SECTION] The library
+std::vector<NodeDef> buildLibrary() {
+    std::vector<NodeDef> lib;
+
+    // Inputs
+    lib.push_back(sourceNode("position", "Position", "Undisplaced object-space surface point",
+                             output("out", PinType::Vec3, "Object-space position"), {},
+                             [](const NodeEvalContext& c, std::span<Value> o) {
+                                 o[0] = Value::vec3(c.point.position[0], c.point.position[1], c.point.position[2]);
+                             }));
+    lib.push_back(sourceNode("uv", "UV", "Surface parameter (u, v) in [0, 1]²",
+                             output("out", PinType::Vec2, "Surface uv"), {},
+                             [](const NodeEvalContext& c, std::span<Value> o) {
+                                 o[0] = Value::vec2(c.point.uv[0], c.point.uv[1]);
+                             }));
+    lib.push_back(sourceNode("normal", "Normal", "Undisplaced object-space unit normal",
+                             output("out", PinType::Vec3, "Object-space normal"), {},
+                             [](const NodeEvalContext& c, std::span<Value> o) {
+                                 o[0] = Value::vec3(c.point.normal[0], c.point.normal[1], c.point.normal[2]);
+                             }));
+    lib.push_back(sourceNode("constant", "Constant", "A constant number",
+                             output("out", PinType::Float, "The value"),
+                             {floatParam("value", 0.0, -1e6, 1e6, "The constant")},
+                             [](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(num(c, 0)); }));
+    lib.push_back(sourceNode("constant_vec3", "Constant vector", "A constant vector or colour",
+                             output("out", PinType::Vec3, "The value"),
+                             {vec3Param("value", {0, 0, 0}, -1e6, 1e6, "The constant")},
+                             [](const NodeEvalContext& c, std::span<Value> o) {
+                                 const Vec3d v = vec3Of(c.params[0]);
+                                 o[0] = Value::vec3(v[0], v[1], v[2]);
+                             }));
+    lib.push_back(sourceNode("color", "Colour", "A constant colour, for the base colour",
+                             output("out", PinType::Vec3, "Linear RGB"),
+                             {colorParam("value", {0.8, 0.8, 0.8}, "The colour")},
+                             [](const NodeEvalContext& c, std::span<Value> o) {
+                                 const Vec3d v = vec3Of(c.params[0]);
+                                 o[0] = Value::vec3(v[0], v[1], v[2]);
+                             }));
+    lib.push_back(sourceNode(
+        "parameter", "Exposed parameter", "A named number exposed to the material's users (a uniform on export)",
+        output("out", PinType::Float, "The parameter's value"),
+        {stringParam("name", "parameter", 64, "Display name (never used as a GLSL identifier)"),
+         floatParam("value", 0.5, -1e6, 1e6, "Current value"),
+         floatParam("min", 0.0, -1e6, 1e6, "Smallest value the user may set"),
+         floatParam("max", 1.0, -1e6, 1e6, "Largest value the user may set")},
+        [](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(num(c, 1)); }));
+
+    // Noise
+    lib.push_back(noiseNode("noise", "Perlin noise", "Perlin's improved noise: amplitude · noise(frequency · p + offset)",
+                            {floatParam("frequency", 1.0, 0.0, 1000.0, "Scale applied to p"),
+                             floatParam("amplitude", 1.0, -100.0, 100.0, "Scale applied to the result"),
+                             vec3Param("offset", {0, 0, 0}, -1e4, 1e4, "Shift applied after the frequency")},
+                            [](const NodeEvalContext& c, std::span<Value> o) {
+                                o[0] = Value::scalar(noiseAt(vec3Of(in(c, 0)), num(c, 0), num(c, 1), vec3Of(c.params[2])));
+                            }));
+    lib.push_back(noiseNode("fbm", "Fractal noise (fBm)", "Sum of noise octaves: Σ amplitude·gainⁱ · noise(frequency·lacunarityⁱ · p)",
+                            fractalParamDefs(1.0, 1.0, 4),
+                            [](const NodeEvalContext& c, std::span<Value> o) {
+                                o[0] = Value::scalar(fbm(vec3Of(in(c, 0)), fractalParams(c)));
+                            }));
+    lib.push_back(noiseNode("turbulence", "Turbulence", "Sum of absolute noise octaves: Σ amplitude·gainⁱ · |noise(frequency·lacunarityⁱ · p)|",
+                            fractalParamDefs(1.0, 1.0, 4),
+                            [](const NodeEvalContext& c, std::span<Value> o) {
+                                o[0] = Value::scalar(turbulence(vec3Of(in(c, 0)), fractalParams(c)));
+                            }));
+    {
+        std::vector<ParamDef> params = fractalParamDefs(2.0, 0.5, 8);
+        params.push_back(floatParam("offset", 1.0, 0.0, 4.0, "Ridge offset: n = (offset − |noise|)²"));
+        lib.push_back(noiseNode("ridged_multifractal", "Ridged multifractal",
+                                "Musgrave's ridged multifractal as in the thesis's ridgedmf: sharp ridges, each octave weighted by the previous",
+                                std::move(params), [](const NodeEvalContext& c, std::span<Value> o) {
+                                    o[0] = Value::scalar(ridgedMultifractal(vec3Of(in(c, 0)), fractalParams(c), num(c, 5)));
+                                }));
+    }
+    {
+        NodeDef d;
+        d.type = "stripes";
+        d.title = "Stripes";
+        d.category = NodeCategory::Noise;
+        d.description = "Smooth stripes: t = ½ + ½ sin(2π · frequency · x), out = t² − ½";
+        d.inputs = {required("x", PinType::Float, "Coordinate across the stripes")};
+        d.outputs = {output("out", PinType::Float, "Stripe value in [−½, ½]")};
+        d.params = {floatParam("frequency", 1.0, 0.0, 1000.0, "Stripes per unit of x")};
+        d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(stripes(in(c, 0)[0], num(c, 0))); };
+        lib.push_back(std::move(d));
+    }
+
+    // Math
+    lib.push_back(binaryMath("add", "Add", "a + b", [](double a, double b) { return a + b; }));
+    lib.push_back(binaryMath("subtract", "Subtract", "a − b", [](double a, double b) { return a - b; }));
+    lib.push_back(binaryMath("multiply", "Multiply", "a · b", [](double a, double b) { return a * b; }));
+    lib.push_back(binaryMath("divide", "Divide", "a / b (IEEE: division by zero gives ±inf)", [](double a, double b) { return a / b; }));
+    lib.push_back(binaryMath("min", "Minimum", "min(a, b)", [](double a, double b) { return std::min(a, b); }));
+    lib.push_back(binaryMath("max", "Maximum", "max(a, b)", [](double a, double b) { return std::max(a, b); }));
+    {
+        NodeDef d;
+        d.type = "mix";
+        d.title = "Mix";
+        d.category = NodeCategory::Math;
+        d.description = "Linear blend: a · (1 − t) + b · t";
+        d.inputs = {genericIn("a", "Value at t = 0"), genericIn("b", "Value at t = 1"), genericIn("t", "Blend factor")};
+        d.outputs = {genericOut()};
+        d.evaluate = componentwise([](const NodeEvalContext& c, int i) {
+            return in(c, 0)[i] * (1.0 - in(c, 2)[i]) + in(c, 1)[i] * in(c, 2)[i];
+        });
+        lib.push_back(std::move(d));
+    }
+    lib.push_back(unaryMath("clamp", "Clamp", "min(max(x, min), max)",
+                            {floatParam("min", 0.0, -1e6, 1e6, "Lower bound"), floatParam("max", 1.0, -1e6, 1e6, "Upper bound")},
+                            [](double x, const NodeEvalContext& c) { return std::min(std::max(x, num(c, 0)), num(c, 1)); }));
+    lib.push_back(unaryMath("abs", "Absolute", "|x|", {}, [](double x, const NodeEvalContext&) { return std::abs(x); }));
+    lib.push_back(unaryMath("pow", "Power", "max(x, 0) ^ exponent (negative bases are clamped to 0, as GLSL leaves them undefined)",
+                            {floatParam("exponent", 2.0, 0.01, 64.0, "The power")},
+                            [](double x, const NodeEvalContext& c) { return std::pow(std::max(x, 0.0), num(c, 0)); }));
+    lib.push_back(unaryMath("sin", "Sine", "sin(x), x in radians", {}, [](double x, const NodeEvalContext&) { return std::sin(x); }));
+    lib.push_back(unaryMath("remap", "Remap", "Maps [inMin, inMax] linearly onto [outMin, outMax] (no clamping)",
+                            {floatParam("inMin", 0.0, -1e6, 1e6, "Input value mapped to outMin"),
+                             floatParam("inMax", 1.0, -1e6, 1e6, "Input value mapped to outMax"),
+                             floatParam("outMin", 0.0, -1e6, 1e6, "Output for inMin"),
+                             floatParam("outMax", 1.0, -1e6, 1e6, "Output for inMax")},
+                            [](double x, const NodeEvalContext& c) {
+                                return num(c, 2) + (x - num(c, 0)) * (num(c, 3) - num(c, 2)) / (num(c, 1) - num(c, 0));
+                            }));
+
+    // Vector
+    {
+        NodeDef d;
+        d.type = "split";
+        d.title = "Split vector";
+        d.category = NodeCategory::Vector;
+        d.description = "The components of a vec3";
+        d.inputs = {required("v", PinType::Vec3, "Vector to split")};
+        d.outputs = {output("x", PinType::Float, "First component"), output("y", PinType::Float, "Second component"),
+                     output("z", PinType::Float, "Third component")};
+        d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) {
+            for (int i = 0; i < 3; ++i) o[static_cast<std::size_t>(i)] = Value::scalar(in(c, 0)[i]);
+        };
+        lib.push_back(std::move(d));
+    }
+    {
+        NodeDef d;
+        d.type = "combine";
+        d.title = "Combine vector";
+        d.category = NodeCategory::Vector;
+        d.description = "A vec3 from three numbers";
+        d.inputs = {constantFallback("x", PinType::Float, {0, 0, 0}, "First component (unlinked: 0)"),
+                    constantFallback("y", PinType::Float, {0, 0, 0}, "Second component (unlinked: 0)"),
+                    constantFallback("z", PinType::Float, {0, 0, 0}, "Third component (unlinked: 0)")};
+        d.outputs = {output("out", PinType::Vec3, "(x, y, z)")};
+        d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) {
+            o[0] = Value::vec3(in(c, 0)[0], in(c, 1)[0], in(c, 2)[0]);
+        };
+        lib.push_back(std::move(d));
+    }
+    {
+        NodeDef d;
+        d.type = "transform";
+        d.title = "Scale and translate";
+        d.category = NodeCategory::Vector;
+        d.description = "p · scale + translate: moves and stretches the space a noise is sampled in";
+        d.inputs = {fallback("p", PinType::Vec3, InputDefault::Position, "Point (unlinked: the object-space position)")};
+        d.outputs = {output("out", PinType::Vec3, "Transformed point")};
+        d.params = {vec3Param("scale", {1, 1, 1}, -1e4, 1e4, "Per-axis scale"),
+                    vec3Param("translate", {0, 0, 0}, -1e4, 1e4, "Offset added after scaling")};
+        d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) {
+            const Value& p = in(c, 0);
+            const Vec3d s = vec3Of(c.params[0]), t = vec3Of(c.params[1]);
+            o[0] = Value::vec3(p[0] * s[0] + t[0], p[1] * s[1] + t[1], p[2] * s[2] + t[2]);
+        };
+        lib.push_back(std::move(d));
+    }
+
+    // Image
+    {
+        NodeDef d;
+        d.type = "image_height";
+        d.title = "Height map image";
+        d.category = NodeCategory::Image;
+        d.description = "A channel of an image file, sampled bilinearly and repeated over uv · tiling";
+        d.inputs = {fallback("uv", PinType::Vec2, InputDefault::Uv, "Where to sample (unlinked: the surface uv)")};
+        d.outputs = {output("out", PinType::Float, "Channel value in [0, 1]")};
+        d.params = {stringParam("path", "", 1024, "Image file (relative paths are relative to the preset)"),
+                    vec2Param("tiling", 1.0, 1.0, -1e4, 1e4, "Repeats of the image across u and v"),
+                    enumParam("channel", 0, {"r", "g", "b", "a"}, "Which channel is the height")};
+        d.readsImage = true;
+        d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) {
+            const Value& uv = in(c, 0);
+            const auto& tiling = c.params[1].number;
+            o[0] = Value::scalar(c.image ? c.image->sample(uv[0] * tiling[0], uv[1] * tiling[1], c.params[2].asInt()) : 0.0);
+        };
+        lib.push_back(std::move(d));
+    }
+
+    // Output
+    {
+        NodeDef d;
+        d.type = std::string(kOutputNodeType);
+        d.title = "Material output";
+        d.category = NodeCategory::Output;
+        d.description = "The material: displacement along the normal (times the height scale) and base colour";
+        d.inputs = {required("displacement", PinType::Float, "Height above the surface, in object units"),
+                    constantFallback("base_color", PinType::Vec3, {0.8, 0.8, 0.8}, "Albedo (unlinked: light grey)")};
+        d.evaluate = [](const NodeEvalContext&, std::span<Value>) {};
+        lib.push_back(std::move(d));
+    }
+
+    std::sort(lib.begin(), lib.end(), [](const NodeDef& a, const NodeDef& b) { return a.type < b.type; });
+    return lib;
+}
+
+int indexByName(const auto& items, std::string_view name) {
+    for (std::size_t i = 0; i < items.size(); ++i)
+        if (items[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+}  // namespace
+
+std::string_view categoryName(NodeCategory c) {
+    switch (c) {
+        case NodeCategory::Input: return "Input";
+        case NodeCategory::Noise: return "Noise";
+        case NodeCategory::Math: return "Math";
+        case NodeCategory::Vector: return "Vector";
+        case NodeCategory::Image: return "Image";
+        case NodeCategory::Output: return "Output";
+    }
+    return "?";
+}
+
+int NodeDef::inputIndex(std::string_view name) const { return indexByName(inputs, name); }
+int NodeDef::outputIndex(std::string_view name) const { return indexByName(outputs, name); }
+int NodeDef::paramIndex(std::string_view name) const { return indexByName(params, name); }
+
+const std::vector<NodeDef>& nodeLibrary() {
+    static const std::vector<NodeDef> library = buildLibrary();
+    return library;
+}
+
+const NodeDef* findNodeDef(std::string_view type) {
+    const auto& lib = nodeLibrary();
+    auto it = std::lower_bound(lib.begin(), lib.end(), type, [](const NodeDef& d, std::string_view t) { return d.type < t; });
+    return it != lib.end() && it->type == type ? &*it : nullptr;
+}
+
+}  // namespace relevo

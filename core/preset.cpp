@@ -1,0 +1,532 @@
+// Preset loading (schema checks with JSON pointers) and canonical, atomic saving.
+#include "core/preset.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "core/limits.h"
+#include "core/node_def.h"
+#include "core/validate.h"
+
+namespace relevo {
+namespace {
+
+using nlohmann::json;
+using ordered = nlohmann::ordered_json;
+
+// [SECTION] Reading helpers
+std::string jsonTypeName(const json& j) {
+    if (j.is_number_integer() || j.is_number_unsigned()) return "integer";
+    if (j.is_number_float()) return "number";
+    return j.type_name();
+}
+
+std::string describe(const json& j) {
+    std::string text = j.dump();
+    if (text.size() > 40) text = text.substr(0, 37) + "...";
+    return jsonTypeName(j) + " " + text;
+}
+
+// JSON pointer escaping (RFC 6901) for keys that appear in pointers.
+std::string escapeKey(std::string_view key) {
+    std::string out;
+    for (char c : key) out += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+    return out;
+}
+
+// Deepest nesting of arrays/objects, found by scanning the text before any parse or copy happens.
+int nestingDepth(std::string_view text) {
+    int depth = 0, deepest = 0;
+    bool inString = false, escaped = false;
+    for (char c : text) {
+        if (inString) {
+            if (escaped) escaped = false;
+            else if (c == '\\') escaped = true;
+            else if (c == '"') inString = false;
+            continue;
+        }
+        if (c == '"') inString = true;
+        else if (c == '[' || c == '{') deepest = std::max(deepest, ++depth);
+        else if (c == ']' || c == '}') --depth;
+    }
+    return deepest;
+}
+
+// The byte offset of the first invalid UTF-8 sequence, or npos (overlongs, surrogates, > U+10FFFF refused).
+std::size_t invalidUtf8(std::string_view text) {
+    std::size_t i = 0;
+    while (i < text.size()) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        std::size_t n = 0;
+        std::uint32_t cp = 0;
+        if (c < 0x80) n = 1, cp = c;
+        else if ((c & 0xE0) == 0xC0) n = 2, cp = c & 0x1F;
+        else if ((c & 0xF0) == 0xE0) n = 3, cp = c & 0x0F;
+        else if ((c & 0xF8) == 0xF0) n = 4, cp = c & 0x07;
+        else return i;
+        if (i + n > text.size()) return i;
+        for (std::size_t k = 1; k < n; ++k) {
+            const auto cc = static_cast<unsigned char>(text[i + k]);
+            if ((cc & 0xC0) != 0x80) return i;
+            cp = (cp << 6) | (cc & 0x3F);
+        }
+        const std::uint32_t smallest[] = {0, 0, 0x80, 0x800, 0x10000};
+        if (cp < smallest[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return i;
+        i += n;
+    }
+    return std::string_view::npos;
+}
+
+void lineColumn(std::string_view text, std::size_t byte, int& line, int& column) {
+    line = 1;
+    column = 1;
+    for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+}
+
+class Reader {
+public:
+    Reader(std::string file, Diagnostics& d) : file_(std::move(file)), diagnostics_(d) {}
+
+    void error(const std::string& pointer, std::string message, int node = -1) {
+        diagnostics_.push_back({Severity::Error, std::move(message), file_, pointer, node, 0, 0});
+    }
+    void warning(const std::string& pointer, std::string message, int node = -1) {
+        diagnostics_.push_back({Severity::Warning, std::move(message), file_, pointer, node, 0, 0});
+    }
+
+    // Reports every key of an object that is not in the allowed list.
+    void unknownKeys(const json& object, const std::string& pointer, std::initializer_list<std::string_view> allowed,
+                     bool asWarning = false) {
+        for (const auto& [key, value] : object.items()) {
+            bool known = false;
+            for (std::string_view a : allowed) known = known || key == a;
+            if (known) continue;
+            const std::string message = "unknown key '" + key + "'";
+            if (asWarning) warning(pointer + "/" + escapeKey(key), message + " (ignored; it will not be saved)");
+            else error(pointer + "/" + escapeKey(key), message);
+        }
+    }
+
+    bool string(const json& j, const std::string& pointer, std::string& out, std::size_t maxBytes = limits::kStringBytes) {
+        if (!j.is_string()) return fail(pointer, "expected string, got " + describe(j));
+        const auto& s = j.get_ref<const std::string&>();
+        if (s.size() > maxBytes) return fail(pointer, "string longer than " + std::to_string(maxBytes) + " bytes");
+        out = s;
+        return true;
+    }
+
+    bool integer(const json& j, const std::string& pointer, int min, int max, int& out) {
+        const std::string range = "integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+        if (!(j.is_number_integer() || j.is_number_unsigned())) return fail(pointer, "expected " + range + ", got " + describe(j));
+        const bool inRange = j.is_number_unsigned()
+                                 ? j.get<std::uint64_t>() <= static_cast<std::uint64_t>(max) &&
+                                       static_cast<std::int64_t>(j.get<std::uint64_t>()) >= min
+                                 : j.get<std::int64_t>() >= min && j.get<std::int64_t>() <= max;
+        if (!inRange)
+            return fail(pointer, "expected " + range + ", got " + j.dump());
+        out = j.get<int>();
+        return true;
+    }
+
+    bool number(const json& j, const std::string& pointer, double min, double max, double& out) {
+        if (!j.is_number()) return fail(pointer, "expected number, got " + describe(j));
+        const double x = j.get<double>();
+        if (!std::isfinite(x)) return fail(pointer, "expected a finite number, got " + j.dump());
+        if (x < min || x > max)
+            return fail(pointer, "expected number in [" + json(min).dump() + ", " + json(max).dump() + "], got " + j.dump());
+        out = x;
+        return true;
+    }
+
+    bool numbers(const json& j, const std::string& pointer, int count, double min, double max, double* out) {
+        if (!j.is_array() || j.size() != static_cast<std::size_t>(count))
+            return fail(pointer, "expected an array of " + std::to_string(count) + " numbers, got " + describe(j));
+        bool ok = true;
+        for (int i = 0; i < count; ++i)
+            ok = number(j[static_cast<std::size_t>(i)], pointer + "/" + std::to_string(i), min, max, out[i]) && ok;
+        return ok;
+    }
+
+    bool boolean(const json& j, const std::string& pointer, bool& out) {
+        if (!j.is_boolean()) return fail(pointer, "expected true or false, got " + describe(j));
+        out = j.get<bool>();
+        return true;
+    }
+
+    const std::string& file() const { return file_; }
+
+private:
+    bool fail(const std::string& pointer, std::string message) {
+        error(pointer, std::move(message));
+        return false;
+    }
+    std::string file_;
+    Diagnostics& diagnostics_;
+};
+
+// [SECTION] Material
+bool readParam(Reader& r, const ParamDef& def, const json& j, const std::string& pointer, ParamValue& out) {
+    out.type = def.type;
+    switch (def.type) {
+        case ParamType::Float: return r.number(j, pointer, def.min, def.max, out.number[0]);
+        case ParamType::Int: {
+            int v = 0;
+            if (!r.integer(j, pointer, static_cast<int>(def.min), static_cast<int>(def.max), v)) return false;
+            out.number[0] = v;
+            return true;
+        }
+        case ParamType::Enum: {
+            std::string name;
+            if (!j.is_string()) {
+                std::string choices;
+                for (const auto& n : def.enumNames) choices += (choices.empty() ? "" : ", ") + ("\"" + n + "\"");
+                r.error(pointer, "expected one of " + choices + ", got " + describe(j));
+                return false;
+            }
+            name = j.get<std::string>();
+            for (std::size_t i = 0; i < def.enumNames.size(); ++i)
+                if (def.enumNames[i] == name) {
+                    out.number[0] = double(i);
+                    return true;
+                }
+            std::string choices;
+            for (const auto& n : def.enumNames) choices += (choices.empty() ? "" : ", ") + ("\"" + n + "\"");
+            r.error(pointer, "expected one of " + choices + ", got \"" + name + "\"");
+            return false;
+        }
+        case ParamType::Vec2:
+        case ParamType::Vec3:
+        case ParamType::Color:
+            return r.numbers(j, pointer, componentCount(def.type), def.min, def.max, out.number.data());
+        case ParamType::String: {
+            if (!r.string(j, pointer, out.text, static_cast<std::size_t>(def.max))) return false;
+            if (auto problem = checkParamValue(def, out)) {
+                r.error(pointer, *problem);
+                return false;
+            }
+            return true;
+        }
+    }
+    return false;
+}
+
+bool readNode(Reader& r, const json& j, const std::string& pointer, Node& node) {
+    if (!j.is_object()) {
+        r.error(pointer, "expected a node object, got " + describe(j));
+        return false;
+    }
+    r.unknownKeys(j, pointer, {"id", "type", "params"});
+    bool ok = true;
+    if (!j.contains("id")) ok = (r.error(pointer, "node has no 'id'"), false);
+    else ok = r.integer(j["id"], pointer + "/id", 1, limits::kMaxNodeId, node.id) && ok;
+    if (!j.contains("type")) return (r.error(pointer, "node has no 'type'", node.id), false);
+    if (!r.string(j["type"], pointer + "/type", node.type, 64)) return false;
+    const NodeDef* def = findNodeDef(node.type);
+    if (!def) {
+        r.error(pointer + "/type", "unknown node type '" + node.type + "'", node.id);
+        return false;
+    }
+    for (const ParamDef& p : def->params) node.params[p.name] = p.defaultValue;
+    if (!j.contains("params")) return ok;
+    const json& params = j["params"];
+    if (!params.is_object()) {
+        r.error(pointer + "/params", "expected an object of parameters, got " + describe(params), node.id);
+        return false;
+    }
+    for (const auto& [name, value] : params.items()) {
+        const std::string at = pointer + "/params/" + escapeKey(name);
+        const int index = def->paramIndex(name);
+        if (index < 0) {
+            r.error(at, "node type '" + node.type + "' has no parameter '" + name + "'", node.id);
+            ok = false;
+            continue;
+        }
+        ok = readParam(r, def->params[static_cast<std::size_t>(index)], value, at, node.params[name]) && ok;
+    }
+    return ok;
+}
+
+bool readPinRef(Reader& r, const json& j, const std::string& pointer, PinRef& out) {
+    if (!j.is_object()) {
+        r.error(pointer, "expected {\"node\": id, \"pin\": name}, got " + describe(j));
+        return false;
+    }
+    r.unknownKeys(j, pointer, {"node", "pin"});
+    bool ok = true;
+    if (!j.contains("node")) ok = (r.error(pointer, "missing 'node'"), false);
+    else ok = r.integer(j["node"], pointer + "/node", 1, limits::kMaxNodeId, out.node) && ok;
+    if (!j.contains("pin")) ok = (r.error(pointer, "missing 'pin'"), false);
+    else ok = r.string(j["pin"], pointer + "/pin", out.pin, 64) && ok;
+    return ok;
+}
+
+bool readSettings(Reader& r, const json& j, MaterialSettings& s) {
+    const std::string at = "/settings";
+    if (!j.is_object()) {
+        r.error(at, "expected an object, got " + describe(j));
+        return false;
+    }
+    r.unknownKeys(j, at, {"heightScale", "surface", "tessInner", "tessOuter", "pomMinSamples", "pomMaxSamples",
+                          "pomSoftShadows", "lightDirection"});
+    bool ok = true;
+    if (j.contains("heightScale")) ok = r.number(j["heightScale"], at + "/heightScale", 0.0, limits::kHeightScale, s.heightScale) && ok;
+    if (j.contains("surface")) {
+        std::string name;
+        if (r.string(j["surface"], at + "/surface", name, 32) && !parseSurface(name, s.surface)) {
+            r.error(at + "/surface", "expected one of \"sphere\", \"cylinder\", \"torus\", \"plane\", got \"" + name + "\"");
+            ok = false;
+        }
+    }
+    if (j.contains("tessInner")) ok = r.integer(j["tessInner"], at + "/tessInner", 1, limits::kTessLevel, s.tessInner) && ok;
+    if (j.contains("tessOuter")) ok = r.integer(j["tessOuter"], at + "/tessOuter", 1, limits::kTessLevel, s.tessOuter) && ok;
+    if (j.contains("pomMinSamples"))
+        ok = r.integer(j["pomMinSamples"], at + "/pomMinSamples", 1, limits::kPomSamples, s.pomMinSamples) && ok;
+    if (j.contains("pomMaxSamples"))
+        ok = r.integer(j["pomMaxSamples"], at + "/pomMaxSamples", 1, limits::kPomSamples, s.pomMaxSamples) && ok;
+    if (ok && s.pomMinSamples > s.pomMaxSamples) {
+        r.error(at + "/pomMinSamples", "pomMinSamples (" + std::to_string(s.pomMinSamples) + ") is above pomMaxSamples (" +
+                                           std::to_string(s.pomMaxSamples) + ")");
+        ok = false;
+    }
+    if (j.contains("pomSoftShadows")) ok = r.boolean(j["pomSoftShadows"], at + "/pomSoftShadows", s.pomSoftShadows) && ok;
+    if (j.contains("lightDirection")) {
+        if (r.numbers(j["lightDirection"], at + "/lightDirection", 3, -1e3, 1e3, s.lightDirection.data()) &&
+            s.lightDirection[0] == 0 && s.lightDirection[1] == 0 && s.lightDirection[2] == 0) {
+            r.error(at + "/lightDirection", "the light direction must not be (0, 0, 0)");
+            ok = false;
+        }
+    }
+    return ok;
+}
+
+// [SECTION] Editor state: cosmetic, so problems are warnings and the offending entry is dropped.
+void readEditor(Reader& r, const json& j, const Graph& graph, EditorState& e) {
+    const std::string at = "/editor";
+    if (!j.is_object()) {
+        r.warning(at, "expected an object, got " + describe(j) + "; editor state ignored");
+        return;
+    }
+    r.unknownKeys(j, at, {"nodes", "view"}, true);
+    if (j.contains("nodes")) {
+        const json& nodes = j["nodes"];
+        if (!nodes.is_object()) r.warning(at + "/nodes", "expected an object of node positions; ignored");
+        else
+            for (const auto& [key, value] : nodes.items()) {
+                const std::string p = at + "/nodes/" + escapeKey(key);
+                char* end = nullptr;
+                const long id = std::strtol(key.c_str(), &end, 10);
+                std::array<double, 2> pos{};
+                Diagnostics scratch;
+                Reader quiet(r.file(), scratch);
+                if (key.empty() || *end != '\0' || !graph.findNode(static_cast<NodeId>(id))) {
+                    r.warning(p, "position for a node that does not exist; ignored");
+                } else if (!quiet.numbers(value, p, 2, -1e7, 1e7, pos.data())) {
+                    r.warning(p, "expected [x, y]; position ignored");
+                } else {
+                    e.nodePositions[static_cast<NodeId>(id)] = pos;
+                }
+            }
+    }
+    if (j.contains("view")) {
+        const json& view = j["view"];
+        if (!view.is_object()) {
+            r.warning(at + "/view", "expected an object; ignored");
+            return;
+        }
+        r.unknownKeys(view, at + "/view", {"pan", "zoom"}, true);
+        Diagnostics scratch;
+        Reader quiet(r.file(), scratch);
+        std::array<double, 2> pan{};
+        if (view.contains("pan")) {
+            if (quiet.numbers(view["pan"], at + "/view/pan", 2, -1e7, 1e7, pan.data())) e.pan = pan;
+            else r.warning(at + "/view/pan", "expected [x, y]; ignored");
+        }
+        double zoom = 1;
+        if (view.contains("zoom")) {
+            if (quiet.number(view["zoom"], at + "/view/zoom", 0.05, 20.0, zoom)) e.zoom = zoom;
+            else r.warning(at + "/view/zoom", "expected a number in [0.05, 20]; ignored");
+        }
+    }
+}
+
+// [SECTION] Writing
+ordered writeParam(const ParamDef& def, const ParamValue& v) {
+    switch (def.type) {
+        case ParamType::Float: return v.number[0];
+        case ParamType::Int: return v.asInt();
+        case ParamType::Enum: return def.enumNames.at(static_cast<std::size_t>(v.asInt()));
+        case ParamType::Vec2: return ordered::array({v.number[0], v.number[1]});
+        case ParamType::Vec3:
+        case ParamType::Color: return ordered::array({v.number[0], v.number[1], v.number[2]});
+        case ParamType::String: return v.text;
+    }
+    return nullptr;
+}
+
+ordered pinRef(const PinRef& p) {
+    ordered j;
+    j["node"] = p.node;
+    j["pin"] = p.pin;
+    return j;
+}
+
+}  // namespace
+
+PresetLoad parsePreset(std::string_view text, const std::string& fileName) {
+    PresetLoad result;
+    Reader r(fileName, result.diagnostics);
+    if (text.size() > limits::kPresetFileBytes) {
+        r.error("", "file larger than the limit of " + std::to_string(limits::kPresetFileBytes) + " bytes");
+        return result;
+    }
+    if (const int depth = nestingDepth(text); depth > limits::kJsonDepth) {
+        r.error("", "JSON nested " + std::to_string(depth) + " levels deep; the limit is " + std::to_string(limits::kJsonDepth));
+        return result;
+    }
+    if (const std::size_t bad = invalidUtf8(text); bad != std::string_view::npos) {
+        Diagnostic d{Severity::Error, "not UTF-8 text: invalid byte sequence", fileName, "", -1, 0, 0};
+        lineColumn(text, bad, d.line, d.column);
+        result.diagnostics.push_back(std::move(d));
+        return result;
+    }
+    json root;
+    try {
+        root = json::parse(text.begin(), text.end());
+    } catch (const json::parse_error& e) {
+        Diagnostic d{Severity::Error, "", fileName, "", -1, 0, 0};
+        lineColumn(text, e.byte > 0 ? e.byte - 1 : 0, d.line, d.column);
+        // nlohmann's message starts with "[json.exception.parse_error.101] parse error at line..": keep the reason.
+        std::string what = e.what();
+        const std::size_t colon = what.find(": ", what.find("parse error"));
+        d.message = "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2));
+        result.diagnostics.push_back(std::move(d));
+        return result;
+    } catch (const json::exception& e) {
+        // e.g. out_of_range 406 for 1e999; these carry no position.
+        std::string what = e.what();
+        const std::size_t bracket = what.find("] ");
+        r.error("", "invalid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)));
+        return result;
+    }
+    if (!root.is_object()) {
+        r.error("", "expected a JSON object at the top level, got " + describe(root));
+        return result;
+    }
+    r.unknownKeys(root, "", {"format", "version", "description", "nodes", "links", "settings", "editor"});
+    Preset preset;
+    if (!root.contains("format") || root["format"] != kPresetFormat)
+        r.error("/format", "not a Relevo material: expected \"format\": \"" + std::string(kPresetFormat) + "\"");
+    int version = 0;
+    if (!root.contains("version")) r.error("/version", "missing 'version'");
+    else if (r.integer(root["version"], "/version", 1, 1'000'000, version) && version > kPresetVersion)
+        r.error("/version", "made by a newer Relevo (format version " + std::to_string(version) + "; this one reads up to " +
+                                std::to_string(kPresetVersion) + ")");
+    if (root.contains("description")) r.string(root["description"], "/description", preset.description, 4096);
+
+    if (!root.contains("nodes")) r.error("/nodes", "missing 'nodes'");
+    else if (!root["nodes"].is_array()) r.error("/nodes", "expected an array of nodes, got " + describe(root["nodes"]));
+    else if (root["nodes"].size() > limits::kNodes)
+        r.error("/nodes", std::to_string(root["nodes"].size()) + " nodes; the limit is " + std::to_string(limits::kNodes));
+    else
+        for (std::size_t i = 0; i < root["nodes"].size(); ++i) {
+            Node node;
+            if (readNode(r, root["nodes"][i], "/nodes/" + std::to_string(i), node)) preset.graph.nodes.push_back(std::move(node));
+        }
+
+    if (root.contains("links")) {
+        const json& links = root["links"];
+        if (!links.is_array()) r.error("/links", "expected an array of links, got " + describe(links));
+        else if (links.size() > limits::kLinks)
+            r.error("/links", std::to_string(links.size()) + " links; the limit is " + std::to_string(limits::kLinks));
+        else
+            for (std::size_t i = 0; i < links.size(); ++i) {
+                const std::string at = "/links/" + std::to_string(i);
+                const json& l = links[i];
+                if (!l.is_object()) {
+                    r.error(at, "expected a link object, got " + describe(l));
+                    continue;
+                }
+                r.unknownKeys(l, at, {"from", "to"});
+                Link link;
+                bool ok = l.contains("from") ? readPinRef(r, l["from"], at + "/from", link.from) : (r.error(at, "missing 'from'"), false);
+                ok = (l.contains("to") ? readPinRef(r, l["to"], at + "/to", link.to) : (r.error(at, "missing 'to'"), false)) && ok;
+                if (ok) preset.graph.links.push_back(std::move(link));
+            }
+    }
+    if (root.contains("settings")) readSettings(r, root["settings"], preset.graph.settings);
+    if (root.contains("editor")) readEditor(r, root["editor"], preset.graph, preset.editor);
+    if (!hasErrors(result.diagnostics)) result.preset = std::move(preset);
+    return result;
+}
+
+PresetLoad loadPresetFile(const std::string& path) {
+    PresetLoad result;
+    std::string text, error;
+    if (!readFile(path, text, error, limits::kPresetFileBytes)) {
+        result.diagnostics.push_back({Severity::Error, error.substr(error.find(": ") + 2), path, "", -1, 0, 0});
+        return result;
+    }
+    return parsePreset(text, path);
+}
+
+std::string serializePreset(const Preset& preset) {
+    ordered root;
+    root["format"] = kPresetFormat;
+    root["version"] = kPresetVersion;
+    if (!preset.description.empty()) root["description"] = preset.description;
+    ordered nodes = ordered::array();
+    for (const Node& n : preset.graph.nodes) {
+        ordered node;
+        node["id"] = n.id;
+        node["type"] = n.type;
+        ordered params = ordered::object();
+        if (const NodeDef* def = findNodeDef(n.type))
+            for (const ParamDef& p : def->params) params[p.name] = writeParam(p, preset.graph.param(n, p.name));
+        node["params"] = params;
+        nodes.push_back(node);
+    }
+    root["nodes"] = nodes;
+    ordered links = ordered::array();
+    for (const Link& l : preset.graph.links) {
+        ordered link;
+        link["from"] = pinRef(l.from);
+        link["to"] = pinRef(l.to);
+        links.push_back(link);
+    }
+    root["links"] = links;
+    const MaterialSettings& s = preset.graph.settings;
+    ordered settings;
+    settings["heightScale"] = s.heightScale;
+    settings["surface"] = surfaceName(s.surface);
+    settings["tessInner"] = s.tessInner;
+    settings["tessOuter"] = s.tessOuter;
+    settings["pomMinSamples"] = s.pomMinSamples;
+    settings["pomMaxSamples"] = s.pomMaxSamples;
+    settings["pomSoftShadows"] = s.pomSoftShadows;
+    settings["lightDirection"] = ordered::array({s.lightDirection[0], s.lightDirection[1], s.lightDirection[2]});
+    root["settings"] = settings;
+    ordered editor;
+    ordered positions = ordered::object();
+    for (const auto& [id, pos] : preset.editor.nodePositions) positions[std::to_string(id)] = ordered::array({pos[0], pos[1]});
+    editor["nodes"] = positions;
+    ordered view;
+    view["pan"] = ordered::array({preset.editor.pan[0], preset.editor.pan[1]});
+    view["zoom"] = preset.editor.zoom;
+    editor["view"] = view;
+    root["editor"] = editor;
+    return root.dump(2) + "\n";
+}
+
+bool savePresetFile(const Preset& preset, const std::string& path, std::string& error, const AtomicWriteHooks& hooks) {
+    return writeFileAtomically(path, serializePreset(preset), error, hooks);
+}
+
+}  // namespace relevo

@@ -1,0 +1,107 @@
+// The relevo command line, run as a user would: outputs, exit codes, and errors that name the place.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "core/perlin.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandRun {
+    int exitCode;
+    std::string out;  // stdout and stderr together
+};
+
+CommandRun relevo(const std::string& args) {
+    const std::string command = std::string(RELEVO_BINARY) + " " + args + " 2>&1";
+    FILE* pipe = ::popen(command.c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf{};
+    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+    const int status = ::pclose(pipe);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string material(const std::string& name) { return std::string(RELEVO_SOURCE_DIR) + "/materials/" + name; }
+std::string invalid(const std::string& name) { return std::string(RELEVO_SOURCE_DIR) + "/tests/presets/invalid/" + name; }
+
+TEST(Cli, HelpListsCommands) {
+    const CommandRun r = relevo("--help");
+    EXPECT_EQ(r.exitCode, 0);
+    for (const char* c : {"validate", "eval", "format"}) EXPECT_NE(r.out.find(c), std::string::npos) << c;
+    const CommandRun v = relevo("validate --help");
+    EXPECT_EQ(v.exitCode, 0);
+    EXPECT_NE(v.out.find("usage: relevo validate PRESET"), std::string::npos);
+}
+
+TEST(Cli, BadUsageExitsTwo) {
+    EXPECT_EQ(relevo("frobnicate").exitCode, 2);
+    EXPECT_EQ(relevo("validate").exitCode, 2);
+    EXPECT_EQ(relevo("eval " + material("lumpy.json") + " --at 1,2").exitCode, 2);
+    EXPECT_EQ(relevo("eval " + material("lumpy.json")).exitCode, 2);
+    EXPECT_EQ(relevo("validate " + material("lumpy.json") + " --bogus").exitCode, 2);
+}
+
+TEST(Cli, ValidateGoodAndBad) {
+    const CommandRun ok = relevo("validate " + material("marble.json"));
+    EXPECT_EQ(ok.exitCode, 0) << ok.out;
+    const CommandRun bad = relevo("validate " + invalid("octaves_out_of_range.json"));
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.out.find("octaves_out_of_range.json:/nodes/0/params/octaves: error: expected integer in [1, 16], got 40"),
+              std::string::npos)
+        << bad.out;
+    const CommandRun cycle = relevo("validate " + invalid("cycle.json"));
+    EXPECT_EQ(cycle.exitCode, 1);
+    EXPECT_NE(cycle.out.find("cycle through nodes 1 → 2 → 1"), std::string::npos);
+    EXPECT_EQ(relevo("validate /nonexistent.json").exitCode, 1);
+}
+
+TEST(Cli, EvalAtAPoint) {
+    // perlin.json is noise(p): at (3.14, 42, 7) the reference value, printed with 17 digits.
+    const CommandRun r = relevo("eval " + material("perlin.json") + " --at 3.14,42,7");
+    EXPECT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_NEAR(std::stod(r.out), 0.13691995878400012, 1e-16);
+}
+
+TEST(Cli, EvalPointsFile) {
+    const fs::path f = fs::temp_directory_path() / "relevo-cli-points.txt";
+    std::ofstream(f) << "# x y z [u v]\n3.14 42 7\n\n0.5 0.25 0.125 0.1 0.9\n";
+    const CommandRun r = relevo("eval " + material("perlin.json") + " --points " + f.string());
+    EXPECT_EQ(r.exitCode, 0) << r.out;
+    double a = 0, b = 0;
+    ASSERT_EQ(std::sscanf(r.out.c_str(), "%lf\n%lf", &a, &b), 2);
+    EXPECT_NEAR(a, 0.13691995878400012, 1e-16);
+    EXPECT_NEAR(b, relevo::perlinNoise(0.5, 0.25, 0.125), 1e-16);
+    std::ofstream(f) << "1 2 3\n1 2 oops\n";
+    const CommandRun bad = relevo("eval " + material("perlin.json") + " --points " + f.string());
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.out.find(f.string() + ":2: error"), std::string::npos) << bad.out;
+    fs::remove(f);
+}
+
+TEST(Cli, FormatKeepsCanonicalFilesIdentical) {
+    const fs::path out = fs::temp_directory_path() / "relevo-cli-format.json";
+    ASSERT_EQ(relevo("format " + material("rock.json") + " -o " + out.string()).exitCode, 0);
+    std::ifstream a(material("rock.json")), b(out);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(a), {}), std::string(std::istreambuf_iterator<char>(b), {}));
+    fs::remove(out);
+}
+
+TEST(Cli, BrokenPresetsNeverChangeTheFile) {
+    for (const char* name : {"truncated.json", "not_utf8.json", "deep_nesting.json"}) {
+        std::ifstream before(invalid(name), std::ios::binary);
+        const std::string text(std::istreambuf_iterator<char>(before), {});
+        const CommandRun r = relevo("format " + invalid(name));
+        EXPECT_EQ(r.exitCode, 1) << name;
+        std::ifstream after(invalid(name), std::ios::binary);
+        EXPECT_EQ(std::string(std::istreambuf_iterator<char>(after), {}), text) << name;
+    }
+}
+
+}  // namespace

@@ -1,0 +1,199 @@
+// Presets: round trips to identical bytes, the editor section kept apart, atomic saving.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/graph_builder.h"
+#include "core/preset.h"
+#include "test_support.h"
+
+namespace relevo {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readText(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+struct TempDir {
+    fs::path path;
+    TempDir() {
+        std::string pattern = (fs::temp_directory_path() / "relevo-test-XXXXXX").string();
+        path = ::mkdtemp(pattern.data());
+    }
+    ~TempDir() { fs::remove_all(path); }
+};
+
+std::vector<fs::path> shippedMaterials() {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(test::sourcePath("materials")))
+        if (e.path().extension() == ".json") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+TEST(Preset, ShippedMaterialsLoadValidateAndAreCanonical) {
+    const auto files = shippedMaterials();
+    EXPECT_GE(files.size(), 8u);
+    for (const fs::path& f : files) {
+        SCOPED_TRACE(f.string());
+        PresetLoad load = loadPresetFile(f.string());
+        ASSERT_TRUE(load.preset.has_value());
+        EXPECT_TRUE(load.diagnostics.empty());
+        EXPECT_TRUE(validate(load.preset->graph).ok);
+        // Shipped files are stored in canonical form, so loading and saving gives the same bytes.
+        EXPECT_EQ(serializePreset(*load.preset), readText(f));
+    }
+}
+
+TEST(Preset, LoadSaveLoadRoundTripsToIdenticalBytes) {
+    Preset p;
+    p.description = "round trip: ünïcödé, \"quotes\", and a tab-free line";
+    p.graph = thesisMarble();
+    p.graph.settings.heightScale = 0.3;
+    p.graph.settings.surface = SurfaceKind::Torus;
+    p.graph.settings.lightDirection = {0.1, -0.2, 0.97};
+    p.graph.findNode(3)->params["gain"] = ParamValue::makeFloat(0.1 + 0.2);  // 0.30000000000000004
+    p.editor.nodePositions = {{1, {10.5, -3}}, {12, {400, 1e-3}}};
+    p.editor.pan = {12.25, -7};
+    p.editor.zoom = 1.5;
+    const std::string first = serializePreset(p);
+    PresetLoad again = parsePreset(first, "memory");
+    ASSERT_TRUE(again.preset.has_value());
+    EXPECT_TRUE(again.diagnostics.empty());
+    EXPECT_EQ(*again.preset, p);  // nothing lost, doubles exact
+    EXPECT_EQ(serializePreset(*again.preset), first);
+}
+
+TEST(Preset, EditorStateIsSeparateFromTheMaterial) {
+    Preset p;
+    p.graph = thesisLumpy();
+    const std::string without = serializePreset(p);
+    p.editor.nodePositions[1] = {100, 200};
+    const std::string with = serializePreset(p);
+    // Only the "editor" object differs.
+    const auto cut = [](const std::string& s) { return s.substr(0, s.find("\"editor\"")); };
+    EXPECT_EQ(cut(without), cut(with));
+    EXPECT_NE(without, with);
+}
+
+TEST(Preset, EditorProblemsAreWarningsAndDropped) {
+    Preset p;
+    p.graph = thesisLumpy();
+    std::string text = serializePreset(p);
+    text.replace(text.find("\"nodes\": {}"), 11, "\"nodes\": {\"1\": [1, 2], \"99\": [0, 0], \"2\": \"left\"}");
+    PresetLoad load = parsePreset(text, "f.json");
+    ASSERT_TRUE(load.preset.has_value());
+    ASSERT_EQ(load.diagnostics.size(), 2u);
+    EXPECT_EQ(load.diagnostics[0].severity, Severity::Warning);
+    EXPECT_EQ(load.diagnostics[0].pointer, "/editor/nodes/2");  // keys in sorted order
+    EXPECT_EQ(load.diagnostics[1].pointer, "/editor/nodes/99");
+    EXPECT_EQ(load.preset->editor.nodePositions.size(), 1u);
+}
+
+TEST(Preset, MissingParametersTakeDefaultsAndAreWrittenOut) {
+    const std::string text = R"({"format": "relevo-material", "version": 1,
+      "nodes": [{"id": 1, "type": "fbm"}, {"id": 2, "type": "output"}],
+      "links": [{"from": {"node": 1, "pin": "out"}, "to": {"node": 2, "pin": "displacement"}}]})";
+    PresetLoad load = parsePreset(text, "m.json");
+    ASSERT_TRUE(load.preset.has_value());
+    EXPECT_EQ(load.preset->graph.param(load.preset->graph.nodes[0], "octaves").asInt(), 4);
+    EXPECT_NE(serializePreset(*load.preset).find("\"octaves\": 4"), std::string::npos);
+}
+
+TEST(Preset, MissingFileNamesIt) {
+    PresetLoad load = loadPresetFile("/nonexistent/folder/x.json");
+    ASSERT_EQ(load.diagnostics.size(), 1u);
+    EXPECT_EQ(load.diagnostics[0].file, "/nonexistent/folder/x.json");
+    EXPECT_NE(load.diagnostics[0].message.find("cannot open"), std::string::npos);
+}
+
+TEST(Preset, OversizedFileIsRefusedBeforeParsing) {
+    TempDir dir;
+    const fs::path f = dir.path / "big.json";
+    std::ofstream(f) << std::string(5 * 1024 * 1024, ' ');
+    PresetLoad load = loadPresetFile(f.string());
+    ASSERT_FALSE(load.preset.has_value());
+    EXPECT_TRUE(test::hasErrorContaining(load.diagnostics, "larger than the limit"));
+}
+
+// [SECTION] Atomic saving
+Preset sample(double frequency) {
+    Preset p;
+    p.graph = thesisLumpy();
+    p.graph.nodes[0].params["frequency"] = ParamValue::makeFloat(frequency);
+    return p;
+}
+
+TEST(AtomicSave, WritesAndReplaces) {
+    TempDir dir;
+    const std::string target = (dir.path / "m.json").string();
+    std::string error;
+    ASSERT_TRUE(savePresetFile(sample(2), target, error)) << error;
+    ASSERT_TRUE(savePresetFile(sample(3), target, error)) << error;
+    EXPECT_EQ(readText(target), serializePreset(sample(3)));
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()), 1) << "no temporary left";
+}
+
+TEST(AtomicSave, FailureBeforeRenameLeavesOldFileIntact) {
+    TempDir dir;
+    const std::string target = (dir.path / "m.json").string();
+    std::string error;
+    ASSERT_TRUE(savePresetFile(sample(2), target, error));
+    const std::string before = readText(target);
+    AtomicWriteHooks crash;
+    crash.beforeRename = [] { throw std::runtime_error("simulated crash"); };
+    EXPECT_THROW(savePresetFile(sample(3), target, error, crash), std::runtime_error);
+    EXPECT_EQ(readText(target), before);
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()), 1) << "temporary removed";
+}
+
+TEST(AtomicSave, ProcessKilledBeforeRenameLeavesOldFileIntact) {
+    TempDir dir;
+    const std::string target = (dir.path / "m.json").string();
+    std::string error;
+    ASSERT_TRUE(savePresetFile(sample(2), target, error));
+    const std::string before = readText(target);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        AtomicWriteHooks die;
+        die.beforeRename = [] { ::_exit(9); };  // the process vanishes with the new file written but not renamed
+        std::string e;
+        savePresetFile(sample(3), target, e, die);
+        ::_exit(0);
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 9);
+    EXPECT_EQ(readText(target), before);
+}
+
+TEST(AtomicSave, UnwritableFolderReportsAndChangesNothing) {
+    std::string error;
+    EXPECT_FALSE(savePresetFile(sample(2), "/nonexistent/folder/m.json", error));
+    EXPECT_NE(error.find("/nonexistent/folder/m.json"), std::string::npos);
+}
+
+TEST(AtomicSave, KeepsPermissionsOfTheReplacedFile) {
+    TempDir dir;
+    const std::string target = (dir.path / "m.json").string();
+    std::string error;
+    ASSERT_TRUE(savePresetFile(sample(2), target, error));
+    fs::permissions(target, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+    ASSERT_TRUE(savePresetFile(sample(3), target, error));
+    EXPECT_EQ(fs::status(target).permissions() & fs::perms::all,
+              fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+}
+
+}  // namespace
+}  // namespace relevo

@@ -1,0 +1,199 @@
+// Graph validation: every kind of problem is reported with its node, and the order is deterministic.
+#include <gtest/gtest.h>
+
+#include "core/graph_builder.h"
+#include "core/validate.h"
+#include "test_support.h"
+
+namespace relevo {
+namespace {
+
+using test::hasErrorContaining;
+
+const Diagnostic* find(const Diagnostics& ds, const std::string& text) {
+    for (const auto& d : ds)
+        if (d.message.find(text) != std::string::npos) return &d;
+    return nullptr;
+}
+
+TEST(Validate, ThesisGraphsAreValid) {
+    for (const Graph& g : {thesisLumpy(), thesisMarble(), thesisRidge()}) {
+        const ValidatedGraph v = validate(g);
+        EXPECT_TRUE(v.ok);
+        EXPECT_TRUE(v.diagnostics.empty());
+        EXPECT_EQ(v.order.size(), g.nodes.size());
+    }
+}
+
+TEST(Validate, CycleNamesItsNodes) {
+    Graph g;
+    GraphBuilder b(g);
+    const NodeId a = b.add("add");       // 1
+    const NodeId m = b.add("multiply");  // 2
+    const NodeId s = b.add("sin");       // 3
+    const NodeId out = b.add("output");  // 4
+    b.link(a, "out", m, "a").link(m, "out", s, "x").link(s, "out", a, "a");
+    b.link(b.constant(1), "out", a, "b").link(b.constant(2), "out", m, "b").link(s, "out", out, "displacement");
+    const ValidatedGraph v = validate(g);
+    EXPECT_FALSE(v.ok);
+    const Diagnostic* d = find(v.diagnostics, "cycle");
+    ASSERT_NE(d, nullptr);
+    EXPECT_EQ(d->message, "cycle through nodes 1 → 2 → 3 → 1");
+    EXPECT_EQ(d->nodeId, 1);
+    EXPECT_TRUE(v.order.empty());
+}
+
+TEST(Validate, SelfLoopIsACycle) {
+    Graph g;
+    GraphBuilder b(g);
+    const NodeId a = b.add("abs");
+    const NodeId out = b.add("output");
+    b.link(a, "out", a, "x").link(a, "out", out, "displacement");
+    EXPECT_TRUE(hasErrorContaining(validate(g).diagnostics, "cycle through nodes 1 → 1"));
+}
+
+TEST(Validate, UnknownNodeType) {
+    Graph g;
+    g.nodes.push_back({1, "wobble", {}});
+    GraphBuilder b(g);
+    b.link(b.constant(0), "out", b.add("output"), "displacement");
+    const ValidatedGraph v = validate(g);
+    const Diagnostic* d = find(v.diagnostics, "unknown node type 'wobble'");
+    ASSERT_NE(d, nullptr);
+    EXPECT_EQ(d->nodeId, 1);
+    EXPECT_EQ(d->pointer, "/nodes/0/type");
+}
+
+TEST(Validate, DanglingLinks) {
+    Graph g;
+    GraphBuilder b(g);
+    const NodeId out = b.add("output");
+    b.link(7, "out", out, "displacement");                // no node 7
+    b.link(b.constant(1), "result", out, "base_color");   // constant has no output 'result'
+    b.link(b.constant(1), "out", out, "roughness");       // output has no input 'roughness'
+    const ValidatedGraph v = validate(g);
+    EXPECT_TRUE(hasErrorContaining(v.diagnostics, "dangling link: source node 7 does not exist"));
+    EXPECT_TRUE(hasErrorContaining(v.diagnostics, "has no output 'result'"));
+    EXPECT_TRUE(hasErrorContaining(v.diagnostics, "has no input 'roughness'"));
+    EXPECT_EQ(find(v.diagnostics, "roughness")->pointer, "/links/2/to");
+}
+
+TEST(Validate, TypeMismatch) {
+    Graph g;
+    GraphBuilder b(g);
+    const NodeId pos = b.add("position");
+    const NodeId out = b.add("output");
+    b.link(pos, "out", out, "displacement");  // vec3 into float
+    const ValidatedGraph v = validate(g);
+    const Diagnostic* d = find(v.diagnostics, "type mismatch");
+    ASSERT_NE(d, nullptr);
+    EXPECT_EQ(d->message, "type mismatch: 1.out is vec3 but 2.displacement takes float (use a 'split' node to pick a component)");
+    EXPECT_EQ(d->nodeId, out);
+}
+
+TEST(Validate, GenericVec2WithVec3IsAMismatch) {
+    Graph g;
+    GraphBuilder b(g);
+    const NodeId add = b.add("add");
+    b.link(b.add("uv"), "out", add, "a").link(b.add("position"), "out", add, "b");
+    const NodeId split = b.add("split");
+    b.link(add, "out", split, "v");
+    const NodeId out = b.add("output");
+    b.link(split, "x", out, "displacement");
+    EXPECT_TRUE(hasErrorContaining(validate(g).diagnostics, "input 'b' is vec3 but 'a' is vec2"));
+}
+
+TEST(Validate, ImplicitSplatIsAllowedAndSpelledOutInOneTable) {
+    // float → vec3 by splatting: a constant into split's vec3 input is legal.
+    Graph g;
+    GraphBuilder b(g);
+    const NodeId split = b.add("split");
+    b.link(b.constant(2), "out", split, "v");
+    b.link(split, "y", b.add("output"), "displacement");
+    EXPECT_TRUE(validate(g).ok);
+    EXPECT_EQ(conversionBetween(PinType::Float, PinType::Vec3), Conversion::Splat);
+    EXPECT_EQ(conversionBetween(PinType::Vec3, PinType::Float), std::nullopt);
+    EXPECT_EQ(conversionBetween(PinType::Vec2, PinType::Vec3), std::nullopt);
+    EXPECT_EQ(conversionTable().size(), 5u);
+}
+
+TEST(Validate, MissingRequiredInput) {
+    Graph g;
+    GraphBuilder b(g);
+    const NodeId add = b.add("add");
+    b.link(b.constant(1), "out", add, "a");
+    b.link(add, "out", b.add("output"), "displacement");
+    const ValidatedGraph v = validate(g);
+    const Diagnostic* d = find(v.diagnostics, "missing required input 'b'");
+    ASSERT_NE(d, nullptr);
+    EXPECT_EQ(d->nodeId, add);
+}
+
+TEST(Validate, NoOutputAndTwoOutputs) {
+    Graph none;
+    none.addNode("noise");
+    EXPECT_TRUE(hasErrorContaining(validate(none).diagnostics, "no material output"));
+    Graph two = thesisLumpy();
+    GraphBuilder b(two);
+    b.link(b.constant(0), "out", b.add("output"), "displacement");
+    EXPECT_TRUE(hasErrorContaining(validate(two).diagnostics, "more than one material output"));
+}
+
+TEST(Validate, InputTakesAtMostOneLink) {
+    Graph g = thesisLumpy();
+    GraphBuilder b(g);
+    b.link(b.constant(0), "out", 2, "displacement");
+    EXPECT_TRUE(hasErrorContaining(validate(g).diagnostics, "takes at most one link"));
+}
+
+TEST(Validate, DuplicateIdsAndParameters) {
+    Graph g = thesisLumpy();
+    g.nodes.push_back({1, "constant", {}});
+    g.findNode(1)->params["octaves"] = ParamValue::makeInt(3);  // noise has no octaves
+    g.nodes[0].params["frequency"] = ParamValue::makeFloat(5000);
+    const ValidatedGraph v = validate(g);
+    EXPECT_TRUE(hasErrorContaining(v.diagnostics, "duplicate node id 1"));
+    EXPECT_TRUE(hasErrorContaining(v.diagnostics, "has no parameter 'octaves'"));
+    EXPECT_TRUE(hasErrorContaining(v.diagnostics, "expected number in [0, 1000], got 5000"));
+}
+
+TEST(Validate, NodeLevelParameterRules) {
+    Graph g;
+    GraphBuilder b(g);
+    const NodeId remap = b.add("remap");
+    b.set(remap, "inMax", ParamValue::makeFloat(0));
+    b.link(b.constant(1), "out", remap, "x").link(remap, "out", b.add("output"), "displacement");
+    EXPECT_TRUE(hasErrorContaining(validate(g).diagnostics, "remap needs inMin ≠ inMax"));
+}
+
+TEST(Validate, ReportsEveryProblemNotJustTheFirst) {
+    Graph g;
+    g.nodes.push_back({1, "wobble", {}});
+    GraphBuilder b(g);
+    const NodeId add = b.add("add");
+    b.link(9, "out", add, "a");
+    const ValidatedGraph v = validate(g);
+    EXPECT_TRUE(hasErrorContaining(v.diagnostics, "unknown node type"));
+    EXPECT_TRUE(hasErrorContaining(v.diagnostics, "dangling link"));
+    EXPECT_TRUE(hasErrorContaining(v.diagnostics, "missing required input 'b'"));
+    EXPECT_TRUE(hasErrorContaining(v.diagnostics, "no material output"));
+}
+
+TEST(Validate, OrderIsTopologicalAndIndependentOfFileOrder) {
+    Graph g = thesisMarble();
+    const ValidatedGraph v = validate(g);
+    ASSERT_TRUE(v.ok);
+    std::map<NodeId, std::size_t> rank;
+    for (std::size_t i = 0; i < v.order.size(); ++i) rank[v.order[i]] = i;
+    for (const Link& l : g.links) EXPECT_LT(rank[l.from.node], rank[l.to.node]);
+    // Reversing the node and link lists changes nothing.
+    Graph reversed = g;
+    std::reverse(reversed.nodes.begin(), reversed.nodes.end());
+    std::reverse(reversed.links.begin(), reversed.links.end());
+    EXPECT_EQ(validate(reversed).order, v.order);
+    // Ties go to the smaller id: the sources come first in id order.
+    EXPECT_EQ(v.order.front(), 1);
+}
+
+}  // namespace
+}  // namespace relevo
