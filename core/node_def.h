@@ -63,7 +63,8 @@ struct NodeDef {
     std::vector<PinDef> outputs;
     std::vector<ParamDef> params;
     NodeEvalFunction evaluate;
-    bool readsImage = false;   // its "path" parameter names an image file
+    bool readsImage = false;         // its "path" parameter names an image file
+    bool readsSurfacePoint = false;  // its GLSL function takes (posObject, uv, normalObject) first
 
     int inputIndex(std::string_view name) const;   // -1 when absent
     int outputIndex(std::string_view name) const;

@@ -120,6 +120,12 @@ NodeDef sourceNode(std::string type, std::string title, std::string description,
     return d;
 }
 
+NodeDef surfacePointNode(std::string type, std::string title, std::string description, PinDef out, NodeEvalFunction eval) {
+    NodeDef d = sourceNode(std::move(type), std::move(title), std::move(description), std::move(out), {}, std::move(eval));
+    d.readsSurfacePoint = true;
+    return d;
+}
+
 NodeDef noiseNode(std::string type, std::string title, std::string description, std::vector<ParamDef> params,
                   NodeEvalFunction eval) {
     NodeDef d;
@@ -140,18 +146,18 @@ std::vector<NodeDef> buildLibrary() {
     std::vector<NodeDef> lib;
 
     // Inputs
-    lib.push_back(sourceNode("position", "Position", "Undisplaced object-space surface point",
-                             output("out", PinType::Vec3, "Object-space position"), {},
+    lib.push_back(surfacePointNode("position", "Position", "Undisplaced object-space surface point",
+                             output("out", PinType::Vec3, "Object-space position"),
                              [](const NodeEvalContext& c, std::span<Value> o) {
                                  o[0] = Value::vec3(c.point.position[0], c.point.position[1], c.point.position[2]);
                              }));
-    lib.push_back(sourceNode("uv", "UV", "Surface parameter (u, v) in [0, 1]²",
-                             output("out", PinType::Vec2, "Surface uv"), {},
+    lib.push_back(surfacePointNode("uv", "UV", "Surface parameter (u, v) in [0, 1]²",
+                             output("out", PinType::Vec2, "Surface uv"),
                              [](const NodeEvalContext& c, std::span<Value> o) {
                                  o[0] = Value::vec2(c.point.uv[0], c.point.uv[1]);
                              }));
-    lib.push_back(sourceNode("normal", "Normal", "Undisplaced object-space unit normal",
-                             output("out", PinType::Vec3, "Object-space normal"), {},
+    lib.push_back(surfacePointNode("normal", "Normal", "Undisplaced object-space unit normal",
+                             output("out", PinType::Vec3, "Object-space normal"),
                              [](const NodeEvalContext& c, std::span<Value> o) {
                                  o[0] = Value::vec3(c.point.normal[0], c.point.normal[1], c.point.normal[2]);
                              }));

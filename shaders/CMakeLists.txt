@@ -13,6 +13,6 @@ add_custom_command(OUTPUT ${out}
   COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR} "-DFILES=${RELEVO_SHADER_FILES}" -DOUT=${out}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
   DEPENDS ${RELEVO_SHADER_ABS} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
-  COMMENT "Embedding shaders/")
+  COMMENT "Embedding shaders/" VERBATIM)
 add_library(relevo_shaders STATIC ${out})
 target_include_directories(relevo_shaders PUBLIC ${PROJECT_SOURCE_DIR})

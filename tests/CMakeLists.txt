@@ -17,3 +17,4 @@ target_compile_definitions(relevo_cli_tests PRIVATE
 target_compile_options(relevo_cli_tests PRIVATE ${RELEVO_WARNINGS})
 add_dependencies(relevo_cli_tests relevo)
 gtest_discover_tests(relevo_cli_tests DISCOVERY_TIMEOUT 60)
+add_subdirectory(surface)

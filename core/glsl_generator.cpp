@@ -1,0 +1,363 @@
+// GLSL generation in passes: prune → order → name → emit, then template assembly and log mapping.
+#include "core/glsl_generator.h"
+
+#include <algorithm>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "core/glsl_syntax.h"
+#include "core/shader_library.h"
+
+namespace relevo {
+namespace {
+
+// [SECTION] Pass 1: prune — the nodes a set of input pins depends on.
+std::set<NodeId> upstreamOf(const std::vector<PinRef>& roots, const ValidatedGraph& v) {
+    std::set<NodeId> seen;
+    std::vector<NodeId> stack;
+    for (const PinRef& r : roots)
+        if (auto it = v.sourceOf.find(r); it != v.sourceOf.end()) stack.push_back(it->second.node);
+    while (!stack.empty()) {
+        const NodeId id = stack.back();
+        stack.pop_back();
+        if (!seen.insert(id).second) continue;
+        for (const auto& [to, from] : v.sourceOf)
+            if (to.node == id) stack.push_back(from.node);
+    }
+    return seen;
+}
+
+// [SECTION] Pass 2: order — the validated topological order restricted to a set.
+std::vector<NodeId> inOrder(const std::set<NodeId>& nodes, const ValidatedGraph& v) {
+    std::vector<NodeId> out;
+    for (NodeId id : v.order)
+        if (nodes.count(id)) out.push_back(id);
+    return out;
+}
+
+// [SECTION] Pass 3: name — every identifier from node ids and definition indices only.
+std::string outputName(NodeId id, int output) { return "n" + std::to_string(id) + "_" + std::to_string(output); }
+std::string uniformName(NodeId id, int param) { return "u_n" + std::to_string(id) + "_p" + std::to_string(param); }
+std::string samplerName(NodeId id) { return "u_n" + std::to_string(id) + "_image"; }
+
+// [SECTION] Pass 4: emit
+class Emitter {
+public:
+    Emitter(const Graph& g, const ValidatedGraph& v) : graph_(g), validated_(v) {}
+
+    void line(const std::string& text) {
+        out_ << text << "\n";
+        ++glueLine_;
+    }
+    // Returns to the glue code's own numbering after node-attributed lines.
+    void resumeGlue() { out_ << glsl::lineMarker(glueLine_ + 1, kMaterialSource) << "\n"; }
+    void nodeLine(NodeId id, const std::string& text) {
+        out_ << glsl::lineMarker(1, kNodeSourceBase + id) << "\n" << text << "\n";
+        ++glueLine_;
+        resumeGlue();
+    }
+
+    // Declarations and the call of one node, inside a function whose arguments are
+    // posObject, uv and normalObject.
+    std::string call(NodeId id) const {
+        const Node& node = *graph_.findNode(id);
+        const NodeDef& def = *findNodeDef(node.type);
+        std::string decl, args;
+        auto arg = [&](const std::string& a) { args += (args.empty() ? "" : ", ") + a; };
+        if (def.readsSurfacePoint) {
+            arg("posObject");
+            arg("uv");
+            arg("normalObject");
+        }
+        for (const PinDef& pin : def.inputs) arg(inputExpression(node, pin));
+        for (std::size_t p = 0; p < def.params.size(); ++p)
+            if (def.params[p].type != ParamType::String) arg(uniformName(id, static_cast<int>(p)));
+        if (def.readsImage) arg(samplerName(id));
+        for (std::size_t o = 0; o < def.outputs.size(); ++o) {
+            const std::string name = outputName(id, static_cast<int>(o));
+            decl += glsl::typeName(validated_.pinType(node, def.outputs[o])) + " " + name + "; ";
+            arg(name);
+        }
+        return "    " + decl + glsl::nodeFunction(def.type) + "(" + args + ");";
+    }
+
+    std::string inputExpression(const Node& node, const PinDef& pin) const {
+        const PinType to = validated_.pinType(node, pin);
+        if (auto src = validated_.sourceOf.find({node.id, pin.name}); src != validated_.sourceOf.end()) {
+            const Node& from = *graph_.findNode(src->second.node);
+            const NodeDef& fromDef = *findNodeDef(from.type);
+            const int o = fromDef.outputIndex(src->second.pin);
+            const PinType fromType = validated_.pinType(from, fromDef.outputs[static_cast<std::size_t>(o)]);
+            return glsl::convert(outputName(from.id, o), fromType, to);
+        }
+        switch (pin.fallback) {
+            case InputDefault::Position: return glsl::convert("posObject", PinType::Vec3, to);
+            case InputDefault::Normal: return glsl::convert("normalObject", PinType::Vec3, to);
+            case InputDefault::Uv: return glsl::convert("uv", PinType::Vec2, to);
+            case InputDefault::Constant:
+            case InputDefault::Required: break;
+        }
+        return glsl::literal(to, pin.constant);
+    }
+
+    // The value linked into an input of the output node, or its fallback.
+    std::string outputInput(const std::string& pinName) const {
+        const Node& out = *graph_.findNode(validated_.outputNode);
+        const NodeDef& def = *findNodeDef(out.type);
+        return inputExpression(out, def.inputs[static_cast<std::size_t>(def.inputIndex(pinName))]);
+    }
+
+    void function(const std::string& signature, const std::vector<NodeId>& nodes, const std::string& result) {
+        line(signature + " {");
+        for (NodeId id : nodes) nodeLine(id, call(id));
+        line("    return " + result + ";");
+        line("}");
+    }
+
+    std::string text() const { return out_.str(); }
+
+private:
+    const Graph& graph_;
+    const ValidatedGraph& validated_;
+    std::ostringstream out_;
+    int glueLine_ = 0;
+};
+
+const char* kArguments = "(vec3 posObject, vec2 uv, vec3 normalObject)";
+
+}  // namespace
+
+MaterialGlsl generateMaterial(const Graph& graph, const ValidatedGraph& validated, const GenerateOptions& options) {
+    MaterialGlsl result;
+    const NodeId out = validated.outputNode;
+    const std::vector<NodeId> displacementNodes = inOrder(upstreamOf({{out, "displacement"}}, validated), validated);
+    const std::vector<NodeId> colorNodes = inOrder(upstreamOf({{out, "base_color"}}, validated), validated);
+    std::vector<NodeId> probeNodes;
+    if (options.probe) {
+        std::set<NodeId> up = upstreamOf({}, validated);
+        const Node* probed = graph.findNode(options.probe->node);
+        if (probed) {
+            std::vector<PinRef> roots;
+            for (const PinDef& pin : findNodeDef(probed->type)->inputs) roots.push_back({probed->id, pin.name});
+            up = upstreamOf(roots, validated);
+            up.insert(probed->id);
+        }
+        probeNodes = inOrder(up, validated);
+    }
+    std::set<NodeId> all(displacementNodes.begin(), displacementNodes.end());
+    all.insert(colorNodes.begin(), colorNodes.end());
+    all.insert(probeNodes.begin(), probeNodes.end());
+    result.emittedNodes = inOrder(all, validated);
+
+    Emitter e(graph, validated);
+    e.resumeGlue();
+    // One include per node type used, sorted, so the text never depends on graph order.
+    std::set<std::string> types;
+    for (NodeId id : result.emittedNodes) types.insert(graph.findNode(id)->type);
+    for (const std::string& type : types) e.line(glsl::includeLine("nodes/" + findNodeDef(type)->type + ".glsl"));
+    e.resumeGlue();
+
+    int unit = 0;
+    for (NodeId id : result.emittedNodes) {
+        const Node& node = *graph.findNode(id);
+        const NodeDef& def = *findNodeDef(node.type);
+        for (std::size_t p = 0; p < def.params.size(); ++p) {
+            const ParamDef& param = def.params[p];
+            if (param.type == ParamType::String) continue;
+            UniformBinding u{uniformName(id, static_cast<int>(p)), glsl::typeName(param.type), id, param.name, param.type};
+            e.nodeLine(id, "uniform " + u.glslType + " " + u.name + ";");
+            result.uniforms.push_back(std::move(u));
+        }
+        if (def.readsImage) {
+            SamplerBinding s{samplerName(id), id, graph.param(node, "path").text, unit++};
+            e.nodeLine(id, "uniform sampler2D " + s.name + ";");
+            result.samplers.push_back(std::move(s));
+        }
+    }
+
+    e.function("float relevo_displacement" + std::string(kArguments), displacementNodes, e.outputInput("displacement"));
+    e.function("vec3 relevo_baseColor" + std::string(kArguments), colorNodes, e.outputInput("base_color"));
+    // relevo_probe always exists, so one evaluation program serves both: by default it is the displacement.
+    if (options.probe) {
+        std::string value = "vec3(0.0)";
+        if (const Node* probed = graph.findNode(options.probe->node)) {
+            const NodeDef& def = *findNodeDef(probed->type);
+            const int o = def.outputIndex(options.probe->pin);
+            if (o >= 0)
+                value = glsl::padToVec3(outputName(probed->id, o), validated.pinType(*probed, def.outputs[static_cast<std::size_t>(o)]));
+            else if (probed->id == out && def.inputIndex(options.probe->pin) >= 0)
+                value = glsl::padToVec3(e.outputInput(options.probe->pin),
+                                        def.inputs[static_cast<std::size_t>(def.inputIndex(options.probe->pin))].type);
+        }
+        e.function("vec3 relevo_probe" + std::string(kArguments), probeNodes, value);
+    } else {
+        e.function("vec3 relevo_probe" + std::string(kArguments), {},
+                   glsl::padToVec3("relevo_displacement(posObject, uv, normalObject)", PinType::Float));
+    }
+    result.code = e.text();
+    return result;
+}
+
+// [SECTION] Template assembly
+std::string_view spacingName(TessSpacing s) {
+    switch (s) {
+        case TessSpacing::Equal: return "equal";
+        case TessSpacing::FractionalEven: return "fractional_even";
+        case TessSpacing::FractionalOdd: return "fractional_odd";
+    }
+    return "equal";
+}
+
+std::string_view programName(ProgramKind k) {
+    switch (k) {
+        case ProgramKind::Tessellated: return "tessellated";
+        case ProgramKind::Pom: return "pom";
+        case ProgramKind::Bake: return "bake";
+        case ProgramKind::Eval: return "eval";
+    }
+    return "?";
+}
+
+namespace {
+
+// Expands `#pragma relevo include "file"` (each file once per stage), `#pragma relevo material`
+// and `#pragma relevo spacing`, inserting #line markers so every line keeps its true origin.
+class Assembler {
+public:
+    Assembler(const MaterialGlsl& material, TessSpacing spacing, std::map<int, SourceOrigin>& origins)
+        : material_(material), spacing_(spacing), origins_(origins) {}
+
+    bool stage(const std::string& templatePath, std::string& out, std::string& error) {
+        included_.clear();
+        std::ostringstream text;
+        if (!expandFile(templatePath, SourceOrigin::Kind::Template, text, error, true)) return false;
+        out = text.str();
+        return true;
+    }
+
+private:
+    int numberFor(const std::string& file, SourceOrigin::Kind kind) {
+        for (const auto& [n, o] : origins_)
+            if (o.file == file && o.kind == kind) return n;
+        const int n = nextFile_++;
+        origins_[n] = {kind, file, -1};
+        return n;
+    }
+
+    bool expandFile(const std::string& path, SourceOrigin::Kind kind, std::ostringstream& out, std::string& error,
+                    bool isTemplate = false) {
+        if (!included_.insert(path).second) return true;
+        const std::optional<std::string> text = shaderFile(path);
+        if (!text) {
+            error = "missing shader file shaders/" + path;
+            return false;
+        }
+        return expandText(*text, numberFor(path, kind), out, error, isTemplate);
+    }
+
+    bool expandText(const std::string& text, int source, std::ostringstream& out, std::string& error, bool isTemplate) {
+        static const std::regex include(R"re(^\s*#pragma\s+relevo\s+include\s+"([A-Za-z0-9_./]+)"\s*$)re");
+        static const std::regex material(R"(^\s*#pragma\s+relevo\s+material\s*$)");
+        static const std::regex spacing(R"(^\s*#pragma\s+relevo\s+spacing\s*$)");
+        std::istringstream lines(text);
+        std::string line;
+        int number = 0;
+        bool first = true;
+        while (std::getline(lines, line)) {
+            ++number;
+            if (first && isTemplate) {
+                out << line << "\n";  // the #version line must stay first
+                out << glsl::lineMarker(number + 1, source) << "\n";
+                first = false;
+                continue;
+            }
+            first = false;
+            std::smatch m;
+            if (std::regex_match(line, m, include)) {
+                if (!expandFile(m[1].str(), SourceOrigin::Kind::Library, out, error)) return false;
+            } else if (std::regex_match(line, spacing)) {
+                if (!expandFile("spacing/" + std::string(spacingName(spacing_)) + ".glsl", SourceOrigin::Kind::Library, out, error))
+                    return false;
+            } else if (std::regex_match(line, material)) {
+                origins_[kMaterialSource] = {SourceOrigin::Kind::Material, "generated material", -1};
+                for (NodeId id : material_.emittedNodes) origins_[kNodeSourceBase + id] = {SourceOrigin::Kind::Node, {}, id};
+                if (!expandText(material_.code, kMaterialSource, out, error, false)) return false;
+            } else {
+                out << line << "\n";
+                continue;
+            }
+            out << glsl::lineMarker(number + 1, source) << "\n";
+        }
+        return true;
+    }
+
+    const MaterialGlsl& material_;
+    TessSpacing spacing_;
+    std::map<int, SourceOrigin>& origins_;
+    std::set<std::string> included_;
+    int nextFile_ = 0;
+};
+
+struct ProgramTemplates {
+    const char* vertex;
+    const char* tessControl;
+    const char* tessEvaluation;
+    const char* fragment;
+    const char* compute;
+};
+
+ProgramTemplates templatesFor(ProgramKind kind) {
+    switch (kind) {
+        case ProgramKind::Tessellated:
+            return {"programs/surface.vert", "programs/surface.tesc", "programs/tessellated.tese", "programs/tessellated.frag", nullptr};
+        case ProgramKind::Pom:
+            return {"programs/surface.vert", "programs/surface.tesc", "programs/pom.tese", "programs/pom.frag", nullptr};
+        case ProgramKind::Bake: return {"programs/fullscreen.vert", nullptr, nullptr, "programs/bake.frag", nullptr};
+        case ProgramKind::Eval: return {nullptr, nullptr, nullptr, nullptr, "programs/eval.comp"};
+    }
+    return {};
+}
+
+}  // namespace
+
+std::optional<ShaderProgramSource> assembleProgram(ProgramKind kind, const MaterialGlsl& material, TessSpacing spacing,
+                                                   std::string& error) {
+    ShaderProgramSource program;
+    Assembler assembler(material, spacing, program.origins);
+    const ProgramTemplates t = templatesFor(kind);
+    const std::pair<const char*, std::string*> stages[] = {{t.vertex, &program.stages.vertex},
+                                                           {t.tessControl, &program.stages.tessControl},
+                                                           {t.tessEvaluation, &program.stages.tessEvaluation},
+                                                           {t.fragment, &program.stages.fragment},
+                                                           {t.compute, &program.stages.compute}};
+    for (const auto& [path, out] : stages)
+        if (path && !assembler.stage(path, *out, error)) return std::nullopt;
+    return program;
+}
+
+// [SECTION] Mapping driver logs back to nodes
+std::vector<MappedShaderError> mapShaderLog(const std::string& log, const std::map<int, SourceOrigin>& origins) {
+    // Mesa: "0:12(3): error: ...", glslang: "ERROR: 0:12: ...", NVIDIA: "0(12) : error C1008: ...".
+    static const std::regex colon(R"((\d{1,9}):(\d{1,9}))");
+    static const std::regex paren(R"((\d{1,9})\((\d{1,9})\))");
+    std::vector<MappedShaderError> mapped;
+    std::istringstream lines(log);
+    std::string line;
+    while (std::getline(lines, line)) {
+        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+        std::smatch m;
+        MappedShaderError e;
+        e.message = line;
+        if (std::regex_search(line, m, colon) || std::regex_search(line, m, paren)) {
+            const int source = std::stoi(m[1].str());
+            e.line = std::stoi(m[2].str());
+            if (auto it = origins.find(source); it != origins.end()) e.origin = it->second;
+            else if (source >= kNodeSourceBase) e.origin = {SourceOrigin::Kind::Node, {}, source - kNodeSourceBase};
+        }
+        mapped.push_back(std::move(e));
+    }
+    return mapped;
+}
+
+}  // namespace relevo

@@ -1,0 +1,96 @@
+// The GLSL code generator: lowers a validated graph to GLSL 4.50 in named passes — prune unused,
+// order, name, emit — and splices it into the stage templates of shaders/. Every identifier in the
+// output is made here from node ids and the node library's own names; no preset string reaches GLSL.
+#pragma once
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/graph.h"
+#include "core/validate.h"
+
+namespace relevo {
+
+// A uniform the generated code reads, with where its value comes from.
+struct UniformBinding {
+    std::string name;      // e.g. u_n5_p1
+    std::string glslType;  // float, int, vec2, vec3
+    NodeId node = 0;
+    std::string param;     // the node parameter it carries
+    ParamType type = ParamType::Float;
+};
+
+struct SamplerBinding {
+    std::string name;  // e.g. u_n7_image
+    NodeId node = 0;
+    std::string path;  // the image file (as written in the preset; resolve against the preset's folder)
+    int unit = 0;      // texture unit the renderer binds it to
+};
+
+// Where a source-string number used in #line markers points back to.
+struct SourceOrigin {
+    enum class Kind { Template, Library, Material, Node } kind = Kind::Template;
+    std::string file;  // shaders/ path for templates and libraries
+    NodeId node = -1;  // for Kind::Node
+};
+
+// The source numbers: templates and library files get small numbers, generated glue kMaterialSource,
+// and each node kNodeSourceBase + its id, so a driver's "N:line" names the node directly.
+inline constexpr int kMaterialSource = 1000;
+inline constexpr int kNodeSourceBase = 10000;
+
+struct MaterialGlsl {
+    // Includes of the node snippets, the uniforms, relevo_displacement, relevo_baseColor (and
+    // relevo_probe); assembleProgram() expands the includes.
+    std::string code;
+    std::vector<UniformBinding> uniforms;
+    std::vector<SamplerBinding> samplers;
+    std::vector<NodeId> emittedNodes;  // after pruning, in emission order
+};
+
+struct GenerateOptions {
+    // vec3 relevo_probe(posObject, uv, normalObject) returns this output (padded with zeros to vec3);
+    // without a probe it returns the displacement. GPU cross-checks and per-node previews use it.
+    std::optional<PinRef> probe;
+};
+
+// Requires validated.ok. Deterministic: the same graph gives byte-identical code.
+MaterialGlsl generateMaterial(const Graph& graph, const ValidatedGraph& validated, const GenerateOptions& options = {});
+
+enum class TessSpacing { Equal, FractionalEven, FractionalOdd };
+std::string_view spacingName(TessSpacing s);  // "equal", "fractional_even", "fractional_odd"
+
+// A complete program's stages; empty strings are absent stages.
+struct StageSources {
+    std::string vertex, tessControl, tessEvaluation, fragment, compute;
+};
+
+struct ShaderProgramSource {
+    StageSources stages;
+    std::map<int, SourceOrigin> origins;  // source-string number → origin, for mapping errors
+};
+
+// The programs Relevo draws with, each assembled from templates in shaders/programs/.
+enum class ProgramKind {
+    Tessellated,  // displaced geometry, per-pixel normals, Phong
+    Pom,          // base surface at the top of the relief, parallax occlusion mapping
+    Bake,         // displacement over the uv domain into a float target
+    Eval,         // compute: displacement (or the probe) at points from a buffer
+};
+std::string_view programName(ProgramKind k);
+
+// Splices the material into the program's templates. Fails (returns nullopt and sets error) only if a
+// shader file is missing, which is a build problem, not a user one.
+std::optional<ShaderProgramSource> assembleProgram(ProgramKind kind, const MaterialGlsl& material, TessSpacing spacing,
+                                                   std::string& error);
+
+// A compile/link log line mapped back through the #line markers.
+struct MappedShaderError {
+    SourceOrigin origin;
+    int line = 0;
+    std::string message;  // the driver's line, unchanged
+};
+std::vector<MappedShaderError> mapShaderLog(const std::string& log, const std::map<int, SourceOrigin>& origins);
+
+}  // namespace relevo

@@ -1,0 +1,67 @@
+// GLSL spelling of types, literals and conversions.
+#include "core/glsl_syntax.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace relevo::glsl {
+
+std::string typeName(PinType t) {
+    switch (t) {
+        case PinType::Vec2: return "vec2";
+        case PinType::Vec3: return "vec3";
+        case PinType::Float:
+        case PinType::Generic: break;
+    }
+    return "float";
+}
+
+std::string typeName(ParamType t) {
+    switch (t) {
+        case ParamType::Float: return "float";
+        case ParamType::Int:
+        case ParamType::Enum: return "int";
+        case ParamType::Vec2: return "vec2";
+        case ParamType::Vec3:
+        case ParamType::Color: return "vec3";
+        case ParamType::String: break;
+    }
+    return "";
+}
+
+std::string floatLiteral(double x) {
+    if (!std::isfinite(x)) x = 0.0;  // node definitions hold finite constants; never emit inf/nan
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.9g", x);
+    std::string s = buf;
+    if (s.find_first_of(".e") == std::string::npos) s += ".0";
+    return s;
+}
+
+std::string literal(PinType t, const std::array<double, 3>& v) {
+    const int n = dimension(t);
+    if (n <= 1) return floatLiteral(v[0]);
+    std::string s = typeName(t) + "(";
+    for (int i = 0; i < n; ++i) s += (i ? ", " : "") + floatLiteral(v[static_cast<std::size_t>(i)]);
+    return s + ")";
+}
+
+std::string convert(const std::string& expression, PinType from, PinType to) {
+    if (from == to) return expression;
+    // conversionTable() allows only float → vecN splats besides identity.
+    return typeName(to) + "(" + expression + ")";
+}
+
+std::string padToVec3(const std::string& expression, PinType from) {
+    switch (from) {
+        case PinType::Vec3: return expression;
+        case PinType::Vec2: return "vec3(" + expression + ", 0.0)";
+        default: return "vec3(" + expression + ", 0.0, 0.0)";
+    }
+}
+
+std::string nodeFunction(std::string_view nodeType) { return "node_" + std::string(nodeType); }
+std::string includeLine(const std::string& shaderPath) { return "#pragma relevo include \"" + shaderPath + "\""; }
+std::string lineMarker(int line, int sourceNumber) { return "#line " + std::to_string(line) + " " + std::to_string(sourceNumber); }
+
+}  // namespace relevo::glsl

@@ -1,0 +1,23 @@
+// GLSL spelling of Relevo's types and values: the only place the generator turns data into GLSL words
+// (MaterialX keeps this in its Syntax class; so do we).
+#pragma once
+#include <string>
+
+#include "core/types.h"
+
+namespace relevo::glsl {
+
+std::string typeName(PinType t);    // float, vec2, vec3
+std::string typeName(ParamType t);  // float, int, vec2, vec3 (String has none)
+std::string literal(PinType t, const std::array<double, 3>& v);  // e.g. vec3(0.8, 0.8, 0.8)
+std::string floatLiteral(double x);  // always with a decimal point or exponent: 2.0, 1e-05
+// Expression converting `expression` of type from to type to, following conversionTable().
+std::string convert(const std::string& expression, PinType from, PinType to);
+// Pads to vec3 with zeros (for probes): float x → vec3(x, 0.0, 0.0).
+std::string padToVec3(const std::string& expression, PinType from);
+
+std::string nodeFunction(std::string_view nodeType);  // node_<type>
+std::string includeLine(const std::string& shaderPath);  // #pragma relevo include "path"
+std::string lineMarker(int line, int sourceNumber);      // #line line source
+
+}  // namespace relevo::glsl

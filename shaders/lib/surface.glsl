@@ -1,0 +1,93 @@
+// Parametric base surfaces (THESIS.md "Parametric surfaces", MATH.md "Frames on a parametric surface"),
+// the GLSL twin of core/surface.cpp. u, v in [0,1]; derivatives are with respect to u and v.
+//
+// Uniforms:
+//   u_surface       0 sphere, 1 cylinder, 2 torus, 3 plane (the order of relevo::SurfaceKind)
+//   u_surfaceShape  packed by relevo::surfaceShapeUniform (core/surface.h):
+//                     sphere   (radius, 0, 0, 0)
+//                     cylinder (radius, height, 0, 0)
+//                     torus    (major radius R, minor (tube) radius r, 0, 0)
+//                     plane    (size, 0, 0, 0)
+//                   i.e. x = radius / torus major R / plane size, y = cylinder height / torus minor r.
+//
+// Mappings (s, t are the thesis's angles):
+//   sphere   s = pi u,  t = 2 pi v: S = r (sin s cos t, sin s sin t, cos s),  N = S / r
+//   cylinder s = 2 pi u, t = v:     S = (r cos s, r sin s, h t - h/2),        N = (cos s, sin s, 0)
+//   torus    s = 2 pi u, t = 2 pi v: S = ((R + r cos t) cos s, (R + r cos t) sin s, r sin t),
+//                                   N = (cos t cos s, cos t sin s, sin t)
+//   plane    S = (size (u - 1/2), size (v - 1/2), 0),                         N = (0, 0, 1)
+// Normals are the closed forms (exact at the sphere poles, where dv = 0). For every surface
+// du x dv points along +N (outward), so patches counter-clockwise in (u, v) face outward.
+#ifndef RELEVO_LIB_SURFACE_GLSL
+#define RELEVO_LIB_SURFACE_GLSL
+
+uniform int u_surface;
+uniform vec4 u_surfaceShape;
+
+const float relevo_surfacePi = 3.14159265358979;
+const float relevo_surfaceTwoPi = 6.28318530717959;
+
+void relevo_surface(vec2 uv, out vec3 position, out vec3 du, out vec3 dv, out vec3 normal) {
+    if (u_surface == 0) {
+        float r = u_surfaceShape.x;
+        float s = relevo_surfacePi * uv.x;
+        float t = relevo_surfaceTwoPi * uv.y;
+        float ss = sin(s), cs = cos(s), st = sin(t), ct = cos(t);
+        normal = vec3(ss * ct, ss * st, cs);
+        position = r * normal;
+        du = (relevo_surfacePi * r) * vec3(cs * ct, cs * st, -ss);
+        dv = (relevo_surfaceTwoPi * r) * vec3(-ss * st, ss * ct, 0.0);
+    } else if (u_surface == 1) {
+        float r = u_surfaceShape.x;
+        float h = u_surfaceShape.y;
+        float s = relevo_surfaceTwoPi * uv.x;
+        float ss = sin(s), cs = cos(s);
+        position = vec3(r * cs, r * ss, h * uv.y - 0.5 * h);
+        du = (relevo_surfaceTwoPi * r) * vec3(-ss, cs, 0.0);
+        dv = vec3(0.0, 0.0, h);
+        normal = vec3(cs, ss, 0.0);
+    } else if (u_surface == 2) {
+        float R = u_surfaceShape.x;
+        float r = u_surfaceShape.y;
+        float s = relevo_surfaceTwoPi * uv.x;
+        float t = relevo_surfaceTwoPi * uv.y;
+        float ss = sin(s), cs = cos(s), st = sin(t), ct = cos(t);
+        float w = R + r * ct;
+        position = vec3(w * cs, w * ss, r * st);
+        du = (relevo_surfaceTwoPi * w) * vec3(-ss, cs, 0.0);
+        dv = (relevo_surfaceTwoPi * r) * vec3(-st * cs, -st * ss, ct);
+        normal = vec3(ct * cs, ct * ss, st);
+    } else {
+        float size = u_surfaceShape.x;
+        position = vec3(size * (uv.x - 0.5), size * (uv.y - 0.5), 0.0);
+        du = vec3(size, 0.0, 0.0);
+        dv = vec3(0.0, size, 0.0);
+        normal = vec3(0.0, 0.0, 1.0);
+    }
+}
+
+// dN/du and dN/dv, for exact displaced normals: Pu = Su + H (dh/du) N + H h Nu (MATH.md).
+void relevo_surfaceNormalDerivatives(vec2 uv, out vec3 normalDu, out vec3 normalDv) {
+    if (u_surface == 0) {
+        float s = relevo_surfacePi * uv.x;
+        float t = relevo_surfaceTwoPi * uv.y;
+        float ss = sin(s), cs = cos(s), st = sin(t), ct = cos(t);
+        normalDu = relevo_surfacePi * vec3(cs * ct, cs * st, -ss);
+        normalDv = relevo_surfaceTwoPi * vec3(-ss * st, ss * ct, 0.0);
+    } else if (u_surface == 1) {
+        float s = relevo_surfaceTwoPi * uv.x;
+        normalDu = relevo_surfaceTwoPi * vec3(-sin(s), cos(s), 0.0);
+        normalDv = vec3(0.0);
+    } else if (u_surface == 2) {
+        float s = relevo_surfaceTwoPi * uv.x;
+        float t = relevo_surfaceTwoPi * uv.y;
+        float ss = sin(s), cs = cos(s), st = sin(t), ct = cos(t);
+        normalDu = (relevo_surfaceTwoPi * ct) * vec3(-ss, cs, 0.0);
+        normalDv = relevo_surfaceTwoPi * vec3(-st * cs, -st * ss, ct);
+    } else {
+        normalDu = vec3(0.0);
+        normalDv = vec3(0.0);
+    }
+}
+
+#endif  // RELEVO_LIB_SURFACE_GLSL

@@ -1,0 +1,5 @@
+// Node 'subtract': a − b
+// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
+void node_subtract(float a, float b, out float result) { result = a - b; }
+void node_subtract(vec2 a, vec2 b, out vec2 result) { result = a - b; }
+void node_subtract(vec3 a, vec3 b, out vec3 result) { result = a - b; }

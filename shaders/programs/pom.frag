@@ -1,0 +1,118 @@
+#version 450 core
+// Parallax occlusion mapping (Tatarchuk 2006) matched to the tessellated shape (docs: MATH.md):
+// a linear search along the view ray with a view-dependent sample count, one secant refinement,
+// optional soft self-shadowing. uv offsets divide by the surface metric (|Su|, |Sv|) so the
+// apparent depth equals the tessellated variant's.
+#pragma relevo include "lib/surface.glsl"
+#pragma relevo include "lib/transform.glsl"
+#pragma relevo include "lib/lighting.glsl"
+#pragma relevo include "lib/instances.glsl"
+#pragma relevo material
+#pragma relevo include "lib/displaced_surface.glsl"
+
+in vec2 teUv;
+in vec3 tePosWorld;
+flat in int teInstance;
+out vec4 fragColor;
+
+uniform vec2 u_heightRange;         // (hmin, hmax) of h; the texture holds (h − hmin) / (hmax − hmin)
+uniform sampler2D u_heightTexture;  // baked over the uv domain
+uniform int u_pomHeightSource;      // 0: baked texture, 1: the graph evaluated at every step
+uniform int u_pomMinSamples;
+uniform int u_pomMaxSamples;
+uniform int u_pomSoftShadows;       // 0 or 1
+uniform int u_normalSource;         // 0: differences of the graph at the hit, 1: tangent-space normal map
+uniform float u_normalEpsilon;
+uniform sampler2D u_normalMap;
+uniform int u_shading;              // 0: lit, 1: object-space normal as colour
+
+const int RELEVO_POM_SAMPLE_LIMIT = 256;  // bounds the loop whatever the uniforms say
+
+float relevo_pomHeight(vec2 uv) {
+    if (u_pomHeightSource == 1) {
+        vec3 position, du, dv, normal;
+        relevo_surface(uv, position, du, dv, normal);
+        return relevo_displacement(position, uv, normal);
+    }
+    return mix(u_heightRange.x, u_heightRange.y, texture(u_heightTexture, uv).r);
+}
+
+// Depth of the relief below the top at uv, as a fraction of the whole relief (0 top, 1 bottom).
+float relevo_reliefDepth(vec2 uv, float range) {
+    return (u_heightRange.y - relevo_pomHeight(uv)) / range;
+}
+
+void main() {
+    vec2 uv0 = teUv;
+    vec3 position, du, dv, normal;
+    relevo_surface(uv0, position, du, dv, normal);
+    vec3 tangent = normalize(du), binormal = normalize(dv);  // Relevo's surfaces are orthogonal in (u, v)
+    vec2 metric = vec2(length(du), max(length(dv), 1e-6));
+
+    vec3 top = position + u_heightScale * u_heightRange.y * normal;
+    vec3 eyeObject = (u_modelInverse * vec4(u_cameraWorld - relevo_instanceOffset(teInstance), 1.0)).xyz;
+    vec3 view = normalize(eyeObject - top);
+    vec3 v = vec3(dot(view, tangent), dot(view, binormal), dot(view, normal));
+
+    float range = u_heightRange.y - u_heightRange.x;
+    vec2 uvHit = uv0;
+    float depthHit = 0.0;
+    if (range > 0.0 && u_heightScale > 0.0) {
+        // The whole march, from the top to the bottom of the relief, in uv (away from the eye).
+        vec2 uvSpan = u_heightScale * range * (v.xy / metric) / max(v.z, 0.05);
+        int samples = int(round(mix(float(u_pomMaxSamples), float(u_pomMinSamples), clamp(abs(v.z), 0.0, 1.0))));
+        samples = clamp(samples, 1, RELEVO_POM_SAMPLE_LIMIT);
+        float stepDepth = 1.0 / float(samples);
+        float prevRay = 0.0, prevSurface = relevo_reliefDepth(uv0, range);
+        float ray = 0.0, surface = prevSurface;
+        bool hit = prevSurface <= 0.0;
+        for (int i = 1; i <= samples && !hit; ++i) {
+            ray = float(i) * stepDepth;
+            surface = relevo_reliefDepth(uv0 - uvSpan * ray, range);
+            if (ray >= surface) hit = true;
+            else {
+                prevRay = ray;
+                prevSurface = surface;
+            }
+        }
+        depthHit = ray;
+        if (hit && ray > 0.0) {
+            // Secant step between the last sample above the relief and the first below it.
+            float above = prevSurface - prevRay, below = ray - surface;
+            float t = above / max(above + below, 1e-6);
+            depthHit = mix(prevRay, ray, clamp(t, 0.0, 1.0));
+        }
+        uvHit = uv0 - uvSpan * depthHit;
+    }
+
+    vec3 hitPosition, hitDu, hitDv, hitNormal;
+    relevo_surface(uvHit, hitPosition, hitDu, hitDv, hitNormal);
+    vec3 normalObject = u_normalSource == 1
+        ? relevo_tangentToObject(texture(u_normalMap, uvHit).xyz * 2.0 - 1.0, hitDu, hitNormal)
+        : relevo_differenceNormal(uvHit, u_normalEpsilon, hitNormal);
+    if (u_shading == 1) {
+        fragColor = vec4(normalObject * 0.5 + 0.5, 1.0);
+        return;
+    }
+
+    float shadow = 1.0;
+    vec3 lightObject = normalize(transpose(mat3(u_model)) * u_lightDirection);
+    vec3 l = vec3(dot(lightObject, tangent), dot(lightObject, binormal), dot(lightObject, normal));
+    if (u_pomSoftShadows == 1 && range > 0.0 && l.z > 0.0) {
+        // March from the hit toward the light; the deepest blocker, weighted by nearness, darkens.
+        vec2 lightSpan = u_heightScale * range * (l.xy / metric) / max(l.z, 0.05);
+        float occlusion = 0.0;
+        const int shadowSamples = 8;
+        for (int k = 1; k <= shadowSamples; ++k) {
+            float f = float(k) / float(shadowSamples);
+            float rayDepth = depthHit * (1.0 - f);
+            float blocker = rayDepth - relevo_reliefDepth(uvHit + lightSpan * depthHit * f, range);
+            occlusion = max(occlusion, blocker * (1.0 - f) * 4.0);
+        }
+        shadow = 1.0 - clamp(occlusion, 0.0, 1.0);
+    }
+    vec3 hitWorld = (u_model * vec4(hitPosition + u_heightScale * relevo_pomHeight(uvHit) * hitNormal, 1.0)).xyz +
+                    relevo_instanceOffset(teInstance);
+    vec3 base = relevo_baseColor(hitPosition, uvHit, hitNormal);
+    fragColor = vec4(relevo_phong(u_normalMatrix * normalObject, hitWorld, base, shadow), 1.0);
+}

@@ -1,0 +1,32 @@
+#version 450 core
+// The tessellated variant's pixels: per-pixel normals of the displaced surface, Phong lighting,
+// base colour from the graph.
+#pragma relevo include "lib/surface.glsl"
+#pragma relevo include "lib/transform.glsl"
+#pragma relevo include "lib/lighting.glsl"
+#pragma relevo material
+#pragma relevo include "lib/displaced_surface.glsl"
+
+in vec2 teUv;
+in vec3 tePosWorld;
+out vec4 fragColor;
+
+uniform int u_normalSource;      // 0: finite differences of the graph (the thesis), 1: tangent-space normal map
+uniform float u_normalEpsilon;   // the thesis uses 1e-4
+uniform sampler2D u_normalMap;   // RGB: tangent-space normal · ½ + ½
+uniform int u_shading;           // 0: lit, 1: object-space normal as colour
+
+void main() {
+    vec2 uv = teUv;
+    vec3 position, du, dv, normal;
+    relevo_surface(uv, position, du, dv, normal);
+    vec3 normalObject = u_normalSource == 1
+        ? relevo_tangentToObject(texture(u_normalMap, uv).xyz * 2.0 - 1.0, du, normal)
+        : relevo_differenceNormal(uv, u_normalEpsilon, normal);
+    if (u_shading == 1) {
+        fragColor = vec4(normalObject * 0.5 + 0.5, 1.0);
+        return;
+    }
+    vec3 base = relevo_baseColor(position, uv, normal);
+    fragColor = vec4(relevo_phong(u_normalMatrix * normalObject, tePosWorld, base, 1.0), 1.0);
+}

@@ -1,0 +1,26 @@
+#version 450 core
+// The tessellated variant: maps (u, v) onto the surface and displaces along the normal by the graph.
+#pragma relevo spacing
+#pragma relevo include "lib/surface.glsl"
+#pragma relevo include "lib/transform.glsl"
+#pragma relevo include "lib/instances.glsl"
+#pragma relevo material
+#pragma relevo include "lib/displaced_surface.glsl"
+
+patch in int tcInstance;
+out vec2 teUv;
+out vec3 tePosWorld;
+flat out int teInstance;
+
+void main() {
+    vec2 uv = gl_TessCoord.xy;
+    vec3 position, du, dv, normal;
+    relevo_surface(uv, position, du, dv, normal);
+    float h = relevo_displacement(position, uv, normal);
+    vec3 displaced = position + u_heightScale * h * normal;
+    vec3 world = (u_model * vec4(displaced, 1.0)).xyz + relevo_instanceOffset(tcInstance);
+    teUv = uv;
+    tePosWorld = world;
+    teInstance = tcInstance;
+    gl_Position = u_viewProjection * vec4(world, 1.0);
+}

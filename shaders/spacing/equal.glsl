@@ -1,0 +1,2 @@
+// Tessellation spacing: equal (the thesis's choice).
+layout(quads, equal_spacing, ccw) in;

@@ -1,0 +1,2 @@
+// Tessellation spacing: fractional odd (smooth level changes).
+layout(quads, fractional_odd_spacing, ccw) in;
