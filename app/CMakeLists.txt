@@ -9,9 +9,16 @@ if(NOT RELEVO_RENDER_ONLY)
 
   file(GLOB RELEVO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
   add_executable(relevo ${RELEVO_CLI_SOURCES})
-  target_link_libraries(relevo PRIVATE relevo_core relevo_image)
+  target_link_libraries(relevo PRIVATE relevo_core relevo_image relevo_render)
   target_compile_definitions(relevo PRIVATE RELEVO_MATERIALS_DIR="${PROJECT_SOURCE_DIR}/materials")
   target_compile_options(relevo PRIVATE ${RELEVO_WARNINGS})
   # Put the executable at the top of the build folder: build/relevo.
   set_target_properties(relevo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()
+
+# relevo_render: the material renderer; GL and core only, so the render-only build can carry it.
+file(GLOB RELEVO_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
+add_library(relevo_render STATIC ${RELEVO_RENDER_SOURCES})
+target_include_directories(relevo_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(relevo_render PUBLIC relevo_gl relevo_core)
+target_compile_options(relevo_render PRIVATE ${RELEVO_WARNINGS})

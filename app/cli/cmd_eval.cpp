@@ -7,6 +7,7 @@
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "app/cli/gpu_session.h"
 #include "app/cli/preset_io.h"
 #include "core/atomic_file.h"
 
@@ -63,7 +64,7 @@ bool readPoints(const std::string& path, std::vector<SurfacePoint>& points) {
 }  // namespace
 
 int runEval(const std::vector<std::string>& argv) {
-    Args args(argv, {"--at", "--uv", "--normal", "--points"}, {});
+    Args args(argv, {"--at", "--uv", "--normal", "--points"}, {"--gpu"});
     const std::string path = args.positional(0, "PRESET");
     args.expectPositionals(1);
     const auto at = args.numbers("--at", 3);
@@ -74,8 +75,6 @@ int runEval(const std::vector<std::string>& argv) {
 
     auto preset = loadValidPreset(path);
     if (!preset) return kBadInput;
-    auto evaluator = makeEvaluator(*preset, path);
-    if (!evaluator) return kBadInput;
 
     std::vector<SurfacePoint> points;
     if (at) {
@@ -87,6 +86,20 @@ int runEval(const std::vector<std::string>& argv) {
     } else if (!readPoints(*pointsFile, points)) {
         return kBadInput;
     }
+    if (args.has("--gpu")) {
+        auto session = GpuSession::open(*preset, path);
+        if (!session) return kBadInput;
+        Diagnostics diagnostics;
+        auto values = session->renderer->evaluate(points, std::nullopt, diagnostics);
+        if (!values) {
+            printDiagnostics(diagnostics, path);
+            return kBadInput;
+        }
+        for (const auto& v : *values) printValue(v[0]);
+        return kOk;
+    }
+    auto evaluator = makeEvaluator(*preset, path);
+    if (!evaluator) return kBadInput;
     for (const SurfacePoint& p : points) printValue(evaluator->evaluate(p).displacement);
     return kOk;
 }

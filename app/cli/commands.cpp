@@ -12,17 +12,36 @@ const std::vector<Command>& commands() {
          "Exit 0 when there are no errors, 1 when there are.\n",
          runValidate},
         {"eval", "print the displacement at points, from the CPU reference evaluator",
-         "usage: relevo eval PRESET --at x,y,z [--uv u,v] [--normal x,y,z]\n"
-         "       relevo eval PRESET --points FILE\n"
+         "usage: relevo eval PRESET --at x,y,z [--uv u,v] [--normal x,y,z] [--gpu]\n"
+         "       relevo eval PRESET --points FILE [--gpu]\n"
          "Evaluates the material's displacement in double precision at an object-space point (the\n"
          "undisplaced surface point). --points reads one 'x y z [u v]' per line ('#' starts a comment)\n"
-         "and prints one value per line. The normal defaults to the position's direction.\n",
+         "and prints one value per line. The normal defaults to the position's direction.\n"
+         "--gpu evaluates the generated GLSL on the GPU instead (float32), for cross-checks.\n",
          runEval},
         {"format", "rewrite a preset in canonical form",
          "usage: relevo format PRESET [-o OUT]\n"
          "Loads PRESET and saves it (atomically) in the canonical form the editor writes: fixed key\n"
          "order, every parameter spelled out. Without -o the file is replaced. Graph problems are kept.\n",
          runFormat},
+        {"render", "draw the tessellated and POM variants headless to an image",
+         "usage: relevo render PRESET -o out.png [--variant tess|pom|both] [--size WxH] [--bake-size N]\n"
+         "                     [--height-map FILE [--normal-map FILE]] [drawing options]\n"
+         "Renders through EGL without a window. both: the two variants side by side, one camera.\n"
+         "The POM height comes from a GPU bake of the graph over the uv domain (--bake-size, default 1024).\n"
+         "--height-map: the thesis's precomputed-map mode; the image is the displacement, --normal-map its\n"
+         "tangent-space normals. Prints the GPU time of each variant on stderr.\n",
+         runRender},
+        {"bake", "bake 16-bit height and normal maps on the GPU",
+         "usage: relevo bake PRESET -o height.png [--normal normal.png] [--size N] [drawing options]\n"
+         "Evaluates the material over the surface's uv domain (default 1024²). The height map holds\n"
+         "(h − hmin) / (hmax − hmin); the range is printed. Normals are tangent space, n · ½ + ½.\n",
+         runBake},
+        {"export", "write the standalone GLSL shader set and its uniforms",
+         "usage: relevo export PRESET -o DIR [drawing options]\n"
+         "Writes the tessellated program (tessellated.vert/.tesc/.tese/.frag), the POM program\n"
+         "(pom.*), the bake program and uniforms.json: every uniform with its type and value.\n",
+         runExport},
     };
     return table;
 }

@@ -17,6 +17,9 @@ const std::vector<Command>& commands();
 int runValidate(const std::vector<std::string>& args);
 int runEval(const std::vector<std::string>& args);
 int runFormat(const std::vector<std::string>& args);
+int runRender(const std::vector<std::string>& args);
+int runExport(const std::vector<std::string>& args);
+int runBake(const std::vector<std::string>& args);
 int runMain(const std::vector<std::string>& args);  // relevo with no command
 
 }  // namespace relevo::cli

@@ -53,7 +53,7 @@ std::shared_ptr<const ImageSampler> OiioImageLoader::load(const std::string& pat
     return sampler;
 }
 
-bool writeImage16(const std::string& path, const ImagePixels& pixels, std::string& error) {
+bool writeImage(const std::string& path, const ImagePixels& pixels, int bitsPerChannel, std::string& error) {
     const std::filesystem::path target(path);
     const std::string temp = (target.has_parent_path() ? target.parent_path() / "" : std::filesystem::path()).string() + "." +
                              target.filename().string() + ".tmp" + std::to_string(::getpid()) + target.extension().string();
@@ -62,7 +62,8 @@ bool writeImage16(const std::string& path, const ImagePixels& pixels, std::strin
         error = "cannot write image '" + path + "': " + OIIO::geterror();
         return false;
     }
-    OIIO::ImageSpec spec(pixels.width, pixels.height, pixels.channels, OIIO::TypeDesc::UINT16);
+    OIIO::ImageSpec spec(pixels.width, pixels.height, pixels.channels,
+                         bitsPerChannel > 8 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
     if (!output->open(temp, spec)) {
         error = "cannot write image '" + path + "': " + output->geterror();
         return false;

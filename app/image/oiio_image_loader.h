@@ -21,8 +21,8 @@ private:
     std::map<std::string, std::shared_ptr<const ImageSampler>> cache_;
 };
 
-// Writes pixels (values in [0, 1], top row first) as an image whose format follows the extension;
-// 16-bit where the format allows. Atomic: a temporary file is renamed over the target.
-bool writeImage16(const std::string& path, const ImagePixels& pixels, std::string& error);
+// Writes pixels (values in [0, 1], top row first) as an image whose format follows the extension, with
+// 8 or 16 bits per channel. Atomic: a temporary file is renamed over the target.
+bool writeImage(const std::string& path, const ImagePixels& pixels, int bitsPerChannel, std::string& error);
 
 }  // namespace relevo

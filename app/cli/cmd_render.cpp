@@ -1,0 +1,107 @@
+// relevo render PRESET -o out.png: the tessellated and/or POM variant, headless, to an image file.
+#include <filesystem>
+#include <iostream>
+
+#include "app/cli/args.h"
+#include "app/cli/commands.h"
+#include "app/cli/gpu_session.h"
+#include "app/cli/preset_io.h"
+#include "app/cli/render_options.h"
+#include "app/gl/gpu_timer.h"
+#include "app/gl/render_target.h"
+#include "core/graph_builder.h"
+
+namespace relevo::cli {
+namespace {
+
+// Precomputed-map mode (the thesis's first method): the displacement is the height map itself.
+void useHeightMap(Preset& preset, const std::string& heightMap) {
+    Graph g;
+    g.settings = preset.graph.settings;
+    GraphBuilder b(g);
+    const NodeId image = b.add("image_height");
+    b.set(image, "path", ParamValue::makeString(heightMap));
+    b.link(image, "out", b.add("output"), "displacement");
+    preset.graph = std::move(g);
+}
+
+}  // namespace
+
+int runRender(const std::vector<std::string>& argv) {
+    auto flags = renderValueFlags();
+    flags.insert({"-o", "--variant", "--size", "--bake-size", "--height-map", "--normal-map"});
+    Args args(argv, flags, renderSwitches());
+    const std::string path = args.positional(0, "PRESET");
+    args.expectPositionals(1);
+    const auto out = args.value("-o");
+    if (!out) throw UsageError{"missing -o out.png"};
+    const std::string variant = args.choice("--variant", {"tess", "pom", "both"}, "both");
+    const auto size = args.size("--size", 16, 8192).value_or(std::array<int, 2>{variant == "both" ? 1600 : 800, 600});
+    const int bakeSize = args.integer("--bake-size", 16, 4096).value_or(1024);
+    const auto heightMap = args.value("--height-map");
+    const auto normalMap = args.value("--normal-map");
+
+    auto preset = loadValidPreset(path);
+    if (!preset) return kBadInput;
+    if (heightMap) useHeightMap(*preset, std::filesystem::absolute(*heightMap).string());
+    RenderSettings settings = renderSettingsFrom(args, preset->graph.settings);
+    auto session = GpuSession::open(*preset, path);
+    if (!session) return kBadInput;
+    MaterialRenderer& renderer = *session->renderer;
+
+    Diagnostics diagnostics;
+    auto baked = renderer.bake(bakeSize, settings, diagnostics);
+    if (!baked) {
+        printDiagnostics(diagnostics, path);
+        return kBadInput;
+    }
+    settings.heightRange = {baked->hmin, baked->hmax};
+    if (normalMap) {
+        std::string error;
+        auto normals = session->images->load(std::filesystem::absolute(*normalMap).string(), error);
+        if (!normals) {
+            std::cerr << error << "\n";
+            return kBadInput;
+        }
+        renderer.setMaps(baked->heightPixels(), normals->pixels());
+        if (!args.value("--normals")) settings.normalSource = NormalSource::NormalMap;
+    }
+    const OrbitCamera camera = cameraFrom(args, settings);
+
+    std::string error;
+    auto target = gl::RenderTarget::create({size[0], size[1], {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24}, &error);
+    if (!target) {
+        std::cerr << "relevo render: " << error << "\n";
+        return kBadInput;
+    }
+    target->bind();
+    target->clear(glm::vec4(0.09f, 0.09f, 0.11f, 1.0f));
+    std::vector<ProgramKind> variants;
+    if (variant != "pom") variants.push_back(ProgramKind::Tessellated);
+    if (variant != "tess") variants.push_back(ProgramKind::Pom);
+    const int width = size[0] / static_cast<int>(variants.size());
+    for (std::size_t i = 0; i < variants.size(); ++i) {
+        glViewport(static_cast<GLint>(i) * width, 0, width, size[1]);
+        bool drawn = false;
+        const double ms = gl::GpuTimer::measure([&] {
+            drawn = renderer.draw(variants[i], settings, camera, double(width) / size[1], diagnostics);
+        });
+        if (!drawn) {
+            printDiagnostics(diagnostics, path);
+            return kBadInput;
+        }
+        std::cerr << programName(variants[i]) << ": " << ms << " ms GPU\n";
+    }
+    ImagePixels image{size[0], size[1], 4, {}};
+    const std::vector<std::uint8_t> rgba = target->readPixelsRGBA8();
+    image.data.reserve(rgba.size());
+    for (std::uint8_t v : rgba) image.data.push_back(v / 255.0f);
+    if (!writeImage(*out, image, 8, error)) {
+        std::cerr << error << "\n";
+        return kBadInput;
+    }
+    std::cout << *out << "\n";
+    return kOk;
+}
+
+}  // namespace relevo::cli

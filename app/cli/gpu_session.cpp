@@ -1,0 +1,30 @@
+// Opening a headless GPU session for a preset.
+#include "app/cli/gpu_session.h"
+
+#include <filesystem>
+#include <iostream>
+
+#include "app/cli/preset_io.h"
+
+namespace relevo::cli {
+
+std::optional<GpuSession> GpuSession::open(const Preset& preset, const std::string& presetPath) {
+    GpuSession s;
+    std::string error;
+    s.context = gl::HeadlessContext::create(error);
+    if (!s.context) {
+        std::cerr << "relevo: cannot create an OpenGL 4.5 context: " << error << "\n";
+        return std::nullopt;
+    }
+    s.images = std::make_unique<OiioImageLoader>();
+    s.renderer = std::make_unique<MaterialRenderer>(s.images.get(), std::filesystem::path(presetPath).parent_path().string(),
+                                                    s.context->maxTessGenLevel());
+    Diagnostics diagnostics;
+    if (!s.renderer->setGraph(preset.graph, diagnostics)) {
+        printDiagnostics(diagnostics, presetPath);
+        return std::nullopt;
+    }
+    return s;
+}
+
+}  // namespace relevo::cli

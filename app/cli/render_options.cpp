@@ -1,0 +1,75 @@
+// Parsing of the drawing options shared by the GPU commands.
+#include "app/cli/render_options.h"
+
+#include <cmath>
+
+namespace relevo::cli {
+
+std::set<std::string> renderValueFlags() {
+    return {"--surface", "--tess", "--pom-tess", "--spacing", "--height-scale", "--pom-samples", "--pom-source",
+            "--normals", "--light", "--shading", "--camera"};
+}
+std::set<std::string> renderSwitches() { return {"--soft-shadows"}; }
+
+const char* kRenderOptionsHelp =
+    "drawing options (defaults from the preset's settings):\n"
+    "  --surface sphere|cylinder|torus|plane\n"
+    "  --tess N              tessellation level of the tessellated variant, 1..64 (inner and outer)\n"
+    "  --pom-tess N          tessellation level of the POM variant (default 16, as the thesis)\n"
+    "  --spacing equal|fractional_even|fractional_odd\n"
+    "  --height-scale H      displacement scale\n"
+    "  --pom-samples MIN,MAX POM linear-search sample range (default 8,50)\n"
+    "  --pom-source baked|graph   POM height from the baked texture or the graph at every step\n"
+    "  --soft-shadows        POM soft self-shadowing\n"
+    "  --normals differences|map  per-pixel normals: the thesis's finite differences, or the normal map\n"
+    "  --light x,y,z         direction towards the light\n"
+    "  --shading lit|normals\n"
+    "  --camera az,el,dist   orbit camera in degrees and object units (default: framed)\n";
+
+RenderSettings renderSettingsFrom(const Args& args, const MaterialSettings& material) {
+    RenderSettings s = renderSettingsFor(material);
+    const std::string surface = args.choice("--surface", {"sphere", "cylinder", "torus", "plane"}, std::string(surfaceName(s.surface)));
+    parseSurface(surface, s.surface);
+    if (auto t = args.integer("--tess", 1, 64)) s.tessInner = s.tessOuter = *t;
+    if (auto t = args.integer("--pom-tess", 1, 64)) s.pomTessLevel = *t;
+    const std::string spacing = args.choice("--spacing", {"equal", "fractional_even", "fractional_odd"}, "equal");
+    s.spacing = spacing == "fractional_even" ? TessSpacing::FractionalEven
+                : spacing == "fractional_odd" ? TessSpacing::FractionalOdd
+                                              : TessSpacing::Equal;
+    if (auto h = args.number("--height-scale")) {
+        if (*h < 0 || *h > 100) throw UsageError{"--height-scale expects a number in [0, 100]"};
+        s.heightScale = *h;
+    }
+    if (auto samples = args.numbers("--pom-samples", 2)) {
+        const double lo = (*samples)[0], hi = (*samples)[1];
+        if (lo < 1 || hi > 256 || lo > hi || lo != std::floor(lo) || hi != std::floor(hi))
+            throw UsageError{"--pom-samples expects MIN,MAX integers with 1 ≤ MIN ≤ MAX ≤ 256"};
+        s.pomMinSamples = static_cast<int>(lo);
+        s.pomMaxSamples = static_cast<int>(hi);
+    }
+    if (args.has("--soft-shadows")) s.pomSoftShadows = true;
+    if (args.choice("--pom-source", {"baked", "graph"}, "baked") == "graph") s.pomHeightSource = PomHeightSource::Graph;
+    if (args.choice("--normals", {"differences", "map"}, "differences") == "map") s.normalSource = NormalSource::NormalMap;
+    if (auto l = args.numbers("--light", 3)) {
+        if ((*l)[0] == 0 && (*l)[1] == 0 && (*l)[2] == 0) throw UsageError{"--light must not be 0,0,0"};
+        s.lightDirection = {(*l)[0], (*l)[1], (*l)[2]};
+    }
+    if (args.choice("--shading", {"lit", "normals"}, "lit") == "normals") s.shading = Shading::Normals;
+    return s;
+}
+
+OrbitCamera cameraFrom(const Args& args, const RenderSettings& settings) {
+    OrbitCamera camera;
+    if (auto c = args.numbers("--camera", 3)) {
+        if ((*c)[2] <= 0 || (*c)[2] > 1e4) throw UsageError{"--camera distance must be in (0, 10000]"};
+        camera.azimuthDegrees = (*c)[0];
+        camera.elevationDegrees = std::clamp((*c)[1], -90.0, 90.0);
+        camera.distance = (*c)[2];
+        return camera;
+    }
+    const double relief = settings.heightScale * std::max(std::abs(settings.heightRange[0]), std::abs(settings.heightRange[1]));
+    camera.distance = framingDistance(surfaceMaxExtent(settings.surface, settings.shape) + relief, camera.fovYDegrees, 0.85);
+    return camera;
+}
+
+}  // namespace relevo::cli

@@ -1,0 +1,245 @@
+// The material renderer: generated programs, uniforms, bake, draw and GPU evaluation.
+#include "app/render/material_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "app/gl/render_target.h"
+#include "core/eval.h"
+
+namespace relevo {
+
+// [SECTION] Maps
+ImagePixels BakedMaps::heightPixels() const {
+    ImagePixels p{size, size, 1, std::vector<float>(static_cast<std::size_t>(size) * size)};
+    const double range = hmax - hmin;
+    for (std::size_t i = 0; i < p.data.size(); ++i)
+        p.data[i] = range > 0 ? static_cast<float>((heightNormal[4 * i] - hmin) / range) : 0.0f;
+    return p;
+}
+
+ImagePixels BakedMaps::normalPixels() const {
+    ImagePixels p{size, size, 3, std::vector<float>(static_cast<std::size_t>(size) * size * 3)};
+    for (std::size_t i = 0; i < static_cast<std::size_t>(size) * size; ++i)
+        for (std::size_t c = 0; c < 3; ++c) p.data[3 * i + c] = std::clamp(heightNormal[4 * i + 1 + c] * 0.5f + 0.5f, 0.0f, 1.0f);
+    return p;
+}
+
+gl::Texture uploadTexture(const ImagePixels& pixels, bool precise) {
+    const int w = pixels.width, h = pixels.height, n = std::max(pixels.channels, 1);
+    std::vector<float> rgba(static_cast<std::size_t>(w) * h * 4, 0.0f);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < 4; ++c) {
+                const std::size_t from = (static_cast<std::size_t>(y) * w + x) * n + std::min(c, n - 1);
+                const std::size_t to = (static_cast<std::size_t>(h - 1 - y) * w + x) * 4 + c;
+                rgba[to] = pixels.data.empty() ? 0.0f : pixels.data[from];
+            }
+    gl::Texture t = gl::Texture::create(GL_TEXTURE_2D);
+    glTextureStorage2D(t.id(), 1, precise ? GL_RGBA32F : GL_RGBA16, w, h);
+    glTextureSubImage2D(t.id(), 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, rgba.data());
+    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
+    return t;
+}
+
+// [SECTION] Programs
+MaterialRenderer::MaterialRenderer(ImageLoader* images, std::string baseDir, int maxTessLevel)
+    : images_(images), baseDir_(std::move(baseDir)), maxTessLevel_(maxTessLevel), emptyVao_(gl::VertexArray::create()) {
+    // A flat height map and a straight-up normal map until a bake or setMaps provides real ones.
+    setMaps(ImagePixels{1, 1, 1, {0.0f}}, ImagePixels{1, 1, 3, {0.5f, 0.5f, 1.0f}});
+}
+
+bool MaterialRenderer::setGraph(const Graph& graph, Diagnostics& diagnostics) {
+    ValidatedGraph validated = validate(graph);
+    diagnostics.insert(diagnostics.end(), validated.diagnostics.begin(), validated.diagnostics.end());
+    if (!validated.ok) return false;
+    graph_ = graph;
+    validated_ = std::move(validated);
+    material_ = generateMaterial(graph_, validated_);
+    return loadImages(diagnostics);
+}
+
+bool MaterialRenderer::loadImages(Diagnostics& diagnostics) {
+    bool ok = true;
+    for (const SamplerBinding& s : material_.samplers) {
+        const std::string path = resolvePath(baseDir_, s.path);
+        if (imageTextures_.count(path)) continue;
+        std::string error = s.path.empty() ? "no image file chosen" : "cannot read image '" + path + "': no image loader";
+        std::shared_ptr<const ImageSampler> image = images_ && !s.path.empty() ? images_->load(path, error) : nullptr;
+        if (!image) {
+            diagnostics.push_back({Severity::Error, error, {}, {}, s.node, 0, 0});
+            ok = false;
+            continue;
+        }
+        imageTextures_.emplace(path, uploadTexture(image->pixels(), true));
+    }
+    return ok;
+}
+
+std::optional<ShaderProgramSource> MaterialRenderer::source(ProgramKind kind, TessSpacing spacing, std::string& error) const {
+    return assembleProgram(kind, material_, spacing, error);
+}
+
+gl::ProgramSources MaterialRenderer::toGl(const StageSources& s) const {
+    gl::ProgramSources g;
+    g.vertex = s.vertex;
+    g.tessControl = s.tessControl;
+    g.tessEvaluation = s.tessEvaluation;
+    g.fragment = s.fragment;
+    g.compute = s.compute;
+    return g;
+}
+
+gl::LinkedProgram* MaterialRenderer::compile(const ShaderProgramSource& source, Diagnostics& diagnostics) {
+    const gl::ProgramResult& result = cache_.get(toGl(source.stages));
+    if (result.ok()) return result.program.get();
+    // Every log line goes to the node (or shader file) it came from, through the #line markers.
+    for (const gl::ProgramError& e : result.errors)
+        for (const MappedShaderError& m : mapShaderLog(e.log, source.origins)) {
+            Diagnostic d{Severity::Error, std::string(e.stage ? gl::stageName(*e.stage) : "link") + " shader: " + m.message,
+                         m.origin.kind == SourceOrigin::Kind::Node ? std::string() : m.origin.file, {},
+                         m.origin.kind == SourceOrigin::Kind::Node ? m.origin.node : -1, m.line, 0};
+            diagnostics.push_back(std::move(d));
+        }
+    return nullptr;
+}
+
+gl::LinkedProgram* MaterialRenderer::program(ProgramKind kind, TessSpacing spacing, Diagnostics& diagnostics) {
+    std::string error;
+    auto src = source(kind, spacing, error);
+    if (!src) {
+        diagnostics.push_back({Severity::Error, error, {}, {}, -1, 0, 0});
+        return nullptr;
+    }
+    return compile(*src, diagnostics);
+}
+
+void MaterialRenderer::applyUniforms(gl::LinkedProgram& program, ProgramKind kind, const RenderSettings& settings,
+                                     const std::vector<UniformValue>& material) const {
+    auto apply = [&](const UniformValue& u) {
+        const std::vector<double>& v = u.value;
+        if (u.glslType == "int" || u.glslType == "sampler2D") program.set(u.name, static_cast<int>(v[0]));
+        else if (u.glslType == "float") program.set(u.name, static_cast<float>(v[0]));
+        else if (u.glslType == "vec2") program.set(u.name, glm::vec2(v[0], v[1]));
+        else if (u.glslType == "vec3") program.set(u.name, glm::vec3(v[0], v[1], v[2]));
+        else if (u.glslType == "vec4") program.set(u.name, glm::vec4(v[0], v[1], v[2], v[3]));
+    };
+    for (const UniformValue& u : templateUniforms(kind, settings)) apply(u);
+    for (const UniformValue& u : material) apply(u);
+    glBindTextureUnit(kHeightTextureUnit, heightTexture_.id());
+    glBindTextureUnit(kNormalMapUnit, normalTexture_.id());
+    for (const SamplerBinding& s : material_.samplers) {
+        auto it = imageTextures_.find(resolvePath(baseDir_, s.path));
+        if (it != imageTextures_.end()) glBindTextureUnit(static_cast<GLuint>(kFirstImageUnit + s.unit), it->second.id());
+    }
+}
+
+// [SECTION] Bake
+void MaterialRenderer::setMaps(const ImagePixels& height, const ImagePixels& normal) {
+    heightTexture_ = uploadTexture(height, false);
+    normalTexture_ = uploadTexture(normal, false);
+}
+
+std::optional<BakedMaps> MaterialRenderer::bake(int size, const RenderSettings& settings, Diagnostics& diagnostics) {
+    gl::LinkedProgram* p = program(ProgramKind::Bake, settings.spacing, diagnostics);
+    if (!p) return std::nullopt;
+    std::string error;
+    auto target = gl::RenderTarget::create({size, size, {gl::ColorFormat::RGBA32F}, gl::DepthFormat::None}, &error);
+    if (!target) {
+        diagnostics.push_back({Severity::Error, "cannot bake at " + std::to_string(size) + "²: " + error, {}, {}, -1, 0, 0});
+        return std::nullopt;
+    }
+    GLint previous = 0;
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+    target->bind();
+    applyUniforms(*p, ProgramKind::Bake, settings, materialUniforms(graph_, material_));
+    p->set("u_bakeSize", glm::vec2(size, size));
+    p->use();
+    glDisable(GL_DEPTH_TEST);
+    glBindVertexArray(emptyVao_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    BakedMaps maps;
+    maps.size = size;
+    maps.heightNormal = target->readPixelsFloat(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+    maps.hmin = maps.hmax = maps.heightNormal.empty() ? 0.0 : maps.heightNormal[0];
+    for (std::size_t i = 0; i < maps.heightNormal.size(); i += 4) {
+        float& h = maps.heightNormal[i];
+        if (!std::isfinite(h)) h = 0.0f;  // e.g. a divide by zero in the graph
+        maps.hmin = std::min(maps.hmin, double(h));
+        maps.hmax = std::max(maps.hmax, double(h));
+    }
+    setMaps(maps.heightPixels(), maps.normalPixels());
+    return maps;
+}
+
+// [SECTION] Draw
+bool MaterialRenderer::draw(ProgramKind variant, const RenderSettings& settings, const OrbitCamera& camera, double aspect,
+                            Diagnostics& diagnostics) {
+    gl::LinkedProgram* p = program(variant, settings.spacing, diagnostics);
+    if (!p) return false;
+    RenderSettings s = settings;
+    s.maxTessLevel = maxTessLevel_;
+    applyUniforms(*p, variant, s, materialUniforms(graph_, material_));
+    const glm::mat4 identity(1.0f);
+    p->set("u_model", identity);
+    p->set("u_modelInverse", identity);
+    p->set("u_normalMatrix", glm::mat3(1.0f));
+    p->set("u_viewProjection", camera.viewProjection(aspect));
+    p->set("u_cameraWorld", camera.eye());
+    p->use();
+    glEnable(GL_DEPTH_TEST);
+    glBindVertexArray(emptyVao_.id());
+    glPatchParameteri(GL_PATCH_VERTICES, 4);
+    glDrawArraysInstanced(GL_PATCHES, 0, 4, std::max(settings.instanceCount, 1));
+    return true;
+}
+
+// [SECTION] GPU evaluation
+std::optional<std::vector<std::array<double, 3>>> MaterialRenderer::evaluate(const std::vector<SurfacePoint>& points,
+                                                                             const std::optional<PinRef>& probe,
+                                                                             Diagnostics& diagnostics) {
+    GenerateOptions options;
+    options.probe = probe;
+    const MaterialGlsl probed = generateMaterial(graph_, validated_, options);
+    std::string error;
+    auto src = assembleProgram(ProgramKind::Eval, probed, TessSpacing::Equal, error);
+    if (!src) {
+        diagnostics.push_back({Severity::Error, error, {}, {}, -1, 0, 0});
+        return std::nullopt;
+    }
+    gl::LinkedProgram* p = compile(*src, diagnostics);
+    if (!p) return std::nullopt;
+    const std::size_t n = points.size();
+    std::vector<float> position(4 * std::max<std::size_t>(n, 1)), uv(position.size()), normal(position.size());
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t c = 0; c < 3; ++c) {
+            position[4 * i + c] = static_cast<float>(points[i].position[c]);
+            normal[4 * i + c] = static_cast<float>(points[i].normal[c]);
+            if (c < 2) uv[4 * i + c] = static_cast<float>(points[i].uv[c]);
+        }
+    gl::Buffer buffers[4] = {gl::Buffer::create(), gl::Buffer::create(), gl::Buffer::create(), gl::Buffer::create()};
+    const std::vector<float>* data[3] = {&position, &uv, &normal};
+    for (GLuint b = 0; b < 3; ++b) {
+        glNamedBufferStorage(buffers[b].id(), static_cast<GLsizeiptr>(data[b]->size() * sizeof(float)), data[b]->data(), 0);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, b, buffers[b].id());
+    }
+    glNamedBufferStorage(buffers[3].id(), static_cast<GLsizeiptr>(position.size() * sizeof(float)), nullptr, GL_MAP_READ_BIT);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, buffers[3].id());
+    applyUniforms(*p, ProgramKind::Eval, RenderSettings{}, materialUniforms(graph_, probed));
+    p->set("u_pointCount", static_cast<int>(n));
+    p->use();
+    glDispatchCompute(static_cast<GLuint>((n + 63) / 64), 1, 1);
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    std::vector<float> out(position.size());
+    glGetNamedBufferSubData(buffers[3].id(), 0, static_cast<GLsizeiptr>(out.size() * sizeof(float)), out.data());
+    std::vector<std::array<double, 3>> values(n);
+    for (std::size_t i = 0; i < n; ++i) values[i] = {out[4 * i], out[4 * i + 1], out[4 * i + 2]};
+    return values;
+}
+
+}  // namespace relevo

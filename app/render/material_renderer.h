@@ -1,0 +1,85 @@
+// Draws a material graph with OpenGL: compiles its generated programs (cached by source hash), sets
+// uniforms from the graph and the render settings, bakes it over the uv domain, draws the tessellated
+// and POM variants, and evaluates it on the GPU. Needs a current GL 4.5 context; no image library,
+// no window: images arrive through core's ImageLoader.
+#pragma once
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/gl/objects.h"
+#include "app/gl/program.h"
+#include "app/render/camera.h"
+#include "core/diagnostic.h"
+#include "core/glsl_generator.h"
+#include "core/image.h"
+#include "core/render_settings.h"
+
+namespace relevo {
+
+// The material baked over the surface's uv domain: h and the tangent-space normal per texel.
+struct BakedMaps {
+    int size = 0;
+    std::vector<float> heightNormal;  // RGBA per texel, top row first: (h, n.x, n.y, n.z)
+    double hmin = 0.0, hmax = 0.0;
+    ImagePixels heightPixels() const;  // (h − hmin) / (hmax − hmin), one channel
+    ImagePixels normalPixels() const;  // n · ½ + ½, three channels
+};
+
+class MaterialRenderer {
+public:
+    // images may be null when no graph reads images; relative paths resolve against baseDir.
+    MaterialRenderer(ImageLoader* images, std::string baseDir, int maxTessLevel);
+
+    // Validates and generates code; false (with diagnostics) when the graph is invalid or an image
+    // cannot be loaded. A value-only edit keeps the same source, so programs stay cached.
+    bool setGraph(const Graph& graph, Diagnostics& diagnostics);
+    const MaterialGlsl& material() const { return material_; }
+
+    // The compiled program of a kind; null with diagnostics mapped to nodes when it fails to compile.
+    gl::LinkedProgram* program(ProgramKind kind, TessSpacing spacing, Diagnostics& diagnostics);
+    // The assembled source of a kind (for export and tests).
+    std::optional<ShaderProgramSource> source(ProgramKind kind, TessSpacing spacing, std::string& error) const;
+
+    // Bakes the current graph at size × size on the GPU, uploads the result as the POM height texture
+    // and the normal map, and returns it.
+    std::optional<BakedMaps> bake(int size, const RenderSettings& settings, Diagnostics& diagnostics);
+    // Uses these maps (e.g. loaded from files) as the POM height texture and the normal map instead.
+    void setMaps(const ImagePixels& height, const ImagePixels& normal);
+
+    // Draws one variant into the bound framebuffer's current viewport.
+    bool draw(ProgramKind variant, const RenderSettings& settings, const OrbitCamera& camera, double aspect,
+              Diagnostics& diagnostics);
+
+    // Evaluates relevo_probe (the displacement, or probe's output) at points on the GPU.
+    std::optional<std::vector<std::array<double, 3>>> evaluate(const std::vector<SurfacePoint>& points,
+                                                               const std::optional<PinRef>& probe,
+                                                               Diagnostics& diagnostics);
+
+private:
+    void applyUniforms(gl::LinkedProgram& program, ProgramKind kind, const RenderSettings& settings,
+                       const std::vector<UniformValue>& material) const;
+    bool loadImages(Diagnostics& diagnostics);
+    gl::ProgramSources toGl(const StageSources& s) const;
+    gl::LinkedProgram* compile(const ShaderProgramSource& source, Diagnostics& diagnostics);
+
+    ImageLoader* images_;
+    std::string baseDir_;
+    int maxTessLevel_;
+    Graph graph_;
+    ValidatedGraph validated_;
+    MaterialGlsl material_;
+    gl::ProgramCache cache_;
+    gl::VertexArray emptyVao_;
+    gl::Texture heightTexture_, normalTexture_;
+    std::map<std::string, gl::Texture> imageTextures_;  // by resolved path
+};
+
+// Uploads pixels as a GL_RGBA32F texture (precise: image nodes, compared against the CPU evaluator)
+// or GL_RGBA16 (baked maps, the size the thesis's maps had). Channels past the image's repeat its last one, like
+// ImageSampler), rows flipped so uv (0, 0) is the image's bottom-left; linear filtering, repeat.
+gl::Texture uploadTexture(const ImagePixels& pixels, bool precise);
+
+}  // namespace relevo

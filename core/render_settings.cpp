@@ -1,0 +1,83 @@
+// Values of every uniform the stage templates and the generated material declare.
+#include "core/render_settings.h"
+
+#include <cmath>
+
+namespace relevo {
+
+RenderSettings renderSettingsFor(const MaterialSettings& m) {
+    RenderSettings s;
+    s.surface = m.surface;
+    s.heightScale = m.heightScale;
+    s.tessInner = m.tessInner;
+    s.tessOuter = m.tessOuter;
+    s.pomMinSamples = m.pomMinSamples;
+    s.pomMaxSamples = m.pomMaxSamples;
+    s.pomSoftShadows = m.pomSoftShadows;
+    s.lightDirection = m.lightDirection;
+    return s;
+}
+
+namespace {
+UniformValue f(const char* name, double v) { return {name, "float", {v}}; }
+UniformValue i(const char* name, int v) { return {name, "int", {double(v)}}; }
+UniformValue v2(const char* name, const std::array<double, 2>& v) { return {name, "vec2", {v[0], v[1]}}; }
+UniformValue v3(const char* name, const std::array<double, 3>& v) { return {name, "vec3", {v[0], v[1], v[2]}}; }
+UniformValue sampler(const char* name, int unit) { return {name, "sampler2D", {double(unit)}}; }
+
+std::array<double, 3> normalised(const std::array<double, 3>& v) {
+    const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    return len > 0 ? std::array<double, 3>{v[0] / len, v[1] / len, v[2] / len} : std::array<double, 3>{0, 0, 1};
+}
+}  // namespace
+
+std::vector<UniformValue> templateUniforms(ProgramKind kind, const RenderSettings& s) {
+    const std::array<float, 4> shape = surfaceShapeUniform(s.surface, s.shape);
+    std::vector<UniformValue> u{
+        i("u_surface", static_cast<int>(s.surface)),
+        {"u_surfaceShape", "vec4", {shape[0], shape[1], shape[2], shape[3]}},
+        f("u_heightScale", s.heightScale),
+    };
+    const bool surfaceProgram = kind == ProgramKind::Tessellated || kind == ProgramKind::Pom;
+    if (surfaceProgram) {
+        const int level = kind == ProgramKind::Pom ? s.pomTessLevel : 0;
+        u.push_back(f("u_tessInner", level ? level : s.tessInner));
+        u.push_back(f("u_tessOuter", level ? level : s.tessOuter));
+        u.push_back(f("u_maxTessLevel", s.maxTessLevel));
+        u.push_back(i("u_instanceCount", s.instanceCount));
+        u.push_back(f("u_instanceSpacing", s.instanceSpacing));
+        u.push_back(v3("u_lightDirection", normalised(s.lightDirection)));
+        u.push_back(f("u_ambient", s.ambient));
+        u.push_back(f("u_specular", s.specular));
+        u.push_back(f("u_shininess", s.shininess));
+        u.push_back(i("u_normalSource", static_cast<int>(s.normalSource)));
+        u.push_back(f("u_normalEpsilon", s.normalEpsilon));
+        u.push_back(sampler("u_normalMap", kNormalMapUnit));
+        u.push_back(i("u_shading", static_cast<int>(s.shading)));
+    }
+    if (kind == ProgramKind::Pom) {
+        u.push_back(v2("u_heightRange", s.heightRange));
+        u.push_back(sampler("u_heightTexture", kHeightTextureUnit));
+        u.push_back(i("u_pomHeightSource", static_cast<int>(s.pomHeightSource)));
+        u.push_back(i("u_pomMinSamples", s.pomMinSamples));
+        u.push_back(i("u_pomMaxSamples", s.pomMaxSamples));
+        u.push_back(i("u_pomSoftShadows", s.pomSoftShadows ? 1 : 0));
+    }
+    return u;
+}
+
+std::vector<UniformValue> materialUniforms(const Graph& graph, const MaterialGlsl& material) {
+    std::vector<UniformValue> out;
+    for (const UniformBinding& b : material.uniforms) {
+        const Node* node = graph.findNode(b.node);
+        if (!node) continue;
+        const ParamValue v = graph.param(*node, b.param);
+        UniformValue u{b.name, b.glslType, {}};
+        for (int c = 0; c < componentCount(b.type); ++c) u.value.push_back(v.number[static_cast<std::size_t>(c)]);
+        out.push_back(std::move(u));
+    }
+    for (const SamplerBinding& s : material.samplers) out.push_back({s.name, "sampler2D", {double(kFirstImageUnit + s.unit)}});
+    return out;
+}
+
+}  // namespace relevo
