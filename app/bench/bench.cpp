@@ -1,0 +1,380 @@
+// Running the benchmark cases: bakes, cameras, the timing loop and the statistics frame.
+#include "app/bench/bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <memory>
+
+#include "app/bench/memory_image_loader.h"
+#include "app/gl/gpu_timer.h"
+#include "app/gl/headless_context.h"
+#include "app/gl/render_target.h"
+#include "app/render/material_renderer.h"
+#include "core/atomic_file.h"
+#include "core/graph_builder.h"
+#include "core/preset.h"
+#include "core/surface.h"
+
+namespace relevo::bench {
+
+int instanceGridSide(int instances) {
+    return static_cast<int>(std::ceil(std::sqrt(static_cast<double>(std::max(instances, 1)))));
+}
+
+double percentile(std::vector<double> values, double p) {
+    if (values.empty()) return 0.0;
+    std::sort(values.begin(), values.end());
+    const double rank = std::clamp(p, 0.0, 100.0) / 100.0 * static_cast<double>(values.size() - 1);
+    const std::size_t lo = static_cast<std::size_t>(std::floor(rank));
+    const std::size_t hi = std::min(lo + 1, values.size() - 1);
+    return values[lo] + (values[hi] - values[lo]) * (rank - static_cast<double>(lo));
+}
+
+std::optional<double> CaseResult::fragmentsPerCoveredPixel() const {
+    if (!fragmentInvocations || coveredPixels == 0) return std::nullopt;
+    return double(*fragmentInvocations) / double(coveredPixels);
+}
+
+namespace {
+
+struct MapSpec {
+    const char* name;
+    int size;
+};
+// The thesis's six maps and their sizes (Table 1).
+constexpr MapSpec kMaps[] = {{"tiles", 128}, {"rocks", 128}, {"saint", 256}, {"parametric", 256}, {"wall", 512}, {"noise", 1024}};
+constexpr const char* kMaterials[] = {"lumpy", "marble", "ridge"};
+constexpr int kInstanceCounts[] = {1, 10, 100, 1000, 10000};
+constexpr SurfaceKind kSurfaces[] = {SurfaceKind::Sphere, SurfaceKind::Cylinder, SurfaceKind::Torus};
+constexpr int kTessLevel = 64;
+constexpr int kPomTessLevel = 16;
+constexpr double kFrameFraction = 0.85;  // the framed bounding sphere fills 85 % of the view's height
+constexpr std::size_t kQueryRing = 64;
+
+// Timer results above this are the llvmpipe scene-start bug (time since boot), not a frame.
+bool plausible(double ms, double wallMsTotal) { return std::isfinite(ms) && ms >= 0.0 && ms <= wallMsTotal + 1000.0; }
+
+class Runner {
+public:
+    Runner(const BenchOptions& o, std::ostream& log) : o_(o), log_(log) {}
+
+    int run() {
+        std::string error;
+        context_ = gl::HeadlessContext::create(error);
+        if (!context_) return fail("cannot create an OpenGL 4.5 context: " + error);
+        env_.vendor = context_->vendor();
+        env_.renderer = context_->renderer();
+        env_.version = context_->version();
+        env_.platform = context_->platformName();
+        env_.width = o_.width;
+        env_.height = o_.height;
+        env_.frames = o_.frames;
+        env_.warmupFrames = o_.warmupFrames;
+        env_.statistics = gl::PipelineStatistics::statisticsSupported();
+        env_.commandLine = o_.commandLine;
+        char date[64];
+        const std::time_t now = std::time(nullptr);
+        std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
+        env_.date = date;
+        log_ << "relevo bench: " << env_.renderer << " | " << env_.version << " | EGL " << env_.platform
+             << " | pipeline statistics " << (env_.statistics ? "yes" : "no") << "\n";
+
+        auto target = gl::RenderTarget::create({o_.width, o_.height, {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24}, &error);
+        if (!target) return fail("cannot create a " + std::to_string(o_.width) + "x" + std::to_string(o_.height) + " target: " + error);
+        target_ = std::make_unique<gl::RenderTarget>(std::move(*target));
+        // Bound once for the whole run: a framebuffer change would start a new llvmpipe scene.
+        target_->bind();
+        renderer_ = std::make_unique<MaterialRenderer>(&images_, o_.presetsDir, context_->maxTessGenLevel());
+        queries_.resize(kQueryRing);
+        glGenQueries(static_cast<GLsizei>(kQueryRing), queries_.data());
+
+        std::error_code ec;
+        std::filesystem::create_directories(o_.outDir, ec);
+        if (ec) return fail("cannot create " + o_.outDir + ": " + ec.message());
+
+        countCases();
+        if (o_.table1 && !table1()) return 1;
+        if (o_.table2 && !table2()) return 1;
+        glDeleteQueries(static_cast<GLsizei>(kQueryRing), queries_.data());
+        return writeOutputs() ? 0 : 1;
+    }
+
+private:
+    int fail(const std::string& message) {
+        log_ << "relevo bench: " << message << "\n";
+        return 1;
+    }
+    bool failed(const std::string& message) {
+        fail(message);
+        return false;
+    }
+    std::vector<MapSpec> maps() const {
+        std::vector<MapSpec> m(std::begin(kMaps), std::end(kMaps));
+        if (o_.quick) m.resize(2);  // the two 128² maps
+        return m;
+    }
+    std::vector<int> instanceCounts() const {
+        if (o_.quick) return {1, 10};
+        return {std::begin(kInstanceCounts), std::end(kInstanceCounts)};
+    }
+    void countCases() {
+        total_ = 0;
+        if (o_.table1) total_ += static_cast<int>(maps().size()) * 3 * 2;
+        if (o_.table2) total_ += 3 * 3 * static_cast<int>(instanceCounts().size());
+    }
+
+    std::optional<Preset> loadPreset(const std::string& relative) {
+        const std::string path = (std::filesystem::path(o_.presetsDir) / relative).string();
+        PresetLoad load = loadPresetFile(path);
+        if (!load.preset) {
+            for (const Diagnostic& d : load.diagnostics) log_ << path << ": " << d.message << "\n";
+            fail("cannot load preset " + path + " (use --presets DIR)");
+            return std::nullopt;
+        }
+        return load.preset;
+    }
+
+    bool setGraph(const Graph& graph, const std::string& what) {
+        Diagnostics diagnostics;
+        if (renderer_->setGraph(graph, diagnostics)) return true;
+        for (const Diagnostic& d : diagnostics) log_ << what << ": " << d.message << "\n";
+        return failed("invalid graph for " + what);
+    }
+
+    // Distance at which the bounding sphere of the (possibly instanced, displaced) surface fills the view.
+    double framedDistance(const RenderSettings& s, int instances, double fovY) const {
+        const double relief = s.heightScale * std::max(std::abs(s.heightRange[0]), std::abs(s.heightRange[1]));
+        const double extent = surfaceMaxExtent(s.surface, s.shape) + relief;
+        const int k = instanceGridSide(instances);
+        const double grid = std::sqrt(2.0) * 0.5 * double(k - 1) * s.instanceSpacing;
+        return framingDistance(grid + extent, fovY, kFrameFraction);
+    }
+
+    bool table1() {
+        for (const MapSpec& map : maps()) {
+            auto preset = loadPreset(std::string("bench/") + map.name + ".json");
+            if (!preset) return false;
+            for (SurfaceKind surface : kSurfaces) {
+                const std::string surfaceText(surfaceName(surface));
+                RenderSettings s = renderSettingsFor(preset->graph.settings);
+                s.surface = surface;
+                if (!setGraph(preset->graph, map.name)) return false;
+                Diagnostics diagnostics;
+                auto baked = renderer_->bake(map.size, s, diagnostics);  // also becomes the POM textures
+                if (!baked) {
+                    for (const Diagnostic& d : diagnostics) log_ << map.name << ": " << d.message << "\n";
+                    return failed(std::string("bake failed for ") + map.name);
+                }
+                // The tessellated variant reads the same baked map through an image_height node:
+                // h = hmin + (hmax − hmin) · texel, as the thesis's precomputed-map method.
+                const std::string imagePath = std::string("/relevo-bench/") + map.name + "/" + surfaceText;
+                images_.put(imagePath, baked->heightPixels());
+                Graph g;
+                g.settings = preset->graph.settings;
+                GraphBuilder b(g);
+                const NodeId image = b.add("image_height");
+                b.set(image, "path", ParamValue::makeString(imagePath));
+                const NodeId scale = b.add("multiply"), offset = b.add("add");
+                b.link(image, "out", scale, "a").link(b.constant(baked->hmax - baked->hmin), "out", scale, "b");
+                b.link(scale, "out", offset, "a").link(b.constant(baked->hmin), "out", offset, "b");
+                b.link(offset, "out", b.add("output"), "displacement");
+                if (!setGraph(g, std::string(map.name) + " (baked)")) return false;
+
+                s.heightRange = {baked->hmin, baked->hmax};
+                s.tessInner = s.tessOuter = kTessLevel;
+                s.pomTessLevel = kPomTessLevel;
+                s.pomSoftShadows = false;
+                s.pomHeightSource = PomHeightSource::BakedTexture;
+                s.normalSource = NormalSource::NormalMap;
+                s.instanceCount = 1;
+                OrbitCamera camera;
+                camera.distance = framedDistance(s, 1, camera.fovYDegrees);
+                for (const char* variant : {"tess", "pom"}) {
+                    CaseResult r;
+                    r.table = 1;
+                    r.name = map.name;
+                    r.mapSize = map.size;
+                    r.surface = surfaceText;
+                    r.variant = variant;
+                    r.tessLevel = r.variant == "tess" ? kTessLevel : kPomTessLevel;
+                    if (!measure(r, r.variant == "tess" ? ProgramKind::Tessellated : ProgramKind::Pom, s, camera)) return false;
+                }
+            }
+        }
+        return true;
+    }
+
+    bool table2() {
+        for (const char* material : kMaterials) {
+            auto preset = loadPreset(std::string(material) + ".json");
+            if (!preset) return false;
+            if (!setGraph(preset->graph, material)) return false;
+            for (SurfaceKind surface : kSurfaces) {
+                RenderSettings s = renderSettingsFor(preset->graph.settings);
+                s.surface = surface;
+                // A small bake only to know the relief's height for the camera framing.
+                Diagnostics diagnostics;
+                auto baked = renderer_->bake(128, s, diagnostics);
+                if (!baked) return failed(std::string("bake failed for ") + material);
+                s.heightRange = {baked->hmin, baked->hmax};
+                s.tessInner = s.tessOuter = kTessLevel;
+                s.normalSource = NormalSource::FiniteDifferences;  // the thesis's procedural normals
+                s.instanceSpacing = kInstanceSpacing;
+                for (int n : instanceCounts()) {
+                    s.instanceCount = n;
+                    OrbitCamera camera;
+                    camera.distance = framedDistance(s, n, camera.fovYDegrees);
+                    CaseResult r;
+                    r.table = 2;
+                    r.name = material;
+                    r.surface = std::string(surfaceName(surface));
+                    r.variant = "tess";
+                    r.tessLevel = kTessLevel;
+                    r.instances = n;
+                    if (!measure(r, ProgramKind::Tessellated, s, camera)) return false;
+                }
+            }
+        }
+        return true;
+    }
+
+    bool drawFrame(ProgramKind kind, const RenderSettings& s, const OrbitCamera& camera, bool timed, std::size_t slot) {
+        target_->clear(glm::vec4(0.09f, 0.09f, 0.11f, 1.0f), 1.0f);
+        // The query begins after the clear, which is what opens llvmpipe's scene.
+        if (timed) glBeginQuery(GL_TIME_ELAPSED, queries_[slot]);
+        Diagnostics diagnostics;
+        const bool ok = renderer_->draw(kind, s, camera, double(o_.width) / o_.height, diagnostics);
+        // Submit the frame, as a swap would, before the query ends: llvmpipe bins at draw time and
+        // rasterises only at a flush, so a query closed before it would miss the fragment work.
+        glFlush();
+        if (timed) glEndQuery(GL_TIME_ELAPSED);
+        if (!ok)
+            for (const Diagnostic& d : diagnostics) log_ << "draw: " << d.message << "\n";
+        return ok;
+    }
+
+    bool measure(CaseResult& r, ProgramKind kind, const RenderSettings& s, const OrbitCamera& camera) {
+        ++done_;
+        log_ << "[" << done_ << "/" << total_ << "] table " << r.table << " " << r.name << " " << r.surface << " "
+             << r.variant << " level " << r.tessLevel << " x" << r.instances << " ..." << std::flush;
+        r.cameraDistance = camera.distance;
+        // Warm-up (at least one frame: compiles, uploads, and takes any first-draw timer garbage).
+        using Clock = std::chrono::steady_clock;
+        const auto warmStart = Clock::now();
+        const auto over = [&](Clock::time_point since, double seconds) {
+            return o_.caseSeconds > 0 && std::chrono::duration<double>(Clock::now() - since).count() > seconds;
+        };
+        for (int i = 0; i < std::max(o_.warmupFrames, 1); ++i) {
+            if (!drawFrame(kind, s, camera, false, 0)) return failed("draw failed");
+            if (i == 0) glFinish();
+            if (over(warmStart, o_.caseSeconds / 4)) break;  // slow cases: a few warm-up frames are enough
+        }
+        glFinish();
+
+        std::vector<double> raw;
+        raw.reserve(static_cast<std::size_t>(o_.frames));
+        auto collect = [&](std::size_t slot) {
+            GLuint64 ns = 0;
+            glGetQueryObjectui64v(queries_[slot], GL_QUERY_RESULT, &ns);
+            raw.push_back(static_cast<double>(ns) / 1e6);
+        };
+        const auto t0 = Clock::now();
+        int frames = 0;
+        for (; frames < o_.frames; ++frames) {
+            if (frames >= 10 && over(t0, o_.caseSeconds)) break;
+            const std::size_t slot = static_cast<std::size_t>(frames) % kQueryRing;
+            // The slot was last used kQueryRing frames ago: its result is long since there.
+            if (frames >= static_cast<int>(kQueryRing)) collect(slot);
+            if (!drawFrame(kind, s, camera, true, slot)) return failed("draw failed");
+        }
+        glFinish();
+        const auto t1 = Clock::now();
+        const int first = std::max(0, frames - static_cast<int>(kQueryRing));
+        for (int f = first; f < frames; ++f) collect(static_cast<std::size_t>(f) % kQueryRing);
+        const double wallMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
+
+        std::vector<double> times;
+        for (double ms : raw)
+            if (plausible(ms, wallMs)) times.push_back(ms);
+        r.frames = frames;
+        r.rejectedSamples = static_cast<int>(raw.size() - times.size());
+        if (times.empty()) {
+            // Every sample was garbage: fall back to the wall clock per frame, and say so by the count.
+            times.push_back(wallMs / frames);
+        }
+        r.gpuMsMedian = percentile(times, 50);
+        r.gpuMsP5 = percentile(times, 5);
+        r.gpuMsP95 = percentile(times, 95);
+        r.wallFps = wallMs > 0 ? 1000.0 * frames / wallMs : 0.0;
+
+        // One more frame under the pipeline statistics, then its depth buffer for the covered pixels.
+        gl::PipelineStatistics stats;
+        target_->clear(glm::vec4(0.09f, 0.09f, 0.11f, 1.0f), 1.0f);
+        stats.begin();
+        Diagnostics diagnostics;
+        renderer_->draw(kind, s, camera, double(o_.width) / o_.height, diagnostics);
+        stats.end();
+        if (auto counts = stats.result()) {
+            r.trianglesPerFrame = counts->primitivesGenerated;
+            r.fragmentInvocations = counts->fragmentShaderInvocations;
+        }
+        std::vector<float> depth(static_cast<std::size_t>(o_.width) * o_.height);
+        glGetTextureImage(target_->depthTexture(), 0, GL_DEPTH_COMPONENT, GL_FLOAT,
+                          static_cast<GLsizei>(depth.size() * sizeof(float)), depth.data());
+        r.coveredPixels = static_cast<std::uint64_t>(std::count_if(depth.begin(), depth.end(), [](float d) { return d < 1.0f; }));
+        r.thesisFps = thesisFps(r.table, r.name, r.surface, r.variant, r.instances);
+
+        log_ << " " << r.gpuMsMedian << " ms median (" << r.fpsMedian() << " fps GPU, " << r.wallFps << " fps wall), "
+             << r.trianglesPerFrame << " triangles";
+        if (auto f = r.fragmentsPerCoveredPixel()) log_ << ", " << *f << " fragments/pixel";
+        if (r.rejectedSamples) log_ << ", " << r.rejectedSamples << " timer samples rejected";
+        log_ << "\n";
+        results_.push_back(r);
+        return true;
+    }
+
+    bool write(const std::string& name, const std::string& contents) {
+        const std::string path = (std::filesystem::path(o_.outDir) / name).string();
+        std::string error;
+        if (!writeFileAtomically(path, contents, error)) return failed(error);
+        log_ << "wrote " << path << "\n";
+        return true;
+    }
+
+    bool writeOutputs() {
+        std::string csv = csvHeader();
+        for (const CaseResult& r : results_) csv += csvRow(r, env_);
+        if (!write("results.csv", csv) || !write("results.md", markdownReport(results_, env_))) return false;
+        for (auto [name, svg] : {std::pair{"figure18.svg", svgFigure18(results_)}, std::pair{"figure19.svg", svgFigure19(results_)},
+                                 std::pair{"figure20.svg", svgFigure20(results_)}})
+            if (!svg.empty() && !write(name, svg)) return false;
+        return true;
+    }
+
+    const BenchOptions& o_;
+    std::ostream& log_;
+    BenchEnvironment env_;
+    std::unique_ptr<gl::HeadlessContext> context_;
+    std::unique_ptr<gl::RenderTarget> target_;
+    MemoryImageLoader images_;
+    std::unique_ptr<MaterialRenderer> renderer_;
+    std::vector<GLuint> queries_;
+    std::vector<CaseResult> results_;
+    int done_ = 0, total_ = 0;
+};
+
+}  // namespace
+
+int runBenchmark(const BenchOptions& options, std::ostream& log) {
+    if (options.frames < 1) {
+        log << "relevo bench: --frames must be at least 1\n";
+        return 1;
+    }
+    Runner runner(options, log);
+    return runner.run();
+}
+
+}  // namespace relevo::bench

@@ -1,0 +1,84 @@
+// The benchmark behind `relevo bench` and `relevo-render bench`: the thesis's Tables 1 and 2 measured
+// headless through EGL (GL_TIME_ELAPSED per frame, pipeline statistics, covered pixels), written as
+// CSV, Markdown and SVG charts. GL, core and the renderer only: no image library, no window.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace relevo::bench {
+
+struct BenchOptions {
+    bool table1 = true;
+    bool table2 = true;
+    int frames = 300;             // timed frames per case (≥ 1)
+    int warmupFrames = 30;        // untimed frames before them
+    double caseSeconds = 0.0;     // > 0: a case stops timing after this long (with ≥ 10 frames);
+                                  // the CSV's frames column says how many were timed
+    int width = 800, height = 600;
+    std::string outDir = "bench-results";
+    std::string presetsDir;       // holds bench/*.json (Table 1) and lumpy/marble/ridge.json (Table 2)
+    bool quick = false;           // CI subset: the two 128² maps, instance counts {1, 10}
+    std::string commandLine;      // echoed into results.md
+};
+
+// Table 2's instance layout (shaders/lib/instances.glsl): a k×k grid, k = ceil(sqrt(N)), in the
+// world xy-plane, centred on the origin, kInstanceSpacing apart; instance i at cell (i mod k, i div k).
+inline constexpr double kInstanceSpacing = 3.0;
+int instanceGridSide(int instances);
+
+// One measured case: a variant of one map or material on one surface.
+struct CaseResult {
+    int table = 1;
+    std::string name;        // map (Table 1) or material (Table 2)
+    int mapSize = 0;         // Table 1: bake size; Table 2: 0
+    std::string surface;     // sphere, cylinder, torus
+    std::string variant;     // tess or pom
+    int tessLevel = 64;
+    int instances = 1;
+    int frames = 0;          // timed frames
+    int rejectedSamples = 0; // timer results discarded as implausible (llvmpipe scene-start bug)
+    double gpuMsMedian = 0, gpuMsP5 = 0, gpuMsP95 = 0;
+    double wallFps = 0;
+    std::uint64_t trianglesPerFrame = 0;
+    std::optional<std::uint64_t> fragmentInvocations;  // GL_ARB_pipeline_statistics_query
+    std::uint64_t coveredPixels = 0;                     // depth != clear after one frame
+    double cameraDistance = 0;
+    std::optional<double> thesisFps;
+
+    double fpsMedian() const { return gpuMsMedian > 0 ? 1000.0 / gpuMsMedian : 0.0; }
+    double fpsP5() const { return gpuMsP95 > 0 ? 1000.0 / gpuMsP95 : 0.0; }   // 5th percentile fps
+    double fpsP95() const { return gpuMsP5 > 0 ? 1000.0 / gpuMsP5 : 0.0; }    // 95th percentile fps
+    double trianglesPerSecond() const { return double(trianglesPerFrame) * fpsMedian(); }
+    std::optional<double> fragmentsPerCoveredPixel() const;
+};
+
+struct BenchEnvironment {
+    std::string vendor, renderer, version, platform, date, commandLine;
+    int width = 0, height = 0, frames = 0, warmupFrames = 0;
+    bool statistics = false;
+};
+
+// The thesis's frame rate (GeForce GTX 560, 800×600) for a case, when it has one.
+std::optional<double> thesisFps(int table, const std::string& name, const std::string& surface,
+                                const std::string& variant, int instances);
+
+// Percentile p ∈ [0, 100] of values, linearly interpolated between order statistics; 0 when empty.
+double percentile(std::vector<double> values, double p);
+
+// Output formats (pure functions, so tests can check them without a GPU).
+std::string csvHeader();
+std::string csvRow(const CaseResult& r, const BenchEnvironment& env);
+std::string markdownReport(const std::vector<CaseResult>& results, const BenchEnvironment& env);
+// Figures like the thesis's 18 (fps per map and surface), 19 (mean fps per map) and 20 (mean fps per
+// procedural effect and instance count); empty when the results hold no case for that figure.
+std::string svgFigure18(const std::vector<CaseResult>& results);
+std::string svgFigure19(const std::vector<CaseResult>& results);
+std::string svgFigure20(const std::vector<CaseResult>& results);
+
+// Runs the benchmark; progress goes to log. Returns 0, or 1 (with a message on log) on failure.
+int runBenchmark(const BenchOptions& options, std::ostream& log);
+
+}  // namespace relevo::bench

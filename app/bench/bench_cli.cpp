@@ -1,0 +1,58 @@
+// `bench [--table 1|2|all] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick]`.
+#include "app/bench/bench_cli.h"
+
+#include <iostream>
+
+#include "app/bench/bench.h"
+#include "app/cli/args.h"
+
+#ifndef RELEVO_MATERIALS_DIR
+#define RELEVO_MATERIALS_DIR "materials"
+#endif
+
+namespace relevo::cli {
+
+const char* const kBenchSummary = "reproduce the thesis's Tables 1 and 2 (GPU timings, CSV, Markdown, SVG charts)";
+const char* const kBenchUsage =
+    "usage: bench [--table 1|2|all] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick]\n"
+    "Headless through EGL, no vsync. Per case: warm-up frames, then N timed frames (default 300), each\n"
+    "timed with GL_TIME_ELAPSED through a ring of queries; median, p5 and p95 ms and their fps, wall fps,\n"
+    "triangles per frame and per second, fragment-shader invocations per covered pixel.\n"
+    "  --table 1    baked maps (materials/bench/*.json, baked at 128²..1024²) × sphere, cylinder, torus:\n"
+    "               tessellation level 64 (image_height + normal map) vs POM level 16, soft shadows off\n"
+    "  --table 2    lumpy, marble, ridge × surfaces × 1, 10, 100, 1000, 10000 instances (one instanced draw,\n"
+    "               k×k grid, k = ceil(sqrt N), 3 units apart)\n"
+    "  --table all  both (default)\n"
+    "  --warmup N   untimed frames before each case (default 30)\n"
+    "  --case-seconds S  stop timing a case after S seconds (at least 10 frames; the CSV's frames\n"
+    "               column records how many were timed); default: no limit\n"
+    "  --size WxH   framebuffer size (default 800x600, the thesis's)\n"
+    "  --out DIR    results.csv, results.md, figure18/19/20.svg (default ./bench-results)\n"
+    "  --presets DIR  materials folder (default: the source tree's materials/)\n"
+    "  --quick      CI subset: the two 128² maps and instance counts 1 and 10\n"
+    "Progress goes to stderr. Exit 0 ok, 1 failure (no GL context, bad preset), 2 bad usage.\n";
+
+int runBenchCommand(const std::vector<std::string>& argv, const std::string& program) {
+    Args args(argv, {"--table", "--frames", "--warmup", "--case-seconds", "--size", "--out", "--presets"}, {"--quick"});
+    args.expectPositionals(0);
+    bench::BenchOptions o;
+    const std::string table = args.choice("--table", {"1", "2", "all"}, "all");
+    o.table1 = table != "2";
+    o.table2 = table != "1";
+    o.frames = args.integer("--frames", 1, 1000000).value_or(300);
+    o.warmupFrames = args.integer("--warmup", 0, 100000).value_or(30);
+    o.caseSeconds = args.integer("--case-seconds", 1, 100000).value_or(0);
+    const auto size = args.size("--size", 16, 8192).value_or(std::array<int, 2>{800, 600});
+    o.width = size[0];
+    o.height = size[1];
+    o.outDir = args.value("--out").value_or("bench-results");
+    o.presetsDir = args.value("--presets").value_or(RELEVO_MATERIALS_DIR);
+    o.quick = args.has("--quick");
+    o.commandLine = program + " bench";
+    for (const std::string& a : argv) o.commandLine += " " + a;
+    return bench::runBenchmark(o, std::cerr);
+}
+
+int runBench(const std::vector<std::string>& args) { return runBenchCommand(args, "relevo"); }
+
+}  // namespace relevo::cli

@@ -1,0 +1,149 @@
+// relevo-render bench --quick with three frames on the machine's GL (llvmpipe in CI): the CSV, the
+// Markdown and the SVG charts must be well formed. Nothing here asserts anything about speed.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/bench/bench.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readAll(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::vector<std::string> splitCsv(const std::string& line) {
+    std::vector<std::string> out;
+    std::string cell;
+    std::stringstream s(line);
+    while (std::getline(s, cell, ',')) out.push_back(cell);
+    if (!line.empty() && line.back() == ',') out.push_back("");
+    return out;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream s(text);
+    for (std::string l; std::getline(s, l);)
+        if (!l.empty()) out.push_back(l);
+    return out;
+}
+
+// Runs the executable once for the whole suite (it is the slow part).
+class BenchSmoke : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        dir_ = fs::temp_directory_path() / ("relevo-bench-smoke-" + std::to_string(::getpid()));
+        fs::remove_all(dir_);
+        const std::string cmd = std::string("\"") + RELEVO_RENDER_BINARY + "\" bench --table all --quick --frames 3 --warmup 1 --size 64x48" +
+                                " --presets \"" + RELEVO_SOURCE_DIR + "/materials\" --out \"" + dir_.string() + "\" 2> \"" +
+                                (fs::temp_directory_path() / ("relevo-bench-smoke-" + std::to_string(::getpid()) + ".log")).string() + "\"";
+        status_ = std::system(cmd.c_str());
+    }
+    static void TearDownTestSuite() { fs::remove_all(dir_); }
+    static inline fs::path dir_;
+    static inline int status_ = -1;
+};
+
+TEST_F(BenchSmoke, ExitsZero) { EXPECT_EQ(status_, 0); }
+
+TEST_F(BenchSmoke, CsvHasOneWellFormedRowPerCase) {
+    const std::vector<std::string> rows = lines(readAll(dir_ / "results.csv"));
+    ASSERT_FALSE(rows.empty());
+    const std::vector<std::string> header = splitCsv(rows[0]);
+    EXPECT_EQ(rows[0] + "\n", relevo::bench::csvHeader());
+    // --quick: Table 1 = 2 maps × 3 surfaces × 2 variants; Table 2 = 3 materials × 3 surfaces × {1, 10}.
+    ASSERT_EQ(rows.size(), 1u + 12u + 18u);
+    const std::set<std::string> text{"name", "surface", "variant"};
+    const std::set<std::string> optional{"fragment_invocations", "fragments_per_covered_pixel", "thesis_fps"};
+    int table1 = 0, table2 = 0;
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+        const std::vector<std::string> cells = splitCsv(rows[i]);
+        ASSERT_EQ(cells.size(), header.size()) << rows[i];
+        for (std::size_t c = 0; c < cells.size(); ++c) {
+            if (text.count(header[c])) {
+                EXPECT_FALSE(cells[c].empty()) << header[c];
+                continue;
+            }
+            if (cells[c].empty() && optional.count(header[c])) continue;
+            char* end = nullptr;
+            const double v = std::strtod(cells[c].c_str(), &end);
+            EXPECT_TRUE(end && *end == '\0' && !cells[c].empty()) << header[c] << " = '" << cells[c] << "'";
+            EXPECT_TRUE(std::isfinite(v) && v >= 0) << header[c] << " = " << cells[c];
+        }
+        (cells[0] == "1" ? table1 : table2)++;
+        EXPECT_EQ(cells[header.size() - 1].empty(), false) << "every quick case has a thesis figure";
+        EXPECT_EQ(cells[11], "3");  // frames
+    }
+    EXPECT_EQ(table1, 12);
+    EXPECT_EQ(table2, 18);
+}
+
+TEST_F(BenchSmoke, MarkdownHasTheThesisColumns) {
+    const std::string md = readAll(dir_ / "results.md");
+    for (const char* s : {"thesis tess", "thesis POM", "tess/POM", "thesis tess/POM", "thesis lumpy", "thesis marble", "thesis ridge",
+                          "GL_RENDERER", "Instance layout", "| tiles 128² | sphere |", "2327.6", "| 10 | torus |"})
+        EXPECT_NE(md.find(s), std::string::npos) << s;
+}
+
+TEST_F(BenchSmoke, ChartsAreSvg) {
+    for (const char* name : {"figure18.svg", "figure19.svg", "figure20.svg"}) {
+        std::string svg = readAll(dir_ / name);
+        ASSERT_FALSE(svg.empty()) << name;
+        while (!svg.empty() && std::isspace(static_cast<unsigned char>(svg.back()))) svg.pop_back();
+        EXPECT_EQ(svg.rfind("<svg", 0), 0u) << name;
+        EXPECT_TRUE(svg.ends_with("</svg>")) << name;
+        EXPECT_NE(svg.find("<rect"), std::string::npos) << name;
+    }
+}
+
+TEST_F(BenchSmoke, NoTemporaryFilesLeft) {
+    for (const auto& e : fs::directory_iterator(dir_)) {
+        const std::string n = e.path().filename().string();
+        EXPECT_TRUE(n == "results.csv" || n == "results.md" || n.ends_with(".svg")) << n;
+    }
+}
+
+TEST(BenchFormat, Percentiles) {
+    EXPECT_DOUBLE_EQ(relevo::bench::percentile({3, 1, 2}, 50), 2.0);
+    EXPECT_DOUBLE_EQ(relevo::bench::percentile({1, 2, 3, 4, 5}, 0), 1.0);
+    EXPECT_DOUBLE_EQ(relevo::bench::percentile({1, 2, 3, 4, 5}, 100), 5.0);
+    EXPECT_DOUBLE_EQ(relevo::bench::percentile({0, 10}, 5), 0.5);
+    EXPECT_DOUBLE_EQ(relevo::bench::percentile({}, 50), 0.0);
+}
+
+TEST(BenchFormat, InstanceGridAndThesisTable) {
+    EXPECT_EQ(relevo::bench::instanceGridSide(1), 1);
+    EXPECT_EQ(relevo::bench::instanceGridSide(10), 4);
+    EXPECT_EQ(relevo::bench::instanceGridSide(100), 10);
+    EXPECT_EQ(relevo::bench::instanceGridSide(10000), 100);
+    EXPECT_DOUBLE_EQ(*relevo::bench::thesisFps(1, "noise", "torus", "pom", 1), 785.809);
+    EXPECT_DOUBLE_EQ(*relevo::bench::thesisFps(2, "ridge", "cylinder", "tess", 10000), 0.552);
+    EXPECT_FALSE(relevo::bench::thesisFps(2, "ridge", "cylinder", "pom", 1).has_value());
+}
+
+TEST(BenchFormat, CsvRowMatchesHeader) {
+    relevo::bench::CaseResult r;
+    r.name = "tiles";
+    r.surface = "sphere";
+    r.variant = "tess";
+    const std::string row = relevo::bench::csvRow(r, {});
+    EXPECT_EQ(splitCsv(row.substr(0, row.size() - 1)).size(), splitCsv(relevo::bench::csvHeader().substr(0, relevo::bench::csvHeader().size() - 1)).size());
+}
+
+}  // namespace
