@@ -22,3 +22,19 @@ add_library(relevo_render STATIC ${RELEVO_RENDER_SOURCES})
 target_include_directories(relevo_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(relevo_render PUBLIC relevo_gl relevo_core)
 target_compile_options(relevo_render PRIVATE ${RELEVO_WARNINGS})
+
+# The benchmark (app/bench): relevo_bench and the render-only relevo-render executable; relevo bench.
+add_subdirectory(bench)
+if(NOT RELEVO_RENDER_ONLY)
+  target_link_libraries(relevo PRIVATE relevo_bench)
+endif()
+
+# relevo_editor: the GLFW + Dear ImGui node editor (app/editor), linked into relevo.
+if(NOT RELEVO_RENDER_ONLY)
+  file(GLOB RELEVO_EDITOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/editor/*.cpp)
+  add_library(relevo_editor STATIC ${RELEVO_EDITOR_SOURCES})
+  target_include_directories(relevo_editor PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(relevo_editor PUBLIC relevo_render relevo_image relevo_core PkgConfig::IMGUI PkgConfig::GLFW)
+  target_compile_options(relevo_editor PRIVATE ${RELEVO_WARNINGS})
+  target_link_libraries(relevo PRIVATE relevo_editor)
+endif()

@@ -253,7 +253,10 @@ private:
             error = "missing shader file shaders/" + path;
             return false;
         }
-        return expandText(*text, numberFor(path, kind), out, error, isTemplate);
+        const int source = numberFor(path, kind);
+        // An included file starts its own numbering; templates set theirs after the #version line.
+        if (!isTemplate) out << glsl::lineMarker(1, source) << "\n";
+        return expandText(*text, source, out, error, isTemplate);
     }
 
     bool expandText(const std::string& text, int source, std::ostringstream& out, std::string& error, bool isTemplate) {
@@ -339,8 +342,8 @@ std::optional<ShaderProgramSource> assembleProgram(ProgramKind kind, const Mater
 // [SECTION] Mapping driver logs back to nodes
 std::vector<MappedShaderError> mapShaderLog(const std::string& log, const std::map<int, SourceOrigin>& origins) {
     // Mesa: "0:12(3): error: ...", glslang: "ERROR: 0:12: ...", NVIDIA: "0(12) : error C1008: ...".
-    static const std::regex colon(R"((\d{1,9}):(\d{1,9}))");
-    static const std::regex paren(R"((\d{1,9})\((\d{1,9})\))");
+    static const std::regex colon(R"((\d{1,9}):(\d{1,10}))");
+    static const std::regex paren(R"((\d{1,9})\((\d{1,10})\))");
     std::vector<MappedShaderError> mapped;
     std::istringstream lines(log);
     std::string line;
@@ -350,8 +353,17 @@ std::vector<MappedShaderError> mapShaderLog(const std::string& log, const std::m
         MappedShaderError e;
         e.message = line;
         if (std::regex_search(line, m, colon) || std::regex_search(line, m, paren)) {
-            const int source = std::stoi(m[1].str());
-            e.line = std::stoi(m[2].str());
+            const long long reported = std::stoll(m[2].str());
+            int source = std::stoi(m[1].str());
+            // Lines carry their origin too (glsl::lineMarker): trust it when the source number says nothing.
+            const long long perSource = glsl::kLinesPerSource;
+            // The material's glue may run past 1000 lines: its range ends where the nodes' begin.
+            const long long rangeEnd = source == kMaterialSource ? kNodeSourceBase * perSource : (source + 1) * perSource;
+            if (reported < source * perSource || reported >= rangeEnd || !origins.count(source)) {
+                const long long fromLine = reported / perSource;
+                source = fromLine >= kMaterialSource && fromLine < kNodeSourceBase ? kMaterialSource : static_cast<int>(fromLine);
+            }
+            e.line = static_cast<int>(reported - source * perSource);
             if (auto it = origins.find(source); it != origins.end()) e.origin = it->second;
             else if (source >= kNodeSourceBase) e.origin = {SourceOrigin::Kind::Node, {}, source - kNodeSourceBase};
         }

@@ -62,6 +62,9 @@ std::string padToVec3(const std::string& expression, PinType from) {
 
 std::string nodeFunction(std::string_view nodeType) { return "node_" + std::string(nodeType); }
 std::string includeLine(const std::string& shaderPath) { return "#pragma relevo include \"" + shaderPath + "\""; }
-std::string lineMarker(int line, int sourceNumber) { return "#line " + std::to_string(line) + " " + std::to_string(sourceNumber); }
+std::string lineMarker(int line, int sourceNumber) {
+    return "#line " + std::to_string(static_cast<long long>(sourceNumber) * kLinesPerSource + line) + " " +
+           std::to_string(sourceNumber);
+}
 
 }  // namespace relevo::glsl

@@ -18,6 +18,10 @@ std::string padToVec3(const std::string& expression, PinType from);
 
 std::string nodeFunction(std::string_view nodeType);  // node_<type>
 std::string includeLine(const std::string& shaderPath);  // #pragma relevo include "path"
-std::string lineMarker(int line, int sourceNumber);      // #line line source
+// #line marker for line `line` of source-string `sourceNumber`. The emitted line number is
+// sourceNumber · kLinesPerSource + line, so the origin can be recovered from the line alone when a
+// driver reports source 0 (Mesa does for semantic errors).
+inline constexpr long long kLinesPerSource = 1000;
+std::string lineMarker(int line, int sourceNumber);
 
 }  // namespace relevo::glsl

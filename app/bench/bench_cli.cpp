@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/bench/bench.h"
+#include "app/bench/responsiveness.h"
 #include "app/cli/args.h"
 
 #ifndef RELEVO_MATERIALS_DIR
@@ -14,7 +15,7 @@ namespace relevo::cli {
 
 const char* const kBenchSummary = "reproduce the thesis's Tables 1 and 2 (GPU timings, CSV, Markdown, SVG charts)";
 const char* const kBenchUsage =
-    "usage: bench [--table 1|2|all] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick]\n"
+    "usage: bench [--table 1|2|all|editor] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick]\n"
     "Headless through EGL, no vsync. Per case: warm-up frames, then N timed frames (default 300), each\n"
     "timed with GL_TIME_ELAPSED through a ring of queries; median, p5 and p95 ms and their fps, wall fps,\n"
     "triangles per frame and per second, fragment-shader invocations per covered pixel.\n"
@@ -23,6 +24,8 @@ const char* const kBenchUsage =
     "  --table 2    lumpy, marble, ridge × surfaces × 1, 10, 100, 1000, 10000 instances (one instanced draw,\n"
     "               k×k grid, k = ceil(sqrt N), 3 units apart)\n"
     "  --table all  both (default)\n"
+    "  --table editor  the editor's responsiveness: structural edit → first frame, parameter edit → frame,\n"
+    "               codegen of a 200-node graph (Markdown table on stdout; --size is the viewport, default 320x240)\n"
     "  --warmup N   untimed frames before each case (default 30)\n"
     "  --case-seconds S  stop timing a case after S seconds (at least 10 frames; the CSV's frames\n"
     "               column records how many were timed); default: no limit\n"
@@ -36,7 +39,18 @@ int runBenchCommand(const std::vector<std::string>& argv, const std::string& pro
     Args args(argv, {"--table", "--frames", "--warmup", "--case-seconds", "--size", "--out", "--presets"}, {"--quick"});
     args.expectPositionals(0);
     bench::BenchOptions o;
-    const std::string table = args.choice("--table", {"1", "2", "all"}, "all");
+    const std::string table = args.choice("--table", {"1", "2", "all", "editor"}, "all");
+    if (table == "editor") {
+        bench::ResponsivenessOptions r;
+        r.presetsDir = args.value("--presets").value_or(RELEVO_MATERIALS_DIR);
+        if (const auto size = args.size("--size", 16, 8192)) {
+            r.width = (*size)[0];
+            r.height = (*size)[1];
+        }
+        r.commandLine = program + " bench";
+        for (const std::string& a : argv) r.commandLine += " " + a;
+        return bench::runResponsiveness(r, std::cout, std::cerr);
+    }
     o.table1 = table != "2";
     o.table2 = table != "1";
     o.frames = args.integer("--frames", 1, 1000000).value_or(300);

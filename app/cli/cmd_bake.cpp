@@ -7,6 +7,7 @@
 #include "app/cli/gpu_session.h"
 #include "app/cli/preset_io.h"
 #include "app/cli/render_options.h"
+#include "app/render/material_export.h"
 
 namespace relevo::cli {
 
@@ -25,24 +26,18 @@ int runBake(const std::vector<std::string>& argv) {
     auto session = GpuSession::open(*preset, path);
     if (!session) return kBadInput;
     Diagnostics diagnostics;
-    auto maps = session->renderer->bake(size, settings, diagnostics);
-    if (!maps) {
-        printDiagnostics(diagnostics, path);
-        return kBadInput;
-    }
     std::string error;
-    if (!writeImage(*out, maps->heightPixels(), 16, error)) {
-        std::cerr << error << "\n";
+    const std::string normal = args.value("--normal").value_or("");
+    auto maps = exportBakedMaps(*session->renderer, size, settings, *out, normal,
+                                [](const std::string& p, const ImagePixels& pixels, std::string& e) { return writeImage(p, pixels, 16, e); },
+                                diagnostics, error);
+    if (!maps) {
+        if (!diagnostics.empty()) printDiagnostics(diagnostics, path);
+        else std::cerr << error << "\n";
         return kBadInput;
     }
     std::cout << *out << "\n";
-    if (const auto normal = args.value("--normal")) {
-        if (!writeImage(*normal, maps->normalPixels(), 16, error)) {
-            std::cerr << error << "\n";
-            return kBadInput;
-        }
-        std::cout << *normal << "\n";
-    }
+    if (!normal.empty()) std::cout << normal << "\n";
     // The height map stores (h − hmin) / (hmax − hmin); the range is needed to undo that.
     std::printf("height range: %.9g %.9g\n", maps->hmin, maps->hmax);
     return kOk;

@@ -1,6 +1,8 @@
 // The table of relevo commands and their help texts.
 #include "app/cli/commands.h"
 
+#include "app/bench/bench_cli.h"
+
 namespace relevo::cli {
 
 const std::vector<Command>& commands() {
@@ -24,6 +26,10 @@ const std::vector<Command>& commands() {
          "Loads PRESET and saves it (atomically) in the canonical form the editor writes: fixed key\n"
          "order, every parameter spelled out. Without -o the file is replaced. Graph problems are kept.\n",
          runFormat},
+        {"nodes", "list the node library (types, pins, parameters)",
+         "usage: relevo nodes [--markdown]\n"
+         "Prints every node type; --markdown prints the full reference (docs/NODES.md).\n",
+         runNodes},
         {"render", "draw the tessellated and POM variants headless to an image",
          "usage: relevo render PRESET -o out.png [--variant tess|pom|both] [--size WxH] [--bake-size N]\n"
          "                     [--height-map FILE [--normal-map FILE]] [drawing options]\n"
@@ -31,17 +37,29 @@ const std::vector<Command>& commands() {
          "The POM height comes from a GPU bake of the graph over the uv domain (--bake-size, default 1024).\n"
          "--height-map: the thesis's precomputed-map mode; the image is the displacement, --normal-map its\n"
          "tangent-space normals. Prints the GPU time of each variant on stderr.\n",
-         runRender},
+         runRender, true},
         {"bake", "bake 16-bit height and normal maps on the GPU",
          "usage: relevo bake PRESET -o height.png [--normal normal.png] [--size N] [drawing options]\n"
          "Evaluates the material over the surface's uv domain (default 1024²). The height map holds\n"
          "(h − hmin) / (hmax − hmin); the range is printed. Normals are tangent space, n · ½ + ½.\n",
-         runBake},
+         runBake, true},
         {"export", "write the standalone GLSL shader set and its uniforms",
          "usage: relevo export PRESET -o DIR [drawing options]\n"
          "Writes the tessellated program (tessellated.vert/.tesc/.tese/.frag), the POM program\n"
          "(pom.*), the bake program and uniforms.json: every uniform with its type and value.\n",
-         runExport},
+         runExport, true},
+        {"bench", kBenchSummary, kBenchUsage, runBench},
+        {"edit", "open the node editor on a preset (the default material without one)",
+         "usage: relevo edit [PRESET] [--script actions.json] [--screenshot out.png [--frames N]] [--save-to out.json]\n"
+         "Opens a window with the node canvas, inspector, preview and diagnostics log; Help → Shortcuts\n"
+         "lists the keys. The window layout is kept in $XDG_CONFIG_HOME/relevo (or ~/.config/relevo).\n"
+         "--screenshot: render N frames (default 3; with --script, after it ends), save the window as PNG, exit.\n"
+         "--script: play a JSON list of UI actions through the real UI, e.g.\n"
+         "  [{\"action\": \"add_node\", \"type\": \"noise\", \"at\": [100, 200]},\n"
+         "   {\"action\": \"link\", \"from\": [2, \"out\"], \"to\": [1, \"displacement\"]}, {\"action\": \"undo\"}]\n"
+         "  A failing action prints FILE:/INDEX: error: ... and exits 1. tests/editor/README.md lists the actions.\n"
+         "--save-to: save the preset there before exiting (with --script or --screenshot).\n",
+         runEdit},
     };
     return table;
 }

@@ -5,6 +5,7 @@
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "app/cli/render_options.h"
 
 using namespace relevo::cli;
 
@@ -38,7 +39,9 @@ int main(int argc, char** argv) {
     }
     for (const std::string& a : args)
         if (a == "--help" || a == "-h") {
-            if (command) std::cout << "relevo " << command->name << ": " << command->summary << "\n" << command->usage;
+            if (command)
+                std::cout << "relevo " << command->name << ": " << command->summary << "\n"
+                          << command->usage << (command->drawingOptions ? std::string("\n") + kRenderOptionsHelp : "");
             else printHelp();
             return kOk;
         }

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "core/limits.h"
+
 namespace relevo::cli {
 
 std::set<std::string> renderValueFlags() {
@@ -30,19 +32,19 @@ RenderSettings renderSettingsFrom(const Args& args, const MaterialSettings& mate
     RenderSettings s = renderSettingsFor(material);
     const std::string surface = args.choice("--surface", {"sphere", "cylinder", "torus", "plane"}, std::string(surfaceName(s.surface)));
     parseSurface(surface, s.surface);
-    if (auto t = args.integer("--tess", 1, 64)) s.tessInner = s.tessOuter = *t;
-    if (auto t = args.integer("--pom-tess", 1, 64)) s.pomTessLevel = *t;
+    if (auto t = args.integer("--tess", 1, limits::kTessLevel)) s.tessInner = s.tessOuter = *t;
+    if (auto t = args.integer("--pom-tess", 1, limits::kTessLevel)) s.pomTessLevel = *t;
     const std::string spacing = args.choice("--spacing", {"equal", "fractional_even", "fractional_odd"}, "equal");
     s.spacing = spacing == "fractional_even" ? TessSpacing::FractionalEven
                 : spacing == "fractional_odd" ? TessSpacing::FractionalOdd
                                               : TessSpacing::Equal;
     if (auto h = args.number("--height-scale")) {
-        if (*h < 0 || *h > 100) throw UsageError{"--height-scale expects a number in [0, 100]"};
+        if (*h < 0 || *h > limits::kHeightScale) throw UsageError{"--height-scale expects a number in [0, 100]"};
         s.heightScale = *h;
     }
     if (auto samples = args.numbers("--pom-samples", 2)) {
         const double lo = (*samples)[0], hi = (*samples)[1];
-        if (lo < 1 || hi > 256 || lo > hi || lo != std::floor(lo) || hi != std::floor(hi))
+        if (lo < 1 || hi > limits::kPomSamples || lo > hi || lo != std::floor(lo) || hi != std::floor(hi))
             throw UsageError{"--pom-samples expects MIN,MAX integers with 1 ≤ MIN ≤ MAX ≤ 256"};
         s.pomMinSamples = static_cast<int>(lo);
         s.pomMaxSamples = static_cast<int>(hi);

@@ -8,7 +8,7 @@ namespace relevo {
 
 glm::vec3 OrbitCamera::eye() const {
     const double az = glm::radians(azimuthDegrees), el = glm::radians(elevationDegrees);
-    return glm::vec3(static_cast<float>(distance * std::cos(el) * std::cos(az)),
+    return target + glm::vec3(static_cast<float>(distance * std::cos(el) * std::cos(az)),
                      static_cast<float>(distance * std::cos(el) * std::sin(az)),
                      static_cast<float>(distance * std::sin(el)));
 }
@@ -16,7 +16,7 @@ glm::vec3 OrbitCamera::eye() const {
 glm::mat4 OrbitCamera::view() const {
     // Looking straight down, +z cannot be the up vector; +y serves there.
     const bool overhead = std::abs(elevationDegrees) > 89.9;
-    return glm::lookAt(eye(), glm::vec3(0.0f), overhead ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1));
+    return glm::lookAt(eye(), target, overhead ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1));
 }
 
 glm::mat4 OrbitCamera::projection(double aspect) const {

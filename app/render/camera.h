@@ -9,6 +9,7 @@ struct OrbitCamera {
     double elevationDegrees = 25.0;  // above the xy-plane
     double distance = 4.0;
     double fovYDegrees = 40.0;
+    glm::vec3 target{0.0f};  // the point orbited (the editor pans it; everything else keeps the origin)
 
     glm::vec3 eye() const;
     glm::mat4 view() const;

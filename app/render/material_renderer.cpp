@@ -60,12 +60,12 @@ bool MaterialRenderer::setGraph(const Graph& graph, Diagnostics& diagnostics) {
     graph_ = graph;
     validated_ = std::move(validated);
     material_ = generateMaterial(graph_, validated_);
-    return loadImages(diagnostics);
+    return loadImages(material_, diagnostics);
 }
 
-bool MaterialRenderer::loadImages(Diagnostics& diagnostics) {
+bool MaterialRenderer::loadImages(const MaterialGlsl& material, Diagnostics& diagnostics) {
     bool ok = true;
-    for (const SamplerBinding& s : material_.samplers) {
+    for (const SamplerBinding& s : material.samplers) {
         const std::string path = resolvePath(baseDir_, s.path);
         if (imageTextures_.count(path)) continue;
         std::string error = s.path.empty() ? "no image file chosen" : "cannot read image '" + path + "': no image loader";
@@ -84,6 +84,12 @@ std::optional<ShaderProgramSource> MaterialRenderer::source(ProgramKind kind, Te
     return assembleProgram(kind, material_, spacing, error);
 }
 
+bool MaterialRenderer::programCached(ProgramKind kind, TessSpacing spacing) const {
+    std::string error;
+    auto src = source(kind, spacing, error);
+    return !src || cache_.find(toGl(src->stages)) != nullptr;
+}
+
 gl::ProgramSources MaterialRenderer::toGl(const StageSources& s) const {
     gl::ProgramSources g;
     g.vertex = s.vertex;
@@ -97,12 +103,23 @@ gl::ProgramSources MaterialRenderer::toGl(const StageSources& s) const {
 gl::LinkedProgram* MaterialRenderer::compile(const ShaderProgramSource& source, Diagnostics& diagnostics) {
     const gl::ProgramResult& result = cache_.get(toGl(source.stages));
     if (result.ok()) return result.program.get();
-    // Every log line goes to the node (or shader file) it came from, through the #line markers.
+    // Every log line goes to the node (or shader file) it came from, through the #line markers. A line
+    // in a node type's snippet (nodes/<type>.glsl) also names the graph's first node of that type.
+    auto nodeOf = [&](const SourceOrigin& o) -> NodeId {
+        if (o.kind == SourceOrigin::Kind::Node) return o.node;
+        const std::string prefix = "nodes/", suffix = ".glsl";
+        if (o.kind != SourceOrigin::Kind::Library || o.file.size() <= prefix.size() + suffix.size() ||
+            o.file.compare(0, prefix.size(), prefix) != 0 || o.file.compare(o.file.size() - suffix.size(), suffix.size(), suffix) != 0)
+            return -1;
+        const std::string type = o.file.substr(prefix.size(), o.file.size() - prefix.size() - suffix.size());
+        for (NodeId id : validated_.order)
+            if (const Node* n = graph_.findNode(id); n && n->type == type) return id;
+        return -1;
+    };
     for (const gl::ProgramError& e : result.errors)
         for (const MappedShaderError& m : mapShaderLog(e.log, source.origins)) {
             Diagnostic d{Severity::Error, std::string(e.stage ? gl::stageName(*e.stage) : "link") + " shader: " + m.message,
-                         m.origin.kind == SourceOrigin::Kind::Node ? std::string() : m.origin.file, {},
-                         m.origin.kind == SourceOrigin::Kind::Node ? m.origin.node : -1, m.line, 0};
+                         m.origin.kind == SourceOrigin::Kind::Node ? std::string() : m.origin.file, {}, nodeOf(m.origin), m.line, 0};
             diagnostics.push_back(std::move(d));
         }
     return nullptr;
@@ -119,7 +136,8 @@ gl::LinkedProgram* MaterialRenderer::program(ProgramKind kind, TessSpacing spaci
 }
 
 void MaterialRenderer::applyUniforms(gl::LinkedProgram& program, ProgramKind kind, const RenderSettings& settings,
-                                     const std::vector<UniformValue>& material) const {
+                                     const MaterialGlsl& generated) const {
+    const std::vector<UniformValue> material = materialUniforms(graph_, generated);
     auto apply = [&](const UniformValue& u) {
         const std::vector<double>& v = u.value;
         if (u.glslType == "int" || u.glslType == "sampler2D") program.set(u.name, static_cast<int>(v[0]));
@@ -132,7 +150,8 @@ void MaterialRenderer::applyUniforms(gl::LinkedProgram& program, ProgramKind kin
     for (const UniformValue& u : material) apply(u);
     glBindTextureUnit(kHeightTextureUnit, heightTexture_.id());
     glBindTextureUnit(kNormalMapUnit, normalTexture_.id());
-    for (const SamplerBinding& s : material_.samplers) {
+    // The samplers of the program's own material: a probe's can differ from the drawn material's.
+    for (const SamplerBinding& s : generated.samplers) {
         auto it = imageTextures_.find(resolvePath(baseDir_, s.path));
         if (it != imageTextures_.end()) glBindTextureUnit(static_cast<GLuint>(kFirstImageUnit + s.unit), it->second.id());
     }
@@ -153,10 +172,11 @@ std::optional<BakedMaps> MaterialRenderer::bake(int size, const RenderSettings& 
         diagnostics.push_back({Severity::Error, "cannot bake at " + std::to_string(size) + "²: " + error, {}, {}, -1, 0, 0});
         return std::nullopt;
     }
-    GLint previous = 0;
+    GLint previous = 0, viewport[4] = {0, 0, 0, 0};
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+    glGetIntegerv(GL_VIEWPORT, viewport);
     target->bind();
-    applyUniforms(*p, ProgramKind::Bake, settings, materialUniforms(graph_, material_));
+    applyUniforms(*p, ProgramKind::Bake, settings, material_);
     p->set("u_bakeSize", glm::vec2(size, size));
     p->use();
     glDisable(GL_DEPTH_TEST);
@@ -166,6 +186,7 @@ std::optional<BakedMaps> MaterialRenderer::bake(int size, const RenderSettings& 
     maps.size = size;
     maps.heightNormal = target->readPixelsFloat(0);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);  // the caller's, not the bake's
     maps.hmin = maps.hmax = maps.heightNormal.empty() ? 0.0 : maps.heightNormal[0];
     for (std::size_t i = 0; i < maps.heightNormal.size(); i += 4) {
         float& h = maps.heightNormal[i];
@@ -184,7 +205,7 @@ bool MaterialRenderer::draw(ProgramKind variant, const RenderSettings& settings,
     if (!p) return false;
     RenderSettings s = settings;
     s.maxTessLevel = maxTessLevel_;
-    applyUniforms(*p, variant, s, materialUniforms(graph_, material_));
+    applyUniforms(*p, variant, s, material_);
     const glm::mat4 identity(1.0f);
     p->set("u_model", identity);
     p->set("u_modelInverse", identity);
@@ -214,6 +235,7 @@ std::optional<std::vector<std::array<double, 3>>> MaterialRenderer::evaluate(con
     }
     gl::LinkedProgram* p = compile(*src, diagnostics);
     if (!p) return std::nullopt;
+    if (!loadImages(probed, diagnostics)) return std::nullopt;  // a probe may reach images the material does not use
     const std::size_t n = points.size();
     std::vector<float> position(4 * std::max<std::size_t>(n, 1)), uv(position.size()), normal(position.size());
     for (std::size_t i = 0; i < n; ++i)
@@ -230,7 +252,7 @@ std::optional<std::vector<std::array<double, 3>>> MaterialRenderer::evaluate(con
     }
     glNamedBufferStorage(buffers[3].id(), static_cast<GLsizeiptr>(position.size() * sizeof(float)), nullptr, GL_MAP_READ_BIT);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, buffers[3].id());
-    applyUniforms(*p, ProgramKind::Eval, RenderSettings{}, materialUniforms(graph_, probed));
+    applyUniforms(*p, ProgramKind::Eval, RenderSettings{}, probed);
     p->set("u_pointCount", static_cast<int>(n));
     p->use();
     glDispatchCompute(static_cast<GLuint>((n + 63) / 64), 1, 1);

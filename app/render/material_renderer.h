@@ -40,6 +40,9 @@ public:
 
     // The compiled program of a kind; null with diagnostics mapped to nodes when it fails to compile.
     gl::LinkedProgram* program(ProgramKind kind, TessSpacing spacing, Diagnostics& diagnostics);
+    // Whether program(kind) would return at once: its result (success or failure) is in the cache.
+    // The editor compiles at most one program per frame and keeps drawing the last good one meanwhile.
+    bool programCached(ProgramKind kind, TessSpacing spacing) const;
     // The assembled source of a kind (for export and tests).
     std::optional<ShaderProgramSource> source(ProgramKind kind, TessSpacing spacing, std::string& error) const;
 
@@ -60,8 +63,8 @@ public:
 
 private:
     void applyUniforms(gl::LinkedProgram& program, ProgramKind kind, const RenderSettings& settings,
-                       const std::vector<UniformValue>& material) const;
-    bool loadImages(Diagnostics& diagnostics);
+                       const MaterialGlsl& generated) const;
+    bool loadImages(const MaterialGlsl& material, Diagnostics& diagnostics);
     gl::ProgramSources toGl(const StageSources& s) const;
     gl::LinkedProgram* compile(const ShaderProgramSource& source, Diagnostics& diagnostics);
 

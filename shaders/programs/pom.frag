@@ -28,6 +28,17 @@ uniform int u_shading;              // 0: lit, 1: object-space normal as colour
 
 const int RELEVO_POM_SAMPLE_LIMIT = 256;  // bounds the loop whatever the uniforms say
 
+// The march leaves [0, 1] in u near the sphere's poles; going on straight over a pole is
+// (−u, v + ½) or (2 − u, v + ½). Without this the frame flips (du × dv ∝ sin πu < 0) and the
+// height comes from the opposite pole through GL_REPEAT.
+vec2 relevo_pomWrap(vec2 uv) {
+    if (u_surface == 0) {
+        if (uv.x < 0.0) return vec2(-uv.x, uv.y + 0.5);
+        if (uv.x > 1.0) return vec2(2.0 - uv.x, uv.y + 0.5);
+    }
+    return uv;
+}
+
 float relevo_pomHeight(vec2 uv) {
     if (u_pomHeightSource == 1) {
         vec3 position, du, dv, normal;
@@ -68,7 +79,7 @@ void main() {
         bool hit = prevSurface <= 0.0;
         for (int i = 1; i <= samples && !hit; ++i) {
             ray = float(i) * stepDepth;
-            surface = relevo_reliefDepth(uv0 - uvSpan * ray, range);
+            surface = relevo_reliefDepth(relevo_pomWrap(uv0 - uvSpan * ray), range);
             if (ray >= surface) hit = true;
             else {
                 prevRay = ray;
@@ -82,7 +93,7 @@ void main() {
             float t = above / max(above + below, 1e-6);
             depthHit = mix(prevRay, ray, clamp(t, 0.0, 1.0));
         }
-        uvHit = uv0 - uvSpan * depthHit;
+        uvHit = relevo_pomWrap(uv0 - uvSpan * depthHit);
     }
 
     vec3 hitPosition, hitDu, hitDv, hitNormal;
@@ -106,7 +117,7 @@ void main() {
         for (int k = 1; k <= shadowSamples; ++k) {
             float f = float(k) / float(shadowSamples);
             float rayDepth = depthHit * (1.0 - f);
-            float blocker = rayDepth - relevo_reliefDepth(uvHit + lightSpan * depthHit * f, range);
+            float blocker = rayDepth - relevo_reliefDepth(relevo_pomWrap(uvHit + lightSpan * depthHit * f), range);
             occlusion = max(occlusion, blocker * (1.0 - f) * 4.0);
         }
         shadow = 1.0 - clamp(occlusion, 0.0, 1.0);

@@ -93,6 +93,15 @@ TEST(Cli, FormatKeepsCanonicalFilesIdentical) {
     fs::remove(out);
 }
 
+TEST(Cli, NodesReferenceIsTheLibrarysOwnOutput) {
+    const CommandRun r = relevo("nodes --markdown");
+    ASSERT_EQ(r.exitCode, 0);
+    std::ifstream doc(std::string(RELEVO_SOURCE_DIR) + "/docs/NODES.md");
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(doc), {}), r.out)
+        << "docs/NODES.md is stale: regenerate it with relevo nodes --markdown > docs/NODES.md";
+    EXPECT_NE(r.out.find("### `ridged_multifractal`"), std::string::npos);
+}
+
 TEST(Cli, BrokenPresetsNeverChangeTheFile) {
     for (const char* name : {"truncated.json", "not_utf8.json", "deep_nesting.json"}) {
         std::ifstream before(invalid(name), std::ios::binary);

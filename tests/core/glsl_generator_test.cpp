@@ -91,23 +91,33 @@ TEST(GlslGenerator, LineMarkersMapErrorsBackToNodes) {
     auto p = assembleProgram(ProgramKind::Tessellated, generate(g), TessSpacing::Equal, error);
     ASSERT_TRUE(p.has_value());
     // Node 9 (stripes) is called under #line 1 <kNodeSourceBase + 9>.
-    EXPECT_NE(p->stages.tessEvaluation.find("#line 1 " + std::to_string(kNodeSourceBase + 9) + "\n"), std::string::npos);
+    EXPECT_NE(p->stages.tessEvaluation.find("#line " + std::to_string((kNodeSourceBase + 9) * 1000 + 1) + " " +
+                                             std::to_string(kNodeSourceBase + 9) + "\n"),
+              std::string::npos);
     // Source numbers are unique across the program's stages; find the TES template's.
     int tese = -1;
     for (const auto& [n, o] : p->origins)
         if (o.file == "programs/tessellated.tese") tese = n;
     ASSERT_GE(tese, 0);
-    const std::string log = std::to_string(tese) + ":3(1): error: something in the template\n" + std::to_string(kNodeSourceBase + 9) +
-                            ":1(12): error: no matching function\n" + "ERROR: " + std::to_string(kNodeSourceBase + 3) +
-                            ":1: 'node_turbulence' : no matching overloaded function found\n" + std::to_string(kNodeSourceBase + 5) +
-                            "(1) : error C1008: undefined variable\n";
+    // Each origin's lines are numbered from source · 1000 (glsl::lineMarker).
+    const auto at = [](int source, int line) { return std::to_string(source) + ":" + std::to_string(source * 1000 + line); };
+    const int n9 = kNodeSourceBase + 9, n3 = kNodeSourceBase + 3, n5 = kNodeSourceBase + 5;
+    const std::string log = at(tese, 3) + "(1): error: something in the template\n" + at(n9, 1) +
+                            "(12): error: no matching function\n" + "ERROR: " + at(n3, 1) +
+                            ": 'node_turbulence' : no matching overloaded function found\n" + std::to_string(n5) + "(" +
+                            std::to_string(n5 * 1000 + 1) + ") : error C1008: undefined variable\n" +
+                            // Mesa reports semantic errors with source 0: the line still names the node.
+                            "0:" + std::to_string(n9 * 1000 + 1) + "(3): error: undeclared identifier\n";
     const auto mapped = mapShaderLog(log, p->origins);
-    ASSERT_EQ(mapped.size(), 4u);
+    ASSERT_EQ(mapped.size(), 5u);
     EXPECT_EQ(mapped[0].origin.kind, SourceOrigin::Kind::Template);
     EXPECT_EQ(mapped[0].origin.file, "programs/tessellated.tese");
+    EXPECT_EQ(mapped[0].line, 3);
     EXPECT_EQ(mapped[1].origin.kind, SourceOrigin::Kind::Node);
     EXPECT_EQ(mapped[1].origin.node, 9);
     EXPECT_EQ(mapped[2].origin.node, 3);   // glslang's format
+    EXPECT_EQ(mapped[4].origin.node, 9);   // source 0, origin from the line
+    EXPECT_EQ(mapped[4].line, 1);
     EXPECT_EQ(mapped[3].origin.node, 5);   // NVIDIA's format
 }
 

@@ -1,0 +1,31 @@
+// The editor's document: a preset, its command stack and the file it came from.
+#include "app/editor/document.h"
+
+namespace relevo::editor {
+
+bool Document::execute(std::unique_ptr<EditCommand> command, std::string& error) {
+    EditCommand* raw = command.get();
+    if (!stack_.execute(preset_, std::move(command), error)) return false;
+    // After a merge the command was folded into the previous step and destroyed; nothing new was created.
+    lastCreated_ = stack_.current() == raw ? createdNodes(*raw) : std::vector<NodeId>{};
+    changed();
+    return true;
+}
+
+bool Document::save(const std::string& path, std::string& error) {
+    if (!savePresetFile(preset_, path, error)) return false;
+    path_ = path;
+    stack_.markClean();
+    modified_ = false;
+    return true;
+}
+
+const ValidatedGraph& Document::validated() {
+    if (validatedRevision_ != revision_) {
+        validated_ = validate(preset_.graph);
+        validatedRevision_ = revision_;
+    }
+    return validated_;
+}
+
+}  // namespace relevo::editor

@@ -1,0 +1,215 @@
+// The inspector panel: one widget per parameter, chosen by the parameter's type and range.
+#include "app/editor/inspector_panel.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "core/limits.h"
+#include "core/node_def.h"
+
+namespace relevo::editor {
+namespace {
+constexpr float kLabelWidth = 0.4f;
+
+bool isImageFile(const std::filesystem::path& p) {
+    std::string ext = p.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext == ".png" || ext == ".exr" || ext == ".tif" || ext == ".tiff" || ext == ".jpg" || ext == ".jpeg" || ext == ".hdr";
+}
+}  // namespace
+
+bool InspectorPanel::editParam(NodeId node, const std::string& param, ParamValue value, std::string& error) {
+    return doc_.execute(makeSetParam(node, param, std::move(value)), error);
+}
+
+bool InspectorPanel::editSettings(const MaterialSettings& settings, const std::string& what, std::string& error) {
+    return doc_.execute(makeSetSettings(settings, what), error);
+}
+
+void InspectorPanel::after(bool edited, bool released) {
+    (void)edited;
+    if (released) endEdit();
+}
+
+void InspectorPanel::draw(const std::set<NodeId>& selection) {
+    if (selection.size() == 1) {
+        if (const Node* n = doc_.graph().findNode(*selection.begin())) drawNode(*n);
+    } else if (selection.empty()) {
+        ImGui::TextDisabled("Select a node to edit its parameters.");
+    } else {
+        ImGui::TextDisabled("%zu nodes selected.", selection.size());
+    }
+    ImGui::Spacing();
+    drawSettings();
+}
+
+void InspectorPanel::drawNode(const Node& node) {
+    const NodeDef* def = findNodeDef(node.type);
+    if (!def) {
+        ImGui::TextColored({1, 0.4f, 0.3f, 1}, "unknown node type '%s'", node.type.c_str());
+        return;
+    }
+    ImGui::Text("%s  #%d", def->title.c_str(), node.id);
+    ImGui::TextDisabled("%s", def->description.c_str());
+    ImGui::Separator();
+    if (def->params.empty()) ImGui::TextDisabled("No parameters.");
+    ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * (1 - kLabelWidth));
+    for (const ParamDef& pd : def->params) {
+        ImGui::PushID(pd.name.c_str());
+        ParamValue v = doc_.graph().param(node, pd.name);
+        bool changed = false;
+        const double lo = pd.min, hi = pd.max;
+        switch (pd.type) {
+            case ParamType::Float:
+                if (hi - lo <= 100.0)
+                    changed = ImGui::SliderScalar(pd.name.c_str(), ImGuiDataType_Double, &v.number[0], &lo, &hi, "%.4g",
+                                                  ImGuiSliderFlags_AlwaysClamp);
+                else
+                    changed = ImGui::DragScalar(pd.name.c_str(), ImGuiDataType_Double, &v.number[0], 0.01f, &lo, &hi, "%.4g",
+                                                ImGuiSliderFlags_AlwaysClamp);
+                break;
+            case ParamType::Int: {
+                int x = v.asInt();
+                const int ilo = static_cast<int>(lo), ihi = static_cast<int>(hi);
+                changed = ihi - ilo <= 64 ? ImGui::SliderInt(pd.name.c_str(), &x, ilo, ihi, "%d", ImGuiSliderFlags_AlwaysClamp)
+                                          : ImGui::DragInt(pd.name.c_str(), &x, 0.2f, ilo, ihi, "%d", ImGuiSliderFlags_AlwaysClamp);
+                v.number[0] = x;
+                break;
+            }
+            case ParamType::Vec2:
+            case ParamType::Vec3:
+                changed = ImGui::DragScalarN(pd.name.c_str(), ImGuiDataType_Double, v.number.data(), componentCount(pd.type), 0.01f,
+                                             &lo, &hi, "%.3g", ImGuiSliderFlags_AlwaysClamp);
+                break;
+            case ParamType::Color: {
+                float c[3] = {static_cast<float>(v.number[0]), static_cast<float>(v.number[1]), static_cast<float>(v.number[2])};
+                changed = ImGui::ColorEdit3(pd.name.c_str(), c, ImGuiColorEditFlags_Float);
+                for (int i = 0; i < 3; ++i) v.number[static_cast<std::size_t>(i)] = std::clamp(double(c[i]), 0.0, 1.0);
+                break;
+            }
+            case ParamType::Enum: {
+                const int current = v.asInt();
+                const char* preview = current >= 0 && current < static_cast<int>(pd.enumNames.size()) ? pd.enumNames[static_cast<std::size_t>(current)].c_str() : "?";
+                if (ImGui::BeginCombo(pd.name.c_str(), preview)) {
+                    for (std::size_t i = 0; i < pd.enumNames.size(); ++i)
+                        if (ImGui::Selectable(pd.enumNames[i].c_str(), static_cast<int>(i) == current)) {
+                            v.number[0] = double(i);
+                            changed = true;
+                        }
+                    ImGui::EndCombo();
+                }
+                break;
+            }
+            case ParamType::String: {
+                char buf[limits::kStringBytes + 1];
+                const std::size_t n = std::min(v.text.size(), limits::kStringBytes);
+                v.text.copy(buf, n);
+                buf[n] = '\0';
+                if (def->readsImage && pd.name == "path") {
+                    ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * (1 - kLabelWidth) - 30);
+                    changed = ImGui::InputText("##path", buf, static_cast<std::size_t>(pd.max) + 1, ImGuiInputTextFlags_EnterReturnsTrue);
+                    ImGui::PopItemWidth();
+                    if (changed) v.text = buf;
+                    ImGui::SameLine();
+                    std::string picked = v.text;
+                    if (filePicker(picked)) {
+                        v.text = picked;
+                        changed = true;
+                    }
+                    ImGui::SameLine();
+                    ImGui::TextUnformatted(pd.name.c_str());
+                } else {
+                    changed = ImGui::InputText(pd.name.c_str(), buf, static_cast<std::size_t>(pd.max) + 1, ImGuiInputTextFlags_EnterReturnsTrue);
+                    if (changed) v.text = buf;
+                }
+                break;
+            }
+        }
+        if (ImGui::IsItemHovered() && !pd.description.empty()) ImGui::SetTooltip("%s", pd.description.c_str());
+        const bool released = ImGui::IsItemDeactivated() || pd.type == ParamType::Enum || pd.type == ParamType::String;
+        if (changed) {
+            std::string error;
+            if (!editParam(node.id, pd.name, v, error)) log_.error(error);
+        }
+        if (released) endEdit();
+        ImGui::PopID();
+    }
+    ImGui::PopItemWidth();
+}
+
+bool InspectorPanel::filePicker(std::string& path) {
+    bool picked = false;
+    if (ImGui::Button("…")) {
+        namespace fs = std::filesystem;
+        const fs::path base = doc_.path().empty() ? fs::current_path() : fs::absolute(doc_.path()).parent_path();
+        browseDir_ = path.empty() ? base.string() : fs::absolute(base / path).parent_path().string();
+        ImGui::OpenPopup("Choose image");
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Choose an image file");
+    if (ImGui::BeginPopup("Choose image")) {
+        namespace fs = std::filesystem;
+        ImGui::TextDisabled("%s", browseDir_.c_str());
+        ImGui::BeginChild("##files", {420, 260});
+        std::error_code ec;
+        if (ImGui::Selectable("../")) browseDir_ = fs::path(browseDir_).parent_path().string();
+        std::vector<fs::directory_entry> entries;
+        for (const auto& e : fs::directory_iterator(browseDir_, ec)) entries.push_back(e);
+        std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.path() < b.path(); });
+        for (const auto& e : entries) {
+            const std::string name = e.path().filename().string() + (e.is_directory() ? "/" : "");
+            if (!e.is_directory() && !isImageFile(e.path())) continue;
+            if (ImGui::Selectable(name.c_str())) {
+                if (e.is_directory()) browseDir_ = e.path().string();
+                else {
+                    const fs::path base = doc_.path().empty() ? fs::current_path() : fs::absolute(doc_.path()).parent_path();
+                    path = fs::relative(e.path(), base, ec).string();
+                    if (ec || path.empty()) path = e.path().string();
+                    picked = true;
+                    ImGui::CloseCurrentPopup();
+                }
+            }
+        }
+        ImGui::EndChild();
+        ImGui::EndPopup();
+    }
+    return picked;
+}
+
+void InspectorPanel::drawSettings() {
+    if (!ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    MaterialSettings s = doc_.graph().settings;
+    ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * (1 - kLabelWidth));
+    auto commit = [&](bool changed, const char* what) {
+        if (changed) {
+            std::string error;
+            if (!editSettings(s, what, error)) log_.error(error);
+        }
+        if (ImGui::IsItemDeactivated()) endEdit();
+    };
+    const double hsLo = 0.0, hsHi = limits::kHeightScale;
+    commit(ImGui::DragScalar("height scale", ImGuiDataType_Double, &s.heightScale, 0.01f, &hsLo, &hsHi, "%.3f",
+                             ImGuiSliderFlags_AlwaysClamp),
+           "height scale");
+    int surface = static_cast<int>(s.surface);
+    const char* surfaces[] = {"sphere", "cylinder", "torus", "plane"};
+    const bool surfaceChanged = ImGui::Combo("surface", &surface, surfaces, 4);
+    if (surfaceChanged) s.surface = static_cast<SurfaceKind>(surface);
+    commit(surfaceChanged, "surface");
+    if (surfaceChanged) endEdit();
+    commit(ImGui::SliderInt("tess inner", &s.tessInner, 1, limits::kTessLevel, "%d", ImGuiSliderFlags_AlwaysClamp), "tessellation inner level");
+    commit(ImGui::SliderInt("tess outer", &s.tessOuter, 1, limits::kTessLevel, "%d", ImGuiSliderFlags_AlwaysClamp), "tessellation outer level");
+    commit(ImGui::SliderInt("POM min samples", &s.pomMinSamples, 1, limits::kPomSamples, "%d", ImGuiSliderFlags_AlwaysClamp), "POM min samples");
+    commit(ImGui::SliderInt("POM max samples", &s.pomMaxSamples, 1, limits::kPomSamples, "%d", ImGuiSliderFlags_AlwaysClamp), "POM max samples");
+    const bool shadows = ImGui::Checkbox("POM soft shadows", &s.pomSoftShadows);
+    commit(shadows, "POM soft shadows");
+    if (shadows) endEdit();
+    const double lo = -1.0, hi = 1.0;
+    commit(ImGui::DragScalarN("light direction", ImGuiDataType_Double, s.lightDirection.data(), 3, 0.01f, &lo, &hi, "%.2f",
+                              ImGuiSliderFlags_AlwaysClamp),
+           "light direction");
+    ImGui::PopItemWidth();
+}
+
+}  // namespace relevo::editor

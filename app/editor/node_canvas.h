@@ -1,0 +1,114 @@
+// The node canvas: draws the graph (grid, nodes, typed pins, links, error badges) and turns mouse and
+// keyboard input into edit commands on the Document. It never writes to the graph itself.
+#pragma once
+#include <imgui.h>
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "app/editor/document.h"
+#include "app/editor/editor_log.h"
+
+namespace relevo::editor {
+
+// Problems to show on nodes: validation and shader-compile errors, by node id.
+using NodeBadges = std::map<NodeId, std::vector<std::string>>;
+
+class NodeCanvas {
+public:
+    NodeCanvas(Document& document, EditorLog& log);
+
+    void resetView();  // from the document's editor state
+    // Draws into the current ImGui window's content region and handles its input.
+    void draw(const NodeBadges& badges);
+    // Per-node preview textures (GL names), drawn under each node; nullopt: none for that node.
+    std::function<std::optional<unsigned>(NodeId)> thumbnail;
+
+    // [SECTION] Actions, shared by the mouse/keyboard handlers, menus and scripts
+    const std::set<NodeId>& selection() const { return selection_; }
+    void setSelection(std::set<NodeId> nodes);
+    void selectAll();
+    void copy();
+    void cut();
+    void paste();  // at the mouse when it is over the canvas, else at the view's centre
+    void duplicate();
+    void deleteSelection();
+    void frameSelection();  // everything when nothing is selected
+    void frameAll();
+    void openAddMenu(std::optional<PinRef> pendingFrom = {}, bool pendingIsOutput = true);
+
+    // [SECTION] Geometry, for scripts that drive the canvas with synthetic mouse input
+    ImVec2 toScreen(CanvasPoint p) const;
+    CanvasPoint toCanvas(ImVec2 s) const;
+    std::optional<ImVec2> pinScreen(const PinRef& pin, bool input) const;
+    std::optional<ImVec2> nodeTitleScreen(NodeId node) const;
+    ImVec2 regionMin() const { return regionMin_; }
+    ImVec2 regionMax() const { return regionMax_; }
+    CanvasPoint nodePosition(NodeId id) const;
+    bool addMenuOpen() const { return addMenuOpen_; }
+    const std::string& lastRefusal() const { return refusal_; }
+    std::array<double, 2> pan() const { return pan_; }
+    double zoom() const { return zoom_; }
+
+private:
+    enum class Drag { None, Nodes, Link, Box, Pan };
+    struct PinHit {
+        PinRef pin;
+        bool input = false;
+    };
+
+    void drawGrid(ImDrawList* dl) const;
+    void drawLinks(ImDrawList* dl) const;
+    void drawNode(ImDrawList* dl, const Node& node, const NodeBadges& badges);
+    void drawAddMenu();
+    void handleMouse();
+    void handleKeys();
+    std::optional<PinHit> pinAt(ImVec2 screen) const;
+    std::optional<NodeId> nodeAt(ImVec2 screen) const;
+    void finishLinkDrag(ImVec2 mouse);
+    void refuse(const std::string& why);
+    bool run(std::unique_ptr<EditCommand> command);
+    void addFromMenu(const std::string& type);
+    void frame(const std::set<NodeId>& nodes);
+    void updateAutoLayout();
+    PinType shownType(const Node& node, const PinDef& pin) const;
+
+    Document& doc_;
+    EditorLog& log_;
+    std::set<NodeId> selection_;
+    std::array<double, 2> pan_{0, 0};  // canvas point at the region's top-left
+    double zoom_ = 1.0;
+    ImVec2 regionMin_{0, 0}, regionMax_{0, 0};
+    bool hovered_ = false;
+    bool firstFrame_ = true;
+
+    Drag drag_ = Drag::None;
+    ImVec2 dragStart_{0, 0};
+    std::map<NodeId, CanvasPoint> dragNodesStart_;
+    bool dragMoved_ = false;
+    PinHit linkFrom_;                  // the fixed end of a link being dragged
+    std::optional<PinRef> detaching_;  // the input whose link was picked up
+    std::optional<std::string> linkProblem_;
+
+    std::string refusal_;
+    double refusalUntil_ = 0;
+
+    bool addMenuOpen_ = false;
+    bool addMenuRequested_ = false;
+    CanvasPoint addAt_{0, 0};
+    std::optional<PinHit> addPending_;
+    char addFilter_[64] = {};
+    int addHighlight_ = 0;
+
+    unsigned layoutRevision_ = 0;
+    std::map<NodeId, CanvasPoint> autoPositions_;  // for nodes the preset gives no position
+};
+
+// The colour of a pin type, shared by pins, links and the inspector.
+ImU32 pinColor(PinType type);
+
+}  // namespace relevo::editor

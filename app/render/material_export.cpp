@@ -1,0 +1,129 @@
+// The shader-set export and the baked-map export shared by relevo export / relevo bake and the editor.
+#include "app/render/material_export.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
+#include "core/glsl_generator.h"
+#include "core/surface.h"
+#include "core/validate.h"
+
+namespace relevo {
+namespace {
+
+struct ExportFile {
+    std::string name;
+    const std::string* text;
+};
+
+nlohmann::ordered_json uniformsJson(const std::vector<UniformValue>& values) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const UniformValue& u : values) {
+        nlohmann::ordered_json entry;
+        entry["name"] = u.name;
+        entry["type"] = u.glslType;
+        entry["value"] = u.value.size() == 1 ? nlohmann::ordered_json(u.value[0]) : nlohmann::ordered_json(u.value);
+        list.push_back(entry);
+    }
+    return list;
+}
+
+std::vector<double> matrixValues(const glm::mat4& m) {
+    std::vector<double> v;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) v.push_back(m[c][r]);
+    return v;
+}
+
+}  // namespace
+
+OrbitCamera defaultExportCamera(const RenderSettings& settings) {
+    OrbitCamera camera;
+    const double relief = settings.heightScale * std::max(std::abs(settings.heightRange[0]), std::abs(settings.heightRange[1]));
+    camera.distance = framingDistance(surfaceMaxExtent(settings.surface, settings.shape) + relief, camera.fovYDegrees, 0.85);
+    return camera;
+}
+
+bool exportShaderSet(const Graph& graph, const std::string& sourceName, const RenderSettings& settings,
+                     const OrbitCamera& camera, const std::string& dir, std::string& error, bool* writeFailed) {
+    if (writeFailed) *writeFailed = false;
+    const ValidatedGraph validated = validate(graph);
+    if (!validated.ok) {
+        error = "the graph is not valid";
+        return false;
+    }
+    const MaterialGlsl material = generateMaterial(graph, validated);
+    auto tess = assembleProgram(ProgramKind::Tessellated, material, settings.spacing, error);
+    auto pom = tess ? assembleProgram(ProgramKind::Pom, material, settings.spacing, error) : std::nullopt;
+    auto bake = pom ? assembleProgram(ProgramKind::Bake, material, settings.spacing, error) : std::nullopt;
+    if (!bake) return false;
+    const std::vector<ExportFile> files{
+        {"tessellated.vert", &tess->stages.vertex},        {"tessellated.tesc", &tess->stages.tessControl},
+        {"tessellated.tese", &tess->stages.tessEvaluation}, {"tessellated.frag", &tess->stages.fragment},
+        {"pom.vert", &pom->stages.vertex},                 {"pom.tesc", &pom->stages.tessControl},
+        {"pom.tese", &pom->stages.tessEvaluation},         {"pom.frag", &pom->stages.fragment},
+        {"bake.vert", &bake->stages.vertex},               {"bake.frag", &bake->stages.fragment},
+    };
+
+    // Every uniform with the value Relevo draws with; matrices for the given camera.
+    const glm::mat4 identity(1.0f);
+    const std::vector<UniformValue> frame{
+        {"u_model", "mat4", matrixValues(identity)},
+        {"u_modelInverse", "mat4", matrixValues(identity)},
+        {"u_normalMatrix", "mat3", {1, 0, 0, 0, 1, 0, 0, 0, 1}},
+        {"u_viewProjection", "mat4", matrixValues(camera.viewProjection(4.0 / 3.0))},
+        {"u_cameraWorld", "vec3", {camera.eye().x, camera.eye().y, camera.eye().z}},
+    };
+    nlohmann::ordered_json doc;
+    doc["format"] = "relevo-shader-export";
+    doc["version"] = 1;
+    doc["source"] = sourceName;
+    doc["programs"] = {{"tessellated", {"tessellated.vert", "tessellated.tesc", "tessellated.tese", "tessellated.frag"}},
+                       {"pom", {"pom.vert", "pom.tesc", "pom.tese", "pom.frag"}},
+                       {"bake", {"bake.vert", "bake.frag"}}};
+    doc["draw"] = {{"primitive", "GL_PATCHES"}, {"patchVertices", 4}, {"vertices", 4}, {"instances", settings.instanceCount}};
+    doc["material"] = uniformsJson(materialUniforms(graph, material));
+    nlohmann::ordered_json samplers = nlohmann::ordered_json::array();
+    for (const SamplerBinding& s : material.samplers)
+        samplers.push_back({{"name", s.name}, {"node", s.node}, {"image", s.path}, {"unit", kFirstImageUnit + s.unit}});
+    doc["images"] = samplers;
+    doc["tessellated"] = uniformsJson(templateUniforms(ProgramKind::Tessellated, settings));
+    doc["pom"] = uniformsJson(templateUniforms(ProgramKind::Pom, settings));
+    // The bake program's own: the surface, the height scale and the target size (relevo bake's default).
+    std::vector<UniformValue> bakeUniforms = templateUniforms(ProgramKind::Bake, settings);
+    bakeUniforms.push_back({"u_bakeSize", "vec2", {1024, 1024}});
+    doc["bake"] = uniformsJson(bakeUniforms);
+    doc["frame"] = uniformsJson(frame);
+    const std::string uniforms = doc.dump(2) + "\n";
+
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) {
+        error = "cannot create '" + dir + "': " + ec.message();
+        return false;
+    }
+    bool ok = true;
+    for (const ExportFile& f : files)
+        if (ok && !writeFileAtomically((std::filesystem::path(dir) / f.name).string(), *f.text, error)) ok = false;
+    if (ok && !writeFileAtomically((std::filesystem::path(dir) / "uniforms.json").string(), uniforms, error)) ok = false;
+    if (!ok && writeFailed) *writeFailed = true;
+    return ok;
+}
+
+std::optional<BakedMaps> exportBakedMaps(MaterialRenderer& renderer, int size, const RenderSettings& settings,
+                                         const std::string& heightPath, const std::string& normalPath,
+                                         const ImageWriter& write, Diagnostics& diagnostics, std::string& error) {
+    auto maps = renderer.bake(size, settings, diagnostics);
+    if (!maps) {
+        error = "cannot bake the material";
+        return std::nullopt;
+    }
+    if (!write(heightPath, maps->heightPixels(), error)) return std::nullopt;
+    if (!normalPath.empty() && !write(normalPath, maps->normalPixels(), error)) return std::nullopt;
+    return maps;
+}
+
+}  // namespace relevo

@@ -1,0 +1,16 @@
+# Editor tests: the command model without a display, and the real editor under Xvfb (the wrapper
+# starts its own server, so CI needs nothing running).
+add_executable(relevo_edit_commands_tests edit_commands_test.cpp)
+target_link_libraries(relevo_edit_commands_tests PRIVATE relevo_core GTest::gtest_main)
+target_compile_options(relevo_edit_commands_tests PRIVATE ${RELEVO_WARNINGS})
+gtest_discover_tests(relevo_edit_commands_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(relevo_editor_tests editor_test.cpp)
+target_link_libraries(relevo_editor_tests PRIVATE relevo_core relevo_image GTest::gtest_main)
+target_compile_definitions(relevo_editor_tests PRIVATE
+  RELEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RELEVO_BINARY="$<TARGET_FILE:relevo>")
+target_compile_options(relevo_editor_tests PRIVATE ${RELEVO_WARNINGS})
+add_dependencies(relevo_editor_tests relevo)
+add_test(NAME relevo_editor_tests
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh $<TARGET_FILE:relevo_editor_tests>)
+set_tests_properties(relevo_editor_tests PROPERTIES TIMEOUT 240 LABELS "editor;xvfb")

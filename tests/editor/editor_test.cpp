@@ -1,0 +1,482 @@
+// The editor run as a user would, under Xvfb: scripted UI actions through the real canvas, inspector,
+// menus and shortcuts; saved presets, undo/redo to identical bytes, screenshots.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <csignal>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+
+#include "app/image/oiio_image_loader.h"
+#include "core/eval.h"
+#include "core/graph_builder.h"
+#include "core/preset.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using namespace relevo;
+
+struct CommandRun {
+    int exitCode;
+    std::string out;  // stdout and stderr together
+};
+
+CommandRun relevo(const std::string& args, const std::string& env = "") {
+    const std::string command = (env.empty() ? std::string() : "env " + env + " ") + std::string(RELEVO_BINARY) + " " + args + " 2>&1";
+    FILE* pipe = ::popen(command.c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf{};
+    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+    const int status = ::pclose(pipe);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+
+std::string readFile(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+class Editor : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "run through with_xvfb.sh";
+        dir_ = fs::temp_directory_path() / ("relevo-editor-test-" + std::to_string(::getpid()) + "-" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+        // An empty material: only the output node.
+        Preset empty;
+        empty.description = "empty";
+        const NodeId out = empty.graph.addNode("output");
+        empty.editor.nodePositions[out] = {820, 300};
+        std::string error;
+        ASSERT_TRUE(savePresetFile(empty, path("empty.json"), error)) << error;
+    }
+    void TearDown() override {
+        if (!HasFailure() && !std::getenv("RELEVO_KEEP_TEST_FILES")) fs::remove_all(dir_);
+    }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    CommandRun runScript(const json& script, const std::string& extra = "") {
+        std::ofstream(path("script.json")) << script.dump(1);
+        return relevo("edit " + path("empty.json") + " --script " + path("script.json") + " " + extra);
+    }
+    fs::path dir_;
+};
+
+json act(const std::string& name, json fields = json::object()) {
+    fields["action"] = name;
+    return fields;
+}
+json pin(int node, const std::string& name) { return json::array({node, name}); }
+
+// Pixels in a rectangle that differ from the canvas's background and grid colours.
+std::size_t contentPixels(const ImagePixels& img, int x0, int y0, int x1, int y1) {
+    std::size_t count = 0;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+            const float* p = &img.data[(static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)) *
+                                       static_cast<std::size_t>(img.channels)];
+            const int r = int(std::lround(p[0] * 255)), g = int(std::lround(p[1] * 255)), b = int(std::lround(p[2] * 255));
+            const bool background = (std::abs(r - 30) <= 14 && std::abs(g - 31) <= 14 && std::abs(b - 36) <= 14) ||
+                                    (std::abs(r - 60) <= 2 && std::abs(g - 62) <= 2 && std::abs(b - 70) <= 2);
+            if (!background) ++count;
+        }
+    return count;
+}
+
+ImagePixels loadPng(const std::string& file) {
+    OiioImageLoader loader;
+    std::string error;
+    auto image = loader.load(file, error);
+    EXPECT_TRUE(image) << error;
+    return image ? image->pixels() : ImagePixels{};
+}
+
+TEST_F(Editor, BuildsTheThesisMarbleFromAnEmptyGraphThroughTheUiAndUndoesAndRedoesIt) {
+    json s = json::array();
+    s.push_back(act("save", {{"path", path("empty_before.json")}}));
+    // Nodes from the add-node menu (Tab, type, Enter at the cursor); ids follow in order from 2.
+    const std::vector<std::pair<std::string, std::array<int, 2>>> adds{
+        {"position", {20, 20}},   {"split", {230, 20}},    {"turbulence", {20, 130}}, {"constant", {20, 320}},
+        {"add", {230, 200}},      {"constant", {230, 320}}, {"multiply", {430, 260}},  {"add", {430, 60}},
+        {"stripes", {630, 60}},   {"constant", {630, 200}}};
+    for (const auto& [type, at] : adds) s.push_back(act("add_node", {{"type", type}, {"at", at}}));
+    // The last multiply comes from dragging the output's input onto empty canvas.
+    s.push_back(act("drag_link_to_empty", {{"to", pin(1, "displacement")}, {"at", {630, 330}}, {"type", "multiply"}}));
+    s.push_back(act("expect", {{"nodes", 12}, {"links", 1}, {"link", {pin(12, "out"), pin(1, "displacement")}}}));
+    s.push_back(act("set_param", {{"node", 5}, {"param", "value"}, {"value", -0.5}}));
+    s.push_back(act("set_param", {{"node", 7}, {"param", "value"}, {"value", 2}}));
+    s.push_back(act("set_param", {{"node", 11}, {"param", "value"}, {"value", 0.04}}));
+    // A slider drag is one undo step.
+    s.push_back(act("begin_drag", {{"node", 10}, {"param", "frequency"}}));
+    for (double f : {1.2, 1.4, 1.6}) s.push_back(act("drag", {{"value", f}}));
+    s.push_back(act("end_drag"));
+    s.push_back(act("expect", {{"history", 15}, {"param", {10, "frequency", 1.6}}}));
+    const std::vector<std::pair<json, json>> links{
+        {pin(2, "out"), pin(3, "v")},  {pin(5, "out"), pin(6, "a")},  {pin(4, "out"), pin(6, "b")},  {pin(7, "out"), pin(8, "a")},
+        {pin(6, "out"), pin(8, "b")},  {pin(3, "x"), pin(9, "a")},    {pin(8, "out"), pin(9, "b")},  {pin(9, "out"), pin(10, "x")},
+        {pin(11, "out"), pin(12, "a")}, {pin(10, "out"), pin(12, "b")}};
+    for (const auto& [from, to] : links) s.push_back(act("link", {{"from", from}, {"to", to}}));
+    // Illegal links are refused with the reason, and leave no step.
+    s.push_back(act("link", {{"from", pin(2, "out")}, {"to", pin(10, "x")}, {"expect_refused", true}, {"reason", "type mismatch"}}));
+    s.push_back(act("link", {{"from", pin(9, "out")}, {"to", pin(6, "a")}, {"expect_refused", true}, {"reason", "cycle"}}));
+    s.push_back(act("move", {{"node", 3}, {"by", {0, 12}}}));
+    s.push_back(act("expect", {{"nodes", 12}, {"links", 11}, {"history", 26}, {"dirty", true}}));
+    s.push_back(act("save", {{"path", path("marble.json")}}));
+    s.push_back(act("expect", {{"dirty", false}}));
+    // Undo everything (shortcuts, and once through Edit → Undo), then redo it all.
+    for (int i = 0; i < 25; ++i) s.push_back(act("undo"));
+    s.push_back(act("menu", {{"path", {"Edit", "Undo"}}}));
+    s.push_back(act("expect", {{"nodes", 1}, {"links", 0}, {"can_undo", false}}));
+    s.push_back(act("save", {{"path", path("empty_after.json")}}));
+    for (int i = 0; i < 24; ++i) s.push_back(act("redo"));
+    s.push_back(act("key", {{"keys", "ctrl+y"}}));
+    s.push_back(act("menu", {{"path", {"Edit", "Redo"}}}));
+    s.push_back(act("expect", {{"can_redo", false}, {"nodes", 12}}));
+    s.push_back(act("save", {{"path", path("marble_redo.json")}}));
+    s.push_back(act("frame_all"));
+    const CommandRun r = runScript(s, "--screenshot " + path("marble.png"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+
+    EXPECT_EQ(readFile(path("empty_after.json")), readFile(path("empty_before.json")));
+    EXPECT_EQ(readFile(path("marble_redo.json")), readFile(path("marble.json")));
+
+    PresetLoad load = loadPresetFile(path("marble.json"));
+    ASSERT_TRUE(load.preset);
+    Diagnostics diagnostics;
+    auto built = Evaluator::create(load.preset->graph, diagnostics);
+    ASSERT_TRUE(built) << (diagnostics.empty() ? "" : diagnostics[0].message);
+    auto thesis = Evaluator::create(thesisMarble(), diagnostics);
+    ASSERT_TRUE(thesis);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> coord(-2.0, 2.0);
+    for (int i = 0; i < 500; ++i) {
+        SurfacePoint p;
+        p.position = {coord(rng), coord(rng), coord(rng)};
+        EXPECT_NEAR(built->evaluate(p).displacement, thesis->evaluate(p).displacement, 1e-12);
+    }
+
+    const ImagePixels shot = loadPng(path("marble.png"));
+    ASSERT_EQ(shot.width, 1600);
+    ASSERT_EQ(shot.height, 1000);
+    // The canvas (left 62%, top 74%) shows the nodes: a good share of it is not background or grid.
+    const std::size_t content = contentPixels(shot, 0, 60, 980, 720);
+    EXPECT_GT(content, std::size_t(980 * 660 / 8)) << content;
+}
+
+TEST_F(Editor, CanvasGesturesClipboardSelectionAndMenusGoThroughCommands) {
+    json s = json::array();
+    s.push_back(act("add_node", {{"type", "noise"}, {"at", {300, 100}}}));
+    s.push_back(act("link", {{"from", pin(2, "out")}, {"to", pin(1, "displacement")}}));
+    s.push_back(act("detach", {{"input", pin(1, "displacement")}}));
+    s.push_back(act("expect", {{"links", 0}}));
+    s.push_back(act("undo"));
+    s.push_back(act("expect", {{"links", 1}}));
+    // A legal link into a connected input replaces the old one.
+    s.push_back(act("add_node", {{"type", "fbm"}, {"at", {300, 400}}}));
+    s.push_back(act("link", {{"from", pin(3, "out")}, {"to", pin(1, "displacement")}}));
+    s.push_back(act("expect", {{"links", 1}, {"link", {pin(3, "out"), pin(1, "displacement")}}}));
+    s.push_back(act("click", {{"node", 2}}));
+    s.push_back(act("expect", {{"selected", {2}}}));
+    s.push_back(act("duplicate"));
+    s.push_back(act("expect", {{"nodes", 4}, {"selected", {4}}}));
+    s.push_back(act("copy"));
+    s.push_back(act("paste", {{"at", {550, 500}}}));
+    s.push_back(act("expect", {{"nodes", 5}, {"selected", {5}}}));
+    s.push_back(act("delete"));
+    s.push_back(act("expect", {{"nodes", 4}, {"selected", json::array()}}));
+    s.push_back(act("box_select", {{"from", {250, 380}}, {"to", {520, 420}}}));
+    s.push_back(act("expect", {{"selected", {3}}}));
+    s.push_back(act("click", {{"node", 2}, {"shift", true}}));
+    s.push_back(act("expect", {{"selected", {2, 3}}}));
+    s.push_back(act("cut"));
+    s.push_back(act("expect", {{"nodes", 2}, {"links", 0}}));
+    s.push_back(act("paste", {{"at", {100, 100}}}));
+    s.push_back(act("expect", {{"nodes", 4}, {"selected", {5, 6}}}));
+    s.push_back(act("select_all"));
+    s.push_back(act("expect", {{"selected", {1, 4, 5, 6}}}));
+    s.push_back(act("frame_all"));
+    s.push_back(act("key", {{"keys", "escape"}}));
+    s.push_back(act("expect", {{"selected", json::array()}}));
+    s.push_back(act("set_setting", {{"setting", "height_scale"}, {"value", 0.5}}));
+    s.push_back(act("set_setting", {{"setting", "surface"}, {"value", "torus"}}));
+    s.push_back(act("menu", {{"path", {"Help", "Shortcuts"}}}));
+    s.push_back(act("menu", {{"path", {"Edit", "History"}}}));
+    s.push_back(act("save", {{"path", path("out.json")}}));
+    const CommandRun r = runScript(s, "--screenshot " + path("gestures.png"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    PresetLoad load = loadPresetFile(path("out.json"));
+    ASSERT_TRUE(load.preset);
+    EXPECT_EQ(load.preset->graph.nodes.size(), 4u);
+    EXPECT_EQ(load.preset->graph.settings.heightScale, 0.5);
+    EXPECT_EQ(load.preset->graph.settings.surface, SurfaceKind::Torus);
+    // The layout lives in XDG_CONFIG_HOME, not in the working directory.
+    const char* config = std::getenv("XDG_CONFIG_HOME");
+    ASSERT_NE(config, nullptr);
+    EXPECT_TRUE(fs::exists(fs::path(config) / "relevo" / "editor-layout.ini"));
+    EXPECT_FALSE(fs::exists("imgui.ini"));
+}
+
+TEST_F(Editor, BadScriptsNameTheFileAndTheAction) {
+    std::ofstream(path("bad.json")) << R"([{"action": "frames", "count": 1}, {"action": "explode"}])";
+    CommandRun r = relevo("edit " + path("empty.json") + " --script " + path("bad.json"));
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.out.find("bad.json:/1/action: error: unknown action 'explode'"), std::string::npos) << r.out;
+
+    std::ofstream(path("bad2.json")) << R"([{"action": "add_node", "type": "noise"}])";
+    r = relevo("edit " + path("empty.json") + " --script " + path("bad2.json"));
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.out.find("bad2.json:/0: error: add_node needs \"at\""), std::string::npos) << r.out;
+
+    // Failing at run time names the action too.
+    r = runScript(json::array({act("frames", {{"count", 1}}), act("link", {{"from", pin(7, "out")}, {"to", pin(1, "displacement")}})}));
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.out.find("script.json:/1: error: link: cannot find output pin 7.out"), std::string::npos) << r.out;
+    r = runScript(json::array({act("add_node", {{"type", "no_such_node"}, {"at", {100, 100}}})}));
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.out.find("/0: error: add_node: the add-node menu did not add"), std::string::npos) << r.out;
+    r = runScript(json::array({act("set_param", {{"node", 1}, {"param", "nope"}, {"value", 1}})}));
+    EXPECT_EQ(r.exitCode, 1);
+
+    r = relevo("edit " + path("missing.json") + " --screenshot " + path("x.png"));
+    EXPECT_EQ(r.exitCode, 1);
+    r = relevo("edit a.json b.json");
+    EXPECT_EQ(r.exitCode, 2);
+}
+
+TEST_F(Editor, ScreenshotOfAShippedMaterial) {
+    const CommandRun r = relevo("edit " + std::string(RELEVO_SOURCE_DIR) + "/materials/marble.json --screenshot " + path("shot.png") +
+                                " --frames 2");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    const ImagePixels shot = loadPng(path("shot.png"));
+    ASSERT_EQ(shot.width, 1600);
+    EXPECT_GT(contentPixels(shot, 0, 60, 980, 720), std::size_t(980 * 660 / 10));
+    // The preview (right, lower half) shows the lit sphere: bright pixels.
+    std::size_t bright = 0;
+    for (int y = 560; y < 960; ++y)
+        for (int x = 1050; x < 1550; ++x)
+            if (shot.data[(static_cast<std::size_t>(y) * 1600 + static_cast<std::size_t>(x)) * static_cast<std::size_t>(shot.channels)] > 0.6f) ++bright;
+    EXPECT_GT(bright, 20000u);
+}
+
+// [SECTION] Part 2: preview, files, export, recovery, node previews
+
+// relevo with environment variables set for this run only.
+CommandRun relevoEnv(const std::string& env, const std::string& args) { return relevo(args, env); }
+
+bool samePixels(const ImagePixels& a, const ImagePixels& b) { return a.width == b.width && a.height == b.height && a.data == b.data; }
+
+std::size_t brightPixels(const ImagePixels& img, int x0, int y0, int x1, int y1) {
+    std::size_t n = 0;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x)
+            if (img.data[(static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)) *
+                         static_cast<std::size_t>(img.channels)] > 0.5f)
+                ++n;
+    return n;
+}
+
+std::string marblePath() { return std::string(RELEVO_SOURCE_DIR) + "/materials/marble.json"; }
+
+TEST_F(Editor, ParameterEditChangesThePreviewAndABrokenShaderBadgesTheNodeWhileTheOldImageStays) {
+    // A copy of shaders/ whose sin snippet does not compile.
+    const fs::path shaders = dir_ / "shaders";
+    fs::copy(fs::path(RELEVO_SOURCE_DIR) / "shaders", shaders, fs::copy_options::recursive);
+    std::ofstream(shaders / "nodes" / "sin.glsl", std::ios::app) << "\nthis is not glsl;\n";
+    json s = json::array();
+    s.push_back(act("wait_preview"));
+    s.push_back(act("save_preview", {{"path", path("a.png")}}));
+    s.push_back(act("set_param", {{"node", 10}, {"param", "value"}, {"value", 0.12}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("expect", {{"preview_older", false}, {"no_badge", 10}}));
+    s.push_back(act("save_preview", {{"path", path("b.png")}}));
+    s.push_back(act("save_preview", {{"path", path("b_pom.png")}, {"viewport", "pom"}}));
+    // Structural edit with the broken type: a sin node between stripes and the multiply.
+    s.push_back(act("frame_all"));
+    s.push_back(act("drag_link_to_empty", {{"from", pin(9, "out")}, {"at", {700, 440}}, {"type", "sin"}}));
+    s.push_back(act("link", {{"from", pin(13, "out")}, {"to", pin(11, "b")}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("expect", {{"badge", 13}, {"preview_older", true}, {"nodes", 13}}));
+    s.push_back(act("preview", {{"rotate", {20, 5}}}));  // a camera move redraws the last good version
+    s.push_back(act("wait_preview"));
+    s.push_back(act("preview", {{"rotate", {-20, -5}}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("save_preview", {{"path", path("c.png")}}));
+    s.push_back(act("save_preview", {{"path", path("c_pom.png")}, {"viewport", "pom"}}));
+    s.push_back(act("screenshot", {{"path", path("broken.png")}}));
+    // Undoing the link brings the graph back to a good one: the badge goes.
+    s.push_back(act("undo"));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("expect", {{"preview_older", false}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    const CommandRun r = relevoEnv("RELEVO_SHADER_DIR=" + shaders.string(), "edit " + marblePath() + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    const ImagePixels a = loadPng(path("a.png")), b = loadPng(path("b.png")), c = loadPng(path("c.png"));
+    EXPECT_FALSE(samePixels(a, b)) << "the parameter edit did not change the preview";
+    EXPECT_TRUE(samePixels(b, c)) << "the broken shader changed the preview";
+    EXPECT_TRUE(samePixels(loadPng(path("b_pom.png")), loadPng(path("c_pom.png"))));
+}
+
+TEST_F(Editor, MarbleOnTheTorusBesideItsPomVersionSavedReopenedAndExported) {
+    // The "done when" path: from the README's command (relevo edit opens marble), the torus, both
+    // viewports, save, reopen, export GLSL and baked maps, each equal to what the command line writes.
+    json s = json::array();
+    s.push_back(act("set_setting", {{"setting", "surface"}, {"value", "torus"}}));
+    s.push_back(act("preview", {{"wireframe", false}, {"difference", true}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("save_preview", {{"path", path("difference.png")}, {"viewport", "difference"}}));
+    s.push_back(act("preview", {{"difference", false}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("screenshot", {{"path", path("torus.png")}}));
+    s.push_back(act("save", {{"path", path("marble.json")}}));
+    s.push_back(act("expect", {{"dirty", false}, {"path", path("marble.json")}, {"recent", {path("marble.json")}}}));
+    // An edit, then New: the unsaved-changes prompt; cancel keeps the work, discard drops it.
+    s.push_back(act("set_param", {{"node", 10}, {"param", "value"}, {"value", 0.3}}));
+    s.push_back(act("new"));
+    s.push_back(act("expect", {{"prompt", "unsaved"}}));
+    s.push_back(act("confirm", {{"choice", "cancel"}}));
+    s.push_back(act("expect", {{"nodes", 12}, {"dirty", true}}));
+    s.push_back(act("new"));
+    s.push_back(act("confirm", {{"choice", "discard"}}));
+    s.push_back(act("expect", {{"nodes", 1}, {"dirty", false}}));
+    // Reopen through Open Recent.
+    s.push_back(act("open_recent", {{"index", 0}}));
+    s.push_back(act("expect", {{"nodes", 12}, {"path", path("marble.json")}, {"dirty", false}, {"param", {10, "value", 0.04}}}));
+    s.push_back(act("export_glsl", {{"dir", path("glsl-editor")}}));
+    s.push_back(act("export_maps", {{"path", path("h-editor.png")}, {"normal", path("n-editor.png")}, {"size", 128}}));
+    // A dropped image adds an image node reading it.
+    s.push_back(act("drop", {{"paths", {path("h-editor.png")}}}));
+    s.push_back(act("expect", {{"nodes", 13}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    CommandRun r = relevo("edit " + marblePath() + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+
+    // Saved and reopened: the shipped marble with the torus.
+    PresetLoad saved = loadPresetFile(path("marble.json")), original = loadPresetFile(marblePath());
+    ASSERT_TRUE(saved.preset && original.preset);
+    Graph want = original.preset->graph;
+    want.settings.surface = SurfaceKind::Torus;
+    EXPECT_EQ(saved.preset->graph, want);
+
+    // Two lit viewports side by side.
+    const ImagePixels shot = loadPng(path("torus.png"));
+    ASSERT_EQ(shot.width, 1600);
+    EXPECT_GT(brightPixels(shot, 1000, 560, 1290, 820), 3000u);
+    EXPECT_GT(brightPixels(shot, 1300, 560, 1600, 820), 3000u);
+    const ImagePixels diff = loadPng(path("difference.png"));
+    EXPECT_GT(diff.width, 0);
+
+    // Export GLSL == relevo export, byte for byte; baked maps == relevo bake.
+    r = relevo("export " + path("marble.json") + " -o " + path("glsl-cli"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    std::size_t files = 0;
+    for (const auto& e : fs::directory_iterator(path("glsl-cli"))) {
+        ++files;
+        EXPECT_EQ(readFile(e.path()), readFile(dir_ / "glsl-editor" / e.path().filename())) << e.path();
+    }
+    EXPECT_EQ(files, 11u);
+    r = relevo("bake " + path("marble.json") + " -o " + path("h-cli.png") + " --normal " + path("n-cli.png") + " --size 128");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_EQ(readFile(path("h-cli.png")), readFile(path("h-editor.png")));
+    EXPECT_EQ(readFile(path("n-cli.png")), readFile(path("n-editor.png")));
+}
+
+TEST_F(Editor, WorkIsRecoveredAfterTheProcessIsKilled) {
+    const fs::path config = dir_ / "config";
+    fs::create_directories(config);
+    const fs::path recovery = config / "relevo" / "recovery";
+    json s = json::array();
+    s.push_back(act("set_param", {{"node", 10}, {"param", "value"}, {"value", 0.25}}));
+    s.push_back(act("frames", {{"count", 10000}}));  // runs until killed
+    std::ofstream(path("script.json")) << s.dump(1);
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        ::setenv("XDG_CONFIG_HOME", config.c_str(), 1);
+        ::setenv("RELEVO_AUTOSAVE_SECONDS", "1", 1);
+        const std::string script = path("script.json"), marble = marblePath();
+        std::freopen("/dev/null", "w", stdout);
+        ::execl(RELEVO_BINARY, RELEVO_BINARY, "edit", marble.c_str(), "--script", script.c_str(), static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    bool written = false;
+    for (int i = 0; i < 600 && !written; ++i) {
+        std::error_code ec;
+        if (fs::is_directory(recovery, ec))
+            for (const auto& e : fs::directory_iterator(recovery, ec)) written |= e.path().string().find(".autosave.json") != std::string::npos;
+        if (!written) ::usleep(100000);
+    }
+    ::usleep(200000);
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(written) << "no autosave within 60 s";
+    EXPECT_TRUE(WIFSIGNALED(status));
+
+    json t = json::array();
+    t.push_back(act("expect", {{"prompt", "recovery"}}));
+    t.push_back(act("recover", {{"accept", true}}));
+    t.push_back(act("expect", {{"param", {10, "value", 0.25}}, {"dirty", true}, {"nodes", 12}, {"prompt", "none"}}));
+    t.push_back(act("save", {{"path", path("recovered.json")}}));
+    std::ofstream(path("script2.json")) << t.dump(1);
+    const CommandRun r = relevoEnv("XDG_CONFIG_HOME=" + config.string(), "edit " + marblePath() + " --script " + path("script2.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    PresetLoad saved = loadPresetFile(path("recovered.json")), original = loadPresetFile(marblePath());
+    ASSERT_TRUE(saved.preset && original.preset);
+    Graph want = original.preset->graph;
+    want.findNode(10)->params["value"] = ParamValue::makeFloat(0.25);
+    EXPECT_EQ(saved.preset->graph, want);
+    // Saved and exited cleanly: no recovery file is left.
+    std::error_code ec;
+    std::size_t left = 0;
+    for (const auto& e : fs::directory_iterator(recovery, ec)) left += e.path().string().find(".autosave.json") != std::string::npos;
+    EXPECT_EQ(left, 0u);
+}
+
+TEST_F(Editor, NodePreviewsOfA200NodeGraphStayWithinTheirPerFrameBudget) {
+    // A chain: constant → 198 adds (each adding the constant again) → output.
+    Preset big;
+    big.description = "200 nodes";
+    const NodeId out = big.graph.addNode("output");
+    big.editor.nodePositions[out] = {200.0 * 21, 0};
+    const NodeId constant = big.graph.addNode("constant");
+    big.editor.nodePositions[constant] = {0, 0};
+    NodeId prev = constant;
+    for (int i = 0; i < 198; ++i) {
+        const NodeId n = big.graph.addNode("add");
+        big.editor.nodePositions[n] = {200.0 * ((i + 1) % 20), 160.0 * ((i + 1) / 20)};
+        big.graph.links.push_back({{prev, "out"}, {n, "a"}});
+        big.graph.links.push_back({{constant, "out"}, {n, "b"}});
+        prev = n;
+    }
+    big.graph.links.push_back({{prev, "out"}, {out, "displacement"}});
+    ASSERT_EQ(big.graph.nodes.size(), 200u);
+    std::string error;
+    ASSERT_TRUE(savePresetFile(big, path("big.json"), error)) << error;
+    json s = json::array();
+    s.push_back(act("thumbnails", {{"budget", 3}}));
+    // Not waiting for all 200 (each probe program is compiled once, ~0.1 s on llvmpipe): the budget
+    // is what is checked, and that previews appear while stale ones wait.
+    s.push_back(act("frames", {{"count", 60}}));
+    s.push_back(act("expect", {{"max_thumbnail_renders_per_frame", 3}, {"thumbnail", 2}}));
+    s.push_back(act("thumbnails", {{"node", 2}, {"show", false}}));
+    s.push_back(act("expect", {{"no_thumbnail", 2}}));
+    s.push_back(act("screenshot", {{"path", path("big.png")}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    const CommandRun r = relevo("edit " + path("big.json") + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+}
+
+}  // namespace

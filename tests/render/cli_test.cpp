@@ -1,0 +1,85 @@
+// `relevo render` writes a PNG of the requested size; `relevo bake` writes 16-bit height and normal
+// maps of the requested size. Read back with OpenImageIO, which reports the stored format.
+#include <OpenImageIO/imageio.h>
+
+#include "render_test_support.h"
+
+namespace relevo::render_test {
+namespace {
+
+struct StoredImage {
+    int width = 0, height = 0, channels = 0;
+    OIIO::TypeDesc format;
+};
+
+std::optional<StoredImage> readSpec(const std::filesystem::path& path) {
+    auto input = OIIO::ImageInput::open(path.string());
+    if (!input) return std::nullopt;
+    const OIIO::ImageSpec& spec = input->spec();
+    return StoredImage{spec.width, spec.height, spec.nchannels, spec.format};
+}
+
+int relevo(const std::string& arguments, std::string& output) {
+    return runCommand(shellQuote(RELEVO_BINARY) + " " + arguments, output);
+}
+
+std::string lumpy() { return shellQuote((sourceDir() / "materials" / "lumpy.json").string()); }
+
+TEST(CliRenderTest, RenderWritesAPngOfTheRequestedSize) {
+    const auto dir = freshTempDir("cli_render");
+    for (const char* variant : {"tess", "both"}) {
+        const auto out = dir / (std::string(variant) + ".png");
+        std::string output;
+        ASSERT_EQ(relevo("render " + lumpy() + " -o " + shellQuote(out.string()) + " --variant " + variant +
+                             " --size 96x40 --bake-size 32 --tess 8",
+                         output),
+                  0)
+            << output;
+        const auto spec = readSpec(out);
+        ASSERT_TRUE(spec) << out << " does not read back";
+        EXPECT_EQ(spec->width, 96);
+        EXPECT_EQ(spec->height, 40);
+        EXPECT_EQ(spec->format, OIIO::TypeDesc::UINT8);
+        // Something was drawn: the surface is lighter than the dark background somewhere.
+        std::string error;
+        const auto image = readPng(out, error);
+        ASSERT_TRUE(image) << error;
+        int lit = 0;
+        for (int y = 0; y < image->height; ++y)
+            for (int x = 0; x < image->width; ++x) lit += image->at(x, y, 0) > 80;
+        EXPECT_GT(lit, 96 * 40 / 20) << variant;
+    }
+}
+
+TEST(CliRenderTest, BakeWrites16BitHeightAndNormalMapsOfTheRequestedSize) {
+    const auto dir = freshTempDir("cli_bake");
+    const auto height = dir / "height.png", normal = dir / "normal.png";
+    std::string output;
+    ASSERT_EQ(relevo("bake " + lumpy() + " -o " + shellQuote(height.string()) + " --normal " + shellQuote(normal.string()) +
+                         " --size 48",
+                     output),
+              0)
+        << output;
+    EXPECT_NE(output.find("height range:"), std::string::npos) << output;
+    const auto h = readSpec(height), n = readSpec(normal);
+    ASSERT_TRUE(h && n) << output;
+    EXPECT_EQ(h->width, 48);
+    EXPECT_EQ(h->height, 48);
+    EXPECT_EQ(h->channels, 1);
+    EXPECT_EQ(h->format, OIIO::TypeDesc::UINT16);
+    EXPECT_EQ(n->width, 48);
+    EXPECT_EQ(n->height, 48);
+    EXPECT_EQ(n->channels, 3);
+    EXPECT_EQ(n->format, OIIO::TypeDesc::UINT16);
+    // The height map spans its range: (h − hmin) / (hmax − hmin) reaches 0 and 1.
+    auto input = OIIO::ImageInput::open(height.string());
+    ASSERT_TRUE(input);
+    std::vector<float> pixels(48 * 48);
+    ASSERT_TRUE(input->read_image(0, 0, 0, 1, OIIO::TypeDesc::FLOAT, pixels.data()));
+    const auto [lo, hi] = std::minmax_element(pixels.begin(), pixels.end());
+    EXPECT_NEAR(*lo, 0.0f, 1e-4f);
+    EXPECT_NEAR(*hi, 1.0f, 1e-4f);
+}
+
+}  // namespace
+}  // namespace relevo::render_test

@@ -1,0 +1,166 @@
+// Issue test 7: a compile failure is reported with the node it came from, is cached (not compiled
+// again), and never crashes; a missing or corrupt image file fails `relevo render` with a message
+// naming the file.
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+
+#include "core/graph_builder.h"
+#include "core/preset.h"
+#include "core/shader_library.h"
+#include "render_test_support.h"
+
+namespace relevo::render_test {
+namespace {
+
+// Points RELEVO_SHADER_DIR at a copy of shaders/ for the test's lifetime.
+class ScopedShaderDir {
+public:
+    explicit ScopedShaderDir(const std::filesystem::path& dir) {
+        if (const char* old = std::getenv("RELEVO_SHADER_DIR")) previous_ = old;
+        ::setenv("RELEVO_SHADER_DIR", dir.c_str(), 1);
+    }
+    ~ScopedShaderDir() {
+        if (previous_) ::setenv("RELEVO_SHADER_DIR", previous_->c_str(), 1);
+        else ::unsetenv("RELEVO_SHADER_DIR");
+    }
+
+private:
+    std::optional<std::string> previous_;
+};
+
+std::string readText(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void writeText(const std::filesystem::path& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+}
+
+class FailureTest : public RenderTest {};
+
+TEST_F(FailureTest, ABrokenNodeSnippetIsReportedOnItsNodeAndCompiledOnce) {
+    const auto dir = freshTempDir("broken_shaders");
+    std::filesystem::copy(sourceDir() / "shaders", dir, std::filesystem::copy_options::recursive);
+    const auto snippet = dir / "nodes" / "stripes.glsl";
+    std::string text = readText(snippet);
+    const std::string good = "result = t * t - 0.5;";
+    const auto at = text.find(good);
+    ASSERT_NE(at, std::string::npos) << "nodes/stripes.glsl changed; update the test's breakage";
+    // A syntax error: Mesa reports it with the #line source number (SemanticErrorInASnippet below
+    // covers the errors it reports with source 0).
+    text.replace(at, good.size(), "result = t * t - relevo_no_such_symbol + ;");
+    const int brokenLine = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+    writeText(snippet, text);
+    ScopedShaderDir scoped(dir);
+    ASSERT_NE(shaderFile("nodes/stripes.glsl")->find("relevo_no_such_symbol"), std::string::npos);
+
+    const Graph graph = loadPresetGraph(sourceDir() / "materials" / "marble.json");
+    NodeId stripes = -1;
+    for (const Node& n : graph.nodes)
+        if (n.type == "stripes") stripes = n.id;
+    ASSERT_GT(stripes, 0);
+    MaterialRenderer renderer(nullptr, {}, maxTessLevel());
+    Diagnostics diagnostics;
+    ASSERT_TRUE(renderer.setGraph(graph, diagnostics));
+
+    ctx->clearDebugMessages();
+    EXPECT_EQ(renderer.program(ProgramKind::Tessellated, TessSpacing::Equal, diagnostics), nullptr);
+    ASSERT_FALSE(diagnostics.empty());
+    bool onStripes = false, pointsAtTheLine = false;
+    for (const Diagnostic& d : diagnostics) {
+        EXPECT_EQ(d.severity, Severity::Error);
+        onStripes = onStripes || d.nodeId == stripes;
+        pointsAtTheLine = pointsAtTheLine || (d.file == "nodes/stripes.glsl" && d.line == brokenLine);
+    }
+    std::string all;
+    for (const Diagnostic& d : diagnostics) all += formatDiagnostic(d) + "\n";
+    EXPECT_TRUE(onStripes) << "no diagnostic on stripes node " << stripes << ":\n" << all;
+    EXPECT_TRUE(pointsAtTheLine) << "no diagnostic at nodes/stripes.glsl:" << brokenLine << ":\n" << all;
+    // Mesa reports every failed compile through the debug output; the cached failure makes none.
+    const std::size_t firstMessages = ctx->debugMessages().size();
+    EXPECT_GT(firstMessages, 0u) << "the driver said nothing about a failed compile: the cache check below would prove nothing";
+
+    ctx->clearDebugMessages();
+    Diagnostics again;
+    EXPECT_EQ(renderer.program(ProgramKind::Tessellated, TessSpacing::Equal, again), nullptr);
+    EXPECT_TRUE(ctx->debugMessages().empty()) << "the failed program was compiled again";
+    EXPECT_FALSE(again.empty()) << "the cached failure must still be reported";
+
+    // The other programs fail the same way and nothing crashes; drawing and baking report it.
+    Diagnostics more;
+    EXPECT_EQ(renderer.program(ProgramKind::Pom, TessSpacing::FractionalOdd, more), nullptr);
+    EXPECT_FALSE(renderer.bake(16, RenderSettings{}, more));
+    EXPECT_FALSE(renderer.draw(ProgramKind::Pom, RenderSettings{}, OrbitCamera{}, 1.0, more));
+    EXPECT_FALSE(renderer.evaluate(randomPoints(4, 1.0, 1), std::nullopt, more));
+    EXPECT_FALSE(more.empty());
+}
+
+TEST_F(FailureTest, ASemanticErrorInASnippetIsReportedOnItsNode) {
+    // Mesa reports semantic errors with source-string 0; the line numbers still carry the origin.
+    const auto dir = freshTempDir("semantic_shaders");
+    std::filesystem::copy(sourceDir() / "shaders", dir, std::filesystem::copy_options::recursive);
+    const auto snippet = dir / "nodes" / "stripes.glsl";
+    std::string text = readText(snippet);
+    const std::string good = "result = t * t - 0.5;";
+    const auto at = text.find(good);
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, good.size(), "result = t * t - relevo_undeclared_symbol;");
+    const int brokenLine = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+    writeText(snippet, text);
+    ScopedShaderDir scoped(dir);
+    const Graph graph = loadPresetGraph(sourceDir() / "materials" / "marble.json");
+    MaterialRenderer renderer(nullptr, {}, maxTessLevel());
+    Diagnostics diagnostics;
+    ASSERT_TRUE(renderer.setGraph(graph, diagnostics));
+    EXPECT_EQ(renderer.program(ProgramKind::Tessellated, TessSpacing::Equal, diagnostics), nullptr);
+    bool onStripes = false, pointsAtTheLine = false;
+    std::string all;
+    for (const Diagnostic& d : diagnostics) {
+        onStripes = onStripes || (d.nodeId > 0 && graph.findNode(d.nodeId)->type == "stripes");
+        pointsAtTheLine = pointsAtTheLine || (d.file == "nodes/stripes.glsl" && d.line == brokenLine);
+        all += formatDiagnostic(d) + "\n";
+    }
+    EXPECT_TRUE(onStripes) << all;
+    EXPECT_TRUE(pointsAtTheLine) << all;
+}
+
+// A preset whose only node reads the given image file, in its own folder.
+std::filesystem::path imagePreset(const std::filesystem::path& dir, const std::string& image) {
+    Preset preset;
+    GraphBuilder b(preset.graph);
+    const NodeId node = b.add("image_height");
+    b.set(node, "path", ParamValue::makeString(image));
+    b.link(node, "out", b.add("output"), "displacement");
+    const auto path = dir / "image_preset.json";
+    std::string error;
+    EXPECT_TRUE(savePresetFile(preset, path.string(), error)) << error;
+    return path;
+}
+
+void expectRenderFailsNaming(const std::filesystem::path& preset, const std::string& image) {
+    const auto out = preset.parent_path() / "out.png";
+    std::string output;
+    const int status = runCommand(shellQuote(RELEVO_BINARY) + " render " + shellQuote(preset.string()) + " -o " +
+                                      shellQuote(out.string()) + " --size 32x24 --bake-size 16 --tess 4",
+                                  output);
+    EXPECT_EQ(status, 1) << output;
+    EXPECT_NE(output.find(image), std::string::npos) << "the message does not name " << image << ":\n" << output;
+    EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(ImageFailureTest, AMissingImageFailsRenderNamingTheFile) {
+    const auto dir = freshTempDir("missing_image");
+    expectRenderFailsNaming(imagePreset(dir, "no_such_height.png"), "no_such_height.png");
+}
+
+TEST(ImageFailureTest, ACorruptImageFailsRenderNamingTheFile) {
+    const auto dir = freshTempDir("corrupt_image");
+    writeText(dir / "corrupt_height.png", std::string("\x89PNG\r\n\x1a\n", 8) + "this is not the rest of a PNG file");
+    expectRenderFailsNaming(imagePreset(dir, "corrupt_height.png"), "corrupt_height.png");
+}
+
+}  // namespace
+}  // namespace relevo::render_test
