@@ -20,6 +20,11 @@ double ImageSampler::texel(int x, int y, int channel) const {
 double ImageSampler::sample(double u, double v, int channel) const {
     if (pixels_.width <= 0 || pixels_.height <= 0 || pixels_.channels <= 0) return 0.0;
     channel = std::clamp(channel, 0, pixels_.channels - 1);
+    // A divide node can send inf/NaN here; GL samples those as something, we as 0 (never UB).
+    if (!std::isfinite(u) || !std::isfinite(v)) return 0.0;
+    // Wrap far coordinates first: float texel indices beyond int range would be undefined to convert.
+    u -= std::floor(u);
+    v -= std::floor(v);
     // Texel centres sit at (i + 0.5) / size.
     const double x = u * pixels_.width - 0.5, y = v * pixels_.height - 0.5;
     const double x0 = std::floor(x), y0 = std::floor(y);

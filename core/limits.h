@@ -13,5 +13,9 @@ inline constexpr int kMaxNodeId = 1'000'000;
 inline constexpr int kTessLevel = 64;  // also clamped to GL_MAX_TESS_GEN_LEVEL at draw time
 inline constexpr int kPomSamples = 256;
 inline constexpr double kHeightScale = 100.0;
+// Images (app/image/oiio_image_loader.cpp; the side and channel limits are kMaxImageDimension and
+// kMaxImageChannels there): at most this many bytes once decoded to float, e.g. 16384² × 1 channel
+// or 8192² × 4. Also given to OpenImageIO as limits:imagesize_MB.
+inline constexpr std::size_t kImageDecodedBytes = std::size_t(1) << 30;
 
 }  // namespace relevo::limits

@@ -1,6 +1,7 @@
 // Preset loading (schema checks with JSON pointers) and canonical, atomic saving.
 #include "core/preset.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -321,12 +322,15 @@ void readEditor(Reader& r, const json& j, const Graph& graph, EditorState& e) {
         else
             for (const auto& [key, value] : nodes.items()) {
                 const std::string p = at + "/nodes/" + escapeKey(key);
-                char* end = nullptr;
-                const long id = std::strtol(key.c_str(), &end, 10);
+                // Decimal digits only, at most kMaxNodeId: strtol alone would take " +7" and wrap
+                // "4294967297" onto node 1.
+                const bool digits = !key.empty() && key.size() <= 7 &&
+                                    std::all_of(key.begin(), key.end(), [](char c) { return c >= '0' && c <= '9'; });
+                const long id = digits ? std::strtol(key.c_str(), nullptr, 10) : -1;
                 std::array<double, 2> pos{};
                 Diagnostics scratch;
                 Reader quiet(r.file(), scratch);
-                if (key.empty() || *end != '\0' || !graph.findNode(static_cast<NodeId>(id))) {
+                if (!digits || id > limits::kMaxNodeId || !graph.findNode(static_cast<NodeId>(id))) {
                     r.warning(p, "position for a node that does not exist; ignored");
                 } else if (!quiet.numbers(value, p, 2, -1e7, 1e7, pos.data())) {
                     r.warning(p, "expected [x, y]; position ignored");

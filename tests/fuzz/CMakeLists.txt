@@ -1,0 +1,23 @@
+# Fuzzing. The regression replay test (fuzzer finds kept in regressions/) is part of every build;
+# the libFuzzer targets only with -DRELEVO_FUZZ=ON and clang (see .ci/fuzz, which also passes
+# -fsanitize=address,undefined,fuzzer-no-link for the libraries).
+option(RELEVO_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+
+add_executable(relevo_fuzz_regression_tests regression_replay_test.cpp)
+target_link_libraries(relevo_fuzz_regression_tests PRIVATE relevo_core relevo_image GTest::gtest_main)
+target_compile_definitions(relevo_fuzz_regression_tests PRIVATE RELEVO_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_options(relevo_fuzz_regression_tests PRIVATE ${RELEVO_WARNINGS})
+gtest_discover_tests(relevo_fuzz_regression_tests DISCOVERY_TIMEOUT 60)
+
+if(RELEVO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RELEVO_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  foreach(target preset image)
+    add_executable(relevo_fuzz_${target} fuzz_${target}.cpp)
+    target_compile_options(relevo_fuzz_${target} PRIVATE -fsanitize=fuzzer ${RELEVO_WARNINGS})
+    target_link_options(relevo_fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+  target_link_libraries(relevo_fuzz_preset PRIVATE relevo_core)
+  target_link_libraries(relevo_fuzz_image PRIVATE relevo_image)
+endif()

@@ -1,0 +1,50 @@
+// libFuzzer target: arbitrary bytes as an image file (named .png, .exr or .tif after its magic bytes,
+// else by size) through OiioImageLoader, which must refuse or decode without crashing or overreading.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+#include "app/image/oiio_image_loader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const char* extension = nullptr;
+    if (size >= 4 && std::memcmp(data, "\x89PNG", 4) == 0) extension = ".png";
+    else if (size >= 4 && std::memcmp(data, "\x76\x2f\x31\x01", 4) == 0) extension = ".exr";
+    else if (size >= 2 && (std::memcmp(data, "II", 2) == 0 || std::memcmp(data, "MM", 2) == 0)) extension = ".tif";
+    else extension = size % 3 == 0 ? ".png" : size % 3 == 1 ? ".exr" : ".tif";
+    static const std::string folder = [] {
+        const auto dir = std::filesystem::temp_directory_path() / ("relevo-fuzz-image-" + std::to_string(::getpid()));
+        std::filesystem::create_directories(dir);
+        return dir.string();
+    }();
+    const std::string path = folder + "/input" + extension;
+    if (FILE* f = std::fopen(path.c_str(), "wb")) {
+        if (size) std::fwrite(data, 1, size, f);
+        std::fclose(f);
+    } else {
+        std::abort();
+    }
+    relevo::OiioImageLoader loader;  // a fresh one: no cache between inputs
+    std::string error;
+    auto image = loader.load(path, error);
+    if (!image) {
+        if (error.empty()) std::abort();  // a refusal must say why
+    } else {
+        const relevo::ImagePixels& p = image->pixels();
+        if (p.width <= 0 || p.height <= 0 || p.channels <= 0 || p.channels > relevo::kMaxImageChannels ||
+            p.data.size() != static_cast<std::size_t>(p.width) * p.height * p.channels)
+            std::abort();
+        for (int c = 0; c < p.channels; ++c) {
+            const double v = image->sample(0.3, 0.7, c);
+            if (!std::isfinite(v)) std::abort();
+        }
+    }
+    std::filesystem::remove(path);
+    return 0;
+}

@@ -1,0 +1,88 @@
+// Generated programs pass glslangValidator (compile and link, OpenGL GLSL 4.50): every shipped
+// material and every strings/ preset of the hostile corpus, each ProgramKind (and, for the first
+// preset, the fractional tessellation spacing).
+// This stands in for glslang inside the fuzz target (no glslang library is linked: see
+// docs/LIMITS.md); the fuzz target stops at assembleProgram.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/glsl_generator.h"
+#include "core/preset.h"
+#include "core/validate.h"
+
+namespace relevo {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ToolRun {
+    int exitCode = -1;
+    std::string out;
+};
+
+ToolRun run(const std::string& command) {
+    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+    ToolRun r;
+    std::array<char, 4096> buf{};
+    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) r.out.append(buf.data(), n);
+    const int status = ::pclose(pipe);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+std::vector<fs::path> presets() {
+    std::vector<fs::path> files;
+    for (const fs::path& dir : {fs::path(RELEVO_SOURCE_DIR) / "materials", fs::path(RELEVO_HOSTILE_DIR) / "strings"})
+        for (const auto& e : fs::directory_iterator(dir))
+            if (e.path().extension() == ".json") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+TEST(GlslangValidator, GeneratedProgramsCompileAndLink) {
+    const fs::path dir = fs::temp_directory_path() / ("relevo-glslang-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    int programs = 0;
+    bool first = true;  // the other spacings once: they change one layout line of the .tese
+    for (const fs::path& file : presets()) {
+        SCOPED_TRACE(file.filename().string());
+        PresetLoad load = loadPresetFile(file.string());
+        ASSERT_TRUE(load.preset.has_value());
+        const ValidatedGraph validated = validate(load.preset->graph);
+        ASSERT_TRUE(validated.ok);
+        const MaterialGlsl material = generateMaterial(load.preset->graph, validated);
+        for (ProgramKind kind : {ProgramKind::Tessellated, ProgramKind::Pom, ProgramKind::Bake, ProgramKind::Eval})
+            for (TessSpacing spacing : {TessSpacing::Equal, TessSpacing::FractionalOdd}) {
+                if (spacing != TessSpacing::Equal && (!first || kind == ProgramKind::Bake || kind == ProgramKind::Eval)) continue;
+                SCOPED_TRACE(std::string(programName(kind)) + " " + std::string(spacingName(spacing)));
+                std::string error;
+                auto program = assembleProgram(kind, material, spacing, error);
+                ASSERT_TRUE(program.has_value()) << error;
+                std::string args;
+                for (const auto& [ext, text] : {std::pair{".vert", &program->stages.vertex}, {".tesc", &program->stages.tessControl},
+                                                {".tese", &program->stages.tessEvaluation}, {".frag", &program->stages.fragment},
+                                                {".comp", &program->stages.compute}}) {
+                    if (text->empty()) continue;
+                    const fs::path stage = dir / (std::string("program") + ext);
+                    std::ofstream(stage, std::ios::binary) << *text;
+                    args += " " + stage.string();
+                }
+                const ToolRun r = run(std::string(GLSLANG_VALIDATOR) + " -l" + args);
+                EXPECT_EQ(r.exitCode, 0) << r.out;
+                ++programs;
+            }
+        first = false;
+    }
+    EXPECT_GE(programs, 40);
+    fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace relevo
