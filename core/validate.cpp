@@ -168,6 +168,21 @@ private:
         std::set<NodeId> remaining;
         for (const auto& [id, d] : indegree)
             if (d > 0) remaining.insert(id);
+        // Keep only nodes that lead into a cycle (strip those with no successor left, repeatedly):
+        // then every walk along remaining successors must come back on itself.
+        for (bool stripped = true; stripped;) {
+            stripped = false;
+            for (auto it = remaining.begin(); it != remaining.end();) {
+                const auto& succ = successors[*it];
+                const bool leads = std::any_of(succ.begin(), succ.end(), [&](NodeId s) { return remaining.count(s) > 0; });
+                if (leads) {
+                    ++it;
+                } else {
+                    it = remaining.erase(it);
+                    stripped = true;
+                }
+            }
+        }
         std::set<NodeId> reported;
         for (NodeId start : remaining) {
             if (reported.count(start)) continue;
@@ -182,7 +197,7 @@ private:
                 std::sort(succ.begin(), succ.end());
                 auto next = std::find_if(succ.begin(), succ.end(), [&](NodeId s) { return remaining.count(s) > 0; });
                 if (next == succ.end()) {
-                    deadEnd = true;  // this node only hangs off a cycle
+                    deadEnd = true;  // cannot happen after the stripping above; kept as a guard
                     break;
                 }
                 at = *next;

@@ -1,10 +1,15 @@
 # Tests: GoogleTest executables run by CTest.
 include(GoogleTest)
+
+# Helpers every test executable may use (file reads/writes, temporary folders).
+add_library(relevo_test_support STATIC support/files.cpp)
+target_include_directories(relevo_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(relevo_test_support PRIVATE ${RELEVO_WARNINGS})
 add_subdirectory(gl)
 
 file(GLOB RELEVO_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(relevo_core_tests ${RELEVO_CORE_TEST_SOURCES})
-target_link_libraries(relevo_core_tests PRIVATE relevo_core GTest::gtest_main)
+target_link_libraries(relevo_core_tests PRIVATE relevo_core relevo_test_support GTest::gtest_main)
 target_compile_definitions(relevo_core_tests PRIVATE
   RELEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RELEVO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_options(relevo_core_tests PRIVATE ${RELEVO_WARNINGS})

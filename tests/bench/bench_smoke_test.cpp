@@ -15,17 +15,12 @@
 #include <vector>
 
 #include "app/bench/bench.h"
+#include "tests/support/files.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string readAll(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 std::vector<std::string> splitCsv(const std::string& line) {
     std::vector<std::string> out;
@@ -63,7 +58,7 @@ protected:
 TEST_F(BenchSmoke, ExitsZero) { EXPECT_EQ(status_, 0); }
 
 TEST_F(BenchSmoke, CsvHasOneWellFormedRowPerCase) {
-    const std::vector<std::string> rows = lines(readAll(dir_ / "results.csv"));
+    const std::vector<std::string> rows = lines(relevo::test::readBytes(dir_ / "results.csv"));
     ASSERT_FALSE(rows.empty());
     const std::vector<std::string> header = splitCsv(rows[0]);
     EXPECT_EQ(rows[0] + "\n", relevo::bench::csvHeader());
@@ -95,7 +90,7 @@ TEST_F(BenchSmoke, CsvHasOneWellFormedRowPerCase) {
 }
 
 TEST_F(BenchSmoke, MarkdownHasTheThesisColumns) {
-    const std::string md = readAll(dir_ / "results.md");
+    const std::string md = relevo::test::readBytes(dir_ / "results.md");
     for (const char* s : {"thesis tess", "thesis POM", "tess/POM", "thesis tess/POM", "thesis lumpy", "thesis marble", "thesis ridge",
                           "GL_RENDERER", "Instance layout", "| tiles 128² | sphere |", "2327.6", "| 10 | torus |"})
         EXPECT_NE(md.find(s), std::string::npos) << s;
@@ -103,7 +98,7 @@ TEST_F(BenchSmoke, MarkdownHasTheThesisColumns) {
 
 TEST_F(BenchSmoke, ChartsAreSvg) {
     for (const char* name : {"figure18.svg", "figure19.svg", "figure20.svg"}) {
-        std::string svg = readAll(dir_ / name);
+        std::string svg = relevo::test::readBytes(dir_ / name);
         ASSERT_FALSE(svg.empty()) << name;
         while (!svg.empty() && std::isspace(static_cast<unsigned char>(svg.back()))) svg.pop_back();
         EXPECT_EQ(svg.rfind("<svg", 0), 0u) << name;

@@ -9,18 +9,13 @@
 #include "core/preset.h"
 #include "core/validate.h"
 #include "test_support.h"
+#include "tests/support/files.h"
 
 namespace relevo {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readText(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 // Load then validate, as `relevo validate` does; diagnostics formatted as it prints them.
 std::vector<std::string> diagnose(const fs::path& file) {
@@ -48,10 +43,10 @@ TEST(InvalidPresets, EachGivesItsDiagnostic) {
         fs::path expectedFile = entry.path();
         expectedFile.replace_extension(".expected");
         ASSERT_TRUE(fs::exists(expectedFile)) << "every invalid preset needs a .expected file";
-        std::string expected = readText(expectedFile);
+        std::string expected = relevo::test::readBytes(expectedFile);
         while (!expected.empty() && expected.back() == '\n') expected.pop_back();
 
-        const std::string before = readText(entry.path());
+        const std::string before = relevo::test::readBytes(entry.path());
         const std::vector<std::string> lines = diagnose(entry.path());
         bool found = false;
         bool anyError = false;
@@ -63,7 +58,7 @@ TEST(InvalidPresets, EachGivesItsDiagnostic) {
         }
         EXPECT_TRUE(found) << "expected a diagnostic starting with\n  " << expected << "\ngot\n" << got;
         EXPECT_TRUE(anyError);
-        EXPECT_EQ(readText(entry.path()), before) << "loading must not change the file";
+        EXPECT_EQ(relevo::test::readBytes(entry.path()), before) << "loading must not change the file";
     }
     EXPECT_GE(cases, 40);
 }

@@ -10,27 +10,15 @@
 #include "core/graph_builder.h"
 #include "core/preset.h"
 #include "test_support.h"
+#include "tests/support/files.h"
 
 namespace relevo {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readText(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "relevo-test-XXXXXX").string();
-        path = ::mkdtemp(pattern.data());
-    }
-    ~TempDir() { fs::remove_all(path); }
-};
+using relevo::test::TempDir;
 
 std::vector<fs::path> shippedMaterials() {
     std::vector<fs::path> files;
@@ -50,7 +38,7 @@ TEST(Preset, ShippedMaterialsLoadValidateAndAreCanonical) {
         EXPECT_TRUE(load.diagnostics.empty());
         EXPECT_TRUE(validate(load.preset->graph).ok);
         // Shipped files are stored in canonical form, so loading and saving gives the same bytes.
-        EXPECT_EQ(serializePreset(*load.preset), readText(f));
+        EXPECT_EQ(serializePreset(*load.preset), relevo::test::readBytes(f));
     }
 }
 
@@ -118,7 +106,7 @@ TEST(Preset, MissingFileNamesIt) {
 
 TEST(Preset, OversizedFileIsRefusedBeforeParsing) {
     TempDir dir;
-    const fs::path f = dir.path / "big.json";
+    const fs::path f = dir.path() / "big.json";
     std::ofstream(f) << std::string(5 * 1024 * 1024, ' ');
     PresetLoad load = loadPresetFile(f.string());
     ASSERT_FALSE(load.preset.has_value());
@@ -135,33 +123,33 @@ Preset sample(double frequency) {
 
 TEST(AtomicSave, WritesAndReplaces) {
     TempDir dir;
-    const std::string target = (dir.path / "m.json").string();
+    const std::string target = (dir.path() / "m.json").string();
     std::string error;
     ASSERT_TRUE(savePresetFile(sample(2), target, error)) << error;
     ASSERT_TRUE(savePresetFile(sample(3), target, error)) << error;
-    EXPECT_EQ(readText(target), serializePreset(sample(3)));
-    EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()), 1) << "no temporary left";
+    EXPECT_EQ(relevo::test::readBytes(target), serializePreset(sample(3)));
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1) << "no temporary left";
 }
 
 TEST(AtomicSave, FailureBeforeRenameLeavesOldFileIntact) {
     TempDir dir;
-    const std::string target = (dir.path / "m.json").string();
+    const std::string target = (dir.path() / "m.json").string();
     std::string error;
     ASSERT_TRUE(savePresetFile(sample(2), target, error));
-    const std::string before = readText(target);
+    const std::string before = relevo::test::readBytes(target);
     AtomicWriteHooks crash;
     crash.beforeRename = [] { throw std::runtime_error("simulated crash"); };
     EXPECT_THROW(savePresetFile(sample(3), target, error, crash), std::runtime_error);
-    EXPECT_EQ(readText(target), before);
-    EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()), 1) << "temporary removed";
+    EXPECT_EQ(relevo::test::readBytes(target), before);
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1) << "temporary removed";
 }
 
 TEST(AtomicSave, ProcessKilledBeforeRenameLeavesOldFileIntact) {
     TempDir dir;
-    const std::string target = (dir.path / "m.json").string();
+    const std::string target = (dir.path() / "m.json").string();
     std::string error;
     ASSERT_TRUE(savePresetFile(sample(2), target, error));
-    const std::string before = readText(target);
+    const std::string before = relevo::test::readBytes(target);
     const pid_t child = ::fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
@@ -175,7 +163,7 @@ TEST(AtomicSave, ProcessKilledBeforeRenameLeavesOldFileIntact) {
     ::waitpid(child, &status, 0);
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 9);
-    EXPECT_EQ(readText(target), before);
+    EXPECT_EQ(relevo::test::readBytes(target), before);
 }
 
 TEST(AtomicSave, UnwritableFolderReportsAndChangesNothing) {
@@ -186,7 +174,7 @@ TEST(AtomicSave, UnwritableFolderReportsAndChangesNothing) {
 
 TEST(AtomicSave, KeepsPermissionsOfTheReplacedFile) {
     TempDir dir;
-    const std::string target = (dir.path / "m.json").string();
+    const std::string target = (dir.path() / "m.json").string();
     std::string error;
     ASSERT_TRUE(savePresetFile(sample(2), target, error));
     fs::permissions(target, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);

@@ -52,6 +52,20 @@ TEST(Validate, SelfLoopIsACycle) {
     EXPECT_TRUE(hasErrorContaining(validate(g).diagnostics, "cycle through nodes 1 → 1"));
 }
 
+TEST(Validate, CycleIsFoundPastADeadEndSuccessor) {
+    // Found by fuzzing (tests/fuzz/regressions/preset-self-loop-beside-dead-end.json): node 2 feeds
+    // itself and node 1 (a dead end with a smaller id); the walk must not stop at node 1.
+    Graph g;
+    GraphBuilder b(g);
+    const NodeId abs = b.add("abs");
+    const NodeId sin = b.add("sin");
+    const NodeId out = b.add("output");
+    b.link(sin, "out", sin, "x").link(sin, "out", abs, "x").link(sin, "out", out, "displacement");
+    const ValidatedGraph v = validate(g);
+    EXPECT_FALSE(v.ok);
+    EXPECT_TRUE(hasErrorContaining(v.diagnostics, "cycle through nodes 2 → 2"));
+}
+
 TEST(Validate, UnknownNodeType) {
     Graph g;
     g.nodes.push_back({1, "wobble", {}});

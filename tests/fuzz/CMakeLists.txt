@@ -4,7 +4,7 @@
 option(RELEVO_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 add_executable(relevo_fuzz_regression_tests regression_replay_test.cpp)
-target_link_libraries(relevo_fuzz_regression_tests PRIVATE relevo_core relevo_image GTest::gtest_main)
+target_link_libraries(relevo_fuzz_regression_tests PRIVATE relevo_core relevo_image relevo_test_support GTest::gtest_main)
 target_compile_definitions(relevo_fuzz_regression_tests PRIVATE RELEVO_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_options(relevo_fuzz_regression_tests PRIVATE ${RELEVO_WARNINGS})
 gtest_discover_tests(relevo_fuzz_regression_tests DISCOVERY_TIMEOUT 60)

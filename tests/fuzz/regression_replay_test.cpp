@@ -16,18 +16,13 @@
 #include "core/glsl_generator.h"
 #include "core/preset.h"
 #include "core/validate.h"
+#include "tests/support/files.h"
 
 namespace relevo {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readBytes(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 std::vector<fs::path> inputs(const std::string& prefix) {
     std::vector<fs::path> out;
@@ -40,7 +35,7 @@ std::vector<fs::path> inputs(const std::string& prefix) {
 TEST(FuzzRegressions, PresetsLoadOrAreRefusedCleanly) {
     for (const fs::path& file : inputs("preset-")) {
         SCOPED_TRACE(file.filename().string());
-        PresetLoad load = parsePreset(readBytes(file), file.filename().string());
+        PresetLoad load = parsePreset(relevo::test::readBytes(file), file.filename().string());
         if (!load.preset) {
             EXPECT_TRUE(hasErrors(load.diagnostics));
             continue;
@@ -68,7 +63,7 @@ TEST(FuzzRegressions, PresetsLoadOrAreRefusedCleanly) {
 // Editor position keys are node ids in decimal: "4294967297" once wrapped onto node 1 and " +2" was
 // taken for node 2; both are now dropped with a warning.
 TEST(FuzzRegressions, EditorKeysOutsideTheIdRangeAreDropped) {
-    PresetLoad load = parsePreset(readBytes(fs::path(RELEVO_FUZZ_DIR) / "regressions/preset-editor-key-wraps.json"), "k.json");
+    PresetLoad load = parsePreset(relevo::test::readBytes(fs::path(RELEVO_FUZZ_DIR) / "regressions/preset-editor-key-wraps.json"), "k.json");
     ASSERT_TRUE(load.preset.has_value());
     const auto& positions = load.preset->editor.nodePositions;
     ASSERT_EQ(positions.size(), 1u);

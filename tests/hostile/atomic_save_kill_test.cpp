@@ -20,23 +20,14 @@
 
 #include "core/limits.h"
 #include "core/preset.h"
+#include "tests/support/files.h"
 
 namespace relevo {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readBytes(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
-void writeBytes(const fs::path& p, const std::string& text) {
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-}
 
 // A preset near the node limit (a few hundred KiB canonical); variant changes every value.
 Preset bigPreset(int variant) {
@@ -102,7 +93,7 @@ TEST(CrashSafeSave, SigkillDuringSavePresetFileLeavesOldOrNew) {
             }
         }
         killAt(child, std::chrono::microseconds(std::uniform_int_distribution<int>(0, range)(random)));
-        const std::string now = readBytes(target);
+        const std::string now = relevo::test::readBytes(target);
         ASSERT_TRUE(now == oldText || now == newText) << "iteration " << i << ": target is neither version (" << now.size() << " bytes)";
         (now == oldText ? sawOld : sawNew)++;
         ASSERT_TRUE(parsePreset(now, target.string()).preset.has_value());
@@ -118,7 +109,7 @@ TEST(CrashSafeSave, SigkillDuringRelevoFormatLeavesOldOrNew) {
     const fs::path dir = scratchDir("kill-cli");
     const fs::path target = dir / "material.json", source = dir / "source.json";
     const std::string oldText = serializePreset(bigPreset(1)), newText = serializePreset(bigPreset(2));
-    writeBytes(source, newText);
+    relevo::test::writeBytes(source, newText);
     // One uninterrupted run first: its duration spreads the kills over start-up, parsing and saving.
     const auto start = std::chrono::steady_clock::now();
     const pid_t first = ::fork();
@@ -134,7 +125,7 @@ TEST(CrashSafeSave, SigkillDuringRelevoFormatLeavesOldOrNew) {
     std::mt19937 random(7);
     int sawOld = 0, sawNew = 0;
     for (int i = 0; i < 20; ++i) {
-        writeBytes(target, oldText);
+        relevo::test::writeBytes(target, oldText);
         const pid_t child = ::fork();
         ASSERT_GE(child, 0);
         if (child == 0) {
@@ -143,14 +134,14 @@ TEST(CrashSafeSave, SigkillDuringRelevoFormatLeavesOldOrNew) {
         }
         const auto range = static_cast<int>(runTime.count() * 6 / 5);
         killAt(child, std::chrono::microseconds(std::uniform_int_distribution<int>(0, range)(random)));
-        const std::string now = readBytes(target);
+        const std::string now = relevo::test::readBytes(target);
         ASSERT_TRUE(now == oldText || now == newText) << "iteration " << i << ": target is neither version";
         (now == oldText ? sawOld : sawNew)++;
         EXPECT_LE(removeLeftoverTemps(dir), 1);
     }
     std::cout << "[          ] relevo format runs " << runTime.count() / 1000 << " ms; after 20 kills: old " << sawOld
               << ", new " << sawNew << "\n";
-    EXPECT_EQ(readBytes(source), newText);
+    EXPECT_EQ(relevo::test::readBytes(source), newText);
     fs::remove_all(dir);
 }
 
@@ -174,7 +165,7 @@ TEST(CrashSafeSave, FullDiskLeavesOldFileAndReportsError) {
     const fs::path target = dir / "material.json";
     const Preset a = bigPreset(1), b = bigPreset(2);
     const std::string oldText = serializePreset(a);
-    writeBytes(target, oldText);
+    relevo::test::writeBytes(target, oldText);
     const fs::path errorFile = dir / "error.txt";
     const int code = inChildWithFileSizeLimit(64 * 1024, [&] {
         std::string error;
@@ -186,16 +177,16 @@ TEST(CrashSafeSave, FullDiskLeavesOldFileAndReportsError) {
         return 0;
     });
     ASSERT_EQ(code, 0) << "the save must fail";
-    const std::string error = readBytes(errorFile);
+    const std::string error = relevo::test::readBytes(errorFile);
     EXPECT_NE(error.find(target.string()), std::string::npos) << error;
     EXPECT_NE(error.find("File too large"), std::string::npos) << error;
-    EXPECT_EQ(readBytes(target), oldText);
+    EXPECT_EQ(relevo::test::readBytes(target), oldText);
     fs::remove(errorFile);
     EXPECT_EQ(removeLeftoverTemps(dir), 0) << "a failed save must remove its temporary file";
 
     // The same through the command line.
     const fs::path source = dir / "source.json";
-    writeBytes(source, serializePreset(b));
+    relevo::test::writeBytes(source, serializePreset(b));
     const int cli = inChildWithFileSizeLimit(64 * 1024, [&] {
         const int devnull = ::open("/dev/null", O_WRONLY);
         ::dup2(devnull, 1);
@@ -204,7 +195,7 @@ TEST(CrashSafeSave, FullDiskLeavesOldFileAndReportsError) {
         return 127;
     });
     EXPECT_EQ(cli, 1);
-    EXPECT_EQ(readBytes(target), oldText);
+    EXPECT_EQ(relevo::test::readBytes(target), oldText);
     EXPECT_EQ(removeLeftoverTemps(dir), 0);
     fs::remove_all(dir);
 }

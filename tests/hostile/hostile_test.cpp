@@ -15,6 +15,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include "tests/support/files.h"
 
 namespace {
 
@@ -47,19 +48,13 @@ CommandRun relevo(const fs::path& dir, const std::string& args) {
     return r;
 }
 
-std::string readBytes(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 // Every file of the corpus (not the tests' own sources) and its bytes, to prove nothing was changed, added or removed.
 std::map<fs::path, std::string> snapshot() {
     std::map<fs::path, std::string> files;
     for (const auto& e : fs::recursive_directory_iterator(RELEVO_HOSTILE_DIR)) {
         const std::string ext = e.path().extension().string();
-        if (e.is_regular_file() && ext != ".cpp" && ext != ".py" && ext != ".txt") files[e.path()] = readBytes(e.path());
+        if (e.is_regular_file() && ext != ".cpp" && ext != ".py" && ext != ".txt") files[e.path()] = relevo::test::readBytes(e.path());
     }
     return files;
 }
@@ -119,7 +114,7 @@ TEST(Hostile, EveryPresetIsRefusedQuicklyWithoutChangingFiles) {
         const CommandRun f = relevo(scratch, "format " + quote(name));
         EXPECT_NE(f.exitCode, 2) << f.out;
         if (f.exitCode == 1) {
-            EXPECT_EQ(readBytes(copy), readBytes(file)) << "format changed a file it refused";
+            EXPECT_EQ(relevo::test::readBytes(copy), relevo::test::readBytes(file)) << "format changed a file it refused";
         }
         EXPECT_LT(f.seconds, timeLimit(1.0));
         for (const auto& e : fs::directory_iterator(scratch))
@@ -158,10 +153,10 @@ TEST(Hostile, HugeFilesAreRefusedBeforeParsing) {
     }
     for (const char* name : {"huge.json", "deep.json"}) {
         SCOPED_TRACE(name);
-        const std::string before = readBytes(scratch / name);
+        const std::string before = relevo::test::readBytes(scratch / name);
         expectRefused(relevo(scratch, std::string("validate ") + name), name, timeLimit(1.0));
         expectRefused(relevo(scratch, std::string("format ") + name), name, timeLimit(1.0));
-        EXPECT_TRUE(readBytes(scratch / name) == before);
+        EXPECT_TRUE(relevo::test::readBytes(scratch / name) == before);
     }
     fs::remove_all(scratch);
 }
@@ -173,7 +168,7 @@ TEST(Hostile, StringFieldsNeverReachGeneratedGlsl) {
     for (const fs::path& file : corpus(dir)) {
         const std::string name = file.filename().string();
         SCOPED_TRACE(name);
-        const std::string text = readBytes(file);
+        const std::string text = relevo::test::readBytes(file);
         ASSERT_NE(text.find("RELEVO_INJECTED"), std::string::npos) << "each strings/ preset carries the marker";
         const fs::path out = scratchDir("export-" + file.stem().string());
         const CommandRun r = relevo(dir, "export " + quote(name) + " -o " + quote(out.string()));
@@ -183,7 +178,7 @@ TEST(Hostile, StringFieldsNeverReachGeneratedGlsl) {
             const std::string ext = e.path().extension().string();
             if (ext != ".vert" && ext != ".tesc" && ext != ".tese" && ext != ".frag" && ext != ".comp") continue;
             ++stages;
-            const std::string glsl = readBytes(e.path());
+            const std::string glsl = relevo::test::readBytes(e.path());
             for (const char* needle : {"RELEVO_INJECTED", "*/ }", "discard; } /*"})
                 EXPECT_EQ(glsl.find(needle), std::string::npos) << needle << " in " << e.path().filename();
         }

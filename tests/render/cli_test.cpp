@@ -81,5 +81,37 @@ TEST(CliRenderTest, BakeWrites16BitHeightAndNormalMapsOfTheRequestedSize) {
     EXPECT_NEAR(*hi, 1.0f, 1e-4f);
 }
 
+TEST(CliRenderTest, PrecomputedMapModeRendersFromHeightAndNormalMaps) {
+    // The thesis's first method: bake maps, then render with the images as the displacement and normals.
+    const auto dir = freshTempDir("cli_maps");
+    const auto height = dir / "height.png", normal = dir / "normal.png", out = dir / "maps.png";
+    std::string output;
+    ASSERT_EQ(relevo("bake " + lumpy() + " -o " + shellQuote(height.string()) + " --normal " + shellQuote(normal.string()) +
+                         " --size 64",
+                     output),
+              0)
+        << output;
+    ASSERT_EQ(relevo("render " + lumpy() + " -o " + shellQuote(out.string()) + " --height-map " + shellQuote(height.string()) +
+                         " --normal-map " + shellQuote(normal.string()) + " --size 96x40 --bake-size 32 --tess 8",
+                     output),
+              0)
+        << output;
+    std::string error;
+    const auto image = readPng(out, error);
+    ASSERT_TRUE(image) << error;
+    int lit = 0;
+    for (int y = 0; y < image->height; ++y)
+        for (int x = 0; x < image->width; ++x) lit += image->at(x, y, 0) > 80;
+    EXPECT_GT(lit, 96 * 40 / 20);
+    // A normal map that is not there is an error naming it, and no image is written.
+    const auto missing = dir / "no-such-normals.png", notWritten = dir / "never.png";
+    EXPECT_EQ(relevo("render " + lumpy() + " -o " + shellQuote(notWritten.string()) + " --height-map " +
+                         shellQuote(height.string()) + " --normal-map " + shellQuote(missing.string()) + " --size 32x16 --bake-size 16",
+                     output),
+              1);
+    EXPECT_NE(output.find(missing.string()), std::string::npos) << output;
+    EXPECT_FALSE(std::filesystem::exists(notWritten));
+}
+
 }  // namespace
 }  // namespace relevo::render_test

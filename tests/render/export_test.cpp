@@ -6,14 +6,11 @@
 
 #include "app/gl/program.h"
 #include "render_test_support.h"
+#include "tests/support/files.h"
 
 namespace relevo::render_test {
 namespace {
 
-std::string readText(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 std::string glslType(GLenum type) {
     switch (type) {
@@ -88,7 +85,7 @@ TEST_F(ExportTest, EveryPresetExportPassesGlslangAndListsEveryActiveUniform) {
 
         nlohmann::json doc;
         try {
-            doc = nlohmann::json::parse(readText(dir / "uniforms.json"));
+            doc = nlohmann::json::parse(relevo::test::readBytes(dir / "uniforms.json"));
         } catch (const std::exception& e) {
             FAIL() << what << ": uniforms.json does not parse: " << e.what();
         }
@@ -106,7 +103,7 @@ TEST_F(ExportTest, EveryPresetExportPassesGlslangAndListsEveryActiveUniform) {
                 std::string& stage = ext == ".vert" ? sources.vertex : ext == ".tesc" ? sources.tessControl
                                                                        : ext == ".tese" ? sources.tessEvaluation
                                                                                         : sources.fragment;
-                stage = readText(dir / f);
+                stage = relevo::test::readBytes(dir / f);
             }
             const gl::ProgramResult result = gl::compileProgram(sources);
             ASSERT_TRUE(result.ok()) << what << ": " << program.name << " does not link in GL:\n" << result.errorText();

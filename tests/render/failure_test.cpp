@@ -9,6 +9,7 @@
 #include "core/preset.h"
 #include "core/shader_library.h"
 #include "render_test_support.h"
+#include "tests/support/files.h"
 
 namespace relevo::render_test {
 namespace {
@@ -29,15 +30,7 @@ private:
     std::optional<std::string> previous_;
 };
 
-std::string readText(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
-void writeText(const std::filesystem::path& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-}
 
 class FailureTest : public RenderTest {};
 
@@ -45,7 +38,7 @@ TEST_F(FailureTest, ABrokenNodeSnippetIsReportedOnItsNodeAndCompiledOnce) {
     const auto dir = freshTempDir("broken_shaders");
     std::filesystem::copy(sourceDir() / "shaders", dir, std::filesystem::copy_options::recursive);
     const auto snippet = dir / "nodes" / "stripes.glsl";
-    std::string text = readText(snippet);
+    std::string text = relevo::test::readBytes(snippet);
     const std::string good = "result = t * t - 0.5;";
     const auto at = text.find(good);
     ASSERT_NE(at, std::string::npos) << "nodes/stripes.glsl changed; update the test's breakage";
@@ -53,7 +46,7 @@ TEST_F(FailureTest, ABrokenNodeSnippetIsReportedOnItsNodeAndCompiledOnce) {
     // covers the errors it reports with source 0).
     text.replace(at, good.size(), "result = t * t - relevo_no_such_symbol + ;");
     const int brokenLine = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-    writeText(snippet, text);
+    relevo::test::writeBytes(snippet, text);
     ScopedShaderDir scoped(dir);
     ASSERT_NE(shaderFile("nodes/stripes.glsl")->find("relevo_no_such_symbol"), std::string::npos);
 
@@ -103,13 +96,13 @@ TEST_F(FailureTest, ASemanticErrorInASnippetIsReportedOnItsNode) {
     const auto dir = freshTempDir("semantic_shaders");
     std::filesystem::copy(sourceDir() / "shaders", dir, std::filesystem::copy_options::recursive);
     const auto snippet = dir / "nodes" / "stripes.glsl";
-    std::string text = readText(snippet);
+    std::string text = relevo::test::readBytes(snippet);
     const std::string good = "result = t * t - 0.5;";
     const auto at = text.find(good);
     ASSERT_NE(at, std::string::npos);
     text.replace(at, good.size(), "result = t * t - relevo_undeclared_symbol;");
     const int brokenLine = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-    writeText(snippet, text);
+    relevo::test::writeBytes(snippet, text);
     ScopedShaderDir scoped(dir);
     const Graph graph = loadPresetGraph(sourceDir() / "materials" / "marble.json");
     MaterialRenderer renderer(nullptr, {}, maxTessLevel());
@@ -158,7 +151,7 @@ TEST(ImageFailureTest, AMissingImageFailsRenderNamingTheFile) {
 
 TEST(ImageFailureTest, ACorruptImageFailsRenderNamingTheFile) {
     const auto dir = freshTempDir("corrupt_image");
-    writeText(dir / "corrupt_height.png", std::string("\x89PNG\r\n\x1a\n", 8) + "this is not the rest of a PNG file");
+    relevo::test::writeBytes(dir / "corrupt_height.png", std::string("\x89PNG\r\n\x1a\n", 8) + "this is not the rest of a PNG file");
     expectRenderFailsNaming(imagePreset(dir, "corrupt_height.png"), "corrupt_height.png");
 }
 

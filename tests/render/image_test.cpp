@@ -192,5 +192,32 @@ TEST_F(HeadOnTest, PlaneVariantsAgreeHeadOnBetterThanAtAGrazingAngle) {
     EXPECT_GT(grazing.meanAbs, 3.0 * headOn.meanAbs + 0.1) << "head-on " << headOn.meanAbs;
 }
 
+// POM's two height sources — the baked texture and the graph evaluated at every step — march the same
+// relief: their images agree closely (mean < 2/255; the texture is a 256² bake, so texel-sized
+// differences remain), while a march through a relief 4× deeper clearly differs (mean > 4/255), so
+// the comparison can tell reliefs apart.
+TEST_F(HeadOnTest, PomFromTheGraphAgreesWithPomFromTheBake) {
+    Graph lumpy = loadPresetGraph(sourceDir() / "materials" / "lumpy.json");
+    lumpy.settings.heightScale = 0.5;
+    Scene scene = makeScene(lumpy, SurfaceKind::Plane, maxTessLevel());
+    RenderSettings& s = scene.settings;
+    s.normalSource = NormalSource::FiniteDifferences;
+    Diagnostics diagnostics;
+    ASSERT_TRUE(scene.renderer->bake(256, s, diagnostics));
+    const OrbitCamera camera = framedCamera(s, 30.0, 45.0);
+    s.pomHeightSource = PomHeightSource::BakedTexture;
+    const Image baked = drawVariant(*scene.renderer, ProgramKind::Pom, s, camera, kWidth, kHeight);
+    s.pomHeightSource = PomHeightSource::Graph;
+    const Image graph = drawVariant(*scene.renderer, ProgramKind::Pom, s, camera, kWidth, kHeight);
+    s.heightScale *= 4.0;
+    const Image deeper = drawVariant(*scene.renderer, ProgramKind::Pom, s, camera, kWidth, kHeight);
+    const auto mask = coverageMask(baked);
+    const ImageDifference same = compareImages(baked, graph, 24, &mask);
+    const ImageDifference other = compareImages(baked, deeper, 24, &mask);
+    ASSERT_GT(same.compared, kWidth * kHeight / 6);
+    EXPECT_LT(same.meanAbs, 2.0) << "deeper relief: " << other.meanAbs;
+    EXPECT_GT(other.meanAbs, 4.0) << "same relief: " << same.meanAbs;
+}
+
 }  // namespace
 }  // namespace relevo::render_test
