@@ -32,6 +32,7 @@
 #include "app/editor/preview_panel.h"
 #include "app/image/oiio_image_loader.h"
 #include "core/node_def.h"
+#include "core/shader_library.h"
 
 namespace relevo::editor {
 namespace fs = std::filesystem;
@@ -239,7 +240,9 @@ bool EditorApp::setUp() {
     }
     if (!fontLoaded && xscale > 1.01f) io.FontGlobalScale = xscale;
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
-    ImGui_ImplOpenGL3_Init("#version 450");
+    // ImGui's backend needs its GLSL version line as a string; like all GLSL it lives in shaders/.
+    const std::string imguiShaders = shaderFile("editor/imgui_version.glsl").value_or(std::string());
+    ImGui_ImplOpenGL3_Init(imguiShaders.substr(0, imguiShaders.find('\n')).c_str());
 
     makePreview(doc_.path().empty() ? std::string() : fs::absolute(doc_.path()).parent_path().string());
     g_app = this;
