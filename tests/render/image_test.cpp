@@ -219,5 +219,34 @@ TEST_F(HeadOnTest, PomFromTheGraphAgreesWithPomFromTheBake) {
     EXPECT_GT(other.meanAbs, 4.0) << "same relief: " << same.meanAbs;
 }
 
+// Soft self-shadowing darkens POM where the relief blocks the light and nowhere brightens it: with a
+// low light, the shadowed image has a lower mean and a clear share of pixels (> 2%) at least 8/255
+// darker, and no pixel more than 2/255 brighter.
+TEST_F(HeadOnTest, PomSoftShadowsOnlyDarken) {
+    Graph lumpy = loadPresetGraph(sourceDir() / "materials" / "lumpy.json");
+    lumpy.settings.heightScale = 0.5;
+    Scene scene = makeScene(lumpy, SurfaceKind::Plane, maxTessLevel());
+    RenderSettings& s = scene.settings;
+    s.heightScale = 1.0;
+    s.lightDirection = {1.0, 0.2, 0.15};
+    const OrbitCamera camera = framedCamera(s, 20.0, 60.0);
+    s.pomSoftShadows = false;
+    const Image lit = drawVariant(*scene.renderer, ProgramKind::Pom, s, camera, kWidth, kHeight);
+    s.pomSoftShadows = true;
+    const Image shadowed = drawVariant(*scene.renderer, ProgramKind::Pom, s, camera, kWidth, kHeight);
+    int darker = 0, brighter = 0, covered = 0;
+    for (int y = 0; y < kHeight; ++y)
+        for (int x = 0; x < kWidth; ++x) {
+            if (lit.at(x, y, 3) == 0) continue;
+            ++covered;
+            const int d = int(shadowed.at(x, y, 0)) - int(lit.at(x, y, 0));
+            darker += d <= -8;
+            brighter += d > 2;
+        }
+    ASSERT_GT(covered, kWidth * kHeight / 6);
+    EXPECT_GT(darker, covered / 50);
+    EXPECT_EQ(brighter, 0);
+}
+
 }  // namespace
 }  // namespace relevo::render_test
