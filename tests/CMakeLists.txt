@@ -2,7 +2,7 @@
 include(GoogleTest)
 
 # Helpers every test executable may use (file reads/writes, temporary folders).
-add_library(relevo_test_support STATIC support/files.cpp)
+add_library(relevo_test_support STATIC support/files.cpp support/process.cpp)
 target_include_directories(relevo_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(relevo_test_support PRIVATE ${RELEVO_WARNINGS})
 add_subdirectory(gl)
@@ -16,7 +16,7 @@ target_compile_options(relevo_core_tests PRIVATE ${RELEVO_WARNINGS})
 gtest_discover_tests(relevo_core_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(relevo_cli_tests cli/cli_test.cpp)
-target_link_libraries(relevo_cli_tests PRIVATE relevo_core GTest::gtest_main)
+target_link_libraries(relevo_cli_tests PRIVATE relevo_core relevo_test_support GTest::gtest_main)
 target_compile_definitions(relevo_cli_tests PRIVATE
   RELEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RELEVO_BINARY="$<TARGET_FILE:relevo>")
 target_compile_options(relevo_cli_tests PRIVATE ${RELEVO_WARNINGS})

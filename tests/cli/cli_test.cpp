@@ -1,32 +1,20 @@
 // The relevo command line, run as a user would: outputs, exit codes, and errors that name the place.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 #include "core/perlin.h"
+#include "tests/support/process.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-    int exitCode;
-    std::string out;  // stdout and stderr together
-};
+using CommandRun = relevo::test::CommandResult;
 
-CommandRun relevo(const std::string& args) {
-    const std::string command = std::string(RELEVO_BINARY) + " " + args + " 2>&1";
-    FILE* pipe = ::popen(command.c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf{};
-    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-    const int status = ::pclose(pipe);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+CommandRun relevo(const std::string& args) { return relevo::test::runShell(std::string(RELEVO_BINARY) + " " + args); }
 
 std::string material(const std::string& name) { return std::string(RELEVO_SOURCE_DIR) + "/materials/" + name; }
 std::string invalid(const std::string& name) { return std::string(RELEVO_SOURCE_DIR) + "/tests/presets/invalid/" + name; }

@@ -18,6 +18,7 @@
 #include "core/eval.h"
 #include "core/graph_builder.h"
 #include "core/preset.h"
+#include "tests/support/process.h"
 
 namespace {
 
@@ -25,19 +26,10 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 using namespace relevo;
 
-struct CommandRun {
-    int exitCode;
-    std::string out;  // stdout and stderr together
-};
+using CommandRun = relevo::test::CommandResult;
 
 CommandRun relevo(const std::string& args, const std::string& env = "") {
-    const std::string command = (env.empty() ? std::string() : "env " + env + " ") + std::string(RELEVO_BINARY) + " " + args + " 2>&1";
-    FILE* pipe = ::popen(command.c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf{};
-    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
-    const int status = ::pclose(pipe);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+    return relevo::test::runShell((env.empty() ? std::string() : "env " + env + " ") + std::string(RELEVO_BINARY) + " " + args);
 }
 
 
