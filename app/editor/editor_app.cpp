@@ -146,6 +146,7 @@ private:
     InspectorPanel inspector_;
     std::unique_ptr<PreviewPanel> preview_;
     GLFWwindow* window_ = nullptr;
+    GLFWwindow* renderWindow_ = nullptr;  // hidden; its context is the preview thread's
     bool imguiReady_ = false;
     std::string iniPath_;
     SyntheticInput synthetic_;
@@ -165,6 +166,8 @@ private:
     std::vector<Autosave::Recovery> recoveries_;
     bool openRecovery_ = false, recoveryOpen_ = false;
     double lastAutosave_ = 0;
+    double waitStarted_ = 0;  // of the script's current wait_preview
+    int framesWhileUpdating_ = 0, lastUpdateFrames_ = 0;
     unsigned autosavedRevision_ = 0;
     std::string autosavedPath_;
     double autosaveInterval_ = 60;
@@ -199,6 +202,9 @@ bool EditorApp::setUp() {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // DPI-aware window size
+    // Where the driver offers it, a GPU reset is reported (glGetGraphicsResetStatus) instead of
+    // leaving the context undefined; both contexts ask alike, as shared contexts must.
+    glfwWindowHint(GLFW_CONTEXT_ROBUSTNESS, GLFW_LOSE_CONTEXT_ON_RESET);
     int width = 1600, height = 1000;
     if (GLFWmonitor* m = glfwGetPrimaryMonitor())
         if (const GLFWvidmode* mode = glfwGetVideoMode(m)) {
@@ -210,6 +216,12 @@ bool EditorApp::setUp() {
         std::cerr << "relevo edit: cannot create a window with an OpenGL 4.5 core context\n";
         return false;
     }
+    // The preview's render thread draws with a context of its own (of a hidden window), sharing
+    // textures with this one; without it the preview renders inline.
+    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+    renderWindow_ = glfwCreateWindow(16, 16, "Relevo preview", nullptr, window_);
+    glfwDefaultWindowHints();
+    if (!renderWindow_) std::cerr << "relevo edit: no shared context for the preview thread; the preview renders inline\n";
     glfwMakeContextCurrent(window_);
     glfwSwapInterval(options_.script || !options_.screenshotPath.empty() ? 0 : 1);
 
@@ -257,7 +269,14 @@ bool EditorApp::setUp() {
 }
 
 void EditorApp::makePreview(const std::string& baseDir) {
-    preview_ = std::make_unique<PreviewPanel>(baseDir, 320, 240);
+    preview_.reset();  // its thread releases the render context before the next one takes it
+    std::function<bool(bool)> bind;
+    if (renderWindow_)
+        bind = [w = renderWindow_](bool current) {
+            glfwMakeContextCurrent(current ? w : nullptr);
+            return glfwGetCurrentContext() == (current ? w : nullptr);
+        };
+    preview_ = std::make_unique<PreviewPanel>(baseDir, 320, 240, std::move(bind));
     preview_->editSettings = [this](const MaterialSettings& s, const std::string& what) {
         std::string error;
         if (!inspector_.editSettings(s, what, error)) log_.error(error);
@@ -281,6 +300,8 @@ void EditorApp::shutdown() {
         ImGui::DestroyContext();
         imguiReady_ = false;
     }
+    if (renderWindow_) glfwDestroyWindow(renderWindow_);
+    renderWindow_ = nullptr;
     if (window_) glfwDestroyWindow(window_);
     window_ = nullptr;
     glfwTerminate();
@@ -343,7 +364,8 @@ int EditorApp::run() {
     if (options_.script) runner_ = std::make_unique<ScriptRunner>(*options_.script);
     const bool automated = runner_ || !options_.screenshotPath.empty();
     int framesLeft = options_.frames;
-    int settleFrames = 0;
+    double settleStart = -1;  // when the script was done; the preview gets a minute to catch up
+    constexpr double kSettleSeconds = 60;
     while (!quit_) {
         glfwPollEvents();
         if (glfwWindowShouldClose(window_)) {
@@ -367,10 +389,16 @@ int EditorApp::run() {
             if (scriptDone) {
                 if (!runner_ && framesLeft > 0) --framesLeft;
                 // The last frame waits (briefly) for the preview to show the final graph.
-                else if (preview_->showing(doc_.graph()) || ++settleFrames > 120) last = true;
+                else {
+                    if (settleStart < 0) settleStart = glfwGetTime();
+                    last = preview_->showing(doc_.graph()) || glfwGetTime() - settleStart > kSettleSeconds;
+                }
             }
         }
         frame();
+        // Frames drawn while the preview's render thread worked: the frame loop does not wait for it.
+        if (preview_->updating()) ++framesWhileUpdating_;
+        else if (framesWhileUpdating_ > 0) lastUpdateFrames_ = std::exchange(framesWhileUpdating_, 0);
         ImGui::Render();
         int fbw = 0, fbh = 0;
         glfwGetFramebufferSize(window_, &fbw, &fbh);
@@ -562,7 +590,7 @@ void EditorApp::drawPanels() {
     ImGui::End();
 
     place(split, inspectorHeight, 1 - split, 1 - inspectorHeight);
-    if (ImGui::Begin("Preview")) preview_->draw(doc_.graph(), ImGui::GetTime());
+    if (ImGui::Begin("Preview")) preview_->draw(doc_.graph());
     ImGui::End();
 
     place(0, canvasHeight, split, 1 - canvasHeight);
@@ -985,7 +1013,10 @@ ScriptHost::ActionResult EditorApp::hostAction(const std::string& name, const nl
     } else if (name == "export_maps") {
         if (!exportMaps(j["path"].get<std::string>(), j.value("normal", std::string()), j.value("size", 1024), error)) return R::Failed;
     } else if (name == "wait_preview") {
-        if (!preview_->showing(doc_.graph())) return waited < j.value("frames", 600) ? R::Wait : failWith("the preview did not update");
+        // Time, not frames: the frame loop runs on while the render thread compiles.
+        if (waited == 0) waitStarted_ = glfwGetTime();
+        if (!preview_->showing(doc_.graph()))
+            return glfwGetTime() - waitStarted_ < j.value("seconds", 120.0) ? R::Wait : failWith("the preview did not update in time");
     } else if (name == "save_preview") {
         const std::string v = j.value("viewport", std::string("tess"));
         const int index = v == "pom" ? 1 : v == "difference" ? 2 : v == "tess" ? 0 : -1;
@@ -1003,7 +1034,6 @@ ScriptHost::ActionResult EditorApp::hostAction(const std::string& name, const nl
         }
         if (j.contains("zoom")) c.distance = std::clamp(c.distance / j["zoom"].get<double>(), 0.2, 200.0);
         if (j.contains("pan")) c.target += glm::vec3(j["pan"][0].get<float>(), j["pan"][1].get<float>(), 0.0f);
-        preview_->cameraChanged();
     } else if (name == "thumbnails") {
         if (j.contains("enabled")) thumbnails_->enabled = j["enabled"].get<bool>();
         if (j.contains("budget")) thumbnails_->budgetCount = j["budget"].get<int>();
@@ -1031,6 +1061,12 @@ std::string EditorApp::hostExpect(const nlohmann::json& j) {
     if (j.contains("no_badge") && shaderBadge(j["no_badge"].get<int>())) return "expected no badge on node " + j["no_badge"].dump();
     if (j.contains("preview_older") && preview_->showingOlder() != j["preview_older"].get<bool>())
         return std::string("expected the preview ") + (j["preview_older"].get<bool>() ? "to keep an older image" : "to show the graph");
+    if (j.contains("preview_threaded") && preview_->threaded() != j["preview_threaded"].get<bool>())
+        return std::string("expected the preview to render ") + (j["preview_threaded"].get<bool>() ? "on its own thread" : "inline");
+    if (j.contains("frames_during_last_update")) {
+        const int frames = std::max(lastUpdateFrames_, framesWhileUpdating_), want = j["frames_during_last_update"].get<int>();
+        if (frames < want) return "expected at least " + std::to_string(want) + " frames during the last preview update, got " + std::to_string(frames);
+    }
     if (j.contains("path") && doc_.path() != j["path"].get<std::string>()) return "expected the file " + j["path"].dump() + ", got \"" + doc_.path() + "\"";
     if (j.contains("recent")) {
         std::vector<std::string> want;

@@ -4,84 +4,70 @@
 // triangle count (GL_PRIMITIVES_GENERATED), and an optional difference view of the two variants'
 // coverage and depth.
 //
-// Recompiles never blank the preview: a new graph's programs are compiled at most one per frame
-// (tessellated, bake, POM), the old image stays on screen until all are ready, and a graph whose code
-// fails keeps the last good image while its errors go to the nodes (diagnostics()). Mesa's compiles
-// are synchronous, so the frame that compiles still takes as long as that one compile.
+// Rendering happens on PreviewWorker's thread: an edit is handed over as a request and the frame loop
+// goes on drawing the last finished images until the new ones are ready, so neither a recompile nor
+// a slow draw stalls the editor. A graph whose code fails keeps the last good image while its errors
+// go to the nodes (diagnostics()).
 #pragma once
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 
-#include "app/gl/gpu_timer.h"
-#include "app/gl/program.h"
-#include "app/gl/render_target.h"
-#include "app/image/oiio_image_loader.h"
-#include "app/render/material_renderer.h"
+#include "app/editor/preview_worker.h"
 #include "core/preset.h"
 
 namespace relevo::editor {
 
 class PreviewPanel {
 public:
-    // Needs a current GL 4.5 context. width × height is the size of each viewport.
-    PreviewPanel(std::string baseDir, int width, int height);
+    // Needs a current GL 4.5 context; width × height is the size of each viewport. bindWorkerContext
+    // makes a context that shares objects with the current one current on the calling thread (true)
+    // or releases it (false); without one the preview renders inline (see PreviewWorker).
+    PreviewPanel(std::string baseDir, int width, int height, std::function<bool(bool)> bindWorkerContext = {});
     // Settings edits (surface, height scale, light) go through this, as undoable edits.
     std::function<void(const MaterialSettings&, const std::string& what)> editSettings;
 
-    // Brings the images up to date (at most one program compile per call) and draws the panel.
-    void draw(const Graph& graph, double nowSeconds);
-    // Only the update, for callers that draw no UI (benchmarks, tests).
-    void update(const Graph& graph, double nowSeconds);
+    // Hands the graph to the renderer if it changed, picks up finished images and draws the panel.
+    void draw(const Graph& graph);
+    // Only the update, for callers that draw no UI (tests).
+    void update(const Graph& graph);
 
     // Problems from code generation and shader compilation of the newest graph, mapped to nodes.
     const Diagnostics& diagnostics() const { return diagnostics_; }
+    // Finished frames shown so far.
     int renders() const { return renders_; }
-    int compiles() const { return compiles_; }
-    // Whether the images are final for this graph: it is shown, or it failed and the old one stays.
+    // Whether the images are final for this graph and view: it is shown, or it failed and the old one stays.
     bool showing(const Graph& graph) const;
     // The newest graph failed to compile (or validate); the image shows an older one.
-    bool showingOlder() const { return failed_.has_value(); }
-    bool hasImage() const { return lastGood_.has_value(); }
+    bool showingOlder() const { return shown_ && shown_->failed; }
+    bool hasImage() const { return shown_ && shown_->hasImage; }
+    // A request is waiting for, or being drawn by, the render thread.
+    bool updating() const { return worker_->busy(); }
+    bool threaded() const { return worker_->threaded(); }
 
     // Viewer state (also driven by scripts).
     OrbitCamera& camera() { return camera_; }
     void resetCamera();
-    void cameraChanged() { cameraMoved_ = true; }
     bool wireframe = false;
     bool difference = false;
     // Pixels of a viewport (0 tessellated, 1 POM, 2 difference), top row first, RGBA8.
     std::optional<ImagePixels> pixels(int viewport) const;
-    struct Stats {
-        std::optional<double> gpuMs;
-        std::uint64_t triangles = 0;
-    };
-    const Stats& stats(int viewport) const { return stats_[viewport]; }
+    const ViewportStats& stats(int viewport) const { return stats_[viewport]; }
 
 private:
-    bool render(const Graph& graph);
+    PreviewView view() const { return {camera_, wireframe, difference}; }
     void drawViewport(int index, const char* label, float w, float h);
 
-    OiioImageLoader images_;
-    std::unique_ptr<MaterialRenderer> renderer_;
-    std::optional<gl::RenderTarget> targets_[3];  // tessellated, POM, difference
-    std::unique_ptr<gl::GpuTimer> timers_[2];
-    Stats stats_[2];
-    std::shared_ptr<gl::LinkedProgram> differenceProgram_;
-    gl::VertexArray vao_;
-    std::optional<Graph> rendererGraph_;  // what renderer_ holds
-    std::optional<Graph> lastGood_;       // drawn in the images
-    std::optional<Graph> failed_;         // newest graph, when it failed
-    std::optional<Graph> shown_;          // the graph the images are final for
-    Diagnostics diagnostics_, pendingDiagnostics_, goodDiagnostics_;
+    std::unique_ptr<PreviewWorker> worker_;
+    std::optional<PreviewRequest> submitted_;
+    std::optional<PreviewFrame> shown_;
+    ViewportStats stats_[2];
+    Diagnostics diagnostics_;
     OrbitCamera camera_;
     SurfaceKind framedSurface_ = SurfaceKind::Sphere;
     bool framed_ = false;
-    double lastRender_ = -1e9;
-    bool cameraMoved_ = false;
-    bool lastWireframe_ = false, lastDifference_ = false;
-    int renders_ = 0, compiles_ = 0;
+    int renders_ = 0;
 };
 
 }  // namespace relevo::editor

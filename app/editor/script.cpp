@@ -74,7 +74,7 @@ const std::vector<ActionSpec>& actionSpecs() {
         {"export_glsl", {{"dir", Field::String, true}}, "File > Export GLSL into dir (what relevo export writes)"},
         {"export_maps", {{"path", Field::String, true}, {"normal", Field::String, false}, {"size", Field::Int, false}},
          "File > Export baked maps (what relevo bake writes; size default 1024)"},
-        {"wait_preview", {{"frames", Field::Int, false}}, "wait (up to frames, default 600) until the preview shows the graph or shows its error"},
+        {"wait_preview", {{"seconds", Field::Number, false}}, "wait (up to seconds, default 120) until the preview shows the graph or shows its error"},
         {"save_preview", {{"path", Field::String, true}, {"viewport", Field::String, false}},
          "write a preview viewport's image (tess, pom or difference; default tess) as a PNG"},
         {"preview", {{"wireframe", Field::Bool, false}, {"difference", Field::Bool, false}, {"reset", Field::Bool, false},
@@ -91,7 +91,8 @@ const std::vector<ActionSpec>& actionSpecs() {
           {"thumbnail", Field::Int, false}, {"no_thumbnail", Field::Int, false}, {"recovery_file", Field::Bool, false},
           {"nodes", Field::Int, false}, {"links", Field::Int, false}, {"selected", Field::Ids, false}, {"can_undo", Field::Bool, false},
           {"can_redo", Field::Bool, false}, {"history", Field::Int, false}, {"dirty", Field::Bool, false},
-          {"link", Field::Any, false}, {"no_link", Field::Any, false}, {"param", Field::Any, false}},
+          {"link", Field::Any, false}, {"no_link", Field::Any, false}, {"param", Field::Any, false},
+          {"preview_threaded", Field::Bool, false}, {"frames_during_last_update", Field::Int, false}},
          "check the editor's state; fails the script otherwise"},
     };
     return specs;

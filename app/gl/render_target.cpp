@@ -112,16 +112,19 @@ void RenderTarget::clear(const glm::vec4& color, float depth) const {
     if (depth_) glClearNamedFramebufferfv(framebuffer_.id(), GL_DEPTH, 0, &depth);
 }
 
-std::vector<std::uint8_t> RenderTarget::readPixelsRGBA8(std::size_t attachment) const {
-    if (attachment >= colors_.size() || desc_.colors[attachment] != ColorFormat::RGBA8) return {};
-    const auto w = static_cast<std::size_t>(desc_.width), h = static_cast<std::size_t>(desc_.height);
+std::vector<std::uint8_t> readTextureRGBA8(GLuint texture, int width, int height) {
+    const auto w = static_cast<std::size_t>(width), h = static_cast<std::size_t>(height);
     std::vector<std::uint8_t> pixels(w * h * 4);
     preparePack();
     // Reading the texture rather than the framebuffer needs no read-buffer or binding changes.
-    glGetTextureImage(colors_[attachment].id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(pixels.size()),
-                      pixels.data());
+    glGetTextureImage(texture, 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(pixels.size()), pixels.data());
     flipRows(pixels, w * 4, h);
     return pixels;
+}
+
+std::vector<std::uint8_t> RenderTarget::readPixelsRGBA8(std::size_t attachment) const {
+    if (attachment >= colors_.size() || desc_.colors[attachment] != ColorFormat::RGBA8) return {};
+    return readTextureRGBA8(colors_[attachment].id(), desc_.width, desc_.height);
 }
 
 std::vector<float> RenderTarget::readPixelsFloat(std::size_t attachment) const {

@@ -26,6 +26,10 @@ struct RenderTargetDesc {
     DepthFormat depth = DepthFormat::Depth24;
 };
 
+// Reads an RGBA8 texture's level 0, top row first (width*height*4 bytes); works on any context that
+// shares the texture, so a display thread can read what a render thread drew.
+std::vector<std::uint8_t> readTextureRGBA8(GLuint texture, int width, int height);
+
 class RenderTarget {
 public:
     // Needs a current context. Empty (with error set) for bad sizes or an incomplete framebuffer.

@@ -15,6 +15,8 @@ struct OrbitCamera {
     glm::mat4 view() const;
     glm::mat4 projection(double aspect) const;
     glm::mat4 viewProjection(double aspect) const { return projection(aspect) * view(); }
+
+    bool operator==(const OrbitCamera&) const = default;
 };
 
 // The distance at which a sphere of the given radius fills the given fraction of the view's height.

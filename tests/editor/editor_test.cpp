@@ -321,6 +321,29 @@ TEST_F(Editor, ParameterEditChangesThePreviewAndABrokenShaderBadgesTheNodeWhileT
     EXPECT_TRUE(samePixels(loadPng(path("b_pom.png")), loadPng(path("c_pom.png"))));
 }
 
+TEST_F(Editor, AStructuralEditCompilesOnTheRenderThreadWhileFramesGoOn) {
+    // A new node type means new programs: generate, compile, link and the driver's first draws
+    // take hundreds of milliseconds on llvmpipe. They run on the preview's thread, so the frame loop
+    // keeps drawing (the old image) meanwhile instead of freezing for the compile: here about 70
+    // frames of 20–45 ms each during a 2 s update. Mesa's shader cache is off so the compile is real.
+    // Node previews compile on the frame loop's thread, so they are off here.
+    json s = json::array();
+    s.push_back(act("wait_preview"));
+    s.push_back(act("expect", {{"preview_threaded", true}}));
+    s.push_back(act("thumbnails", {{"enabled", false}}));
+    s.push_back(act("save_preview", {{"path", path("before.png")}}));
+    s.push_back(act("frame_all"));
+    s.push_back(act("drag_link_to_empty", {{"from", pin(9, "out")}, {"at", {700, 440}}, {"type", "abs"}}));
+    s.push_back(act("link", {{"from", pin(13, "out")}, {"to", pin(11, "b")}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("expect", {{"frames_during_last_update", 10}, {"preview_older", false}, {"no_badge", 13}}));
+    s.push_back(act("save_preview", {{"path", path("after.png")}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    const CommandRun r = relevo("edit " + marblePath() + " --script " + path("script.json"), "MESA_SHADER_CACHE_DISABLE=true");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_FALSE(samePixels(loadPng(path("before.png")), loadPng(path("after.png")))) << "the structural edit did not reach the preview";
+}
+
 TEST_F(Editor, MarbleOnTheTorusBesideItsPomVersionSavedReopenedAndExported) {
     // The "done when" path: from the README's command (relevo edit opens marble), the torus, both
     // viewports, save, reopen, export GLSL and baked maps, each equal to what the command line writes.

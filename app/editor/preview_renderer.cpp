@@ -1,0 +1,159 @@
+// The preview's images: bake (the POM variant's heights), tessellated, POM, difference.
+#include "app/editor/preview_renderer.h"
+
+#include <algorithm>
+
+#include "core/render_settings.h"
+#include "core/shader_library.h"
+
+namespace relevo::editor {
+namespace {
+constexpr int kBakeSize = 256;  // the POM variant's height map
+const ProgramKind kKinds[] = {ProgramKind::Tessellated, ProgramKind::Bake, ProgramKind::Pom};
+
+Diagnostic previewError(std::string message) { return {Severity::Error, std::move(message), {}, {}, -1, 0, 0}; }
+}  // namespace
+
+PreviewRenderer::PreviewRenderer(std::string baseDir, int width, int height)
+    : width_(width), height_(height), vao_(gl::VertexArray::create()) {
+    GLint maxLevel = 64;
+    glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &maxLevel);
+    renderer_ = std::make_unique<MaterialRenderer>(&images_, std::move(baseDir), maxLevel);
+    std::string error;
+    for (auto& set : targets_)
+        for (auto& t : set) {
+            t = gl::RenderTarget::create({width, height, {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24}, &error);
+            if (!t) setupErrors_.push_back(previewError("preview: " + error));
+        }
+    gl::ProgramSources sources;
+    sources.vertex = shaderFile("programs/fullscreen.vert").value_or("");
+    sources.fragment = shaderFile("programs/preview_difference.frag").value_or("");
+    gl::ProgramResult diff = gl::compileProgram(sources);
+    if (diff.ok()) differenceProgram_ = diff.program;
+    else setupErrors_.push_back(previewError("preview difference view: " + diff.errorText()));
+}
+
+PreviewFrame PreviewRenderer::render(const PreviewRequest& request, int set) {
+    PreviewFrame frame;
+    frame.request = request;
+    frame.set = set;
+    frame.width = width_;
+    frame.height = height_;
+    frame.diagnostics = setupErrors_;
+    if (set < 0 || set >= kSets || !targets_[set][0] || !targets_[set][1] || !targets_[set][2]) {
+        frame.failed = true;
+        return frame;
+    }
+    for (int i = 0; i < 3; ++i) frame.textures[i] = targets_[set][i]->colorTexture();
+
+    const Graph& graph = request.graph;
+    if (!(rendererGraph_ && *rendererGraph_ == graph)) {
+        if (!renderer_->setGraph(graph, frame.diagnostics)) {  // invalid, or an unreadable image
+            keepLastGood(request, set, frame);
+            return frame;
+        }
+        rendererGraph_ = graph;
+    }
+    const RenderSettings settings = renderSettingsFor(graph.settings);
+    for (ProgramKind kind : kKinds) {
+        frame.compiles += !renderer_->programCached(kind, settings.spacing);
+        if (!renderer_->program(kind, settings.spacing, frame.diagnostics)) {
+            keepLastGood(request, set, frame);
+            return frame;
+        }
+    }
+    if (!draw(graph, request.view, set, frame)) {
+        keepLastGood(request, set, frame);
+        return frame;
+    }
+    lastGood_ = graph;
+    return frame;
+}
+
+void PreviewRenderer::keepLastGood(const PreviewRequest& request, int set, PreviewFrame& frame) {
+    frame.failed = true;
+    frame.hasImage = false;
+    rendererGraph_.reset();
+    if (!lastGood_) return;
+    // The last good graph's programs are still cached, so this compiles nothing.
+    Diagnostics ignored;
+    if (!renderer_->setGraph(*lastGood_, ignored)) return;
+    rendererGraph_ = lastGood_;
+    PreviewFrame redrawn = frame;
+    if (draw(*lastGood_, request.view, set, redrawn)) {
+        frame.stats = redrawn.stats;
+        frame.hasImage = true;
+    }
+}
+
+bool PreviewRenderer::draw(const Graph& graph, const PreviewView& view, int set, PreviewFrame& frame) {
+    GLint previousFramebuffer = 0;
+    GLint viewport[4];
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previousFramebuffer);
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    RenderSettings settings = renderSettingsFor(graph.settings);
+    Diagnostics diagnostics;
+    bool ok = true;
+    if (auto maps = renderer_->bake(kBakeSize, settings, diagnostics)) settings.heightRange = {maps->hmin, maps->hmax};
+    else ok = false;
+    const double aspect = double(width_) / height_;
+    const ProgramKind variants[2] = {ProgramKind::Tessellated, ProgramKind::Pom};
+    gl::GpuTimer timers[2];
+    gl::PipelineStatistics counts[2];
+    for (int i = 0; i < 2 && ok; ++i) {
+        gl::RenderTarget& t = *targets_[set][i];
+        t.bind();  // before the timer starts: see GpuTimer's llvmpipe note
+        t.clear(glm::vec4(0.09f, 0.09f, 0.11f, 1.0f));
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        timers[i].begin();
+        counts[i].begin();
+        ok = renderer_->draw(variants[i], settings, view.camera, aspect, diagnostics) && ok;
+        counts[i].end();
+        timers[i].end();
+        if (view.wireframe && ok) {
+            // Edges over the shaded surface, coloured by the normal shading so they stand out.
+            RenderSettings lines = settings;
+            lines.shading = Shading::Normals;
+            glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+            glEnable(GL_POLYGON_OFFSET_LINE);
+            glPolygonOffset(-1.0f, -1.0f);
+            glDepthFunc(GL_LEQUAL);
+            renderer_->draw(variants[i], lines, view.camera, aspect, diagnostics);
+            glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+            glDisable(GL_POLYGON_OFFSET_LINE);
+            glDepthFunc(GL_LESS);
+        }
+        glDisable(GL_DEPTH_TEST);
+    }
+    if (ok && view.difference && differenceProgram_) {
+        targets_[set][2]->bind();
+        const OrbitCamera& camera = view.camera;
+        const float nearPlane = static_cast<float>(std::max(camera.distance * 0.01, 1e-3));
+        const float farPlane = static_cast<float>(camera.distance * 10.0 + 10.0);
+        differenceProgram_->set("u_depthTess", 0);
+        differenceProgram_->set("u_depthPom", 1);
+        differenceProgram_->set("u_nearFar", glm::vec2(nearPlane, farPlane));
+        differenceProgram_->set("u_depthRange", static_cast<float>(std::max(0.02 * settings.heightScale, 1e-3)));
+        glBindTextureUnit(0, targets_[set][0]->depthTexture());
+        glBindTextureUnit(1, targets_[set][1]->depthTexture());
+        differenceProgram_->use();
+        glBindVertexArray(vao_.id());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previousFramebuffer));
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    // Wait here, on the render thread, so the images are complete before they are handed to the
+    // display and the query results can be read without another round trip.
+    glFinish();
+    for (int i = 0; i < 2; ++i) {
+        frame.stats[i].gpuMs = timers[i].latestMilliseconds();
+        if (auto c = counts[i].result()) frame.stats[i].triangles = c->primitivesGenerated;
+    }
+    for (const Diagnostic& d : diagnostics)
+        if (d.severity == Severity::Error) frame.diagnostics.push_back(d);
+    frame.hasImage = ok;
+    return ok;
+}
+
+}  // namespace relevo::editor

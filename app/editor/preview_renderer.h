@@ -1,0 +1,79 @@
+// What the live preview draws, without the UI or any thread: the tessellated and the POM variant of
+// a graph (and their difference view) into one of three sets of offscreen images. It runs where its
+// GL context is current: on the preview's worker thread (PreviewWorker), or inline as a fallback.
+//
+// A graph that fails (invalid, an unreadable image, a compile or link error) keeps the last good
+// graph on the images, drawn with the asked-for view, and reports the failure's diagnostics mapped
+// to nodes; so an error never blanks the preview.
+#pragma once
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/gl/gpu_timer.h"
+#include "app/gl/program.h"
+#include "app/gl/render_target.h"
+#include "app/image/oiio_image_loader.h"
+#include "app/render/material_renderer.h"
+
+namespace relevo::editor {
+
+// Everything besides the graph that changes the preview's images.
+struct PreviewView {
+    OrbitCamera camera;
+    bool wireframe = false;
+    bool difference = false;
+    bool operator==(const PreviewView&) const = default;
+};
+
+struct PreviewRequest {
+    Graph graph;
+    PreviewView view;
+    bool operator==(const PreviewRequest&) const = default;
+};
+
+struct ViewportStats {
+    std::optional<double> gpuMs;  // GL_TIME_ELAPSED of the variant's draw
+    std::uint64_t triangles = 0;  // GL_PRIMITIVES_GENERATED
+};
+
+// One finished render: what was asked, what the images show and the textures that hold them.
+struct PreviewFrame {
+    PreviewRequest request;
+    bool failed = false;    // request.graph failed: the images show the last good graph, if any
+    bool hasImage = false;  // the textures hold a drawn image
+    Diagnostics diagnostics;
+    std::array<ViewportStats, 2> stats;  // tessellated, POM
+    int set = -1;                        // which image set (0..2) holds it
+    std::array<unsigned, 3> textures{};  // RGBA8 colour: tessellated, POM, difference
+    int width = 0, height = 0;
+    int compiles = 0;                    // programs compiled for this frame
+};
+
+class PreviewRenderer {
+public:
+    static constexpr int kSets = 3;  // shown, finished-not-yet-shown, being drawn
+    // Needs a current GL 4.5 context; width × height is the size of each viewport image.
+    PreviewRenderer(std::string baseDir, int width, int height);
+
+    // Draws request into image set `set` (0..kSets-1) and returns the frame; the GPU may still be
+    // working on it (fence it before another context samples the images).
+    PreviewFrame render(const PreviewRequest& request, int set);
+
+private:
+    bool draw(const Graph& graph, const PreviewView& view, int set, PreviewFrame& frame);
+    void keepLastGood(const PreviewRequest& request, int set, PreviewFrame& frame);
+
+    int width_, height_;
+    OiioImageLoader images_;
+    std::unique_ptr<MaterialRenderer> renderer_;
+    std::array<std::array<std::optional<gl::RenderTarget>, 3>, kSets> targets_;  // [set][tess, POM, difference]
+    std::shared_ptr<gl::LinkedProgram> differenceProgram_;
+    gl::VertexArray vao_;
+    Diagnostics setupErrors_;
+    std::optional<Graph> rendererGraph_;  // what renderer_ holds
+    std::optional<Graph> lastGood_;
+};
+
+}  // namespace relevo::editor

@@ -1,0 +1,113 @@
+// The preview's render thread and the hand-over of finished images.
+#include "app/editor/preview_worker.h"
+
+namespace relevo::editor {
+
+PreviewWorker::PreviewWorker(std::function<bool(bool)> bindContext, std::string baseDir, int width, int height)
+    : bindContext_(std::move(bindContext)) {
+    if (!bindContext_) {
+        inline_ = std::make_unique<PreviewRenderer>(std::move(baseDir), width, height);
+        return;
+    }
+    thread_ = std::thread([this, baseDir = std::move(baseDir), width, height]() mutable { run(std::move(baseDir), width, height); });
+}
+
+PreviewWorker::~PreviewWorker() {
+    {
+        std::lock_guard lock(mutex_);
+        stop_ = true;
+    }
+    wake_.notify_all();
+    if (thread_.joinable()) thread_.join();
+    inline_.reset();
+    for (GLsync& s : released_)
+        if (s) glDeleteSync(std::exchange(s, nullptr));
+}
+
+void PreviewWorker::submit(const PreviewRequest& request) {
+    if (!threaded()) {
+        renderOne(request);
+        return;
+    }
+    {
+        std::lock_guard lock(mutex_);
+        pending_ = request;
+    }
+    wake_.notify_one();
+}
+
+bool PreviewWorker::busy() const {
+    std::lock_guard lock(mutex_);
+    return pending_.has_value() || rendering_;
+}
+
+std::optional<PreviewFrame> PreviewWorker::takeFinished() {
+    std::lock_guard lock(mutex_);
+    if (!finished_) return std::nullopt;
+    PreviewFrame frame = std::move(*finished_);
+    finished_.reset();
+    if (shown_ >= 0 && shown_ != frame.set) {
+        // Everything the display context has issued so far may still sample the old set.
+        if (released_[shown_]) glDeleteSync(released_[shown_]);
+        released_[shown_] = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+        glFlush();  // so the fence reaches the GPU and the worker's wait can end
+    }
+    shown_ = frame.set;
+    return frame;
+}
+
+int PreviewWorker::freeSet() const {
+    const int finishedSet = finished_ ? finished_->set : -1;
+    for (int s = 0; s < PreviewRenderer::kSets; ++s)
+        if (s != shown_ && s != finishedSet) return s;
+    return -1;  // unreachable with three sets
+}
+
+void PreviewWorker::renderOne(const PreviewRequest& request) {
+    PreviewRenderer& renderer = threaded() ? *renderer_ : *inline_;
+    int set;
+    GLsync guard = nullptr;
+    {
+        std::lock_guard lock(mutex_);
+        set = freeSet();
+        guard = std::exchange(released_[set], nullptr);
+    }
+    if (guard) {
+        glWaitSync(guard, 0, GL_TIMEOUT_IGNORED);  // the GPU waits; this thread goes on
+        glDeleteSync(guard);
+    }
+    PreviewFrame frame = renderer.render(request, set);
+    std::lock_guard lock(mutex_);
+    finished_ = std::move(frame);  // an unshown older frame is dropped: its set is free again
+}
+
+void PreviewWorker::run(std::string baseDir, int width, int height) {
+    if (!bindContext_(true)) {
+        PreviewFrame frame;
+        frame.failed = true;
+        frame.diagnostics.push_back({Severity::Error, "preview: the render thread's OpenGL context could not be made current", {}, {}, -1, 0, 0});
+        std::lock_guard lock(mutex_);
+        finished_ = std::move(frame);
+        return;
+    }
+    renderer_ = std::make_unique<PreviewRenderer>(std::move(baseDir), width, height);
+    for (;;) {
+        PreviewRequest request;
+        {
+            std::unique_lock lock(mutex_);
+            wake_.wait(lock, [this] { return stop_ || pending_.has_value(); });
+            if (stop_) break;
+            request = std::move(*pending_);
+            pending_.reset();
+            rendering_ = true;
+        }
+        renderOne(request);
+        std::lock_guard lock(mutex_);
+        rendering_ = false;
+    }
+    renderer_.reset();  // its GL objects belong to this thread's context
+    glFinish();
+    bindContext_(false);
+}
+
+}  // namespace relevo::editor

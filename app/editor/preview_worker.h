@@ -1,0 +1,59 @@
+// Runs the preview's PreviewRenderer on a thread of its own, with a GL context of its own that shares
+// objects with the window's, so code generation, shader compiles and links, the driver's first-draw
+// shader compiles (most of llvmpipe's cost) and slow draws never stall the editor's frame loop.
+//
+// The newest request wins: requests that arrive while one renders replace each other, and only the
+// last is drawn next. Finished frames go to the display thread through takeFinished(). The images
+// rotate through three sets (shown, finished, being drawn) so the display samples one set while the
+// worker draws another; a fence from the display's context guards a set's reuse.
+#pragma once
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "app/editor/preview_renderer.h"
+
+namespace relevo::editor {
+
+class PreviewWorker {
+public:
+    // bindContext(true) makes the worker's context current on the calling thread (the worker's) and
+    // says whether it could; bindContext(false) releases it. Without one, every request is rendered
+    // inline in submit(), in the caller's context (a fallback when no shared context could be made).
+    // Must be constructed and destroyed on the display thread with its context current.
+    PreviewWorker(std::function<bool(bool)> bindContext, std::string baseDir, int width, int height);
+    ~PreviewWorker();
+    PreviewWorker(const PreviewWorker&) = delete;
+    PreviewWorker& operator=(const PreviewWorker&) = delete;
+
+    void submit(const PreviewRequest& request);
+    // The newest frame finished since the last call, which becomes the shown one; the set shown
+    // before is released for reuse once the display context's commands so far have run.
+    std::optional<PreviewFrame> takeFinished();
+    // A request is waiting or being drawn.
+    bool busy() const;
+    bool threaded() const { return static_cast<bool>(bindContext_); }
+
+private:
+    void run(std::string baseDir, int width, int height);
+    int freeSet() const;  // under mutex_
+    void renderOne(const PreviewRequest& request);
+
+    std::function<bool(bool)> bindContext_;
+    std::unique_ptr<PreviewRenderer> inline_;  // the fallback's renderer
+    mutable std::mutex mutex_;
+    std::condition_variable wake_;
+    std::optional<PreviewRequest> pending_;
+    std::optional<PreviewFrame> finished_;
+    bool rendering_ = false;
+    bool stop_ = false;
+    int shown_ = -1;
+    GLsync released_[PreviewRenderer::kSets] = {};  // display-context fences guarding each set's reuse
+    std::unique_ptr<PreviewRenderer> renderer_;      // lives on the worker thread
+    std::thread thread_;
+};
+
+}  // namespace relevo::editor
