@@ -7,6 +7,7 @@
 #include <ctime>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 
 #include "app/bench/memory_image_loader.h"
 #include "app/gl/gpu_timer.h"
@@ -54,8 +55,34 @@ constexpr int kPomTessLevel = 16;
 constexpr double kFrameFraction = 0.85;  // the framed bounding sphere fills 85 % of the view's height
 constexpr std::size_t kQueryRing = 64;
 
-// Timer results above this are the llvmpipe scene-start bug (time since boot), not a frame.
-bool plausible(double ms, double wallMsTotal) { return std::isfinite(ms) && ms >= 0.0 && ms <= wallMsTotal + 1000.0; }
+// Timer results above this are the llvmpipe scene-start bug (time since boot), not a frame. Zero is
+// not a frame either: a draw of thousands of triangles takes time, and the NVIDIA driver was seen to
+// report 0 for most frames of a case whose frames take over a second (ridge × 10000).
+bool plausible(double ms, double wallMsTotal) { return std::isfinite(ms) && ms > 0.0 && ms <= wallMsTotal + 1000.0; }
+
+std::vector<std::string> words(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string w; in >> w;) out.push_back(w);
+    return out;
+}
+
+}  // namespace
+
+std::string caseLabel(const CaseResult& r) {
+    std::ostringstream s;
+    s << "table " << r.table << " " << r.name << " " << r.surface << " " << r.variant << " level " << r.tessLevel << " x" << r.instances;
+    return s.str();
+}
+
+bool caseMatches(const std::string& label, const std::string& match) {
+    const std::vector<std::string> have = words(label);
+    for (const std::string& w : words(match))
+        if (std::find(have.begin(), have.end(), w) == have.end()) return false;
+    return true;
+}
+
+namespace {
 
 class Runner {
 public:
@@ -96,10 +123,10 @@ public:
         if (ec) return fail("cannot create " + o_.outDir + ": " + ec.message());
 
         countCases();
-        if (o_.table1 && !table1()) return 1;
-        if (o_.table2 && !table2()) return 1;
+        const bool ok = (!o_.table1 || table1()) && (!o_.table2 || table2());
         glDeleteQueries(static_cast<GLsizei>(kQueryRing), queries_.data());
-        return writeOutputs() ? 0 : 1;
+        // Partial results are written too (a reset or failure names its case above), but exit 1.
+        return writeOutputs() && ok ? 0 : 1;
     }
 
 private:
@@ -257,9 +284,10 @@ private:
     }
 
     bool measure(CaseResult& r, ProgramKind kind, const RenderSettings& s, const OrbitCamera& camera) {
-        ++done_;
-        log_ << "[" << done_ << "/" << total_ << "] table " << r.table << " " << r.name << " " << r.surface << " "
-             << r.variant << " level " << r.tessLevel << " x" << r.instances << " ..." << std::flush;
+        const std::string label = caseLabel(r);
+        ++seen_;
+        if (!caseMatches(label, o_.match)) return true;
+        log_ << "[" << seen_ << "/" << total_ << "] " << label << " ..." << std::flush;
         r.cameraDistance = camera.distance;
         // Warm-up (at least one frame: compiles, uploads, and takes any first-draw timer garbage).
         using Clock = std::chrono::steady_clock;
@@ -295,6 +323,7 @@ private:
         const int first = std::max(0, frames - static_cast<int>(kQueryRing));
         for (int f = first; f < frames; ++f) collect(static_cast<std::size_t>(f) % kQueryRing);
         const double wallMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
+        for (std::size_t i = 0; i < raw.size(); ++i) samples_ << label << "," << i << "," << raw[i] << "\n";
 
         std::vector<double> times;
         for (double ms : raw)
@@ -333,6 +362,12 @@ private:
         if (r.rejectedSamples) log_ << ", " << r.rejectedSamples << " timer samples rejected";
         log_ << "\n";
         results_.push_back(r);
+        // A GPU reset makes every later number meaningless: stop, keeping what was measured before.
+        if (context_->contextLost()) {
+            results_.pop_back();
+            return failed("the GPU context was reset during " + label + " (its numbers are not kept)");
+        }
+        if (const GLenum e = glGetError(); e != GL_NO_ERROR) return failed("GL error " + std::to_string(e) + " during " + label);
         return true;
     }
 
@@ -347,6 +382,7 @@ private:
     bool writeOutputs() {
         std::string csv = csvHeader();
         for (const CaseResult& r : results_) csv += csvRow(r, env_);
+        if (!write("samples.csv", "case,frame,gpu_ms\n" + samples_.str())) return false;
         if (!write("results.csv", csv) || !write("results.md", markdownReport(results_, env_))) return false;
         for (auto [name, svg] : {std::pair{"figure18.svg", svgFigure18(results_)}, std::pair{"figure19.svg", svgFigure19(results_)},
                                  std::pair{"figure20.svg", svgFigure20(results_)}})
@@ -363,7 +399,8 @@ private:
     std::unique_ptr<MaterialRenderer> renderer_;
     std::vector<GLuint> queries_;
     std::vector<CaseResult> results_;
-    int done_ = 0, total_ = 0;
+    std::ostringstream samples_;  // every GL_TIME_ELAPSED sample, before the plausibility filter
+    int seen_ = 0, total_ = 0;
 };
 
 }  // namespace

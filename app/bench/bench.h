@@ -21,6 +21,7 @@ struct BenchOptions {
     std::string outDir = "bench-results";
     std::string presetsDir;       // holds bench/*.json (Table 1) and lumpy/marble/ridge.json (Table 2)
     bool quick = false;           // CI subset: the two 128² maps, instance counts {1, 10}
+    std::string match;            // only cases whose label has every word of this (caseLabel)
     std::string commandLine;      // echoed into results.md
 };
 
@@ -30,6 +31,12 @@ inline constexpr double kInstanceSpacing = 3.0;
 int instanceGridSide(int instances);
 
 // One measured case: a variant of one map or material on one surface.
+struct CaseResult;
+// "table 2 ridge sphere tess level 64 x10000": the progress line's words, which --match selects by.
+std::string caseLabel(const CaseResult& r);
+// Whether every whitespace-separated word of match is a word of label (an empty match selects all).
+bool caseMatches(const std::string& label, const std::string& match);
+
 struct CaseResult {
     int table = 1;
     std::string name;        // map (Table 1) or material (Table 2)

@@ -1,4 +1,4 @@
-// `bench [--table 1|2|all] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick]`.
+// `bench [--table 1|2|all] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS]`.
 #include "app/bench/bench_cli.h"
 
 #include <iostream>
@@ -15,7 +15,7 @@ namespace relevo::cli {
 
 const char* const kBenchSummary = "reproduce the thesis's Tables 1 and 2 (GPU timings, CSV, Markdown, SVG charts)";
 const char* const kBenchUsage =
-    "usage: bench [--table 1|2|all|editor] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick]\n"
+    "usage: bench [--table 1|2|all|editor] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS]\n"
     "Headless through EGL, no vsync. Per case: warm-up frames, then N timed frames (default 300), each\n"
     "timed with GL_TIME_ELAPSED through a ring of queries; median, p5 and p95 ms and their fps, wall fps,\n"
     "triangles per frame and per second, fragment-shader invocations per covered pixel.\n"
@@ -30,13 +30,14 @@ const char* const kBenchUsage =
     "  --case-seconds S  stop timing a case after S seconds (at least 10 frames; the CSV's frames\n"
     "               column records how many were timed); default: no limit\n"
     "  --size WxH   framebuffer size (default 800x600, the thesis's)\n"
-    "  --out DIR    results.csv, results.md, figure18/19/20.svg (default ./bench-results)\n"
+    "  --out DIR    results.csv, results.md, samples.csv, figure18/19/20.svg (default ./bench-results)\n"
     "  --presets DIR  materials folder (default: the source tree's materials/)\n"
     "  --quick      CI subset: the two 128² maps and instance counts 1 and 10\n"
+    "  --match WORDS  only the cases whose progress label has every word, e.g. \"ridge x10000\"\n"
     "Progress goes to stderr. Exit 0 ok, 1 failure (no GL context, bad preset), 2 bad usage.\n";
 
 int runBenchCommand(const std::vector<std::string>& argv, const std::string& program) {
-    Args args(argv, {"--table", "--frames", "--warmup", "--case-seconds", "--size", "--out", "--presets"}, {"--quick"});
+    Args args(argv, {"--table", "--frames", "--warmup", "--case-seconds", "--size", "--out", "--presets", "--match"}, {"--quick"});
     args.expectPositionals(0);
     bench::BenchOptions o;
     const std::string table = args.choice("--table", {"1", "2", "all", "editor"}, "all");
@@ -62,6 +63,7 @@ int runBenchCommand(const std::vector<std::string>& argv, const std::string& pro
     o.outDir = args.value("--out").value_or("bench-results");
     o.presetsDir = args.value("--presets").value_or(RELEVO_MATERIALS_DIR);
     o.quick = args.has("--quick");
+    o.match = args.value("--match").value_or("");
     o.commandLine = program + " bench";
     for (const std::string& a : argv) o.commandLine += " " + a;
     return bench::runBenchmark(o, std::cerr);

@@ -89,6 +89,56 @@ TEST_F(BenchSmoke, CsvHasOneWellFormedRowPerCase) {
     EXPECT_EQ(table2, 18);
 }
 
+TEST_F(BenchSmoke, SamplesCsvHasEveryTimedFrameOfEveryCase) {
+    const std::vector<std::string> rows = lines(relevo::test::readBytes(dir_ / "samples.csv"));
+    ASSERT_FALSE(rows.empty());
+    EXPECT_EQ(rows[0], "case,frame,gpu_ms");
+    ASSERT_EQ(rows.size(), 1u + 30u * 3u);  // 30 cases × 3 frames
+    std::set<std::string> cases;
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+        const std::vector<std::string> cells = splitCsv(rows[i]);
+        ASSERT_EQ(cells.size(), 3u) << rows[i];
+        cases.insert(cells[0]);
+        EXPECT_TRUE(relevo::bench::caseMatches(cells[0], "table")) << cells[0];
+        EXPECT_TRUE(std::isfinite(std::strtod(cells[2].c_str(), nullptr))) << rows[i];
+    }
+    EXPECT_EQ(cases.size(), 30u);
+    EXPECT_EQ(cases.count("table 2 ridge torus tess level 64 x10"), 1u);
+}
+
+TEST(BenchMatch, SelectsCasesByWholeWordsOfTheirLabel) {
+    const std::string label = "table 2 ridge sphere tess level 64 x10000";
+    EXPECT_TRUE(relevo::bench::caseMatches(label, ""));
+    EXPECT_TRUE(relevo::bench::caseMatches(label, "ridge x10000"));
+    EXPECT_TRUE(relevo::bench::caseMatches(label, "  x10000   sphere "));
+    EXPECT_FALSE(relevo::bench::caseMatches(label, "ridge x1000"));  // words, not substrings
+    EXPECT_FALSE(relevo::bench::caseMatches(label, "marble"));
+    relevo::bench::CaseResult r;
+    r.table = 2;
+    r.name = "ridge";
+    r.surface = "sphere";
+    r.variant = "tess";
+    r.tessLevel = 64;
+    r.instances = 10000;
+    EXPECT_EQ(relevo::bench::caseLabel(r), label);
+}
+
+TEST(BenchMatch, OnlyTheMatchedCasesRun) {
+    const fs::path dir = fs::temp_directory_path() / ("relevo-bench-match-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    const std::string cmd = std::string("\"") + RELEVO_RENDER_BINARY + "\" bench --table 2 --quick --frames 2 --warmup 1 --size 32x24" +
+                            " --match \"ridge x10\" --presets \"" + RELEVO_SOURCE_DIR + "/materials\" --out \"" + dir.string() + "\" 2>/dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    const std::vector<std::string> rows = lines(relevo::test::readBytes(dir / "results.csv"));
+    ASSERT_EQ(rows.size(), 1u + 3u);  // ridge × {sphere, cylinder, torus} at N = 10
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+        const std::vector<std::string> cells = splitCsv(rows[i]);
+        EXPECT_EQ(cells[1], "ridge");
+        EXPECT_EQ(cells[6], "10");  // instances
+    }
+    fs::remove_all(dir);
+}
+
 TEST_F(BenchSmoke, MarkdownHasTheThesisColumns) {
     const std::string md = relevo::test::readBytes(dir_ / "results.md");
     for (const char* s : {"thesis tess", "thesis POM", "tess/POM", "thesis tess/POM", "thesis lumpy", "thesis marble", "thesis ridge",
@@ -110,7 +160,7 @@ TEST_F(BenchSmoke, ChartsAreSvg) {
 TEST_F(BenchSmoke, NoTemporaryFilesLeft) {
     for (const auto& e : fs::directory_iterator(dir_)) {
         const std::string n = e.path().filename().string();
-        EXPECT_TRUE(n == "results.csv" || n == "results.md" || n.ends_with(".svg")) << n;
+        EXPECT_TRUE(n == "results.csv" || n == "results.md" || n == "samples.csv" || n.ends_with(".svg")) << n;
     }
 }
 
