@@ -45,6 +45,7 @@ std::vector<UniformValue> templateUniforms(ProgramKind kind, const RenderSetting
         u.push_back(f("u_tessOuter", level ? level : s.tessOuter));
         u.push_back(f("u_maxTessLevel", s.maxTessLevel));
         u.push_back(i("u_instanceCount", s.instanceCount));
+        u.push_back(i("u_instanceBase", 0));  // per draw; MaterialRenderer::draw sets it
         u.push_back(f("u_instanceSpacing", s.instanceSpacing));
         u.push_back(v3("u_lightDirection", normalised(s.lightDirection)));
         u.push_back(f("u_ambient", s.ambient));

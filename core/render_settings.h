@@ -37,6 +37,9 @@ struct RenderSettings {
     double shininess = 75.0;
     Shading shading = Shading::Lit;
     int instanceCount = 1;
+    // Instances per draw call; 0: all in one instanced draw. Splitting keeps each GPU submission
+    // short (the NVIDIA driver resets a context whose single draw runs for about a second).
+    int instancesPerDraw = 0;
     double instanceSpacing = 3.0;
 };
 

@@ -124,7 +124,12 @@ public:
 
         countCases();
         const bool ok = (!o_.table1 || table1()) && (!o_.table2 || table2());
-        glDeleteQueries(static_cast<GLsizei>(kQueryRing), queries_.data());
+        if (lost_) {
+            // No GL call may reach a reset context (the NVIDIA driver's epoxy lookups abort there):
+            // its objects are abandoned, not deleted, and go with the process.
+            (void)renderer_.release();
+            (void)target_.release();
+        } else glDeleteQueries(static_cast<GLsizei>(kQueryRing), queries_.data());
         // Partial results are written too (a reset or failure names its case above), but exit 1.
         return writeOutputs() && ok ? 0 : 1;
     }
@@ -252,6 +257,7 @@ private:
                 s.instanceSpacing = kInstanceSpacing;
                 for (int n : instanceCounts()) {
                     s.instanceCount = n;
+                    s.instancesPerDraw = o_.instancesPerDraw;
                     OrbitCamera camera;
                     camera.distance = framedDistance(s, n, camera.fovYDegrees);
                     CaseResult r;
@@ -261,6 +267,7 @@ private:
                     r.variant = "tess";
                     r.tessLevel = kTessLevel;
                     r.instances = n;
+                    r.drawsPerFrame = o_.instancesPerDraw > 0 ? (n + o_.instancesPerDraw - 1) / o_.instancesPerDraw : 1;
                     if (!measure(r, ProgramKind::Tessellated, s, camera)) return false;
                 }
             }
@@ -364,8 +371,9 @@ private:
         results_.push_back(r);
         // A GPU reset makes every later number meaningless: stop, keeping what was measured before.
         if (context_->contextLost()) {
+            lost_ = true;
             results_.pop_back();
-            return failed("the GPU context was reset during " + label + " (its numbers are not kept)");
+            return failed("the GPU context was reset during " + label + " (its numbers are not kept; --instances-per-draw splits a frame's draw)");
         }
         if (const GLenum e = glGetError(); e != GL_NO_ERROR) return failed("GL error " + std::to_string(e) + " during " + label);
         return true;
@@ -401,6 +409,7 @@ private:
     std::vector<CaseResult> results_;
     std::ostringstream samples_;  // every GL_TIME_ELAPSED sample, before the plausibility filter
     int seen_ = 0, total_ = 0;
+    bool lost_ = false;
 };
 
 }  // namespace

@@ -21,6 +21,7 @@ struct BenchOptions {
     std::string outDir = "bench-results";
     std::string presetsDir;       // holds bench/*.json (Table 1) and lumpy/marble/ridge.json (Table 2)
     bool quick = false;           // CI subset: the two 128² maps, instance counts {1, 10}
+    int instancesPerDraw = 0;     // Table 2: split a frame's instances into draws of this many (0: one draw)
     std::string match;            // only cases whose label has every word of this (caseLabel)
     std::string commandLine;      // echoed into results.md
 };
@@ -45,6 +46,7 @@ struct CaseResult {
     std::string variant;     // tess or pom
     int tessLevel = 64;
     int instances = 1;
+    int drawsPerFrame = 1;   // instanced draw calls a frame takes (--instances-per-draw)
     int frames = 0;          // timed frames
     int rejectedSamples = 0; // timer results discarded as implausible (llvmpipe scene-start bug)
     double gpuMsMedian = 0, gpuMsP5 = 0, gpuMsP95 = 0;

@@ -1,4 +1,4 @@
-// `bench [--table 1|2|all] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS]`.
+// `bench [--table 1|2|all] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS] [--instances-per-draw N]`.
 #include "app/bench/bench_cli.h"
 
 #include <iostream>
@@ -15,7 +15,7 @@ namespace relevo::cli {
 
 const char* const kBenchSummary = "reproduce the thesis's Tables 1 and 2 (GPU timings, CSV, Markdown, SVG charts)";
 const char* const kBenchUsage =
-    "usage: bench [--table 1|2|all|editor] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS]\n"
+    "usage: bench [--table 1|2|all|editor] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS] [--instances-per-draw N]\n"
     "Headless through EGL, no vsync. Per case: warm-up frames, then N timed frames (default 300), each\n"
     "timed with GL_TIME_ELAPSED through a ring of queries; median, p5 and p95 ms and their fps, wall fps,\n"
     "triangles per frame and per second, fragment-shader invocations per covered pixel.\n"
@@ -33,11 +33,13 @@ const char* const kBenchUsage =
     "  --out DIR    results.csv, results.md, samples.csv, figure18/19/20.svg (default ./bench-results)\n"
     "  --presets DIR  materials folder (default: the source tree's materials/)\n"
     "  --quick      CI subset: the two 128² maps and instance counts 1 and 10\n"
+    "  --instances-per-draw N  Table 2: draw a frame's instances N at a time, each draw its own\n"
+    "               submission (default: one instanced draw, as the thesis)\n"
     "  --match WORDS  only the cases whose progress label has every word, e.g. \"ridge x10000\"\n"
     "Progress goes to stderr. Exit 0 ok, 1 failure (no GL context, bad preset), 2 bad usage.\n";
 
 int runBenchCommand(const std::vector<std::string>& argv, const std::string& program) {
-    Args args(argv, {"--table", "--frames", "--warmup", "--case-seconds", "--size", "--out", "--presets", "--match"}, {"--quick"});
+    Args args(argv, {"--table", "--frames", "--warmup", "--case-seconds", "--size", "--out", "--presets", "--match", "--instances-per-draw"}, {"--quick"});
     args.expectPositionals(0);
     bench::BenchOptions o;
     const std::string table = args.choice("--table", {"1", "2", "all", "editor"}, "all");
@@ -64,6 +66,7 @@ int runBenchCommand(const std::vector<std::string>& argv, const std::string& pro
     o.presetsDir = args.value("--presets").value_or(RELEVO_MATERIALS_DIR);
     o.quick = args.has("--quick");
     o.match = args.value("--match").value_or("");
+    o.instancesPerDraw = args.integer("--instances-per-draw", 1, 1000000).value_or(0);
     o.commandLine = program + " bench";
     for (const std::string& a : argv) o.commandLine += " " + a;
     return bench::runBenchmark(o, std::cerr);

@@ -169,7 +169,7 @@ std::optional<double> thesisFps(int table, const std::string& name, const std::s
 std::string csvHeader() {
     return "table,name,map_size,surface,variant,tess_level,instances,instance_grid_k,instance_spacing,width,height,frames,"
            "gpu_ms_median,gpu_ms_p5,gpu_ms_p95,fps_median,fps_p5,fps_p95,wall_fps,triangles_per_frame,triangles_per_s,"
-           "covered_pixels,fragment_invocations,fragments_per_covered_pixel,rejected_timer_samples,camera_distance,thesis_fps\n";
+           "covered_pixels,fragment_invocations,fragments_per_covered_pixel,rejected_timer_samples,camera_distance,draws_per_frame,thesis_fps\n";
 }
 
 std::string csvRow(const CaseResult& r, const BenchEnvironment& env) {
@@ -181,7 +181,7 @@ std::string csvRow(const CaseResult& r, const BenchEnvironment& env) {
       << ',' << fmt(r.fpsMedian(), 3) << ',' << fmt(r.fpsP5(), 3) << ',' << fmt(r.fpsP95(), 3) << ',' << fmt(r.wallFps, 3) << ','
       << r.trianglesPerFrame << ',' << fmt(r.trianglesPerSecond(), 0) << ',' << r.coveredPixels << ','
       << (r.fragmentInvocations ? std::to_string(*r.fragmentInvocations) : "") << ',' << (perPixel ? fmt(*perPixel, 3) : "")
-      << ',' << r.rejectedSamples << ',' << fmt(r.cameraDistance, 3) << ',' << (r.thesisFps ? fmt(*r.thesisFps, 3) : "")
+      << ',' << r.rejectedSamples << ',' << fmt(r.cameraDistance, 3) << ',' << r.drawsPerFrame << ',' << (r.thesisFps ? fmt(*r.thesisFps, 3) : "")
       << '\n';
     return s.str();
 }
@@ -229,7 +229,11 @@ std::string markdownReport(const std::vector<CaseResult>& results, const BenchEn
         s << "\n";
     }
     if (!materials.empty()) {
-        s << "### Table 2 — procedural (level 64, finite-difference normals), N instances in one instanced draw\n\n";
+        int maxDraws = 1;
+        for (const CaseResult& r : results)
+            if (r.table == 2) maxDraws = std::max(maxDraws, r.drawsPerFrame);
+        s << "### Table 2 — procedural (level 64, finite-difference normals), N instances "
+          << (maxDraws > 1 ? "split into draws (the CSV's draws_per_frame)" : "in one instanced draw") << "\n\n";
         s << "Instance layout: instance i of N at cell (i mod k, i div k) of a k×k grid, k = ⌈√N⌉, in the world xy-plane, centred on "
              "the origin, "
           << fmt(kInstanceSpacing, 1) << " units apart; the orbit camera (azimuth 30°, elevation 25°, fov 40°) frames the grid's bounding sphere.\n\n";

@@ -216,7 +216,13 @@ bool MaterialRenderer::draw(ProgramKind variant, const RenderSettings& settings,
     glEnable(GL_DEPTH_TEST);
     glBindVertexArray(emptyVao_.id());
     glPatchParameteri(GL_PATCH_VERTICES, 4);
-    glDrawArraysInstanced(GL_PATCHES, 0, 4, std::max(settings.instanceCount, 1));
+    const int instances = std::max(settings.instanceCount, 1);
+    const int perDraw = settings.instancesPerDraw > 0 ? settings.instancesPerDraw : instances;
+    for (int base = 0; base < instances; base += perDraw) {
+        p->set("u_instanceBase", base);
+        glDrawArraysInstanced(GL_PATCHES, 0, 4, std::min(perDraw, instances - base));
+        if (base + perDraw < instances) glFlush();  // each chunk its own submission
+    }
     return true;
 }
 

@@ -248,5 +248,32 @@ TEST_F(HeadOnTest, PomSoftShadowsOnlyDarken) {
     EXPECT_EQ(brighter, 0);
 }
 
+// A frame of many instances split into several draws (RenderSettings::instancesPerDraw, which keeps
+// each GPU submission short) draws exactly the image of one instanced draw, for both variants; and
+// the instances really are spread out (one instance alone covers far fewer pixels).
+TEST_F(HeadOnTest, InstancesSplitIntoSeveralDrawsDrawTheSameImage) {
+    Graph lumpy = loadPresetGraph(sourceDir() / "materials" / "lumpy.json");
+    Scene scene = makeScene(lumpy, SurfaceKind::Sphere, maxTessLevel());
+    RenderSettings& s = scene.settings;
+    s.instanceCount = 10;
+    s.instanceSpacing = 3.0;
+    OrbitCamera camera;
+    camera.distance = 22.0;
+    for (ProgramKind kind : {ProgramKind::Tessellated, ProgramKind::Pom}) {
+        s.instancesPerDraw = 0;
+        const Image one = drawVariant(*scene.renderer, kind, s, camera, kWidth, kHeight);
+        s.instancesPerDraw = 3;  // draws of 3, 3, 3 and 1
+        const Image split = drawVariant(*scene.renderer, kind, s, camera, kWidth, kHeight);
+        s.instanceCount = 1;
+        s.instancesPerDraw = 0;
+        const Image single = drawVariant(*scene.renderer, kind, s, camera, kWidth, kHeight);
+        s.instanceCount = 10;
+        ASSERT_FALSE(one.rgba.empty());
+        EXPECT_EQ(one.rgba, split.rgba) << "variant " << static_cast<int>(kind);
+        const auto count = [](const std::vector<bool>& m) { return std::count(m.begin(), m.end(), true); };
+        EXPECT_GT(count(coverageMask(one)), 5 * count(coverageMask(single))) << "variant " << static_cast<int>(kind);
+    }
+}
+
 }  // namespace
 }  // namespace relevo::render_test
