@@ -6,6 +6,7 @@
 #include <cmath>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <sstream>
 
@@ -59,6 +60,33 @@ constexpr std::size_t kQueryRing = 64;
 // not a frame either: a draw of thousands of triangles takes time, and the NVIDIA driver was seen to
 // report 0 for most frames of a case whose frames take over a second (ridge × 10000).
 bool plausible(double ms, double wallMsTotal) { return std::isfinite(ms) && ms > 0.0 && ms <= wallMsTotal + 1000.0; }
+
+// Keeps at most two frames queued on the GPU: before a frame is submitted the one before the last
+// must be done. Without it the CPU queued up to the whole query ring (64 frames) of a case whose
+// frames take a second each, and the NVIDIA driver reset the context during the minute-long wait.
+class FramePacer {
+public:
+    FramePacer() = default;
+    FramePacer(const FramePacer&) = delete;
+    FramePacer& operator=(const FramePacer&) = delete;
+    ~FramePacer() {
+        if (previous_) glDeleteSync(previous_);
+    }
+    // Call after submitting a frame; returns once the frame before it has finished on the GPU.
+    void submitted() {
+        GLsync current = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+        if (previous_) {
+            // A minute at most: a hung GPU ends the wait (the reset check after the case reports it).
+            for (int second = 0; second < 60; ++second)
+                if (glClientWaitSync(previous_, GL_SYNC_FLUSH_COMMANDS_BIT, 1000000000ull) != GL_TIMEOUT_EXPIRED) break;
+            glDeleteSync(previous_);
+        }
+        previous_ = current;
+    }
+
+private:
+    GLsync previous_ = nullptr;
+};
 
 std::vector<std::string> words(const std::string& text) {
     std::vector<std::string> out;
@@ -302,8 +330,10 @@ private:
         const auto over = [&](Clock::time_point since, double seconds) {
             return o_.caseSeconds > 0 && std::chrono::duration<double>(Clock::now() - since).count() > seconds;
         };
+        FramePacer pacer;
         for (int i = 0; i < std::max(o_.warmupFrames, 1); ++i) {
             if (!drawFrame(kind, s, camera, false, 0)) return failed("draw failed");
+            pacer.submitted();
             if (i == 0) glFinish();
             if (over(warmStart, o_.caseSeconds / 4)) break;  // slow cases: a few warm-up frames are enough
         }
@@ -324,6 +354,7 @@ private:
             // The slot was last used kQueryRing frames ago: its result is long since there.
             if (frames >= static_cast<int>(kQueryRing)) collect(slot);
             if (!drawFrame(kind, s, camera, true, slot)) return failed("draw failed");
+            pacer.submitted();
         }
         glFinish();
         const auto t1 = Clock::now();
@@ -414,7 +445,59 @@ private:
 
 }  // namespace
 
+namespace {
+
+// Merged results keep no one device line: results.md names the source files instead.
+int runMerge(const BenchOptions& o, std::ostream& log) {
+    std::vector<std::vector<CaseResult>> runs;
+    BenchEnvironment env;
+    env.renderer = "merged runs";
+    env.commandLine = o.commandLine;
+    for (const std::string& path : o.merge) {
+        std::ifstream in(path, std::ios::binary);
+        std::stringstream text;
+        text << in.rdbuf();
+        std::string error;
+        std::array<int, 2> size{};
+        auto results = in ? parseResultsCsv(text.str(), size, error) : std::nullopt;
+        if (results && env.width && std::array<int, 2>{env.width, env.height} != size) {
+            error = "a frame size unlike the other files'";
+            results.reset();
+        }
+        if (!results) {
+            log << "relevo bench: " << path << ": " << (in ? error : "cannot read the file") << "\n";
+            return 1;
+        }
+        env.width = size[0];
+        env.height = size[1];
+        runs.push_back(std::move(*results));
+        env.vendor += (env.vendor.empty() ? "" : ", ") + path;
+    }
+    env.version = env.platform = env.date = "see the merged files";
+    const std::vector<CaseResult> merged = mergeResults(runs);
+    std::string csv = csvHeader();
+    for (const CaseResult& r : merged) csv += csvRow(r, env);
+    std::error_code ec;
+    std::filesystem::create_directories(o.outDir, ec);
+    for (auto [name, contents] : {std::pair{"results.csv", csv}, std::pair{"results.md", markdownReport(merged, env)},
+                                  std::pair{"figure18.svg", svgFigure18(merged)}, std::pair{"figure19.svg", svgFigure19(merged)},
+                                  std::pair{"figure20.svg", svgFigure20(merged)}}) {
+        if (contents.empty()) continue;
+        const std::string path = (std::filesystem::path(o.outDir) / name).string();
+        std::string error;
+        if (!writeFileAtomically(path, contents, error)) {
+            log << "relevo bench: " << error << "\n";
+            return 1;
+        }
+        log << "wrote " << path << "\n";
+    }
+    return 0;
+}
+
+}  // namespace
+
 int runBenchmark(const BenchOptions& options, std::ostream& log) {
+    if (!options.merge.empty()) return runMerge(options, log);
     if (options.frames < 1) {
         log << "relevo bench: --frames must be at least 1\n";
         return 1;

@@ -2,6 +2,7 @@
 // headless through EGL (GL_TIME_ELAPSED per frame, pipeline statistics, covered pixels), written as
 // CSV, Markdown and SVG charts. GL, core and the renderer only: no image library, no window.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <ostream>
@@ -11,6 +12,7 @@
 namespace relevo::bench {
 
 struct BenchOptions {
+    std::vector<std::string> merge;  // instead of measuring: merge these results.csv files into outDir
     bool table1 = true;
     bool table2 = true;
     int frames = 300;             // timed frames per case (≥ 1)
@@ -81,6 +83,12 @@ double percentile(std::vector<double> values, double p);
 std::string csvHeader();
 std::string csvRow(const CaseResult& r, const BenchEnvironment& env);
 std::string markdownReport(const std::vector<CaseResult>& results, const BenchEnvironment& env);
+// Reads a results.csv (csvHeader's columns, in any order; draws_per_frame may be absent, as in
+// older runs: one draw); nullopt with error naming the line and column when the file does not hold
+// such a table or its rows differ in frame size. size receives the rows' width and height.
+std::optional<std::vector<CaseResult>> parseResultsCsv(const std::string& text, std::array<int, 2>& size, std::string& error);
+// Results of several runs, one per case: a later run's case replaces an earlier run's.
+std::vector<CaseResult> mergeResults(const std::vector<std::vector<CaseResult>>& runs);
 // Figures like the thesis's 18 (fps per map and surface), 19 (mean fps per map) and 20 (mean fps per
 // procedural effect and instance count); empty when the results hold no case for that figure.
 std::string svgFigure18(const std::vector<CaseResult>& results);

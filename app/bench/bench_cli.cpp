@@ -1,7 +1,8 @@
-// `bench [--table 1|2|all] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS] [--instances-per-draw N]`.
+// `bench [--table 1|2|all] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS] [--instances-per-draw N] [--merge FILES]`.
 #include "app/bench/bench_cli.h"
 
 #include <iostream>
+#include <sstream>
 
 #include "app/bench/bench.h"
 #include "app/bench/responsiveness.h"
@@ -15,7 +16,7 @@ namespace relevo::cli {
 
 const char* const kBenchSummary = "reproduce the thesis's Tables 1 and 2 (GPU timings, CSV, Markdown, SVG charts)";
 const char* const kBenchUsage =
-    "usage: bench [--table 1|2|all|editor] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS] [--instances-per-draw N]\n"
+    "usage: bench [--table 1|2|all|editor] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS] [--instances-per-draw N] [--merge FILES]\n"
     "Headless through EGL, no vsync. Per case: warm-up frames, then N timed frames (default 300), each\n"
     "timed with GL_TIME_ELAPSED through a ring of queries; median, p5 and p95 ms and their fps, wall fps,\n"
     "triangles per frame and per second, fragment-shader invocations per covered pixel.\n"
@@ -35,11 +36,13 @@ const char* const kBenchUsage =
     "  --quick      CI subset: the two 128² maps and instance counts 1 and 10\n"
     "  --instances-per-draw N  Table 2: draw a frame's instances N at a time, each draw its own\n"
     "               submission (default: one instanced draw, as the thesis)\n"
+    "  --merge A.csv,B.csv  measure nothing: merge results.csv files of earlier runs (a later file's\n"
+    "               case replaces an earlier one's) into --out's results.csv, results.md and charts\n"
     "  --match WORDS  only the cases whose progress label has every word, e.g. \"ridge x10000\"\n"
     "Progress goes to stderr. Exit 0 ok, 1 failure (no GL context, bad preset), 2 bad usage.\n";
 
 int runBenchCommand(const std::vector<std::string>& argv, const std::string& program) {
-    Args args(argv, {"--table", "--frames", "--warmup", "--case-seconds", "--size", "--out", "--presets", "--match", "--instances-per-draw"}, {"--quick"});
+    Args args(argv, {"--table", "--frames", "--warmup", "--case-seconds", "--size", "--out", "--presets", "--match", "--instances-per-draw", "--merge"}, {"--quick"});
     args.expectPositionals(0);
     bench::BenchOptions o;
     const std::string table = args.choice("--table", {"1", "2", "all", "editor"}, "all");
@@ -67,6 +70,11 @@ int runBenchCommand(const std::vector<std::string>& argv, const std::string& pro
     o.quick = args.has("--quick");
     o.match = args.value("--match").value_or("");
     o.instancesPerDraw = args.integer("--instances-per-draw", 1, 1000000).value_or(0);
+    if (auto files = args.value("--merge")) {
+        std::stringstream list(*files);
+        for (std::string f; std::getline(list, f, ',');)
+            if (!f.empty()) o.merge.push_back(f);
+    }
     o.commandLine = program + " bench";
     for (const std::string& a : argv) o.commandLine += " " + a;
     return bench::runBenchmark(o, std::cerr);

@@ -332,4 +332,98 @@ std::string svgFigure20(const std::vector<CaseResult>& results) {
                     groups);
 }
 
+std::optional<std::vector<CaseResult>> parseResultsCsv(const std::string& text, std::array<int, 2>& size, std::string& error) {
+    size = {0, 0};
+    std::istringstream in(text);
+    std::string line;
+    auto split = [](const std::string& l) {
+        std::vector<std::string> cells;
+        std::string c;
+        std::istringstream s(l);
+        while (std::getline(s, c, ',')) cells.push_back(c);
+        if (!l.empty() && l.back() == ',') cells.emplace_back();
+        return cells;
+    };
+    if (!std::getline(in, line)) {
+        error = "empty file";
+        return std::nullopt;
+    }
+    const std::vector<std::string> header = split(line);
+    std::map<std::string, std::size_t> column;
+    for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
+    for (const std::string& name : split(csvHeader().substr(0, csvHeader().size() - 1)))
+        if (!column.count(name) && name != "draws_per_frame") {  // older runs lack it: one draw
+            error = "line 1: no column " + name + " (not a relevo bench results.csv)";
+            return std::nullopt;
+        }
+    std::vector<CaseResult> results;
+    for (int number = 2; std::getline(in, line); ++number) {
+        if (line.empty()) continue;
+        const std::vector<std::string> cells = split(line);
+        std::string bad;
+        auto cell = [&](const char* name) -> std::string {
+            const auto it = column.find(name);
+            if (it == column.end()) return std::string();
+            const std::size_t i = it->second;
+            return i < cells.size() ? cells[i] : std::string();
+        };
+        auto number64 = [&](const char* name, bool optional) -> std::optional<double> {
+            const std::string t = cell(name);
+            if (t.empty() && optional) return std::nullopt;
+            char* end = nullptr;
+            const double v = std::strtod(t.c_str(), &end);
+            if (t.empty() || *end != '\0' || !std::isfinite(v) || v < 0) {
+                if (bad.empty()) bad = name;
+                return 0.0;
+            }
+            return v;
+        };
+        auto count = [&](const char* name) { return static_cast<int>(*number64(name, false)); };
+        CaseResult r;
+        r.table = count("table");
+        r.name = cell("name");
+        r.mapSize = count("map_size");
+        r.surface = cell("surface");
+        r.variant = cell("variant");
+        r.tessLevel = count("tess_level");
+        r.instances = count("instances");
+        r.drawsPerFrame = column.count("draws_per_frame") ? count("draws_per_frame") : 1;
+        r.frames = count("frames");
+        r.rejectedSamples = count("rejected_timer_samples");
+        r.gpuMsMedian = *number64("gpu_ms_median", false);
+        r.gpuMsP5 = *number64("gpu_ms_p5", false);
+        r.gpuMsP95 = *number64("gpu_ms_p95", false);
+        r.wallFps = *number64("wall_fps", false);
+        r.trianglesPerFrame = static_cast<std::uint64_t>(*number64("triangles_per_frame", false));
+        if (auto f = number64("fragment_invocations", true)) r.fragmentInvocations = static_cast<std::uint64_t>(*f);
+        r.coveredPixels = static_cast<std::uint64_t>(*number64("covered_pixels", false));
+        r.cameraDistance = *number64("camera_distance", false);
+        r.thesisFps = thesisFps(r.table, r.name, r.surface, r.variant, r.instances);
+        const std::array<int, 2> rowSize{count("width"), count("height")};
+        if (results.empty()) size = rowSize;
+        else if (rowSize != size && bad.empty()) bad = "width/height (all rows must share one frame size)";
+        if (cells.size() != header.size()) bad = std::to_string(cells.size()) + " cells for " + std::to_string(header.size()) + " columns";
+        if (!bad.empty() || r.name.empty() || r.surface.empty() || r.variant.empty()) {
+            error = "line " + std::to_string(number) + ": bad " + (bad.empty() ? std::string("name, surface or variant") : bad);
+            return std::nullopt;
+        }
+        results.push_back(r);
+    }
+    return results;
+}
+
+std::vector<CaseResult> mergeResults(const std::vector<std::vector<CaseResult>>& runs) {
+    std::vector<CaseResult> merged;
+    for (const auto& run : runs)
+        for (const CaseResult& r : run) {
+            auto same = std::find_if(merged.begin(), merged.end(), [&](const CaseResult& m) {
+                return m.table == r.table && m.name == r.name && m.mapSize == r.mapSize && m.surface == r.surface &&
+                       m.variant == r.variant && m.instances == r.instances;
+            });
+            if (same != merged.end()) *same = r;
+            else merged.push_back(r);
+        }
+    return merged;
+}
+
 }  // namespace relevo::bench

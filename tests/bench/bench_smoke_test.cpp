@@ -192,3 +192,65 @@ TEST(BenchFormat, CsvRowMatchesHeader) {
 }
 
 }  // namespace
+
+TEST(BenchMerge, ResultsCsvRoundTripsAndALaterRunReplacesACase) {
+    relevo::bench::BenchEnvironment env;
+    env.width = 800;
+    env.height = 600;
+    relevo::bench::CaseResult a;
+    a.table = 2;
+    a.name = "ridge";
+    a.surface = "torus";
+    a.variant = "tess";
+    a.instances = 10000;
+    a.drawsPerFrame = 10;
+    a.frames = 12;
+    a.gpuMsMedian = 1075.8238;
+    a.gpuMsP5 = 1070.5;
+    a.gpuMsP95 = 1080.25;
+    a.wallFps = 0.929;
+    a.trianglesPerFrame = 81920000;
+    a.fragmentInvocations = 75419;
+    a.coveredPixels = 52816;
+    a.cameraDistance = 683.497;
+    a.thesisFps = relevo::bench::thesisFps(2, "ridge", "torus", "tess", 10000);
+    relevo::bench::CaseResult b = a;
+    b.surface = "sphere";
+    std::array<int, 2> size{};
+    std::string error;
+    const auto parsed = relevo::bench::parseResultsCsv(relevo::bench::csvHeader() + csvRow(a, env) + csvRow(b, env), size, error);
+    ASSERT_TRUE(parsed) << error;
+    ASSERT_EQ(parsed->size(), 2u);
+    EXPECT_EQ(size, (std::array<int, 2>{800, 600}));
+    EXPECT_EQ(csvRow((*parsed)[0], env), csvRow(a, env));  // every column survives
+    EXPECT_EQ((*parsed)[0].drawsPerFrame, 10);
+    ASSERT_TRUE((*parsed)[0].thesisFps);  // looked up again, not read
+    EXPECT_FALSE((*parsed)[1].thesisFps == std::nullopt);
+    relevo::bench::CaseResult newer = a;
+    newer.gpuMsMedian = 1000.0;
+    const auto merged = relevo::bench::mergeResults({*parsed, {newer}});
+    ASSERT_EQ(merged.size(), 2u);
+    EXPECT_DOUBLE_EQ(merged[0].gpuMsMedian, 1000.0);
+    EXPECT_EQ(merged[1].surface, "sphere");
+}
+
+TEST(BenchMerge, ABadResultsCsvNamesTheLineAndColumn) {
+    relevo::bench::BenchEnvironment env;
+    env.width = 800;
+    env.height = 600;
+    relevo::bench::CaseResult a;
+    a.name = "tiles";
+    a.surface = "sphere";
+    a.variant = "pom";
+    std::string row = csvRow(a, env);
+    std::array<int, 2> size{};
+    std::string error;
+    EXPECT_FALSE(relevo::bench::parseResultsCsv("table,name\n1,x\n", size, error));
+    EXPECT_NE(error.find("line 1: no column"), std::string::npos) << error;
+    const std::string bad = row.replace(row.find(",800,"), 5, ",wide,");
+    EXPECT_FALSE(relevo::bench::parseResultsCsv(relevo::bench::csvHeader() + csvRow(a, env) + bad, size, error));
+    EXPECT_EQ(error, "line 3: bad width") << error;
+    env.width = 640;
+    EXPECT_FALSE(relevo::bench::parseResultsCsv(relevo::bench::csvHeader() + csvRow(a, env) + row.replace(row.find(",wide,"), 6, ",800,"), size, error));
+    EXPECT_NE(error.find("frame size"), std::string::npos) << error;
+}
