@@ -20,6 +20,7 @@
 #include <functional>
 
 #include "app/editor/document.h"
+#include "app/editor/editor_window.h"
 #include "app/editor/node_thumbnails.h"
 #include "app/render/material_export.h"
 #include "core/autosave.h"
@@ -109,6 +110,11 @@ private:
     };
 
     bool setUp();
+    // Dear ImGui's backends, the drop callback and the preview on gfx_.
+    bool attachGraphics();
+    // After a GPU reset: autosave, then a new window with new contexts, keeping the view.
+    void recoverFromContextLoss();
+    bool vsync() const { return !options_.script && options_.screenshotPath.empty(); }
     void shutdown();
     bool open(const std::string& path);
     // New / Open / close: runs what now, or after the unsaved-changes prompt when there are changes.
@@ -145,8 +151,10 @@ private:
     NodeCanvas canvas_;
     InspectorPanel inspector_;
     std::unique_ptr<PreviewPanel> preview_;
-    GLFWwindow* window_ = nullptr;
-    GLFWwindow* renderWindow_ = nullptr;  // hidden; its context is the preview thread's
+    std::unique_ptr<EditorWindow> gfx_;  // the window and its contexts; made anew after a GPU reset
+    GLFWwindow* window_ = nullptr;        // gfx_'s
+    int contextResets_ = 0;
+    bool contextLostForGood_ = false;
     bool imguiReady_ = false;
     std::string iniPath_;
     SyntheticInput synthetic_;
@@ -198,32 +206,19 @@ bool EditorApp::setUp() {
         std::cerr << "relevo edit: cannot open a window (no display?)\n";
         return false;
     }
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // DPI-aware window size
-    // Where the driver offers it, a GPU reset is reported (glGetGraphicsResetStatus) instead of
-    // leaving the context undefined; both contexts ask alike, as shared contexts must.
-    glfwWindowHint(GLFW_CONTEXT_ROBUSTNESS, GLFW_LOSE_CONTEXT_ON_RESET);
     int width = 1600, height = 1000;
     if (GLFWmonitor* m = glfwGetPrimaryMonitor())
         if (const GLFWvidmode* mode = glfwGetVideoMode(m)) {
             width = std::min(width, mode->width);
             height = std::min(height, mode->height);
         }
-    window_ = glfwCreateWindow(width, height, "Relevo", nullptr, nullptr);
-    if (!window_) {
-        std::cerr << "relevo edit: cannot create a window with an OpenGL 4.5 core context\n";
+    std::string error;
+    gfx_ = EditorWindow::create(width, height, vsync(), error);
+    if (!gfx_) {
+        std::cerr << "relevo edit: " << error << "\n";
         return false;
     }
-    // The preview's render thread draws with a context of its own (of a hidden window), sharing
-    // textures with this one; without it the preview renders inline.
-    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
-    renderWindow_ = glfwCreateWindow(16, 16, "Relevo preview", nullptr, window_);
-    glfwDefaultWindowHints();
-    if (!renderWindow_) std::cerr << "relevo edit: no shared context for the preview thread; the preview renders inline\n";
-    glfwMakeContextCurrent(window_);
-    glfwSwapInterval(options_.script || !options_.screenshotPath.empty() ? 0 : 1);
+    window_ = gfx_->window();
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
@@ -251,32 +246,64 @@ bool EditorApp::setUp() {
         }
     }
     if (!fontLoaded && xscale > 1.01f) io.FontGlobalScale = xscale;
-    ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    if (!attachGraphics()) return false;
+    recent_.load();
+    autosaveInterval_ = autosaveIntervalSeconds();
+    return true;
+}
+
+bool EditorApp::attachGraphics() {
     // ImGui's backend needs its GLSL version line as a string; like all GLSL it lives in shaders/.
     const std::string imguiShaders = shaderFile("editor/imgui_version.glsl").value_or(std::string());
-    ImGui_ImplOpenGL3_Init(imguiShaders.substr(0, imguiShaders.find('\n')).c_str());
-
-    makePreview(doc_.path().empty() ? std::string() : fs::absolute(doc_.path()).parent_path().string());
+    if (!gfx_->attachImGui(imguiShaders.substr(0, imguiShaders.find('\n')))) {
+        std::cerr << "relevo edit: Dear ImGui's OpenGL backend did not start\n";
+        return false;
+    }
     g_app = this;
     glfwSetDropCallback(window_, [](GLFWwindow*, int count, const char** paths) {
         if (!g_app) return;
         std::vector<std::string> list(paths, paths + count);
         g_app->handleDrop(list);
     });
-    recent_.load();
-    autosaveInterval_ = autosaveIntervalSeconds();
+    makePreview(doc_.path().empty() ? std::string() : fs::absolute(doc_.path()).parent_path().string());
     return true;
+}
+
+void EditorApp::recoverFromContextLoss() {
+    // The work first: the document lives in memory, but a driver that reset once may do worse next.
+    std::string error;
+    if (autosave_.write(doc_.preset(), doc_.path(), error)) {
+        autosavedRevision_ = doc_.revision();
+        autosavedPath_ = doc_.path();
+    } else log_.error("autosave after the GPU reset: " + error);
+    const PreviewPanel::ViewState view = preview_->viewState();
+    int width = 0, height = 0;
+    glfwGetWindowSize(window_, &width, &height);
+    // Everything that holds GL objects of the lost contexts goes with them.
+    preview_.reset();
+    thumbnails_.reset();
+    presets_.clear();
+    gfx_.reset();
+    window_ = nullptr;
+    gfx_ = EditorWindow::create(width, height, vsync(), error);
+    if (!gfx_ || (window_ = gfx_->window(), !attachGraphics())) {
+        std::cerr << "relevo edit: the GPU reset the OpenGL context and a new one could not be made"
+                  << (gfx_ ? std::string() : ": " + error) << "; the work is in the recovery file\n";
+        contextLostForGood_ = true;
+        quit_ = true;
+        return;
+    }
+    preview_->restore(view);
+    ++contextResets_;
+    updateTitle();
+    const std::string what = "the GPU reset the OpenGL context: the work was autosaved and the contexts were made anew";
+    std::cerr << "relevo edit: " << what << "\n";
+    log_.error(what);
 }
 
 void EditorApp::makePreview(const std::string& baseDir) {
     preview_.reset();  // its thread releases the render context before the next one takes it
-    std::function<bool(bool)> bind;
-    if (renderWindow_)
-        bind = [w = renderWindow_](bool current) {
-            glfwMakeContextCurrent(current ? w : nullptr);
-            return glfwGetCurrentContext() == (current ? w : nullptr);
-        };
-    preview_ = std::make_unique<PreviewPanel>(baseDir, 320, 240, std::move(bind));
+    preview_ = std::make_unique<PreviewPanel>(baseDir, 320, 240, gfx_->renderContextBinder());
     preview_->editSettings = [this](const MaterialSettings& s, const std::string& what) {
         std::string error;
         if (!inspector_.editSettings(s, what, error)) log_.error(error);
@@ -294,16 +321,12 @@ void EditorApp::shutdown() {
     preview_.reset();
     thumbnails_.reset();
     presets_.clear();
+    gfx_.reset();  // Dear ImGui's backends, then both windows
+    window_ = nullptr;
     if (imguiReady_) {
-        ImGui_ImplOpenGL3_Shutdown();
-        ImGui_ImplGlfw_Shutdown();
         ImGui::DestroyContext();
         imguiReady_ = false;
     }
-    if (renderWindow_) glfwDestroyWindow(renderWindow_);
-    renderWindow_ = nullptr;
-    if (window_) glfwDestroyWindow(window_);
-    window_ = nullptr;
     glfwTerminate();
 }
 
@@ -368,6 +391,10 @@ int EditorApp::run() {
     constexpr double kSettleSeconds = 60;
     while (!quit_) {
         glfwPollEvents();
+        if (gfx_->lost() || preview_->contextLost()) {
+            recoverFromContextLoss();
+            if (contextLostForGood_) return 1;
+        }
         if (glfwWindowShouldClose(window_)) {
             glfwSetWindowShouldClose(window_, GLFW_FALSE);
             guarded("quit", [this] { quit_ = true; });
@@ -1045,6 +1072,7 @@ ScriptHost::ActionResult EditorApp::hostAction(const std::string& name, const nl
     } else if (name == "wait_thumbnails") {
         if (thumbnails_->pending() > 0 || waited < 2) return waited < j.value("frames", 2000) ? R::Wait : failWith("node previews did not finish");
     } else if (name == "preset_browser") showPresets_ = j.value("open", true);
+    else if (name == "simulate_context_loss") gfx_->simulateLoss();
     return R::Done;
 }
 
@@ -1061,6 +1089,8 @@ std::string EditorApp::hostExpect(const nlohmann::json& j) {
     if (j.contains("no_badge") && shaderBadge(j["no_badge"].get<int>())) return "expected no badge on node " + j["no_badge"].dump();
     if (j.contains("preview_older") && preview_->showingOlder() != j["preview_older"].get<bool>())
         return std::string("expected the preview ") + (j["preview_older"].get<bool>() ? "to keep an older image" : "to show the graph");
+    if (j.contains("context_resets") && contextResets_ != j["context_resets"].get<int>())
+        return "expected " + j["context_resets"].dump() + " context resets, got " + std::to_string(contextResets_);
     if (j.contains("preview_threaded") && preview_->threaded() != j["preview_threaded"].get<bool>())
         return std::string("expected the preview to render ") + (j["preview_threaded"].get<bool>() ? "on its own thread" : "inline");
     if (j.contains("frames_during_last_update")) {

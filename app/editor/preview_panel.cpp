@@ -24,6 +24,14 @@ void PreviewPanel::resetCamera() {
     framed_ = false;
 }
 
+void PreviewPanel::restore(const ViewState& state) {
+    camera_ = state.view.camera;
+    wireframe = state.view.wireframe;
+    difference = state.view.difference;
+    framed_ = state.framedFor.has_value();
+    if (framed_) framedSurface_ = *state.framedFor;
+}
+
 bool PreviewPanel::showing(const Graph& graph) const {
     return shown_ && shown_->request.graph == graph && shown_->request.view == view();
 }

@@ -45,9 +45,18 @@ public:
     // A request is waiting for, or being drawn by, the render thread.
     bool updating() const { return worker_->busy(); }
     bool threaded() const { return worker_->threaded(); }
+    // The render thread's context reported a GPU reset.
+    bool contextLost() const { return shown_ && shown_->contextLost; }
 
     // Viewer state (also driven by scripts).
     OrbitCamera& camera() { return camera_; }
+    // Everything the user set up in the viewer, to carry over to a new panel (after a GPU reset).
+    struct ViewState {
+        PreviewView view;
+        std::optional<SurfaceKind> framedFor;  // the surface the camera was framed for
+    };
+    ViewState viewState() const { return {view(), framed_ ? std::optional(framedSurface_) : std::nullopt}; }
+    void restore(const ViewState& state);
     void resetCamera();
     bool wireframe = false;
     bool difference = false;

@@ -34,6 +34,13 @@ PreviewRenderer::PreviewRenderer(std::string baseDir, int width, int height)
 }
 
 PreviewFrame PreviewRenderer::render(const PreviewRequest& request, int set) {
+    PreviewFrame frame = renderFrame(request, set);
+    // Non-robust contexts always answer GL_NO_ERROR.
+    frame.contextLost = glGetGraphicsResetStatus() != GL_NO_ERROR;
+    return frame;
+}
+
+PreviewFrame PreviewRenderer::renderFrame(const PreviewRequest& request, int set) {
     PreviewFrame frame;
     frame.request = request;
     frame.set = set;

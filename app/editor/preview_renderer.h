@@ -49,6 +49,7 @@ struct PreviewFrame {
     std::array<unsigned, 3> textures{};  // RGBA8 colour: tessellated, POM, difference
     int width = 0, height = 0;
     int compiles = 0;                    // programs compiled for this frame
+    bool contextLost = false;            // the render context reported a GPU reset
 };
 
 class PreviewRenderer {
@@ -62,6 +63,7 @@ public:
     PreviewFrame render(const PreviewRequest& request, int set);
 
 private:
+    PreviewFrame renderFrame(const PreviewRequest& request, int set);
     bool draw(const Graph& graph, const PreviewView& view, int set, PreviewFrame& frame);
     void keepLastGood(const PreviewRequest& request, int set, PreviewFrame& frame);
 

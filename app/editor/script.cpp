@@ -84,6 +84,7 @@ const std::vector<ActionSpec>& actionSpecs() {
          "per-node previews: globally on/off, one node's on/off, renders per frame"},
         {"wait_thumbnails", {{"frames", Field::Int, false}}, "wait (up to frames, default 2000) until every node preview is up to date"},
         {"preset_browser", {{"open", Field::Bool, false}}, "show (or hide) the preset browser"},
+        {"simulate_context_loss", {}, "make the next frame see a GPU reset of the OpenGL context (as glGetGraphicsResetStatus would report)"},
         {"expect",
          {{"badge", Field::Int, false}, {"no_badge", Field::Int, false}, {"preview_older", Field::Bool, false},
           {"path", Field::String, false}, {"recent", Field::Strings, false}, {"prompt", Field::String, false},
@@ -92,7 +93,8 @@ const std::vector<ActionSpec>& actionSpecs() {
           {"nodes", Field::Int, false}, {"links", Field::Int, false}, {"selected", Field::Ids, false}, {"can_undo", Field::Bool, false},
           {"can_redo", Field::Bool, false}, {"history", Field::Int, false}, {"dirty", Field::Bool, false},
           {"link", Field::Any, false}, {"no_link", Field::Any, false}, {"param", Field::Any, false},
-          {"preview_threaded", Field::Bool, false}, {"frames_during_last_update", Field::Int, false}},
+          {"preview_threaded", Field::Bool, false}, {"frames_during_last_update", Field::Int, false},
+          {"context_resets", Field::Int, false}},
          "check the editor's state; fails the script otherwise"},
     };
     return specs;
@@ -642,7 +644,7 @@ void ScriptRunner::start(const ScriptAction& action, ScriptHost& host) {
         steps_.push_back([path](ScriptHost& h) { h.requestScreenshot(path); });
         idle();
     } else if (a == "new" || a == "open" || a == "open_recent" || a == "drop" || a == "confirm" || a == "recover" ||
-               a == "close" || a == "export_glsl" || a == "export_maps" || a == "wait_preview" || a == "save_preview" ||
+               a == "close" || a == "export_glsl" || a == "export_maps" || a == "wait_preview" || a == "save_preview" || a == "simulate_context_loss" ||
                a == "preview" || a == "thumbnails" || a == "wait_thumbnails" || a == "preset_browser") {
         hostStep(a, j, 0, false);
         idle();

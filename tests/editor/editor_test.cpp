@@ -408,6 +408,31 @@ TEST_F(Editor, MarbleOnTheTorusBesideItsPomVersionSavedReopenedAndExported) {
     EXPECT_EQ(readFile(path("n-cli.png")), readFile(path("n-editor.png")));
 }
 
+TEST_F(Editor, AGpuResetAutosavesTheWorkAndMakesTheContextsAnew) {
+    // llvmpipe never resets, so the reset is simulated where the editor reads
+    // glGetGraphicsResetStatus; everything after it is the real recovery: the autosave, new windows
+    // and contexts, a new preview thread, the viewer state kept. The preview comes back identical.
+    const fs::path config = dir_ / "config";
+    fs::create_directories(config);
+    json s = json::array();
+    s.push_back(act("set_param", {{"node", 10}, {"param", "value"}, {"value", 0.2}}));
+    s.push_back(act("preview", {{"rotate", {40, 10}}, {"zoom", 1.3}, {"wireframe", true}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("save_preview", {{"path", path("before.png")}}));
+    s.push_back(act("expect", {{"recovery_file", false}, {"context_resets", 0}}));
+    s.push_back(act("simulate_context_loss"));
+    s.push_back(act("frames", {{"count", 2}}));
+    s.push_back(act("expect", {{"recovery_file", true}, {"context_resets", 1}, {"dirty", true}, {"param", {10, "value", 0.2}}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("expect", {{"preview_threaded", true}, {"preview_older", false}}));
+    s.push_back(act("save_preview", {{"path", path("after.png")}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    const CommandRun r = relevoEnv("XDG_CONFIG_HOME=" + config.string(), "edit " + marblePath() + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_NE(r.out.find("the GPU reset the OpenGL context"), std::string::npos) << r.out;
+    EXPECT_TRUE(samePixels(loadPng(path("before.png")), loadPng(path("after.png")))) << "the view was not kept across the reset";
+}
+
 TEST_F(Editor, WorkIsRecoveredAfterTheProcessIsKilled) {
     const fs::path config = dir_ / "config";
     fs::create_directories(config);
