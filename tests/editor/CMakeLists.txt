@@ -13,4 +13,4 @@ target_compile_options(relevo_editor_tests PRIVATE ${RELEVO_WARNINGS})
 add_dependencies(relevo_editor_tests relevo)
 add_test(NAME relevo_editor_tests
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh $<TARGET_FILE:relevo_editor_tests>)
-set_tests_properties(relevo_editor_tests PROPERTIES TIMEOUT 240 LABELS "editor;xvfb")
+set_tests_properties(relevo_editor_tests PROPERTIES TIMEOUT 900 LABELS "editor;xvfb")

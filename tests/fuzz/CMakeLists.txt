@@ -18,6 +18,10 @@ if(RELEVO_FUZZ)
     target_compile_options(relevo_fuzz_${target} PRIVATE -fsanitize=fuzzer ${RELEVO_WARNINGS})
     target_link_options(relevo_fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endforeach()
-  target_link_libraries(relevo_fuzz_preset PRIVATE relevo_core)
+  # glslang (Debian's glslang-dev) checks the generated GLSL as the reference front end.
+  find_package(glslang REQUIRED CONFIG)
+  target_link_libraries(relevo_fuzz_preset PRIVATE relevo_core glslang::glslang glslang::glslang-default-resource-limits)
+  # glslang is built without RTTI: UBSan's vptr check on its classes would need their typeinfo.
+  target_compile_options(relevo_fuzz_preset PRIVATE -fno-sanitize=vptr)
   target_link_libraries(relevo_fuzz_image PRIVATE relevo_image)
 endif()

@@ -1,12 +1,20 @@
 // libFuzzer target: preset text → parsePreset → validate → generateMaterial → assembleProgram for every
-// ProgramKind, plus the invariants the editor relies on (canonical save round-trips, CPU evaluation is
-// finite-safe). glslang is not linked (Debian packages no glslang library we use); generated programs
-// are checked by glslangValidator in relevo_glsl_validator_tests instead.
+// ProgramKind → glslang (the reference GLSL front end: compile every stage, link), plus the invariants
+// the editor relies on (canonical save round-trips, CPU evaluation is finite-safe). A valid graph
+// whose generated GLSL glslang rejects is a generator bug. Parameters are uniforms, so most mutated
+// inputs generate a source seen before; each distinct program goes through glslang once.
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <string_view>
+#include <memory>
+#include <optional>
+#include <unordered_set>
+#include <vector>
+
+#include <glslang/Public/ResourceLimits.h>
+#include <glslang/Public/ShaderLang.h>
 
 #include "core/eval.h"
 #include "core/glsl_generator.h"
@@ -18,6 +26,38 @@ namespace {
 [[noreturn]] void fail(const char* what, const std::string& detail = {}) {
     std::fprintf(stderr, "relevo_fuzz_preset: invariant broken: %s %s\n", what, detail.c_str());
     std::abort();
+}
+
+// Compiles and links the program's stages as OpenGL 4.50 core; the info logs on failure.
+std::optional<std::string> glslangRejects(const relevo::StageSources& s) {
+    static const bool initialised = glslang::InitializeProcess();
+    (void)initialised;
+    const std::pair<EShLanguage, const std::string*> stages[] = {
+        {EShLangVertex, &s.vertex}, {EShLangTessControl, &s.tessControl}, {EShLangTessEvaluation, &s.tessEvaluation},
+        {EShLangFragment, &s.fragment}, {EShLangCompute, &s.compute}};
+    std::vector<std::unique_ptr<glslang::TShader>> shaders;
+    glslang::TProgram program;
+    for (const auto& [language, text] : stages) {
+        if (text->empty()) continue;
+        auto shader = std::make_unique<glslang::TShader>(language);
+        const char* source = text->c_str();
+        shader->setStrings(&source, 1);
+        if (!shader->parse(GetDefaultResources(), 450, ECoreProfile, false, false, EShMsgDefault))
+            return std::string(shader->getInfoLog());
+        program.addShader(shader.get());
+        shaders.push_back(std::move(shader));
+    }
+    if (!program.link(EShMsgDefault)) return std::string(program.getInfoLog());
+    return std::nullopt;
+}
+
+std::uint64_t fnv1a(const relevo::StageSources& s) {
+    std::uint64_t h = 14695981039346656037ull;
+    for (const std::string* t : {&s.vertex, &s.tessControl, &s.tessEvaluation, &s.fragment, &s.compute}) {
+        for (char c : *t) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+        h = (h ^ 0xffu) * 1099511628211ull;  // stage separator
+    }
+    return h;
 }
 
 }  // namespace
@@ -43,7 +83,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const MaterialGlsl material = generateMaterial(graph, validated);
     for (ProgramKind kind : {ProgramKind::Tessellated, ProgramKind::Pom, ProgramKind::Bake, ProgramKind::Eval}) {
         std::string error;
-        if (!assembleProgram(kind, material, TessSpacing::FractionalOdd, error)) fail("assembleProgram failed", error);
+        const auto program = assembleProgram(kind, material, TessSpacing::FractionalOdd, error);
+        if (!program) fail("assembleProgram failed", error);
+        static std::unordered_set<std::uint64_t> checked;
+        if (checked.insert(fnv1a(program->stages)).second)
+            if (auto log = glslangRejects(program->stages)) fail("glslang rejects the generated GLSL", *log);
     }
     // The CPU evaluator (without images) at a few points.
     Diagnostics diagnostics;
