@@ -51,6 +51,28 @@ MaterialRenderer::MaterialRenderer(ImageLoader* images, std::string baseDir, int
     : images_(images), baseDir_(std::move(baseDir)), maxTessLevel_(maxTessLevel), emptyVao_(gl::VertexArray::create()) {
     // A flat height map and a straight-up normal map until a bake or setMaps provides real ones.
     setMaps(ImagePixels{1, 1, 1, {0.0f}}, ImagePixels{1, 1, 3, {0.5f, 0.5f, 1.0f}});
+    // Image nodes are sampled in the TES, the fragment and the compute stage: the smallest of their
+    // unit counts bounds them (GL 4.5 guarantees 16 each).
+    GLint units = 0;
+    for (GLenum limit : {GL_MAX_TEXTURE_IMAGE_UNITS, GL_MAX_TESS_EVALUATION_TEXTURE_IMAGE_UNITS, GL_MAX_COMPUTE_TEXTURE_IMAGE_UNITS}) {
+        GLint n = 0;
+        glGetIntegerv(limit, &n);
+        if (n > 0) units = units > 0 ? std::min(units, n) : n;
+    }
+    if (units <= 0) units = 16;
+    maxImageNodes_ = std::max(units - kFirstImageUnit, 0);
+}
+
+bool MaterialRenderer::checkTextureUnits(const MaterialGlsl& material, Diagnostics& diagnostics) const {
+    if (material.samplers.size() <= static_cast<std::size_t>(maxImageNodes_)) return true;
+    const SamplerBinding& first = material.samplers[static_cast<std::size_t>(maxImageNodes_)];
+    diagnostics.push_back({Severity::Error,
+                           std::to_string(material.samplers.size()) + " image nodes reach the output, but this GPU samples at most " +
+                               std::to_string(maxImageNodes_ + kFirstImageUnit) + " textures per shader stage, " +
+                               std::to_string(kFirstImageUnit) + " of them the height and normal maps: at most " +
+                               std::to_string(maxImageNodes_) + " image nodes (this one is number " + std::to_string(maxImageNodes_ + 1) + ")",
+                           {}, {}, first.node, 0, 0});
+    return false;
 }
 
 bool MaterialRenderer::setGraph(const Graph& graph, Diagnostics& diagnostics) {
@@ -60,7 +82,7 @@ bool MaterialRenderer::setGraph(const Graph& graph, Diagnostics& diagnostics) {
     graph_ = graph;
     validated_ = std::move(validated);
     material_ = generateMaterial(graph_, validated_);
-    return loadImages(material_, diagnostics);
+    return checkTextureUnits(material_, diagnostics) && loadImages(material_, diagnostics);
 }
 
 bool MaterialRenderer::loadImages(const MaterialGlsl& material, Diagnostics& diagnostics) {
@@ -241,7 +263,7 @@ std::optional<std::vector<std::array<double, 3>>> MaterialRenderer::evaluate(con
     }
     gl::LinkedProgram* p = compile(*src, diagnostics);
     if (!p) return std::nullopt;
-    if (!loadImages(probed, diagnostics)) return std::nullopt;  // a probe may reach images the material does not use
+    if (!checkTextureUnits(probed, diagnostics) || !loadImages(probed, diagnostics)) return std::nullopt;  // a probe may reach images the material does not use
     const std::size_t n = points.size();
     std::vector<float> position(4 * std::max<std::size_t>(n, 1)), uv(position.size()), normal(position.size());
     for (std::size_t i = 0; i < n; ++i)

@@ -65,12 +65,15 @@ private:
     void applyUniforms(gl::LinkedProgram& program, ProgramKind kind, const RenderSettings& settings,
                        const MaterialGlsl& generated) const;
     bool loadImages(const MaterialGlsl& material, Diagnostics& diagnostics);
+    // The material's image nodes fit the driver's texture units (an error on the first that does not).
+    bool checkTextureUnits(const MaterialGlsl& material, Diagnostics& diagnostics) const;
     gl::ProgramSources toGl(const StageSources& s) const;
     gl::LinkedProgram* compile(const ShaderProgramSource& source, Diagnostics& diagnostics);
 
     ImageLoader* images_;
     std::string baseDir_;
     int maxTessLevel_;
+    int maxImageNodes_ = 14;  // texture units per stage beyond the height and normal maps
     Graph graph_;
     ValidatedGraph validated_;
     MaterialGlsl material_;

@@ -120,6 +120,49 @@ TEST_F(FailureTest, ASemanticErrorInASnippetIsReportedOnItsNode) {
     EXPECT_TRUE(pointsAtTheLine) << all;
 }
 
+// Image nodes take one texture unit each in every stage that samples them. One more than the
+// driver's units allow (beyond the height and normal maps) fails with an error on the first node
+// without a unit, before anything is compiled; one fewer draws.
+TEST_F(FailureTest, MoreImageNodesThanTextureUnitsFailOnTheFirstNodeWithoutOne) {
+    GLint units = 0;
+    for (GLenum limit : {GL_MAX_TEXTURE_IMAGE_UNITS, GL_MAX_TESS_EVALUATION_TEXTURE_IMAGE_UNITS, GL_MAX_COMPUTE_TEXTURE_IMAGE_UNITS}) {
+        GLint n = 0;
+        glGetIntegerv(limit, &n);
+        units = units ? std::min(units, n) : n;
+    }
+    ASSERT_GE(units, 16);  // GL 4.5's minimum
+    const int allowed = units - kFirstImageUnit;
+    auto graphWith = [](int images, std::vector<NodeId>& imageNodes) {
+        Graph g;
+        GraphBuilder b(g);
+        NodeId sum = b.constant(0.0);
+        for (int i = 0; i < images; ++i) {
+            const NodeId image = b.add("image_height");
+            b.set(image, "path", ParamValue::makeString(kFakeImage));
+            imageNodes.push_back(image);
+            const NodeId add = b.add("add");
+            b.link(sum, "out", add, "a").link(image, "out", add, "b");
+            sum = add;
+        }
+        b.link(sum, "out", b.add("output"), "displacement");
+        return g;
+    };
+    FakeImageLoader images;
+    addFakeImages(images);
+    MaterialRenderer renderer(&images, kFakeBaseDir, maxTessLevel());
+    std::vector<NodeId> fits, tooMany;
+    Diagnostics ok;
+    EXPECT_TRUE(renderer.setGraph(graphWith(allowed, fits), ok)) << formatDiagnostic(ok.empty() ? Diagnostic{} : ok.front());
+    EXPECT_TRUE(renderer.program(ProgramKind::Tessellated, TessSpacing::Equal, ok));
+    Diagnostics d;
+    EXPECT_FALSE(renderer.setGraph(graphWith(allowed + 1, tooMany), d));
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(d[0].severity, Severity::Error);
+    // Emission order is the graph's evaluation order: the last image node is the one left over.
+    EXPECT_EQ(d[0].nodeId, tooMany.back());
+    EXPECT_NE(d[0].message.find("at most " + std::to_string(allowed) + " image nodes"), std::string::npos) << d[0].message;
+}
+
 // A preset whose only node reads the given image file, in its own folder.
 std::filesystem::path imagePreset(const std::filesystem::path& dir, const std::string& image) {
     Preset preset;
