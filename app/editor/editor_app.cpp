@@ -174,7 +174,7 @@ private:
     std::vector<Autosave::Recovery> recoveries_;
     bool openRecovery_ = false, recoveryOpen_ = false;
     double lastAutosave_ = 0;
-    double waitStarted_ = 0;  // of the script's current wait_preview
+    double waitStarted_ = 0;  // of the script's current wait_preview or wait_thumbnails
     int framesWhileUpdating_ = 0, lastUpdateFrames_ = 0;
     unsigned autosavedRevision_ = 0;
     std::string autosavedPath_;
@@ -280,8 +280,8 @@ void EditorApp::recoverFromContextLoss() {
     int width = 0, height = 0;
     glfwGetWindowSize(window_, &width, &height);
     // Everything that holds GL objects of the lost contexts goes with them.
-    preview_.reset();
     thumbnails_.reset();
+    preview_.reset();
     presets_.clear();
     gfx_.reset();
     window_ = nullptr;
@@ -302,13 +302,14 @@ void EditorApp::recoverFromContextLoss() {
 }
 
 void EditorApp::makePreview(const std::string& baseDir) {
-    preview_.reset();  // its thread releases the render context before the next one takes it
+    thumbnails_.reset();  // it uses the preview's render thread
+    preview_.reset();     // its thread releases the render context before the next one takes it
     preview_ = std::make_unique<PreviewPanel>(baseDir, 320, 240, gfx_->renderContextBinder());
     preview_->editSettings = [this](const MaterialSettings& s, const std::string& what) {
         std::string error;
         if (!inspector_.editSettings(s, what, error)) log_.error(error);
     };
-    thumbnails_ = std::make_unique<NodeThumbnails>(baseDir);
+    thumbnails_ = std::make_unique<NodeThumbnails>(preview_->worker());
     canvas_.thumbnail = [this](NodeId id) { return thumbnails_ ? thumbnails_->texture(id) : std::nullopt; };
 }
 
@@ -318,8 +319,8 @@ void EditorApp::remember(const std::string& path) {
 }
 
 void EditorApp::shutdown() {
-    preview_.reset();
     thumbnails_.reset();
+    preview_.reset();
     presets_.clear();
     gfx_.reset();  // Dear ImGui's backends, then both windows
     window_ = nullptr;
@@ -1070,7 +1071,10 @@ ScriptHost::ActionResult EditorApp::hostAction(const std::string& name, const nl
             else thumbnails_->hidden.insert(id);
         }
     } else if (name == "wait_thumbnails") {
-        if (thumbnails_->pending() > 0 || waited < 2) return waited < j.value("frames", 2000) ? R::Wait : failWith("node previews did not finish");
+        if (waited == 0) waitStarted_ = glfwGetTime();
+        const bool done = j.contains("node") ? !thumbnails_->stale(j["node"].get<int>()) : thumbnails_->pending() == 0;
+        if (!done || waited < 2)
+            return glfwGetTime() - waitStarted_ < j.value("seconds", 120.0) ? R::Wait : failWith("node previews did not finish in time");
     } else if (name == "preset_browser") showPresets_ = j.value("open", true);
     else if (name == "simulate_context_loss") gfx_->simulateLoss();
     return R::Done;
@@ -1109,8 +1113,9 @@ std::string EditorApp::hostExpect(const nlohmann::json& j) {
         const std::string got = afterPrompt_ ? "unsaved" : !recoveries_.empty() ? "recovery" : "none";
         if (want != got) return "expected prompt " + want + ", got " + got;
     }
-    if (j.contains("max_thumbnail_renders_per_frame") && thumbnails_->maxRendersPerFrame() > j["max_thumbnail_renders_per_frame"].get<int>())
-        return "node previews rendered " + std::to_string(thumbnails_->maxRendersPerFrame()) + " in one frame";
+    if (j.contains("max_thumbnail_uploads_per_frame") && thumbnails_->maxUploadsPerFrame() != j["max_thumbnail_uploads_per_frame"].get<int>())
+        return "expected the busiest frame to upload " + j["max_thumbnail_uploads_per_frame"].dump() + " node previews, it uploaded " +
+               std::to_string(thumbnails_->maxUploadsPerFrame());
     if (j.contains("thumbnails_pending") && int(thumbnails_->pending()) != j["thumbnails_pending"].get<int>())
         return "expected " + j["thumbnails_pending"].dump() + " pending node previews, got " + std::to_string(thumbnails_->pending());
     if (j.contains("thumbnail") && !thumbnails_->texture(j["thumbnail"].get<int>())) return "expected a preview on node " + j["thumbnail"].dump();

@@ -1,44 +1,43 @@
-// Per-node previews: a small live image of each node's output over the uv plane, evaluated on the GPU
-// (relevo_probe of that node's first output, through MaterialRenderer::evaluate) and mapped to grey
-// (float outputs, normalised to their range) or colour (vectors). A thumbnail is re-rendered only when
-// the key of its node's upstream subgraph (types, parameter values, links, settings) changes, and at
-// most budgetCount renders (or budgetMs of work, at least one render) happen per frame; stale images
-// stay until refreshed. Toggled globally and per node.
+// Per-node previews: a small live image of each node's output over the uv plane. The pixels are
+// rendered on the preview's render thread (ThumbnailRenderer through PreviewWorker), one node at a
+// time while no preview request waits, so building them never stalls the frame loop; this class
+// decides what is out of date and uploads what comes back, at most budgetCount images per frame. A
+// thumbnail is re-rendered only when the key of its node's upstream subgraph (types, parameter
+// values, links) changes; stale images stay until refreshed. Toggled globally and per node.
 #pragma once
 #include <map>
 #include <memory>
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
+#include "app/editor/preview_worker.h"
 #include "app/gl/objects.h"
-#include "app/image/oiio_image_loader.h"
-#include "app/render/material_renderer.h"
 #include "core/graph.h"
-#include "core/validate.h"
 
 namespace relevo::editor {
 
 class NodeThumbnails {
 public:
-    static constexpr int kSize = 32;  // texels per side
-    explicit NodeThumbnails(std::string baseDir);
+    static constexpr int kSize = ThumbnailRenderer::kSize;  // texels per side
+    // The worker must outlive this object. Needs a current GL context (textures are made here).
+    explicit NodeThumbnails(PreviewWorker& worker);
 
     bool enabled = true;
-    int budgetCount = 4;     // renders per frame at most
-    double budgetMs = 4.0;   // stop starting renders once a frame's renders took this long
+    int budgetCount = 4;     // uploads per frame at most (renders too, where the preview renders inline)
     std::set<NodeId> hidden; // nodes whose thumbnail is toggled off
 
-    // Renders what is out of date, within the budget. Call once per frame with a current GL context.
+    // Asks for what is out of date and uploads what is done, within the budget. Once per frame.
     void update(const Graph& graph);
     // The node's texture (possibly stale); nullopt when it has none or thumbnails are off for it.
     std::optional<unsigned> texture(NodeId node) const;
     bool stale(NodeId node) const;
-    int rendersLastFrame() const { return rendersLastFrame_; }
-    int maxRendersPerFrame() const { return maxRendersPerFrame_; }
+    int uploadsLastFrame() const { return uploadsLastFrame_; }
+    int maxUploadsPerFrame() const { return maxUploadsPerFrame_; }
     long totalRenders() const { return totalRenders_; }
+    // Thumbnails out of date (asked for, not yet uploaded).
     std::size_t pending() const { return pending_; }
-    double lastFrameMs() const { return lastFrameMs_; }
 
     // The upstream key of every node of a valid graph (exposed for tests).
     static std::map<NodeId, std::string> upstreamKeys(const Graph& graph);
@@ -48,19 +47,18 @@ private:
         gl::Texture texture;
         std::string key;
     };
-    bool render(NodeId node, const Graph& graph);
+    void upload(Entry& entry, const std::vector<std::uint8_t>& rgba);
 
-    OiioImageLoader images_;
-    std::unique_ptr<MaterialRenderer> renderer_;
-    std::optional<Graph> rendererGraph_;
-    bool rendererOk_ = false;
-    ValidatedGraph validated_;
-    std::map<NodeId, Entry> entries_;
+    PreviewWorker& worker_;
+    std::optional<Graph> graph_;
     std::map<NodeId, std::string> wanted_;
+    std::map<NodeId, Entry> entries_;
+    std::optional<Graph> askedGraph_;  // what the last request was for
+    std::set<NodeId> askedHidden_;
+    std::vector<ThumbnailResult> arrived_;               // finished, waiting for an upload slot
     std::size_t pending_ = 0;
-    int rendersLastFrame_ = 0, maxRendersPerFrame_ = 0;
+    int uploadsLastFrame_ = 0, maxUploadsPerFrame_ = 0;
     long totalRenders_ = 0;
-    double lastFrameMs_ = 0;
 };
 
 }  // namespace relevo::editor

@@ -45,6 +45,8 @@ public:
     // A request is waiting for, or being drawn by, the render thread.
     bool updating() const { return worker_->busy(); }
     bool threaded() const { return worker_->threaded(); }
+    // The render thread, which node previews share.
+    PreviewWorker& worker() { return *worker_; }
     // The render thread's context reported a GPU reset.
     bool contextLost() const { return shown_ && shown_->contextLost; }
 

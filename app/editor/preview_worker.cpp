@@ -6,7 +6,8 @@ namespace relevo::editor {
 PreviewWorker::PreviewWorker(std::function<bool(bool)> bindContext, std::string baseDir, int width, int height)
     : bindContext_(std::move(bindContext)) {
     if (!bindContext_) {
-        inline_ = std::make_unique<PreviewRenderer>(std::move(baseDir), width, height);
+        inline_ = std::make_unique<PreviewRenderer>(baseDir, width, height);
+        inlineThumbnails_ = std::make_unique<ThumbnailRenderer>(std::move(baseDir));
         return;
     }
     thread_ = std::thread([this, baseDir = std::move(baseDir), width, height]() mutable { run(std::move(baseDir), width, height); });
@@ -20,6 +21,7 @@ PreviewWorker::~PreviewWorker() {
     wake_.notify_all();
     if (thread_.joinable()) thread_.join();
     inline_.reset();
+    inlineThumbnails_.reset();
     for (GLsync& s : released_)
         if (s) glDeleteSync(std::exchange(s, nullptr));
 }
@@ -34,6 +36,38 @@ void PreviewWorker::submit(const PreviewRequest& request) {
         pending_ = request;
     }
     wake_.notify_one();
+}
+
+void PreviewWorker::submitThumbnails(ThumbnailRequest request) {
+    {
+        std::lock_guard lock(mutex_);
+        thumbnails_ = std::move(request);
+        nextThumbnail_ = 0;
+    }
+    wake_.notify_one();
+}
+
+std::vector<ThumbnailResult> PreviewWorker::takeThumbnails(int inlineBudget) {
+    if (!threaded())
+        for (int i = 0; i < inlineBudget && renderOneThumbnail(*inlineThumbnails_); ++i) {
+        }
+    std::lock_guard lock(mutex_);
+    return std::exchange(thumbnailResults_, {});
+}
+
+bool PreviewWorker::renderOneThumbnail(ThumbnailRenderer& renderer) {
+    std::shared_ptr<const Graph> graph;
+    std::pair<NodeId, std::string> node;
+    {
+        std::lock_guard lock(mutex_);
+        if (!thumbnails_.graph || nextThumbnail_ >= thumbnails_.nodes.size()) return false;
+        graph = thumbnails_.graph;
+        node = thumbnails_.nodes[nextThumbnail_++];
+    }
+    ThumbnailResult result{node.first, node.second, renderer.render(*graph, node.first)};
+    std::lock_guard lock(mutex_);
+    thumbnailResults_.push_back(std::move(result));
+    return true;
 }
 
 bool PreviewWorker::busy() const {
@@ -90,13 +124,21 @@ void PreviewWorker::run(std::string baseDir, int width, int height) {
         finished_ = std::move(frame);
         return;
     }
-    renderer_ = std::make_unique<PreviewRenderer>(std::move(baseDir), width, height);
+    renderer_ = std::make_unique<PreviewRenderer>(baseDir, width, height);
+    auto thumbnails = std::make_unique<ThumbnailRenderer>(std::move(baseDir));
     for (;;) {
         PreviewRequest request;
         {
             std::unique_lock lock(mutex_);
-            wake_.wait(lock, [this] { return stop_ || pending_.has_value(); });
+            const auto thumbnailWaits = [this] { return thumbnails_.graph && nextThumbnail_ < thumbnails_.nodes.size(); };
+            wake_.wait(lock, [&] { return stop_ || pending_.has_value() || thumbnailWaits(); });
             if (stop_) break;
+            if (!pending_) {
+                // Node previews only while no preview request waits, one node at a time.
+                lock.unlock();
+                renderOneThumbnail(*thumbnails);
+                continue;
+            }
             request = std::move(*pending_);
             pending_.reset();
             rendering_ = true;
@@ -105,7 +147,8 @@ void PreviewWorker::run(std::string baseDir, int width, int height) {
         std::lock_guard lock(mutex_);
         rendering_ = false;
     }
-    renderer_.reset();  // its GL objects belong to this thread's context
+    renderer_.reset();  // their GL objects belong to this thread's context
+    thumbnails.reset();
     glFinish();
     bindContext_(false);
 }

@@ -3,7 +3,9 @@
 // shader compiles (most of llvmpipe's cost) and slow draws never stall the editor's frame loop.
 //
 // The newest request wins: requests that arrive while one renders replace each other, and only the
-// last is drawn next. Finished frames go to the display thread through takeFinished(). The images
+// last is drawn next. Finished frames go to the display thread through takeFinished(). Node
+// previews are rendered here too, one node at a time whenever no preview request waits, and come
+// back as pixels (takeThumbnails()) for the display thread to upload. The images
 // rotate through three sets (shown, finished, being drawn) so the display samples one set while the
 // worker draws another; a fence from the display's context guards a set's reuse.
 #pragma once
@@ -15,8 +17,20 @@
 #include <thread>
 
 #include "app/editor/preview_renderer.h"
+#include "app/editor/thumbnail_renderer.h"
 
 namespace relevo::editor {
+
+// Node previews wanted for one graph, as (node, upstream key) pairs.
+struct ThumbnailRequest {
+    std::shared_ptr<const Graph> graph;
+    std::vector<std::pair<NodeId, std::string>> nodes;
+};
+struct ThumbnailResult {
+    NodeId node = 0;
+    std::string key;
+    std::optional<std::vector<std::uint8_t>> rgba;  // empty: the node could not be drawn (keep the old image)
+};
 
 class PreviewWorker {
 public:
@@ -35,15 +49,26 @@ public:
     std::optional<PreviewFrame> takeFinished();
     // A request is waiting or being drawn.
     bool busy() const;
+
+    // Replaces the node previews still to draw. Inline (no render thread), up to `inlineBudget` are
+    // drawn per takeThumbnails() call instead.
+    void submitThumbnails(ThumbnailRequest request);
+    std::vector<ThumbnailResult> takeThumbnails(int inlineBudget);
     bool threaded() const { return static_cast<bool>(bindContext_); }
 
 private:
     void run(std::string baseDir, int width, int height);
     int freeSet() const;  // under mutex_
     void renderOne(const PreviewRequest& request);
+    // Draws the next wanted node preview, if any; false when none was waiting.
+    bool renderOneThumbnail(ThumbnailRenderer& renderer);
 
     std::function<bool(bool)> bindContext_;
-    std::unique_ptr<PreviewRenderer> inline_;  // the fallback's renderer
+    std::unique_ptr<PreviewRenderer> inline_;  // the fallback's renderers
+    std::unique_ptr<ThumbnailRenderer> inlineThumbnails_;
+    ThumbnailRequest thumbnails_;               // still to draw, front first
+    std::size_t nextThumbnail_ = 0;
+    std::vector<ThumbnailResult> thumbnailResults_;
     mutable std::mutex mutex_;
     std::condition_variable wake_;
     std::optional<PreviewRequest> pending_;

@@ -106,6 +106,18 @@ TEST_F(BenchSmoke, SamplesCsvHasEveryTimedFrameOfEveryCase) {
     EXPECT_EQ(cases.count("table 2 ridge torus tess level 64 x10"), 1u);
 }
 
+// Table 2's ridge case with 10000 instances on a surface, as the benchmark fills it in.
+relevo::bench::CaseResult ridgeTimesTenThousand(const std::string& surface) {
+    relevo::bench::CaseResult r;
+    r.table = 2;
+    r.name = "ridge";
+    r.surface = surface;
+    r.variant = "tess";
+    r.tessLevel = 64;
+    r.instances = 10000;
+    return r;
+}
+
 TEST(BenchMatch, SelectsCasesByWholeWordsOfTheirLabel) {
     const std::string label = "table 2 ridge sphere tess level 64 x10000";
     EXPECT_TRUE(relevo::bench::caseMatches(label, ""));
@@ -113,14 +125,7 @@ TEST(BenchMatch, SelectsCasesByWholeWordsOfTheirLabel) {
     EXPECT_TRUE(relevo::bench::caseMatches(label, "  x10000   sphere "));
     EXPECT_FALSE(relevo::bench::caseMatches(label, "ridge x1000"));  // words, not substrings
     EXPECT_FALSE(relevo::bench::caseMatches(label, "marble"));
-    relevo::bench::CaseResult r;
-    r.table = 2;
-    r.name = "ridge";
-    r.surface = "sphere";
-    r.variant = "tess";
-    r.tessLevel = 64;
-    r.instances = 10000;
-    EXPECT_EQ(relevo::bench::caseLabel(r), label);
+    EXPECT_EQ(relevo::bench::caseLabel(ridgeTimesTenThousand("sphere")), label);
 }
 
 TEST(BenchMatch, OnlyTheMatchedCasesRun) {
@@ -197,12 +202,7 @@ TEST(BenchMerge, ResultsCsvRoundTripsAndALaterRunReplacesACase) {
     relevo::bench::BenchEnvironment env;
     env.width = 800;
     env.height = 600;
-    relevo::bench::CaseResult a;
-    a.table = 2;
-    a.name = "ridge";
-    a.surface = "torus";
-    a.variant = "tess";
-    a.instances = 10000;
+    relevo::bench::CaseResult a = ridgeTimesTenThousand("torus");
     a.drawsPerFrame = 10;
     a.frames = 12;
     a.gpuMsMedian = 1075.8238;

@@ -326,11 +326,10 @@ TEST_F(Editor, AStructuralEditCompilesOnTheRenderThreadWhileFramesGoOn) {
     // take hundreds of milliseconds on llvmpipe. They run on the preview's thread, so the frame loop
     // keeps drawing (the old image) meanwhile instead of freezing for the compile: here about 70
     // frames of 20–45 ms each during a 2 s update. Mesa's shader cache is off so the compile is real.
-    // Node previews compile on the frame loop's thread, so they are off here.
+    // Node previews render on the same thread, after the preview; they are on here.
     json s = json::array();
     s.push_back(act("wait_preview"));
     s.push_back(act("expect", {{"preview_threaded", true}}));
-    s.push_back(act("thumbnails", {{"enabled", false}}));
     s.push_back(act("save_preview", {{"path", path("before.png")}}));
     s.push_back(act("frame_all"));
     s.push_back(act("drag_link_to_empty", {{"from", pin(9, "out")}, {"at", {700, 440}}, {"type", "abs"}}));
@@ -507,10 +506,19 @@ TEST_F(Editor, NodePreviewsOfA200NodeGraphStayWithinTheirPerFrameBudget) {
     ASSERT_TRUE(savePresetFile(big, path("big.json"), error)) << error;
     json s = json::array();
     s.push_back(act("thumbnails", {{"budget", 3}}));
-    // Not waiting for all 200 (each probe program is compiled once, ~0.1 s on llvmpipe): the budget
-    // is what is checked, and that previews appear while stale ones wait.
-    s.push_back(act("frames", {{"count", 60}}));
-    s.push_back(act("expect", {{"max_thumbnail_renders_per_frame", 3}, {"thumbnail", 2}}));
+    // Not waiting for all 200 (each probe program is compiled once, ~0.1 s on llvmpipe, on the
+    // render thread): the per-frame upload budget is what is checked, and that previews appear
+    // while stale ones wait.
+    s.push_back(act("wait_thumbnails", {{"node", 5}}));
+    s.push_back(act("expect", {{"thumbnail", 2}}));
+    s.push_back(act("expect", {{"thumbnail", 5}}));
+    // Hidden for 2 s the render thread goes on: its results pile up, and when the previews show
+    // again the budget spreads their uploads, 3 per frame.
+    s.push_back(act("thumbnails", {{"enabled", false}}));
+    s.push_back(act("frames", {{"count", 100}}));
+    s.push_back(act("thumbnails", {{"enabled", true}}));
+    s.push_back(act("frames", {{"count", 10}}));
+    s.push_back(act("expect", {{"max_thumbnail_uploads_per_frame", 3}}));
     s.push_back(act("thumbnails", {{"node", 2}, {"show", false}}));
     s.push_back(act("expect", {{"no_thumbnail", 2}}));
     s.push_back(act("screenshot", {{"path", path("big.png")}}));

@@ -1,0 +1,66 @@
+// Node previews' pixels: GPU evaluation over the uv plane, grey/colour mapping.
+#include "app/editor/thumbnail_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/node_def.h"
+#include "core/surface.h"
+
+namespace relevo::editor {
+
+ThumbnailRenderer::ThumbnailRenderer(std::string baseDir)
+    : renderer_(std::make_unique<MaterialRenderer>(&images_, std::move(baseDir), 64)) {}
+
+std::optional<std::vector<std::uint8_t>> ThumbnailRenderer::render(const Graph& graph, NodeId id) {
+    if (!(rendererGraph_ && *rendererGraph_ == graph)) {
+        Diagnostics ignored;
+        rendererOk_ = renderer_->setGraph(graph, ignored);
+        rendererGraph_ = graph;
+        validated_ = validate(graph);
+    }
+    if (!rendererOk_) return std::nullopt;
+    const Node* n = graph.findNode(id);
+    const NodeDef* def = n ? findNodeDef(n->type) : nullptr;
+    if (!def) return std::nullopt;
+    std::optional<PinRef> probe;
+    if (!def->outputs.empty()) probe = PinRef{id, def->outputs.front().name};
+    std::vector<SurfacePoint> points(static_cast<std::size_t>(kSize) * kSize);
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) {
+            const double u = (x + 0.5) / kSize, v = 1.0 - (y + 0.5) / kSize;  // top row first
+            const SurfaceFrame f = evaluateSurface(SurfaceKind::Plane, u, v);
+            points[static_cast<std::size_t>(y) * kSize + x] = {f.position, {u, v}, f.normal};
+        }
+    Diagnostics diagnostics;
+    const auto values = renderer_->evaluate(points, probe, diagnostics);
+    std::vector<std::uint8_t> rgba(points.size() * 4, 0);
+    if (!values) {
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            rgba[4 * i] = 160;
+            rgba[4 * i + 3] = 255;
+        }
+        return rgba;
+    }
+    const bool scalar = def->outputs.empty() || validated_.pinType(*n, def->outputs.front()) == PinType::Float;
+    double lo = 1e300, hi = -1e300;
+    for (const auto& v : *values)
+        for (int c = 0; c < (scalar ? 1 : 3); ++c)
+            if (std::isfinite(v[static_cast<std::size_t>(c)])) {
+                lo = std::min(lo, v[static_cast<std::size_t>(c)]);
+                hi = std::max(hi, v[static_cast<std::size_t>(c)]);
+            }
+    const double range = hi - lo;
+    auto map = [&](double x) {
+        if (!std::isfinite(x)) return std::uint8_t(255);
+        const double t = range > 1e-12 ? (x - lo) / range : 0.5;
+        return static_cast<std::uint8_t>(std::lround(std::clamp(t, 0.0, 1.0) * 255));
+    };
+    for (std::size_t i = 0; i < values->size(); ++i) {
+        for (int c = 0; c < 3; ++c) rgba[4 * i + static_cast<std::size_t>(c)] = map((*values)[i][scalar ? 0 : static_cast<std::size_t>(c)]);
+        rgba[4 * i + 3] = 255;
+    }
+    return rgba;
+}
+
+}  // namespace relevo::editor
