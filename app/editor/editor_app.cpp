@@ -286,7 +286,8 @@ void EditorApp::recoverFromContextLoss() {
     gfx_.reset();
     window_ = nullptr;
     gfx_ = EditorWindow::create(width, height, vsync(), error);
-    if (!gfx_ || (window_ = gfx_->window(), !attachGraphics())) {
+    if (gfx_) window_ = gfx_->window();
+    if (!gfx_ || !attachGraphics()) {
         std::cerr << "relevo edit: the GPU reset the OpenGL context and a new one could not be made"
                   << (gfx_ ? std::string() : ": " + error) << "; the work is in the recovery file\n";
         contextLostForGood_ = true;

@@ -8,7 +8,6 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/render_settings.h"
-#include "core/shader_library.h"
 #include "core/surface.h"
 
 namespace relevo::editor {
