@@ -6,6 +6,7 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#include <cstdlib>
 #include <iostream>
 
 namespace relevo::editor {
@@ -30,12 +31,16 @@ std::unique_ptr<EditorWindow> EditorWindow::create(int width, int height, bool v
         error = "cannot create a window with an OpenGL 4.5 core context";
         return nullptr;
     }
-    glfwDefaultWindowHints();
-    contextHints();
-    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
-    w->renderWindow_ = glfwCreateWindow(16, 16, "Relevo preview", nullptr, w->window_);
-    glfwDefaultWindowHints();
-    if (!w->renderWindow_) std::cerr << "relevo edit: no shared context for the preview thread; the preview renders inline\n";
+    // RELEVO_PREVIEW_INLINE=1 skips the render window: the fallback, kept working by its test.
+    const char* inlineOnly = std::getenv("RELEVO_PREVIEW_INLINE");
+    if (!(inlineOnly && std::string(inlineOnly) == "1")) {
+        glfwDefaultWindowHints();
+        contextHints();
+        glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+        w->renderWindow_ = glfwCreateWindow(16, 16, "Relevo preview", nullptr, w->window_);
+        glfwDefaultWindowHints();
+        if (!w->renderWindow_) std::cerr << "relevo edit: no shared context for the preview thread; the preview renders inline\n";
+    }
     glfwMakeContextCurrent(w->window_);
     glfwSwapInterval(vsync ? 1 : 0);
     w->robust_ = glfwGetWindowAttrib(w->window_, GLFW_CONTEXT_ROBUSTNESS) == GLFW_LOSE_CONTEXT_ON_RESET;

@@ -343,6 +343,23 @@ TEST_F(Editor, AStructuralEditCompilesOnTheRenderThreadWhileFramesGoOn) {
     EXPECT_FALSE(samePixels(loadPng(path("before.png")), loadPng(path("after.png")))) << "the structural edit did not reach the preview";
 }
 
+TEST_F(Editor, WithoutARenderThreadThePreviewAndNodePreviewsRenderInline) {
+    // The fallback for drivers that give no second shared context: same images, drawn in the frame.
+    json s = json::array();
+    s.push_back(act("wait_preview"));
+    s.push_back(act("expect", {{"preview_threaded", false}}));
+    s.push_back(act("save_preview", {{"path", path("a.png")}}));
+    s.push_back(act("set_param", {{"node", 10}, {"param", "value"}, {"value", 0.12}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("save_preview", {{"path", path("b.png")}}));
+    s.push_back(act("wait_thumbnails"));
+    s.push_back(act("expect", {{"thumbnail", 7}, {"thumbnails_pending", 0}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    const CommandRun r = relevoEnv("RELEVO_PREVIEW_INLINE=1", "edit " + marblePath() + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_FALSE(samePixels(loadPng(path("a.png")), loadPng(path("b.png")))) << "the parameter edit did not change the preview";
+}
+
 TEST_F(Editor, MarbleOnTheTorusBesideItsPomVersionSavedReopenedAndExported) {
     // The "done when" path: from the README's command (relevo edit opens marble), the torus, both
     // viewports, save, reopen, export GLSL and baked maps, each equal to what the command line writes.
