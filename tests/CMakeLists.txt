@@ -5,6 +5,11 @@ include(GoogleTest)
 add_library(relevo_test_support STATIC support/files.cpp support/process.cpp)
 target_include_directories(relevo_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(relevo_test_support PRIVATE ${RELEVO_WARNINGS})
+# The shared OpenGL context and fixture of the GL, surface and renderer tests.
+add_library(relevo_test_gl_support STATIC support/gl_context.cpp)
+target_link_libraries(relevo_test_gl_support PUBLIC relevo_gl GTest::gtest)
+target_include_directories(relevo_test_gl_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(relevo_test_gl_support PRIVATE ${RELEVO_WARNINGS})
 add_subdirectory(gl)
 
 file(GLOB RELEVO_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)

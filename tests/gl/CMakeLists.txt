@@ -7,7 +7,7 @@ add_executable(relevo_gl_tests
   tessellation_test.cpp
   gpu_timer_test.cpp
   render_target_test.cpp)
-target_link_libraries(relevo_gl_tests PRIVATE relevo_gl GTest::gtest_main)
+target_link_libraries(relevo_gl_tests PRIVATE relevo_gl relevo_test_gl_support GTest::gtest_main)
 target_compile_options(relevo_gl_tests PRIVATE ${RELEVO_WARNINGS})
 # Test shaders stay GLSL files; the tests read them from here.
 target_compile_definitions(relevo_gl_tests PRIVATE RELEVO_GL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -1,4 +1,4 @@
-// One context per test process, the GlTest fixture, and shader file loading.
+// Test shader loading and the quad patch pipeline.
 #include "gl_test_support.h"
 
 #include <fstream>
@@ -6,17 +6,6 @@
 #include <sstream>
 
 namespace relevo::gl::test {
-
-HeadlessContext* sharedContext(std::string& error) {
-    static std::string creationError;
-    static std::unique_ptr<HeadlessContext> context = [] {
-        HeadlessContext::Options options;
-        options.debug = true;
-        return HeadlessContext::create(options, creationError);
-    }();
-    error = creationError;
-    return context.get();
-}
 
 std::string readShader(const std::string& name) {
     const std::string path = std::string(RELEVO_GL_TEST_DATA) + "/" + name;
@@ -37,22 +26,6 @@ ProgramSources quadPatchSources() {
     s.tessEvaluation = readShader("quad.tese");
     s.fragment = readShader("tesscoord.frag");
     return s;
-}
-
-void GlTest::SetUp() {
-    std::string error;
-    ctx = sharedContext(error);
-    ASSERT_NE(ctx, nullptr) << "no OpenGL context: " << error;
-    // Tests that make their own contexts leave none current; take ours back.
-    ASSERT_TRUE(ctx->makeCurrent());
-    while (glGetError() != GL_NO_ERROR) {
-    }
-    ctx->clearDebugMessages();
-}
-
-void GlTest::TearDown() {
-    if (ctx == nullptr || !ctx->isCurrent()) return;
-    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR)) << "test left a GL error behind";
 }
 
 }  // namespace relevo::gl::test

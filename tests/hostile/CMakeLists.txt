@@ -13,7 +13,7 @@ gtest_discover_tests(relevo_hostile_tests DISCOVERY_TIMEOUT 60)
 find_program(GLSLANG_VALIDATOR glslangValidator)
 if(GLSLANG_VALIDATOR)
   add_executable(relevo_glsl_validator_tests glsl_validator_test.cpp)
-  target_link_libraries(relevo_glsl_validator_tests PRIVATE relevo_core GTest::gtest_main)
+  target_link_libraries(relevo_glsl_validator_tests PRIVATE relevo_core relevo_test_support GTest::gtest_main)
   target_compile_definitions(relevo_glsl_validator_tests PRIVATE
     RELEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RELEVO_HOSTILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}")

@@ -4,10 +4,8 @@
 // This stands in for glslang inside the fuzz target (no glslang library is linked: see
 // docs/LIMITS.md); the fuzz target stops at assembleProgram.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,26 +14,12 @@
 #include "core/glsl_generator.h"
 #include "core/preset.h"
 #include "core/validate.h"
+#include "tests/support/process.h"
 
 namespace relevo {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct ToolRun {
-    int exitCode = -1;
-    std::string out;
-};
-
-ToolRun run(const std::string& command) {
-    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-    ToolRun r;
-    std::array<char, 4096> buf{};
-    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) r.out.append(buf.data(), n);
-    const int status = ::pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
 
 std::vector<fs::path> presets() {
     std::vector<fs::path> files;
@@ -74,7 +58,7 @@ TEST(GlslangValidator, GeneratedProgramsCompileAndLink) {
                     std::ofstream(stage, std::ios::binary) << *text;
                     args += " " + stage.string();
                 }
-                const ToolRun r = run(std::string(GLSLANG_VALIDATOR) + " -l" + args);
+                const relevo::test::CommandResult r = relevo::test::runShell(std::string(GLSLANG_VALIDATOR) + " -l" + args);
                 EXPECT_EQ(r.exitCode, 0) << r.out;
                 ++programs;
             }

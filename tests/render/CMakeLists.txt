@@ -8,7 +8,7 @@ add_executable(relevo_render_tests
   image_test.cpp
   failure_test.cpp
   cli_test.cpp)
-target_link_libraries(relevo_render_tests PRIVATE relevo_render relevo_core relevo_image relevo_test_support GTest::gtest_main)
+target_link_libraries(relevo_render_tests PRIVATE relevo_render relevo_core relevo_image relevo_test_support relevo_test_gl_support GTest::gtest_main)
 target_compile_options(relevo_render_tests PRIVATE ${RELEVO_WARNINGS})
 
 # glslangValidator checks the exported shader sets; when it is missing the export test fails (never skips).

@@ -25,6 +25,14 @@ int relevo(const std::string& arguments, std::string& output) {
 
 std::string lumpy() { return shellQuote((sourceDir() / "materials" / "lumpy.json").string()); }
 
+// Pixels lighter than the dark background: something was drawn there.
+int litPixels(const Image& image) {
+    int lit = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) lit += image.at(x, y, 0) > 80;
+    return lit;
+}
+
 TEST(CliRenderTest, RenderWritesAPngOfTheRequestedSize) {
     const auto dir = freshTempDir("cli_render");
     for (const char* variant : {"tess", "both"}) {
@@ -44,10 +52,7 @@ TEST(CliRenderTest, RenderWritesAPngOfTheRequestedSize) {
         std::string error;
         const auto image = readPng(out, error);
         ASSERT_TRUE(image) << error;
-        int lit = 0;
-        for (int y = 0; y < image->height; ++y)
-            for (int x = 0; x < image->width; ++x) lit += image->at(x, y, 0) > 80;
-        EXPECT_GT(lit, 96 * 40 / 20) << variant;
+        EXPECT_GT(litPixels(*image), 96 * 40 / 20) << variant;
     }
 }
 
@@ -99,10 +104,7 @@ TEST(CliRenderTest, PrecomputedMapModeRendersFromHeightAndNormalMaps) {
     std::string error;
     const auto image = readPng(out, error);
     ASSERT_TRUE(image) << error;
-    int lit = 0;
-    for (int y = 0; y < image->height; ++y)
-        for (int x = 0; x < image->width; ++x) lit += image->at(x, y, 0) > 80;
-    EXPECT_GT(lit, 96 * 40 / 20);
+    EXPECT_GT(litPixels(*image), 96 * 40 / 20);
     // A normal map that is not there is an error naming it, and no image is written.
     const auto missing = dir / "no-such-normals.png", notWritten = dir / "never.png";
     EXPECT_EQ(relevo("render " + lumpy() + " -o " + shellQuote(notWritten.string()) + " --height-map " +

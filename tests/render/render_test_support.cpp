@@ -14,34 +14,9 @@
 #include "core/eval.h"
 #include "core/graph_builder.h"
 #include "core/preset.h"
+#include "tests/support/process.h"
 
 namespace relevo::render_test {
-
-gl::HeadlessContext* sharedContext(std::string& error) {
-    static std::string creationError;
-    static std::unique_ptr<gl::HeadlessContext> context = [] {
-        gl::HeadlessContext::Options options;
-        options.debug = true;
-        return gl::HeadlessContext::create(options, creationError);
-    }();
-    error = creationError;
-    return context.get();
-}
-
-void RenderTest::SetUp() {
-    std::string error;
-    ctx = sharedContext(error);
-    ASSERT_NE(ctx, nullptr) << "no OpenGL 4.5 context: " << error;
-    ASSERT_TRUE(ctx->makeCurrent());
-    while (glGetError() != GL_NO_ERROR) {
-    }
-    ctx->clearDebugMessages();
-}
-
-void RenderTest::TearDown() {
-    if (ctx == nullptr || !ctx->isCurrent()) return;
-    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR)) << "test left a GL error behind";
-}
 
 std::filesystem::path sourceDir() { return RELEVO_SOURCE_DIR; }
 std::filesystem::path testDir() { return RELEVO_RENDER_TEST_DIR; }
@@ -331,14 +306,9 @@ std::filesystem::path freshTempDir(const std::string& name) {
 }
 
 int runCommand(const std::string& command, std::string& output) {
-    output.clear();
-    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-    if (!pipe) return -1;
-    char buffer[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
-    const int status = ::pclose(pipe);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    relevo::test::CommandResult r = relevo::test::runShell(command);
+    output = std::move(r.out);
+    return r.exitCode;
 }
 
 std::string shellQuote(const std::string& s) {

@@ -19,19 +19,14 @@
 #include "core/image.h"
 #include "core/node_def.h"
 #include "core/render_settings.h"
+#include "tests/support/gl_context.h"
 
 namespace relevo::render_test {
 
-// Created on first use (debug context); null with error when creation failed.
-gl::HeadlessContext* sharedContext(std::string& error);
-
-// Fails (never skips) without a context: llvmpipe is always there, so a missing context is a bug.
-class RenderTest : public ::testing::Test {
+// The shared context's fixture (tests/support/gl_context.h), with the tessellation limit at hand.
+class RenderTest : public relevo::test::GlContextTest {
 protected:
-    void SetUp() override;
-    void TearDown() override;
     int maxTessLevel() const { return ctx ? ctx->maxTessGenLevel() : 64; }
-    gl::HeadlessContext* ctx = nullptr;
 };
 
 // Paths of the source tree and of this folder.

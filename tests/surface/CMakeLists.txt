@@ -2,7 +2,7 @@
 add_executable(relevo_surface_tests
   surface_test.cpp
   surface_gpu_test.cpp)
-target_link_libraries(relevo_surface_tests PRIVATE relevo_core relevo_gl GTest::gtest_main)
+target_link_libraries(relevo_surface_tests PRIVATE relevo_core relevo_gl relevo_test_gl_support GTest::gtest_main)
 target_compile_options(relevo_surface_tests PRIVATE ${RELEVO_WARNINGS})
 # The probe shader and the #version line stay GLSL files; the GPU test reads them from here.
 target_compile_definitions(relevo_surface_tests PRIVATE RELEVO_SURFACE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -3,6 +3,7 @@
 #include "core/surface.h"
 
 #include "app/gl/headless_context.h"
+#include "tests/support/gl_context.h"
 #include "app/gl/objects.h"
 #include "app/gl/program.h"
 #include "core/shader_library.h"
@@ -34,17 +35,6 @@ std::string readTestFile(const std::string& name) {
     return text.str();
 }
 
-gl::HeadlessContext* sharedContext(std::string& error) {
-    static std::string creationError;
-    static std::unique_ptr<gl::HeadlessContext> context = [] {
-        gl::HeadlessContext::Options options;
-        options.debug = true;
-        return gl::HeadlessContext::create(options, creationError);
-    }();
-    error = creationError;
-    return context.get();
-}
-
 // "#version" (from a file, as it must be the first line) + the library + the probe.
 std::string probeSource() {
     const std::optional<std::string> lib = shaderFile("lib/surface.glsl");
@@ -54,24 +44,7 @@ std::string probeSource() {
     return version + lib.value_or("") + "\n" + readTestFile("surface_probe.comp");
 }
 
-class SurfaceGpuTest : public ::testing::Test {
-protected:
-    void SetUp() override {
-        std::string error;
-        ctx = sharedContext(error);
-        // CI has llvmpipe: a missing context is a failure, never a skip.
-        ASSERT_NE(ctx, nullptr) << "no OpenGL context: " << error;
-        ASSERT_TRUE(ctx->makeCurrent());
-        while (glGetError() != GL_NO_ERROR) {
-        }
-    }
-    void TearDown() override {
-        if (ctx == nullptr || !ctx->isCurrent()) return;
-        EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR)) << "test left a GL error behind";
-    }
-
-    gl::HeadlessContext* ctx = nullptr;
-};
+using SurfaceGpuTest = relevo::test::GlContextTest;
 
 double norm3(const std::array<double, 3>& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
 
