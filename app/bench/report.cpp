@@ -268,6 +268,12 @@ std::string markdownReport(const std::vector<CaseResult>& results, const BenchEn
     return s.str();
 }
 
+// Figures 18 and 19 show the same four series per group.
+const std::vector<Series> kTable1Series = {{"tessellation (ours)", "#1f77b4"},
+                                              {"POM (ours)", "#d62728"},
+                                              {"tessellation (thesis, GTX 560)", "#1f77b4", true},
+                                              {"POM (thesis, GTX 560)", "#d62728", true}};
+
 std::string svgFigure18(const std::vector<CaseResult>& results) {
     std::vector<std::pair<std::string, std::vector<std::optional<double>>>> groups;
     for (const Table1Row& row : kTable1)
@@ -281,8 +287,7 @@ std::string svgFigure18(const std::vector<CaseResult>& results) {
         }
     if (groups.empty()) return {};
     return barChart("Figure 18: tessellation (level 64) vs POM (level 16) per map and surface", "frames per second (log)",
-                    {{"tessellation (ours)", "#1f77b4"}, {"POM (ours)", "#d62728"}, {"tessellation (thesis, GTX 560)", "#1f77b4", true},
-                     {"POM (thesis, GTX 560)", "#d62728", true}},
+                    kTable1Series,
                     groups);
 }
 
@@ -302,8 +307,7 @@ std::string svgFigure19(const std::vector<CaseResult>& results) {
     }
     if (groups.empty()) return {};
     return barChart("Figure 19: mean fps over the three surfaces per height-map resolution", "frames per second (log)",
-                    {{"tessellation (ours)", "#1f77b4"}, {"POM (ours)", "#d62728"}, {"tessellation (thesis, GTX 560)", "#1f77b4", true},
-                     {"POM (thesis, GTX 560)", "#d62728", true}},
+                    kTable1Series,
                     groups);
 }
 
