@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bounds.h"
 #include "core/types.h"
 
 namespace relevo {
@@ -51,6 +52,18 @@ struct NodeEvalContext {
 };
 using NodeEvalFunction = std::function<void(const NodeEvalContext&, std::span<Value> outputs)>;
 
+// Everything a node's bounds rule sees: bounds of its inputs over a domain (core/bounds.h). The rule
+// must bound every value its evaluate() can give for inputs within those bounds (docs/MATH.md
+// "Interval analysis of a graph").
+struct NodeBoundsContext {
+    const BoundsDomain& domain;           // where the surface point can be
+    std::span<const ValueBounds> inputs;  // converted to the pins' concrete types
+    std::span<const ParamValue> params;   // in the definition's order
+    PinType genericType;                  // the node's resolved generic type (Float when unused)
+    const ImageBounds* image;             // for nodes that read an image; null when it could not be read
+};
+using NodeBoundsFunction = std::function<void(const NodeBoundsContext&, std::span<ValueBounds> outputs)>;
+
 enum class NodeCategory { Input, Noise, Math, Vector, Image, Output };
 std::string_view categoryName(NodeCategory c);
 
@@ -63,6 +76,7 @@ struct NodeDef {
     std::vector<PinDef> outputs;
     std::vector<ParamDef> params;
     NodeEvalFunction evaluate;
+    NodeBoundsFunction bounds;  // guaranteed bounds of the outputs (every node type has one)
     bool readsImage = false;         // its "path" parameter names an image file
     bool readsSurfacePoint = false;  // its GLSL function takes (posObject, uv, normalObject) first
 

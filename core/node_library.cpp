@@ -2,8 +2,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/bounds_rules.h"
 #include "core/image.h"
 #include "core/node_def.h"
+#include "core/noise_bounds.h"
 #include "core/noise_functions.h"
 
 namespace relevo {
@@ -52,10 +54,14 @@ ParamDef enumParam(std::string name, int value, std::vector<std::string> names, 
 
 Vec3d vec3Of(const Value& v) { return {v[0], v[1], v[2]}; }
 Vec3d vec3Of(const ParamValue& v) { return {v.number[0], v.number[1], v.number[2]}; }
-double num(const NodeEvalContext& c, int param) { return c.params[static_cast<std::size_t>(param)].number[0]; }
+// For NodeEvalContext and NodeBoundsContext alike.
+template <typename Context>
+double num(const Context& c, int param) { return c.params[static_cast<std::size_t>(param)].number[0]; }
 const Value& in(const NodeEvalContext& c, int input) { return c.inputs[static_cast<std::size_t>(input)]; }
+const ValueBounds& in(const NodeBoundsContext& c, int input) { return c.inputs[static_cast<std::size_t>(input)]; }
 
-FractalParams fractalParams(const NodeEvalContext& c) {
+template <typename Context>
+FractalParams fractalParams(const Context& c) {
     // Shared parameter order of the fractal nodes: frequency, amplitude, octaves, lacunarity, gain.
     return {num(c, 0), num(c, 1), c.params[2].asInt(), num(c, 3), num(c, 4)};
 }
@@ -76,12 +82,17 @@ NodeEvalFunction componentwise(F f) {
     };
 }
 
+// Bounds rules take their inputs and parameters as values (core/bounds_rules.h).
+using BinaryBounds = ValueBounds (*)(const ValueBounds& a, const ValueBounds& b);
+using UnaryBounds = ValueBounds (*)(const ValueBounds& x, const NodeBoundsContext& c);
+
 PinDef genericIn(std::string name, std::string description) {
     return required(std::move(name), PinType::Generic, std::move(description));
 }
 PinDef genericOut() { return output("out", PinType::Generic, "Result, of the inputs' type"); }
 
-NodeDef binaryMath(std::string type, std::string title, std::string description, double (*op)(double, double)) {
+NodeDef binaryMath(std::string type, std::string title, std::string description, double (*op)(double, double),
+                   BinaryBounds bounds) {
     NodeDef d;
     d.type = std::move(type);
     d.title = std::move(title);
@@ -90,11 +101,12 @@ NodeDef binaryMath(std::string type, std::string title, std::string description,
     d.inputs = {genericIn("a", "First operand"), genericIn("b", "Second operand")};
     d.outputs = {genericOut()};
     d.evaluate = componentwise([op](const NodeEvalContext& c, int i) { return op(in(c, 0)[i], in(c, 1)[i]); });
+    d.bounds = [bounds](const NodeBoundsContext& c, std::span<ValueBounds> out) { out[0] = bounds(in(c, 0), in(c, 1)); };
     return d;
 }
 
 NodeDef unaryMath(std::string type, std::string title, std::string description, std::vector<ParamDef> params,
-                  double (*op)(double, const NodeEvalContext&)) {
+                  double (*op)(double, const NodeEvalContext&), UnaryBounds bounds) {
     NodeDef d;
     d.type = std::move(type);
     d.title = std::move(title);
@@ -104,11 +116,12 @@ NodeDef unaryMath(std::string type, std::string title, std::string description, 
     d.outputs = {genericOut()};
     d.params = std::move(params);
     d.evaluate = componentwise([op](const NodeEvalContext& c, int i) { return op(in(c, 0)[i], c); });
+    d.bounds = [bounds](const NodeBoundsContext& c, std::span<ValueBounds> out) { out[0] = bounds(in(c, 0), c); };
     return d;
 }
 
 NodeDef sourceNode(std::string type, std::string title, std::string description, PinDef out,
-                   std::vector<ParamDef> params, NodeEvalFunction eval) {
+                   std::vector<ParamDef> params, NodeEvalFunction eval, NodeBoundsFunction bounds) {
     NodeDef d;
     d.type = std::move(type);
     d.title = std::move(title);
@@ -117,17 +130,20 @@ NodeDef sourceNode(std::string type, std::string title, std::string description,
     d.outputs = {std::move(out)};
     d.params = std::move(params);
     d.evaluate = std::move(eval);
+    d.bounds = std::move(bounds);
     return d;
 }
 
-NodeDef surfacePointNode(std::string type, std::string title, std::string description, PinDef out, NodeEvalFunction eval) {
-    NodeDef d = sourceNode(std::move(type), std::move(title), std::move(description), std::move(out), {}, std::move(eval));
+NodeDef surfacePointNode(std::string type, std::string title, std::string description, PinDef out, NodeEvalFunction eval,
+                         NodeBoundsFunction bounds) {
+    NodeDef d = sourceNode(std::move(type), std::move(title), std::move(description), std::move(out), {}, std::move(eval),
+                           std::move(bounds));
     d.readsSurfacePoint = true;
     return d;
 }
 
 NodeDef noiseNode(std::string type, std::string title, std::string description, std::vector<ParamDef> params,
-                  NodeEvalFunction eval) {
+                  NodeEvalFunction eval, NodeBoundsFunction bounds) {
     NodeDef d;
     d.type = std::move(type);
     d.title = std::move(title);
@@ -138,6 +154,7 @@ NodeDef noiseNode(std::string type, std::string title, std::string description, 
     d.outputs = {output("out", PinType::Float, "Noise value")};
     d.params = std::move(params);
     d.evaluate = std::move(eval);
+    d.bounds = std::move(bounds);
     return d;
 }
 
@@ -150,27 +167,42 @@ std::vector<NodeDef> buildLibrary() {
                              output("out", PinType::Vec3, "Object-space position"),
                              [](const NodeEvalContext& c, std::span<Value> o) {
                                  o[0] = Value::vec3(c.point.position[0], c.point.position[1], c.point.position[2]);
+                             },
+                             [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+                                 o[0] = surfaceInputBounds(PinType::Vec3, c.domain.position.data(), 1.0);
                              }));
     lib.push_back(surfacePointNode("uv", "UV", "Surface parameter (u, v) in [0, 1]²",
                              output("out", PinType::Vec2, "Surface uv"),
                              [](const NodeEvalContext& c, std::span<Value> o) {
                                  o[0] = Value::vec2(c.point.uv[0], c.point.uv[1]);
+                             },
+                             [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+                                 o[0] = surfaceInputBounds(PinType::Vec2, c.domain.uv.data(), c.domain.uvRate);
                              }));
     lib.push_back(surfacePointNode("normal", "Normal", "Undisplaced object-space unit normal",
                              output("out", PinType::Vec3, "Object-space normal"),
                              [](const NodeEvalContext& c, std::span<Value> o) {
                                  o[0] = Value::vec3(c.point.normal[0], c.point.normal[1], c.point.normal[2]);
+                             },
+                             [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+                                 o[0] = surfaceInputBounds(PinType::Vec3, c.domain.normal.data(), c.domain.normalRate);
                              }));
     lib.push_back(sourceNode("constant", "Constant", "A constant number",
                              output("out", PinType::Float, "The value"),
                              {floatParam("value", 0.0, -1e6, 1e6, "The constant")},
-                             [](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(num(c, 0)); }));
+                             [](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(num(c, 0)); },
+                             [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+                                 o[0] = constantBounds(PinType::Float, {num(c, 0), 0, 0});
+                             }));
     lib.push_back(sourceNode("constant_vec3", "Constant vector", "A constant vector or colour",
                              output("out", PinType::Vec3, "The value"),
                              {vec3Param("value", {0, 0, 0}, -1e6, 1e6, "The constant")},
                              [](const NodeEvalContext& c, std::span<Value> o) {
                                  const Vec3d v = vec3Of(c.params[0]);
                                  o[0] = Value::vec3(v[0], v[1], v[2]);
+                             },
+                             [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+                                 o[0] = constantBounds(PinType::Vec3, vec3Of(c.params[0]));
                              }));
     lib.push_back(sourceNode("color", "Colour", "A constant colour, for the base colour",
                              output("out", PinType::Vec3, "Linear RGB"),
@@ -178,6 +210,9 @@ std::vector<NodeDef> buildLibrary() {
                              [](const NodeEvalContext& c, std::span<Value> o) {
                                  const Vec3d v = vec3Of(c.params[0]);
                                  o[0] = Value::vec3(v[0], v[1], v[2]);
+                             },
+                             [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+                                 o[0] = constantBounds(PinType::Vec3, vec3Of(c.params[0]));
                              }));
     lib.push_back(sourceNode(
         "parameter", "Exposed parameter", "A named number exposed to the material's users (a uniform on export)",
@@ -186,7 +221,9 @@ std::vector<NodeDef> buildLibrary() {
          floatParam("value", 0.5, -1e6, 1e6, "Current value"),
          floatParam("min", 0.0, -1e6, 1e6, "Smallest value the user may set"),
          floatParam("max", 1.0, -1e6, 1e6, "Largest value the user may set")},
-        [](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(num(c, 1)); }));
+        [](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(num(c, 1)); },
+        // The current value: the bounds are of this material, not of every value a user may set.
+        [](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = constantBounds(PinType::Float, {num(c, 1), 0, 0}); }));
 
     // Noise
     lib.push_back(noiseNode("noise", "Perlin noise", "Perlin's improved noise: amplitude · noise(frequency · p + offset)",
@@ -195,16 +232,23 @@ std::vector<NodeDef> buildLibrary() {
                              vec3Param("offset", {0, 0, 0}, -1e4, 1e4, "Shift applied after the frequency")},
                             [](const NodeEvalContext& c, std::span<Value> o) {
                                 o[0] = Value::scalar(noiseAt(vec3Of(in(c, 0)), num(c, 0), num(c, 1), vec3Of(c.params[2])));
+                            },
+                            [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+                                o[0] = noiseBounds(in(c, 0), num(c, 0), num(c, 1), vec3Of(c.params[2]));
                             }));
     lib.push_back(noiseNode("fbm", "Fractal noise (fBm)", "Sum of noise octaves: Σ amplitude·gainⁱ · noise(frequency·lacunarityⁱ · p)",
                             fractalParamDefs(1.0, 1.0, 4),
                             [](const NodeEvalContext& c, std::span<Value> o) {
                                 o[0] = Value::scalar(fbm(vec3Of(in(c, 0)), fractalParams(c)));
-                            }));
+                            },
+                            [](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = fbmBounds(in(c, 0), fractalParams(c)); }));
     lib.push_back(noiseNode("turbulence", "Turbulence", "Sum of absolute noise octaves: Σ amplitude·gainⁱ · |noise(frequency·lacunarityⁱ · p)|",
                             fractalParamDefs(1.0, 1.0, 4),
                             [](const NodeEvalContext& c, std::span<Value> o) {
                                 o[0] = Value::scalar(turbulence(vec3Of(in(c, 0)), fractalParams(c)));
+                            },
+                            [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+                                o[0] = turbulenceBounds(in(c, 0), fractalParams(c));
                             }));
     {
         std::vector<ParamDef> params = fractalParamDefs(2.0, 0.5, 8);
@@ -213,6 +257,9 @@ std::vector<NodeDef> buildLibrary() {
                                 "Musgrave's ridged multifractal as in the thesis's ridgedmf: sharp ridges, each octave weighted by the previous",
                                 std::move(params), [](const NodeEvalContext& c, std::span<Value> o) {
                                     o[0] = Value::scalar(ridgedMultifractal(vec3Of(in(c, 0)), fractalParams(c), num(c, 5)));
+                                },
+                                [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+                                    o[0] = ridgedMultifractalBounds(in(c, 0), fractalParams(c), num(c, 5));
                                 }));
     }
     {
@@ -225,16 +272,17 @@ std::vector<NodeDef> buildLibrary() {
         d.outputs = {output("out", PinType::Float, "Stripe value in [−½, ½]")};
         d.params = {floatParam("frequency", 1.0, 0.0, 1000.0, "Stripes per unit of x")};
         d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(stripes(in(c, 0)[0], num(c, 0))); };
+        d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = stripesBounds(in(c, 0), num(c, 0)); };
         lib.push_back(std::move(d));
     }
 
     // Math
-    lib.push_back(binaryMath("add", "Add", "a + b", [](double a, double b) { return a + b; }));
-    lib.push_back(binaryMath("subtract", "Subtract", "a − b", [](double a, double b) { return a - b; }));
-    lib.push_back(binaryMath("multiply", "Multiply", "a · b", [](double a, double b) { return a * b; }));
-    lib.push_back(binaryMath("divide", "Divide", "a / b (IEEE: division by zero gives ±inf)", [](double a, double b) { return a / b; }));
-    lib.push_back(binaryMath("min", "Minimum", "min(a, b)", [](double a, double b) { return std::min(a, b); }));
-    lib.push_back(binaryMath("max", "Maximum", "max(a, b)", [](double a, double b) { return std::max(a, b); }));
+    lib.push_back(binaryMath("add", "Add", "a + b", [](double a, double b) { return a + b; }, addBounds));
+    lib.push_back(binaryMath("subtract", "Subtract", "a − b", [](double a, double b) { return a - b; }, subtractBounds));
+    lib.push_back(binaryMath("multiply", "Multiply", "a · b", [](double a, double b) { return a * b; }, multiplyBounds));
+    lib.push_back(binaryMath("divide", "Divide", "a / b (IEEE: division by zero gives ±inf)", [](double a, double b) { return a / b; }, divideBounds));
+    lib.push_back(binaryMath("min", "Minimum", "min(a, b)", [](double a, double b) { return std::min(a, b); }, minBounds));
+    lib.push_back(binaryMath("max", "Maximum", "max(a, b)", [](double a, double b) { return std::max(a, b); }, maxBounds));
     {
         NodeDef d;
         d.type = "mix";
@@ -246,16 +294,17 @@ std::vector<NodeDef> buildLibrary() {
         d.evaluate = componentwise([](const NodeEvalContext& c, int i) {
             return in(c, 0)[i] * (1.0 - in(c, 2)[i]) + in(c, 1)[i] * in(c, 2)[i];
         });
+        d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = mixBounds(in(c, 0), in(c, 1), in(c, 2)); };
         lib.push_back(std::move(d));
     }
     lib.push_back(unaryMath("clamp", "Clamp", "min(max(x, min), max)",
                             {floatParam("min", 0.0, -1e6, 1e6, "Lower bound"), floatParam("max", 1.0, -1e6, 1e6, "Upper bound")},
-                            [](double x, const NodeEvalContext& c) { return std::min(std::max(x, num(c, 0)), num(c, 1)); }));
-    lib.push_back(unaryMath("abs", "Absolute", "|x|", {}, [](double x, const NodeEvalContext&) { return std::abs(x); }));
+                            [](double x, const NodeEvalContext& c) { return std::min(std::max(x, num(c, 0)), num(c, 1)); }, [](const ValueBounds& x, const NodeBoundsContext& c) { return clampBounds(x, num(c, 0), num(c, 1)); }));
+    lib.push_back(unaryMath("abs", "Absolute", "|x|", {}, [](double x, const NodeEvalContext&) { return std::abs(x); }, [](const ValueBounds& x, const NodeBoundsContext&) { return absBounds(x); }));
     lib.push_back(unaryMath("pow", "Power", "max(x, 0) ^ exponent (negative bases are clamped to 0, as GLSL leaves them undefined)",
                             {floatParam("exponent", 2.0, 0.01, 64.0, "The power")},
-                            [](double x, const NodeEvalContext& c) { return std::pow(std::max(x, 0.0), num(c, 0)); }));
-    lib.push_back(unaryMath("sin", "Sine", "sin(x), x in radians", {}, [](double x, const NodeEvalContext&) { return std::sin(x); }));
+                            [](double x, const NodeEvalContext& c) { return std::pow(std::max(x, 0.0), num(c, 0)); }, [](const ValueBounds& x, const NodeBoundsContext& c) { return powBounds(x, num(c, 0)); }));
+    lib.push_back(unaryMath("sin", "Sine", "sin(x), x in radians", {}, [](double x, const NodeEvalContext&) { return std::sin(x); }, [](const ValueBounds& x, const NodeBoundsContext&) { return sinBounds(x); }));
     lib.push_back(unaryMath("remap", "Remap", "Maps [inMin, inMax] linearly onto [outMin, outMax] (no clamping)",
                             {floatParam("inMin", 0.0, -1e6, 1e6, "Input value mapped to outMin"),
                              floatParam("inMax", 1.0, -1e6, 1e6, "Input value mapped to outMax"),
@@ -263,6 +312,9 @@ std::vector<NodeDef> buildLibrary() {
                              floatParam("outMax", 1.0, -1e6, 1e6, "Output for inMax")},
                             [](double x, const NodeEvalContext& c) {
                                 return num(c, 2) + (x - num(c, 0)) * (num(c, 3) - num(c, 2)) / (num(c, 1) - num(c, 0));
+                            },
+                            [](const ValueBounds& x, const NodeBoundsContext& c) {
+                                return remapBounds(x, num(c, 0), num(c, 1), num(c, 2), num(c, 3));
                             }));
 
     // Vector
@@ -277,6 +329,9 @@ std::vector<NodeDef> buildLibrary() {
                      output("z", PinType::Float, "Third component")};
         d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) {
             for (int i = 0; i < 3; ++i) o[static_cast<std::size_t>(i)] = Value::scalar(in(c, 0)[i]);
+        };
+        d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+            for (int i = 0; i < 3; ++i) o[static_cast<std::size_t>(i)] = splitComponentBounds(in(c, 0), i);
         };
         lib.push_back(std::move(d));
     }
@@ -293,6 +348,7 @@ std::vector<NodeDef> buildLibrary() {
         d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) {
             o[0] = Value::vec3(in(c, 0)[0], in(c, 1)[0], in(c, 2)[0]);
         };
+        d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = combineBounds(in(c, 0), in(c, 1), in(c, 2)); };
         lib.push_back(std::move(d));
     }
     {
@@ -309,6 +365,9 @@ std::vector<NodeDef> buildLibrary() {
             const Value& p = in(c, 0);
             const Vec3d s = vec3Of(c.params[0]), t = vec3Of(c.params[1]);
             o[0] = Value::vec3(p[0] * s[0] + t[0], p[1] * s[1] + t[1], p[2] * s[2] + t[2]);
+        };
+        d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+            o[0] = transformBounds(in(c, 0), vec3Of(c.params[0]), vec3Of(c.params[1]));
         };
         lib.push_back(std::move(d));
     }
@@ -331,6 +390,9 @@ std::vector<NodeDef> buildLibrary() {
             const auto& tiling = c.params[1].number;
             o[0] = Value::scalar(c.image ? c.image->sample(uv[0] * tiling[0], uv[1] * tiling[1], c.params[2].asInt()) : 0.0);
         };
+        d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+            o[0] = imageHeightBounds(in(c, 0), c.params[1].number, c.params[2].asInt(), c.image);
+        };
         lib.push_back(std::move(d));
     }
 
@@ -344,6 +406,7 @@ std::vector<NodeDef> buildLibrary() {
         d.inputs = {required("displacement", PinType::Float, "Height above the surface, in object units"),
                     constantFallback("base_color", PinType::Vec3, {0.8, 0.8, 0.8}, "Albedo (unlinked: light grey)")};
         d.evaluate = [](const NodeEvalContext&, std::span<Value>) {};
+        d.bounds = [](const NodeBoundsContext&, std::span<ValueBounds>) {};  // graphBounds reads its displacement
         lib.push_back(std::move(d));
     }
 

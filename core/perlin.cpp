@@ -47,12 +47,17 @@ struct Cell {
     int AA, AB, BA, BB, A, B;
 };
 
+// floor(x) & 255 (two's complement, as Java's (int)Math.floor(x) & 255 for ordinary x). The wrap is
+// done in floating point, where it is exact, so no out-of-range value is converted to an integer (UB):
+// cells beyond ±2⁶³ (valid parameters reach them) and inf or NaN (their noise is NaN anyway).
+int wrapCell(double floored) { return std::isfinite(floored) ? static_cast<int>(std::fmod(floored, 256.0)) & 255 : 0; }
+
 Cell locate(double x, double y, double z) {
     Cell c{};
     const double fx = std::floor(x), fy = std::floor(y), fz = std::floor(z);
-    c.X = static_cast<int>(static_cast<long long>(fx) & 255);
-    c.Y = static_cast<int>(static_cast<long long>(fy) & 255);
-    c.Z = static_cast<int>(static_cast<long long>(fz) & 255);
+    c.X = wrapCell(fx);
+    c.Y = wrapCell(fy);
+    c.Z = wrapCell(fz);
     c.x = x - fx;
     c.y = y - fy;
     c.z = z - fz;

@@ -20,7 +20,7 @@ target_compile_definitions(relevo_core_tests PRIVATE
 target_compile_options(relevo_core_tests PRIVATE ${RELEVO_WARNINGS})
 gtest_discover_tests(relevo_core_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(relevo_cli_tests cli/cli_test.cpp)
+add_executable(relevo_cli_tests cli/cli_test.cpp cli/bounds_cli_test.cpp)
 target_link_libraries(relevo_cli_tests PRIVATE relevo_core relevo_test_support GTest::gtest_main)
 target_compile_definitions(relevo_cli_tests PRIVATE
   RELEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RELEVO_BINARY="$<TARGET_FILE:relevo>")

@@ -21,6 +21,14 @@ const std::vector<Command>& commands() {
          "and prints one value per line. The normal defaults to the position's direction.\n"
          "--gpu evaluates the generated GLSL on the GPU instead (float32), for cross-checks.\n",
          runEval},
+        {"bounds", "print guaranteed bounds of the displacement over the surface",
+         "usage: relevo bounds PRESET [--surface sphere|cylinder|torus|plane]\n"
+         "Bounds the displacement h (before the height scale) over the whole surface (default: the\n"
+         "preset's) by interval analysis of the graph: every CPU evaluation there lies within them.\n"
+         "Prints the surface, the highest spatial frequency and the rate (a Lipschitz bound of h along\n"
+         "the surface, per object unit), the height scale, and last 'hmin hmax' with 17 significant\n"
+         "digits (inf where a division by a range holding 0 leaves h unbounded). docs/MATH.md has the rules.\n",
+         runBounds},
         {"format", "rewrite a preset in canonical form",
          "usage: relevo format PRESET [-o OUT]\n"
          "Loads PRESET and saves it (atomically) in the canonical form the editor writes: fixed key\n"

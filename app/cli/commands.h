@@ -17,6 +17,7 @@ const std::vector<Command>& commands();
 
 int runValidate(const std::vector<std::string>& args);
 int runEval(const std::vector<std::string>& args);
+int runBounds(const std::vector<std::string>& args);
 int runFormat(const std::vector<std::string>& args);
 int runNodes(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
