@@ -363,14 +363,16 @@ TEST(Bounds, ShippedPresetsHoldEveryEvaluationAndAreTight) {
 // many points per graph, and 10⁶ would double the test's time): the node under test ("subject") fed
 // by random sources (surface inputs, constants, noises, transforms), its outputs checked at every point.
 //
-// The 4× tightness is not asked of single nodes with random inputs, and does not hold for:
-//   divide     a denominator interval holding 0 gives entire(); one near 0 a huge quotient range
-//   multiply, mix, add …  intervals lose the correlation between inputs (x · x, x − x): dependency
-//   fbm, turbulence, ridged_multifractal  the sampled range of a few octaves over a small box is far
-//              from the global bound, and octave intervals add as if independent
-//   pow        exponents up to 64 magnify the gap at the top of the base's range
-//   image_height  a few texels reached by a small uv box: the bound is the whole channel's range
-// The table this test prints lists each type's median and worst width ratio.
+// The 4× tightness is not asked of single nodes with random inputs. Medians are 1 to 2, but the worst
+// of 200 graphs (the table this test prints) exceeds 4 for:
+//   divide     a denominator near 0 gives a huge quotient range (holding 0: entire(), not counted)
+//   mix, multiply, add, subtract, min, max, abs, combine  intervals lose the correlation between inputs
+//              (x − x, x · x, a source feeding two pins: the dependency problem), up to 10⁶ for mix
+//   noise, fbm, ridged_multifractal  over a small argument box the bound is the value at its centre
+//              ± G · radius with G = 6.59 the worst-case slope, a few times the sampled one; over a large
+//              box a few octaves' samples stay well inside the global bound; octaves add as if independent
+//   pow        exponents up to 64 magnify the gap at the top of the base's range (ratios beyond 10⁹⁰)
+// image_height can too in principle (a small uv box reads a few texels; the bound is the channel's range).
 constexpr int kTrials = 200;
 constexpr long kPointsPerTrial = 2'500 / kSanitizedDivisor;
 
