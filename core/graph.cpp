@@ -57,4 +57,15 @@ bool parseSurface(std::string_view name, SurfaceKind& out) {
     return false;
 }
 
+std::string_view tessModeName(TessMode m) { return m == TessMode::Uniform ? "uniform" : "adaptive"; }
+
+bool parseTessMode(std::string_view name, TessMode& out) {
+    for (TessMode m : {TessMode::Uniform, TessMode::Adaptive})
+        if (tessModeName(m) == name) {
+            out = m;
+            return true;
+        }
+    return false;
+}
+
 }  // namespace relevo

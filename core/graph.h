@@ -1,6 +1,7 @@
 // The material graph: nodes with stable integer ids, typed pins and links. A plain model with no
 // knowledge of files, GL or UI; validation and evaluation live beside it.
 #pragma once
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -33,11 +34,17 @@ struct Node {
 
 // Material-level settings: how the material is displaced and previewed.
 enum class SurfaceKind { Sphere, Cylinder, Torus, Plane };
+// Uniform: the thesis's fixed levels (tessInner/tessOuter) on every patch. Adaptive: levels from each
+// edge's size on screen (pixelsPerEdge), with patch culling (docs/ARCHITECTURE.md).
+enum class TessMode { Uniform, Adaptive };
 struct MaterialSettings {
     double heightScale = 1.0;
     SurfaceKind surface = SurfaceKind::Sphere;
     int tessInner = 64;
     int tessOuter = 64;
+    TessMode tessellation = TessMode::Adaptive;
+    std::array<int, 2> patches{0, 0};  // U × V patches; {0, 0}: the surface's default grid
+    double pixelsPerEdge = 6.0;        // adaptive mode's target triangle edge on screen
     int pomMinSamples = 8;
     int pomMaxSamples = 50;
     bool pomSoftShadows = false;
@@ -62,5 +69,7 @@ public:
 
 std::string_view surfaceName(SurfaceKind s);  // "sphere", ...
 bool parseSurface(std::string_view name, SurfaceKind& out);
+std::string_view tessModeName(TessMode m);  // "uniform", "adaptive"
+bool parseTessMode(std::string_view name, TessMode& out);
 
 }  // namespace relevo

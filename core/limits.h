@@ -11,6 +11,8 @@ inline constexpr std::size_t kLinks = 8192;
 inline constexpr std::size_t kStringBytes = 1024;  // any string in a preset; node definitions may set less
 inline constexpr int kMaxNodeId = 1'000'000;
 inline constexpr int kTessLevel = 64;  // also clamped to GL_MAX_TESS_GEN_LEVEL at draw time
+inline constexpr int kPatchesPerSide = 128;  // patch grid U and V
+inline constexpr double kMinPixelsPerEdge = 0.5, kMaxPixelsPerEdge = 256.0;
 inline constexpr int kPomSamples = 256;
 inline constexpr double kHeightScale = 100.0;
 // Images (app/image/oiio_image_loader.cpp; the side and channel limits are kMaxImageDimension and

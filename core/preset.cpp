@@ -275,8 +275,8 @@ bool readSettings(Reader& r, const json& j, MaterialSettings& s) {
         r.error(at, "expected an object, got " + describe(j));
         return false;
     }
-    r.unknownKeys(j, at, {"heightScale", "surface", "tessInner", "tessOuter", "pomMinSamples", "pomMaxSamples",
-                          "pomSoftShadows", "lightDirection"});
+    r.unknownKeys(j, at, {"heightScale", "surface", "tessInner", "tessOuter", "tessellation", "patches", "pixelsPerEdge",
+                          "pomMinSamples", "pomMaxSamples", "pomSoftShadows", "lightDirection"});
     bool ok = true;
     if (j.contains("heightScale")) ok = r.number(j["heightScale"], at + "/heightScale", 0.0, limits::kHeightScale, s.heightScale) && ok;
     if (j.contains("surface")) {
@@ -288,6 +288,29 @@ bool readSettings(Reader& r, const json& j, MaterialSettings& s) {
     }
     if (j.contains("tessInner")) ok = r.integer(j["tessInner"], at + "/tessInner", 1, limits::kTessLevel, s.tessInner) && ok;
     if (j.contains("tessOuter")) ok = r.integer(j["tessOuter"], at + "/tessOuter", 1, limits::kTessLevel, s.tessOuter) && ok;
+    if (j.contains("tessellation")) {
+        std::string name;
+        if (r.string(j["tessellation"], at + "/tessellation", name, 32) && !parseTessMode(name, s.tessellation)) {
+            r.error(at + "/tessellation", "expected \"adaptive\" or \"uniform\", got \"" + name + "\"");
+            ok = false;
+        }
+    }
+    if (j.contains("patches")) {
+        double grid[2] = {0, 0};
+        if (r.numbers(j["patches"], at + "/patches", 2, 1, limits::kPatchesPerSide, grid)) {
+            if (grid[0] != std::floor(grid[0]) || grid[1] != std::floor(grid[1])) {
+                r.error(at + "/patches", "expected two whole numbers [U, V]");
+                ok = false;
+            } else {
+                s.patches = {static_cast<int>(grid[0]), static_cast<int>(grid[1])};
+            }
+        } else {
+            ok = false;
+        }
+    }
+    if (j.contains("pixelsPerEdge"))
+        ok = r.number(j["pixelsPerEdge"], at + "/pixelsPerEdge", limits::kMinPixelsPerEdge, limits::kMaxPixelsPerEdge,
+                      s.pixelsPerEdge) && ok;
     if (j.contains("pomMinSamples"))
         ok = r.integer(j["pomMinSamples"], at + "/pomMinSamples", 1, limits::kPomSamples, s.pomMinSamples) && ok;
     if (j.contains("pomMaxSamples"))
@@ -512,6 +535,9 @@ std::string serializePreset(const Preset& preset) {
     settings["surface"] = surfaceName(s.surface);
     settings["tessInner"] = s.tessInner;
     settings["tessOuter"] = s.tessOuter;
+    settings["tessellation"] = tessModeName(s.tessellation);
+    if (s.patches[0] > 0) settings["patches"] = ordered::array({s.patches[0], s.patches[1]});
+    settings["pixelsPerEdge"] = s.pixelsPerEdge;
     settings["pomMinSamples"] = s.pomMinSamples;
     settings["pomMaxSamples"] = s.pomMaxSamples;
     settings["pomSoftShadows"] = s.pomSoftShadows;

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "core/patch_grid.h"
+
 namespace relevo {
 
 RenderSettings renderSettingsFor(const MaterialSettings& m) {
@@ -11,6 +13,10 @@ RenderSettings renderSettingsFor(const MaterialSettings& m) {
     s.heightScale = m.heightScale;
     s.tessInner = m.tessInner;
     s.tessOuter = m.tessOuter;
+    s.tessMode = m.tessellation;
+    s.patches = m.patches;
+    s.pixelsPerEdge = m.pixelsPerEdge;
+    s.spacing = m.tessellation == TessMode::Adaptive ? TessSpacing::FractionalEven : TessSpacing::Equal;
     s.pomMinSamples = m.pomMinSamples;
     s.pomMaxSamples = m.pomMaxSamples;
     s.pomSoftShadows = m.pomSoftShadows;
@@ -18,9 +24,20 @@ RenderSettings renderSettingsFor(const MaterialSettings& m) {
     return s;
 }
 
+DisplacementBounds displacementBoundsOf(const GraphBounds& g) { return {{g.height.lo, g.height.hi}, g.maxFrequency, g.rate}; }
+
+void applyDisplacementBounds(RenderSettings& s, const DisplacementBounds& b) {
+    const bool finite = std::isfinite(b.height[0]) && std::isfinite(b.height[1]);
+    s.heightBounds = finite ? b.height : s.heightRange;
+    if (!finite) s.cullPatches = false;
+    s.detailFrequency = s.detailCap && std::isfinite(b.maxFrequency) && b.maxFrequency > 0 ? b.maxFrequency : 0.0;
+    s.heightRate = std::isfinite(b.rate) ? b.rate : -1.0;
+}
+
 namespace {
 UniformValue f(const char* name, double v) { return {name, "float", {v}}; }
 UniformValue i(const char* name, int v) { return {name, "int", {double(v)}}; }
+UniformValue iv2(const char* name, const std::array<int, 2>& v) { return {name, "ivec2", {double(v[0]), double(v[1])}}; }
 UniformValue v2(const char* name, const std::array<double, 2>& v) { return {name, "vec2", {v[0], v[1]}}; }
 UniformValue v3(const char* name, const std::array<double, 3>& v) { return {name, "vec3", {v[0], v[1], v[2]}}; }
 UniformValue sampler(const char* name, int unit) { return {name, "sampler2D", {double(unit)}}; }
@@ -44,6 +61,18 @@ std::vector<UniformValue> templateUniforms(ProgramKind kind, const RenderSetting
         u.push_back(f("u_tessInner", level ? level : s.tessInner));
         u.push_back(f("u_tessOuter", level ? level : s.tessOuter));
         u.push_back(f("u_maxTessLevel", s.maxTessLevel));
+        u.push_back(i("u_tessMode", static_cast<int>(s.tessMode)));
+        u.push_back(iv2("u_patchCount", requestedPatchGrid(s)));  // per draw: drawPatchGrid
+        u.push_back(f("u_pixelsPerEdge", s.pixelsPerEdge));
+        u.push_back(v2("u_viewportSize", {0.0, 0.0}));  // per draw; MaterialRenderer::draw sets it
+        u.push_back(i("u_cullPatches", s.cullPatches ? 1 : 0));
+        // The POM variant's geometry is the smooth shell at the top of the relief: no detail to
+        // cap, no slope; the tessellated variant's spans the guaranteed bounds.
+        const bool pom = kind == ProgramKind::Pom;
+        const std::array<double, 2> shell = pom ? std::array<double, 2>{s.heightBounds[1], s.heightBounds[1]} : s.heightBounds;
+        u.push_back(v2("u_heightBounds", shell));
+        u.push_back(f("u_detailFrequency", pom ? 0.0 : s.detailFrequency));
+        u.push_back(f("u_heightRate", pom ? 0.0 : s.heightRate));
         u.push_back(i("u_instanceCount", s.instanceCount));
         u.push_back(i("u_instanceBase", 0));  // per draw; MaterialRenderer::draw sets it
         u.push_back(f("u_instanceSpacing", s.instanceSpacing));
@@ -58,6 +87,7 @@ std::vector<UniformValue> templateUniforms(ProgramKind kind, const RenderSetting
     }
     if (kind == ProgramKind::Pom) {
         u.push_back(v2("u_heightRange", s.heightRange));
+        u.push_back(v2("u_shellRange", s.heightBounds));
         u.push_back(sampler("u_heightTexture", kHeightTextureUnit));
         u.push_back(i("u_pomHeightSource", static_cast<int>(s.pomHeightSource)));
         u.push_back(i("u_pomMinSamples", s.pomMinSamples));

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bounds.h"
 #include "core/glsl_generator.h"
 #include "core/graph.h"
 #include "core/surface.h"
@@ -19,9 +20,15 @@ struct RenderSettings {
     SurfaceKind surface = SurfaceKind::Sphere;
     SurfaceShape shape;
     double heightScale = 1.0;
+    // The thesis's mode by default: one patch at uniform levels. Materials default to adaptive.
+    TessMode tessMode = TessMode::Uniform;
+    std::array<int, 2> patches{0, 0};  // U × V patches per surface; {0, 0}: core/patch_grid.h chooses
+    double pixelsPerEdge = 6.0;        // adaptive: target triangle edge on screen
+    bool cullPatches = true;           // adaptive: level 0 for patches outside the view or facing away
+    bool detailCap = true;             // adaptive: no finer than the graph's highest frequency needs
     int tessInner = 64;
     int tessOuter = 64;
-    int pomTessLevel = 16;  // the POM variant's level (the thesis: 16)
+    int pomTessLevel = 16;  // the POM variant's level in uniform mode (the thesis: 16)
     TessSpacing spacing = TessSpacing::Equal;
     int maxTessLevel = 64;  // GL_MAX_TESS_GEN_LEVEL of the context
     int pomMinSamples = 8;
@@ -29,6 +36,11 @@ struct RenderSettings {
     bool pomSoftShadows = false;
     PomHeightSource pomHeightSource = PomHeightSource::BakedTexture;
     std::array<double, 2> heightRange{0.0, 0.0};  // (hmin, hmax) of h over the surface, from the bake
+    // From the graph's interval analysis (core/bounds.h) over the drawn surface; the renderer fills
+    // them (applyGraphBounds). They size and cull patches, and bound POM's march when it samples the graph.
+    std::array<double, 2> heightBounds{0.0, 0.0};  // guaranteed [lo, hi] of h
+    double detailFrequency = 0.0;  // highest spatial frequency of h, cycles per object unit; 0: no detail cap
+    double heightRate = -1.0;      // bound on |grad h| per object unit; < 0: unknown
     NormalSource normalSource = NormalSource::FiniteDifferences;
     double normalEpsilon = 1e-4;  // the thesis's ε
     std::array<double, 3> lightDirection{0.4, 0.5, 0.77};
@@ -43,12 +55,24 @@ struct RenderSettings {
     double instanceSpacing = 3.0;
 };
 
-// The material's own settings carried over (surface, height scale, levels, POM, light).
+// The material's own settings carried over (surface, height scale, levels, patches, POM, light).
+// Adaptive materials get fractional-even spacing, so levels change without popping.
 RenderSettings renderSettingsFor(const MaterialSettings& material);
+
+// What the tessellator needs to know of a graph's displacement over the drawn surface: guaranteed
+// bounds of h, its highest spatial frequency (cycles per object unit; 0: none known) and a bound on
+// |grad h| (< 0: none). Non-finite bounds turn culling off and size edges on the baked range.
+struct DisplacementBounds {
+    std::array<double, 2> height{0.0, 0.0};
+    double maxFrequency = 0.0;
+    double rate = -1.0;
+};
+DisplacementBounds displacementBoundsOf(const GraphBounds& bounds);
+void applyDisplacementBounds(RenderSettings& settings, const DisplacementBounds& bounds);
 
 struct UniformValue {
     std::string name;
-    std::string glslType;       // float, int, vec2, vec3, vec4, sampler2D
+    std::string glslType;       // float, int, ivec2, vec2, vec3, vec4, sampler2D
     std::vector<double> value;  // components; samplers: the texture unit
 };
 

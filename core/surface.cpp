@@ -83,6 +83,17 @@ std::array<double, 2> surfaceMetric(SurfaceKind kind, double u, double v, const 
     return {0.0, 0.0};
 }
 
+std::array<double, 2> surfaceMaxMetric(SurfaceKind kind, const SurfaceShape& shape) {
+    switch (kind) {
+        case SurfaceKind::Sphere: return {kPi * std::abs(shape.radius), kTwoPi * std::abs(shape.radius)};
+        case SurfaceKind::Cylinder: return {kTwoPi * std::abs(shape.radius), std::abs(shape.cylinderHeight)};
+        case SurfaceKind::Torus:
+            return {kTwoPi * (std::abs(shape.torusMajor) + std::abs(shape.torusMinor)), kTwoPi * std::abs(shape.torusMinor)};
+        case SurfaceKind::Plane: return {std::abs(shape.planeSize), std::abs(shape.planeSize)};
+    }
+    return {0.0, 0.0};
+}
+
 double surfaceMaxExtent(SurfaceKind kind, const SurfaceShape& shape) {
     switch (kind) {
         case SurfaceKind::Sphere:

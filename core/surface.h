@@ -44,6 +44,10 @@ SurfaceFrame evaluateSurface(SurfaceKind kind, double u, double v, const Surface
 // Sphere (π r, 2π r sin πu), cylinder (2π r, h), torus (2π (R + r cos 2πv), 2π r), plane (size, size).
 std::array<double, 2> surfaceMetric(SurfaceKind kind, double u, double v, const SurfaceShape& shape = {});
 
+// The largest values of (|Su|, |Sv|) over the surface: the longest u and v lines, in object units.
+// shaders/lib/surface.glsl's relevo_surfaceMaxSpeed is its twin.
+std::array<double, 2> surfaceMaxMetric(SurfaceKind kind, const SurfaceShape& shape = {});
+
 // Radius of a sphere about the origin that contains the whole (undisplaced) surface, for cameras.
 double surfaceMaxExtent(SurfaceKind kind, const SurfaceShape& shape = {});
 

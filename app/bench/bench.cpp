@@ -22,10 +22,6 @@
 
 namespace relevo::bench {
 
-int instanceGridSide(int instances) {
-    return static_cast<int>(std::ceil(std::sqrt(static_cast<double>(std::max(instances, 1)))));
-}
-
 double percentile(std::vector<double> values, double p) {
     if (values.empty()) return 0.0;
     std::sort(values.begin(), values.end());
@@ -213,13 +209,21 @@ private:
         return framingDistance(grid + extent, fovY, kFrameFraction);
     }
 
+    // Tables 1 and 2 measure the thesis's method: one patch per surface at a uniform level.
+    static RenderSettings thesisMode(RenderSettings s) {
+        s.tessMode = TessMode::Uniform;
+        s.patches = {1, 1};
+        s.spacing = TessSpacing::Equal;
+        return s;
+    }
+
     bool table1() {
         for (const MapSpec& map : maps()) {
             auto preset = loadPreset(std::string("bench/") + map.name + ".json");
             if (!preset) return false;
             for (SurfaceKind surface : kSurfaces) {
                 const std::string surfaceText(surfaceName(surface));
-                RenderSettings s = renderSettingsFor(preset->graph.settings);
+                RenderSettings s = thesisMode(renderSettingsFor(preset->graph.settings));
                 s.surface = surface;
                 if (!setGraph(preset->graph, map.name)) return false;
                 Diagnostics diagnostics;
@@ -273,7 +277,7 @@ private:
             if (!preset) return false;
             if (!setGraph(preset->graph, material)) return false;
             for (SurfaceKind surface : kSurfaces) {
-                RenderSettings s = renderSettingsFor(preset->graph.settings);
+                RenderSettings s = thesisMode(renderSettingsFor(preset->graph.settings));
                 s.surface = surface;
                 // A small bake only to know the relief's height for the camera framing.
                 Diagnostics diagnostics;

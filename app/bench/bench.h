@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/instances.h"
+
 namespace relevo::bench {
 
 struct BenchOptions {
@@ -31,7 +33,7 @@ struct BenchOptions {
 // Table 2's instance layout (shaders/lib/instances.glsl): a k×k grid, k = ceil(sqrt(N)), in the
 // world xy-plane, centred on the origin, kInstanceSpacing apart; instance i at cell (i mod k, i div k).
 inline constexpr double kInstanceSpacing = 3.0;
-int instanceGridSide(int instances);
+using relevo::instanceGridSide;  // core/instances.h
 
 // One measured case: a variant of one map or material on one surface.
 struct CaseResult;

@@ -1,16 +1,13 @@
 // relevo bounds PRESET [--surface S]: guaranteed bounds of the displacement over a whole surface, by
 // interval analysis of the graph (core/bounds.h).
-#include <filesystem>
 #include <iomanip>
 #include <iostream>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "app/cli/preset_io.h"
-#include "app/image/oiio_image_loader.h"
 #include "core/bounds.h"
 #include "core/surface.h"
-#include "core/validate.h"
 
 namespace relevo::cli {
 
@@ -23,15 +20,9 @@ int runBounds(const std::vector<std::string>& argv) {
     SurfaceKind surface = preset->graph.settings.surface;
     parseSurface(args.choice("--surface", {"sphere", "cylinder", "torus", "plane"}, std::string(surfaceName(surface))), surface);
 
-    // Images relative to the preset's folder, as the evaluator reads them.
-    OiioImageLoader images;
-    const std::string folder = std::filesystem::path(path).parent_path().string();
-    const GraphBounds bounds =
-        graphBounds(preset->graph, validate(preset->graph), surfaceDomain(surface, SurfaceShape{}), &images, folder);
-    if (!bounds.diagnostics.empty()) {
-        printDiagnostics(bounds.diagnostics, path);
-        return kBadInput;
-    }
+    const auto found = presetBounds(*preset, path, surface, SurfaceShape{});
+    if (!found) return kBadInput;
+    const GraphBounds& bounds = *found;
     std::cout << "surface " << surfaceName(surface) << "\n"
               << std::setprecision(6) << "frequency " << bounds.maxFrequency << " cycles per object unit\n"
               << "rate " << bounds.rate << " per object unit\n"

@@ -23,7 +23,11 @@ int runExport(const std::vector<std::string>& argv) {
     if (!dir) throw UsageError{"missing -o DIR"};
     auto preset = loadValidPreset(path);
     if (!preset) return kBadInput;
-    const RenderSettings settings = renderSettingsFrom(args, preset->graph.settings);
+    RenderSettings settings = renderSettingsFrom(args, preset->graph.settings);
+    // The bounds size and cull patches and frame the camera, as relevo render draws.
+    const auto bounds = presetBounds(*preset, path, settings.surface, settings.shape);
+    if (!bounds) return kBadInput;
+    applyDisplacementBounds(settings, displacementBoundsOf(*bounds));
     // Every uniform with the value Relevo draws with; matrices for the default framed camera.
     const OrbitCamera camera = cameraFrom(args, settings);
     std::string error;

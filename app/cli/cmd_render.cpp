@@ -56,6 +56,7 @@ int runRender(const std::vector<std::string>& argv) {
         return kBadInput;
     }
     settings.heightRange = {baked->hmin, baked->hmax};
+    applyDisplacementBounds(settings, renderer.displacementBounds(settings.surface, settings.shape));  // for the framing
     if (normalMap) {
         std::string error;
         auto normals = session->images->load(std::filesystem::absolute(*normalMap).string(), error);
@@ -83,14 +84,19 @@ int runRender(const std::vector<std::string>& argv) {
     for (std::size_t i = 0; i < variants.size(); ++i) {
         glViewport(static_cast<GLint>(i) * width, 0, width, size[1]);
         bool drawn = false;
-        const double ms = gl::GpuTimer::measure([&] {
-            drawn = renderer.draw(variants[i], settings, camera, double(width) / size[1], diagnostics);
+        double ms = 0;
+        const auto counts = gl::PipelineStatistics::measure([&] {
+            ms = gl::GpuTimer::measure([&] {
+                drawn = renderer.draw(variants[i], settings, camera, double(width) / size[1], diagnostics);
+            });
         });
         if (!drawn) {
             printDiagnostics(diagnostics, path);
             return kBadInput;
         }
-        std::cerr << programName(variants[i]) << ": " << ms << " ms GPU\n";
+        std::cerr << programName(variants[i]) << ": " << ms << " ms GPU";
+        if (counts) std::cerr << ", " << counts->primitivesGenerated << " triangles";
+        std::cerr << "\n";
     }
     ImagePixels image{size[0], size[1], 4, {}};
     const std::vector<std::uint8_t> rgba = target->readPixelsRGBA8();

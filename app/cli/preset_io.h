@@ -3,7 +3,9 @@
 #include <optional>
 #include <string>
 
+#include "core/bounds.h"
 #include "core/eval.h"
+#include "core/surface.h"
 #include "core/preset.h"
 
 namespace relevo::cli {
@@ -15,6 +17,11 @@ std::optional<Preset> loadValidPreset(const std::string& path);
 
 // Builds the CPU evaluator (images relative to the preset's folder); prints diagnostics on failure.
 std::optional<Evaluator> makeEvaluator(const Preset& preset, const std::string& presetPath);
+
+// The guaranteed bounds of the preset's displacement over a surface (images relative to the
+// preset's folder); prints diagnostics and returns nullopt when an image cannot be read.
+std::optional<GraphBounds> presetBounds(const Preset& preset, const std::string& presetPath, SurfaceKind surface,
+                                        const SurfaceShape& shape);
 
 // Where the shipped materials live: next to the executable's source tree, or RELEVO_MATERIALS_DIR.
 std::string materialsDir();

@@ -8,7 +8,7 @@
 namespace relevo::cli {
 
 std::set<std::string> renderValueFlags() {
-    return {"--surface", "--tess", "--pom-tess", "--spacing", "--height-scale", "--pom-samples", "--pom-source",
+    return {"--surface", "--tess", "--pixels-per-edge", "--patches", "--pom-tess", "--spacing", "--height-scale", "--pom-samples", "--pom-source",
             "--normals", "--light", "--shading", "--camera"};
 }
 std::set<std::string> renderSwitches() { return {"--soft-shadows"}; }
@@ -16,8 +16,11 @@ std::set<std::string> renderSwitches() { return {"--soft-shadows"}; }
 const char* kRenderOptionsHelp =
     "drawing options (defaults from the preset's settings):\n"
     "  --surface sphere|cylinder|torus|plane\n"
-    "  --tess N              tessellation level of the tessellated variant, 1..64 (inner and outer)\n"
-    "  --pom-tess N          tessellation level of the POM variant (default 16, as the thesis)\n"
+    "  --tess adaptive|N     adaptive levels from each edge's size on screen (with patch culling), or\n"
+    "                        the thesis's uniform level N, 1..64, on every patch (one patch by default)\n"
+    "  --pixels-per-edge P   adaptive: target triangle edge on screen in pixels (default 6)\n"
+    "  --patches UxV         the surface as U × V patches, 1..128 each (adaptive default per surface)\n"
+    "  --pom-tess N          uniform mode: tessellation level of the POM variant (default 16, as the thesis)\n"
     "  --spacing equal|fractional_even|fractional_odd\n"
     "  --height-scale H      displacement scale\n"
     "  --pom-samples MIN,MAX POM linear-search sample range (default 8,50)\n"
@@ -32,12 +35,29 @@ RenderSettings renderSettingsFrom(const Args& args, const MaterialSettings& mate
     RenderSettings s = renderSettingsFor(material);
     const std::string surface = args.choice("--surface", {"sphere", "cylinder", "torus", "plane"}, std::string(surfaceName(s.surface)));
     parseSurface(surface, s.surface);
-    if (auto t = args.integer("--tess", 1, limits::kTessLevel)) s.tessInner = s.tessOuter = *t;
+    if (auto tess = args.value("--tess")) {
+        if (*tess == "adaptive") {
+            s.tessMode = TessMode::Adaptive;
+            s.spacing = TessSpacing::FractionalEven;
+        } else {
+            s.tessMode = TessMode::Uniform;
+            s.tessInner = s.tessOuter = *args.integer("--tess", 1, limits::kTessLevel);
+            s.spacing = TessSpacing::Equal;
+        }
+    }
+    if (auto p = args.number("--pixels-per-edge")) {
+        if (!(*p >= limits::kMinPixelsPerEdge && *p <= limits::kMaxPixelsPerEdge))
+            throw UsageError{"--pixels-per-edge expects a number in [0.5, 256]"};
+        s.pixelsPerEdge = *p;
+    }
+    if (auto grid = args.size("--patches", 1, limits::kPatchesPerSide)) s.patches = *grid;
     if (auto t = args.integer("--pom-tess", 1, limits::kTessLevel)) s.pomTessLevel = *t;
-    const std::string spacing = args.choice("--spacing", {"equal", "fractional_even", "fractional_odd"}, "equal");
-    s.spacing = spacing == "fractional_even" ? TessSpacing::FractionalEven
-                : spacing == "fractional_odd" ? TessSpacing::FractionalOdd
-                                              : TessSpacing::Equal;
+    if (args.value("--spacing")) {
+        const std::string spacing = args.choice("--spacing", {"equal", "fractional_even", "fractional_odd"}, "equal");
+        s.spacing = spacing == "fractional_even" ? TessSpacing::FractionalEven
+                    : spacing == "fractional_odd" ? TessSpacing::FractionalOdd
+                                                  : TessSpacing::Equal;
+    }
     if (auto h = args.number("--height-scale")) {
         if (*h < 0 || *h > limits::kHeightScale) throw UsageError{"--height-scale expects a number in [0, 100]"};
         s.heightScale = *h;
@@ -69,7 +89,8 @@ OrbitCamera cameraFrom(const Args& args, const RenderSettings& settings) {
         camera.distance = (*c)[2];
         return camera;
     }
-    const double relief = settings.heightScale * std::max(std::abs(settings.heightRange[0]), std::abs(settings.heightRange[1]));
+    // Framed with the guaranteed bounds (applyGraphBounds), so no relief can leave the view.
+    const double relief = settings.heightScale * std::max(std::abs(settings.heightBounds[0]), std::abs(settings.heightBounds[1]));
     camera.distance = framingDistance(surfaceMaxExtent(settings.surface, settings.shape) + relief, camera.fovYDegrees, 0.85);
     return camera;
 }

@@ -14,7 +14,7 @@ std::set<std::string> renderValueFlags();
 std::set<std::string> renderSwitches();
 extern const char* kRenderOptionsHelp;
 
-// The preset's settings overridden by --surface, --tess, --pom-tess, --spacing, --height-scale,
+// The preset's settings overridden by --surface, --tess, --pixels-per-edge, --patches, --pom-tess, --spacing, --height-scale,
 // --pom-samples, --soft-shadows, --pom-source, --normals, --light, --shading.
 RenderSettings renderSettingsFrom(const Args& args, const MaterialSettings& material);
 

@@ -6,7 +6,9 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "app/gl/render_target.h"
+#include "core/bounds.h"
 #include "core/eval.h"
+#include "core/patch_grid.h"
 
 namespace relevo {
 
@@ -61,6 +63,11 @@ MaterialRenderer::MaterialRenderer(ImageLoader* images, std::string baseDir, int
     }
     if (units <= 0) units = 16;
     maxImageNodes_ = std::max(units - kFirstImageUnit, 0);
+    // Mesa 22's llvmpipe rasterises only the first ~65 536 tessellated vertices of a draw and
+    // silently drops the rest (seen with 16 × 16 patches at level 32); 15 patches at level 64 stay
+    // under that, so there a draw covers at most 15 patches.
+    const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    if (renderer && std::string_view(renderer).find("llvmpipe") != std::string_view::npos) maxPatchesPerDraw_ = 15;
 }
 
 bool MaterialRenderer::checkTextureUnits(const MaterialGlsl& material, Diagnostics& diagnostics) const {
@@ -80,6 +87,7 @@ bool MaterialRenderer::setGraph(const Graph& graph, Diagnostics& diagnostics) {
     diagnostics.insert(diagnostics.end(), validated.diagnostics.begin(), validated.diagnostics.end());
     if (!validated.ok) return false;
     graph_ = graph;
+    bounds_.clear();  // bounds depend on parameter values too
     validated_ = std::move(validated);
     material_ = generateMaterial(graph_, validated_);
     return checkTextureUnits(material_, diagnostics) && loadImages(material_, diagnostics);
@@ -163,6 +171,7 @@ void MaterialRenderer::applyUniforms(gl::LinkedProgram& program, ProgramKind kin
     auto apply = [&](const UniformValue& u) {
         const std::vector<double>& v = u.value;
         if (u.glslType == "int" || u.glslType == "sampler2D") program.set(u.name, static_cast<int>(v[0]));
+        else if (u.glslType == "ivec2") program.set(u.name, glm::ivec2(static_cast<int>(v[0]), static_cast<int>(v[1])));
         else if (u.glslType == "float") program.set(u.name, static_cast<float>(v[0]));
         else if (u.glslType == "vec2") program.set(u.name, glm::vec2(v[0], v[1]));
         else if (u.glslType == "vec3") program.set(u.name, glm::vec3(v[0], v[1], v[2]));
@@ -227,7 +236,14 @@ bool MaterialRenderer::draw(ProgramKind variant, const RenderSettings& settings,
     if (!p) return false;
     RenderSettings s = settings;
     s.maxTessLevel = maxTessLevel_;
+    applyDisplacementBounds(s, displacementBounds(s.surface, s.shape));
     applyUniforms(*p, variant, s, material_);
+    GLint viewport[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    p->set("u_viewportSize", glm::vec2(viewport[2], viewport[3]));
+    const std::array<int, 2> grid =
+        drawPatchGrid(s, {camera.eye(), 0.5 * viewport[3] * camera.projection(aspect)[1][1], maxTessLevel_});
+    p->set("u_patchCount", glm::ivec2(grid[0], grid[1]));
     const glm::mat4 identity(1.0f);
     p->set("u_model", identity);
     p->set("u_modelInverse", identity);
@@ -240,12 +256,28 @@ bool MaterialRenderer::draw(ProgramKind variant, const RenderSettings& settings,
     glPatchParameteri(GL_PATCH_VERTICES, 4);
     const int instances = std::max(settings.instanceCount, 1);
     const int perDraw = settings.instancesPerDraw > 0 ? settings.instancesPerDraw : instances;
+    const int patches = grid[0] * grid[1];
+    const int patchesPerDraw = maxPatchesPerDraw_ > 0 ? std::min(maxPatchesPerDraw_, patches) : patches;
     for (int base = 0; base < instances; base += perDraw) {
         p->set("u_instanceBase", base);
-        glDrawArraysInstanced(GL_PATCHES, 0, 4, std::min(perDraw, instances - base));
+        // gl_VertexID counts from the draw's first vertex, so a range of patches keeps its uvs.
+        for (int first = 0; first < patches; first += patchesPerDraw)
+            glDrawArraysInstanced(GL_PATCHES, 4 * first, 4 * std::min(patchesPerDraw, patches - first),
+                                  std::min(perDraw, instances - base));
         if (base + perDraw < instances) glFlush();  // each chunk its own submission
     }
     return true;
+}
+
+// [SECTION] Bounds
+const DisplacementBounds& MaterialRenderer::displacementBounds(SurfaceKind surface, const SurfaceShape& shape) {
+    const auto key = std::make_pair(static_cast<int>(surface), surfaceShapeUniform(surface, shape));
+    auto it = bounds_.find(key);
+    if (it == bounds_.end()) {
+        const GraphBounds g = relevo::graphBounds(graph_, validated_, surfaceDomain(surface, shape), images_, baseDir_);
+        it = bounds_.emplace(key, displacementBoundsOf(g)).first;
+    }
+    return it->second;
 }
 
 // [SECTION] GPU evaluation

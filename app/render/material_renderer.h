@@ -56,6 +56,10 @@ public:
     bool draw(ProgramKind variant, const RenderSettings& settings, const OrbitCamera& camera, double aspect,
               Diagnostics& diagnostics);
 
+    // The guaranteed bounds of the current graph's displacement over a surface (interval analysis),
+    // cached until the graph changes. draw() applies them (applyDisplacementBounds); cameras frame with them.
+    const DisplacementBounds& displacementBounds(SurfaceKind surface, const SurfaceShape& shape);
+
     // Evaluates relevo_probe (the displacement, or probe's output) at points on the GPU.
     std::optional<std::vector<std::array<double, 3>>> evaluate(const std::vector<SurfacePoint>& points,
                                                                const std::optional<PinRef>& probe,
@@ -74,6 +78,7 @@ private:
     std::string baseDir_;
     int maxTessLevel_;
     int maxImageNodes_ = 14;  // texture units per stage beyond the height and normal maps
+    int maxPatchesPerDraw_ = 0;  // 0: a draw covers the whole patch grid
     Graph graph_;
     ValidatedGraph validated_;
     MaterialGlsl material_;
@@ -81,6 +86,7 @@ private:
     gl::VertexArray emptyVao_;
     gl::Texture heightTexture_, normalTexture_;
     std::map<std::string, gl::Texture> imageTextures_;  // by resolved path
+    std::map<std::pair<int, std::array<float, 4>>, DisplacementBounds> bounds_;  // by surface and shape
 };
 
 // Uploads pixels as a GL_RGBA32F texture (precise: image nodes, compared against the CPU evaluator)

@@ -90,4 +90,32 @@ void relevo_surfaceNormalDerivatives(vec2 uv, out vec3 normalDu, out vec3 normal
     }
 }
 
+// The same point for u or v = 0 and 1 where the surface closes on itself (sphere v; cylinder u;
+// torus u and v): patches on both sides of a seam then compute bit-identical corners, positions and
+// tessellation levels, so no crack opens along it. Only positions go through this, never the uv
+// that is interpolated for shading.
+vec2 relevo_surfaceWrap(vec2 uv) {
+    bvec2 periodic = u_surface == 0 ? bvec2(false, true)
+                   : u_surface == 1 ? bvec2(true, false)
+                   : u_surface == 2 ? bvec2(true, true)
+                                    : bvec2(false, false);
+    return vec2(periodic.x && uv.x >= 1.0 ? uv.x - 1.0 : uv.x, periodic.y && uv.y >= 1.0 ? uv.y - 1.0 : uv.y);
+}
+
+// Upper bounds of |Su| and |Sv| over the whole surface (the metric's largest values): a patch of
+// size (du, dv) lies within 0.5 (|Su|max du + |Sv|max dv) of its centre point.
+vec2 relevo_surfaceMaxSpeed() {
+    if (u_surface == 0) return vec2(relevo_surfacePi, relevo_surfaceTwoPi) * u_surfaceShape.x;
+    if (u_surface == 1) return vec2(relevo_surfaceTwoPi * u_surfaceShape.x, u_surfaceShape.y);
+    if (u_surface == 2) return relevo_surfaceTwoPi * vec2(u_surfaceShape.x + u_surfaceShape.y, u_surfaceShape.y);
+    return vec2(u_surfaceShape.x);
+}
+
+// The largest principal curvature of the surface (how fast its normal turns per object unit).
+float relevo_surfaceMaxCurvature() {
+    if (u_surface == 0 || u_surface == 1) return 1.0 / u_surfaceShape.x;
+    if (u_surface == 2) return 1.0 / max(min(u_surfaceShape.y, u_surfaceShape.x - u_surfaceShape.y), 1e-6);
+    return 0.0;
+}
+
 #endif  // RELEVO_LIB_SURFACE_GLSL

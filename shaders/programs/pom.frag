@@ -15,7 +15,8 @@ in vec3 tePosWorld;
 flat in int teInstance;
 out vec4 fragColor;
 
-uniform vec2 u_heightRange;         // (hmin, hmax) of h; the texture holds (h − hmin) / (hmax − hmin)
+uniform vec2 u_heightRange;         // (hmin, hmax) of the bake; the texture holds (h − hmin) / (hmax − hmin)
+uniform vec2 u_shellRange;          // guaranteed bounds of h (interval analysis): the march runs between them
 uniform sampler2D u_heightTexture;  // baked over the uv domain
 uniform int u_pomHeightSource;      // 0: baked texture, 1: the graph evaluated at every step
 uniform int u_pomMinSamples;
@@ -48,9 +49,9 @@ float relevo_pomHeight(vec2 uv) {
     return mix(u_heightRange.x, u_heightRange.y, texture(u_heightTexture, uv).r);
 }
 
-// Depth of the relief below the top at uv, as a fraction of the whole relief (0 top, 1 bottom).
+// Depth of the relief below the shell's top at uv, as a fraction of the shell (0 top, 1 bottom).
 float relevo_reliefDepth(vec2 uv, float range) {
-    return (u_heightRange.y - relevo_pomHeight(uv)) / range;
+    return (u_shellRange.y - relevo_pomHeight(uv)) / range;
 }
 
 void main() {
@@ -60,12 +61,12 @@ void main() {
     vec3 tangent = normalize(du), binormal = normalize(dv);  // Relevo's surfaces are orthogonal in (u, v)
     vec2 metric = vec2(length(du), max(length(dv), 1e-6));
 
-    vec3 top = position + u_heightScale * u_heightRange.y * normal;
+    vec3 top = position + u_heightScale * u_shellRange.y * normal;
     vec3 eyeObject = (u_modelInverse * vec4(u_cameraWorld - relevo_instanceOffset(teInstance), 1.0)).xyz;
     vec3 view = normalize(eyeObject - top);
     vec3 v = vec3(dot(view, tangent), dot(view, binormal), dot(view, normal));
 
-    float range = u_heightRange.y - u_heightRange.x;
+    float range = u_shellRange.y - u_shellRange.x;
     vec2 uvHit = uv0;
     float depthHit = 0.0;
     if (range > 0.0 && u_heightScale > 0.0) {

@@ -4,18 +4,20 @@
 #pragma relevo include "lib/surface.glsl"
 #pragma relevo include "lib/transform.glsl"
 #pragma relevo include "lib/instances.glsl"
+#pragma relevo include "lib/patch_grid.glsl"
 #pragma relevo material
 #pragma relevo include "lib/displaced_surface.glsl"
 
+patch in vec4 tcUvRect;  // the patch's uv corners (surface.tesc)
 patch in int tcInstance;
 out vec2 teUv;
 out vec3 tePosWorld;
 flat out int teInstance;
 
 void main() {
-    vec2 uv = gl_TessCoord.xy;
+    vec2 uv = relevo_patchUv(tcUvRect, gl_TessCoord.xy);
     vec3 position, du, dv, normal;
-    relevo_surface(uv, position, du, dv, normal);
+    relevo_surface(relevo_surfaceWrap(uv), position, du, dv, normal);
     float h = relevo_displacement(position, uv, normal);
     vec3 displaced = position + u_heightScale * h * normal;
     vec3 world = (u_model * vec4(displaced, 1.0)).xyz + relevo_instanceOffset(tcInstance);

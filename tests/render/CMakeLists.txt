@@ -6,6 +6,7 @@ add_executable(relevo_render_tests
   gpu_eval_test.cpp
   export_test.cpp
   image_test.cpp
+  adaptive_test.cpp
   failure_test.cpp
   cli_test.cpp)
 target_link_libraries(relevo_render_tests PRIVATE relevo_render relevo_core relevo_image relevo_test_support relevo_test_gl_support GTest::gtest_main)

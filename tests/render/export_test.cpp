@@ -19,6 +19,7 @@ std::string glslType(GLenum type) {
         case GL_FLOAT_VEC3: return "vec3";
         case GL_FLOAT_VEC4: return "vec4";
         case GL_INT: return "int";
+        case GL_INT_VEC2: return "ivec2";
         case GL_FLOAT_MAT3: return "mat3";
         case GL_FLOAT_MAT4: return "mat4";
         case GL_SAMPLER_2D: return "sampler2D";
