@@ -34,7 +34,8 @@ struct ValueBounds {
     // Infinite where no bound is known (e.g. uv at the sphere's poles, √x near 0).
     double rate = 0.0;
     // The highest spatial frequency present, in cycles per object unit along the surface: an estimate
-    // from the rules of MATH.md (kinks of abs, min, clamp … are not counted), not a guarantee.
+    // from the rules of docs/MATH.md, "Interval analysis of a graph" (kinks of abs, min, clamp … are
+    // not counted), not a guarantee.
     double frequency = 0.0;
 
     const Interval& operator[](int i) const { return c[static_cast<std::size_t>(i)]; }

@@ -1,5 +1,6 @@
-// The parametric base surfaces (thesis "Parametric surfaces", MATH.md "Frames on a parametric surface"):
-// positions, first derivatives, closed-form unit normals and their derivatives, with u,v in [0,1].
+// The parametric base surfaces (docs/THESIS.md, "Parametric surfaces"; docs/MATH.md, "Frames on a
+// parametric surface"): positions, first derivatives, closed-form unit normals and their derivatives,
+// with u,v in [0,1].
 #pragma once
 
 #include "core/graph.h"

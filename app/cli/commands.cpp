@@ -27,7 +27,8 @@ const std::vector<Command>& commands() {
          "preset's) by interval analysis of the graph: every CPU evaluation there lies within them.\n"
          "Prints the surface, the highest spatial frequency and the rate (a Lipschitz bound of h along\n"
          "the surface, per object unit), the height scale, and last 'hmin hmax' with 17 significant\n"
-         "digits (inf where a division by a range holding 0 leaves h unbounded). docs/MATH.md has the rules.\n",
+         "digits (inf where a division by a range holding 0 leaves h unbounded). The rules:\n"
+         "docs/MATH.md, 'Interval analysis of a graph'.\n",
          runBounds},
         {"format", "rewrite a preset in canonical form",
          "usage: relevo format PRESET [-o OUT]\n"

@@ -1,5 +1,6 @@
-// Parametric base surfaces (THESIS.md "Parametric surfaces", MATH.md "Frames on a parametric surface"),
-// the GLSL twin of core/surface.cpp. u, v in [0,1]; derivatives are with respect to u and v.
+// Parametric base surfaces (docs/THESIS.md, "Parametric surfaces"; docs/MATH.md, "Frames on a
+// parametric surface"), the GLSL twin of core/surface.cpp. u, v in [0,1]; derivatives are with
+// respect to u and v.
 //
 // Uniforms:
 //   u_surface       0 sphere, 1 cylinder, 2 torus, 3 plane (the order of relevo::SurfaceKind)
@@ -66,7 +67,8 @@ void relevo_surface(vec2 uv, out vec3 position, out vec3 du, out vec3 dv, out ve
     }
 }
 
-// dN/du and dN/dv, for exact displaced normals: Pu = Su + H (dh/du) N + H h Nu (MATH.md).
+// dN/du and dN/dv, for exact displaced normals: Pu = Su + H (dh/du) N + H h Nu (docs/MATH.md,
+// "Displaced surfaces and their normals").
 void relevo_surfaceNormalDerivatives(vec2 uv, out vec3 normalDu, out vec3 normalDv) {
     if (u_surface == 0) {
         float s = relevo_surfacePi * uv.x;

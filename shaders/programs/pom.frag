@@ -1,8 +1,8 @@
 #version 450 core
-// Parallax occlusion mapping (Tatarchuk 2006) matched to the tessellated shape (docs: MATH.md):
-// a linear search along the view ray with a view-dependent sample count, one secant refinement,
-// optional soft self-shadowing. uv offsets divide by the surface metric (|Su|, |Sv|) so the
-// apparent depth equals the tessellated variant's.
+// Parallax occlusion mapping (Tatarchuk 2006) matched to the tessellated shape (docs/MATH.md,
+// "Matching POM to tessellation"): a linear search along the view ray with a view-dependent sample
+// count, one secant refinement, optional soft self-shadowing. uv offsets divide by the surface
+// metric (|Su|, |Sv|) so the apparent depth equals the tessellated variant's.
 #pragma relevo include "lib/surface.glsl"
 #pragma relevo include "lib/transform.glsl"
 #pragma relevo include "lib/lighting.glsl"

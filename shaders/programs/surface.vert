@@ -11,7 +11,7 @@
 
 uniform int u_instanceBase;
 uniform float u_heightScale;
-uniform vec2 u_heightBounds;  // guaranteed [lo, hi] of h over the surface (docs/MATH.md, "Interval analysis")
+uniform vec2 u_heightBounds;  // guaranteed [lo, hi] of h over the surface (docs/MATH.md, "Interval analysis of a graph")
 
 out vec2 vUv;
 out vec3 vShellMid;   // world position of the corner displaced by H · (lo + hi) / 2
