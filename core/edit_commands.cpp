@@ -2,6 +2,8 @@
 // revert restores the preset to identical bytes (node and link order included).
 #include "core/edit_commands.h"
 
+#include "core/limits.h"
+
 #include <algorithm>
 #include <functional>
 
@@ -402,6 +404,17 @@ public:
     bool apply(Preset& p, std::string& error) override {
         if (to_.pomMinSamples > to_.pomMaxSamples) {
             error = "POM minimum samples above the maximum";
+            return false;
+        }
+        // The loader's limits (core/preset.cpp), so an edit never makes a file it refuses.
+        const bool autoGrid = to_.patches[0] == 0 && to_.patches[1] == 0;
+        const auto inGrid = [](int n) { return n >= 1 && n <= limits::kPatchesPerSide; };
+        if (!autoGrid && !(inGrid(to_.patches[0]) && inGrid(to_.patches[1]))) {
+            error = "patches must be 1..128 each (or both 0 for the surface's default grid)";
+            return false;
+        }
+        if (!(to_.pixelsPerEdge >= limits::kMinPixelsPerEdge && to_.pixelsPerEdge <= limits::kMaxPixelsPerEdge)) {
+            error = "pixels per edge must be in [0.5, 256]";
             return false;
         }
         if (!recorded_) {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 
+#include "app/bench/image_fidelity.h"
 #include "app/bench/memory_image_loader.h"
 #include "app/gl/gpu_timer.h"
 #include "app/gl/headless_context.h"
@@ -95,7 +96,8 @@ std::vector<std::string> words(const std::string& text) {
 
 std::string caseLabel(const CaseResult& r) {
     std::ostringstream s;
-    s << "table " << r.table << " " << r.name << " " << r.surface << " " << r.variant << " level " << r.tessLevel << " x" << r.instances;
+    if (r.table == kAdaptiveTable) s << "table adaptive " << r.name << " " << r.surface << " " << r.variant << " " << r.mode << " x" << r.instances;
+    else s << "table " << r.table << " " << r.name << " " << r.surface << " " << r.variant << " level " << r.tessLevel << " x" << r.instances;
     return s.str();
 }
 
@@ -147,7 +149,7 @@ public:
         if (ec) return fail("cannot create " + o_.outDir + ": " + ec.message());
 
         countCases();
-        const bool ok = (!o_.table1 || table1()) && (!o_.table2 || table2());
+        const bool ok = (!o_.table1 || table1()) && (!o_.table2 || table2()) && (!o_.tableAdaptive || tableAdaptive());
         if (lost_) {
             // No GL call may reach a reset context (the NVIDIA driver's epoxy lookups abort there):
             // its objects are abandoned, not deleted, and go with the process.
@@ -172,6 +174,10 @@ private:
         if (o_.quick) m.resize(2);  // the two 128² maps
         return m;
     }
+    std::vector<int> adaptiveInstanceCounts() const {
+        if (o_.quick) return {1, 100};
+        return {1, 100, 10000};
+    }
     std::vector<int> instanceCounts() const {
         if (o_.quick) return {1, 10};
         return {std::begin(kInstanceCounts), std::end(kInstanceCounts)};
@@ -180,6 +186,7 @@ private:
         total_ = 0;
         if (o_.table1) total_ += static_cast<int>(maps().size()) * 3 * 2;
         if (o_.table2) total_ += 3 * 3 * static_cast<int>(instanceCounts().size());
+        if (o_.tableAdaptive) total_ += 3 * 2 * static_cast<int>(adaptiveInstanceCounts().size());
     }
 
     std::optional<Preset> loadPreset(const std::string& relative) {
@@ -305,6 +312,74 @@ private:
             }
         }
         return true;
+    }
+
+    // The thesis's uniform mode against adaptive tessellation: lumpy, marble, ridge on the sphere ×
+    // instance counts × mode, framed as Table 2, with each case's image quality against a reference
+    // of the same view at the densest tessellation and (single instances) its normals against the
+    // CPU's true surface.
+    bool tableAdaptive() {
+        for (const char* material : kMaterials) {
+            auto preset = loadPreset(std::string(material) + ".json");
+            if (!preset || !setGraph(preset->graph, material)) return false;
+            RenderSettings base = renderSettingsFor(preset->graph.settings);
+            base.surface = SurfaceKind::Sphere;
+            Diagnostics diagnostics;
+            auto baked = renderer_->bake(128, thesisMode(base), diagnostics);
+            if (!baked) return failed(std::string("bake failed for ") + material);
+            base.heightRange = {baked->hmin, baked->hmax};
+            base.normalSource = NormalSource::FiniteDifferences;
+            base.instanceSpacing = kInstanceSpacing;
+            for (int n : adaptiveInstanceCounts())
+                for (const char* mode : {"uniform", "adaptive"}) {
+                    RenderSettings s = base;
+                    if (std::string(mode) == "uniform") {
+                        s = thesisMode(s);
+                        s.tessInner = s.tessOuter = kTessLevel;
+                    } else {
+                        s.tessMode = TessMode::Adaptive;
+                        s.patches = {0, 0};
+                        s.spacing = TessSpacing::FractionalEven;
+                    }
+                    s.instanceCount = n;
+                    OrbitCamera camera;
+                    camera.distance = framedDistance(s, n, camera.fovYDegrees);
+                    CaseResult r;
+                    r.table = kAdaptiveTable;
+                    r.name = material;
+                    r.surface = "sphere";
+                    r.variant = "tess";
+                    r.mode = mode;
+                    r.tessLevel = s.tessMode == TessMode::Uniform ? kTessLevel : 0;
+                    r.instances = n;
+                    if (!measure(r, ProgramKind::Tessellated, s, camera)) return false;
+                    if (!caseMatches(caseLabel(r), o_.match)) continue;
+                    CaseResult& measured = results_.back();
+                    measured.psnrDb = psnrDb(frame(ProgramKind::Tessellated, s, camera), frame(ProgramKind::Tessellated, reference(s), camera));
+                    if (n == 1) measured.normalErrorMedianDeg = normalErrorMedian(ProgramKind::Tessellated, s, camera);
+                }
+        }
+        return true;
+    }
+
+    // The densest tessellation of a view: adaptive at 1 pixel per edge, no detail cap.
+    static RenderSettings reference(RenderSettings s) {
+        s.tessMode = TessMode::Adaptive;
+        s.patches = {0, 0};
+        s.spacing = TessSpacing::FractionalEven;
+        s.pixelsPerEdge = 1.0;
+        s.detailCap = false;
+        return s;
+    }
+
+    std::optional<double> normalErrorMedian(ProgramKind, const RenderSettings&, const OrbitCamera&) { return std::nullopt; }
+
+    // One lit frame's pixels.
+    std::vector<std::uint8_t> frame(ProgramKind kind, const RenderSettings& s, const OrbitCamera& camera) {
+        target_->clear(glm::vec4(0.09f, 0.09f, 0.11f, 1.0f), 1.0f);
+        Diagnostics diagnostics;
+        renderer_->draw(kind, s, camera, double(o_.width) / o_.height, diagnostics);
+        return target_->readPixelsRGBA8();
     }
 
     bool drawFrame(ProgramKind kind, const RenderSettings& s, const OrbitCamera& camera, bool timed, std::size_t slot) {

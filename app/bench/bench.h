@@ -17,6 +17,7 @@ struct BenchOptions {
     std::vector<std::string> merge;  // instead of measuring: merge these results.csv files into outDir
     bool table1 = true;
     bool table2 = true;
+    bool tableAdaptive = false;   // the thesis's uniform mode against adaptive tessellation (kAdaptiveTable)
     int frames = 300;             // timed frames per case (≥ 1)
     int warmupFrames = 30;        // untimed frames before them
     double caseSeconds = 0.0;     // > 0: a case stops timing after this long (with ≥ 10 frames);
@@ -35,6 +36,9 @@ struct BenchOptions {
 inline constexpr double kInstanceSpacing = 3.0;
 using relevo::instanceGridSide;  // core/instances.h
 
+// The adaptive table's number in CaseResult::table and results.csv ("table adaptive" in labels).
+inline constexpr int kAdaptiveTable = 3;
+
 // One measured case: a variant of one map or material on one surface.
 struct CaseResult;
 // "table 2 ridge sphere tess level 64 x10000": the progress line's words, which --match selects by.
@@ -45,6 +49,7 @@ bool caseMatches(const std::string& label, const std::string& match);
 struct CaseResult {
     int table = 1;
     std::string name;        // map (Table 1) or material (Table 2)
+    std::string mode = "uniform";  // uniform (the thesis: one patch, level tessLevel) or adaptive
     int mapSize = 0;         // Table 1: bake size; Table 2: 0
     std::string surface;     // sphere, cylinder, torus
     std::string variant;     // tess or pom
@@ -60,6 +65,11 @@ struct CaseResult {
     std::uint64_t coveredPixels = 0;                     // depth != clear after one frame
     double cameraDistance = 0;
     std::optional<double> thesisFps;
+    // Adaptive table: the frame against a reference render of the same view at the densest
+    // tessellation (adaptive, 1 pixel per edge, no detail cap), and the shaded normals against the
+    // CPU's true surface (single instances only).
+    std::optional<double> psnrDb;
+    std::optional<double> normalErrorMedianDeg;
 
     double fpsMedian() const { return gpuMsMedian > 0 ? 1000.0 / gpuMsMedian : 0.0; }
     double fpsP5() const { return gpuMsP95 > 0 ? 1000.0 / gpuMsP95 : 0.0; }   // 5th percentile fps

@@ -1,4 +1,4 @@
-// `bench [--table 1|2|all] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS] [--instances-per-draw N] [--merge FILES]`.
+// `bench [--table 1|2|adaptive|all] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS] [--instances-per-draw N] [--merge FILES]`.
 #include "app/bench/bench_cli.h"
 
 #include <iostream>
@@ -16,7 +16,7 @@ namespace relevo::cli {
 
 const char* const kBenchSummary = "reproduce the thesis's Tables 1 and 2 (GPU timings, CSV, Markdown, SVG charts)";
 const char* const kBenchUsage =
-    "usage: bench [--table 1|2|all|editor] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS] [--instances-per-draw N] [--merge FILES]\n"
+    "usage: bench [--table 1|2|adaptive|all|editor] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS] [--instances-per-draw N] [--merge FILES]\n"
     "Headless through EGL, no vsync. Per case: warm-up frames, then N timed frames (default 300), each\n"
     "timed with GL_TIME_ELAPSED through a ring of queries; median, p5 and p95 ms and their fps, wall fps,\n"
     "triangles per frame and per second, fragment-shader invocations per covered pixel.\n"
@@ -24,7 +24,12 @@ const char* const kBenchUsage =
     "               tessellation level 64 (image_height + normal map) vs POM level 16, soft shadows off\n"
     "  --table 2    lumpy, marble, ridge × surfaces × 1, 10, 100, 1000, 10000 instances (one instanced draw,\n"
     "               k×k grid, k = ceil(sqrt N), 3 units apart)\n"
-    "  --table all  both (default)\n"
+    "  --table adaptive  lumpy, marble, ridge on the sphere × 1, 100, 10000 instances × mode: uniform (the\n"
+    "               thesis: one patch, level 64) and adaptive (patch grid, 6 pixels per edge, culling); each\n"
+    "               case also gets psnr_db against a reference render of the same view at the densest\n"
+    "               tessellation (adaptive, 1 pixel per edge, no detail cap) and, for one instance,\n"
+    "               normal_error_median_deg of its shaded normals against the CPU's ray-cast true surface\n"
+    "  --table all  1, 2 and adaptive (default)\n"
     "  --table editor  the editor's responsiveness: structural edit → first frame, parameter edit → frame,\n"
     "               codegen of a 200-node graph (Markdown table on stdout; --size is the viewport, default 320x240)\n"
     "  --warmup N   untimed frames before each case (default 30)\n"
@@ -33,7 +38,7 @@ const char* const kBenchUsage =
     "  --size WxH   framebuffer size (default 800x600, the thesis's)\n"
     "  --out DIR    results.csv, results.md, samples.csv, figure18/19/20.svg (default ./bench-results)\n"
     "  --presets DIR  materials folder (default: the source tree's materials/)\n"
-    "  --quick      CI subset: the two 128² maps and instance counts 1 and 10\n"
+    "  --quick      CI subset: the two 128² maps and instance counts 1 and 10 (adaptive: 1 and 100)\n"
     "  --instances-per-draw N  Table 2: draw a frame's instances N at a time, each draw its own\n"
     "               submission (default: one instanced draw, as the thesis)\n"
     "  --merge A.csv,B.csv  measure nothing: merge results.csv files of earlier runs (a later file's\n"
@@ -45,7 +50,7 @@ int runBenchCommand(const std::vector<std::string>& argv, const std::string& pro
     Args args(argv, {"--table", "--frames", "--warmup", "--case-seconds", "--size", "--out", "--presets", "--match", "--instances-per-draw", "--merge"}, {"--quick"});
     args.expectPositionals(0);
     bench::BenchOptions o;
-    const std::string table = args.choice("--table", {"1", "2", "all", "editor"}, "all");
+    const std::string table = args.choice("--table", {"1", "2", "adaptive", "all", "editor"}, "all");
     if (table == "editor") {
         bench::ResponsivenessOptions r;
         r.presetsDir = args.value("--presets").value_or(RELEVO_MATERIALS_DIR);
@@ -57,8 +62,9 @@ int runBenchCommand(const std::vector<std::string>& argv, const std::string& pro
         for (const std::string& a : argv) r.commandLine += " " + a;
         return bench::runResponsiveness(r, std::cout, std::cerr);
     }
-    o.table1 = table != "2";
-    o.table2 = table != "1";
+    o.table1 = table == "1" || table == "all";
+    o.table2 = table == "2" || table == "all";
+    o.tableAdaptive = table == "adaptive" || table == "all";
     o.frames = args.integer("--frames", 1, 1000000).value_or(300);
     o.warmupFrames = args.integer("--warmup", 0, 100000).value_or(30);
     o.caseSeconds = args.integer("--case-seconds", 1, 100000).value_or(0);

@@ -169,7 +169,8 @@ std::optional<double> thesisFps(int table, const std::string& name, const std::s
 std::string csvHeader() {
     return "table,name,map_size,surface,variant,tess_level,instances,instance_grid_k,instance_spacing,width,height,frames,"
            "gpu_ms_median,gpu_ms_p5,gpu_ms_p95,fps_median,fps_p5,fps_p95,wall_fps,triangles_per_frame,triangles_per_s,"
-           "covered_pixels,fragment_invocations,fragments_per_covered_pixel,rejected_timer_samples,camera_distance,draws_per_frame,thesis_fps\n";
+           "covered_pixels,fragment_invocations,fragments_per_covered_pixel,rejected_timer_samples,camera_distance,draws_per_frame,thesis_fps,"
+           "mode,psnr_db,normal_error_median_deg\n";
 }
 
 std::string csvRow(const CaseResult& r, const BenchEnvironment& env) {
@@ -182,6 +183,7 @@ std::string csvRow(const CaseResult& r, const BenchEnvironment& env) {
       << r.trianglesPerFrame << ',' << fmt(r.trianglesPerSecond(), 0) << ',' << r.coveredPixels << ','
       << (r.fragmentInvocations ? std::to_string(*r.fragmentInvocations) : "") << ',' << (perPixel ? fmt(*perPixel, 3) : "")
       << ',' << r.rejectedSamples << ',' << fmt(r.cameraDistance, 3) << ',' << r.drawsPerFrame << ',' << (r.thesisFps ? fmt(*r.thesisFps, 3) : "")
+      << ',' << r.mode << ',' << (r.psnrDb ? fmt(*r.psnrDb, 2) : "") << ',' << (r.normalErrorMedianDeg ? fmt(*r.normalErrorMedianDeg, 3) : "")
       << '\n';
     return s.str();
 }
@@ -195,7 +197,7 @@ std::string markdownReport(const std::vector<CaseResult>& results, const BenchEn
       << " timed frames per case (fewer only where --case-seconds cut a slow case short; the CSV's frames column"
          " says how many); fps = 1000 / median GL_TIME_ELAPSED ms per frame (p5–p95 fps in the CSV); wall fps over the timed frames.\n";
     s << "- Pipeline statistics (fragment invocations): " << (env.statistics ? "available" : "not available") << "\n";
-    s << "- Thesis: GeForce GTX 560, 800×600 (THESIS.md). Thesis fps are wall-clock frame rates of a windowed demo; ours are GPU times.\n\n";
+    s << "- Thesis: GeForce GTX 560, 800×600 (docs/THESIS.md, \"Results\"). Thesis fps are wall-clock frame rates of a windowed demo; ours are GPU times.\n\n";
 
     std::vector<std::string> maps, materials;
     std::vector<int> counts;
@@ -356,7 +358,8 @@ std::optional<std::vector<CaseResult>> parseResultsCsv(const std::string& text, 
     std::map<std::string, std::size_t> column;
     for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
     for (const std::string& name : split(csvHeader().substr(0, csvHeader().size() - 1)))
-        if (!column.count(name) && name != "draws_per_frame") {  // older runs lack it: one draw
+        // Older runs lack these: one draw, the thesis's mode, no fidelity measures.
+        if (!column.count(name) && name != "draws_per_frame" && name != "mode" && name != "psnr_db" && name != "normal_error_median_deg") {
             error = "line 1: no column " + name + " (not a relevo bench results.csv)";
             return std::nullopt;
         }
@@ -403,6 +406,9 @@ std::optional<std::vector<CaseResult>> parseResultsCsv(const std::string& text, 
         r.coveredPixels = static_cast<std::uint64_t>(*number64("covered_pixels", false));
         r.cameraDistance = *number64("camera_distance", false);
         r.thesisFps = thesisFps(r.table, r.name, r.surface, r.variant, r.instances);
+        if (column.count("mode") && !cell("mode").empty()) r.mode = cell("mode");  // older runs: the thesis's mode
+        r.psnrDb = number64("psnr_db", true);
+        r.normalErrorMedianDeg = number64("normal_error_median_deg", true);
         const std::array<int, 2> rowSize{count("width"), count("height")};
         if (results.empty()) size = rowSize;
         else if (rowSize != size && bad.empty()) bad = "width/height (all rows must share one frame size)";
@@ -422,7 +428,7 @@ std::vector<CaseResult> mergeResults(const std::vector<std::vector<CaseResult>>&
         for (const CaseResult& r : run) {
             auto same = std::find_if(merged.begin(), merged.end(), [&](const CaseResult& m) {
                 return m.table == r.table && m.name == r.name && m.mapSize == r.mapSize && m.surface == r.surface &&
-                       m.variant == r.variant && m.instances == r.instances;
+                       m.variant == r.variant && m.instances == r.instances && m.mode == r.mode;
             });
             if (same != merged.end()) *same = r;
             else merged.push_back(r);

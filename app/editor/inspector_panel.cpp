@@ -198,8 +198,21 @@ void InspectorPanel::drawSettings() {
     if (surfaceChanged) s.surface = static_cast<SurfaceKind>(surface);
     commit(surfaceChanged, "surface");
     if (surfaceChanged) endEdit();
-    commit(ImGui::SliderInt("tess inner", &s.tessInner, 1, limits::kTessLevel, "%d", ImGuiSliderFlags_AlwaysClamp), "tessellation inner level");
-    commit(ImGui::SliderInt("tess outer", &s.tessOuter, 1, limits::kTessLevel, "%d", ImGuiSliderFlags_AlwaysClamp), "tessellation outer level");
+    int mode = static_cast<int>(s.tessellation);
+    const char* modes[] = {"uniform (thesis)", "adaptive"};
+    const bool modeChanged = ImGui::Combo("tessellation", &mode, modes, 2);
+    if (modeChanged) s.tessellation = static_cast<TessMode>(mode);
+    commit(modeChanged, "tessellation mode");
+    if (modeChanged) endEdit();
+    if (s.tessellation == TessMode::Adaptive) {
+        const double ppeLo = limits::kMinPixelsPerEdge, ppeHi = limits::kMaxPixelsPerEdge;
+        commit(ImGui::DragScalar("pixels per edge", ImGuiDataType_Double, &s.pixelsPerEdge, 0.05f, &ppeLo, &ppeHi, "%.2f",
+                                 ImGuiSliderFlags_AlwaysClamp),
+               "pixels per edge");
+    } else {
+        commit(ImGui::SliderInt("tess inner", &s.tessInner, 1, limits::kTessLevel, "%d", ImGuiSliderFlags_AlwaysClamp), "tessellation inner level");
+        commit(ImGui::SliderInt("tess outer", &s.tessOuter, 1, limits::kTessLevel, "%d", ImGuiSliderFlags_AlwaysClamp), "tessellation outer level");
+    }
     commit(ImGui::SliderInt("POM min samples", &s.pomMinSamples, 1, limits::kPomSamples, "%d", ImGuiSliderFlags_AlwaysClamp), "POM min samples");
     commit(ImGui::SliderInt("POM max samples", &s.pomMaxSamples, 1, limits::kPomSamples, "%d", ImGuiSliderFlags_AlwaysClamp), "POM max samples");
     const bool shadows = ImGui::Checkbox("POM soft shadows", &s.pomSoftShadows);

@@ -48,7 +48,7 @@ const std::vector<ActionSpec>& actionSpecs() {
         {"drag", {{"value", Field::Any, true}}, "the dragged slider's value now"},
         {"end_drag", {}, "release the slider: the drag is one undo step"},
         {"set_setting", {{"setting", Field::String, true}, {"value", Field::Any, true}},
-         "material setting: height_scale, surface, tess_inner, tess_outer, pom_min_samples, pom_max_samples, pom_soft_shadows, light_direction"},
+         "material setting: height_scale, surface, tessellation (adaptive|uniform), pixels_per_edge, patches ([U, V]), tess_inner, tess_outer, pom_min_samples, pom_max_samples, pom_soft_shadows, light_direction"},
         {"key", {{"keys", Field::String, true}}, "press a key combination, e.g. \"ctrl+shift+z\", \"tab\", \"f\", \"home\""},
         {"menu", {{"path", Field::Strings, true}}, "click a menu item, e.g. [\"Edit\", \"Undo\"]"},
         {"undo", {}, "Ctrl+Z"},
@@ -227,6 +227,14 @@ bool applySetting(MaterialSettings& s, const std::string& name, const json& j, s
         ok = parseSurface(j.get<std::string>(), s.surface);
     } else if (name == "tess_inner") ok = integer(s.tessInner);
     else if (name == "tess_outer") ok = integer(s.tessOuter);
+    else if (name == "tessellation" && j.is_string()) ok = parseTessMode(j.get<std::string>(), s.tessellation);
+    else if (name == "pixels_per_edge" && j.is_number()) {
+        s.pixelsPerEdge = j.get<double>();
+        ok = true;
+    } else if (name == "patches" && j.is_array() && j.size() == 2 && j[0].is_number_integer() && j[1].is_number_integer()) {
+        s.patches = {j[0].get<int>(), j[1].get<int>()};
+        ok = true;
+    }
     else if (name == "pom_min_samples") ok = integer(s.pomMinSamples);
     else if (name == "pom_max_samples") ok = integer(s.pomMaxSamples);
     else if (name == "pom_soft_shadows" && j.is_boolean()) {

@@ -2,7 +2,7 @@
 // vertex buffers: vertex k of the draw is corner k % 4 of patch k / 4 (row-major in u, then v).
 // Corner uvs come from integer indices, so the corner two patches share is the same float in both,
 // and the TES interpolates as (1 − t) a + t b, which is exactly a at t = 0 and b at t = 1: together
-// with relevo_surfaceWrap this makes shared edges bit-identical (docs/ARCHITECTURE.md, "Patches").
+// with relevo_surfaceWrap this makes shared edges bit-identical (docs/ARCHITECTURE.md, "Adaptive tessellation").
 #ifndef RELEVO_LIB_PATCH_GRID_GLSL
 #define RELEVO_LIB_PATCH_GRID_GLSL
 
