@@ -354,7 +354,7 @@ TEST(FidelityPixels, RaysFollowTheGlConventions) {
     EXPECT_NEAR(norm(centre.direction), 1.0, 1e-12);
     // Row 0 is the bottom: its rays point lower than the top row's (z up).
     EXPECT_LT(pixelRay(inverse, 65, 49, 32, 0).direction[2], pixelRay(inverse, 65, 49, 32, 48).direction[2]);
-    // Column 0 is the left: seen from +x, +y, left is towards −y … +x; compare with the camera's right.
+    // Column 0 is the left: its ray leans against the camera's right vector (view direction × z).
     const Vec3 right{-std::sin(az), std::cos(az), 0.0};
     const Ray left = pixelRay(inverse, 65, 49, 0, 24);
     EXPECT_LT(left.direction[0] * right[0] + left.direction[1] * right[1], 0.0);
