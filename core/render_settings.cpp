@@ -17,6 +17,7 @@ RenderSettings renderSettingsFor(const MaterialSettings& m) {
     s.patches = m.patches;
     s.pixelsPerEdge = m.pixelsPerEdge;
     s.spacing = m.tessellation == TessMode::Adaptive ? TessSpacing::FractionalEven : TessSpacing::Equal;
+    s.refineSteps = m.tessellation == TessMode::Adaptive ? kDefaultRefineSteps : 0;
     s.pomMinSamples = m.pomMinSamples;
     s.pomMaxSamples = m.pomMaxSamples;
     s.pomSoftShadows = m.pomSoftShadows;
@@ -82,6 +83,7 @@ std::vector<UniformValue> templateUniforms(ProgramKind kind, const RenderSetting
         u.push_back(f("u_shininess", s.shininess));
         u.push_back(i("u_normalSource", static_cast<int>(s.normalSource)));
         u.push_back(f("u_normalEpsilon", s.normalEpsilon));
+        if (kind == ProgramKind::Tessellated) u.push_back(i("u_refineSteps", s.refineSteps));
         u.push_back(sampler("u_normalMap", kNormalMapUnit));
         u.push_back(i("u_shading", static_cast<int>(s.shading)));
     }

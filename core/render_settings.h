@@ -16,6 +16,9 @@ enum class NormalSource { FiniteDifferences = 0, NormalMap = 1 };
 enum class PomHeightSource { BakedTexture = 0, Graph = 1 };
 enum class Shading { Lit = 0, Normals = 1 };
 
+// Newton steps onto the true surface per pixel in adaptive mode (lib/true_surface.glsl).
+inline constexpr int kDefaultRefineSteps = 2;
+
 struct RenderSettings {
     SurfaceKind surface = SurfaceKind::Sphere;
     SurfaceShape shape;
@@ -43,6 +46,9 @@ struct RenderSettings {
     double heightRate = -1.0;      // bound on |grad h| per object unit; < 0: unknown
     NormalSource normalSource = NormalSource::FiniteDifferences;
     double normalEpsilon = 1e-4;  // the thesis's ε
+    // Tessellated variant: Newton steps that move each pixel onto the true surface (lib/true_surface.glsl);
+    // 0 in the thesis's mode. With the normal map they do nothing.
+    int refineSteps = 0;
     std::array<double, 3> lightDirection{0.4, 0.5, 0.77};
     double ambient = 0.15;
     double specular = 0.4;

@@ -17,6 +17,8 @@
 #include "app/gl/render_target.h"
 #include "app/render/material_renderer.h"
 #include "core/atomic_file.h"
+#include "core/eval.h"
+#include "core/fidelity.h"
 #include "core/graph_builder.h"
 #include "core/preset.h"
 #include "core/surface.h"
@@ -202,6 +204,7 @@ private:
 
     bool setGraph(const Graph& graph, const std::string& what) {
         Diagnostics diagnostics;
+        graph_ = graph;
         if (renderer_->setGraph(graph, diagnostics)) return true;
         for (const Diagnostic& d : diagnostics) log_ << what << ": " << d.message << "\n";
         return failed("invalid graph for " + what);
@@ -220,6 +223,7 @@ private:
     static RenderSettings thesisMode(RenderSettings s) {
         s.tessMode = TessMode::Uniform;
         s.patches = {1, 1};
+        s.refineSteps = 0;
         s.spacing = TessSpacing::Equal;
         return s;
     }
@@ -340,6 +344,7 @@ private:
                         s.tessMode = TessMode::Adaptive;
                         s.patches = {0, 0};
                         s.spacing = TessSpacing::FractionalEven;
+                        s.refineSteps = kDefaultRefineSteps;
                     }
                     s.instanceCount = n;
                     OrbitCamera camera;
@@ -359,7 +364,54 @@ private:
                     if (n == 1) measured.normalErrorMedianDeg = normalErrorMedian(ProgramKind::Tessellated, s, camera);
                 }
         }
-        return true;
+        return caseMatches("fidelity ridge plane", o_.match) ? fidelityViews() : true;
+    }
+
+    // The fidelity check: ridge on the plane head-on and at 30° elevation, the thesis's uniform
+    // tessellation, adaptive tessellation and POM (1024² bake, as relevo render) against the true
+    // surface; written to fidelity.csv.
+    bool fidelityViews() {
+        auto preset = loadPreset("ridge.json");
+        if (!preset || !setGraph(preset->graph, "ridge")) return false;
+        RenderSettings base = renderSettingsFor(preset->graph.settings);
+        base.surface = SurfaceKind::Plane;
+        base.normalSource = NormalSource::FiniteDifferences;
+        Diagnostics diagnostics;
+        auto baked = renderer_->bake(1024, thesisMode(base), diagnostics);
+        if (!baked) return failed("bake failed for ridge on the plane");
+        base.heightRange = {baked->hmin, baked->hmax};
+        std::ostringstream csv;
+        csv << "name,surface,elevation_deg,variant,mode,normal_error_median_deg,normal_error_p95_deg,pixels_compared\n";
+        for (double elevation : {90.0, 30.0}) {
+            OrbitCamera camera;
+            camera.azimuthDegrees = 30.0;
+            camera.elevationDegrees = elevation;
+            camera.distance = framedDistance(base, 1, camera.fovYDegrees);
+            struct Variant {
+                const char* variant;
+                const char* mode;
+                ProgramKind kind;
+                RenderSettings settings;
+            };
+            RenderSettings uniform = thesisMode(base), adaptive = base;
+            uniform.tessInner = uniform.tessOuter = kTessLevel;
+            uniform.pomTessLevel = kPomTessLevel;
+            adaptive.tessMode = TessMode::Adaptive;
+            adaptive.patches = {0, 0};
+            adaptive.spacing = TessSpacing::FractionalEven;
+            adaptive.refineSteps = kDefaultRefineSteps;
+            for (const Variant& v : {Variant{"tess", "uniform", ProgramKind::Tessellated, uniform},
+                                     Variant{"tess", "adaptive", ProgramKind::Tessellated, adaptive},
+                                     Variant{"pom", "uniform", ProgramKind::Pom, uniform}}) {
+                const auto c = normalComparison(v.kind, v.settings, camera, 12);
+                if (!c) return failed("fidelity: cannot compare the " + std::string(v.variant) + " normals");
+                csv << "ridge,plane," << elevation << ',' << v.variant << ',' << v.mode << ',' << c->median << ',' << c->p95 << ','
+                    << c->bothHit << "\n";
+                log_ << "fidelity ridge plane elevation " << elevation << " " << v.variant << " " << v.mode << ": median "
+                     << c->median << "°, p95 " << c->p95 << "° over " << c->bothHit << " pixels\n";
+            }
+        }
+        return write("fidelity.csv", csv.str());
     }
 
     // The densest tessellation of a view: adaptive at 1 pixel per edge, no detail cap.
@@ -372,7 +424,32 @@ private:
         return s;
     }
 
-    std::optional<double> normalErrorMedian(ProgramKind, const RenderSettings&, const OrbitCamera&) { return std::nullopt; }
+    // The median angle between the shaded normals of a frame and the true surface's at about every
+    // 12th pixel in each direction (the CPU reference ray-cast in double, core/fidelity.h).
+    std::optional<double> normalErrorMedian(ProgramKind kind, RenderSettings s, const OrbitCamera& camera) {
+        const auto comparison = normalComparison(kind, s, camera, 12);
+        if (!comparison || comparison->bothHit == 0) return std::nullopt;
+        return comparison->median;
+    }
+
+    std::optional<NormalComparison> normalComparison(ProgramKind kind, RenderSettings s, const OrbitCamera& camera, int stride) {
+        s.shading = Shading::Normals;
+        target_->clear(glm::vec4(0.0f), 1.0f);
+        Diagnostics diagnostics;
+        const double aspect = double(o_.width) / o_.height;
+        if (!renderer_->draw(kind, s, camera, aspect, diagnostics)) return std::nullopt;
+        const std::vector<std::uint8_t> rgba = target_->readPixelsRGBA8();
+        auto evaluator = Evaluator::create(graph_, diagnostics, &images_, o_.presetsDir);
+        if (!evaluator) return std::nullopt;
+        const DisplacementBounds& b = renderer_->displacementBounds(s.surface, s.shape);
+        const DisplacedSurface surface(*evaluator, s.surface, s.shape, s.heightScale, b.height, b.maxFrequency, b.rate);
+        if (!surface.usable()) return std::nullopt;
+        const std::vector<std::array<int, 2>> pixels = selectPixels(o_.width, o_.height, PixelSubset{stride, 0, 1});
+        const glm::dmat4 inverse = glm::inverse(glm::dmat4(camera.viewProjection(aspect)));
+        const auto reference = castFidelitySamples(surface, inverse, o_.width, o_.height, pixels, {}, 0);
+        const auto rendered = readRenderedNormals(NormalImage{rgba, o_.width, o_.height, 4, false, {0, 0, 0, 0}}, pixels);
+        return compareNormals(reference, rendered);
+    }
 
     // One lit frame's pixels.
     std::vector<std::uint8_t> frame(ProgramKind kind, const RenderSettings& s, const OrbitCamera& camera) {
@@ -515,6 +592,7 @@ private:
     std::unique_ptr<gl::RenderTarget> target_;
     MemoryImageLoader images_;
     std::unique_ptr<MaterialRenderer> renderer_;
+    Graph graph_;  // the renderer's, for the CPU reference
     std::vector<GLuint> queries_;
     std::vector<CaseResult> results_;
     std::ostringstream samples_;  // every GL_TIME_ELAPSED sample, before the plausibility filter

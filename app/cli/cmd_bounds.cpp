@@ -20,9 +20,8 @@ int runBounds(const std::vector<std::string>& argv) {
     SurfaceKind surface = preset->graph.settings.surface;
     parseSurface(args.choice("--surface", {"sphere", "cylinder", "torus", "plane"}, std::string(surfaceName(surface))), surface);
 
-    const auto found = presetBounds(*preset, path, surface, SurfaceShape{});
-    if (!found) return kBadInput;
-    const GraphBounds& bounds = *found;
+    const GraphBounds bounds = presetBounds(*preset, path, surface, SurfaceShape{});
+    if (!bounds.diagnostics.empty()) return kBadInput;
     std::cout << "surface " << surfaceName(surface) << "\n"
               << std::setprecision(6) << "frequency " << bounds.maxFrequency << " cycles per object unit\n"
               << "rate " << bounds.rate << " per object unit\n"

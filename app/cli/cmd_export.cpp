@@ -24,10 +24,11 @@ int runExport(const std::vector<std::string>& argv) {
     auto preset = loadValidPreset(path);
     if (!preset) return kBadInput;
     RenderSettings settings = renderSettingsFrom(args, preset->graph.settings);
-    // The bounds size and cull patches and frame the camera, as relevo render draws.
-    const auto bounds = presetBounds(*preset, path, settings.surface, settings.shape);
-    if (!bounds) return kBadInput;
-    applyDisplacementBounds(settings, displacementBoundsOf(*bounds));
+    // The bounds size and cull patches and frame the camera, as relevo render draws. An image that
+    // cannot be read leaves them unbounded (no culling): the export itself reads no image.
+    const GraphBounds bounds = presetBounds(*preset, path, settings.surface, settings.shape);
+    if (!bounds.diagnostics.empty()) std::cerr << "relevo export: warning: no height bounds, patch culling off in uniforms.json\n";
+    applyDisplacementBounds(settings, displacementBoundsOf(bounds));
     // Every uniform with the value Relevo draws with; matrices for the default framed camera.
     const OrbitCamera camera = cameraFrom(args, settings);
     std::string error;

@@ -27,14 +27,13 @@ std::optional<Preset> loadValidPreset(const std::string& path) {
     return std::move(load.preset);
 }
 
-std::optional<GraphBounds> presetBounds(const Preset& preset, const std::string& presetPath, SurfaceKind surface,
+GraphBounds presetBounds(const Preset& preset, const std::string& presetPath, SurfaceKind surface,
                                         const SurfaceShape& shape) {
     OiioImageLoader images;
     const std::string folder = std::filesystem::path(presetPath).parent_path().string();
     GraphBounds bounds = graphBounds(preset.graph, validate(preset.graph), surfaceDomain(surface, shape), &images, folder);
-    if (bounds.diagnostics.empty()) return bounds;
     printDiagnostics(bounds.diagnostics, presetPath);
-    return std::nullopt;
+    return bounds;
 }
 
 std::optional<Evaluator> makeEvaluator(const Preset& preset, const std::string& presetPath) {

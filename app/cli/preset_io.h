@@ -19,8 +19,9 @@ std::optional<Preset> loadValidPreset(const std::string& path);
 std::optional<Evaluator> makeEvaluator(const Preset& preset, const std::string& presetPath);
 
 // The guaranteed bounds of the preset's displacement over a surface (images relative to the
-// preset's folder); prints diagnostics and returns nullopt when an image cannot be read.
-std::optional<GraphBounds> presetBounds(const Preset& preset, const std::string& presetPath, SurfaceKind surface,
+// preset's folder); an image that cannot be read is printed and its bounds are unbounded
+// (bounds.diagnostics says so).
+GraphBounds presetBounds(const Preset& preset, const std::string& presetPath, SurfaceKind surface,
                                         const SurfaceShape& shape);
 
 // Where the shipped materials live: next to the executable's source tree, or RELEVO_MATERIALS_DIR.

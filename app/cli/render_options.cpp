@@ -8,7 +8,7 @@
 namespace relevo::cli {
 
 std::set<std::string> renderValueFlags() {
-    return {"--surface", "--tess", "--pixels-per-edge", "--patches", "--pom-tess", "--spacing", "--height-scale", "--pom-samples", "--pom-source",
+    return {"--surface", "--tess", "--pixels-per-edge", "--patches", "--refine", "--pom-tess", "--spacing", "--height-scale", "--pom-samples", "--pom-source",
             "--normals", "--light", "--shading", "--camera"};
 }
 std::set<std::string> renderSwitches() { return {"--soft-shadows"}; }
@@ -20,6 +20,8 @@ const char* kRenderOptionsHelp =
     "                        the thesis's uniform level N, 1..64, on every patch (one patch by default)\n"
     "  --pixels-per-edge P   adaptive: target triangle edge on screen in pixels (default 6)\n"
     "  --patches UxV         the surface as U × V patches, 1..128 each (adaptive default per surface)\n"
+    "  --refine N            tessellated variant: Newton steps per pixel onto the true surface, 0..4\n"
+    "                        (default 2 in adaptive mode, 0 in the thesis's)\n"
     "  --pom-tess N          uniform mode: tessellation level of the POM variant (default 16, as the thesis)\n"
     "  --spacing equal|fractional_even|fractional_odd\n"
     "  --height-scale H      displacement scale\n"
@@ -51,6 +53,8 @@ RenderSettings renderSettingsFrom(const Args& args, const MaterialSettings& mate
         s.pixelsPerEdge = *p;
     }
     if (auto grid = args.size("--patches", 1, limits::kPatchesPerSide)) s.patches = *grid;
+    s.refineSteps = s.tessMode == TessMode::Adaptive ? kDefaultRefineSteps : 0;
+    if (auto steps = args.integer("--refine", 0, 4)) s.refineSteps = *steps;
     if (auto t = args.integer("--pom-tess", 1, limits::kTessLevel)) s.pomTessLevel = *t;
     if (args.value("--spacing")) {
         const std::string spacing = args.choice("--spacing", {"equal", "fractional_even", "fractional_odd"}, "equal");

@@ -62,11 +62,16 @@ TEST_F(BenchSmoke, CsvHasOneWellFormedRowPerCase) {
     ASSERT_FALSE(rows.empty());
     const std::vector<std::string> header = splitCsv(rows[0]);
     EXPECT_EQ(rows[0] + "\n", relevo::bench::csvHeader());
-    // --quick: Table 1 = 2 maps × 3 surfaces × 2 variants; Table 2 = 3 materials × 3 surfaces × {1, 10}.
-    ASSERT_EQ(rows.size(), 1u + 12u + 18u);
-    const std::set<std::string> text{"name", "surface", "variant"};
-    const std::set<std::string> optional{"fragment_invocations", "fragments_per_covered_pixel", "thesis_fps"};
-    int table1 = 0, table2 = 0;
+    // --quick: Table 1 = 2 maps × 3 surfaces × 2 variants; Table 2 = 3 materials × 3 surfaces × {1, 10};
+    // the adaptive table = 3 materials on the sphere × {1, 100} × {uniform, adaptive}.
+    ASSERT_EQ(rows.size(), 1u + 12u + 18u + 12u);
+    const std::set<std::string> text{"name", "surface", "variant", "mode"};
+    const std::set<std::string> optional{"fragment_invocations", "fragments_per_covered_pixel", "thesis_fps", "psnr_db",
+                                         "normal_error_median_deg"};
+    const auto column = [&](const char* name) {
+        return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+    };
+    int table1 = 0, table2 = 0, adaptive = 0;
     for (std::size_t i = 1; i < rows.size(); ++i) {
         const std::vector<std::string> cells = splitCsv(rows[i]);
         ASSERT_EQ(cells.size(), header.size()) << rows[i];
@@ -81,19 +86,29 @@ TEST_F(BenchSmoke, CsvHasOneWellFormedRowPerCase) {
             EXPECT_TRUE(end && *end == '\0' && !cells[c].empty()) << header[c] << " = '" << cells[c] << "'";
             EXPECT_TRUE(std::isfinite(v) && v >= 0) << header[c] << " = " << cells[c];
         }
-        (cells[0] == "1" ? table1 : table2)++;
-        EXPECT_EQ(cells[header.size() - 1].empty(), false) << "every quick case has a thesis figure";
         EXPECT_EQ(cells[11], "3");  // frames
+        if (cells[0] == "3") {
+            ++adaptive;
+            EXPECT_TRUE(cells[column("mode")] == "uniform" || cells[column("mode")] == "adaptive") << rows[i];
+            EXPECT_FALSE(cells[column("psnr_db")].empty()) << "every adaptive-table case is compared with its reference";
+            EXPECT_EQ(cells[column("normal_error_median_deg")].empty(), cells[column("instances")] != "1")
+                << "single instances are compared with the true surface";
+            continue;
+        }
+        (cells[0] == "1" ? table1 : table2)++;
+        EXPECT_EQ(cells[column("thesis_fps")].empty(), false) << "every quick case of Tables 1 and 2 has a thesis figure";
+        EXPECT_EQ(cells[column("mode")], "uniform") << "Tables 1 and 2 measure the thesis's mode";
     }
     EXPECT_EQ(table1, 12);
     EXPECT_EQ(table2, 18);
+    EXPECT_EQ(adaptive, 12);
 }
 
 TEST_F(BenchSmoke, SamplesCsvHasEveryTimedFrameOfEveryCase) {
     const std::vector<std::string> rows = lines(relevo::test::readBytes(dir_ / "samples.csv"));
     ASSERT_FALSE(rows.empty());
     EXPECT_EQ(rows[0], "case,frame,gpu_ms");
-    ASSERT_EQ(rows.size(), 1u + 30u * 3u);  // 30 cases × 3 frames
+    ASSERT_EQ(rows.size(), 1u + 42u * 3u);  // 42 cases × 3 frames
     std::set<std::string> cases;
     for (std::size_t i = 1; i < rows.size(); ++i) {
         const std::vector<std::string> cells = splitCsv(rows[i]);
@@ -102,8 +117,9 @@ TEST_F(BenchSmoke, SamplesCsvHasEveryTimedFrameOfEveryCase) {
         EXPECT_TRUE(relevo::bench::caseMatches(cells[0], "table")) << cells[0];
         EXPECT_TRUE(std::isfinite(std::strtod(cells[2].c_str(), nullptr))) << rows[i];
     }
-    EXPECT_EQ(cases.size(), 30u);
+    EXPECT_EQ(cases.size(), 42u);
     EXPECT_EQ(cases.count("table 2 ridge torus tess level 64 x10"), 1u);
+    EXPECT_EQ(cases.count("table adaptive ridge sphere tess adaptive x100"), 1u);
 }
 
 // Table 2's ridge case with 10000 instances on a surface, as the benchmark fills it in.
@@ -165,8 +181,28 @@ TEST_F(BenchSmoke, ChartsAreSvg) {
 TEST_F(BenchSmoke, NoTemporaryFilesLeft) {
     for (const auto& e : fs::directory_iterator(dir_)) {
         const std::string n = e.path().filename().string();
-        EXPECT_TRUE(n == "results.csv" || n == "results.md" || n == "samples.csv" || n.ends_with(".svg")) << n;
+        EXPECT_TRUE(n == "results.csv" || n == "results.md" || n == "samples.csv" || n == "fidelity.csv" || n.ends_with(".svg")) << n;
     }
+}
+
+// The fidelity check of the adaptive table: ridge on the plane head-on and at 30°, the thesis's
+// tessellation, adaptive tessellation and POM, each with finite normal errors over compared pixels.
+TEST_F(BenchSmoke, FidelityCsvComparesEachVariantAtBothViews) {
+    const std::vector<std::string> rows = lines(relevo::test::readBytes(dir_ / "fidelity.csv"));
+    ASSERT_EQ(rows.size(), 1u + 6u);
+    EXPECT_EQ(rows[0], "name,surface,elevation_deg,variant,mode,normal_error_median_deg,normal_error_p95_deg,pixels_compared");
+    std::set<std::string> seen;
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+        const std::vector<std::string> cells = splitCsv(rows[i]);
+        ASSERT_EQ(cells.size(), 8u) << rows[i];
+        seen.insert(cells[2] + " " + cells[3] + " " + cells[4]);
+        for (std::size_t c : {5u, 6u}) {
+            const double v = std::strtod(cells[c].c_str(), nullptr);
+            EXPECT_TRUE(std::isfinite(v) && v >= 0 && v <= 180) << rows[i];
+        }
+        EXPECT_GT(std::stoi(cells[7]), 0) << rows[i];
+    }
+    EXPECT_EQ(seen.size(), 6u);
 }
 
 TEST(BenchFormat, Percentiles) {

@@ -122,7 +122,7 @@ TEST_F(SilhouetteTest, TessellationChangesTheOutlineAndPomKeepsTheTopShells) {
     Scene scene = makeScene(lumpy, SurfaceKind::Sphere, maxTessLevel());
     RenderSettings& s = scene.settings;
     s.pomTessLevel = s.tessInner;  // same base tessellation, so outlines of equal shells match exactly
-    const double hmax = s.heightRange[1];
+    const double hmax = scene.renderer->displacementBounds(s.surface, s.shape).height[1];  // POM's shell top
     ASSERT_GT(hmax, 0.05);
     const OrbitCamera camera = framedCamera(s, 30.0, 25.0);
 
@@ -132,7 +132,7 @@ TEST_F(SilhouetteTest, TessellationChangesTheOutlineAndPomKeepsTheTopShells) {
     flat.heightScale = 0.0;  // the undisplaced sphere
     const auto undisplaced = coverageMask(drawVariant(*scene.renderer, ProgramKind::Tessellated, flat, camera, kWidth, kHeight));
 
-    // The top shell S + H·hmax·N, drawn by the tessellated program from a constant material.
+    // The top shell S + H·hmax·N (hmax the guaranteed bound), drawn by the tessellated program from a constant material.
     MaterialRenderer shellRenderer(nullptr, {}, maxTessLevel());
     Diagnostics diagnostics;
     ASSERT_TRUE(shellRenderer.setGraph(constantDisplacement(hmax), diagnostics));
