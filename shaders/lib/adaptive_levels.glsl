@@ -31,8 +31,8 @@ vec2 relevo_toPixels(vec3 world) {
 }
 
 // An edge from corner A to corner B: mid-height world positions and half the shell's thickness
-// along each corner's normal (surface.vert).
-float relevo_edgeLevel(vec3 midA, vec3 halfA, vec3 midB, vec3 halfB, float maxLevel) {
+// along each corner's normal (surface.vert). Returns (level, on-screen length in pixels).
+vec2 relevo_edgeLevel(vec3 midA, vec3 halfA, vec3 midB, vec3 halfB, float maxLevel) {
     float chord = distance(midA, midB);
     float thickness = u_heightScale * (u_heightBounds.y - u_heightBounds.x);
     float k = u_heightRate >= 0.0 && thickness > 0.0 ? min(1.0, u_heightScale * u_heightRate * chord / thickness) : 1.0;
@@ -41,7 +41,7 @@ float relevo_edgeLevel(vec3 midA, vec3 halfA, vec3 midB, vec3 halfB, float maxLe
     float pixels = max(max(distance(la, lb), distance(ha, hb)), max(distance(la, hb), distance(ha, lb)));
     float level = pixels / u_pixelsPerEdge;
     if (u_detailFrequency > 0.0) level = min(level, chord * u_detailFrequency * kSamplesPerWavelength);
-    return clamp(level, 1.0, maxLevel);
+    return vec2(clamp(level, 1.0, maxLevel), pixels);
 }
 
 // Whether a sphere lies wholly outside one of the six clip planes (Gribb–Hartmann extraction).

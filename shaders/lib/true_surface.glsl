@@ -10,6 +10,7 @@
 #define RELEVO_LIB_TRUE_SURFACE_GLSL
 
 uniform int u_refineSteps;  // Newton steps per pixel; 0: the interpolated uv (the thesis)
+const float kRefineMinSegmentPixels = 1.5;
 
 // The displaced point and its forward-difference derivatives at uv.
 void relevo_displacedFrame(vec2 uv, float epsilon, out vec3 p, out vec3 pu, out vec3 pv) {
@@ -18,14 +19,17 @@ void relevo_displacedFrame(vec2 uv, float epsilon, out vec3 p, out vec3 pu, out 
     pv = (relevo_displacedPoint(uv + vec2(0.0, epsilon)) - p) / epsilon;
 }
 
-// uv moved onto the ray from eyeObject towards the pixel; normalOut is the displaced surface's
+// uv moved onto the ray from eyeObject towards the pixel (segmentPixels: the patch's longest triangle
+// edge on screen); normalOut is the displaced surface's
 // normal there (fallbackNormal where the frame degenerates, as at the sphere's poles), pointOut the
 // displaced point (object space).
 vec2 relevo_refineToTrueSurface(vec2 uv, vec3 eyeObject, vec3 pixelObject, float epsilon, vec3 fallbackNormal,
-                                out vec3 normalOut, out vec3 pointOut) {
+                                float segmentPixels, out vec3 normalOut, out vec3 pointOut) {
     vec3 dir = normalize(pixelObject - eyeObject);
     vec2 maxStep = 3.0 * max(fwidth(uv), vec2(1e-7));
-    for (int k = 0; k < u_refineSteps && k < 4; ++k) {
+    // Triangles of about a pixel already put every pixel within a pixel of its true hit: no steps.
+    int steps = segmentPixels > kRefineMinSegmentPixels ? min(u_refineSteps, 4) : 0;
+    for (int k = 0; k < steps; ++k) {
         vec3 p, pu, pv;
         relevo_displacedFrame(uv, epsilon, p, pu, pv);
         // Solve pu·a + pv·b − dir·t = eye − p (Cramer's rule).

@@ -16,6 +16,7 @@ in vec3 vShellHalf[];
 flat in int vInstance[];
 patch out vec4 tcUvRect;  // the patch's uv corners: (u0, v0, u1, v1)
 patch out int tcInstance;
+patch out float tcSegmentPixels;  // the longest triangle edge on screen, about (lib/true_surface.glsl)
 
 uniform int u_tessMode;  // 0: uniform (the thesis), 1: adaptive
 uniform float u_tessInner;
@@ -43,6 +44,7 @@ void main() {
     if (gl_InvocationID == 0) {
         tcUvRect = vec4(vUv[0], vUv[2]);
         tcInstance = vInstance[0];
+        tcSegmentPixels = 1e30;  // unknown in uniform mode
         if (u_tessMode == 0) {
             float inner = clamp(u_tessInner, 1.0, u_maxTessLevel);
             float outer = clamp(u_tessOuter, 1.0, u_maxTessLevel);
@@ -61,16 +63,17 @@ void main() {
             gl_TessLevelInner[1] = 0.0;
         } else {
             // Outer edges of the quad domain: 0 is u = 0, 1 is v = 0, 2 is u = 1, 3 is v = 1.
-            float e0 = relevo_edgeLevel(vShellMid[0], vShellHalf[0], vShellMid[3], vShellHalf[3], u_maxTessLevel);
-            float e1 = relevo_edgeLevel(vShellMid[0], vShellHalf[0], vShellMid[1], vShellHalf[1], u_maxTessLevel);
-            float e2 = relevo_edgeLevel(vShellMid[1], vShellHalf[1], vShellMid[2], vShellHalf[2], u_maxTessLevel);
-            float e3 = relevo_edgeLevel(vShellMid[3], vShellHalf[3], vShellMid[2], vShellHalf[2], u_maxTessLevel);
-            gl_TessLevelOuter[0] = e0;
-            gl_TessLevelOuter[1] = e1;
-            gl_TessLevelOuter[2] = e2;
-            gl_TessLevelOuter[3] = e3;
-            gl_TessLevelInner[0] = max(e1, e3);
-            gl_TessLevelInner[1] = max(e0, e2);
+            vec2 e0 = relevo_edgeLevel(vShellMid[0], vShellHalf[0], vShellMid[3], vShellHalf[3], u_maxTessLevel);
+            vec2 e1 = relevo_edgeLevel(vShellMid[0], vShellHalf[0], vShellMid[1], vShellHalf[1], u_maxTessLevel);
+            vec2 e2 = relevo_edgeLevel(vShellMid[1], vShellHalf[1], vShellMid[2], vShellHalf[2], u_maxTessLevel);
+            vec2 e3 = relevo_edgeLevel(vShellMid[3], vShellHalf[3], vShellMid[2], vShellHalf[2], u_maxTessLevel);
+            gl_TessLevelOuter[0] = e0.x;
+            gl_TessLevelOuter[1] = e1.x;
+            gl_TessLevelOuter[2] = e2.x;
+            gl_TessLevelOuter[3] = e3.x;
+            gl_TessLevelInner[0] = max(e1.x, e3.x);
+            gl_TessLevelInner[1] = max(e0.x, e2.x);
+            tcSegmentPixels = max(max(e0.y / e0.x, e1.y / e1.x), max(e2.y / e2.x, e3.y / e3.x));
         }
     }
 }

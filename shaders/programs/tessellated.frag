@@ -12,6 +12,7 @@
 in vec2 teUv;
 in vec3 tePosWorld;
 flat in int teInstance;
+flat in float teSegmentPixels;
 out vec4 fragColor;
 
 uniform int u_normalSource;      // 0: finite differences of the graph (the thesis), 1: tangent-space normal map
@@ -30,7 +31,7 @@ void main() {
         vec3 eyeObject = (u_modelInverse * vec4(u_cameraWorld - offset, 1.0)).xyz;
         vec3 pixelObject = (u_modelInverse * vec4(tePosWorld - offset, 1.0)).xyz;
         vec3 hit;
-        uv = relevo_refineToTrueSurface(uv, eyeObject, pixelObject, u_normalEpsilon, normal, normalObject, hit);
+        uv = relevo_refineToTrueSurface(uv, eyeObject, pixelObject, u_normalEpsilon, normal, teSegmentPixels, normalObject, hit);
         relevo_surface(uv, position, du, dv, normal);
         world = (u_model * vec4(hit, 1.0)).xyz + offset;
     } else {

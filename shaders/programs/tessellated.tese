@@ -10,9 +10,11 @@
 
 patch in vec4 tcUvRect;  // the patch's uv corners (surface.tesc)
 patch in int tcInstance;
+patch in float tcSegmentPixels;
 out vec2 teUv;
 out vec3 tePosWorld;
 flat out int teInstance;
+flat out float teSegmentPixels;
 
 void main() {
     vec2 uv = relevo_patchUv(tcUvRect, gl_TessCoord.xy);
@@ -24,5 +26,6 @@ void main() {
     teUv = uv;
     tePosWorld = world;
     teInstance = tcInstance;
+    teSegmentPixels = tcSegmentPixels;
     gl_Position = u_viewProjection * vec4(world, 1.0);
 }
