@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -12,6 +14,7 @@
 #include "core/recent_files.h"
 #include "core/graph_builder.h"
 #include "core/node_def.h"
+#include "core/preset.h"
 
 namespace relevo {
 namespace {
@@ -116,6 +119,35 @@ TEST(EditCommands, RefusedCommandsLeaveNoStep) {
     EXPECT_FALSE(stack.execute(p, makeDisconnect({idOf(p.graph, "turbulence"), "p"}), error));
     EXPECT_EQ(stack.size(), 0u);
     EXPECT_EQ(serializePreset(p), before);
+}
+
+// Tessellation settings an edit may set are exactly those the loader accepts: an edited and saved
+// file always reopens.
+TEST(EditCommands, TessellationSettingsStayInsideTheLoadersLimits) {
+    Preset p = marblePreset();
+    CommandStack stack;
+    std::string error;
+    const std::string before = serializePreset(p);
+    for (std::array<int, 2> grid : {std::array<int, 2>{0, 4}, {129, 4}, {4, -1}}) {
+        MaterialSettings s = p.graph.settings;
+        s.patches = grid;
+        EXPECT_FALSE(stack.execute(p, makeSetSettings(s, "patches"), error)) << grid[0] << "x" << grid[1];
+    }
+    for (double pixels : {0.25, 300.0, std::nan("")}) {
+        MaterialSettings s = p.graph.settings;
+        s.pixelsPerEdge = pixels;
+        EXPECT_FALSE(stack.execute(p, makeSetSettings(s, "pixels per edge"), error)) << pixels;
+    }
+    EXPECT_EQ(stack.size(), 0u);
+    EXPECT_EQ(serializePreset(p), before);
+    MaterialSettings s = p.graph.settings;
+    s.tessellation = TessMode::Uniform;
+    s.patches = {128, 1};
+    s.pixelsPerEdge = 0.5;
+    ASSERT_TRUE(stack.execute(p, makeSetSettings(s, "tessellation"), error)) << error;
+    const PresetLoad reopened = parsePreset(serializePreset(p), "edited.json");
+    ASSERT_TRUE(reopened.preset);
+    EXPECT_EQ(reopened.preset->graph.settings, s);
 }
 
 TEST(EditCommands, ASliderDragIsOneStep) {
