@@ -65,7 +65,7 @@ std::vector<UniformValue> templateUniforms(ProgramKind kind, const RenderSetting
         u.push_back(i("u_tessMode", static_cast<int>(s.tessMode)));
         u.push_back(iv2("u_patchCount", requestedPatchGrid(s)));  // per draw: drawPatchGrid
         u.push_back(f("u_pixelsPerEdge", s.pixelsPerEdge));
-        u.push_back(v2("u_viewportSize", {0.0, 0.0}));  // per draw; MaterialRenderer::draw sets it
+        u.push_back(v2("u_viewportSize", {800.0, 600.0}));  // per draw (the viewport); MaterialRenderer::draw sets it
         u.push_back(i("u_cullPatches", s.cullPatches ? 1 : 0));
         // The POM variant's geometry is the smooth shell at the top of the relief: no detail to
         // cap, no slope; the tessellated variant's spans the guaranteed bounds.

@@ -1,6 +1,8 @@
 // Parsing of the drawing options shared by the GPU commands.
 #include "app/cli/render_options.h"
 
+#include "app/render/material_export.h"
+
 #include <cmath>
 
 #include "core/limits.h"
@@ -93,10 +95,7 @@ OrbitCamera cameraFrom(const Args& args, const RenderSettings& settings) {
         camera.distance = (*c)[2];
         return camera;
     }
-    // Framed with the guaranteed bounds (applyGraphBounds), so no relief can leave the view.
-    const double relief = settings.heightScale * std::max(std::abs(settings.heightBounds[0]), std::abs(settings.heightBounds[1]));
-    camera.distance = framingDistance(surfaceMaxExtent(settings.surface, settings.shape) + relief, camera.fovYDegrees, 0.85);
-    return camera;
+    return defaultExportCamera(settings);
 }
 
 }  // namespace relevo::cli

@@ -24,8 +24,11 @@
 #include "app/editor/node_thumbnails.h"
 #include "app/render/material_export.h"
 #include "core/autosave.h"
+#include "core/bounds.h"
 #include "core/recent_files.h"
 #include "core/render_settings.h"
+#include "core/surface.h"
+#include "core/validate.h"
 #include "app/editor/editor.h"
 #include "app/editor/editor_log.h"
 #include "app/editor/inspector_panel.h"
@@ -729,7 +732,12 @@ void EditorApp::requestOpen(const std::string& path) {
 }
 
 bool EditorApp::exportGlsl(const std::string& dir, std::string& error) {
-    const RenderSettings settings = renderSettingsFor(doc_.graph().settings);
+    RenderSettings settings = renderSettingsFor(doc_.graph().settings);
+    // The guaranteed bounds size and cull patches and frame the camera in uniforms.json, as relevo export.
+    OiioImageLoader images;
+    const std::string baseDir = doc_.path().empty() ? std::string() : fs::path(doc_.path()).parent_path().string();
+    applyDisplacementBounds(settings, displacementBoundsOf(graphBounds(doc_.graph(), validate(doc_.graph()),
+                                                                       surfaceDomain(settings.surface, settings.shape), &images, baseDir)));
     const std::string source = doc_.path().empty() ? std::string("untitled.json") : fs::path(doc_.path()).filename().string();
     if (!exportShaderSet(doc_.graph(), source, settings, defaultExportCamera(settings), dir, error)) {
         log_.error("export GLSL: " + error);

@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/glsl_generator.h"
+#include "core/patch_grid.h"
 #include "core/surface.h"
 #include "core/validate.h"
 
@@ -42,7 +43,8 @@ std::vector<double> matrixValues(const glm::mat4& m) {
 
 OrbitCamera defaultExportCamera(const RenderSettings& settings) {
     OrbitCamera camera;
-    const double relief = settings.heightScale * std::max(std::abs(settings.heightRange[0]), std::abs(settings.heightRange[1]));
+    // The guaranteed bounds (applyDisplacementBounds), so no relief can leave the view.
+    const double relief = settings.heightScale * std::max(std::abs(settings.heightBounds[0]), std::abs(settings.heightBounds[1]));
     camera.distance = framingDistance(surfaceMaxExtent(settings.surface, settings.shape) + relief, camera.fovYDegrees, 0.85);
     return camera;
 }
@@ -84,7 +86,10 @@ bool exportShaderSet(const Graph& graph, const std::string& sourceName, const Re
     doc["programs"] = {{"tessellated", {"tessellated.vert", "tessellated.tesc", "tessellated.tese", "tessellated.frag"}},
                        {"pom", {"pom.vert", "pom.tesc", "pom.tese", "pom.frag"}},
                        {"bake", {"bake.vert", "bake.frag"}}};
-    doc["draw"] = {{"primitive", "GL_PATCHES"}, {"patchVertices", 4}, {"vertices", 4}, {"instances", settings.instanceCount}};
+    // The whole patch grid (u_patchCount) in one draw; vertex k is corner k % 4 of patch k / 4.
+    const std::array<int, 2> grid = requestedPatchGrid(settings);
+    doc["draw"] = {{"primitive", "GL_PATCHES"}, {"patchVertices", 4}, {"vertices", 4 * grid[0] * grid[1]},
+                   {"patches", {grid[0], grid[1]}}, {"instances", settings.instanceCount}};
     doc["material"] = uniformsJson(materialUniforms(graph, material));
     nlohmann::ordered_json samplers = nlohmann::ordered_json::array();
     for (const SamplerBinding& s : material.samplers)

@@ -19,7 +19,8 @@ namespace relevo {
 bool exportShaderSet(const Graph& graph, const std::string& sourceName, const RenderSettings& settings,
                      const OrbitCamera& camera, const std::string& dir, std::string& error, bool* writeFailed = nullptr);
 
-// The camera relevo export/render use without --camera: framing the surface with its relief.
+// The camera relevo export/render use without --camera: framing the surface with its relief's
+// guaranteed bounds (settings.heightBounds).
 OrbitCamera defaultExportCamera(const RenderSettings& settings);
 
 // Writes one image file (the image library's writeImage at 16 bits, supplied by the caller so this
