@@ -359,12 +359,12 @@ TEST(Bounds, ShippedPresetsHoldEveryEvaluationAndAreTight) {
 }
 
 // [SECTION] Every node type, with random parameters and inputs
-// 200 random graphs of 2500 points each per node type (5·10⁵ points: many graphs matter more than
-// many points per graph, and 10⁶ would double the test's time): the node under test ("subject") fed
+// 400 random graphs of 2500 points each per node type (10⁶ points; many graphs matter more than
+// many points per graph): the node under test ("subject") fed
 // by random sources (surface inputs, constants, noises, transforms), its outputs checked at every point.
 //
 // The 4× tightness is not asked of single nodes with random inputs. Medians are 1 to 2, but the worst
-// of 200 graphs (the table this test prints) exceeds 4 for:
+// of 400 graphs (the table this test prints) exceeds 4 for:
 //   divide     a denominator near 0 gives a huge quotient range (holding 0: entire(), not counted)
 //   mix, multiply, add, subtract, min, max, abs, combine  intervals lose the correlation between inputs
 //              (x − x, x · x, a source feeding two pins: the dependency problem), up to 10⁶ for mix
@@ -373,7 +373,7 @@ TEST(Bounds, ShippedPresetsHoldEveryEvaluationAndAreTight) {
 //              box a few octaves' samples stay well inside the global bound; octaves add as if independent
 //   pow        exponents up to 64 magnify the gap at the top of the base's range (ratios beyond 10⁹⁰)
 // image_height can too in principle (a small uv box reads a few texels; the bound is the channel's range).
-constexpr int kTrials = 200;
+constexpr int kTrials = 400;
 constexpr long kPointsPerTrial = 2'500 / kSanitizedDivisor;
 
 class RandomGraph {
@@ -412,8 +412,10 @@ public:
             }
             b_.set(id, p.name, v);
         }
-        if (def.type == "remap" && g_.param(*g_.findNode(id), "inMin") == g_.param(*g_.findNode(id), "inMax"))
-            b_.set(id, "inMax", ParamValue::makeFloat(g_.param(*g_.findNode(id), "inMin").number[0] + 1));
+        if (def.type == "remap" && g_.param(*g_.findNode(id), "inMin") == g_.param(*g_.findNode(id), "inMax")) {
+            const double inMin = g_.param(*g_.findNode(id), "inMin").number[0];  // within [−1e6, 1e6]
+            b_.set(id, "inMax", ParamValue::makeFloat(inMin < 0 ? inMin + 1 : inMin - 1));
+        }
         if (def.type == "parameter") {
             const double lo = number(-1e3, 1e3), hi = lo + std::abs(number(0, 1e3));
             b_.set(id, "min", ParamValue::makeFloat(lo)).set(id, "max", ParamValue::makeFloat(hi));
