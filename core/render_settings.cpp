@@ -13,16 +13,21 @@ RenderSettings renderSettingsFor(const MaterialSettings& m) {
     s.heightScale = m.heightScale;
     s.tessInner = m.tessInner;
     s.tessOuter = m.tessOuter;
-    s.tessMode = m.tessellation;
     s.patches = m.patches;
     s.pixelsPerEdge = m.pixelsPerEdge;
-    s.spacing = m.tessellation == TessMode::Adaptive ? TessSpacing::FractionalEven : TessSpacing::Equal;
-    s.refineSteps = m.tessellation == TessMode::Adaptive ? kDefaultRefineSteps : 0;
+    useTessMode(s, m.tessellation);
     s.pomMinSamples = m.pomMinSamples;
     s.pomMaxSamples = m.pomMaxSamples;
     s.pomSoftShadows = m.pomSoftShadows;
     s.lightDirection = m.lightDirection;
     return s;
+}
+
+void useTessMode(RenderSettings& s, TessMode mode) {
+    const bool adaptive = mode == TessMode::Adaptive;
+    s.tessMode = mode;
+    s.spacing = adaptive ? TessSpacing::FractionalEven : TessSpacing::Equal;
+    s.refineSteps = adaptive ? kDefaultRefineSteps : 0;
 }
 
 DisplacementBounds displacementBoundsOf(const GraphBounds& g) { return {{g.height.lo, g.height.hi}, g.maxFrequency, g.rate}; }

@@ -65,6 +65,10 @@ struct RenderSettings {
 // Adaptive materials get fractional-even spacing, so levels change without popping.
 RenderSettings renderSettingsFor(const MaterialSettings& material);
 
+// Switches the tessellation mode with what goes with it: adaptive gets fractional-even spacing and
+// kDefaultRefineSteps Newton steps per pixel; uniform (the thesis's) equal spacing and none.
+void useTessMode(RenderSettings& settings, TessMode mode);
+
 // What the tessellator needs to know of a graph's displacement over the drawn surface: guaranteed
 // bounds of h, its highest spatial frequency (cycles per object unit; 0: none known) and a bound on
 // |grad h| (< 0: none). Non-finite bounds turn culling off and size edges on the baked range.

@@ -17,8 +17,6 @@
 #include "app/gl/render_target.h"
 #include "app/render/material_renderer.h"
 #include "core/atomic_file.h"
-#include "core/eval.h"
-#include "core/fidelity.h"
 #include "core/graph_builder.h"
 #include "core/preset.h"
 #include "core/surface.h"
@@ -221,10 +219,14 @@ private:
 
     // Tables 1 and 2 measure the thesis's method: one patch per surface at a uniform level.
     static RenderSettings thesisMode(RenderSettings s) {
-        s.tessMode = TessMode::Uniform;
+        useTessMode(s, TessMode::Uniform);
         s.patches = {1, 1};
-        s.refineSteps = 0;
-        s.spacing = TessSpacing::Equal;
+        return s;
+    }
+    // The adaptive table's mode: the surface's default patch grid, adaptive levels, Newton steps.
+    static RenderSettings adaptiveMode(RenderSettings s) {
+        useTessMode(s, TessMode::Adaptive);
+        s.patches = {0, 0};
         return s;
     }
 
@@ -336,16 +338,8 @@ private:
             base.instanceSpacing = kInstanceSpacing;
             for (int n : adaptiveInstanceCounts())
                 for (const char* mode : {"uniform", "adaptive"}) {
-                    RenderSettings s = base;
-                    if (std::string(mode) == "uniform") {
-                        s = thesisMode(s);
-                        s.tessInner = s.tessOuter = kTessLevel;
-                    } else {
-                        s.tessMode = TessMode::Adaptive;
-                        s.patches = {0, 0};
-                        s.spacing = TessSpacing::FractionalEven;
-                        s.refineSteps = kDefaultRefineSteps;
-                    }
+                    RenderSettings s = std::string(mode) == "uniform" ? thesisMode(base) : adaptiveMode(base);
+                    s.tessInner = s.tessOuter = kTessLevel;
                     s.instanceCount = n;
                     OrbitCamera camera;
                     camera.distance = framedDistance(s, n, camera.fovYDegrees);
@@ -393,13 +387,10 @@ private:
                 ProgramKind kind;
                 RenderSettings settings;
             };
-            RenderSettings uniform = thesisMode(base), adaptive = base;
+            RenderSettings uniform = thesisMode(base);
+            const RenderSettings adaptive = adaptiveMode(base);
             uniform.tessInner = uniform.tessOuter = kTessLevel;
             uniform.pomTessLevel = kPomTessLevel;
-            adaptive.tessMode = TessMode::Adaptive;
-            adaptive.patches = {0, 0};
-            adaptive.spacing = TessSpacing::FractionalEven;
-            adaptive.refineSteps = kDefaultRefineSteps;
             for (const Variant& v : {Variant{"tess", "uniform", ProgramKind::Tessellated, uniform},
                                      Variant{"tess", "adaptive", ProgramKind::Tessellated, adaptive},
                                      Variant{"pom", "uniform", ProgramKind::Pom, uniform}}) {
@@ -415,10 +406,10 @@ private:
     }
 
     // The densest tessellation of a view: adaptive at 1 pixel per edge, no detail cap.
-    static RenderSettings reference(RenderSettings s) {
-        s.tessMode = TessMode::Adaptive;
-        s.patches = {0, 0};
-        s.spacing = TessSpacing::FractionalEven;
+    // The case's own per-pixel refinement is kept, so only the tessellation differs.
+    static RenderSettings reference(const RenderSettings& c) {
+        RenderSettings s = adaptiveMode(c);
+        s.refineSteps = c.refineSteps;
         s.pixelsPerEdge = 1.0;
         s.detailCap = false;
         return s;
@@ -432,23 +423,8 @@ private:
         return comparison->median;
     }
 
-    std::optional<NormalComparison> normalComparison(ProgramKind kind, RenderSettings s, const OrbitCamera& camera, int stride) {
-        s.shading = Shading::Normals;
-        target_->clear(glm::vec4(0.0f), 1.0f);
-        Diagnostics diagnostics;
-        const double aspect = double(o_.width) / o_.height;
-        if (!renderer_->draw(kind, s, camera, aspect, diagnostics)) return std::nullopt;
-        const std::vector<std::uint8_t> rgba = target_->readPixelsRGBA8();
-        auto evaluator = Evaluator::create(graph_, diagnostics, &images_, o_.presetsDir);
-        if (!evaluator) return std::nullopt;
-        const DisplacementBounds& b = renderer_->displacementBounds(s.surface, s.shape);
-        const DisplacedSurface surface(*evaluator, s.surface, s.shape, s.heightScale, b.height, b.maxFrequency, b.rate);
-        if (!surface.usable()) return std::nullopt;
-        const std::vector<std::array<int, 2>> pixels = selectPixels(o_.width, o_.height, PixelSubset{stride, 0, 1});
-        const glm::dmat4 inverse = glm::inverse(glm::dmat4(camera.viewProjection(aspect)));
-        const auto reference = castFidelitySamples(surface, inverse, o_.width, o_.height, pixels, {}, 0);
-        const auto rendered = readRenderedNormals(NormalImage{rgba, o_.width, o_.height, 4, false, {0, 0, 0, 0}}, pixels);
-        return compareNormals(reference, rendered);
+    std::optional<NormalComparison> normalComparison(ProgramKind kind, const RenderSettings& s, const OrbitCamera& camera, int stride) {
+        return compareWithTrueSurface({*renderer_, *target_, graph_, &images_, o_.presetsDir}, kind, s, camera, stride);
     }
 
     // One lit frame's pixels.

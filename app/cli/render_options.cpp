@@ -41,12 +41,10 @@ RenderSettings renderSettingsFrom(const Args& args, const MaterialSettings& mate
     parseSurface(surface, s.surface);
     if (auto tess = args.value("--tess")) {
         if (*tess == "adaptive") {
-            s.tessMode = TessMode::Adaptive;
-            s.spacing = TessSpacing::FractionalEven;
+            useTessMode(s, TessMode::Adaptive);
         } else {
-            s.tessMode = TessMode::Uniform;
+            useTessMode(s, TessMode::Uniform);
             s.tessInner = s.tessOuter = *args.integer("--tess", 1, limits::kTessLevel);
-            s.spacing = TessSpacing::Equal;
         }
     }
     if (auto p = args.number("--pixels-per-edge")) {
@@ -55,7 +53,6 @@ RenderSettings renderSettingsFrom(const Args& args, const MaterialSettings& mate
         s.pixelsPerEdge = *p;
     }
     if (auto grid = args.size("--patches", 1, limits::kPatchesPerSide)) s.patches = *grid;
-    s.refineSteps = s.tessMode == TessMode::Adaptive ? kDefaultRefineSteps : 0;
     if (auto steps = args.integer("--refine", 0, 4)) s.refineSteps = *steps;
     if (auto t = args.integer("--pom-tess", 1, limits::kTessLevel)) s.pomTessLevel = *t;
     if (args.value("--spacing")) {
