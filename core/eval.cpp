@@ -1,7 +1,9 @@
 // The CPU reference evaluator: a flat list of steps in topological order writing into value slots.
 #include "core/eval.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <limits>
 
 namespace relevo {
 
@@ -86,12 +88,7 @@ MaterialSample Evaluator::evaluate(const SurfacePoint& point) const {
     run(point, slots, steps_.size());
     // The output node has no outputs; read what is linked into it.
     const Step& out = steps_[static_cast<std::size_t>(outputStep_)];
-    auto inputValue = [&](std::size_t i) {
-        const int slot = out.inputSlots[i];
-        return slot >= 0 ? convertValue(slots[static_cast<std::size_t>(slot)], out.inputTypes[i])
-                         : fallbackValue(out.def->inputs[i], out.inputTypes[i], point);
-    };
-    const Value d = inputValue(0), c = inputValue(1);
+    const Value d = inputValue(out, 0, slots, point), c = inputValue(out, 1, slots, point);
     return {d[0], {c[0], c[1], c[2]}};
 }
 
@@ -102,6 +99,111 @@ std::vector<Value> Evaluator::evaluateNode(const SurfacePoint& point, NodeId nod
         run(point, slots, s + 1);
         const auto first = slots.begin() + steps_[s].firstOutputSlot;
         return {first, first + static_cast<long>(steps_[s].def->outputs.size())};
+    }
+    return {};
+}
+
+// [SECTION] Forward-mode derivatives
+
+std::vector<SurfaceTangent> partialTangents(bool withUv) {
+    std::vector<SurfaceTangent> tangents(withUv ? 5 : 3);
+    for (std::size_t axis = 0; axis < 3; ++axis) tangents[axis].position[axis] = 1.0;
+    if (withUv) {
+        tangents[3].uv[0] = 1.0;
+        tangents[4].uv[1] = 1.0;
+    }
+    return tangents;
+}
+
+// An unlinked pin's fallback moves with the surface point it reads; constants do not.
+Value Evaluator::fallbackTangent(const PinDef& pin, PinType type, const SurfaceTangent& tangent) {
+    switch (pin.fallback) {
+        case InputDefault::Position: return Value::vec3(tangent.position[0], tangent.position[1], tangent.position[2]);
+        case InputDefault::Normal: return Value::vec3(tangent.normal[0], tangent.normal[1], tangent.normal[2]);
+        case InputDefault::Uv: return Value::vec2(tangent.uv[0], tangent.uv[1]);
+        case InputDefault::Constant:
+        case InputDefault::Required: break;
+    }
+    return {type, {0.0, 0.0, 0.0}};
+}
+
+Value Evaluator::inputValue(const Step& step, std::size_t i, const std::vector<Value>& values,
+                            const SurfacePoint& point) const {
+    const int slot = step.inputSlots[i];
+    return slot >= 0 ? convertValue(values[static_cast<std::size_t>(slot)], step.inputTypes[i])
+                     : fallbackValue(step.def->inputs[i], step.inputTypes[i], point);
+}
+
+// The conversions are linear (identity, splat), so a derivative converts as its value does.
+void Evaluator::inputTangents(const Step& step, std::size_t i, const JetSlots& slots,
+                              std::span<const SurfaceTangent> tangents, std::span<Value> out) const {
+    const int slot = step.inputSlots[i];
+    for (std::size_t k = 0; k < tangents.size(); ++k)
+        out[k] = slot >= 0 ? convertValue(slots.tangents[static_cast<std::size_t>(slot) * tangents.size() + k],
+                                          step.inputTypes[i])
+                           : fallbackTangent(step.def->inputs[i], step.inputTypes[i], tangents[k]);
+}
+
+void Evaluator::runJet(const SurfacePoint& point, std::span<const SurfaceTangent> tangents, JetSlots& slots,
+                       std::size_t stepCount) const {
+    const std::size_t count = tangents.size();
+    slots.values.assign(static_cast<std::size_t>(slotCount_), Value{});
+    slots.tangents.assign(static_cast<std::size_t>(slotCount_) * count, Value{});
+    std::vector<Value> inputs, inputDerivatives;
+    for (std::size_t s = 0; s < stepCount; ++s) {
+        const Step& step = steps_[s];
+        const std::size_t inputCount = step.inputSlots.size(), outputCount = step.def->outputs.size();
+        inputs.clear();
+        for (std::size_t i = 0; i < inputCount; ++i) inputs.push_back(inputValue(step, i, slots.values, point));
+        inputDerivatives.assign(inputCount * count, Value{});
+        for (std::size_t i = 0; i < inputCount; ++i)
+            inputTangents(step, i, slots, tangents, std::span<Value>(inputDerivatives.data() + i * count, count));
+
+        NodeEvalContext context{point, inputs, step.params, step.genericType, step.image.get()};
+        const auto first = static_cast<std::size_t>(step.firstOutputSlot);
+        std::span<Value> outputs(slots.values.data() + first, outputCount);
+        step.def->evaluate(context, outputs);
+
+        std::span<Value> outputDerivatives(slots.tangents.data() + first * count, outputCount * count);
+        for (std::size_t o = 0; o < outputCount; ++o)
+            for (std::size_t k = 0; k < count; ++k) outputDerivatives[o * count + k] = Value{outputs[o].type, {0, 0, 0}};
+        if (step.def->tangent) {
+            step.def->tangent(NodeTangentContext{context, outputs, tangents, inputDerivatives}, outputDerivatives);
+        } else {
+            // A node type without a rule (a test fails for it): its derivatives are unknown, never 0.
+            for (Value& d : outputDerivatives) d.v.fill(std::numeric_limits<double>::quiet_NaN());
+        }
+    }
+}
+
+MaterialJet Evaluator::evaluateJet(const SurfacePoint& point, std::span<const SurfaceTangent> tangents) const {
+    tangents = tangents.first(std::min(tangents.size(), static_cast<std::size_t>(kMaxTangents)));
+    JetSlots slots;
+    runJet(point, tangents, slots, steps_.size());
+    // The output node has no outputs; read what is linked into its displacement input.
+    const Step& out = steps_[static_cast<std::size_t>(outputStep_)];
+    std::vector<Value> derivatives(tangents.size());
+    inputTangents(out, 0, slots, tangents, derivatives);
+    MaterialJet jet;
+    jet.displacement = inputValue(out, 0, slots.values, point)[0];
+    for (const Value& d : derivatives) jet.derivatives.push_back(d[0]);
+    return jet;
+}
+
+std::vector<ValueJet> Evaluator::evaluateNodeJet(const SurfacePoint& point, std::span<const SurfaceTangent> tangents,
+                                                 NodeId node) const {
+    tangents = tangents.first(std::min(tangents.size(), static_cast<std::size_t>(kMaxTangents)));
+    for (std::size_t s = 0; s < steps_.size(); ++s) {
+        if (steps_[s].id != node) continue;
+        JetSlots slots;
+        runJet(point, tangents, slots, s + 1);
+        std::vector<ValueJet> jets;
+        for (std::size_t o = 0; o < steps_[s].def->outputs.size(); ++o) {
+            const std::size_t slot = static_cast<std::size_t>(steps_[s].firstOutputSlot) + o;
+            const auto first = slots.tangents.begin() + static_cast<long>(slot * tangents.size());
+            jets.push_back({slots.values[slot], {first, first + static_cast<long>(tangents.size())}});
+        }
+        return jets;
     }
     return {};
 }

@@ -37,7 +37,15 @@ std::vector<NodeId> inOrder(const std::set<NodeId>& nodes, const ValidatedGraph&
 }
 
 // [SECTION] Pass 3: name — every identifier from node ids and definition indices only.
-std::string outputName(NodeId id, int output) { return "n" + std::to_string(id) + "_" + std::to_string(output); }
+// What a function computes: values, or jets (values with their derivatives, shaders/lib/jet.glsl).
+enum class Flavour { Value, Jet };
+std::string outputName(NodeId id, int output, Flavour f = Flavour::Value) {
+    std::string name(1, f == Flavour::Jet ? 'j' : 'n');
+    name += std::to_string(id);
+    name += '_';
+    name += std::to_string(output);
+    return name;
+}
 std::string uniformName(NodeId id, int param) { return "u_n" + std::to_string(id) + "_p" + std::to_string(param); }
 std::string samplerName(NodeId id) { return "u_n" + std::to_string(id) + "_image"; }
 
@@ -60,62 +68,154 @@ public:
 
     // Declarations and the call of one node, inside a function whose arguments are
     // posObject, uv and normalObject.
-    std::string call(NodeId id) const {
+    std::string call(NodeId id, Flavour flavour) const {
         const Node& node = *graph_.findNode(id);
         const NodeDef& def = *findNodeDef(node.type);
-        std::string decl, args;
+        std::string args = inputsAndParams(node, flavour, true);
+        std::string decl;
+        for (std::size_t o = 0; o < def.outputs.size(); ++o) {
+            const std::string name = outputName(id, static_cast<int>(o), flavour);
+            decl += declaration(node, o, flavour);
+            args += (args.empty() ? "" : ", ") + name;
+        }
+        return "    " + decl + nodeFunction(def, "", flavour) + "(" + args + ");";
+    }
+
+    // The arguments a node's functions take before its outputs: the surface point (where it reads
+    // it), the inputs (withInputs), the parameters' uniforms and the image's sampler.
+    std::string inputsAndParams(const Node& node, Flavour flavour, bool withInputs) const {
+        const NodeDef& def = *findNodeDef(node.type);
+        std::string args;
         auto arg = [&](const std::string& a) { args += (args.empty() ? "" : ", ") + a; };
         if (def.readsSurfacePoint) {
             arg("posObject");
             arg("uv");
             arg("normalObject");
         }
-        for (const PinDef& pin : def.inputs) arg(inputExpression(node, pin));
+        if (withInputs)
+            for (const PinDef& pin : def.inputs) arg(inputExpression(node, pin, flavour));
         for (std::size_t p = 0; p < def.params.size(); ++p)
-            if (def.params[p].type != ParamType::String) arg(uniformName(id, static_cast<int>(p)));
-        if (def.readsImage) arg(samplerName(id));
-        for (std::size_t o = 0; o < def.outputs.size(); ++o) {
-            const std::string name = outputName(id, static_cast<int>(o));
-            decl += glsl::typeName(validated_.pinType(node, def.outputs[o])) + " " + name + "; ";
-            arg(name);
-        }
-        return "    " + decl + glsl::nodeFunction(def.type) + "(" + args + ");";
+            if (def.params[p].type != ParamType::String) arg(uniformName(node.id, static_cast<int>(p)));
+        if (def.readsImage) arg(samplerName(node.id));
+        return args;
     }
 
-    std::string inputExpression(const Node& node, const PinDef& pin) const {
+    std::string declaration(const Node& node, std::size_t output, Flavour flavour) const {
+        const PinType type = validated_.pinType(node, findNodeDef(node.type)->outputs[output]);
+        return (flavour == Flavour::Jet ? glsl::jetTypeName(type) : glsl::typeName(type)) + " " +
+               outputName(node.id, static_cast<int>(output), flavour) + "; ";
+    }
+
+    static std::string nodeFunction(const NodeDef& def, const std::string& part, Flavour flavour) {
+        return glsl::nodeFunction(def.type) + part + (flavour == Flavour::Jet ? "_jet" : "");
+    }
+
+    std::string inputExpression(const Node& node, const PinDef& pin, Flavour flavour) const {
         const PinType to = validated_.pinType(node, pin);
+        auto convert = flavour == Flavour::Jet ? glsl::jetConvert : glsl::convert;
         if (auto src = validated_.sourceOf.find({node.id, pin.name}); src != validated_.sourceOf.end()) {
             const Node& from = *graph_.findNode(src->second.node);
             const NodeDef& fromDef = *findNodeDef(from.type);
             const int o = fromDef.outputIndex(src->second.pin);
             const PinType fromType = validated_.pinType(from, fromDef.outputs[static_cast<std::size_t>(o)]);
-            return glsl::convert(outputName(from.id, o), fromType, to);
+            return convert(outputName(from.id, o, flavour), fromType, to);
         }
         switch (pin.fallback) {
-            case InputDefault::Position: return glsl::convert("posObject", PinType::Vec3, to);
-            case InputDefault::Normal: return glsl::convert("normalObject", PinType::Vec3, to);
-            case InputDefault::Uv: return glsl::convert("uv", PinType::Vec2, to);
+            case InputDefault::Position: return convert("posObject", PinType::Vec3, to);
+            case InputDefault::Normal: return convert("normalObject", PinType::Vec3, to);
+            case InputDefault::Uv: return convert("uv", PinType::Vec2, to);
             case InputDefault::Constant:
             case InputDefault::Required: break;
         }
-        return glsl::literal(to, pin.constant);
+        return flavour == Flavour::Jet ? glsl::jetLiteral(to, pin.constant) : glsl::literal(to, pin.constant);
     }
 
     // The value linked into an input of the output node, or its fallback.
-    std::string outputInput(const std::string& pinName) const {
+    std::string outputInput(const std::string& pinName, Flavour flavour = Flavour::Value) const {
         const Node& out = *graph_.findNode(validated_.outputNode);
         const NodeDef& def = *findNodeDef(out.type);
-        return inputExpression(out, def.inputs[static_cast<std::size_t>(def.inputIndex(pinName))]);
+        return inputExpression(out, def.inputs[static_cast<std::size_t>(def.inputIndex(pinName))], flavour);
     }
 
-    void function(const std::string& signature, const std::vector<NodeId>& nodes, const std::string& result) {
+    void function(const std::string& signature, const std::vector<NodeId>& nodes, const std::string& result,
+                  Flavour flavour = Flavour::Value) {
         line(signature + " {");
-        for (NodeId id : nodes) nodeLine(id, call(id));
+        emitScheduled(nodes, flavour);
         line("    return " + result + ";");
         line("}");
     }
 
     std::string text() const { return out_.str(); }
+
+    // [SECTION] Octave groups. Nodes go out in topological order, except that the fractal nodes
+    // (NodeDef::octaveLoop) wait until no other node can go, and then every fractal node whose inputs
+    // are ready runs its octaves in one shared loop. The loops in a function are then as many as the
+    // graph's fractal nodes are deep, not as many as they are: a long sequence of loops is what makes
+    // Mesa's LLVM back end (loop strength reduction over scalar evolution) take exponential time.
+    void emitScheduled(const std::vector<NodeId>& nodes, Flavour flavour) {
+        std::map<NodeId, std::vector<NodeId>> sources;
+        for (const auto& [to, from] : validated_.sourceOf) sources[to.node].push_back(from.node);
+        std::set<NodeId> done;
+        std::vector<NodeId> pending = nodes;
+        auto ready = [&](NodeId id) {
+            for (NodeId from : sources[id])
+                if (!done.count(from)) return false;
+            return true;
+        };
+        auto isFractal = [&](NodeId id) { return findNodeDef(graph_.findNode(id)->type)->octaveLoop; };
+        while (!pending.empty()) {
+            std::vector<NodeId> group, rest;
+            bool progressed = false;
+            for (NodeId id : pending) {
+                if (ready(id) && !isFractal(id)) {
+                    nodeLine(id, call(id, flavour));
+                    done.insert(id);
+                    progressed = true;
+                } else {
+                    rest.push_back(id);
+                }
+            }
+            pending = rest;
+            if (progressed) continue;  // more plain nodes may be ready now
+            rest.clear();
+            for (NodeId id : pending) (ready(id) ? group : rest).push_back(id);
+            octaveGroup(group, flavour);
+            done.insert(group.begin(), group.end());
+            pending = rest;
+        }
+    }
+
+    void octaveGroup(const std::vector<NodeId>& group, Flavour flavour) {
+        const char* state = flavour == Flavour::Jet ? "RelevoOctaveJets" : "RelevoOctaves";
+        auto stateName = [](NodeId id) { return "o" + std::to_string(id); };
+        for (NodeId id : group) {
+            const Node& node = *graph_.findNode(id);
+            nodeLine(id, "    " + std::string(state) + " " + stateName(id) + "; " +
+                             nodeFunction(*findNodeDef(node.type), "_begin", flavour) + "(" +
+                             inputsAndParams(node, flavour, false) + ", " + stateName(id) + ");");
+        }
+        line("    {");
+        line("        int octaves = 0;");
+        for (NodeId id : group) {
+            const Node& node = *graph_.findNode(id);
+            const int octavesParam = findNodeDef(node.type)->paramIndex("octaves");
+            nodeLine(id, "        octaves = max(octaves, " + uniformName(id, octavesParam) + ");");
+        }
+        line("        for (int i = 0; i < RELEVO_MAX_OCTAVES; ++i) {");
+        line("            if (i >= octaves) break;");
+        for (NodeId id : group) {
+            const Node& node = *graph_.findNode(id);
+            nodeLine(id, "            " + nodeFunction(*findNodeDef(node.type), "_octave", flavour) + "(i, " +
+                             inputsAndParams(node, flavour, true) + ", " + stateName(id) + ");");
+        }
+        line("        }");
+        line("    }");
+        for (NodeId id : group) {
+            const Node& node = *graph_.findNode(id);
+            nodeLine(id, "    " + declaration(node, 0, flavour) + nodeFunction(*findNodeDef(node.type), "_end", flavour) + "(" +
+                             stateName(id) + ", " + outputName(id, 0, flavour) + ");");
+        }
+    }
 
 private:
     const Graph& graph_;
@@ -125,6 +225,8 @@ private:
 };
 
 const char* kArguments = "(vec3 posObject, vec2 uv, vec3 normalObject)";
+// Jets of the surface point: its position, uv and normal with their derivatives along two tangents.
+const char* kJetArguments = "(mat3 posObject, mat3x2 uv, mat3 normalObject)";
 
 }  // namespace
 
@@ -155,6 +257,7 @@ MaterialGlsl generateMaterial(const Graph& graph, const ValidatedGraph& validate
     // One include per node type used, sorted, so the text never depends on graph order.
     std::set<std::string> types;
     for (NodeId id : result.emittedNodes) types.insert(graph.findNode(id)->type);
+    e.line(glsl::includeLine("lib/jet.glsl"));  // the jet functions' constants need it even without nodes
     for (const std::string& type : types) e.line(glsl::includeLine("nodes/" + findNodeDef(type)->type + ".glsl"));
     e.resumeGlue();
 
@@ -177,23 +280,32 @@ MaterialGlsl generateMaterial(const Graph& graph, const ValidatedGraph& validate
     }
 
     e.function("float relevo_displacement" + std::string(kArguments), displacementNodes, e.outputInput("displacement"));
+    e.function("vec3 relevo_displacementJet" + std::string(kJetArguments), displacementNodes,
+               e.outputInput("displacement", Flavour::Jet), Flavour::Jet);
     e.function("vec3 relevo_baseColor" + std::string(kArguments), colorNodes, e.outputInput("base_color"));
-    // relevo_probe always exists, so one evaluation program serves both: by default it is the displacement.
-    if (options.probe) {
-        std::string value = "vec3(0.0)";
+    // relevo_probe (and its jet) always exists, so one evaluation program serves both: by default it is
+    // the displacement.
+    for (Flavour flavour : {Flavour::Value, Flavour::Jet}) {
+        const bool jet = flavour == Flavour::Jet;
+        auto pad = jet ? glsl::padJetToVec3 : glsl::padToVec3;
+        const std::string signature =
+            jet ? "mat3 relevo_probeJet" + std::string(kJetArguments) : "vec3 relevo_probe" + std::string(kArguments);
+        if (!options.probe) {
+            e.function(signature, {}, pad(jet ? "relevo_displacementJet(posObject, uv, normalObject)"
+                                              : "relevo_displacement(posObject, uv, normalObject)", PinType::Float));
+            continue;
+        }
+        std::string value = jet ? "mat3(0.0)" : "vec3(0.0)";
         if (const Node* probed = graph.findNode(options.probe->node)) {
             const NodeDef& def = *findNodeDef(probed->type);
             const int o = def.outputIndex(options.probe->pin);
             if (o >= 0)
-                value = glsl::padToVec3(outputName(probed->id, o), validated.pinType(*probed, def.outputs[static_cast<std::size_t>(o)]));
+                value = pad(outputName(probed->id, o, flavour), validated.pinType(*probed, def.outputs[static_cast<std::size_t>(o)]));
             else if (probed->id == out && def.inputIndex(options.probe->pin) >= 0)
-                value = glsl::padToVec3(e.outputInput(options.probe->pin),
-                                        def.inputs[static_cast<std::size_t>(def.inputIndex(options.probe->pin))].type);
+                value = pad(e.outputInput(options.probe->pin, flavour),
+                            def.inputs[static_cast<std::size_t>(def.inputIndex(options.probe->pin))].type);
         }
-        e.function("vec3 relevo_probe" + std::string(kArguments), probeNodes, value);
-    } else {
-        e.function("vec3 relevo_probe" + std::string(kArguments), {},
-                   glsl::padToVec3("relevo_displacement(posObject, uv, normalObject)", PinType::Float));
+        e.function(signature, probeNodes, value, flavour);
     }
     result.code = e.text();
     return result;
@@ -209,6 +321,32 @@ std::string_view spacingName(TessSpacing s) {
     return "equal";
 }
 
+std::string_view noiseLookupName(NoiseLookup l) {
+    switch (l) {
+        case NoiseLookup::ConstArray: return "const_array";
+        case NoiseLookup::Texture1D: return "texture_1d";
+        case NoiseLookup::Texture2D: return "texture_2d";
+    }
+    return "texture_2d";
+}
+
+std::string_view normalSourceName(NormalSource n) {
+    switch (n) {
+        case NormalSource::FiniteDifferences: return "differences";
+        case NormalSource::NormalMap: return "map";
+        case NormalSource::Analytic: return "analytic";
+    }
+    return "analytic";
+}
+
+std::string_view pomHeightSourceName(PomHeightSource p) { return p == PomHeightSource::Graph ? "graph" : "baked"; }
+
+std::optional<NoiseLookup> parseNoiseLookup(std::string_view name) {
+    for (NoiseLookup l : kNoiseLookups)
+        if (noiseLookupName(l) == name) return l;
+    return std::nullopt;
+}
+
 std::string_view programName(ProgramKind k) {
     switch (k) {
         case ProgramKind::Tessellated: return "tessellated";
@@ -221,12 +359,23 @@ std::string_view programName(ProgramKind k) {
 
 namespace {
 
-// Expands `#pragma relevo include "file"` (each file once per stage), `#pragma relevo material`
-// and `#pragma relevo spacing`, inserting #line markers so every line keeps its true origin.
+// Expands `#pragma relevo include "file"` (each file once per stage), `#pragma relevo material` and
+// the variant's choices (`#pragma relevo spacing|noise_lookup|normals|pom_height`), inserting #line
+// markers so every line keeps its true origin.
 class Assembler {
 public:
-    Assembler(const MaterialGlsl& material, TessSpacing spacing, std::map<int, SourceOrigin>& origins)
-        : material_(material), spacing_(spacing), origins_(origins) {}
+    Assembler(const MaterialGlsl& material, const ProgramVariant& variant, std::map<int, SourceOrigin>& origins)
+        : material_(material), variant_(variant), origins_(origins) {}
+
+    // Expands a text that is not a shipped file (a template when isTemplate: #version first).
+    bool unshipped(const std::string& source, bool isTemplate, std::string& out, std::string& error) {
+        included_.clear();
+        std::ostringstream expanded;
+        if (!expandText(source, kMaterialSource, expanded, error, isTemplate)) return false;
+        out = expanded.str();
+        return true;
+    }
+    bool included(const std::string& path) const { return included_.count(path) != 0; }
 
     bool stage(const std::string& templatePath, std::string& out, std::string& error) {
         included_.clear();
@@ -262,7 +411,7 @@ private:
     bool expandText(const std::string& text, int source, std::ostringstream& out, std::string& error, bool isTemplate) {
         static const std::regex include(R"re(^\s*#pragma\s+relevo\s+include\s+"([A-Za-z0-9_./]+)"\s*$)re");
         static const std::regex material(R"(^\s*#pragma\s+relevo\s+material\s*$)");
-        static const std::regex spacing(R"(^\s*#pragma\s+relevo\s+spacing\s*$)");
+        static const std::regex choice(R"(^\s*#pragma\s+relevo\s+(spacing|noise_lookup|normals|pom_height)\s*$)");
         std::istringstream lines(text);
         std::string line;
         int number = 0;
@@ -279,9 +428,8 @@ private:
             std::smatch m;
             if (std::regex_match(line, m, include)) {
                 if (!expandFile(m[1].str(), SourceOrigin::Kind::Library, out, error)) return false;
-            } else if (std::regex_match(line, spacing)) {
-                if (!expandFile("spacing/" + std::string(spacingName(spacing_)) + ".glsl", SourceOrigin::Kind::Library, out, error))
-                    return false;
+            } else if (std::regex_match(line, m, choice)) {
+                if (!expandFile(choiceFile(m[1].str()), SourceOrigin::Kind::Library, out, error)) return false;
             } else if (std::regex_match(line, material)) {
                 origins_[kMaterialSource] = {SourceOrigin::Kind::Material, "generated material", -1};
                 for (NodeId id : material_.emittedNodes) origins_[kNodeSourceBase + id] = {SourceOrigin::Kind::Node, {}, id};
@@ -296,7 +444,15 @@ private:
     }
 
     const MaterialGlsl& material_;
-    TessSpacing spacing_;
+    // The file a variant pragma stands for.
+    std::string choiceFile(const std::string& pragma) const {
+        if (pragma == "spacing") return "spacing/" + std::string(spacingName(variant_.spacing)) + ".glsl";
+        if (pragma == "noise_lookup") return "lib/noise_lookup_" + std::string(noiseLookupName(variant_.noise)) + ".glsl";
+        if (pragma == "normals") return "normals/" + std::string(normalSourceName(variant_.normals)) + ".glsl";
+        return "pom_height/" + std::string(pomHeightSourceName(variant_.pomHeight)) + ".glsl";
+    }
+
+    ProgramVariant variant_;
     std::map<int, SourceOrigin>& origins_;
     std::set<std::string> included_;
     int nextFile_ = 0;
@@ -324,10 +480,10 @@ ProgramTemplates templatesFor(ProgramKind kind) {
 
 }  // namespace
 
-std::optional<ShaderProgramSource> assembleProgram(ProgramKind kind, const MaterialGlsl& material, TessSpacing spacing,
+std::optional<ShaderProgramSource> assembleProgram(ProgramKind kind, const MaterialGlsl& material, const ProgramVariant& variant,
                                                    std::string& error) {
     ShaderProgramSource program;
-    Assembler assembler(material, spacing, program.origins);
+    Assembler assembler(material, variant, program.origins);
     const ProgramTemplates t = templatesFor(kind);
     const std::pair<const char*, std::string*> stages[] = {{t.vertex, &program.stages.vertex},
                                                            {t.tessControl, &program.stages.tessControl},
@@ -337,6 +493,27 @@ std::optional<ShaderProgramSource> assembleProgram(ProgramKind kind, const Mater
     for (const auto& [path, out] : stages)
         if (path && !assembler.stage(path, *out, error)) return std::nullopt;
     return program;
+}
+
+bool usesNoiseTable(const MaterialGlsl& material, NoiseLookup noise) {
+    if (noise == NoiseLookup::ConstArray) return false;
+    std::map<int, SourceOrigin> origins;
+    ProgramVariant variant;
+    variant.noise = noise;
+    Assembler assembler(material, variant, origins);
+    std::string out, error;
+    return assembler.unshipped(material.code, false, out, error) && assembler.included("lib/noise.glsl");
+}
+
+std::optional<std::string> assembleStageText(const std::string& text, NoiseLookup noise, std::string& error) {
+    const MaterialGlsl none;
+    std::map<int, SourceOrigin> origins;
+    ProgramVariant variant;
+    variant.noise = noise;
+    Assembler assembler(none, variant, origins);
+    std::string out;
+    if (!assembler.unshipped(text, true, out, error)) return std::nullopt;
+    return out;
 }
 
 // [SECTION] Mapping driver logs back to nodes

@@ -61,6 +61,43 @@ MaterialGlsl generateMaterial(const Graph& graph, const ValidatedGraph& validate
 enum class TessSpacing { Equal, FractionalEven, FractionalOdd };
 std::string_view spacingName(TessSpacing s);  // "equal", "fractional_even", "fractional_odd"
 
+// Where the noise library reads Perlin's permutation from: `#pragma relevo noise_lookup` in
+// shaders/lib/noise.glsl becomes shaders/lib/noise_lookup_<name>.glsl. Every variant gives the same
+// hashes, so noise values are identical float for float; only speed and code size differ. The texture
+// variants read the renderer's noise tables (app/render/noise_tables.h) on their reserved units.
+enum class NoiseLookup {
+    ConstArray,  // a dynamically indexed const int[256]: the original, the reference (14 lookups)
+    Texture1D,   // a 256-texel GL_R32I 1D texture, texelFetch: the same 14 lookups
+    Texture2D,   // GPU Gems 2 ch. 26: one RGBA fetch of AA, AB, BA, BB, then 4 hash pairs (5 lookups)
+};
+// The default: fewest dependent fetches (measure with `relevo-render bench --noise-lookup NAME`).
+inline constexpr NoiseLookup kDefaultNoiseLookup = NoiseLookup::Texture2D;
+inline constexpr NoiseLookup kNoiseLookups[] = {NoiseLookup::ConstArray, NoiseLookup::Texture1D, NoiseLookup::Texture2D};
+std::string_view noiseLookupName(NoiseLookup l);  // "const_array", "texture_1d", "texture_2d"
+std::optional<NoiseLookup> parseNoiseLookup(std::string_view name);
+
+// Per-pixel normals: the thesis's forward differences of the graph, a baked tangent-space map, or
+// exact ones from the graph's jet (docs/MATH.md, "Derivatives of the node library and the exact
+// displaced normal").
+enum class NormalSource { FiniteDifferences = 0, NormalMap = 1, Analytic = 2 };
+std::string_view normalSourceName(NormalSource n);  // "differences", "map", "analytic"
+// Where POM reads the height while it marches: the baked texture, or the graph at every step.
+enum class PomHeightSource { BakedTexture = 0, Graph = 1 };
+std::string_view pomHeightSourceName(PomHeightSource p);  // "baked", "graph"
+
+// What a program is specialised for besides its material. Each choice is a file the assembler splices
+// in for its pragma (`#pragma relevo spacing`, `noise_lookup`, `normals`, `pom_height`), so the GLSL
+// front end folds the other branches away and a stage holds only the code it runs: fewer inlined
+// copies of the graph for the driver to compile.
+struct ProgramVariant {
+    ProgramVariant(TessSpacing s = TessSpacing::Equal) : spacing(s) {}  // NOLINT: a spacing alone is a variant
+    TessSpacing spacing;
+    NoiseLookup noise = kDefaultNoiseLookup;
+    NormalSource normals = NormalSource::Analytic;
+    PomHeightSource pomHeight = PomHeightSource::BakedTexture;
+    auto operator<=>(const ProgramVariant&) const = default;
+};
+
 // A complete program's stages; empty strings are absent stages.
 struct StageSources {
     std::string vertex, tessControl, tessEvaluation, fragment, compute;
@@ -82,8 +119,16 @@ std::string_view programName(ProgramKind k);
 
 // Splices the material into the program's templates. Fails (returns nullopt and sets error) only if a
 // shader file is missing, which is a build problem, not a user one.
-std::optional<ShaderProgramSource> assembleProgram(ProgramKind kind, const MaterialGlsl& material, TessSpacing spacing,
+std::optional<ShaderProgramSource> assembleProgram(ProgramKind kind, const MaterialGlsl& material, const ProgramVariant& variant,
                                                    std::string& error);
+
+// Whether the material's code reaches the noise library with a lookup that samples a table texture
+// (one more sampler per stage beside the material's images).
+bool usesNoiseTable(const MaterialGlsl& material, NoiseLookup noise);
+
+// Expands the relevo pragmas of a stage text that is not a shipped template (its first line is
+// #version), e.g. a test's compute shader including "lib/noise.glsl". No material, equal spacing.
+std::optional<std::string> assembleStageText(const std::string& text, NoiseLookup noise, std::string& error);
 
 // A compile/link log line mapped back through the #line markers.
 struct MappedShaderError {

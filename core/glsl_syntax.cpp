@@ -60,6 +60,30 @@ std::string padToVec3(const std::string& expression, PinType from) {
     }
 }
 
+std::string jetTypeName(PinType t) {
+    switch (t) {
+        case PinType::Vec2: return "mat3x2";
+        case PinType::Vec3: return "mat3";
+        case PinType::Float:
+        case PinType::Generic: break;
+    }
+    return "vec3";
+}
+
+std::string jetLiteral(PinType t, const std::array<double, 3>& v) {
+    return "relevo_jetConstant(" + literal(t, v) + ")";
+}
+
+std::string jetConvert(const std::string& expression, PinType from, PinType to) {
+    if (from == to) return expression;
+    // conversionTable() allows only float → vecN splats besides identity.
+    return (to == PinType::Vec2 ? "relevo_jetSplat2(" : "relevo_jetSplat3(") + expression + ")";
+}
+
+std::string padJetToVec3(const std::string& expression, PinType from) {
+    return from == PinType::Vec3 ? expression : "relevo_jetPad3(" + expression + ")";
+}
+
 std::string nodeFunction(std::string_view nodeType) { return "node_" + std::string(nodeType); }
 std::string includeLine(const std::string& shaderPath) { return "#pragma relevo include \"" + shaderPath + "\""; }
 std::string lineMarker(int line, int sourceNumber) {

@@ -16,6 +16,13 @@ std::string convert(const std::string& expression, PinType from, PinType to);
 // Pads to vec3 with zeros (for probes): float x → vec3(x, 0.0, 0.0).
 std::string padToVec3(const std::string& expression, PinType from);
 
+// The same for jets (shaders/lib/jet.glsl): a float jet is a vec3, a vec2 jet a mat3x2, a vec3 jet a
+// mat3; constants have zero derivatives.
+std::string jetTypeName(PinType t);  // vec3, mat3x2, mat3
+std::string jetLiteral(PinType t, const std::array<double, 3>& v);
+std::string jetConvert(const std::string& expression, PinType from, PinType to);
+std::string padJetToVec3(const std::string& expression, PinType from);  // a mat3 jet
+
 std::string nodeFunction(std::string_view nodeType);  // node_<type>
 std::string includeLine(const std::string& shaderPath);  // #pragma relevo include "path"
 // #line marker for line `line` of source-string `sourceNumber`. The emitted line number is

@@ -1,7 +1,9 @@
 // Height-map images as core sees them: decoded pixels and their sampling. Decoding is app/'s job
 // (OpenImageIO), behind ImageLoader, so core stays free of image libraries.
 #pragma once
+#include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,9 +22,20 @@ class ImageSampler {
 public:
     explicit ImageSampler(ImagePixels pixels);
     double sample(double u, double v, int channel) const;  // channel beyond the image's: last one
+    // (∂/∂u, ∂/∂v) of sample(): the derivative of the bilinear blend within the cell sample() uses. It
+    // jumps where the texel-space coordinate s = u·width − ½ crosses an integer (at texel centres, the
+    // edges of the bilinear cells); there cell = floor(s) is the cell on the +u (+v) side, so the
+    // one-sided derivative from above is taken. (0, 0) wherever sample() gives 0 for a non-finite uv.
+    std::array<double, 2> sampleGradient(double u, double v, int channel) const;
     const ImagePixels& pixels() const { return pixels_; }
 
 private:
+    // The bilinear cell sample() reads at (u, v): its four texels and the position inside it.
+    struct Cell {
+        double a, b, c, d;  // texels (x0, y0), (x0 + 1, y0), (x0, y0 + 1), (x0 + 1, y0 + 1)
+        double fx, fy;      // in [0, 1)
+    };
+    std::optional<Cell> cellAt(double u, double v, int channel) const;  // empty: sample() is 0 there
     double texel(int x, int y, int channel) const;
     ImagePixels pixels_;
 };

@@ -40,6 +40,14 @@ struct SurfacePoint {
     std::array<double, 3> normal{0, 0, 1};
 };
 
+// How the surface point moves along one tangent direction: d(position), d(uv), d(normal). The seeds of
+// forward-mode derivatives (Evaluator::evaluateJet).
+struct SurfaceTangent {
+    std::array<double, 3> position{0, 0, 0};
+    std::array<double, 2> uv{0, 0};
+    std::array<double, 3> normal{0, 0, 0};
+};
+
 class ImageSampler;
 
 // Everything a node's CPU implementation sees.
@@ -64,6 +72,25 @@ struct NodeBoundsContext {
 };
 using NodeBoundsFunction = std::function<void(const NodeBoundsContext&, std::span<ValueBounds> outputs)>;
 
+// Everything a node's derivative rule sees: its values (as evaluate() saw and gave them) and the
+// derivatives of its inputs along each of the tangents (forward mode, all tangents at once so that a
+// noise gradient is formed once per point). Derivatives have the types of the values they belong to.
+struct NodeTangentContext {
+    const NodeEvalContext& values;
+    std::span<const Value> outputs;            // what evaluate() gave
+    std::span<const SurfaceTangent> tangents;  // how the surface point moves, one entry per tangent
+    std::span<const Value> inputTangents;      // input i along tangent k at [i · tangents.size() + k]
+
+    std::size_t count() const { return tangents.size(); }
+    const Value& inputTangent(int input, std::size_t k) const {
+        return inputTangents[static_cast<std::size_t>(input) * tangents.size() + k];
+    }
+};
+// Writes output o's derivative along tangent k to outputTangents[o · count() + k] (each preset to a
+// zero Value of the output's type). Every node type brings one (docs/MATH.md, "Derivatives of the node
+// library and the exact displaced normal", lists the choices made where a node is not differentiable).
+using NodeTangentFunction = std::function<void(const NodeTangentContext&, std::span<Value> outputTangents)>;
+
 enum class NodeCategory { Input, Noise, Math, Vector, Image, Output };
 std::string_view categoryName(NodeCategory c);
 
@@ -77,8 +104,13 @@ struct NodeDef {
     std::vector<ParamDef> params;
     NodeEvalFunction evaluate;
     NodeBoundsFunction bounds;  // guaranteed bounds of the outputs (every node type has one)
+    NodeTangentFunction tangent;  // derivatives of the outputs from those of the inputs (every node type has one)
     bool readsImage = false;         // its "path" parameter names an image file
     bool readsSurfacePoint = false;  // its GLSL function takes (posObject, uv, normalObject) first
+    // A fractal sum over an "octaves" parameter: its GLSL snippet is an octave protocol (_begin,
+    // _octave, _end) that the generator runs in a loop shared with the other fractal nodes ready at
+    // the same time, instead of one node function with a loop of its own (core/glsl_generator.cpp).
+    bool octaveLoop = false;
 
     int inputIndex(std::string_view name) const;   // -1 when absent
     int outputIndex(std::string_view name) const;

@@ -82,6 +82,37 @@ NodeEvalFunction componentwise(F f) {
     };
 }
 
+// Its derivative rule: out'[k][i] = f(c, i, k), the derivative of component i along tangent k.
+template <typename F>
+NodeTangentFunction componentwiseTangent(F f) {
+    return [f](const NodeTangentContext& c, std::span<Value> out) {
+        for (std::size_t k = 0; k < c.count(); ++k) {
+            out[k].type = c.values.genericType;
+            for (int i = 0; i < dimension(c.values.genericType); ++i) out[k][i] = f(c, i, k);
+        }
+    };
+}
+
+// The rule of a node whose outputs do not move with the surface point: every derivative is 0 (the
+// evaluator presets them).
+void constantTangent(const NodeTangentContext&, std::span<Value>) {}
+
+// The rule of a node whose output is a function of its first input p alone: out' = ∇f(p) · p'.
+template <typename Gradient>
+NodeTangentFunction gradientTangent(Gradient gradient) {
+    return [gradient](const NodeTangentContext& c, std::span<Value> out) {
+        const Vec3d g = gradient(c.values);
+        for (std::size_t k = 0; k < c.count(); ++k) {
+            const Value& dp = c.inputTangent(0, k);
+            out[k] = Value::scalar(g[0] * dp[0] + g[1] * dp[1] + g[2] * dp[2]);
+        }
+    };
+}
+
+// Derivative rules of the math nodes, from values and derivatives of their inputs.
+using BinaryDerivative = double (*)(double a, double b, double da, double db);
+using UnaryDerivative = double (*)(double x, double dx, const NodeEvalContext& c);
+
 // Bounds rules take their inputs and parameters as values (core/bounds_rules.h).
 using BinaryBounds = ValueBounds (*)(const ValueBounds& a, const ValueBounds& b);
 using UnaryBounds = ValueBounds (*)(const ValueBounds& x, const NodeBoundsContext& c);
@@ -92,7 +123,7 @@ PinDef genericIn(std::string name, std::string description) {
 PinDef genericOut() { return output("out", PinType::Generic, "Result, of the inputs' type"); }
 
 NodeDef binaryMath(std::string type, std::string title, std::string description, double (*op)(double, double),
-                   BinaryBounds bounds) {
+                   BinaryDerivative derivative, BinaryBounds bounds) {
     NodeDef d;
     d.type = std::move(type);
     d.title = std::move(title);
@@ -101,12 +132,15 @@ NodeDef binaryMath(std::string type, std::string title, std::string description,
     d.inputs = {genericIn("a", "First operand"), genericIn("b", "Second operand")};
     d.outputs = {genericOut()};
     d.evaluate = componentwise([op](const NodeEvalContext& c, int i) { return op(in(c, 0)[i], in(c, 1)[i]); });
+    d.tangent = componentwiseTangent([derivative](const NodeTangentContext& c, int i, std::size_t k) {
+        return derivative(in(c.values, 0)[i], in(c.values, 1)[i], c.inputTangent(0, k)[i], c.inputTangent(1, k)[i]);
+    });
     d.bounds = [bounds](const NodeBoundsContext& c, std::span<ValueBounds> out) { out[0] = bounds(in(c, 0), in(c, 1)); };
     return d;
 }
 
 NodeDef unaryMath(std::string type, std::string title, std::string description, std::vector<ParamDef> params,
-                  double (*op)(double, const NodeEvalContext&), UnaryBounds bounds) {
+                  double (*op)(double, const NodeEvalContext&), UnaryDerivative derivative, UnaryBounds bounds) {
     NodeDef d;
     d.type = std::move(type);
     d.title = std::move(title);
@@ -116,12 +150,16 @@ NodeDef unaryMath(std::string type, std::string title, std::string description, 
     d.outputs = {genericOut()};
     d.params = std::move(params);
     d.evaluate = componentwise([op](const NodeEvalContext& c, int i) { return op(in(c, 0)[i], c); });
+    d.tangent = componentwiseTangent([derivative](const NodeTangentContext& c, int i, std::size_t k) {
+        return derivative(in(c.values, 0)[i], c.inputTangent(0, k)[i], c.values);
+    });
     d.bounds = [bounds](const NodeBoundsContext& c, std::span<ValueBounds> out) { out[0] = bounds(in(c, 0), c); };
     return d;
 }
 
 NodeDef sourceNode(std::string type, std::string title, std::string description, PinDef out,
-                   std::vector<ParamDef> params, NodeEvalFunction eval, NodeBoundsFunction bounds) {
+                   std::vector<ParamDef> params, NodeEvalFunction eval, NodeTangentFunction tangent,
+                   NodeBoundsFunction bounds) {
     NodeDef d;
     d.type = std::move(type);
     d.title = std::move(title);
@@ -130,20 +168,21 @@ NodeDef sourceNode(std::string type, std::string title, std::string description,
     d.outputs = {std::move(out)};
     d.params = std::move(params);
     d.evaluate = std::move(eval);
+    d.tangent = std::move(tangent);
     d.bounds = std::move(bounds);
     return d;
 }
 
 NodeDef surfacePointNode(std::string type, std::string title, std::string description, PinDef out, NodeEvalFunction eval,
-                         NodeBoundsFunction bounds) {
+                         NodeTangentFunction tangent, NodeBoundsFunction bounds) {
     NodeDef d = sourceNode(std::move(type), std::move(title), std::move(description), std::move(out), {}, std::move(eval),
-                           std::move(bounds));
+                           std::move(tangent), std::move(bounds));
     d.readsSurfacePoint = true;
     return d;
 }
 
 NodeDef noiseNode(std::string type, std::string title, std::string description, std::vector<ParamDef> params,
-                  NodeEvalFunction eval, NodeBoundsFunction bounds) {
+                  NodeEvalFunction eval, NodeTangentFunction tangent, NodeBoundsFunction bounds) {
     NodeDef d;
     d.type = std::move(type);
     d.title = std::move(title);
@@ -154,7 +193,14 @@ NodeDef noiseNode(std::string type, std::string title, std::string description, 
     d.outputs = {output("out", PinType::Float, "Noise value")};
     d.params = std::move(params);
     d.evaluate = std::move(eval);
+    d.tangent = std::move(tangent);
     d.bounds = std::move(bounds);
+    return d;
+}
+
+// A fractal node (fbm, turbulence, ridged multifractal): see NodeDef::octaveLoop.
+NodeDef fractalNode(NodeDef d) {
+    d.octaveLoop = true;
     return d;
 }
 
@@ -168,6 +214,12 @@ std::vector<NodeDef> buildLibrary() {
                              [](const NodeEvalContext& c, std::span<Value> o) {
                                  o[0] = Value::vec3(c.point.position[0], c.point.position[1], c.point.position[2]);
                              },
+                             [](const NodeTangentContext& c, std::span<Value> o) {
+                                 for (std::size_t k = 0; k < c.count(); ++k) {
+                                     const auto& d = c.tangents[k].position;
+                                     o[k] = Value::vec3(d[0], d[1], d[2]);
+                                 }
+                             },
                              [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
                                  o[0] = surfaceInputBounds(PinType::Vec3, c.domain.position.data(), 1.0);
                              }));
@@ -175,6 +227,10 @@ std::vector<NodeDef> buildLibrary() {
                              output("out", PinType::Vec2, "Surface uv"),
                              [](const NodeEvalContext& c, std::span<Value> o) {
                                  o[0] = Value::vec2(c.point.uv[0], c.point.uv[1]);
+                             },
+                             [](const NodeTangentContext& c, std::span<Value> o) {
+                                 for (std::size_t k = 0; k < c.count(); ++k)
+                                     o[k] = Value::vec2(c.tangents[k].uv[0], c.tangents[k].uv[1]);
                              },
                              [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
                                  o[0] = surfaceInputBounds(PinType::Vec2, c.domain.uv.data(), c.domain.uvRate);
@@ -184,6 +240,12 @@ std::vector<NodeDef> buildLibrary() {
                              [](const NodeEvalContext& c, std::span<Value> o) {
                                  o[0] = Value::vec3(c.point.normal[0], c.point.normal[1], c.point.normal[2]);
                              },
+                             [](const NodeTangentContext& c, std::span<Value> o) {
+                                 for (std::size_t k = 0; k < c.count(); ++k) {
+                                     const auto& d = c.tangents[k].normal;
+                                     o[k] = Value::vec3(d[0], d[1], d[2]);
+                                 }
+                             },
                              [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
                                  o[0] = surfaceInputBounds(PinType::Vec3, c.domain.normal.data(), c.domain.normalRate);
                              }));
@@ -191,6 +253,7 @@ std::vector<NodeDef> buildLibrary() {
                              output("out", PinType::Float, "The value"),
                              {floatParam("value", 0.0, -1e6, 1e6, "The constant")},
                              [](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(num(c, 0)); },
+                             constantTangent,
                              [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
                                  o[0] = constantBounds(PinType::Float, {num(c, 0), 0, 0});
                              }));
@@ -201,6 +264,7 @@ std::vector<NodeDef> buildLibrary() {
                                  const Vec3d v = vec3Of(c.params[0]);
                                  o[0] = Value::vec3(v[0], v[1], v[2]);
                              },
+                             constantTangent,
                              [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
                                  o[0] = constantBounds(PinType::Vec3, vec3Of(c.params[0]));
                              }));
@@ -211,6 +275,7 @@ std::vector<NodeDef> buildLibrary() {
                                  const Vec3d v = vec3Of(c.params[0]);
                                  o[0] = Value::vec3(v[0], v[1], v[2]);
                              },
+                             constantTangent,
                              [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
                                  o[0] = constantBounds(PinType::Vec3, vec3Of(c.params[0]));
                              }));
@@ -222,6 +287,7 @@ std::vector<NodeDef> buildLibrary() {
          floatParam("min", 0.0, -1e6, 1e6, "Smallest value the user may set"),
          floatParam("max", 1.0, -1e6, 1e6, "Largest value the user may set")},
         [](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(num(c, 1)); },
+        constantTangent,
         // The current value: the bounds are of this material, not of every value a user may set.
         [](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = constantBounds(PinType::Float, {num(c, 1), 0, 0}); }));
 
@@ -233,34 +299,44 @@ std::vector<NodeDef> buildLibrary() {
                             [](const NodeEvalContext& c, std::span<Value> o) {
                                 o[0] = Value::scalar(noiseAt(vec3Of(in(c, 0)), num(c, 0), num(c, 1), vec3Of(c.params[2])));
                             },
+                            gradientTangent([](const NodeEvalContext& c) {
+                                return noiseAtGradient(vec3Of(in(c, 0)), num(c, 0), num(c, 1), vec3Of(c.params[2]));
+                            }),
                             [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
                                 o[0] = noiseBounds(in(c, 0), num(c, 0), num(c, 1), vec3Of(c.params[2]));
                             }));
-    lib.push_back(noiseNode("fbm", "Fractal noise (fBm)", "Sum of noise octaves: Σ amplitude·gainⁱ · noise(frequency·lacunarityⁱ · p)",
+    lib.push_back(fractalNode(noiseNode("fbm", "Fractal noise (fBm)", "Sum of noise octaves: Σ amplitude·gainⁱ · noise(frequency·lacunarityⁱ · p)",
                             fractalParamDefs(1.0, 1.0, 4),
                             [](const NodeEvalContext& c, std::span<Value> o) {
                                 o[0] = Value::scalar(fbm(vec3Of(in(c, 0)), fractalParams(c)));
                             },
-                            [](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = fbmBounds(in(c, 0), fractalParams(c)); }));
-    lib.push_back(noiseNode("turbulence", "Turbulence", "Sum of absolute noise octaves: Σ amplitude·gainⁱ · |noise(frequency·lacunarityⁱ · p)|",
+                            gradientTangent([](const NodeEvalContext& c) { return fbmGradient(vec3Of(in(c, 0)), fractalParams(c)); }),
+                            [](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = fbmBounds(in(c, 0), fractalParams(c)); })));
+    lib.push_back(fractalNode(noiseNode("turbulence", "Turbulence", "Sum of absolute noise octaves: Σ amplitude·gainⁱ · |noise(frequency·lacunarityⁱ · p)|",
                             fractalParamDefs(1.0, 1.0, 4),
                             [](const NodeEvalContext& c, std::span<Value> o) {
                                 o[0] = Value::scalar(turbulence(vec3Of(in(c, 0)), fractalParams(c)));
                             },
+                            gradientTangent([](const NodeEvalContext& c) {
+                                return turbulenceGradient(vec3Of(in(c, 0)), fractalParams(c));
+                            }),
                             [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
                                 o[0] = turbulenceBounds(in(c, 0), fractalParams(c));
-                            }));
+                            })));
     {
         std::vector<ParamDef> params = fractalParamDefs(2.0, 0.5, 8);
         params.push_back(floatParam("offset", 1.0, 0.0, 4.0, "Ridge offset: n = (offset − |noise|)²"));
-        lib.push_back(noiseNode("ridged_multifractal", "Ridged multifractal",
+        lib.push_back(fractalNode(noiseNode("ridged_multifractal", "Ridged multifractal",
                                 "Musgrave's ridged multifractal as in the thesis's ridgedmf: sharp ridges, each octave weighted by the previous",
                                 std::move(params), [](const NodeEvalContext& c, std::span<Value> o) {
                                     o[0] = Value::scalar(ridgedMultifractal(vec3Of(in(c, 0)), fractalParams(c), num(c, 5)));
                                 },
+                                gradientTangent([](const NodeEvalContext& c) {
+                                    return ridgedMultifractalGradient(vec3Of(in(c, 0)), fractalParams(c), num(c, 5));
+                                }),
                                 [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
                                     o[0] = ridgedMultifractalBounds(in(c, 0), fractalParams(c), num(c, 5));
-                                }));
+                                })));
     }
     {
         NodeDef d;
@@ -272,17 +348,28 @@ std::vector<NodeDef> buildLibrary() {
         d.outputs = {output("out", PinType::Float, "Stripe value in [−½, ½]")};
         d.params = {floatParam("frequency", 1.0, 0.0, 1000.0, "Stripes per unit of x")};
         d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(stripes(in(c, 0)[0], num(c, 0))); };
+        d.tangent = [](const NodeTangentContext& c, std::span<Value> o) {
+            const double slope = stripesDerivative(in(c.values, 0)[0], num(c.values, 0));
+            for (std::size_t k = 0; k < c.count(); ++k) o[k] = Value::scalar(slope * c.inputTangent(0, k)[0]);
+        };
         d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = stripesBounds(in(c, 0), num(c, 0)); };
         lib.push_back(std::move(d));
     }
 
     // Math
-    lib.push_back(binaryMath("add", "Add", "a + b", [](double a, double b) { return a + b; }, addBounds));
-    lib.push_back(binaryMath("subtract", "Subtract", "a − b", [](double a, double b) { return a - b; }, subtractBounds));
-    lib.push_back(binaryMath("multiply", "Multiply", "a · b", [](double a, double b) { return a * b; }, multiplyBounds));
-    lib.push_back(binaryMath("divide", "Divide", "a / b (IEEE: division by zero gives ±inf)", [](double a, double b) { return a / b; }, divideBounds));
-    lib.push_back(binaryMath("min", "Minimum", "min(a, b)", [](double a, double b) { return std::min(a, b); }, minBounds));
-    lib.push_back(binaryMath("max", "Maximum", "max(a, b)", [](double a, double b) { return std::max(a, b); }, maxBounds));
+    lib.push_back(binaryMath("add", "Add", "a + b", [](double a, double b) { return a + b; },
+                             [](double, double, double da, double db) { return da + db; }, addBounds));
+    lib.push_back(binaryMath("subtract", "Subtract", "a − b", [](double a, double b) { return a - b; },
+                             [](double, double, double da, double db) { return da - db; }, subtractBounds));
+    lib.push_back(binaryMath("multiply", "Multiply", "a · b", [](double a, double b) { return a * b; },
+                             [](double a, double b, double da, double db) { return da * b + a * db; }, multiplyBounds));
+    lib.push_back(binaryMath("divide", "Divide", "a / b (IEEE: division by zero gives ±inf)", [](double a, double b) { return a / b; },
+                             [](double a, double b, double da, double db) { return (da * b - a * db) / (b * b); }, divideBounds));
+    lib.push_back(binaryMath("min", "Minimum", "min(a, b)", [](double a, double b) { return std::min(a, b); },
+                             // At a = b the derivative is a's (the GLSL twin makes the same choice).
+                             [](double a, double b, double da, double db) { return a <= b ? da : db; }, minBounds));
+    lib.push_back(binaryMath("max", "Maximum", "max(a, b)", [](double a, double b) { return std::max(a, b); },
+                             [](double a, double b, double da, double db) { return a >= b ? da : db; }, maxBounds));
     {
         NodeDef d;
         d.type = "mix";
@@ -294,17 +381,32 @@ std::vector<NodeDef> buildLibrary() {
         d.evaluate = componentwise([](const NodeEvalContext& c, int i) {
             return in(c, 0)[i] * (1.0 - in(c, 2)[i]) + in(c, 1)[i] * in(c, 2)[i];
         });
+        d.tangent = componentwiseTangent([](const NodeTangentContext& c, int i, std::size_t k) {
+            const double a = in(c.values, 0)[i], b = in(c.values, 1)[i], t = in(c.values, 2)[i];
+            return c.inputTangent(0, k)[i] * (1.0 - t) + c.inputTangent(1, k)[i] * t + (b - a) * c.inputTangent(2, k)[i];
+        });
         d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = mixBounds(in(c, 0), in(c, 1), in(c, 2)); };
         lib.push_back(std::move(d));
     }
     lib.push_back(unaryMath("clamp", "Clamp", "min(max(x, min), max)",
                             {floatParam("min", 0.0, -1e6, 1e6, "Lower bound"), floatParam("max", 1.0, -1e6, 1e6, "Upper bound")},
-                            [](double x, const NodeEvalContext& c) { return std::min(std::max(x, num(c, 0)), num(c, 1)); }, [](const ValueBounds& x, const NodeBoundsContext& c) { return clampBounds(x, num(c, 0), num(c, 1)); }));
-    lib.push_back(unaryMath("abs", "Absolute", "|x|", {}, [](double x, const NodeEvalContext&) { return std::abs(x); }, [](const ValueBounds& x, const NodeBoundsContext&) { return absBounds(x); }));
+                            [](double x, const NodeEvalContext& c) { return std::min(std::max(x, num(c, 0)), num(c, 1)); },
+                            // min(max(x, lo), hi) by the min and max rules: x' where x ≥ lo and max(x, lo) ≤ hi.
+                            [](double x, double dx, const NodeEvalContext& c) {
+                                return x >= num(c, 0) && std::max(x, num(c, 0)) <= num(c, 1) ? dx : 0.0;
+                            },
+                            [](const ValueBounds& x, const NodeBoundsContext& c) { return clampBounds(x, num(c, 0), num(c, 1)); }));
+    lib.push_back(unaryMath("abs", "Absolute", "|x|", {}, [](double x, const NodeEvalContext&) { return std::abs(x); },
+                            [](double x, double dx, const NodeEvalContext&) { return signOf(x) * dx; }, [](const ValueBounds& x, const NodeBoundsContext&) { return absBounds(x); }));
     lib.push_back(unaryMath("pow", "Power", "max(x, 0) ^ exponent (negative bases are clamped to 0, as GLSL leaves them undefined)",
                             {floatParam("exponent", 2.0, 0.01, 64.0, "The power")},
-                            [](double x, const NodeEvalContext& c) { return std::pow(std::max(x, 0.0), num(c, 0)); }, [](const ValueBounds& x, const NodeBoundsContext& c) { return powBounds(x, num(c, 0)); }));
-    lib.push_back(unaryMath("sin", "Sine", "sin(x), x in radians", {}, [](double x, const NodeEvalContext&) { return std::sin(x); }, [](const ValueBounds& x, const NodeBoundsContext&) { return sinBounds(x); }));
+                            [](double x, const NodeEvalContext& c) { return std::pow(std::max(x, 0.0), num(c, 0)); },
+                            [](double x, double dx, const NodeEvalContext& c) {
+                                return x > 0.0 ? num(c, 0) * std::pow(x, num(c, 0) - 1.0) * dx : 0.0;
+                            },
+                            [](const ValueBounds& x, const NodeBoundsContext& c) { return powBounds(x, num(c, 0)); }));
+    lib.push_back(unaryMath("sin", "Sine", "sin(x), x in radians", {}, [](double x, const NodeEvalContext&) { return std::sin(x); },
+                            [](double x, double dx, const NodeEvalContext&) { return std::cos(x) * dx; }, [](const ValueBounds& x, const NodeBoundsContext&) { return sinBounds(x); }));
     lib.push_back(unaryMath("remap", "Remap", "Maps [inMin, inMax] linearly onto [outMin, outMax] (no clamping)",
                             {floatParam("inMin", 0.0, -1e6, 1e6, "Input value mapped to outMin"),
                              floatParam("inMax", 1.0, -1e6, 1e6, "Input value mapped to outMax"),
@@ -312,6 +414,9 @@ std::vector<NodeDef> buildLibrary() {
                              floatParam("outMax", 1.0, -1e6, 1e6, "Output for inMax")},
                             [](double x, const NodeEvalContext& c) {
                                 return num(c, 2) + (x - num(c, 0)) * (num(c, 3) - num(c, 2)) / (num(c, 1) - num(c, 0));
+                            },
+                            [](double, double dx, const NodeEvalContext& c) {
+                                return dx * (num(c, 3) - num(c, 2)) / (num(c, 1) - num(c, 0));
                             },
                             [](const ValueBounds& x, const NodeBoundsContext& c) {
                                 return remapBounds(x, num(c, 0), num(c, 1), num(c, 2), num(c, 3));
@@ -329,6 +434,10 @@ std::vector<NodeDef> buildLibrary() {
                      output("z", PinType::Float, "Third component")};
         d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) {
             for (int i = 0; i < 3; ++i) o[static_cast<std::size_t>(i)] = Value::scalar(in(c, 0)[i]);
+        };
+        d.tangent = [](const NodeTangentContext& c, std::span<Value> o) {
+            for (std::size_t i = 0; i < 3; ++i)
+                for (std::size_t k = 0; k < c.count(); ++k) o[i * c.count() + k] = Value::scalar(c.inputTangent(0, k)[int(i)]);
         };
         d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
             for (int i = 0; i < 3; ++i) o[static_cast<std::size_t>(i)] = splitComponentBounds(in(c, 0), i);
@@ -348,6 +457,10 @@ std::vector<NodeDef> buildLibrary() {
         d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) {
             o[0] = Value::vec3(in(c, 0)[0], in(c, 1)[0], in(c, 2)[0]);
         };
+        d.tangent = [](const NodeTangentContext& c, std::span<Value> o) {
+            for (std::size_t k = 0; k < c.count(); ++k)
+                o[k] = Value::vec3(c.inputTangent(0, k)[0], c.inputTangent(1, k)[0], c.inputTangent(2, k)[0]);
+        };
         d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = combineBounds(in(c, 0), in(c, 1), in(c, 2)); };
         lib.push_back(std::move(d));
     }
@@ -365,6 +478,13 @@ std::vector<NodeDef> buildLibrary() {
             const Value& p = in(c, 0);
             const Vec3d s = vec3Of(c.params[0]), t = vec3Of(c.params[1]);
             o[0] = Value::vec3(p[0] * s[0] + t[0], p[1] * s[1] + t[1], p[2] * s[2] + t[2]);
+        };
+        d.tangent = [](const NodeTangentContext& c, std::span<Value> o) {
+            const Vec3d s = vec3Of(c.values.params[0]);
+            for (std::size_t k = 0; k < c.count(); ++k) {
+                const Value& dp = c.inputTangent(0, k);
+                o[k] = Value::vec3(dp[0] * s[0], dp[1] * s[1], dp[2] * s[2]);
+            }
         };
         d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
             o[0] = transformBounds(in(c, 0), vec3Of(c.params[0]), vec3Of(c.params[1]));
@@ -390,6 +510,17 @@ std::vector<NodeDef> buildLibrary() {
             const auto& tiling = c.params[1].number;
             o[0] = Value::scalar(c.image ? c.image->sample(uv[0] * tiling[0], uv[1] * tiling[1], c.params[2].asInt()) : 0.0);
         };
+        // The derivative of the bilinear filter sample() uses (core/image.h: which side at texel centres).
+        d.tangent = [](const NodeTangentContext& c, std::span<Value> o) {
+            if (!c.values.image) return;
+            const Value& uv = in(c.values, 0);
+            const auto& tiling = c.values.params[1].number;
+            const auto g = c.values.image->sampleGradient(uv[0] * tiling[0], uv[1] * tiling[1], c.values.params[2].asInt());
+            for (std::size_t k = 0; k < c.count(); ++k) {
+                const Value& duv = c.inputTangent(0, k);
+                o[k] = Value::scalar(g[0] * tiling[0] * duv[0] + g[1] * tiling[1] * duv[1]);
+            }
+        };
         d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
             o[0] = imageHeightBounds(in(c, 0), c.params[1].number, c.params[2].asInt(), c.image);
         };
@@ -406,6 +537,7 @@ std::vector<NodeDef> buildLibrary() {
         d.inputs = {required("displacement", PinType::Float, "Height above the surface, in object units"),
                     constantFallback("base_color", PinType::Vec3, {0.8, 0.8, 0.8}, "Albedo (unlinked: light grey)")};
         d.evaluate = [](const NodeEvalContext&, std::span<Value>) {};
+        d.tangent = constantTangent;  // no outputs; Evaluator::evaluateJet reads its displacement input
         d.bounds = [](const NodeBoundsContext&, std::span<ValueBounds>) {};  // graphBounds reads its displacement
         lib.push_back(std::move(d));
     }

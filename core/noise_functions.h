@@ -25,4 +25,17 @@ double ridgedMultifractal(const Vec3d& p, const FractalParams& f, double offset)
 // Stripes of the thesis: t = ½ + ½ sin(2π·frequency·x); t² − ½.
 double stripes(double x, double frequency);
 
+// Their exact derivatives: gradients with respect to p (docs/MATH.md, "Derivatives of the node library
+// and the exact displaced normal"). |n| is differentiated as sign(n)·n' with sign(0) = 0.
+Vec3d noiseAtGradient(const Vec3d& p, double frequency, double amplitude, const Vec3d& offset);
+Vec3d fbmGradient(const Vec3d& p, const FractalParams& f);
+Vec3d turbulenceGradient(const Vec3d& p, const FractalParams& f);
+// Through (offset − |noise|)² and through the previous octave's weight prev.
+Vec3d ridgedMultifractalGradient(const Vec3d& p, const FractalParams& f, double offset);
+// d stripes / dx.
+double stripesDerivative(double x, double frequency);
+
+// sign(x) with sign(0) = 0: the derivative of |x| chosen at its kink (the GLSL twin uses sign() too).
+double signOf(double x);
+
 }  // namespace relevo

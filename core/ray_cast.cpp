@@ -241,7 +241,28 @@ static std::array<double, 3> derivative(F&& f, double x, double e) {
     return r;
 }
 
-std::array<double, 3> DisplacedSurface::normal(double u, double v, double step) const {
+std::array<double, 3> DisplacedSurface::normal(double u, double v) const {
+    const auto p = periodic(kind_);
+    const double uw = p[0] ? wrap01(u) : u, vw = p[1] ? wrap01(v) : v;
+    const SurfaceUnitFrame f = evaluateUnitFrame(kind_, uw, vw, shape_);
+    SurfacePoint point;
+    point.position = f.position;
+    point.uv = {uw, vw};
+    point.normal = f.normal;
+    const std::array<SurfaceTangent, 2> tangents{SurfaceTangent{f.tangent, f.uvDt, f.normalDt},
+                                                 SurfaceTangent{f.bitangent, f.uvDb, f.normalDb}};
+    const MaterialJet jet = evaluator_->evaluateJet(point, tangents);
+    // P = S + H·h·N moved one object unit along T: P_T = T + H (h_T N + h N_T); along B likewise.
+    const double hs = heightScale_ * jet.displacement;
+    const Vec3 pt = add(add(f.tangent, scale(f.normal, heightScale_ * jet.derivatives[0])), scale(f.normalDt, hs));
+    const Vec3 pb = add(add(f.bitangent, scale(f.normal, heightScale_ * jet.derivatives[1])), scale(f.normalDb, hs));
+    const Vec3 n = cross(pt, pb);
+    const double len = length(n);
+    if (!(len > 0.0) || !std::isfinite(len)) return f.normal;
+    return scale(n, 1.0 / len);
+}
+
+std::array<double, 3> DisplacedSurface::differenceNormal(double u, double v, double step) const {
     const double s = step > 0.0 ? step : defaultNormalStep();
     const auto p = periodic(kind_);
     const double uw = p[0] ? wrap01(u) : u, vw = p[1] ? wrap01(v) : v;
@@ -350,7 +371,7 @@ std::optional<RayHit> DisplacedSurface::intersect(const Ray& ray, const RayCastO
         hit.u = c->u;
         hit.v = c->v;
         hit.h = heightAt(c->u, c->v);
-        hit.normal = normal(c->u, c->v, options.normalStep);
+        hit.normal = normal(c->u, c->v);
         hit.entering = outsideAtA;
         return hit;
     };

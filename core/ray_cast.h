@@ -63,7 +63,7 @@ struct RayHit {
 struct RayCastOptions {
     double step = 0.0;        // march step along the ray inside the shell (object units); ≤ 0: defaultStep()
     double tolerance = 1e-10; // bisection stops once the bracket in t is narrower
-    double normalStep = 0.0;  // object-space step of the normal's differences; ≤ 0: defaultNormalStep()
+    double normalStep = 0.0;  // unused: the hit's normal is exact (DisplacedSurface::normal); kept so callers compile
     bool enteringOnly = false;  // only + → − crossings (front faces); the renderers draw both faces
 };
 
@@ -97,11 +97,16 @@ public:
     std::array<double, 3> point(double u, double v) const;     // P(u, v)
     // f(X) = d − H · h(u, v) at X's coordinates; empty where there is no surface.
     std::optional<double> implicitValue(const std::array<double, 3>& x) const;
-    // Unit normal of P at (u, v): (∂P/∂u × ∂P/∂v) / |…| by 4th-order central differences of P (step
-    // `step` object units, ≤ 0: defaultNormalStep()), periodic parameters wrapped. Its orientation is the
-    // parametrisation's, which is N's side (du × dv ∥ N). At the sphere's polar caps (sin πu < 0.1) the
-    // differences are taken in a local chart of directions around N instead. N where the cross product is 0.
-    std::array<double, 3> normal(double u, double v, double step = 0.0) const;
+    // The exact unit normal of P at (u, v), periodic parameters wrapped: P_T × P_B normalised, with
+    // P_T = T + H (h_T N + h N_T) and P_B likewise along the unit frame (T, B, N) of the base surface
+    // (evaluateUnitFrame) and h_T, h_B the graph's forward-mode derivatives (Evaluator::evaluateJet).
+    // Defined at the sphere's poles too (docs/MATH.md, "Derivatives of the node library and the exact
+    // displaced normal"). Its orientation is N's side (T × B = N). N where the cross product is 0 or not finite.
+    std::array<double, 3> normal(double u, double v) const;
+    // The same normal by 4th-order central differences of P (step `step` object units, ≤ 0:
+    // defaultNormalStep()): the independent check of normal(). At the sphere's polar caps (sin πu < 0.1)
+    // the differences are taken in a local chart of directions around N instead.
+    std::array<double, 3> differenceNormal(double u, double v, double step = 0.0) const;
 
     // The first crossing of the displaced surface along the ray within [tMin, tMax].
     std::optional<RayHit> intersect(const Ray& ray, const RayCastOptions& options = {}) const;

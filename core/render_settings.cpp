@@ -86,7 +86,6 @@ std::vector<UniformValue> templateUniforms(ProgramKind kind, const RenderSetting
         u.push_back(f("u_ambient", s.ambient));
         u.push_back(f("u_specular", s.specular));
         u.push_back(f("u_shininess", s.shininess));
-        u.push_back(i("u_normalSource", static_cast<int>(s.normalSource)));
         u.push_back(f("u_normalEpsilon", s.normalEpsilon));
         if (kind == ProgramKind::Tessellated) u.push_back(i("u_refineSteps", s.refineSteps));
         u.push_back(sampler("u_normalMap", kNormalMapUnit));
@@ -96,7 +95,6 @@ std::vector<UniformValue> templateUniforms(ProgramKind kind, const RenderSetting
         u.push_back(v2("u_heightRange", s.heightRange));
         u.push_back(v2("u_shellRange", s.heightBounds));
         u.push_back(sampler("u_heightTexture", kHeightTextureUnit));
-        u.push_back(i("u_pomHeightSource", static_cast<int>(s.pomHeightSource)));
         u.push_back(i("u_pomMinSamples", s.pomMinSamples));
         u.push_back(i("u_pomMaxSamples", s.pomMaxSamples));
         u.push_back(i("u_pomSoftShadows", s.pomSoftShadows ? 1 : 0));
@@ -116,6 +114,14 @@ std::vector<UniformValue> materialUniforms(const Graph& graph, const MaterialGls
     }
     for (const SamplerBinding& s : material.samplers) out.push_back({s.name, "sampler2D", {double(kFirstImageUnit + s.unit)}});
     return out;
+}
+
+ProgramVariant programVariant(const RenderSettings& s, NoiseLookup noise) {
+    ProgramVariant v(s.spacing);
+    v.noise = noise;
+    v.normals = s.normalSource;
+    v.pomHeight = s.pomHeightSource;
+    return v;
 }
 
 }  // namespace relevo

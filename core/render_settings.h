@@ -12,9 +12,9 @@
 
 namespace relevo {
 
-enum class NormalSource { FiniteDifferences = 0, NormalMap = 1 };
-enum class PomHeightSource { BakedTexture = 0, Graph = 1 };
-enum class Shading { Lit = 0, Normals = 1 };
+// Lit; the object-space normal as colour (n·½ + ½); or the uv of the surface point each pixel
+// shaded (after refinement or POM's march), for checking normals at the very point they belong to.
+enum class Shading { Lit = 0, Normals = 1, SurfaceUv = 2 };
 
 // Newton steps onto the true surface per pixel in adaptive mode (lib/true_surface.glsl).
 inline constexpr int kDefaultRefineSteps = 2;
@@ -44,8 +44,8 @@ struct RenderSettings {
     std::array<double, 2> heightBounds{0.0, 0.0};  // guaranteed [lo, hi] of h
     double detailFrequency = 0.0;  // highest spatial frequency of h, cycles per object unit; 0: no detail cap
     double heightRate = -1.0;      // bound on |grad h| per object unit; < 0: unknown
-    NormalSource normalSource = NormalSource::FiniteDifferences;
-    double normalEpsilon = 1e-4;  // the thesis's ε
+    NormalSource normalSource = NormalSource::Analytic;
+    double normalEpsilon = 1e-4;  // the thesis's ε, for finite differences
     // Tessellated variant: Newton steps that move each pixel onto the true surface (lib/true_surface.glsl);
     // 0 in the thesis's mode. With the normal map they do nothing.
     int refineSteps = 0;
@@ -68,6 +68,9 @@ RenderSettings renderSettingsFor(const MaterialSettings& material);
 // Switches the tessellation mode with what goes with it: adaptive gets fractional-even spacing and
 // kDefaultRefineSteps Newton steps per pixel; uniform (the thesis's) equal spacing and none.
 void useTessMode(RenderSettings& settings, TessMode mode);
+
+// The program variant (core/glsl_generator.h) these settings draw with.
+ProgramVariant programVariant(const RenderSettings& settings, NoiseLookup noise = kDefaultNoiseLookup);
 
 // What the tessellator needs to know of a graph's displacement over the drawn surface: guaranteed
 // bounds of h, its highest spatial frequency (cycles per object unit; 0: none known) and a bound on

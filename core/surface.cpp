@@ -68,6 +68,62 @@ SurfaceFrame evaluateSurface(SurfaceKind kind, double u, double v, const Surface
     return f;
 }
 
+namespace {
+
+// 1/x, and 0 where x is 0 (the sphere's poles: see SurfaceUnitFrame::uvDb).
+double inverseOrZero(double x) { return x != 0.0 ? 1.0 / x : 0.0; }
+
+}  // namespace
+
+SurfaceUnitFrame evaluateUnitFrame(SurfaceKind kind, double u, double v, const SurfaceShape& shape) {
+    const SurfaceFrame base = evaluateSurface(kind, u, v, shape);
+    const auto metric = surfaceMetric(kind, u, v, shape);
+    SurfaceUnitFrame f{};
+    f.position = base.position;
+    f.normal = base.normal;
+    f.uvDt = {inverseOrZero(metric[0]), 0.0};
+    f.uvDb = {0.0, inverseOrZero(metric[1])};
+    auto scaled = [](const std::array<double, 3>& a, double k) { return std::array<double, 3>{a[0] * k, a[1] * k, a[2] * k}; };
+    switch (kind) {
+        case SurfaceKind::Sphere: {
+            const double r = shape.radius;
+            const double s = kPi * u, t = kTwoPi * v;
+            const double ss = std::sin(s), cs = std::cos(s), st = std::sin(t), ct = std::cos(t);
+            f.tangent = {cs * ct, cs * st, -ss};
+            f.bitangent = {-st, ct, 0.0};
+            f.normalDt = scaled(f.tangent, 1.0 / r);
+            f.normalDb = scaled(f.bitangent, 1.0 / r);
+            break;
+        }
+        case SurfaceKind::Cylinder: {
+            const double s = kTwoPi * u;
+            f.tangent = {-std::sin(s), std::cos(s), 0.0};
+            f.bitangent = {0.0, 0.0, 1.0};
+            f.normalDt = scaled(f.tangent, 1.0 / shape.radius);
+            f.normalDb = {0.0, 0.0, 0.0};
+            break;
+        }
+        case SurfaceKind::Torus: {
+            const double R = shape.torusMajor, r = shape.torusMinor;
+            const double s = kTwoPi * u, t = kTwoPi * v;
+            const double ss = std::sin(s), cs = std::cos(s), st = std::sin(t), ct = std::cos(t);
+            f.tangent = {-ss, cs, 0.0};
+            f.bitangent = {-st * cs, -st * ss, ct};
+            f.normalDt = scaled(f.tangent, ct / (R + r * ct));
+            f.normalDb = scaled(f.bitangent, 1.0 / r);
+            break;
+        }
+        case SurfaceKind::Plane: {
+            f.tangent = {1.0, 0.0, 0.0};
+            f.bitangent = {0.0, 1.0, 0.0};
+            f.normalDt = {0.0, 0.0, 0.0};
+            f.normalDb = {0.0, 0.0, 0.0};
+            break;
+        }
+    }
+    return f;
+}
+
 std::array<double, 2> surfaceMetric(SurfaceKind kind, double u, double v, const SurfaceShape& shape) {
     switch (kind) {
         case SurfaceKind::Sphere:

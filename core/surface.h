@@ -41,6 +41,29 @@ struct SurfaceFrame {
 // Singular points: the sphere poles (u = 0, 1) where dv = 0; N there is still the closed form.
 SurfaceFrame evaluateSurface(SurfaceKind kind, double u, double v, const SurfaceShape& shape = {});
 
+// The orthonormal frame of the base surface with the derivatives of the surface point along its unit
+// directions, in closed forms that stay defined at the sphere's poles (where Su → 0 and Sv → 0).
+// T = Su/|Su|, B = Sv/|Sv|, T × B = N. Moving the surface point one object unit along T moves its
+// position by T, its normal by normalDt and its uv by uvDt = (1/|Su|, 0); along B likewise, with
+// uvDb = (0, 1/|Sv|). uvDb is the one term that is singular (infinite) at the sphere's poles: there it
+// is set to (0, 0), so a graph that reads uv is taken as not changing along B at the pole itself (it is
+// genuinely not differentiable there). Closed forms (s, t as in evaluateSurface):
+//   Sphere:   T = (cos s cos t, cos s sin t, −sin s), B = (−sin t, cos t, 0), N_T = T / r, N_B = B / r
+//   Cylinder: T = (−sin s, cos s, 0), B = (0, 0, 1),  N_T = T / r, N_B = 0
+//   Torus:    T = (−sin s, cos s, 0), B = (−sin t cos s, −sin t sin s, cos t), N_T = cos t / (R + r cos t) · T, N_B = B / r
+//   Plane:    T = (1, 0, 0), B = (0, 1, 0), N_T = N_B = 0
+struct SurfaceUnitFrame {
+    std::array<double, 3> position;  // S(u, v)
+    std::array<double, 3> tangent;   // T
+    std::array<double, 3> bitangent; // B
+    std::array<double, 3> normal;    // N
+    std::array<double, 3> normalDt;  // ∂N along T, per object unit
+    std::array<double, 3> normalDb;  // ∂N along B, per object unit
+    std::array<double, 2> uvDt;      // ∂(u, v) along T, per object unit
+    std::array<double, 2> uvDb;      // ∂(u, v) along B, per object unit ((0, 0) at the sphere's poles)
+};
+SurfaceUnitFrame evaluateUnitFrame(SurfaceKind kind, double u, double v, const SurfaceShape& shape = {});
+
 // (|Su|, |Sv|) at (u, v): object-space length per unit of u and of v.
 // Sphere (π r, 2π r sin πu), cylinder (2π r, h), torus (2π (R + r cos 2πv), 2π r), plane (size, size).
 std::array<double, 2> surfaceMetric(SurfaceKind kind, double u, double v, const SurfaceShape& shape = {});

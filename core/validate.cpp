@@ -6,6 +6,8 @@
 #include <queue>
 #include <set>
 
+#include "core/float_precision.h"
+
 namespace relevo {
 namespace {
 
@@ -31,6 +33,7 @@ public:
         if (cycleFree_) resolveTypes();
         result_.ok = !hasErrors(result_.diagnostics);
         if (!result_.ok) result_.order.clear();
+        if (result_.ok) checkFloatPrecision();
         return std::move(result_);
     }
 
@@ -49,6 +52,12 @@ private:
     const NodeDef* defOf(NodeId id) const {
         auto it = defs_.find(id);
         return it == defs_.end() ? nullptr : it->second;
+    }
+
+    // Where the GPU's float32 will not follow the reference (core/float_precision.h): warnings only,
+    // since the material is valid and the CPU evaluates it fine.
+    void checkFloatPrecision() {
+        for (Diagnostic& d : float32PrecisionWarnings(graph_, result_)) warning(std::move(d.message), d.nodeId, nodePointer(d.nodeId));
     }
 
     void checkNodes() {

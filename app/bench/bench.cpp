@@ -97,6 +97,7 @@ std::vector<std::string> words(const std::string& text) {
 std::string caseLabel(const CaseResult& r) {
     std::ostringstream s;
     if (r.table == kAdaptiveTable) s << "table adaptive " << r.name << " " << r.surface << " " << r.variant << " " << r.mode << " x" << r.instances;
+    else if (r.table == kNormalsTable) s << "table normals " << r.name << " " << r.surface << " " << r.variant << " " << r.normals << " x" << r.instances;
     else s << "table " << r.table << " " << r.name << " " << r.surface << " " << r.variant << " level " << r.tessLevel << " x" << r.instances;
     return s.str();
 }
@@ -141,6 +142,7 @@ public:
         // Bound once for the whole run: a framebuffer change would start a new llvmpipe scene.
         target_->bind();
         renderer_ = std::make_unique<MaterialRenderer>(&images_, o_.presetsDir, context_->maxTessGenLevel());
+        renderer_->setNoiseLookup(o_.noiseLookup);
         queries_.resize(kQueryRing);
         glGenQueries(static_cast<GLsizei>(kQueryRing), queries_.data());
 
@@ -149,7 +151,8 @@ public:
         if (ec) return fail("cannot create " + o_.outDir + ": " + ec.message());
 
         countCases();
-        const bool ok = (!o_.table1 || table1()) && (!o_.table2 || table2()) && (!o_.tableAdaptive || tableAdaptive());
+        const bool ok = (!o_.table1 || table1()) && (!o_.table2 || table2()) && (!o_.tableAdaptive || tableAdaptive()) &&
+                        (!o_.tableNormals || tableNormals());
         if (lost_) {
             // No GL call may reach a reset context (the NVIDIA driver's epoxy lookups abort there):
             // its objects are abandoned, not deleted, and go with the process.
@@ -178,6 +181,10 @@ private:
         if (o_.quick) return {1, 100};
         return {1, 100, 10000};
     }
+    std::vector<SurfaceKind> normalsSurfaces() const {
+        if (o_.quick) return {SurfaceKind::Sphere};
+        return {std::begin(kSurfaces), std::end(kSurfaces)};
+    }
     std::vector<int> instanceCounts() const {
         if (o_.quick) return {1, 10};
         return {std::begin(kInstanceCounts), std::end(kInstanceCounts)};
@@ -187,6 +194,7 @@ private:
         if (o_.table1) total_ += static_cast<int>(maps().size()) * 3 * 2;
         if (o_.table2) total_ += 3 * 3 * static_cast<int>(instanceCounts().size());
         if (o_.tableAdaptive) total_ += 3 * 2 * static_cast<int>(adaptiveInstanceCounts().size());
+        if (o_.tableNormals) total_ += 3 * static_cast<int>(normalsSurfaces().size()) * 2;
     }
 
     std::optional<Preset> loadPreset(const std::string& relative) {
@@ -359,6 +367,44 @@ private:
                 }
         }
         return caseMatches("fidelity ridge plane", o_.match) ? fidelityViews() : true;
+    }
+
+    // Finite-difference (the thesis's) against analytic normals: lumpy, marble, ridge × sphere,
+    // cylinder, torus, one instance at the thesis's uniform level 64, framed as Table 2; each case's
+    // frame time and its normals' error against the CPU's exact normal where each pixel shaded.
+    bool tableNormals() {
+        for (const char* material : kMaterials) {
+            auto preset = loadPreset(std::string(material) + ".json");
+            if (!preset || !setGraph(preset->graph, material)) return false;
+            for (SurfaceKind surface : normalsSurfaces()) {
+                RenderSettings s = thesisMode(renderSettingsFor(preset->graph.settings));
+                s.surface = surface;
+                s.tessInner = s.tessOuter = kTessLevel;
+                OrbitCamera camera;
+                camera.distance = framedDistance(s, 1, camera.fovYDegrees);
+                for (NormalSource normals : {NormalSource::FiniteDifferences, NormalSource::Analytic}) {
+                    s.normalSource = normals;
+                    CaseResult r;
+                    r.table = kNormalsTable;
+                    r.name = material;
+                    r.surface = std::string(surfaceName(surface));
+                    r.variant = "tess";
+                    r.normals = normals == NormalSource::Analytic ? "analytic" : "differences";
+                    if (!measure(r, ProgramKind::Tessellated, s, camera)) return false;
+                    if (!caseMatches(caseLabel(r), o_.match)) continue;
+                    const auto c = compareShadedNormals({*renderer_, *target_, graph_, &images_, o_.presetsDir},
+                                                        ProgramKind::Tessellated, s, camera, 4);
+                    if (!c || c->bothHit == 0) return failed("normals: cannot compare the " + caseLabel(r));
+                    CaseResult& measured = results_.back();
+                    measured.normalErrorMedianDeg = c->median;
+                    measured.normalErrorP95Deg = c->p95;
+                    measured.normalErrorMaxDeg = c->max;
+                    log_ << "  normal error median " << c->median << "°, p95 " << c->p95 << "°, max " << c->max << "° over "
+                         << c->bothHit << " pixels\n";
+                }
+            }
+        }
+        return true;
     }
 
     // The fidelity check: ridge on the plane head-on and at 30° elevation, the thesis's uniform

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/glsl_generator.h"
 #include "core/instances.h"
 
 namespace relevo::bench {
@@ -18,6 +19,7 @@ struct BenchOptions {
     bool table1 = true;
     bool table2 = true;
     bool tableAdaptive = false;   // the thesis's uniform mode against adaptive tessellation (kAdaptiveTable)
+    bool tableNormals = false;    // finite-difference against analytic normals: frame time and error (kNormalsTable)
     int frames = 300;             // timed frames per case (≥ 1)
     int warmupFrames = 30;        // untimed frames before them
     double caseSeconds = 0.0;     // > 0: a case stops timing after this long (with ≥ 10 frames);
@@ -28,6 +30,7 @@ struct BenchOptions {
     bool quick = false;           // CI subset: the two 128² maps, instance counts {1, 10}
     int instancesPerDraw = 0;     // Table 2: split a frame's instances into draws of this many (0: one draw)
     std::string match;            // only cases whose label has every word of this (caseLabel)
+    NoiseLookup noiseLookup = kDefaultNoiseLookup;  // where the noise reads Perlin's permutation (same values)
     std::string commandLine;      // echoed into results.md
 };
 
@@ -38,6 +41,7 @@ using relevo::instanceGridSide;  // core/instances.h
 
 // The adaptive table's number in CaseResult::table and results.csv ("table adaptive" in labels).
 inline constexpr int kAdaptiveTable = 3;
+inline constexpr int kNormalsTable = 4;
 
 // One measured case: a variant of one map or material on one surface.
 struct CaseResult;
@@ -70,6 +74,10 @@ struct CaseResult {
     // CPU's true surface (single instances only).
     std::optional<double> psnrDb;
     std::optional<double> normalErrorMedianDeg;
+    // Normals table: how the per-pixel normals are computed (differences, analytic) and their error
+    // against the CPU's exact normal at the point each pixel shaded (median above, p95, max).
+    std::string normals = "differences";
+    std::optional<double> normalErrorP95Deg, normalErrorMaxDeg;
 
     double fpsMedian() const { return gpuMsMedian > 0 ? 1000.0 / gpuMsMedian : 0.0; }
     double fpsP5() const { return gpuMsP95 > 0 ? 1000.0 / gpuMsP95 : 0.0; }   // 5th percentile fps

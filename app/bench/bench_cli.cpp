@@ -1,4 +1,4 @@
-// `bench [--table 1|2|adaptive|all] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS] [--instances-per-draw N] [--merge FILES]`.
+// `bench [--table 1|2|adaptive|normals|all] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS] [--instances-per-draw N] [--merge FILES] [--noise-lookup NAME]`.
 #include "app/bench/bench_cli.h"
 
 #include <iostream>
@@ -16,7 +16,7 @@ namespace relevo::cli {
 
 const char* const kBenchSummary = "reproduce the thesis's Tables 1 and 2 (GPU timings, CSV, Markdown, SVG charts)";
 const char* const kBenchUsage =
-    "usage: bench [--table 1|2|adaptive|all|editor] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS] [--instances-per-draw N] [--merge FILES]\n"
+    "usage: bench [--table 1|2|adaptive|normals|all|editor] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS] [--instances-per-draw N] [--merge FILES] [--noise-lookup NAME]\n"
     "Headless through EGL, no vsync. Per case: warm-up frames, then N timed frames (default 300), each\n"
     "timed with GL_TIME_ELAPSED through a ring of queries; median, p5 and p95 ms and their fps, wall fps,\n"
     "triangles per frame and per second, fragment-shader invocations per covered pixel.\n"
@@ -29,7 +29,10 @@ const char* const kBenchUsage =
     "               case also gets psnr_db against a reference render of the same view at the densest\n"
     "               tessellation (adaptive, 1 pixel per edge, no detail cap) and, for one instance,\n"
     "               normal_error_median_deg of its shaded normals against the CPU's ray-cast true surface\n"
-    "  --table all  1, 2 and adaptive (default)\n"
+    "  --table normals  lumpy, marble, ridge × sphere, cylinder, torus, one instance, level 64: the thesis's\n"
+    "               finite-difference normals against analytic ones — frame time and the normals' error\n"
+    "               (median, p95, max °) against the CPU's exact normal where each pixel shaded\n"
+    "  --table all  1, 2, adaptive and normals (default)\n"
     "  --table editor  the editor's responsiveness: structural edit → first frame, parameter edit → frame,\n"
     "               codegen of a 200-node graph (Markdown table on stdout; --size is the viewport, default 320x240)\n"
     "  --warmup N   untimed frames before each case (default 30)\n"
@@ -44,13 +47,16 @@ const char* const kBenchUsage =
     "  --merge A.csv,B.csv  measure nothing: merge results.csv files of earlier runs (a later file's\n"
     "               case replaces an earlier one's) into --out's results.csv, results.md and charts\n"
     "  --match WORDS  only the cases whose progress label has every word, e.g. \"ridge x10000\"\n"
+    "  --noise-lookup const_array|texture_1d|texture_2d  where Perlin noise reads its permutation: the old\n"
+    "               const array, a 1D integer texture, or the 2D corner table (default; same values in all);\n"
+    "               the flag is echoed in results.md, so compare runs with different --out\n"
     "Progress goes to stderr. Exit 0 ok, 1 failure (no GL context, bad preset), 2 bad usage.\n";
 
 int runBenchCommand(const std::vector<std::string>& argv, const std::string& program) {
-    Args args(argv, {"--table", "--frames", "--warmup", "--case-seconds", "--size", "--out", "--presets", "--match", "--instances-per-draw", "--merge"}, {"--quick"});
+    Args args(argv, {"--table", "--frames", "--warmup", "--case-seconds", "--size", "--out", "--presets", "--match", "--instances-per-draw", "--merge", "--noise-lookup"}, {"--quick"});
     args.expectPositionals(0);
     bench::BenchOptions o;
-    const std::string table = args.choice("--table", {"1", "2", "adaptive", "all", "editor"}, "all");
+    const std::string table = args.choice("--table", {"1", "2", "adaptive", "normals", "all", "editor"}, "all");
     if (table == "editor") {
         bench::ResponsivenessOptions r;
         r.presetsDir = args.value("--presets").value_or(RELEVO_MATERIALS_DIR);
@@ -65,6 +71,7 @@ int runBenchCommand(const std::vector<std::string>& argv, const std::string& pro
     o.table1 = table == "1" || table == "all";
     o.table2 = table == "2" || table == "all";
     o.tableAdaptive = table == "adaptive" || table == "all";
+    o.tableNormals = table == "normals" || table == "all";
     o.frames = args.integer("--frames", 1, 1000000).value_or(300);
     o.warmupFrames = args.integer("--warmup", 0, 100000).value_or(30);
     o.caseSeconds = args.integer("--case-seconds", 1, 100000).value_or(0);
@@ -76,6 +83,8 @@ int runBenchCommand(const std::vector<std::string>& argv, const std::string& pro
     o.quick = args.has("--quick");
     o.match = args.value("--match").value_or("");
     o.instancesPerDraw = args.integer("--instances-per-draw", 1, 1000000).value_or(0);
+    o.noiseLookup = *parseNoiseLookup(args.choice("--noise-lookup", {"const_array", "texture_1d", "texture_2d"},
+                                                  std::string(noiseLookupName(kDefaultNoiseLookup))));
     if (auto files = args.value("--merge")) {
         std::stringstream list(*files);
         for (std::string f; std::getline(list, f, ',');)

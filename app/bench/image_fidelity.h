@@ -33,4 +33,11 @@ struct FidelityScene {
 std::optional<NormalComparison> compareWithTrueSurface(const FidelityScene& scene, ProgramKind kind, RenderSettings settings,
                                                        const OrbitCamera& camera, int stride);
 
+// The normals a variant shades against the CPU's exact normal (core/ray_cast.h DisplacedSurface::normal)
+// at the very surface point each pixel shaded — its uv read back from a second pass (Shading::SurfaceUv)
+// — in float targets: the error of the normal computation alone, free of 8-bit quantisation and of
+// where the rays hit. Every stride-th pixel in both directions; nullopt when it cannot draw.
+std::optional<NormalComparison> compareShadedNormals(const FidelityScene& scene, ProgramKind kind, RenderSettings settings,
+                                                     const OrbitCamera& camera, int stride);
+
 }  // namespace relevo::bench

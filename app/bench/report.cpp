@@ -170,7 +170,7 @@ std::string csvHeader() {
     return "table,name,map_size,surface,variant,tess_level,instances,instance_grid_k,instance_spacing,width,height,frames,"
            "gpu_ms_median,gpu_ms_p5,gpu_ms_p95,fps_median,fps_p5,fps_p95,wall_fps,triangles_per_frame,triangles_per_s,"
            "covered_pixels,fragment_invocations,fragments_per_covered_pixel,rejected_timer_samples,camera_distance,draws_per_frame,thesis_fps,"
-           "mode,psnr_db,normal_error_median_deg\n";
+           "mode,psnr_db,normal_error_median_deg,normals,normal_error_p95_deg,normal_error_max_deg\n";
 }
 
 std::string csvRow(const CaseResult& r, const BenchEnvironment& env) {
@@ -183,10 +183,40 @@ std::string csvRow(const CaseResult& r, const BenchEnvironment& env) {
       << r.trianglesPerFrame << ',' << fmt(r.trianglesPerSecond(), 0) << ',' << r.coveredPixels << ','
       << (r.fragmentInvocations ? std::to_string(*r.fragmentInvocations) : "") << ',' << (perPixel ? fmt(*perPixel, 3) : "")
       << ',' << r.rejectedSamples << ',' << fmt(r.cameraDistance, 3) << ',' << r.drawsPerFrame << ',' << (r.thesisFps ? fmt(*r.thesisFps, 3) : "")
-      << ',' << r.mode << ',' << (r.psnrDb ? fmt(*r.psnrDb, 2) : "") << ',' << (r.normalErrorMedianDeg ? fmt(*r.normalErrorMedianDeg, 3) : "")
-      << '\n';
+      << ',' << r.mode << ',' << (r.psnrDb ? fmt(*r.psnrDb, 2) : "") << ',' << (r.normalErrorMedianDeg ? fmt(*r.normalErrorMedianDeg, 4) : "")
+      << ',' << r.normals << ',' << (r.normalErrorP95Deg ? fmt(*r.normalErrorP95Deg, 4) : "") << ','
+      << (r.normalErrorMaxDeg ? fmt(*r.normalErrorMaxDeg, 4) : "") << '\n';
     return s.str();
 }
+
+namespace {
+
+// The normals table: each material and surface with the thesis's differences and analytic normals.
+std::string normalsSection(const std::vector<CaseResult>& results) {
+    std::ostringstream s;
+    for (const CaseResult& d : results) {
+        if (d.table != kNormalsTable || d.normals != "differences") continue;
+        const CaseResult* a = nullptr;
+        for (const CaseResult& r : results)
+            if (r.table == kNormalsTable && r.normals == "analytic" && r.name == d.name && r.surface == d.surface) a = &r;
+        if (!a) continue;
+        if (s.tellp() == 0)
+            s << "### Normals — the thesis's finite differences against analytic normals (level 64, one instance)\n\n"
+                 "Error: angle to the CPU's exact normal (double precision) at the uv each pixel shaded, every 4th pixel.\n\n"
+                 "| material | surface | differences fps | analytic fps | analytic ÷ differences frame time | differences error median / p95 / max ° | analytic error median / p95 / max ° |\n"
+                 "|---|---|---|---|---|---|---|\n";
+        auto errors = [](const CaseResult& r) {
+            return orDash(r.normalErrorMedianDeg, false) + " / " + orDash(r.normalErrorP95Deg, false) + " / " +
+                   orDash(r.normalErrorMaxDeg, false);
+        };
+        s << "| " << d.name << " | " << d.surface << " | " << fps(d.fpsMedian()) << " | " << fps(a->fpsMedian()) << " | "
+          << (d.gpuMsMedian > 0 ? fmt(a->gpuMsMedian / d.gpuMsMedian, 3) : "—") << " | " << errors(d) << " | " << errors(*a) << " |\n";
+    }
+    if (s.tellp() != 0) s << "\n";
+    return s.str();
+}
+
+}  // namespace
 
 std::string markdownReport(const std::vector<CaseResult>& results, const BenchEnvironment& env) {
     std::ostringstream s;
@@ -267,6 +297,7 @@ std::string markdownReport(const std::vector<CaseResult>& results, const BenchEn
             }
         s << "\n";
     }
+    s << normalsSection(results);
     return s.str();
 }
 
@@ -359,7 +390,8 @@ std::optional<std::vector<CaseResult>> parseResultsCsv(const std::string& text, 
     for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
     for (const std::string& name : split(csvHeader().substr(0, csvHeader().size() - 1)))
         // Older runs lack these: one draw, the thesis's mode, no fidelity measures.
-        if (!column.count(name) && name != "draws_per_frame" && name != "mode" && name != "psnr_db" && name != "normal_error_median_deg") {
+        if (!column.count(name) && name != "draws_per_frame" && name != "mode" && name != "psnr_db" && name != "normal_error_median_deg" &&
+            name != "normals" && name != "normal_error_p95_deg" && name != "normal_error_max_deg") {
             error = "line 1: no column " + name + " (not a relevo bench results.csv)";
             return std::nullopt;
         }
@@ -409,6 +441,9 @@ std::optional<std::vector<CaseResult>> parseResultsCsv(const std::string& text, 
         if (column.count("mode") && !cell("mode").empty()) r.mode = cell("mode");  // older runs: the thesis's mode
         r.psnrDb = number64("psnr_db", true);
         r.normalErrorMedianDeg = number64("normal_error_median_deg", true);
+        if (!cell("normals").empty()) r.normals = cell("normals");
+        r.normalErrorP95Deg = number64("normal_error_p95_deg", true);
+        r.normalErrorMaxDeg = number64("normal_error_max_deg", true);
         const std::array<int, 2> rowSize{count("width"), count("height")};
         if (results.empty()) size = rowSize;
         else if (rowSize != size && bad.empty()) bad = "width/height (all rows must share one frame size)";

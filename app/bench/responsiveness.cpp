@@ -124,14 +124,14 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
             if (!renderer.setGraph(g, d)) continue;
             generate.push_back(msSince(t0));
             // Tessellated alone: what the editor shows first.
-            renderer.program(ProgramKind::Tessellated, settings.spacing, d);
+            renderer.program(ProgramKind::Tessellated, programVariant(settings), d);
             target->bind();
             target->clear(glm::vec4(0.1f));
             renderer.draw(ProgramKind::Tessellated, settings, camera, aspect, d);
             glFinish();
             structuralTess.push_back(msSince(t0));
-            renderer.program(ProgramKind::Bake, settings.spacing, d);
-            renderer.program(ProgramKind::Pom, settings.spacing, d);
+            renderer.program(ProgramKind::Bake, programVariant(settings), d);
+            renderer.program(ProgramKind::Pom, programVariant(settings), d);
             frame(g);
             structural.push_back(msSince(t0));
             ++made;

@@ -1,4 +1,5 @@
-// relevo eval PRESET --at x,y,z [--uv u,v] | --points FILE: displacement from the CPU reference evaluator.
+// relevo eval PRESET --at x,y,z [--uv u,v] | --points FILE [--gradient]: displacement from the CPU reference
+// evaluator; with --gradient also its partial derivatives (forward mode, Evaluator::evaluateJet).
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -10,11 +11,43 @@
 #include "app/cli/gpu_session.h"
 #include "app/cli/preset_io.h"
 #include "core/atomic_file.h"
+#include "core/eval.h"
 
 namespace relevo::cli {
 namespace {
 
 void printValue(double v) { std::printf("%.17g\n", v); }
+
+// One line: h dh/dx dh/dy dh/dz [dh/du dh/dv], the partials with the other inputs held fixed.
+void printJet(const MaterialJet& jet) {
+    std::printf("%.17g", jet.displacement);
+    for (double d : jet.derivatives) std::printf(" %.17g", d);
+    std::printf("\n");
+}
+
+// The displacement's partial derivatives by x, y, z, u and v on the GPU (its jets along
+// partialTangents, two tangents a pass).
+std::optional<std::vector<MaterialJet>> gpuPartials(MaterialRenderer& renderer, const std::vector<SurfacePoint>& points,
+                                                    Diagnostics& diagnostics) {
+    const std::vector<SurfaceTangent> partial = partialTangents(true);
+    std::vector<MaterialJet> jets(points.size());
+    for (std::size_t first = 0; first < partial.size(); first += 2) {
+        const std::array<SurfaceTangent, 2> pair{partial[first], first + 1 < partial.size() ? partial[first + 1] : SurfaceTangent{}};
+        auto pass = renderer.evaluateJets(points, pair, std::nullopt, diagnostics);
+        if (!pass) return std::nullopt;
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            jets[i].displacement = (*pass)[i].value[0];
+            for (std::size_t k = 0; k < 2 && first + k < partial.size(); ++k) jets[i].derivatives.push_back((*pass)[i].derivatives[k][0]);
+        }
+    }
+    return jets;
+}
+
+// A point to evaluate and whether its uv was given (then the uv partials are printed too).
+struct EvalPoint {
+    SurfacePoint point;
+    bool hasUv = false;
+};
 
 // The normal an evaluation point gets: the one given, else the direction of the position (exact on
 // the sphere, which is where most presets are authored), else +z.
@@ -25,7 +58,7 @@ std::array<double, 3> normalFor(const std::array<double, 3>& p, const std::optio
     return {p[0] / len, p[1] / len, p[2] / len};
 }
 
-bool readPoints(const std::string& path, std::vector<SurfacePoint>& points) {
+bool readPoints(const std::string& path, std::vector<EvalPoint>& points) {
     std::string text, error;
     if (!readFile(path, text, error, 256u << 20)) {
         std::cerr << error << "\n";
@@ -52,10 +85,11 @@ bool readPoints(const std::string& path, std::vector<SurfacePoint>& points) {
             std::cerr << path << ":" << number << ": error: expected 'x y z' or 'x y z u v' (finite numbers)\n";
             return false;
         }
-        SurfacePoint p;
-        p.position = {v[0], v[1], v[2]};
-        if (v.size() == 5) p.uv = {v[3], v[4]};
-        p.normal = normalFor(p.position, std::nullopt);
+        EvalPoint p;
+        p.point.position = {v[0], v[1], v[2]};
+        p.hasUv = v.size() == 5;
+        if (p.hasUv) p.point.uv = {v[3], v[4]};
+        p.point.normal = normalFor(p.point.position, std::nullopt);
         points.push_back(p);
     }
     return true;
@@ -64,7 +98,7 @@ bool readPoints(const std::string& path, std::vector<SurfacePoint>& points) {
 }  // namespace
 
 int runEval(const std::vector<std::string>& argv) {
-    Args args(argv, {"--at", "--uv", "--normal", "--points"}, {"--gpu"});
+    Args args(argv, {"--at", "--uv", "--normal", "--points"}, {"--gpu", "--gradient"});
     const std::string path = args.positional(0, "PRESET");
     args.expectPositionals(1);
     const auto at = args.numbers("--at", 3);
@@ -72,16 +106,18 @@ int runEval(const std::vector<std::string>& argv) {
     const auto normal = args.numbers("--normal", 3);
     const auto pointsFile = args.value("--points");
     if (at.has_value() == pointsFile.has_value()) throw UsageError{"give exactly one of --at x,y,z and --points FILE"};
+    const bool gradient = args.has("--gradient");
 
     auto preset = loadValidPreset(path);
     if (!preset) return kBadInput;
 
-    std::vector<SurfacePoint> points;
+    std::vector<EvalPoint> points;
     if (at) {
-        SurfacePoint p;
-        p.position = {(*at)[0], (*at)[1], (*at)[2]};
-        if (uv) p.uv = {(*uv)[0], (*uv)[1]};
-        p.normal = normalFor(p.position, normal);
+        EvalPoint p;
+        p.point.position = {(*at)[0], (*at)[1], (*at)[2]};
+        p.hasUv = uv.has_value();
+        if (uv) p.point.uv = {(*uv)[0], (*uv)[1]};
+        p.point.normal = normalFor(p.point.position, normal);
         points.push_back(p);
     } else if (!readPoints(*pointsFile, points)) {
         return kBadInput;
@@ -90,7 +126,21 @@ int runEval(const std::vector<std::string>& argv) {
         auto session = GpuSession::open(*preset, path);
         if (!session) return kBadInput;
         Diagnostics diagnostics;
-        auto values = session->renderer->evaluate(points, std::nullopt, diagnostics);
+        std::vector<SurfacePoint> surfacePoints;
+        for (const EvalPoint& p : points) surfacePoints.push_back(p.point);
+        if (gradient) {
+            auto jets = gpuPartials(*session->renderer, surfacePoints, diagnostics);
+            if (!jets) {
+                printDiagnostics(diagnostics, path);
+                return kBadInput;
+            }
+            for (std::size_t i = 0; i < points.size(); ++i) {
+                if (!points[i].hasUv) (*jets)[i].derivatives.resize(3);
+                printJet((*jets)[i]);
+            }
+            return kOk;
+        }
+        auto values = session->renderer->evaluate(surfacePoints, std::nullopt, diagnostics);
         if (!values) {
             printDiagnostics(diagnostics, path);
             return kBadInput;
@@ -100,7 +150,12 @@ int runEval(const std::vector<std::string>& argv) {
     }
     auto evaluator = makeEvaluator(*preset, path);
     if (!evaluator) return kBadInput;
-    for (const SurfacePoint& p : points) printValue(evaluator->evaluate(p).displacement);
+    for (const EvalPoint& p : points) {
+        if (gradient)
+            printJet(evaluator->evaluateJet(p.point, partialTangents(p.hasUv)));
+        else
+            printValue(evaluator->evaluate(p.point).displacement);
+    }
     return kOk;
 }
 

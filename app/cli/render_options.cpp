@@ -30,7 +30,8 @@ const char* kRenderOptionsHelp =
     "  --pom-samples MIN,MAX POM linear-search sample range (default 8,50)\n"
     "  --pom-source baked|graph   POM height from the baked texture or the graph at every step\n"
     "  --soft-shadows        POM soft self-shadowing\n"
-    "  --normals differences|map  per-pixel normals: the thesis's finite differences, or the normal map\n"
+    "  --normals analytic|differences|map  per-pixel normals: exact from the graph's derivatives (default),\n"
+    "                        the thesis's finite differences, or the baked normal map\n"
     "  --light x,y,z         direction towards the light\n"
     "  --shading lit|normals\n"
     "  --camera az,el,dist   orbit camera in degrees and object units (default: framed)\n";
@@ -74,7 +75,10 @@ RenderSettings renderSettingsFrom(const Args& args, const MaterialSettings& mate
     }
     if (args.has("--soft-shadows")) s.pomSoftShadows = true;
     if (args.choice("--pom-source", {"baked", "graph"}, "baked") == "graph") s.pomHeightSource = PomHeightSource::Graph;
-    if (args.choice("--normals", {"differences", "map"}, "differences") == "map") s.normalSource = NormalSource::NormalMap;
+    const std::string normals = args.choice("--normals", {"analytic", "differences", "map"}, "analytic");
+    s.normalSource = normals == "map"           ? NormalSource::NormalMap
+                     : normals == "differences" ? NormalSource::FiniteDifferences
+                                                : NormalSource::Analytic;
     if (auto l = args.numbers("--light", 3)) {
         if ((*l)[0] == 0 && (*l)[1] == 0 && (*l)[2] == 0) throw UsageError{"--light must not be 0,0,0"};
         s.lightDirection = {(*l)[0], (*l)[1], (*l)[2]};

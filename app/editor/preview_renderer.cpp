@@ -63,8 +63,8 @@ PreviewFrame PreviewRenderer::renderFrame(const PreviewRequest& request, int set
     }
     const RenderSettings settings = renderSettingsFor(graph.settings);
     for (ProgramKind kind : kKinds) {
-        frame.compiles += !renderer_->programCached(kind, settings.spacing);
-        if (!renderer_->program(kind, settings.spacing, frame.diagnostics)) {
+        frame.compiles += !renderer_->programCached(kind, programVariant(settings));
+        if (!renderer_->program(kind, programVariant(settings), frame.diagnostics)) {
             keepLastGood(request, set, frame);
             return frame;
         }

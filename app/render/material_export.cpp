@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "app/render/noise_tables.h"
 #include "core/atomic_file.h"
 #include "core/glsl_generator.h"
 #include "core/patch_grid.h"
@@ -30,6 +31,41 @@ nlohmann::ordered_json uniformsJson(const std::vector<UniformValue>& values) {
         list.push_back(entry);
     }
     return list;
+}
+
+std::string base64(const std::vector<std::uint8_t>& bytes) {
+    static const char* const digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    out.reserve((bytes.size() + 2) / 3 * 4);
+    for (std::size_t i = 0; i < bytes.size(); i += 3) {
+        const std::uint32_t n = std::uint32_t(bytes[i]) << 16 | (i + 1 < bytes.size() ? std::uint32_t(bytes[i + 1]) << 8 : 0u) |
+                                (i + 2 < bytes.size() ? std::uint32_t(bytes[i + 2]) : 0u);
+        out += digits[n >> 18 & 63];
+        out += digits[n >> 12 & 63];
+        out += i + 1 < bytes.size() ? digits[n >> 6 & 63] : '=';
+        out += i + 2 < bytes.size() ? digits[n & 63] : '=';
+    }
+    return out;
+}
+
+// The exported programs read noise through kDefaultNoiseLookup; where that samples a table, the host
+// uploads these texels (in uniforms.json, so the export keeps its file list) and binds them on the
+// unit the GLSL declares (no uniform to set).
+nlohmann::ordered_json noiseTableJson() {
+    static_assert(kDefaultNoiseLookup == NoiseLookup::Texture2D, "export the table the default noise lookup reads");
+    return nlohmann::ordered_json::array(
+        {{{"name", "relevo_noiseTable"},
+          {"type", "usampler2D"},
+          {"unit", kNoiseTableUnit},
+          {"target", "GL_TEXTURE_2D"},
+          {"internalFormat", "GL_RGBA8UI"},
+          {"size", {kNoiseTableWidth, kNoiseTableHeight}},
+          {"upload", "glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 256, 257, GL_RGBA_INTEGER, GL_UNSIGNED_BYTE, the bytes of data)"},
+          {"note", "Perlin's permutation tables for lib/noise.glsl: data is base64 of 256 x 257 RGBA8 texels, row 0 first "
+                   "(rows 0-255 at (X, Y): P[P[X]+Y], P[P[X]+Y+1], P[P[X+1]+Y], P[P[X+1]+Y+1]; row 256 at i: P[i], P[i+1], 0, 0; "
+                   "indices mod 256). Nearest filtering, one level. The programs declare layout(binding = unit): bind the "
+                   "texture to that texture unit before drawing; no uniform needs setting."},
+          {"data", base64(noiseTableTexels())}}});
 }
 
 std::vector<double> matrixValues(const glm::mat4& m) {
@@ -58,9 +94,9 @@ bool exportShaderSet(const Graph& graph, const std::string& sourceName, const Re
         return false;
     }
     const MaterialGlsl material = generateMaterial(graph, validated);
-    auto tess = assembleProgram(ProgramKind::Tessellated, material, settings.spacing, error);
-    auto pom = tess ? assembleProgram(ProgramKind::Pom, material, settings.spacing, error) : std::nullopt;
-    auto bake = pom ? assembleProgram(ProgramKind::Bake, material, settings.spacing, error) : std::nullopt;
+    auto tess = assembleProgram(ProgramKind::Tessellated, material, programVariant(settings), error);
+    auto pom = tess ? assembleProgram(ProgramKind::Pom, material, programVariant(settings), error) : std::nullopt;
+    auto bake = pom ? assembleProgram(ProgramKind::Bake, material, programVariant(settings), error) : std::nullopt;
     if (!bake) return false;
     const std::vector<ExportFile> files{
         {"tessellated.vert", &tess->stages.vertex},        {"tessellated.tesc", &tess->stages.tessControl},
@@ -102,6 +138,7 @@ bool exportShaderSet(const Graph& graph, const std::string& sourceName, const Re
     bakeUniforms.push_back({"u_bakeSize", "vec2", {1024, 1024}});
     doc["bake"] = uniformsJson(bakeUniforms);
     doc["frame"] = uniformsJson(frame);
+    if (usesNoiseTable(material, kDefaultNoiseLookup)) doc["noiseTables"] = noiseTableJson();
     const std::string uniforms = doc.dump(2) + "\n";
 
     std::error_code ec;

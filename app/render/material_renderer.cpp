@@ -50,7 +50,8 @@ gl::Texture uploadTexture(const ImagePixels& pixels, bool precise) {
 
 // [SECTION] Programs
 MaterialRenderer::MaterialRenderer(ImageLoader* images, std::string baseDir, int maxTessLevel)
-    : images_(images), baseDir_(std::move(baseDir)), maxTessLevel_(maxTessLevel), emptyVao_(gl::VertexArray::create()) {
+    : images_(images), baseDir_(std::move(baseDir)), maxTessLevel_(maxTessLevel), emptyVao_(gl::VertexArray::create()),
+      noiseTables_(NoiseTables::create()) {
     // A flat height map and a straight-up normal map until a bake or setMaps provides real ones.
     setMaps(ImagePixels{1, 1, 1, {0.0f}}, ImagePixels{1, 1, 3, {0.5f, 0.5f, 1.0f}});
     // Image nodes are sampled in the TES, the fragment and the compute stage: the smallest of their
@@ -62,7 +63,7 @@ MaterialRenderer::MaterialRenderer(ImageLoader* images, std::string baseDir, int
         if (n > 0) units = units > 0 ? std::min(units, n) : n;
     }
     if (units <= 0) units = 16;
-    maxImageNodes_ = std::max(units - kFirstImageUnit, 0);
+    maxImageNodes_ = std::clamp(units - kFirstImageUnit, 0, kNoisePermutationUnit - kFirstImageUnit);  // below the noise tables' units
     // Mesa 22's llvmpipe rasterises only the first ~65 536 tessellated vertices of a draw and
     // silently drops the rest (seen with 16 × 16 patches at level 32); 15 patches at level 64 stay
     // under that, so there a draw covers at most 15 patches.
@@ -71,13 +72,16 @@ MaterialRenderer::MaterialRenderer(ImageLoader* images, std::string baseDir, int
 }
 
 bool MaterialRenderer::checkTextureUnits(const MaterialGlsl& material, Diagnostics& diagnostics) const {
-    if (material.samplers.size() <= static_cast<std::size_t>(maxImageNodes_)) return true;
-    const SamplerBinding& first = material.samplers[static_cast<std::size_t>(maxImageNodes_)];
+    // A texture noise lookup takes one of the units per stage too.
+    const int maxImageNodes = maxImageNodes_ - (usesNoiseTable(material, noiseLookup_) ? 1 : 0);
+    if (material.samplers.size() <= static_cast<std::size_t>(maxImageNodes)) return true;
+    const SamplerBinding& first = material.samplers[static_cast<std::size_t>(maxImageNodes)];
     diagnostics.push_back({Severity::Error,
                            std::to_string(material.samplers.size()) + " image nodes reach the output, but this GPU samples at most " +
                                std::to_string(maxImageNodes_ + kFirstImageUnit) + " textures per shader stage, " +
-                               std::to_string(kFirstImageUnit) + " of them the height and normal maps: at most " +
-                               std::to_string(maxImageNodes_) + " image nodes (this one is number " + std::to_string(maxImageNodes_ + 1) + ")",
+                               std::to_string(kFirstImageUnit) + " of them the height and normal maps" +
+                               (maxImageNodes < maxImageNodes_ ? ", one the noise table" : "") + ": at most " +
+                               std::to_string(maxImageNodes) + " image nodes (this one is number " + std::to_string(maxImageNodes + 1) + ")",
                            {}, {}, first.node, 0, 0});
     return false;
 }
@@ -110,13 +114,16 @@ bool MaterialRenderer::loadImages(const MaterialGlsl& material, Diagnostics& dia
     return ok;
 }
 
-std::optional<ShaderProgramSource> MaterialRenderer::source(ProgramKind kind, TessSpacing spacing, std::string& error) const {
-    return assembleProgram(kind, material_, spacing, error);
+std::optional<ShaderProgramSource> MaterialRenderer::source(ProgramKind kind, const ProgramVariant& variant,
+                                                            std::string& error) const {
+    ProgramVariant v = variant;
+    v.noise = noiseLookup_;  // the renderer's choice (the bench compares them)
+    return assembleProgram(kind, material_, v, error);
 }
 
-bool MaterialRenderer::programCached(ProgramKind kind, TessSpacing spacing) const {
+bool MaterialRenderer::programCached(ProgramKind kind, const ProgramVariant& variant) const {
     std::string error;
-    auto src = source(kind, spacing, error);
+    auto src = source(kind, variant, error);
     return !src || cache_.find(toGl(src->stages)) != nullptr;
 }
 
@@ -155,9 +162,9 @@ gl::LinkedProgram* MaterialRenderer::compile(const ShaderProgramSource& source, 
     return nullptr;
 }
 
-gl::LinkedProgram* MaterialRenderer::program(ProgramKind kind, TessSpacing spacing, Diagnostics& diagnostics) {
+gl::LinkedProgram* MaterialRenderer::program(ProgramKind kind, const ProgramVariant& variant, Diagnostics& diagnostics) {
     std::string error;
-    auto src = source(kind, spacing, error);
+    auto src = source(kind, variant, error);
     if (!src) {
         diagnostics.push_back({Severity::Error, error, {}, {}, -1, 0, 0});
         return nullptr;
@@ -181,6 +188,7 @@ void MaterialRenderer::applyUniforms(gl::LinkedProgram& program, ProgramKind kin
     for (const UniformValue& u : material) apply(u);
     glBindTextureUnit(kHeightTextureUnit, heightTexture_.id());
     glBindTextureUnit(kNormalMapUnit, normalTexture_.id());
+    noiseTables_.bind();
     // The samplers of the program's own material: a probe's can differ from the drawn material's.
     for (const SamplerBinding& s : generated.samplers) {
         auto it = imageTextures_.find(resolvePath(baseDir_, s.path));
@@ -195,7 +203,7 @@ void MaterialRenderer::setMaps(const ImagePixels& height, const ImagePixels& nor
 }
 
 std::optional<BakedMaps> MaterialRenderer::bake(int size, const RenderSettings& settings, Diagnostics& diagnostics) {
-    gl::LinkedProgram* p = program(ProgramKind::Bake, settings.spacing, diagnostics);
+    gl::LinkedProgram* p = program(ProgramKind::Bake, programVariant(settings), diagnostics);
     if (!p) return std::nullopt;
     std::string error;
     auto target = gl::RenderTarget::create({size, size, {gl::ColorFormat::RGBA32F}, gl::DepthFormat::None}, &error);
@@ -232,7 +240,7 @@ std::optional<BakedMaps> MaterialRenderer::bake(int size, const RenderSettings& 
 // [SECTION] Draw
 bool MaterialRenderer::draw(ProgramKind variant, const RenderSettings& settings, const OrbitCamera& camera, double aspect,
                             Diagnostics& diagnostics) {
-    gl::LinkedProgram* p = program(variant, settings.spacing, diagnostics);
+    gl::LinkedProgram* p = program(variant, programVariant(settings), diagnostics);
     if (!p) return false;
     RenderSettings s = settings;
     s.maxTessLevel = maxTessLevel_;
@@ -284,11 +292,29 @@ const DisplacementBounds& MaterialRenderer::displacementBounds(SurfaceKind surfa
 std::optional<std::vector<std::array<double, 3>>> MaterialRenderer::evaluate(const std::vector<SurfacePoint>& points,
                                                                              const std::optional<PinRef>& probe,
                                                                              Diagnostics& diagnostics) {
+    auto jets = runEval(points, nullptr, probe, diagnostics);
+    if (!jets) return std::nullopt;
+    std::vector<std::array<double, 3>> values(jets->size());
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = (*jets)[i].value;
+    return values;
+}
+
+std::optional<std::vector<MaterialRenderer::GpuJet>> MaterialRenderer::evaluateJets(
+    const std::vector<SurfacePoint>& points, const std::array<SurfaceTangent, 2>& tangents,
+    const std::optional<PinRef>& probe, Diagnostics& diagnostics) {
+    return runEval(points, &tangents, probe, diagnostics);
+}
+
+std::optional<std::vector<MaterialRenderer::GpuJet>> MaterialRenderer::runEval(
+    const std::vector<SurfacePoint>& points, const std::array<SurfaceTangent, 2>* tangents,
+    const std::optional<PinRef>& probe, Diagnostics& diagnostics) {
     GenerateOptions options;
     options.probe = probe;
     const MaterialGlsl probed = generateMaterial(graph_, validated_, options);
     std::string error;
-    auto src = assembleProgram(ProgramKind::Eval, probed, TessSpacing::Equal, error);
+    ProgramVariant evalVariant;
+    evalVariant.noise = noiseLookup_;
+    auto src = assembleProgram(ProgramKind::Eval, probed, evalVariant, error);
     if (!src) {
         diagnostics.push_back({Severity::Error, error, {}, {}, -1, 0, 0});
         return std::nullopt;
@@ -304,24 +330,47 @@ std::optional<std::vector<std::array<double, 3>>> MaterialRenderer::evaluate(con
             normal[4 * i + c] = static_cast<float>(points[i].normal[c]);
             if (c < 2) uv[4 * i + c] = static_cast<float>(points[i].uv[c]);
         }
-    gl::Buffer buffers[4] = {gl::Buffer::create(), gl::Buffer::create(), gl::Buffer::create(), gl::Buffer::create()};
+    gl::Buffer buffers[5] = {gl::Buffer::create(), gl::Buffer::create(), gl::Buffer::create(), gl::Buffer::create(),
+                             gl::Buffer::create()};
     const std::vector<float>* data[3] = {&position, &uv, &normal};
     for (GLuint b = 0; b < 3; ++b) {
         glNamedBufferStorage(buffers[b].id(), static_cast<GLsizeiptr>(data[b]->size() * sizeof(float)), data[b]->data(), 0);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, b, buffers[b].id());
     }
-    glNamedBufferStorage(buffers[3].id(), static_cast<GLsizeiptr>(position.size() * sizeof(float)), nullptr, GL_MAP_READ_BIT);
+    const GLsizeiptr resultBytes = static_cast<GLsizeiptr>(position.size() * sizeof(float));
+    glNamedBufferStorage(buffers[3].id(), resultBytes, nullptr, GL_MAP_READ_BIT);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, buffers[3].id());
+    glNamedBufferStorage(buffers[4].id(), tangents ? 2 * resultBytes : 16, nullptr, GL_MAP_READ_BIT);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, buffers[4].id());
     applyUniforms(*p, ProgramKind::Eval, RenderSettings{}, probed);
     p->set("u_pointCount", static_cast<int>(n));
+    p->set("u_jets", tangents ? 1 : 0);
+    if (tangents)
+        for (int k = 0; k < 2; ++k) {
+            const SurfaceTangent& t = (*tangents)[static_cast<std::size_t>(k)];
+            std::string index = "[";
+            index += static_cast<char>('0' + k);
+            index += ']';
+            p->set("u_seedPosition" + index, glm::vec3(t.position[0], t.position[1], t.position[2]));
+            p->set("u_seedUv" + index, glm::vec2(t.uv[0], t.uv[1]));
+            p->set("u_seedNormal" + index, glm::vec3(t.normal[0], t.normal[1], t.normal[2]));
+        }
     p->use();
     glDispatchCompute(static_cast<GLuint>((n + 63) / 64), 1, 1);
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    std::vector<float> out(position.size());
-    glGetNamedBufferSubData(buffers[3].id(), 0, static_cast<GLsizeiptr>(out.size() * sizeof(float)), out.data());
-    std::vector<std::array<double, 3>> values(n);
-    for (std::size_t i = 0; i < n; ++i) values[i] = {out[4 * i], out[4 * i + 1], out[4 * i + 2]};
-    return values;
+    std::vector<float> out(position.size()), derivatives(tangents ? 2 * position.size() : 0);
+    glGetNamedBufferSubData(buffers[3].id(), 0, resultBytes, out.data());
+    if (tangents) glGetNamedBufferSubData(buffers[4].id(), 0, 2 * resultBytes, derivatives.data());
+    std::vector<GpuJet> jets(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        jets[i].value = {out[4 * i], out[4 * i + 1], out[4 * i + 2]};
+        if (!tangents) continue;
+        for (std::size_t k = 0; k < 2; ++k) {
+            const float* d = &derivatives[4 * (2 * i + k)];
+            jets[i].derivatives[k] = {d[0], d[1], d[2]};
+        }
+    }
+    return jets;
 }
 
 }  // namespace relevo

@@ -12,7 +12,9 @@
 #include "app/gl/objects.h"
 #include "app/gl/program.h"
 #include "app/render/camera.h"
+#include "app/render/noise_tables.h"
 #include "core/diagnostic.h"
+#include "core/eval.h"
 #include "core/glsl_generator.h"
 #include "core/image.h"
 #include "core/render_settings.h"
@@ -39,12 +41,16 @@ public:
     const MaterialGlsl& material() const { return material_; }
 
     // The compiled program of a kind; null with diagnostics mapped to nodes when it fails to compile.
-    gl::LinkedProgram* program(ProgramKind kind, TessSpacing spacing, Diagnostics& diagnostics);
+    gl::LinkedProgram* program(ProgramKind kind, const ProgramVariant& variant, Diagnostics& diagnostics);
     // Whether program(kind) would return at once: its result (success or failure) is in the cache.
     // The editor compiles at most one program per frame and keeps drawing the last good one meanwhile.
-    bool programCached(ProgramKind kind, TessSpacing spacing) const;
+    bool programCached(ProgramKind kind, const ProgramVariant& variant) const;
+    // Where the noise library reads Perlin's permutation from (the same values either way); programs
+    // assembled afterwards use it. For measurement and tests; the default is kDefaultNoiseLookup.
+    void setNoiseLookup(NoiseLookup noise) { noiseLookup_ = noise; }
+    NoiseLookup noiseLookup() const { return noiseLookup_; }
     // The assembled source of a kind (for export and tests).
-    std::optional<ShaderProgramSource> source(ProgramKind kind, TessSpacing spacing, std::string& error) const;
+    std::optional<ShaderProgramSource> source(ProgramKind kind, const ProgramVariant& variant, std::string& error) const;
 
     // Bakes the current graph at size × size on the GPU, uploads the result as the POM height texture
     // and the normal map, and returns it.
@@ -64,6 +70,15 @@ public:
     std::optional<std::vector<std::array<double, 3>>> evaluate(const std::vector<SurfacePoint>& points,
                                                                const std::optional<PinRef>& probe,
                                                                Diagnostics& diagnostics);
+    // The same with the probe's derivatives along two tangents (relevo_probeJet), the GPU twin of
+    // Evaluator::evaluateNodeJet: every point moves along the same two tangents.
+    struct GpuJet {
+        std::array<double, 3> value{};
+        std::array<std::array<double, 3>, 2> derivatives{};
+    };
+    std::optional<std::vector<GpuJet>> evaluateJets(const std::vector<SurfacePoint>& points,
+                                                    const std::array<SurfaceTangent, 2>& tangents,
+                                                    const std::optional<PinRef>& probe, Diagnostics& diagnostics);
 
 private:
     void applyUniforms(gl::LinkedProgram& program, ProgramKind kind, const RenderSettings& settings,
@@ -73,6 +88,10 @@ private:
     bool checkTextureUnits(const MaterialGlsl& material, Diagnostics& diagnostics) const;
     gl::ProgramSources toGl(const StageSources& s) const;
     gl::LinkedProgram* compile(const ShaderProgramSource& source, Diagnostics& diagnostics);
+    // Runs the eval program; with tangents, the jets too (else GpuJet::derivatives stay zero).
+    std::optional<std::vector<GpuJet>> runEval(const std::vector<SurfacePoint>& points,
+                                               const std::array<SurfaceTangent, 2>* tangents,
+                                               const std::optional<PinRef>& probe, Diagnostics& diagnostics);
 
     ImageLoader* images_;
     std::string baseDir_;
@@ -85,6 +104,8 @@ private:
     gl::ProgramCache cache_;
     gl::VertexArray emptyVao_;
     gl::Texture heightTexture_, normalTexture_;
+    NoiseLookup noiseLookup_ = kDefaultNoiseLookup;
+    NoiseTables noiseTables_;  // bound with every program's uniforms, in whichever context draws
     std::map<std::string, gl::Texture> imageTextures_;  // by resolved path
     std::map<std::pair<int, std::array<float, 4>>, DisplacementBounds> bounds_;  // by surface and shape
 };

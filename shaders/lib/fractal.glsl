@@ -1,39 +1,69 @@
-// Fractal sums of noise, in the same operation order as core/noise_functions.cpp.
+// Fractal sums of noise, one octave at a time, in the same operation order as core/noise_functions.cpp.
+// The generator runs the octaves of every fractal node whose inputs are ready in one shared loop
+// (core/glsl_generator.cpp, "octave groups"): a graph of many fractal nodes then gives the driver a
+// few loops, not one per node — sequences of loops are what makes Mesa's LLVM back end slow down
+// exponentially (docs/ARCHITECTURE.md, "Bounded shader cost").
 #pragma relevo include "lib/noise.glsl"
+#pragma relevo include "lib/jet.glsl"
 
 // Octave counts are validated to [1, 16] on load; the bound here keeps a bad uniform from hanging the GPU.
 const int RELEVO_MAX_OCTAVES = 16;
 
-float relevo_fbm(vec3 p, float frequency, float amplitude, int octaves, float lacunarity, float gain) {
-    float sum = 0.0, freq = frequency, amp = amplitude;
-    for (int i = 0; i < min(octaves, RELEVO_MAX_OCTAVES); ++i) {
-        sum += amp * relevo_noise(p * freq);
-        freq *= lacunarity;
-        amp *= gain;
-    }
-    return sum;
+// A fractal sum in progress: the sum so far, the next octave's frequency and amplitude, and the
+// previous octave's ridge weight (ridged multifractal only).
+struct RelevoOctaves {
+    float sum, freq, amp, prev;
+};
+// The same with jets (lib/jet.glsl) for the sum and the weight.
+struct RelevoOctaveJets {
+    vec3 sum, prev;
+    float freq, amp;
+};
+
+RelevoOctaves relevo_octavesBegin(float frequency, float amplitude) { return RelevoOctaves(0.0, frequency, amplitude, 1.0); }
+RelevoOctaveJets relevo_octaveJetsBegin(float frequency, float amplitude) {
+    return RelevoOctaveJets(vec3(0.0), relevo_jetConstant(1.0), frequency, amplitude);
 }
 
-float relevo_turbulence(vec3 p, float frequency, float amplitude, int octaves, float lacunarity, float gain) {
-    float sum = 0.0, freq = frequency, amp = amplitude;
-    for (int i = 0; i < min(octaves, RELEVO_MAX_OCTAVES); ++i) {
-        sum += amp * abs(relevo_noise(p * freq));
-        freq *= lacunarity;
-        amp *= gain;
-    }
-    return sum;
+void relevo_octaveAdvance(inout RelevoOctaves s, float lacunarity, float gain) {
+    s.freq *= lacunarity;
+    s.amp *= gain;
+}
+void relevo_octaveAdvance(inout RelevoOctaveJets s, float lacunarity, float gain) {
+    s.freq *= lacunarity;
+    s.amp *= gain;
 }
 
-// The thesis's ridgedmf: each octave (offset − |noise|)² weighted by the previous one.
-float relevo_ridged(vec3 p, float frequency, float amplitude, int octaves, float lacunarity, float gain, float offset) {
-    float sum = 0.0, freq = frequency, amp = amplitude, prev = 1.0;
-    for (int i = 0; i < min(octaves, RELEVO_MAX_OCTAVES); ++i) {
-        float n = offset - abs(relevo_noise(p * freq));
-        n = n * n;
-        sum += n * amp * prev;
-        prev = n;
-        freq *= lacunarity;
-        amp *= gain;
-    }
-    return sum;
+// noise(freq · p) as a jet: d noise(freq·p) = freq · ∇noise · dp, the p-derivatives being columns 1 and 2.
+vec3 relevo_noiseJet(mat3 p, float freq) {
+    vec3 gradient;
+    float n = relevo_noiseGradient(p[0] * freq, gradient);
+    return vec3(n, freq * dot(gradient, p[1]), freq * dot(gradient, p[2]));
+}
+
+// fBm: sum += amp · noise(p · freq).
+void relevo_fbmOctave(vec3 p, inout RelevoOctaves s) { s.sum += s.amp * relevo_noise(p * s.freq); }
+void relevo_fbmOctave(mat3 p, inout RelevoOctaveJets s) { s.sum += s.amp * relevo_noiseJet(p, s.freq); }
+
+// Turbulence: sum += amp · |noise(p · freq)|, with |n|' = sign(n) · n' (0 where n = 0).
+void relevo_turbulenceOctave(vec3 p, inout RelevoOctaves s) { s.sum += s.amp * abs(relevo_noise(p * s.freq)); }
+void relevo_turbulenceOctave(mat3 p, inout RelevoOctaveJets s) {
+    vec3 n = relevo_noiseJet(p, s.freq);
+    s.sum += s.amp * sign(n.x) * n;
+}
+
+// The thesis's ridgedmf: each octave (offset − |noise|)² weighted by the previous one; the chain rule
+// runs through the square and through the previous octave's weight.
+void relevo_ridgedOctave(vec3 p, float offset, inout RelevoOctaves s) {
+    float n = offset - abs(relevo_noise(p * s.freq));
+    n = n * n;
+    s.sum += n * s.amp * s.prev;
+    s.prev = n;
+}
+void relevo_ridgedOctave(mat3 p, float offset, inout RelevoOctaveJets s) {
+    vec3 n = relevo_noiseJet(p, s.freq);
+    vec3 ridge = relevo_jetConstant(offset) - sign(n.x) * n;
+    ridge = relevo_jetMul(ridge, ridge);
+    s.sum += s.amp * relevo_jetMul(ridge, s.prev);
+    s.prev = ridge;
 }

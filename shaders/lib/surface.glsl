@@ -92,6 +92,59 @@ void relevo_surfaceNormalDerivatives(vec2 uv, out vec3 normalDu, out vec3 normal
     }
 }
 
+// The unit frame of the surface at uv, for jets and exact normals (docs/MATH.md, "Derivatives of the
+// node library and the exact displaced normal"): T = Su/|Su| and B = Sv/|Sv| are orthonormal on
+// Relevo's surfaces with T × B = N; metric = (|Su|, |Sv|); they are principal directions, so
+// dN/dT = curvature.x · T and dN/dB = curvature.y · B. Closed forms: T and B stay defined at the
+// sphere's poles, where |Sv| = 0.
+void relevo_surfaceFrame(vec2 uv, out vec3 position, out vec3 normal, out vec3 tangent, out vec3 binormal,
+                         out vec2 metric, out vec2 curvature) {
+    if (u_surface == 0) {
+        float r = u_surfaceShape.x;
+        float s = relevo_surfacePi * uv.x;
+        float t = relevo_surfaceTwoPi * uv.y;
+        float ss = sin(s), cs = cos(s), st = sin(t), ct = cos(t);
+        normal = vec3(ss * ct, ss * st, cs);
+        position = r * normal;
+        tangent = vec3(cs * ct, cs * st, -ss);
+        binormal = vec3(-st, ct, 0.0);
+        metric = vec2(relevo_surfacePi * r, relevo_surfaceTwoPi * r * abs(ss));
+        curvature = vec2(1.0 / r);
+    } else if (u_surface == 1) {
+        float r = u_surfaceShape.x;
+        float h = u_surfaceShape.y;
+        float s = relevo_surfaceTwoPi * uv.x;
+        float ss = sin(s), cs = cos(s);
+        position = vec3(r * cs, r * ss, h * uv.y - 0.5 * h);
+        normal = vec3(cs, ss, 0.0);
+        tangent = vec3(-ss, cs, 0.0);
+        binormal = vec3(0.0, 0.0, 1.0);
+        metric = vec2(relevo_surfaceTwoPi * r, h);
+        curvature = vec2(1.0 / r, 0.0);
+    } else if (u_surface == 2) {
+        float R = u_surfaceShape.x;
+        float r = u_surfaceShape.y;
+        float s = relevo_surfaceTwoPi * uv.x;
+        float t = relevo_surfaceTwoPi * uv.y;
+        float ss = sin(s), cs = cos(s), st = sin(t), ct = cos(t);
+        float w = R + r * ct;
+        position = vec3(w * cs, w * ss, r * st);
+        normal = vec3(ct * cs, ct * ss, st);
+        tangent = vec3(-ss, cs, 0.0);
+        binormal = vec3(-st * cs, -st * ss, ct);
+        metric = relevo_surfaceTwoPi * vec2(w, r);
+        curvature = vec2(ct / w, 1.0 / r);
+    } else {
+        float size = u_surfaceShape.x;
+        position = vec3(size * (uv.x - 0.5), size * (uv.y - 0.5), 0.0);
+        normal = vec3(0.0, 0.0, 1.0);
+        tangent = vec3(1.0, 0.0, 0.0);
+        binormal = vec3(0.0, 1.0, 0.0);
+        metric = vec2(size);
+        curvature = vec2(0.0);
+    }
+}
+
 // The same point for u or v = 0 and 1 where the surface closes on itself (sphere v; cylinder u;
 // torus u and v): patches on both sides of a seam then compute bit-identical corners, positions and
 // tessellation levels, so no crack opens along it. Only positions go through this, never the uv

@@ -1,3 +1,7 @@
 // Node 'constant_vec3': a constant vector
 // Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
+#pragma relevo include "lib/jet.glsl"
 void node_constant_vec3(vec3 value, out vec3 result) { result = value; }
+
+// Its jet: the value with its derivatives along two tangents (lib/jet.glsl).
+void node_constant_vec3_jet(vec3 value, out mat3 result) { result = relevo_jetConstant(value); }

@@ -1,3 +1,7 @@
 // Node 'normal': the undisplaced object-space unit normal
 // Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
+#pragma relevo include "lib/jet.glsl"
 void node_normal(vec3 posObject, vec2 uv, vec3 normalObject, out vec3 result) { result = normalObject; }
+
+// Its jet: the value with its derivatives along two tangents (lib/jet.glsl).
+void node_normal_jet(mat3 posObject, mat3x2 uv, mat3 normalObject, out mat3 result) { result = normalObject; }

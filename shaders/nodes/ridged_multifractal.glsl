@@ -1,8 +1,23 @@
 // Node 'ridged_multifractal': the thesis's ridgedmf
 // Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
+// A fractal node's snippet is its octave protocol (core/glsl_generator.cpp, "octave groups"):
+// _begin sets the state up from the parameters, _octave adds octave i (nothing past the node's own
+// octave count), _end reads the result; each in value and jet form.
 #pragma relevo include "lib/fractal.glsl"
 
-void node_ridged_multifractal(vec3 p, float frequency, float amplitude, int octaves, float lacunarity, float gain,
-                              float offset, out float result) {
-    result = relevo_ridged(p, frequency, amplitude, octaves, lacunarity, gain, offset);
+void node_ridged_multifractal_begin(float frequency, float amplitude, int octaves, float lacunarity, float gain, float offset, out RelevoOctaves s) { s = relevo_octavesBegin(frequency, amplitude); }
+void node_ridged_multifractal_octave(int i, vec3 p, float frequency, float amplitude, int octaves, float lacunarity, float gain, float offset, inout RelevoOctaves s) {
+    if (i >= octaves) return;
+    relevo_ridgedOctave(p, offset, s);
+    relevo_octaveAdvance(s, lacunarity, gain);
 }
+void node_ridged_multifractal_end(RelevoOctaves s, out float result) { result = s.sum; }
+
+// Its jet: the value with its derivatives along two tangents (lib/jet.glsl).
+void node_ridged_multifractal_begin_jet(float frequency, float amplitude, int octaves, float lacunarity, float gain, float offset, out RelevoOctaveJets s) { s = relevo_octaveJetsBegin(frequency, amplitude); }
+void node_ridged_multifractal_octave_jet(int i, mat3 p, float frequency, float amplitude, int octaves, float lacunarity, float gain, float offset, inout RelevoOctaveJets s) {
+    if (i >= octaves) return;
+    relevo_ridgedOctave(p, offset, s);
+    relevo_octaveAdvance(s, lacunarity, gain);
+}
+void node_ridged_multifractal_end_jet(RelevoOctaveJets s, out vec3 result) { result = s.sum; }

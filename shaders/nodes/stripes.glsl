@@ -1,8 +1,16 @@
 // Node 'stripes': t = ½ + ½ sin(2π · frequency · x); t² − ½ (the thesis's stripes)
 // Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
+#pragma relevo include "lib/jet.glsl"
 const float RELEVO_PI = 3.14159265358979;
 
 void node_stripes(float x, float frequency, out float result) {
     float t = 0.5 + 0.5 * sin(frequency * x * 2.0 * RELEVO_PI);
     result = t * t - 0.5;
+}
+
+// Its jet: the value with its derivatives along two tangents (lib/jet.glsl).
+void node_stripes_jet(vec3 x, float frequency, out vec3 result) {
+    float angle = frequency * x.x * 2.0 * RELEVO_PI;
+    float t = 0.5 + 0.5 * sin(angle);
+    result = relevo_jetChain(x, t * t - 0.5, 2.0 * RELEVO_PI * frequency * t * cos(angle));
 }

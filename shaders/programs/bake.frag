@@ -1,7 +1,9 @@
 #version 450 core
 // Bakes the material over the surface's uv domain: R = displacement h, GBA = the displaced surface's
-// tangent-space normal (T = Su/|Su|, B = N × T), from central differences half a texel wide.
+// tangent-space normal (T = Su/|Su|, B = N × T): exact, from the graph's jet, or with the thesis's
+// normals (differences) from central differences half a texel wide.
 #pragma relevo include "lib/surface.glsl"
+#pragma relevo normals
 #pragma relevo material
 #pragma relevo include "lib/displaced_surface.glsl"
 
@@ -12,12 +14,23 @@ void main() {
     vec2 uv = gl_FragCoord.xy / u_bakeSize;  // texel centres, as GL samples them
     vec3 position, du, dv, normal;
     relevo_surface(uv, position, du, dv, normal);
-    float h = relevo_displacement(position, uv, normal);
-    vec2 e = 0.5 / u_bakeSize;
-    vec3 pu = relevo_displacedPoint(uv + vec2(e.x, 0.0)) - relevo_displacedPoint(uv - vec2(e.x, 0.0));
-    vec3 pv = relevo_displacedPoint(uv + vec2(0.0, e.y)) - relevo_displacedPoint(uv - vec2(0.0, e.y));
-    vec3 c = cross(pu, pv);
-    vec3 n = length(c) > 1e-20 ? normalize(c) : normal;
+    float h;
+    vec3 n;
+    if (RELEVO_NORMAL_SOURCE != 0) {
+        vec3 point, pu, pv;  // h and the normal from one jet evaluation
+        h = relevo_analyticFrame(uv, point, pu, pv, n);
+    } else {
+        h = relevo_displacement(position, uv, normal);
+        // ±half a texel in u, then in v: one call site of the graph for the four points.
+        vec2 e = 0.5 / u_bakeSize;
+        vec3 p[4];
+        for (int k = 0; k < 4; ++k) {
+            vec2 offset = k < 2 ? vec2(k == 0 ? e.x : -e.x, 0.0) : vec2(0.0, k == 2 ? e.y : -e.y);
+            p[k] = relevo_displacedPoint(uv + offset);
+        }
+        vec3 c = cross(p[0] - p[1], p[2] - p[3]);
+        n = length(c) > 1e-20 ? normalize(c) : normal;
+    }
     vec3 t = normalize(du - dot(du, normal) * normal);
     vec3 b = cross(normal, t);
     bakedHeightNormal = vec4(h, dot(n, t), dot(n, b), dot(n, normal));

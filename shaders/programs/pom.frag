@@ -7,6 +7,8 @@
 #pragma relevo include "lib/transform.glsl"
 #pragma relevo include "lib/lighting.glsl"
 #pragma relevo include "lib/instances.glsl"
+#pragma relevo normals
+#pragma relevo pom_height
 #pragma relevo material
 #pragma relevo include "lib/displaced_surface.glsl"
 
@@ -18,14 +20,12 @@ out vec4 fragColor;
 uniform vec2 u_heightRange;         // (hmin, hmax) of the bake; the texture holds (h − hmin) / (hmax − hmin)
 uniform vec2 u_shellRange;          // guaranteed bounds of h (interval analysis): the march runs between them
 uniform sampler2D u_heightTexture;  // baked over the uv domain
-uniform int u_pomHeightSource;      // 0: baked texture, 1: the graph evaluated at every step
 uniform int u_pomMinSamples;
 uniform int u_pomMaxSamples;
 uniform int u_pomSoftShadows;       // 0 or 1
-uniform int u_normalSource;         // 0: differences of the graph at the hit, 1: tangent-space normal map
 uniform float u_normalEpsilon;
 uniform sampler2D u_normalMap;
-uniform int u_shading;              // 0: lit, 1: object-space normal as colour
+uniform int u_shading;              // 0: lit, 1: object-space normal as colour, 2: the shaded point's uv
 
 const int RELEVO_POM_SAMPLE_LIMIT = 256;  // bounds the loop whatever the uniforms say
 
@@ -41,7 +41,7 @@ vec2 relevo_pomWrap(vec2 uv) {
 }
 
 float relevo_pomHeight(vec2 uv) {
-    if (u_pomHeightSource == 1) {
+    if (RELEVO_POM_HEIGHT_SOURCE == 1) {
         vec3 position, du, dv, normal;
         relevo_surface(uv, position, du, dv, normal);
         return relevo_displacement(position, uv, normal);
@@ -75,10 +75,11 @@ void main() {
         int samples = int(round(mix(float(u_pomMaxSamples), float(u_pomMinSamples), clamp(abs(v.z), 0.0, 1.0))));
         samples = clamp(samples, 1, RELEVO_POM_SAMPLE_LIMIT);
         float stepDepth = 1.0 / float(samples);
-        float prevRay = 0.0, prevSurface = relevo_reliefDepth(uv0, range);
-        float ray = 0.0, surface = prevSurface;
-        bool hit = prevSurface <= 0.0;
-        for (int i = 1; i <= samples && !hit; ++i) {
+        // Sample 0 is the top of the march; one call site for all (one copy of a graph height).
+        float prevRay = 0.0, prevSurface = 0.0;
+        float ray = 0.0, surface = 0.0;
+        bool hit = false;
+        for (int i = 0; i <= samples && !hit; ++i) {
             ray = float(i) * stepDepth;
             surface = relevo_reliefDepth(relevo_pomWrap(uv0 - uvSpan * ray), range);
             if (ray >= surface) hit = true;
@@ -99,9 +100,21 @@ void main() {
 
     vec3 hitPosition, hitDu, hitDv, hitNormal;
     relevo_surface(uvHit, hitPosition, hitDu, hitDv, hitNormal);
-    vec3 normalObject = u_normalSource == 1
-        ? relevo_tangentToObject(texture(u_normalMap, uvHit).xyz * 2.0 - 1.0, hitDu, hitNormal)
-        : relevo_differenceNormal(uvHit, u_normalEpsilon, hitNormal);
+    // The hit's normal and displaced point; with analytic normals both come from one jet evaluation.
+    vec3 normalObject, hitPoint;
+    if (RELEVO_NORMAL_SOURCE == 2) {
+        vec3 pu, pv;
+        relevo_analyticFrame(uvHit, hitPoint, pu, pv, normalObject);
+    } else {
+        normalObject = RELEVO_NORMAL_SOURCE == 1
+            ? relevo_tangentToObject(texture(u_normalMap, uvHit).xyz * 2.0 - 1.0, hitDu, hitNormal)
+            : relevo_differenceNormal(uvHit, u_normalEpsilon, hitNormal);
+        hitPoint = hitPosition + u_heightScale * relevo_pomHeight(uvHit) * hitNormal;
+    }
+    if (u_shading == 2) {
+        fragColor = vec4(uvHit, 0.0, 1.0);
+        return;
+    }
     if (u_shading == 1) {
         fragColor = vec4(normalObject * 0.5 + 0.5, 1.0);
         return;
@@ -123,8 +136,7 @@ void main() {
         }
         shadow = 1.0 - clamp(occlusion, 0.0, 1.0);
     }
-    vec3 hitWorld = (u_model * vec4(hitPosition + u_heightScale * relevo_pomHeight(uvHit) * hitNormal, 1.0)).xyz +
-                    relevo_instanceOffset(teInstance);
+    vec3 hitWorld = (u_model * vec4(hitPoint, 1.0)).xyz + relevo_instanceOffset(teInstance);
     vec3 base = relevo_baseColor(hitPosition, uvHit, hitNormal);
     fragColor = vec4(relevo_phong(u_normalMatrix * normalObject, hitWorld, base, shadow), 1.0);
 }

@@ -4,6 +4,7 @@
 #pragma relevo include "lib/surface.glsl"
 #pragma relevo include "lib/transform.glsl"
 #pragma relevo include "lib/lighting.glsl"
+#pragma relevo normals
 #pragma relevo material
 #pragma relevo include "lib/displaced_surface.glsl"
 #pragma relevo include "lib/instances.glsl"
@@ -15,10 +16,9 @@ flat in int teInstance;
 flat in float teSegmentPixels;
 out vec4 fragColor;
 
-uniform int u_normalSource;      // 0: finite differences of the graph (the thesis), 1: tangent-space normal map
 uniform float u_normalEpsilon;   // the thesis uses 1e-4
 uniform sampler2D u_normalMap;   // RGB: tangent-space normal · ½ + ½
-uniform int u_shading;           // 0: lit, 1: object-space normal as colour
+uniform int u_shading;           // 0: lit, 1: object-space normal as colour, 2: the shaded point's uv
 
 void main() {
     vec2 uv = teUv;
@@ -26,18 +26,26 @@ void main() {
     vec3 position, du, dv, normal;
     relevo_surface(uv, position, du, dv, normal);
     vec3 normalObject;
-    if (u_normalSource == 0 && u_refineSteps > 0) {
+    if (RELEVO_NORMAL_SOURCE == 1) {
+        normalObject = relevo_tangentToObject(texture(u_normalMap, uv).xyz * 2.0 - 1.0, du, normal);
+    } else {
+        // The normal at the pixel's point of the true surface, after the Newton steps (none in the
+        // thesis's mode, which shades the interpolated uv).
         vec3 offset = relevo_instanceOffset(teInstance);
         vec3 eyeObject = (u_modelInverse * vec4(u_cameraWorld - offset, 1.0)).xyz;
         vec3 pixelObject = (u_modelInverse * vec4(tePosWorld - offset, 1.0)).xyz;
         vec3 hit;
-        uv = relevo_refineToTrueSurface(uv, eyeObject, pixelObject, u_normalEpsilon, normal, teSegmentPixels, normalObject, hit);
-        relevo_surface(uv, position, du, dv, normal);
-        world = (u_model * vec4(hit, 1.0)).xyz + offset;
-    } else {
-        normalObject = u_normalSource == 1
-            ? relevo_tangentToObject(texture(u_normalMap, uv).xyz * 2.0 - 1.0, du, normal)
-            : relevo_differenceNormal(uv, u_normalEpsilon, normal);
+        bool refined;
+        uv = relevo_refineToTrueSurface(uv, eyeObject, pixelObject, u_normalEpsilon, normal, teSegmentPixels, normalObject,
+                                        hit, refined);
+        if (refined) {
+            relevo_surface(uv, position, du, dv, normal);
+            world = (u_model * vec4(hit, 1.0)).xyz + offset;
+        }
+    }
+    if (u_shading == 2) {
+        fragColor = vec4(uv, 0.0, 1.0);
+        return;
     }
     if (u_shading == 1) {
         fragColor = vec4(normalObject * 0.5 + 0.5, 1.0);

@@ -63,15 +63,16 @@ TEST_F(BenchSmoke, CsvHasOneWellFormedRowPerCase) {
     const std::vector<std::string> header = splitCsv(rows[0]);
     EXPECT_EQ(rows[0] + "\n", relevo::bench::csvHeader());
     // --quick: Table 1 = 2 maps × 3 surfaces × 2 variants; Table 2 = 3 materials × 3 surfaces × {1, 10};
-    // the adaptive table = 3 materials on the sphere × {1, 100} × {uniform, adaptive}.
-    ASSERT_EQ(rows.size(), 1u + 12u + 18u + 12u);
-    const std::set<std::string> text{"name", "surface", "variant", "mode"};
+    // the adaptive table = 3 materials on the sphere × {1, 100} × {uniform, adaptive}; the normals
+    // table = 3 materials on the sphere × {differences, analytic}.
+    ASSERT_EQ(rows.size(), 1u + 12u + 18u + 12u + 6u);
+    const std::set<std::string> text{"name", "surface", "variant", "mode", "normals"};
     const std::set<std::string> optional{"fragment_invocations", "fragments_per_covered_pixel", "thesis_fps", "psnr_db",
-                                         "normal_error_median_deg"};
+                                         "normal_error_median_deg", "normal_error_p95_deg", "normal_error_max_deg"};
     const auto column = [&](const char* name) {
         return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
     };
-    int table1 = 0, table2 = 0, adaptive = 0;
+    int table1 = 0, table2 = 0, adaptive = 0, normals = 0;
     for (std::size_t i = 1; i < rows.size(); ++i) {
         const std::vector<std::string> cells = splitCsv(rows[i]);
         ASSERT_EQ(cells.size(), header.size()) << rows[i];
@@ -95,6 +96,17 @@ TEST_F(BenchSmoke, CsvHasOneWellFormedRowPerCase) {
                 << "single instances are compared with the true surface";
             continue;
         }
+        if (cells[0] == "4") {
+            ++normals;
+            EXPECT_TRUE(cells[column("normals")] == "differences" || cells[column("normals")] == "analytic") << rows[i];
+            const double median = std::strtod(cells[column("normal_error_median_deg")].c_str(), nullptr);
+            const double p95 = std::strtod(cells[column("normal_error_p95_deg")].c_str(), nullptr);
+            const double max = std::strtod(cells[column("normal_error_max_deg")].c_str(), nullptr);
+            EXPECT_FALSE(cells[column("normal_error_max_deg")].empty()) << "every normals case is compared: " << rows[i];
+            EXPECT_LE(median, p95) << rows[i];
+            EXPECT_LE(p95, max) << rows[i];
+            continue;
+        }
         (cells[0] == "1" ? table1 : table2)++;
         EXPECT_EQ(cells[column("thesis_fps")].empty(), false) << "every quick case of Tables 1 and 2 has a thesis figure";
         EXPECT_EQ(cells[column("mode")], "uniform") << "Tables 1 and 2 measure the thesis's mode";
@@ -102,13 +114,14 @@ TEST_F(BenchSmoke, CsvHasOneWellFormedRowPerCase) {
     EXPECT_EQ(table1, 12);
     EXPECT_EQ(table2, 18);
     EXPECT_EQ(adaptive, 12);
+    EXPECT_EQ(normals, 6);
 }
 
 TEST_F(BenchSmoke, SamplesCsvHasEveryTimedFrameOfEveryCase) {
     const std::vector<std::string> rows = lines(relevo::test::readBytes(dir_ / "samples.csv"));
     ASSERT_FALSE(rows.empty());
     EXPECT_EQ(rows[0], "case,frame,gpu_ms");
-    ASSERT_EQ(rows.size(), 1u + 42u * 3u);  // 42 cases × 3 frames
+    ASSERT_EQ(rows.size(), 1u + 48u * 3u);  // 48 cases × 3 frames
     std::set<std::string> cases;
     for (std::size_t i = 1; i < rows.size(); ++i) {
         const std::vector<std::string> cells = splitCsv(rows[i]);
@@ -117,9 +130,10 @@ TEST_F(BenchSmoke, SamplesCsvHasEveryTimedFrameOfEveryCase) {
         EXPECT_TRUE(relevo::bench::caseMatches(cells[0], "table")) << cells[0];
         EXPECT_TRUE(std::isfinite(std::strtod(cells[2].c_str(), nullptr))) << rows[i];
     }
-    EXPECT_EQ(cases.size(), 42u);
+    EXPECT_EQ(cases.size(), 48u);
     EXPECT_EQ(cases.count("table 2 ridge torus tess level 64 x10"), 1u);
     EXPECT_EQ(cases.count("table adaptive ridge sphere tess adaptive x100"), 1u);
+    EXPECT_EQ(cases.count("table normals ridge sphere tess analytic x1"), 1u);
 }
 
 // Table 2's ridge case with 10000 instances on a surface, as the benchmark fills it in.

@@ -4,6 +4,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/perlin.h"
 #include "tests/support/process.h"
@@ -71,6 +74,75 @@ TEST(Cli, EvalPointsFile) {
     EXPECT_EQ(bad.exitCode, 1);
     EXPECT_NE(bad.out.find(f.string() + ":2: error"), std::string::npos) << bad.out;
     fs::remove(f);
+}
+
+// The numbers on one line of output.
+std::vector<double> numbersOf(const std::string& line) {
+    std::istringstream in(line);
+    std::vector<double> v;
+    for (double x; in >> x;) v.push_back(x);
+    return v;
+}
+
+std::vector<std::string> linesOf(const std::string& text) {
+    std::istringstream in(text);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+}
+
+TEST(Cli, EvalGradientPrintsTheValueAndItsPartials) {
+    // perlin.json is noise(p): its partials are perlinNoiseGradient's.
+    const CommandRun r = relevo("eval " + material("perlin.json") + " --at 3.14,42,7 --gradient");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    ASSERT_EQ(linesOf(r.out).size(), 1u) << r.out;
+    const std::vector<double> v = numbersOf(r.out);
+    ASSERT_EQ(v.size(), 4u) << r.out;
+    EXPECT_NEAR(v[0], 0.13691995878400012, 1e-16);
+    const auto g = relevo::perlinNoiseGradient(3.14, 42, 7);
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(v[i + 1], g[i], 1e-15 * (1 + std::abs(g[i])));
+
+    // With --uv: dh/du and dh/dv too (0 here: the graph does not read uv).
+    const CommandRun uv = relevo("eval " + material("perlin.json") + " --at 3.14,42,7 --uv 0.25,0.5 --gradient");
+    ASSERT_EQ(uv.exitCode, 0) << uv.out;
+    const std::vector<double> w = numbersOf(uv.out);
+    ASSERT_EQ(w.size(), 6u) << uv.out;
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(w[i], v[i]);
+    EXPECT_EQ(w[4], 0.0);
+    EXPECT_EQ(w[5], 0.0);
+}
+
+TEST(Cli, EvalGradientOfAPointsFileIsOneLinePerPoint) {
+    const fs::path f = fs::temp_directory_path() / "relevo-cli-gradient-points.txt";
+    std::ofstream(f) << "# x y z [u v]\n3.14 42 7\n\n0.5 0.25 0.125 0.1 0.9\n1 2 3\n";
+    const CommandRun r = relevo("eval " + material("perlin.json") + " --points " + f.string() + " --gradient");
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    const auto lines = linesOf(r.out);
+    ASSERT_EQ(lines.size(), 3u) << r.out;
+    EXPECT_EQ(numbersOf(lines[0]).size(), 4u);
+    EXPECT_EQ(numbersOf(lines[1]).size(), 6u);  // the 5-column line gives uv
+    EXPECT_EQ(numbersOf(lines[2]).size(), 4u);
+    EXPECT_NEAR(numbersOf(lines[1])[0], relevo::perlinNoise(0.5, 0.25, 0.125), 1e-16);
+    fs::remove(f);
+}
+
+// --gpu --gradient prints the same line from the GPU's jets (float32): ridge (fractal octaves) and
+// waves (sin, multiply, a split of the position); no shipped preset reads uv, so those partials are 0
+// on both (every node type's uv derivatives are compared in tests/render/gpu_jet_test.cpp).
+TEST(Cli, EvalGradientOnTheGpuMatchesTheCpu) {
+    for (const char* preset : {"ridge.json", "waves.json"}) {
+        const std::string at = " --at 0.3,-0.5,0.81 --uv 0.4,0.7 --gradient";
+        const CommandRun cpu = relevo("eval " + material(preset) + at);
+        const CommandRun gpu = relevo("eval " + material(preset) + at + " --gpu");
+        ASSERT_EQ(cpu.exitCode, 0) << cpu.out;
+        ASSERT_EQ(gpu.exitCode, 0) << gpu.out;
+        const std::vector<double> want = numbersOf(cpu.out), got = numbersOf(gpu.out);
+        ASSERT_EQ(want.size(), 6u) << cpu.out;
+        ASSERT_EQ(got.size(), 6u) << gpu.out;
+        double scale = 1.0;
+        for (double w : want) scale = std::max(scale, std::abs(w));
+        for (std::size_t i = 0; i < want.size(); ++i) EXPECT_NEAR(got[i], want[i], 1e-3 * scale) << preset << " column " << i;
+    }
 }
 
 TEST(Cli, FormatKeepsCanonicalFilesIdentical) {

@@ -4,6 +4,9 @@ add_executable(relevo_render_tests
   render_test_support.cpp
   compile_test.cpp
   gpu_eval_test.cpp
+  gpu_jet_test.cpp
+  noise_lookup_test.cpp
+  float_precision_gpu_test.cpp
   export_test.cpp
   image_test.cpp
   adaptive_test.cpp

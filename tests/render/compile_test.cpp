@@ -1,5 +1,6 @@
 // Issue test 1: every shipped preset and every node type compiles and links for every program kind
-// (Tessellated, Pom, Bake, Eval), with every tessellation spacing for the two surface programs.
+// (Tessellated, Pom, Bake, Eval), with every tessellation spacing for the two surface programs; the
+// presets also with every normals choice and POM height source (ProgramVariant).
 #include <set>
 
 #include "core/eval.h"
@@ -16,17 +17,38 @@ std::string describe(const Diagnostics& diagnostics) {
     return text;
 }
 
-// Compiles every kind and spacing of the renderer's current graph; returns how many programs linked.
-int compileEveryProgram(MaterialRenderer& renderer, const std::string& what) {
+// The variants a kind is compiled in: every spacing for the surface programs (default normals), and
+// with everyChoice the other normals choices and (POM) the graph as height source.
+std::vector<ProgramVariant> variantsOf(ProgramKind kind, bool everyChoice) {
+    const bool surface = kind == ProgramKind::Tessellated || kind == ProgramKind::Pom;
+    std::vector<ProgramVariant> variants;
+    for (TessSpacing spacing : kSpacings)
+        if (surface || spacing == TessSpacing::Equal) variants.emplace_back(spacing);  // no tessellation stage to vary
+    if (!everyChoice || kind == ProgramKind::Eval) return variants;
+    for (NormalSource normals : {NormalSource::FiniteDifferences, NormalSource::NormalMap}) {
+        ProgramVariant v;
+        v.normals = normals;
+        variants.push_back(v);
+    }
+    if (kind == ProgramKind::Pom) {
+        ProgramVariant v;
+        v.pomHeight = PomHeightSource::Graph;
+        variants.push_back(v);
+    }
+    return variants;
+}
+
+// Compiles every kind and variant of the renderer's current graph; returns how many programs linked.
+int compileEveryProgram(MaterialRenderer& renderer, const std::string& what, bool everyChoice = false) {
     int linked = 0;
     for (ProgramKind kind : {ProgramKind::Tessellated, ProgramKind::Pom, ProgramKind::Bake, ProgramKind::Eval}) {
-        const bool surface = kind == ProgramKind::Tessellated || kind == ProgramKind::Pom;
-        for (TessSpacing spacing : kSpacings) {
-            if (!surface && spacing != TessSpacing::Equal) continue;  // no tessellation stage to vary
+        for (const ProgramVariant& variant : variantsOf(kind, everyChoice)) {
             Diagnostics diagnostics;
-            gl::LinkedProgram* program = renderer.program(kind, spacing, diagnostics);
-            EXPECT_NE(program, nullptr) << what << ": " << programName(kind) << " (" << spacingName(spacing)
-                                        << ") does not compile:\n" << describe(diagnostics);
+            gl::LinkedProgram* program = renderer.program(kind, variant, diagnostics);
+            EXPECT_NE(program, nullptr) << what << ": " << programName(kind) << " (" << spacingName(variant.spacing) << ", "
+                                        << normalSourceName(variant.normals) << " normals, POM heights "
+                                        << pomHeightSourceName(variant.pomHeight) << ") does not compile:\n"
+                                        << describe(diagnostics);
             if (program) {
                 GLint status = 0;
                 glGetProgramiv(program->id(), GL_LINK_STATUS, &status);
@@ -48,7 +70,8 @@ TEST_F(CompileTest, EveryShippedPresetCompilesForEveryProgramAndSpacing) {
         MaterialRenderer renderer(nullptr, path.parent_path().string(), maxTessLevel());
         Diagnostics diagnostics;
         ASSERT_TRUE(renderer.setGraph(graph, diagnostics)) << path << ":\n" << describe(diagnostics);
-        EXPECT_EQ(compileEveryProgram(renderer, path.filename().string()), 8) << path;
+        // tess 3 spacings + 2 normals, POM 3 + 2 + graph heights, bake 1 + 2, eval 1.
+        EXPECT_EQ(compileEveryProgram(renderer, path.filename().string(), true), 15) << path;
     }
 }
 

@@ -5,12 +5,27 @@
 #include <nlohmann/json.hpp>
 
 #include "app/gl/program.h"
+#include "app/render/noise_tables.h"
 #include "render_test_support.h"
 #include "tests/support/files.h"
 
 namespace relevo::render_test {
 namespace {
 
+
+std::vector<std::uint8_t> decodeBase64(const std::string& text) {
+    const std::string digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::vector<std::uint8_t> out;
+    std::uint32_t bits = 0;
+    int count = 0;
+    for (char c : text) {
+        const std::size_t d = digits.find(c);
+        if (d == std::string::npos) continue;  // '=' padding
+        bits = bits << 6 | static_cast<std::uint32_t>(d);
+        if ((count += 6) >= 8) out.push_back(static_cast<std::uint8_t>(bits >> (count -= 8) & 255));
+    }
+    return out;
+}
 
 std::string glslType(GLenum type) {
     switch (type) {
@@ -23,6 +38,7 @@ std::string glslType(GLenum type) {
         case GL_FLOAT_MAT3: return "mat3";
         case GL_FLOAT_MAT4: return "mat4";
         case GL_SAMPLER_2D: return "sampler2D";
+        case GL_UNSIGNED_INT_SAMPLER_2D: return "usampler2D";
         default: return "GL type " + std::to_string(type);
     }
 }
@@ -56,6 +72,8 @@ std::map<std::string, std::string> listedUniforms(const nlohmann::json& doc, con
         for (const auto& u : doc[program]) out[u.at("name").get<std::string>()] = u.at("type").get<std::string>();
     if (doc.contains("images"))
         for (const auto& s : doc["images"]) out.emplace(s.at("name").get<std::string>(), "sampler2D");
+    if (doc.contains("noiseTables"))
+        for (const auto& t : doc["noiseTables"]) out.emplace(t.at("name").get<std::string>(), t.at("type").get<std::string>());
     return out;
 }
 
@@ -91,6 +109,13 @@ TEST_F(ExportTest, EveryPresetExportPassesGlslangAndListsEveryActiveUniform) {
             FAIL() << what << ": uniforms.json does not parse: " << e.what();
         }
         EXPECT_EQ(doc.value("format", ""), "relevo-shader-export") << what;
+        // Programs that read noise come with the table they sample (kDefaultNoiseLookup's), as data.
+        if (doc.contains("noiseTables")) {
+            for (const auto& t : doc["noiseTables"]) {
+                EXPECT_EQ(t.at("unit").get<int>(), kNoiseTableUnit) << what;
+                EXPECT_TRUE(decodeBase64(t.at("data").get<std::string>()) == noiseTableTexels()) << what;
+            }
+        }
 
         for (const ExportedProgram& program : kPrograms) {
             std::string files;
