@@ -229,12 +229,15 @@ private:
     static RenderSettings thesisMode(RenderSettings s) {
         useTessMode(s, TessMode::Uniform);
         s.patches = {1, 1};
+        s.normalSource = NormalSource::FiniteDifferences;  // the thesis's procedural normals
         return s;
     }
-    // The adaptive table's mode: the surface's default patch grid, adaptive levels, Newton steps.
+    // The adaptive table's mode, Relevo's default: the surface's default patch grid, adaptive levels,
+    // Newton steps, analytic normals.
     static RenderSettings adaptiveMode(RenderSettings s) {
         useTessMode(s, TessMode::Adaptive);
         s.patches = {0, 0};
+        s.normalSource = NormalSource::Analytic;
         return s;
     }
 
@@ -342,7 +345,6 @@ private:
             auto baked = renderer_->bake(128, thesisMode(base), diagnostics);
             if (!baked) return failed(std::string("bake failed for ") + material);
             base.heightRange = {baked->hmin, baked->hmax};
-            base.normalSource = NormalSource::FiniteDifferences;
             base.instanceSpacing = kInstanceSpacing;
             for (int n : adaptiveInstanceCounts())
                 for (const char* mode : {"uniform", "adaptive"}) {
@@ -415,7 +417,6 @@ private:
         if (!preset || !setGraph(preset->graph, "ridge")) return false;
         RenderSettings base = renderSettingsFor(preset->graph.settings);
         base.surface = SurfaceKind::Plane;
-        base.normalSource = NormalSource::FiniteDifferences;
         Diagnostics diagnostics;
         auto baked = renderer_->bake(1024, thesisMode(base), diagnostics);
         if (!baked) return failed("bake failed for ridge on the plane");

@@ -206,8 +206,8 @@ std::string normalsSection(const std::vector<CaseResult>& results) {
                  "| material | surface | differences fps | analytic fps | analytic ÷ differences frame time | differences error median / p95 / max ° | analytic error median / p95 / max ° |\n"
                  "|---|---|---|---|---|---|---|\n";
         auto errors = [](const CaseResult& r) {
-            return orDash(r.normalErrorMedianDeg, false) + " / " + orDash(r.normalErrorP95Deg, false) + " / " +
-                   orDash(r.normalErrorMaxDeg, false);
+            auto degrees = [](const std::optional<double>& v) { return v ? fmt(*v, 4) : std::string("—"); };
+            return degrees(r.normalErrorMedianDeg) + " / " + degrees(r.normalErrorP95Deg) + " / " + degrees(r.normalErrorMaxDeg);
         };
         s << "| " << d.name << " | " << d.surface << " | " << fps(d.fpsMedian()) << " | " << fps(a->fpsMedian()) << " | "
           << (d.gpuMsMedian > 0 ? fmt(a->gpuMsMedian / d.gpuMsMedian, 3) : "—") << " | " << errors(d) << " | " << errors(*a) << " |\n";

@@ -5,6 +5,7 @@ add_executable(relevo_render_tests
   compile_test.cpp
   gpu_eval_test.cpp
   gpu_jet_test.cpp
+  shader_cost_test.cpp
   noise_lookup_test.cpp
   float_precision_gpu_test.cpp
   export_test.cpp
