@@ -25,10 +25,46 @@ struct TempFile {
     }
 };
 
+// What kind of file system entry st describes, for messages.
+const char* entryKind(const struct stat& st) {
+    if (S_ISDIR(st.st_mode)) return "a folder";
+    if (S_ISLNK(st.st_mode)) return "a symbolic link";
+    if (S_ISFIFO(st.st_mode)) return "a FIFO";
+    if (S_ISCHR(st.st_mode)) return "a character device";
+    if (S_ISBLK(st.st_mode)) return "a block device";
+    if (S_ISSOCK(st.st_mode)) return "a socket";
+    return "a regular file";
+}
+
+// Read-only means no write permission for this process, or no write bit at all: root passes access()
+// for every file, yet a file chmod'ed a-w is still one its owner asked to keep.
+bool isReadOnly(const std::string& path, const struct stat& st) {
+    return ::access(path.c_str(), W_OK) != 0 || (st.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0;
+}
+
 }  // namespace
 
+std::string replaceRefusal(const std::string& path, const AtomicWriteOptions& options) {
+    struct stat st {};
+    if (::lstat(path.c_str(), &st) != 0)
+        return errno == ENOENT ? "" : "cannot save '" + path + "': " + describeErrno();
+    const std::string prefix = "cannot save '" + path + "': it is ";
+    // A rename cannot replace a folder, and replacing a device node (/dev/null as root) breaks the system.
+    if (S_ISDIR(st.st_mode) || S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) || S_ISSOCK(st.st_mode))
+        return prefix + entryKind(st) + ", not a regular file";
+    if (options.force) return "";
+    if (!S_ISREG(st.st_mode))
+        return prefix + entryKind(st) + ", not a regular file; refusing to replace it (--force replaces it with a regular file)";
+    if (isReadOnly(path, st)) return prefix + "read-only; refusing to replace it (--force replaces it)";
+    return "";
+}
+
 bool writeFileAtomically(const std::string& path, std::string_view contents, std::string& error,
-                         const AtomicWriteHooks& hooks) {
+                         const AtomicWriteHooks& hooks, const AtomicWriteOptions& options) {
+    if (std::string refusal = replaceRefusal(path, options); !refusal.empty()) {
+        error = refusal;
+        return false;
+    }
     const std::filesystem::path target(path);
     const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
     TempFile temp;
@@ -40,10 +76,11 @@ bool writeFileAtomically(const std::string& path, std::string_view contents, std
     }
     temp.path = pattern;
 
-    // Keep the permissions of the file being replaced; new files get the usual rw-r--r--.
+    // Keep the permissions of the regular file being replaced (lstat: never a link's target's);
+    // new files get the usual rw-r--r--.
     struct stat existing {};
-    const mode_t mode = ::stat(path.c_str(), &existing) == 0 ? (existing.st_mode & 07777) : 0644;
-    ::fchmod(temp.fd, mode);
+    const bool replacesRegular = ::lstat(path.c_str(), &existing) == 0 && S_ISREG(existing.st_mode);
+    ::fchmod(temp.fd, replacesRegular ? (existing.st_mode & 07777) : 0644);
 
     const char* data = contents.data();
     std::size_t left = contents.size();

@@ -12,11 +12,24 @@ struct AtomicWriteHooks {
     std::function<void()> beforeRename;
 };
 
-// Writes contents to a temporary file in the target's folder, flushes it to disk, then renames it over
-// path (an atomic replace on POSIX file systems). On any failure the temporary file is removed, the
-// target is untouched, false is returned and error names the file and the cause.
+struct AtomicWriteOptions {
+    // By default a target that is a symbolic link, a FIFO or a read-only file is refused: replacing it
+    // with a regular file is rarely what was meant. force replaces it (a link itself, never its target).
+    // Folders and devices are refused even with force.
+    bool force = false;
+};
+
+// Writes contents to a temporary file in the target's folder (created with mkstemp: an unpredictable
+// name, opened O_EXCL, so nothing planted there can redirect the write), flushes it to disk, then
+// renames it over path (an atomic replace on POSIX file systems). On any failure (a short write,
+// ENOSPC, EFBIG, a refused target) the temporary file is removed, the target is untouched, false is
+// returned and error names the file and the cause.
 bool writeFileAtomically(const std::string& path, std::string_view contents, std::string& error,
-                         const AtomicWriteHooks& hooks = {});
+                         const AtomicWriteHooks& hooks = {}, const AtomicWriteOptions& options = {});
+
+// Why path may not be replaced by a regular file under options ("" when it may, or does not exist).
+// writeFileAtomically checks this itself; writers that must know before doing expensive work call it.
+std::string replaceRefusal(const std::string& path, const AtomicWriteOptions& options = {});
 
 // Reads a whole file, refusing files larger than maxBytes. Returns false with error naming the file.
 bool readFile(const std::string& path, std::string& contents, std::string& error, std::size_t maxBytes);

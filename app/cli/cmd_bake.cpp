@@ -8,13 +8,16 @@
 #include "app/cli/preset_io.h"
 #include "app/cli/render_options.h"
 #include "app/render/material_export.h"
+#include "core/atomic_file.h"
 
 namespace relevo::cli {
 
 int runBake(const std::vector<std::string>& argv) {
     auto flags = renderValueFlags();
     flags.insert({"-o", "--normal", "--size"});
-    Args args(argv, flags, renderSwitches());
+    auto switches = renderSwitches();
+    switches.insert("--force");
+    Args args(argv, flags, switches);
     const std::string path = args.positional(0, "PRESET");
     args.expectPositionals(1);
     const auto out = args.value("-o");
@@ -28,8 +31,14 @@ int runBake(const std::vector<std::string>& argv) {
     Diagnostics diagnostics;
     std::string error;
     const std::string normal = args.value("--normal").value_or("");
+    const AtomicWriteOptions writeOptions{.force = args.has("--force")};
+    for (const std::string& target : {*out, normal})
+        if (std::string refusal = target.empty() ? "" : replaceRefusal(target, writeOptions); !refusal.empty()) {
+            std::cerr << refusal << "\n";  // before the bake, and before the height map is written
+            return kBadInput;
+        }
     auto maps = exportBakedMaps(*session->renderer, size, settings, *out, normal,
-                                [](const std::string& p, const ImagePixels& pixels, std::string& e) { return writeImage(p, pixels, 16, e); },
+                                [&](const std::string& p, const ImagePixels& pixels, std::string& e) { return writeImage(p, pixels, 16, e, writeOptions); },
                                 diagnostics, error);
     if (!maps) {
         if (!diagnostics.empty()) printDiagnostics(diagnostics, path);

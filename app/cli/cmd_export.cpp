@@ -13,10 +13,28 @@
 
 namespace relevo::cli {
 
+namespace {
+
+// --force on a DIR that is a symbolic link: the link goes (its target is untouched) and the export
+// takes its place. Without --force exportShaderSet refuses the link.
+bool replaceSymlinkedFolder(const std::string& dir) {
+    std::string link = dir;
+    while (link.size() > 1 && link.back() == '/') link.pop_back();
+    std::error_code ec;
+    if (!std::filesystem::is_symlink(link, ec)) return true;
+    if (std::filesystem::remove(link, ec)) return true;
+    std::cerr << "cannot export to '" << dir << "': cannot remove the symbolic link: " << ec.message() << "\n";
+    return false;
+}
+
+}  // namespace
+
 int runExport(const std::vector<std::string>& argv) {
     auto flags = renderValueFlags();
     flags.insert("-o");
-    Args args(argv, flags, renderSwitches());
+    auto switches = renderSwitches();
+    switches.insert("--force");
+    Args args(argv, flags, switches);
     const std::string path = args.positional(0, "PRESET");
     args.expectPositionals(1);
     const auto dir = args.value("-o");
@@ -33,6 +51,7 @@ int runExport(const std::vector<std::string>& argv) {
     const OrbitCamera camera = cameraFrom(args, settings);
     std::string error;
     bool writeFailed = false;
+    if (args.has("--force") && !replaceSymlinkedFolder(*dir)) return kBadInput;
     if (!exportShaderSet(preset->graph, std::filesystem::path(path).filename().string(), settings, camera, *dir, error, &writeFailed)) {
         std::cerr << (writeFailed ? "" : "relevo export: ") << error << "\n";
         return kBadInput;

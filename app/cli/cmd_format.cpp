@@ -4,11 +4,13 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "app/cli/preset_io.h"
+#include "core/atomic_file.h"
+#include "core/preset.h"
 
 namespace relevo::cli {
 
 int runFormat(const std::vector<std::string>& argv) {
-    Args args(argv, {"-o"}, {});
+    Args args(argv, {"-o"}, {"--force"});
     const std::string path = args.positional(0, "PRESET");
     args.expectPositionals(1);
     const std::string out = args.value("-o").value_or(path);
@@ -16,7 +18,8 @@ int runFormat(const std::vector<std::string>& argv) {
     printDiagnostics(load.diagnostics, path);
     if (!load.preset) return kBadInput;
     std::string error;
-    if (!savePresetFile(*load.preset, out, error)) {
+    // savePresetFile's writer, with --force passed on.
+    if (!writeFileAtomically(out, serializePreset(*load.preset), error, {}, {.force = args.has("--force")})) {
         std::cerr << error << "\n";
         return kBadInput;
     }

@@ -9,6 +9,7 @@
 #include "app/cli/render_options.h"
 #include "app/gl/gpu_timer.h"
 #include "app/gl/render_target.h"
+#include "core/atomic_file.h"
 #include "core/graph_builder.h"
 
 namespace relevo::cli {
@@ -30,7 +31,9 @@ void useHeightMap(Preset& preset, const std::string& heightMap) {
 int runRender(const std::vector<std::string>& argv) {
     auto flags = renderValueFlags();
     flags.insert({"-o", "--variant", "--size", "--bake-size", "--height-map", "--normal-map"});
-    Args args(argv, flags, renderSwitches());
+    auto switches = renderSwitches();
+    switches.insert("--force");
+    Args args(argv, flags, switches);
     const std::string path = args.positional(0, "PRESET");
     args.expectPositionals(1);
     const auto out = args.value("-o");
@@ -40,6 +43,12 @@ int runRender(const std::vector<std::string>& argv) {
     const int bakeSize = args.integer("--bake-size", 16, 4096).value_or(1024);
     const auto heightMap = args.value("--height-map");
     const auto normalMap = args.value("--normal-map");
+    const AtomicWriteOptions writeOptions{.force = args.has("--force")};
+    // A target that would be refused is refused before minutes of GPU work.
+    if (std::string refusal = replaceRefusal(*out, writeOptions); !refusal.empty()) {
+        std::cerr << refusal << "\n";
+        return kBadInput;
+    }
 
     auto preset = loadValidPreset(path);
     if (!preset) return kBadInput;
@@ -102,7 +111,7 @@ int runRender(const std::vector<std::string>& argv) {
     const std::vector<std::uint8_t> rgba = target->readPixelsRGBA8();
     image.data.reserve(rgba.size());
     for (std::uint8_t v : rgba) image.data.push_back(v / 255.0f);
-    if (!writeImage(*out, image, 8, error)) {
+    if (!writeImage(*out, image, 8, error, writeOptions)) {
         std::cerr << error << "\n";
         return kBadInput;
     }

@@ -31,9 +31,11 @@ const std::vector<Command>& commands() {
          "docs/MATH.md, 'Interval analysis of a graph'.\n",
          runBounds},
         {"format", "rewrite a preset in canonical form",
-         "usage: relevo format PRESET [-o OUT]\n"
+         "usage: relevo format PRESET [-o OUT] [--force]\n"
          "Loads PRESET and saves it (atomically) in the canonical form the editor writes: fixed key\n"
-         "order, every parameter spelled out. Without -o the file is replaced. Graph problems are kept.\n",
+         "order, every parameter spelled out. Without -o the file is replaced. Graph problems are kept.\n"
+         "--force: replace an output that is a symbolic link (the link itself), a FIFO or a read-only file;\n"
+         "without it they are refused (exit 1). Folders and devices are always refused.\n",
          runFormat},
         {"nodes", "list the node library (types, pins, parameters)",
          "usage: relevo nodes [--markdown]\n"
@@ -41,21 +43,28 @@ const std::vector<Command>& commands() {
          runNodes},
         {"render", "draw the tessellated and POM variants headless to an image",
          "usage: relevo render PRESET -o out.png [--variant tess|pom|both] [--size WxH] [--bake-size N]\n"
-         "                     [--height-map FILE [--normal-map FILE]] [drawing options]\n"
+         "                     [--height-map FILE [--normal-map FILE]] [--force] [drawing options]\n"
          "Renders through EGL without a window. both: the two variants side by side, one camera.\n"
          "The POM height comes from a GPU bake of the graph over the uv domain (--bake-size, default 1024).\n"
          "--height-map: the thesis's precomputed-map mode; the image is the displacement, --normal-map its\n"
-         "tangent-space normals. Prints the GPU time of each variant on stderr.\n",
+         "tangent-space normals. Prints the GPU time of each variant on stderr.\n"
+         "--force: replace an output that is a symbolic link (the link itself), a FIFO or a read-only file;\n"
+         "without it they are refused (exit 1). Folders and devices are always refused.\n",
          runRender, true},
         {"bake", "bake 16-bit height and normal maps on the GPU",
-         "usage: relevo bake PRESET -o height.png [--normal normal.png] [--size N] [drawing options]\n"
+         "usage: relevo bake PRESET -o height.png [--normal normal.png] [--size N] [--force] [drawing options]\n"
          "Evaluates the material over the surface's uv domain (default 1024²). The height map holds\n"
-         "(h − hmin) / (hmax − hmin); the range is printed. Normals are tangent space, n · ½ + ½.\n",
+         "(h − hmin) / (hmax − hmin); the range is printed. Normals are tangent space, n · ½ + ½.\n"
+         "--force: replace an output that is a symbolic link (the link itself), a FIFO or a read-only file;\n"
+         "without it they are refused (exit 1). Folders and devices are always refused.\n",
          runBake, true},
         {"export", "write the standalone GLSL shader set and its uniforms",
-         "usage: relevo export PRESET -o DIR [drawing options]\n"
+         "usage: relevo export PRESET -o DIR [--force] [drawing options]\n"
          "Writes the tessellated program (tessellated.vert/.tesc/.tese/.frag), the POM program\n"
-         "(pom.*), the bake program and uniforms.json: every uniform with its type and value.\n",
+         "(pom.*), the bake program and uniforms.json: every uniform with its type and value.\n"
+         "All or nothing: written to a new folder beside DIR, renamed into place when complete. An existing\n"
+         "DIR is replaced only when it holds nothing but an earlier export's files. --force: a DIR that is\n"
+         "a symbolic link is replaced by the export (the link's target is untouched).\n",
          runExport, true},
         {"bench", kBenchSummary, kBenchUsage, runBench},
         {"edit", "open the node editor on a preset (the default material without one)",

@@ -1,4 +1,5 @@
 // relevo's entry point: dispatches to a command, prints help, maps usage errors to exit code 2.
+#include <csignal>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -22,6 +23,9 @@ void printHelp() {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // Past a file size limit (ulimit -f) write() must fail with EFBIG, reported like a full disk,
+    // instead of SIGXFSZ killing relevo with a temporary file left behind.
+    std::signal(SIGXFSZ, SIG_IGN);
     std::vector<std::string> args(argv + 1, argv + argc);
     if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
         printHelp();

@@ -1,17 +1,21 @@
 // OpenImageIO-backed image reading and writing with every error checked and reported with the file.
 #include "app/image/oiio_image_loader.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
-#include <unistd.h>
+#include <stdlib.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <vector>
 
+#include "core/atomic_file.h"
 #include "core/limits.h"
 
 namespace relevo {
@@ -119,37 +123,73 @@ std::shared_ptr<const ImageSampler> OiioImageLoader::load(const std::string& pat
     return sampler;
 }
 
-bool writeImage(const std::string& path, const ImagePixels& pixels, int bitsPerChannel, std::string& error) {
+namespace {
+
+// The encoded file's bytes, through an in-memory IOProxy: OIIO never opens a file by name.
+bool encodeInMemory(OIIO::ImageOutput& output, const std::string& path, const OIIO::ImageSpec& spec,
+                    const ImagePixels& pixels, std::vector<unsigned char>& bytes, std::string& error) {
+    OIIO::Filesystem::IOVecOutput memory(bytes);
+    if (!output.set_ioproxy(&memory) || !output.open(path, spec)) {
+        error = "cannot write image '" + path + "': " + oneLine(output.geterror());
+        return false;
+    }
+    const bool written = output.write_image(OIIO::TypeDesc::FLOAT, pixels.data.data());
+    const bool closed = output.close();
+    if (!written || !closed) {
+        error = "cannot write image '" + path + "': " + oneLine(output.geterror());
+        return false;
+    }
+    return true;
+}
+
+// For a format whose writer cannot use an IOProxy: encoded into a private folder (mkdtemp, mode 0700,
+// so nobody can plant anything at the predictable name inside), then read back.
+bool encodeThroughPrivateFolder(OIIO::ImageOutput& output, const std::string& path, const OIIO::ImageSpec& spec,
+                                const ImagePixels& pixels, std::vector<unsigned char>& bytes, std::string& error) {
     const std::filesystem::path target(path);
-    const std::string temp = (target.has_parent_path() ? target.parent_path() / "" : std::filesystem::path()).string() + "." +
-                             target.filename().string() + ".tmp" + std::to_string(::getpid()) + target.extension().string();
+    const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+    std::string pattern = (folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
+    if (!::mkdtemp(pattern.data())) {
+        error = "cannot write image '" + path + "': cannot create a temporary folder in '" + folder.string() + "': " +
+                std::strerror(errno);
+        return false;
+    }
+    const std::filesystem::path privateFolder(pattern);
+    const std::string encoded = (privateFolder / ("image" + target.extension().string())).string();
+    bool ok = output.open(encoded, spec) && output.write_image(OIIO::TypeDesc::FLOAT, pixels.data.data());
+    ok = output.close() && ok;
+    std::string contents;
+    if (!ok) error = "cannot write image '" + path + "': " + oneLine(output.geterror());
+    else if (!readFile(encoded, contents, error, std::numeric_limits<std::size_t>::max())) ok = false;
+    else bytes.assign(contents.begin(), contents.end());
+    std::error_code ignored;
+    std::filesystem::remove_all(privateFolder, ignored);
+    return ok;
+}
+
+}  // namespace
+
+bool writeImage(const std::string& path, const ImagePixels& pixels, int bitsPerChannel, std::string& error,
+                const AtomicWriteOptions& options) {
+    // Refused targets are refused before the (possibly long) encoding.
+    if (std::string refusal = replaceRefusal(path, options); !refusal.empty()) {
+        error = refusal;
+        return false;
+    }
     auto output = OIIO::ImageOutput::create(path);
     if (!output) {
         error = "cannot write image '" + path + "': " + oneLine(OIIO::geterror());
         return false;
     }
-    OIIO::ImageSpec spec(pixels.width, pixels.height, pixels.channels,
-                         bitsPerChannel > 8 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
-    if (!output->open(temp, spec)) {
-        error = "cannot write image '" + path + "': " + output->geterror();
-        return false;
-    }
-    const bool written = output->write_image(OIIO::TypeDesc::FLOAT, pixels.data.data());
-    const bool closed = output->close();
-    if (!written || !closed) {
-        error = "cannot write image '" + path + "': " + output->geterror();
-        std::error_code ignored;
-        std::filesystem::remove(temp, ignored);
-        return false;
-    }
-    std::error_code ec;
-    std::filesystem::rename(temp, path, ec);
-    if (ec) {
-        error = "cannot write image '" + path + "': " + ec.message();
-        std::filesystem::remove(temp, ec);
-        return false;
-    }
-    return true;
+    const OIIO::ImageSpec spec(pixels.width, pixels.height, pixels.channels,
+                               bitsPerChannel > 8 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
+    std::vector<unsigned char> bytes;
+    const bool encoded = output->supports("ioproxy") ? encodeInMemory(*output, path, spec, pixels, bytes, error)
+                                                     : encodeThroughPrivateFolder(*output, path, spec, pixels, bytes, error);
+    if (!encoded) return false;
+    // One writer for every file: mkstemp, write, fsync, rename; the old image survives any failure.
+    return writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), error, {},
+                               options);
 }
 
 }  // namespace relevo

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "core/atomic_file.h"
 #include "core/image.h"
 
 namespace relevo {
@@ -22,7 +23,8 @@ private:
 };
 
 // Writes pixels (values in [0, 1], top row first) as an image whose format follows the extension, with
-// 8 or 16 bits per channel. Atomic: a temporary file is renamed over the target.
-bool writeImage(const std::string& path, const ImagePixels& pixels, int bitsPerChannel, std::string& error);
+// 8 or 16 bits per channel. Encoded in memory, then saved by writeFileAtomically (options.force as there).
+bool writeImage(const std::string& path, const ImagePixels& pixels, int bitsPerChannel, std::string& error,
+                const AtomicWriteOptions& options = {});
 
 }  // namespace relevo

@@ -1,8 +1,15 @@
 // The shader-set export and the baked-map export shared by relevo export / relevo bake and the editor.
 #include "app/render/material_export.h"
 
+#include <stdlib.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -75,6 +82,120 @@ std::vector<double> matrixValues(const glm::mat4& m) {
     return v;
 }
 
+namespace fs = std::filesystem;
+
+// The folder an export replaces, absolute and without a trailing slash (so that it has a parent).
+fs::path exportFolder(const std::string& dir) {
+    fs::path folder = fs::absolute(dir).lexically_normal();
+    if (!folder.has_filename()) folder = folder.parent_path();
+    return folder;
+}
+
+std::string withoutTrailingSlash(std::string dir) {
+    while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+    return dir;
+}
+
+// Replaces every occurrence of from in text by to: messages name the folder the user asked for, not
+// the temporary one that no longer exists.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    for (std::size_t at = 0; (at = text.find(from, at)) != std::string::npos; at += to.size()) text.replace(at, from.size(), to);
+    return text;
+}
+
+// Only a folder holding nothing but files an export writes may be replaced: an export never deletes
+// anything else (relevo export -o ~ must not empty the home folder).
+bool isEarlierExport(const fs::path& folder, const std::vector<ExportFile>& files) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(folder, ec)) {
+        const std::string name = entry.path().filename().string();
+        const bool known = name == "uniforms.json" ||
+                           std::any_of(files.begin(), files.end(), [&](const ExportFile& f) { return f.name == name; });
+        if (!known || !entry.is_regular_file(ec) || entry.is_symlink(ec)) return false;
+    }
+    return !ec;
+}
+
+// Why the export may not replace what is at folder ("" when it may, or nothing is there).
+std::string exportRefusal(const fs::path& folder, const std::string& dir, const std::vector<ExportFile>& files) {
+    std::error_code ec;
+    const fs::file_status status = fs::symlink_status(folder, ec);
+    if (status.type() == fs::file_type::not_found) return "";
+    if (ec) return "cannot export to '" + dir + "': " + ec.message();
+    if (fs::is_symlink(status))
+        return "cannot export to '" + dir + "': it is a symbolic link; refusing to replace it (--force replaces the link)";
+    if (!fs::is_directory(status)) return "cannot export to '" + dir + "': it exists and is not a folder";
+    if (!isEarlierExport(folder, files))
+        return "cannot export to '" + dir + "': the folder holds files that are not a Relevo export's; refusing to replace it";
+    return "";
+}
+
+// Every file of the export into staging, each through the one atomic writer.
+bool writeExportFiles(const fs::path& staging, const std::vector<ExportFile>& files, const std::string& uniforms,
+                      std::string& error) {
+    for (const ExportFile& f : files)
+        if (!writeFileAtomically((staging / f.name).string(), *f.text, error)) return false;
+    return writeFileAtomically((staging / "uniforms.json").string(), uniforms, error);
+}
+
+// Puts the complete staging folder at folder; an earlier export there is moved aside first and
+// removed only once the new one is in place (restored if that fails).
+bool moveExportIntoPlace(const fs::path& staging, const fs::path& folder, const std::string& dir, std::string& error) {
+    if (::rename(staging.c_str(), folder.c_str()) == 0) return true;  // nothing there, or an empty folder
+    if (errno != ENOTEMPTY && errno != EEXIST) {
+        error = "cannot export to '" + dir + "': " + std::strerror(errno);
+        return false;
+    }
+    std::string aside = (folder.parent_path() / ("." + folder.filename().string() + ".old-XXXXXX")).string();
+    if (!::mkdtemp(aside.data())) {
+        error = "cannot export to '" + dir + "': cannot create a folder to move the earlier export to: " + std::strerror(errno);
+        return false;
+    }
+    if (::rename(folder.c_str(), aside.c_str()) != 0) {  // onto the empty folder mkdtemp made
+        error = "cannot export to '" + dir + "': cannot move the earlier export aside: " + std::strerror(errno);
+        ::rmdir(aside.c_str());
+        return false;
+    }
+    if (::rename(staging.c_str(), folder.c_str()) != 0) {
+        error = "cannot export to '" + dir + "': " + std::strerror(errno);
+        ::rename(aside.c_str(), folder.c_str());
+        return false;
+    }
+    std::error_code ignored;
+    fs::remove_all(aside, ignored);
+    return true;
+}
+
+// All or nothing: the files go to a fresh folder beside dir (mkdtemp), which is renamed into place
+// only when complete; on any failure it is removed and dir keeps the earlier export (or stays absent).
+bool writeExportAllOrNothing(const std::string& dir, const std::vector<ExportFile>& files, const std::string& uniforms,
+                             std::string& error) {
+    const fs::path folder = exportFolder(dir);
+    if (error = exportRefusal(folder, dir, files); !error.empty()) return false;
+    std::error_code ec;
+    fs::create_directories(folder.parent_path(), ec);
+    if (ec) {
+        error = "cannot create '" + folder.parent_path().string() + "': " + ec.message();
+        return false;
+    }
+    std::string pattern = (folder.parent_path() / ("." + folder.filename().string() + ".new-XXXXXX")).string();
+    if (!::mkdtemp(pattern.data())) {
+        error = "cannot export to '" + dir + "': cannot create a temporary folder in '" + folder.parent_path().string() +
+                "': " + std::strerror(errno);
+        return false;
+    }
+    const fs::path staging(pattern);
+    const bool ok = writeExportFiles(staging, files, uniforms, error) &&
+                    ::chmod(staging.c_str(), 0755) == 0 &&  // mkdtemp's 0700 would hide the export from others
+                    moveExportIntoPlace(staging, folder, dir, error);
+    if (!ok) {
+        if (error.empty()) error = "cannot export to '" + dir + "': " + std::strerror(errno);
+        error = replaced(error, staging.string(), withoutTrailingSlash(dir));
+        fs::remove_all(staging, ec);
+    }
+    return ok;
+}
+
 }  // namespace
 
 OrbitCamera defaultExportCamera(const RenderSettings& settings) {
@@ -141,18 +262,9 @@ bool exportShaderSet(const Graph& graph, const std::string& sourceName, const Re
     if (usesNoiseTable(material, kDefaultNoiseLookup)) doc["noiseTables"] = noiseTableJson();
     const std::string uniforms = doc.dump(2) + "\n";
 
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) {
-        error = "cannot create '" + dir + "': " + ec.message();
-        return false;
-    }
-    bool ok = true;
-    for (const ExportFile& f : files)
-        if (ok && !writeFileAtomically((std::filesystem::path(dir) / f.name).string(), *f.text, error)) ok = false;
-    if (ok && !writeFileAtomically((std::filesystem::path(dir) / "uniforms.json").string(), uniforms, error)) ok = false;
-    if (!ok && writeFailed) *writeFailed = true;
-    return ok;
+    const bool written = writeExportAllOrNothing(dir, files, uniforms, error);
+    if (!written && writeFailed) *writeFailed = true;  // the error names a file or folder
+    return written;
 }
 
 std::optional<BakedMaps> exportBakedMaps(MaterialRenderer& renderer, int size, const RenderSettings& settings,
