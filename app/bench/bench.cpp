@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 
+#include "app/bench/frame_pacer.h"
 #include "app/bench/image_fidelity.h"
 #include "app/bench/memory_image_loader.h"
 #include "app/gl/gpu_timer.h"
@@ -57,59 +58,6 @@ constexpr std::size_t kQueryRing = 64;
 // not a frame either: a draw of thousands of triangles takes time, and the NVIDIA driver was seen to
 // report 0 for most frames of a case whose frames take over a second (ridge × 10000).
 bool plausible(double ms, double wallMsTotal) { return std::isfinite(ms) && ms > 0.0 && ms <= wallMsTotal + 1000.0; }
-
-// Keeps at most two frames queued on the GPU: before a frame is submitted the one before the last
-// must be done. Without it the CPU queued up to the whole query ring (64 frames) of a case whose
-// frames take a second each, and the NVIDIA driver reset the context during the minute-long wait.
-class FramePacer {
-public:
-    FramePacer() = default;
-    FramePacer(const FramePacer&) = delete;
-    FramePacer& operator=(const FramePacer&) = delete;
-    ~FramePacer() {
-        if (previous_) glDeleteSync(previous_);
-    }
-    // Call after submitting a frame; returns once the frame before it has finished on the GPU.
-    void submitted() {
-        GLsync current = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
-        if (previous_) {
-            // A minute at most: a hung GPU ends the wait (the reset check after the case reports it).
-            for (int second = 0; second < 60; ++second)
-                if (glClientWaitSync(previous_, GL_SYNC_FLUSH_COMMANDS_BIT, 1000000000ull) != GL_TIMEOUT_EXPIRED) break;
-            glDeleteSync(previous_);
-        }
-        previous_ = current;
-    }
-
-private:
-    GLsync previous_ = nullptr;
-};
-
-std::vector<std::string> words(const std::string& text) {
-    std::vector<std::string> out;
-    std::istringstream in(text);
-    for (std::string w; in >> w;) out.push_back(w);
-    return out;
-}
-
-}  // namespace
-
-std::string caseLabel(const CaseResult& r) {
-    std::ostringstream s;
-    if (r.table == kAdaptiveTable) s << "table adaptive " << r.name << " " << r.surface << " " << r.variant << " " << r.mode << " x" << r.instances;
-    else if (r.table == kNormalsTable) s << "table normals " << r.name << " " << r.surface << " " << r.variant << " " << r.normals << " x" << r.instances;
-    else s << "table " << r.table << " " << r.name << " " << r.surface << " " << r.variant << " level " << r.tessLevel << " x" << r.instances;
-    return s.str();
-}
-
-bool caseMatches(const std::string& label, const std::string& match) {
-    const std::vector<std::string> have = words(label);
-    for (const std::string& w : words(match))
-        if (std::find(have.begin(), have.end(), w) == have.end()) return false;
-    return true;
-}
-
-namespace {
 
 class Runner {
 public:

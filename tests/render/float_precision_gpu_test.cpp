@@ -186,15 +186,21 @@ TEST_F(FloatPrecisionGpuTest, NoiseFrequency) {
     sweep("noise on position · 64, frequency", doublings(-1, 9), [](double f) { return scaledGraph("noise", 64.0, "frequency", f); });
 }
 
+// x · c for the position's x (a multiply node whose "out" feeds the subject).
+NodeId scaledX(GraphBuilder& b, double c) {
+    const NodeId split = b.add("split");
+    b.link(b.add("position"), "out", split, "v");
+    const NodeId scale = b.add("multiply");
+    b.link(split, "x", scale, "a");
+    b.link(b.constant(c), "out", scale, "b");
+    return scale;
+}
+
 TEST_F(FloatPrecisionGpuTest, StripesFrequency) {
     sweep("stripes of x, frequency", doublings(0, 15), [](double f) {
         SweepGraph s;
         GraphBuilder b(s.graph);
-        const NodeId split = b.add("split");
-        b.link(b.add("position"), "out", split, "v");
-        const NodeId scale = b.add("multiply");
-        b.link(split, "x", scale, "a");
-        b.link(b.constant(f / 1000.0 < 1.0 ? 1.0 : f / 1000.0), "out", scale, "b");
+        const NodeId scale = scaledX(b, f / 1000.0 < 1.0 ? 1.0 : f / 1000.0);
         s.subject = b.add("stripes");
         b.set(s.subject, "frequency", ParamValue::makeFloat(std::min(f, 1000.0)));
         b.link(scale, "out", s.subject, "x");
@@ -207,11 +213,7 @@ TEST_F(FloatPrecisionGpuTest, SinArgument) {
     sweep("sin of x · c, c", doublings(0, 16), [](double c) {
         SweepGraph s;
         GraphBuilder b(s.graph);
-        const NodeId split = b.add("split");
-        b.link(b.add("position"), "out", split, "v");
-        const NodeId scale = b.add("multiply");
-        b.link(split, "x", scale, "a");
-        b.link(b.constant(c), "out", scale, "b");
+        const NodeId scale = scaledX(b, c);
         s.subject = b.add("sin");
         b.link(scale, "out", s.subject, "x");
         b.link(s.subject, "out", b.add("output"), "displacement");
