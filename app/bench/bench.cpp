@@ -91,6 +91,7 @@ public:
         target_->bind();
         renderer_ = std::make_unique<MaterialRenderer>(&images_, o_.presetsDir, context_->maxTessGenLevel());
         renderer_->setNoiseLookup(o_.noiseLookup);
+        renderer_->setEvaluationPath(o_.interpreted ? EvaluationPath::Interpreted : EvaluationPath::Specialised);
         queries_.resize(kQueryRing);
         glGenQueries(static_cast<GLsizei>(kQueryRing), queries_.data());
 

@@ -31,6 +31,7 @@ struct BenchOptions {
     int instancesPerDraw = 0;     // Table 2: split a frame's instances into draws of this many (0: one draw)
     std::string match;            // only cases whose label has every word of this (caseLabel)
     NoiseLookup noiseLookup = kDefaultNoiseLookup;  // where the noise reads Perlin's permutation (same values)
+    bool interpreted = false;     // draw through the graph interpreter instead of the generated programs
     std::string commandLine;      // echoed into results.md
 };
 

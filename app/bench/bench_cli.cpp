@@ -16,7 +16,7 @@ namespace relevo::cli {
 
 const char* const kBenchSummary = "reproduce the thesis's Tables 1 and 2 (GPU timings, CSV, Markdown, SVG charts)";
 const char* const kBenchUsage =
-    "usage: bench [--table 1|2|adaptive|normals|all|editor] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS] [--instances-per-draw N] [--merge FILES] [--noise-lookup NAME]\n"
+    "usage: bench [--table 1|2|adaptive|normals|all|editor] [--frames N] [--warmup N] [--case-seconds S] [--size WxH] [--out DIR] [--presets DIR] [--quick] [--match WORDS] [--instances-per-draw N] [--merge FILES] [--noise-lookup NAME] [--path specialised|interpreted]\n"
     "Headless through EGL, no vsync. Per case: warm-up frames, then N timed frames (default 300), each\n"
     "timed with GL_TIME_ELAPSED through a ring of queries; median, p5 and p95 ms and their fps, wall fps,\n"
     "triangles per frame and per second, fragment-shader invocations per covered pixel.\n"
@@ -50,10 +50,12 @@ const char* const kBenchUsage =
     "  --noise-lookup const_array|texture_1d|texture_2d  where Perlin noise reads its permutation: the old\n"
     "               const array, a 1D integer texture, or the 2D corner table (default; same values in all);\n"
     "               the flag is echoed in results.md, so compare runs with different --out\n"
+    "  --path specialised|interpreted  draw with the programs generated for each material (default) or the\n"
+    "               graph interpreter (one program for every graph); echoed in results.md like --noise-lookup\n"
     "Progress goes to stderr. Exit 0 ok, 1 failure (no GL context, bad preset), 2 bad usage.\n";
 
 int runBenchCommand(const std::vector<std::string>& argv, const std::string& program) {
-    Args args(argv, {"--table", "--frames", "--warmup", "--case-seconds", "--size", "--out", "--presets", "--match", "--instances-per-draw", "--merge", "--noise-lookup"}, {"--quick"});
+    Args args(argv, {"--table", "--frames", "--warmup", "--case-seconds", "--size", "--out", "--presets", "--match", "--instances-per-draw", "--merge", "--noise-lookup", "--path"}, {"--quick"});
     args.expectPositionals(0);
     bench::BenchOptions o;
     const std::string table = args.choice("--table", {"1", "2", "adaptive", "normals", "all", "editor"}, "all");
@@ -83,6 +85,7 @@ int runBenchCommand(const std::vector<std::string>& argv, const std::string& pro
     o.quick = args.has("--quick");
     o.match = args.value("--match").value_or("");
     o.instancesPerDraw = args.integer("--instances-per-draw", 1, 1000000).value_or(0);
+    o.interpreted = args.choice("--path", {"specialised", "interpreted"}, "specialised") == "interpreted";
     o.noiseLookup = *parseNoiseLookup(args.choice("--noise-lookup", {"const_array", "texture_1d", "texture_2d"},
                                                   std::string(noiseLookupName(kDefaultNoiseLookup))));
     if (auto files = args.value("--merge")) {

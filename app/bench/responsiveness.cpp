@@ -67,6 +67,7 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
     // Mesa's on-disk shader cache would turn a rerun's compiles into cache hits.
     ::setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
     ::setenv("MESA_GLSL_CACHE_DISABLE", "true", 0);
+    ::setenv("RELEVO_PROGRAM_CACHE", "off", 0);  // and so would Relevo's program binary cache
     std::string error;
     auto context = gl::HeadlessContext::create(error);
     if (!context) {

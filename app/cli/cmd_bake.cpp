@@ -14,7 +14,7 @@ namespace relevo::cli {
 
 int runBake(const std::vector<std::string>& argv) {
     auto flags = renderValueFlags();
-    flags.insert({"-o", "--normal", "--size"});
+    flags.insert({"-o", "--normal", "--size", kPathFlag});
     auto switches = renderSwitches();
     switches.insert("--force");
     Args args(argv, flags, switches);
@@ -26,7 +26,7 @@ int runBake(const std::vector<std::string>& argv) {
     auto preset = loadValidPreset(path);
     if (!preset) return kBadInput;
     const RenderSettings settings = renderSettingsFrom(args, preset->graph.settings);
-    auto session = GpuSession::open(*preset, path);
+    auto session = GpuSession::open(*preset, path, evaluationPathFrom(args));
     if (!session) return kBadInput;
     Diagnostics diagnostics;
     std::string error;

@@ -98,7 +98,7 @@ bool readPoints(const std::string& path, std::vector<EvalPoint>& points) {
 }  // namespace
 
 int runEval(const std::vector<std::string>& argv) {
-    Args args(argv, {"--at", "--uv", "--normal", "--points"}, {"--gpu", "--gradient"});
+    Args args(argv, {"--at", "--uv", "--normal", "--points", kPathFlag}, {"--gpu", "--gradient"});
     const std::string path = args.positional(0, "PRESET");
     args.expectPositionals(1);
     const auto at = args.numbers("--at", 3);
@@ -123,7 +123,7 @@ int runEval(const std::vector<std::string>& argv) {
         return kBadInput;
     }
     if (args.has("--gpu")) {
-        auto session = GpuSession::open(*preset, path);
+        auto session = GpuSession::open(*preset, path, evaluationPathFrom(args));
         if (!session) return kBadInput;
         Diagnostics diagnostics;
         std::vector<SurfacePoint> surfacePoints;

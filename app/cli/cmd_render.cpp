@@ -30,7 +30,7 @@ void useHeightMap(Preset& preset, const std::string& heightMap) {
 
 int runRender(const std::vector<std::string>& argv) {
     auto flags = renderValueFlags();
-    flags.insert({"-o", "--variant", "--size", "--bake-size", "--height-map", "--normal-map"});
+    flags.insert({"-o", "--variant", "--size", "--bake-size", "--height-map", "--normal-map", kPathFlag});
     auto switches = renderSwitches();
     switches.insert("--force");
     Args args(argv, flags, switches);
@@ -54,7 +54,7 @@ int runRender(const std::vector<std::string>& argv) {
     if (!preset) return kBadInput;
     if (heightMap) useHeightMap(*preset, std::filesystem::absolute(*heightMap).string());
     RenderSettings settings = renderSettingsFrom(args, preset->graph.settings);
-    auto session = GpuSession::open(*preset, path);
+    auto session = GpuSession::open(*preset, path, evaluationPathFrom(args));
     if (!session) return kBadInput;
     MaterialRenderer& renderer = *session->renderer;
 

@@ -14,12 +14,13 @@ const std::vector<Command>& commands() {
          "Exit 0 when there are no errors, 1 when there are.\n",
          runValidate},
         {"eval", "print the displacement at points, from the CPU reference evaluator",
-         "usage: relevo eval PRESET --at x,y,z [--uv u,v] [--normal x,y,z] [--gpu]\n"
-         "       relevo eval PRESET --points FILE [--gpu]\n"
+         "usage: relevo eval PRESET --at x,y,z [--uv u,v] [--normal x,y,z] [--gpu [--path P]]\n"
+         "       relevo eval PRESET --points FILE [--gpu [--path P]]\n"
          "Evaluates the material's displacement in double precision at an object-space point (the\n"
          "undisplaced surface point). --points reads one 'x y z [u v]' per line ('#' starts a comment)\n"
          "and prints one value per line. The normal defaults to the position's direction.\n"
-         "--gpu evaluates the generated GLSL on the GPU instead (float32), for cross-checks.\n",
+         "--gpu evaluates the generated GLSL on the GPU instead (float32), for cross-checks;\n"
+         "--path interpreted: through the graph interpreter instead of the generated programs.\n",
          runEval},
         {"bounds", "print guaranteed bounds of the displacement over the surface",
          "usage: relevo bounds PRESET [--surface sphere|cylinder|torus|plane]\n"
@@ -43,16 +44,18 @@ const std::vector<Command>& commands() {
          runNodes},
         {"render", "draw the tessellated and POM variants headless to an image",
          "usage: relevo render PRESET -o out.png [--variant tess|pom|both] [--size WxH] [--bake-size N]\n"
-         "                     [--height-map FILE [--normal-map FILE]] [--force] [drawing options]\n"
+         "                     [--height-map FILE [--normal-map FILE]] [--path P] [--force] [drawing options]\n"
          "Renders through EGL without a window. both: the two variants side by side, one camera.\n"
          "The POM height comes from a GPU bake of the graph over the uv domain (--bake-size, default 1024).\n"
          "--height-map: the thesis's precomputed-map mode; the image is the displacement, --normal-map its\n"
          "tangent-space normals. Prints the GPU time of each variant on stderr.\n"
+         "--path specialised|interpreted: the programs generated for the graph (default), or the graph\n"
+         "interpreter, compiled once for every graph (the same pixels; what the editor draws first).\n"
          "--force: replace an output that is a symbolic link (the link itself), a FIFO or a read-only file;\n"
          "without it they are refused (exit 1). Folders and devices are always refused.\n",
          runRender, true},
         {"bake", "bake 16-bit height and normal maps on the GPU",
-         "usage: relevo bake PRESET -o height.png [--normal normal.png] [--size N] [--force] [drawing options]\n"
+         "usage: relevo bake PRESET -o height.png [--normal normal.png] [--size N] [--path P] [--force] [drawing options]\n"
          "Evaluates the material over the surface's uv domain (default 1024²). The height map holds\n"
          "(h − hmin) / (hmax − hmin); the range is printed. Normals are tangent space, n · ½ + ½.\n"
          "--force: replace an output that is a symbolic link (the link itself), a FIFO or a read-only file;\n"

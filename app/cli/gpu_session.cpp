@@ -8,7 +8,12 @@
 
 namespace relevo::cli {
 
-std::optional<GpuSession> GpuSession::open(const Preset& preset, const std::string& presetPath) {
+EvaluationPath evaluationPathFrom(const Args& args) {
+    return args.choice(kPathFlag, {"specialised", "interpreted"}, "specialised") == "interpreted" ? EvaluationPath::Interpreted
+                                                                                                   : EvaluationPath::Specialised;
+}
+
+std::optional<GpuSession> GpuSession::open(const Preset& preset, const std::string& presetPath, EvaluationPath path) {
     GpuSession s;
     std::string error;
     s.context = gl::HeadlessContext::create(error);
@@ -19,6 +24,7 @@ std::optional<GpuSession> GpuSession::open(const Preset& preset, const std::stri
     s.images = std::make_unique<OiioImageLoader>();
     s.renderer = std::make_unique<MaterialRenderer>(s.images.get(), std::filesystem::path(presetPath).parent_path().string(),
                                                     s.context->maxTessGenLevel());
+    s.renderer->setEvaluationPath(path);
     Diagnostics diagnostics;
     if (!s.renderer->setGraph(preset.graph, diagnostics)) {
         printDiagnostics(diagnostics, presetPath);

@@ -7,9 +7,15 @@
 #include "app/gl/headless_context.h"
 #include "app/image/oiio_image_loader.h"
 #include "app/render/material_renderer.h"
+#include "app/cli/args.h"
 #include "core/preset.h"
 
 namespace relevo::cli {
+
+// The value flag of the commands that choose how the graph is evaluated on the GPU.
+inline constexpr const char* kPathFlag = "--path";
+// --path specialised|interpreted (default specialised).
+EvaluationPath evaluationPathFrom(const Args& args);
 
 struct GpuSession {
     std::unique_ptr<gl::HeadlessContext> context;
@@ -17,7 +23,9 @@ struct GpuSession {
     std::unique_ptr<MaterialRenderer> renderer;
 
     // Creates the context and loads the graph; prints diagnostics (with the preset's path) on failure.
-    static std::optional<GpuSession> open(const Preset& preset, const std::string& presetPath);
+    // The renderer draws, bakes and evaluates through `path`.
+    static std::optional<GpuSession> open(const Preset& preset, const std::string& presetPath,
+                                          EvaluationPath path = EvaluationPath::Specialised);
 };
 
 }  // namespace relevo::cli

@@ -10,6 +10,7 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -284,8 +285,12 @@ void EditorApp::recoverFromContextLoss() {
     glfwGetWindowSize(window_, &width, &height);
     // Everything that holds GL objects of the lost contexts goes with them.
     thumbnails_.reset();
+    const int abandoned = PreviewWorker::abandonedThreads();
     preview_.reset();
     presets_.clear();
+    // A render thread left compiling (PreviewWorker::abandon) still has its context current: its
+    // window stays until the process ends.
+    if (PreviewWorker::abandonedThreads() > abandoned) static_cast<void>(gfx_.release());
     gfx_.reset();
     window_ = nullptr;
     gfx_ = EditorWindow::create(width, height, vsync(), error);
@@ -307,8 +312,14 @@ void EditorApp::recoverFromContextLoss() {
 
 void EditorApp::makePreview(const std::string& baseDir) {
     thumbnails_.reset();  // it uses the preview's render thread
-    preview_.reset();     // its thread releases the render context before the next one takes it
-    preview_ = std::make_unique<PreviewPanel>(baseDir, 320, 240, gfx_->renderContextBinder());
+    if (preview_) {
+        // The same render threads go on (a compile in flight for the old document is not waited
+        // for, and their contexts stay theirs): a new folder and new node previews.
+        preview_->setBaseDir(baseDir);
+        thumbnails_ = std::make_unique<NodeThumbnails>(preview_->worker());
+        return;
+    }
+    preview_ = std::make_unique<PreviewPanel>(baseDir, 320, 240, gfx_->renderContextBinder(), gfx_->compileContextBinder());
     preview_->editSettings = [this](const MaterialSettings& s, const std::string& what) {
         std::string error;
         if (!inspector_.editSettings(s, what, error)) log_.error(error);
@@ -325,6 +336,14 @@ void EditorApp::remember(const std::string& path) {
 void EditorApp::shutdown() {
     thumbnails_.reset();
     preview_.reset();
+    if (PreviewWorker::abandonedThreads() > 0) {
+        // A render thread still compiles in its context: the windows and the display connection must
+        // outlive it, so they stay until the process ends (runEditor ends it with std::_Exit).
+        static_cast<void>(gfx_.release());
+        window_ = nullptr;
+        presets_.clear();
+        return;
+    }
     presets_.clear();
     gfx_.reset();  // Dear ImGui's backends, then both windows
     window_ = nullptr;
@@ -1164,8 +1183,20 @@ bool EditorApp::takeScreenshot(const std::string& path) {
 
 // [SECTION] Entry point
 int runEditor(const EditorOptions& options) {
-    EditorApp app(options);
-    return app.run();
+    int code = 0;
+    {
+        EditorApp app(options);
+        code = app.run();
+    }
+    // A render thread left compiling (PreviewWorker::abandon) may still be inside the driver: end the
+    // process without running static destructors under it. Everything of ours is written by now.
+    if (PreviewWorker::abandonedThreads() > 0) {
+        std::cout.flush();
+        std::cerr.flush();
+        std::fflush(nullptr);
+        std::_Exit(code);
+    }
+    return code;
 }
 
 }  // namespace relevo::editor

@@ -38,8 +38,10 @@ std::unique_ptr<EditorWindow> EditorWindow::create(int width, int height, bool v
         contextHints();
         glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
         w->renderWindow_ = glfwCreateWindow(16, 16, "Relevo preview", nullptr, w->window_);
+        if (w->renderWindow_) w->compileWindow_ = glfwCreateWindow(16, 16, "Relevo compiler", nullptr, w->window_);
         glfwDefaultWindowHints();
         if (!w->renderWindow_) std::cerr << "relevo edit: no shared context for the preview thread; the preview renders inline\n";
+        else if (!w->compileWindow_) std::cerr << "relevo edit: no shared context for compiling; the preview stays on the graph interpreter\n";
     }
     glfwMakeContextCurrent(w->window_);
     glfwSwapInterval(vsync ? 1 : 0);
@@ -52,6 +54,7 @@ EditorWindow::~EditorWindow() {
         ImGui_ImplOpenGL3_Shutdown();
         ImGui_ImplGlfw_Shutdown();
     }
+    if (compileWindow_) glfwDestroyWindow(compileWindow_);
     if (renderWindow_) glfwDestroyWindow(renderWindow_);
     if (window_) glfwDestroyWindow(window_);
 }
@@ -67,13 +70,18 @@ bool EditorWindow::attachImGui(const std::string& glslVersionLine) {
     return true;
 }
 
-std::function<bool(bool)> EditorWindow::renderContextBinder() const {
-    if (!renderWindow_) return {};
-    return [w = renderWindow_](bool current) {
+namespace {
+std::function<bool(bool)> binder(GLFWwindow* w) {
+    if (!w) return {};
+    return [w](bool current) {
         glfwMakeContextCurrent(current ? w : nullptr);
         return glfwGetCurrentContext() == (current ? w : nullptr);
     };
 }
+}  // namespace
+
+std::function<bool(bool)> EditorWindow::renderContextBinder() const { return binder(renderWindow_); }
+std::function<bool(bool)> EditorWindow::compileContextBinder() const { return binder(compileWindow_); }
 
 bool EditorWindow::lost() {
     if (simulatedLoss_) return true;

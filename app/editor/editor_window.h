@@ -1,5 +1,6 @@
-// The editor's window and its two OpenGL 4.5 contexts: the window's, which Dear ImGui draws with,
-// and a hidden window's, current on the preview's render thread and sharing objects with the first.
+// The editor's window and its three OpenGL 4.5 contexts: the window's, which Dear ImGui draws with,
+// and two hidden windows', current on the preview's render threads (the interpreter's and the
+// compiler's, PreviewPanel) and sharing objects with the first.
 // Both ask for robust contexts with lose-context-on-reset where the driver offers it, so a GPU reset
 // shows up as lost() instead of undefined behaviour; the editor then saves the work and makes a new
 // EditorWindow (the old contexts cannot be used again).
@@ -28,6 +29,8 @@ public:
     // Makes the render context current on the calling thread (true) or releases it (false); empty
     // when there is no render window.
     std::function<bool(bool)> renderContextBinder() const;
+    // The same for the compiling render thread's context; empty when there is none.
+    std::function<bool(bool)> compileContextBinder() const;
 
     // Whether the driver reported a reset of the window's context (which must be current), or a
     // loss was simulated. Only robust contexts report resets.
@@ -42,6 +45,7 @@ private:
 
     GLFWwindow* window_ = nullptr;
     GLFWwindow* renderWindow_ = nullptr;
+    GLFWwindow* compileWindow_ = nullptr;
     bool imgui_ = false;
     bool robust_ = false;
     bool simulatedLoss_ = false;

@@ -13,10 +13,46 @@
 namespace relevo::editor {
 namespace {
 const char* kSurfaceNames[] = {"sphere", "cylinder", "torus", "plane"};
+
+// What the generated programs depend on: the nodes, their types and links, and the settings but
+// for those that are only uniforms (parameter values, height scale, light).
+Graph structureOf(const Graph& graph) {
+    Graph s = graph;
+    for (Node& n : s.nodes)
+        for (auto& [name, value] : n.params)
+            if (value.type != ParamType::String) value.number = {0.0, 0.0, 0.0};
+    s.settings.heightScale = 0.0;
+    s.settings.lightDirection = {0.0, 0.0, 0.0};
+    return s;
+}
 }  // namespace
 
-PreviewPanel::PreviewPanel(std::string baseDir, int width, int height, std::function<bool(bool)> bindWorkerContext)
-    : worker_(std::make_unique<PreviewWorker>(std::move(bindWorkerContext), std::move(baseDir), width, height)) {}
+PreviewPanel::PreviewPanel(std::string baseDir, int width, int height, std::function<bool(bool)> bindWorkerContext,
+                           std::function<bool(bool)> bindCompileContext)
+    : worker_(std::make_unique<PreviewWorker>(std::move(bindWorkerContext), baseDir, width, height, EvaluationPath::Interpreted)) {
+    if (bindCompileContext)
+        compiler_ = std::make_unique<PreviewWorker>(std::move(bindCompileContext), std::move(baseDir), width, height,
+                                                    EvaluationPath::Specialised, false);
+}
+
+PreviewPanel::~PreviewPanel() {
+    // A compile in flight is not waited for: its thread finishes alone (see PreviewWorker::abandon).
+    for (std::unique_ptr<PreviewWorker>* w : {&compiler_, &worker_})
+        if (*w && (*w)->threaded() && (*w)->busy()) {
+            (*w)->abandon();
+            static_cast<void>(w->release());
+        }
+}
+
+void PreviewPanel::setBaseDir(const std::string& baseDir) {
+    worker_->setBaseDir(baseDir);
+    if (compiler_) compiler_->setBaseDir(baseDir);
+    compiledStructure_.reset();
+}
+
+bool PreviewPanel::compiling() const {
+    return compiler_ && compiler_->busy() && !(shown_ && submitted_ && shown_->request == *submitted_ && shown_->path == EvaluationPath::Specialised);
+}
 
 void PreviewPanel::resetCamera() {
     camera_ = OrbitCamera{};
@@ -44,16 +80,32 @@ void PreviewPanel::update(const Graph& graph) {
     }
     PreviewRequest request{graph, view()};
     if (!(submitted_ && *submitted_ == request)) {
-        worker_->submit(request);
+        if (compiler_) compiler_->submit(request);
+        if (!(compiler_ && compiledStructure_ && *compiledStructure_ == structureOf(graph))) worker_->submit(request);
         submitted_ = std::move(request);
     }
-    if (auto frame = worker_->takeFinished()) {
-        shown_ = std::move(*frame);
-        diagnostics_ = shown_->diagnostics;
-        for (int i = 0; i < 2; ++i)
-            if (shown_->hasImage) stats_[i] = shown_->stats[i];
-        ++renders_;
-    }
+    if (compiler_)
+        if (auto frame = compiler_->takeFinished()) {
+            if (frame->failed) compiledStructure_.reset();
+            else compiledStructure_ = structureOf(frame->request.graph);
+            offer(std::move(*frame));
+        }
+    if (auto frame = worker_->takeFinished()) offer(std::move(*frame));
+}
+
+void PreviewPanel::offer(PreviewFrame frame) {
+    const bool current = submitted_ && frame.request == *submitted_;
+    const bool shownCurrent = shown_ && submitted_ && shown_->request == *submitted_;
+    if (shownCurrent && !current) return;  // an older request's frame
+    if (shownCurrent && shown_->path == EvaluationPath::Specialised && frame.path == EvaluationPath::Interpreted) return;
+    // The compiler reports the same graph's problems (and its images stay): an interpreter's failure
+    // adds nothing but a flash of the old image, or none where the interpreter itself cannot compile.
+    if (frame.failed && frame.path == EvaluationPath::Interpreted && compiler_) return;
+    shown_ = std::move(frame);
+    diagnostics_ = shown_->diagnostics;
+    for (int i = 0; i < 2; ++i)
+        if (shown_->hasImage) stats_[i] = shown_->stats[i];
+    ++renders_;
 }
 
 std::optional<ImagePixels> PreviewPanel::pixels(int viewport) const {
@@ -152,6 +204,17 @@ void PreviewPanel::draw(const Graph& graph) {
     if (showingOlder()) ImGui::TextColored({1, 0.4f, 0.3f, 1}, "%d problem(s): showing the last good version (see the nodes)", errors);
     else if (!showing(graph)) ImGui::TextDisabled("updating…");
     else ImGui::TextDisabled("%d×%d each", shown_->width, shown_->height);
+    if (shown_) {
+        // Which code drew the images, and a spinner while the generated programs compile.
+        ImGui::SameLine();
+        const char* path = shown_->path == EvaluationPath::Interpreted ? "interpreted" : "compiled";
+        if (compiling()) {
+            static const char* kSpinner[] = {"|", "/", "-", "\\"};
+            ImGui::TextDisabled("· %s · compiling %s", path, kSpinner[static_cast<int>(ImGui::GetTime() * 8.0) % 4]);
+        } else {
+            ImGui::TextDisabled("· %s", path);
+        }
+    }
 }
 
 }  // namespace relevo::editor

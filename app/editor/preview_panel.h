@@ -4,10 +4,13 @@
 // triangle count (GL_PRIMITIVES_GENERATED), and an optional difference view of the two variants'
 // coverage and depth.
 //
-// Rendering happens on PreviewWorker's thread: an edit is handed over as a request and the frame loop
-// goes on drawing the last finished images until the new ones are ready, so neither a recompile nor
-// a slow draw stalls the editor. A graph whose code fails keeps the last good image while its errors
-// go to the nodes (diagnostics()).
+// Rendering happens on two PreviewWorker threads, each with a context of its own: one draws every
+// edit at once through the graph interpreter (no compile: a structural edit shows in the next
+// frames), the other compiles the programs generated for the graph and takes over the images when
+// they are linked and drawn. The frame loop goes on drawing the last finished images meanwhile, so
+// neither a compile nor a slow draw stalls the editor, and a newer edit, an open or quitting never
+// waits for an older compile (PreviewWorker::abandon). A graph whose code fails keeps the last good
+// image while its errors go to the nodes (diagnostics()).
 #pragma once
 #include <functional>
 #include <memory>
@@ -24,7 +27,14 @@ public:
     // Needs a current GL 4.5 context; width × height is the size of each viewport. bindWorkerContext
     // makes a context that shares objects with the current one current on the calling thread (true)
     // or releases it (false); without one the preview renders inline (see PreviewWorker).
-    PreviewPanel(std::string baseDir, int width, int height, std::function<bool(bool)> bindWorkerContext = {});
+    // bindCompileContext does the same for the compiling thread; without one, only the interpreter draws.
+    PreviewPanel(std::string baseDir, int width, int height, std::function<bool(bool)> bindWorkerContext = {},
+                 std::function<bool(bool)> bindCompileContext = {});
+    ~PreviewPanel();
+    PreviewPanel(const PreviewPanel&) = delete;
+    PreviewPanel& operator=(const PreviewPanel&) = delete;
+    // A newly opened preset's folder, for relative image paths.
+    void setBaseDir(const std::string& baseDir);
     // Settings edits (surface, height scale, light) go through this, as undoable edits.
     std::function<void(const MaterialSettings&, const std::string& what)> editSettings;
 
@@ -42,8 +52,12 @@ public:
     // The newest graph failed to compile (or validate); the image shows an older one.
     bool showingOlder() const { return shown_ && shown_->failed; }
     bool hasImage() const { return shown_ && shown_->hasImage; }
-    // A request is waiting for, or being drawn by, the render thread.
-    bool updating() const { return worker_->busy(); }
+    // A request is waiting for, or being drawn by, a render thread.
+    bool updating() const { return worker_->busy() || (compiler_ && compiler_->busy()); }
+    // The generated programs of the newest graph are being compiled (the interpreter draws meanwhile).
+    bool compiling() const;
+    // What drew the shown images.
+    std::optional<EvaluationPath> shownPath() const { return shown_ ? std::optional(shown_->path) : std::nullopt; }
     bool threaded() const { return worker_->threaded(); }
     // The render thread, which node previews share.
     PreviewWorker& worker() { return *worker_; }
@@ -69,8 +83,15 @@ public:
 private:
     PreviewView view() const { return {camera_, wireframe, difference}; }
     void drawViewport(int index, const char* label, float w, float h);
+    // Shows a finished frame unless the shown one is better: for the newest request where the frame
+    // is not, or compiled where the frame is interpreted.
+    void offer(PreviewFrame frame);
 
-    std::unique_ptr<PreviewWorker> worker_;
+    std::unique_ptr<PreviewWorker> worker_;    // the interpreter's thread (and the node previews')
+    std::unique_ptr<PreviewWorker> compiler_;  // the generated programs' thread; null without a context for it
+    // The graph structure whose generated programs the compiler last drew: later requests of the same
+    // structure (parameter edits, camera moves) draw there alone, without the interpreter.
+    std::optional<Graph> compiledStructure_;
     std::optional<PreviewRequest> submitted_;
     std::optional<PreviewFrame> shown_;
     ViewportStats stats_[2];

@@ -14,11 +14,12 @@ const ProgramKind kKinds[] = {ProgramKind::Tessellated, ProgramKind::Bake, Progr
 Diagnostic previewError(std::string message) { return {Severity::Error, std::move(message), {}, {}, -1, 0, 0}; }
 }  // namespace
 
-PreviewRenderer::PreviewRenderer(std::string baseDir, int width, int height)
+PreviewRenderer::PreviewRenderer(std::string baseDir, int width, int height, EvaluationPath path)
     : width_(width), height_(height), vao_(gl::VertexArray::create()) {
     GLint maxLevel = 64;
     glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &maxLevel);
     renderer_ = std::make_unique<MaterialRenderer>(&images_, std::move(baseDir), maxLevel);
+    renderer_->setEvaluationPath(path);
     std::string error;
     for (auto& set : targets_)
         for (auto& t : set) {
@@ -31,6 +32,12 @@ PreviewRenderer::PreviewRenderer(std::string baseDir, int width, int height)
     gl::ProgramResult diff = gl::compileProgram(sources);
     if (diff.ok()) differenceProgram_ = diff.program;
     else setupErrors_.push_back(previewError("preview difference view: " + diff.errorText()));
+}
+
+void PreviewRenderer::setBaseDir(std::string baseDir) {
+    renderer_->setBaseDir(std::move(baseDir));
+    rendererGraph_.reset();  // its images may now be other files
+    lastGood_.reset();
 }
 
 PreviewFrame PreviewRenderer::render(const PreviewRequest& request, int set) {
@@ -62,9 +69,10 @@ PreviewFrame PreviewRenderer::renderFrame(const PreviewRequest& request, int set
         rendererGraph_ = graph;
     }
     const RenderSettings settings = renderSettingsFor(graph.settings);
+    frame.path = renderer_->drawnPath();
     for (ProgramKind kind : kKinds) {
-        frame.compiles += !renderer_->programCached(kind, programVariant(settings));
-        if (!renderer_->program(kind, programVariant(settings), frame.diagnostics)) {
+        frame.compiles += !renderer_->programCached(kind, programVariant(settings), frame.path);
+        if (!renderer_->program(kind, programVariant(settings), frame.diagnostics, frame.path)) {
             keepLastGood(request, set, frame);
             return frame;
         }

@@ -49,14 +49,18 @@ struct PreviewFrame {
     std::array<unsigned, 3> textures{};  // RGBA8 colour: tessellated, POM, difference
     int width = 0, height = 0;
     int compiles = 0;                    // programs compiled for this frame
+    EvaluationPath path = EvaluationPath::Specialised;  // what drew the images
     bool contextLost = false;            // the render context reported a GPU reset
 };
 
 class PreviewRenderer {
 public:
     static constexpr int kSets = 3;  // shown, finished-not-yet-shown, being drawn
-    // Needs a current GL 4.5 context; width × height is the size of each viewport image.
-    PreviewRenderer(std::string baseDir, int width, int height);
+    // Needs a current GL 4.5 context; width × height is the size of each viewport image. path: the
+    // graph interpreter (every graph draws at once) or the programs generated for each graph.
+    PreviewRenderer(std::string baseDir, int width, int height, EvaluationPath path);
+    // A newly opened preset's folder, for relative image paths.
+    void setBaseDir(std::string baseDir);
 
     // Draws request into image set `set` (0..kSets-1) and returns the frame; the GPU may still be
     // working on it (fence it before another context samples the images).

@@ -3,11 +3,14 @@
 
 namespace relevo::editor {
 
-PreviewWorker::PreviewWorker(std::function<bool(bool)> bindContext, std::string baseDir, int width, int height)
-    : bindContext_(std::move(bindContext)) {
+std::atomic<int> PreviewWorker::abandoned_{0};
+
+PreviewWorker::PreviewWorker(std::function<bool(bool)> bindContext, std::string baseDir, int width, int height,
+                             EvaluationPath path, bool withThumbnails)
+    : bindContext_(std::move(bindContext)), path_(path), withThumbnails_(withThumbnails) {
     if (!bindContext_) {
-        inline_ = std::make_unique<PreviewRenderer>(baseDir, width, height);
-        inlineThumbnails_ = std::make_unique<ThumbnailRenderer>(std::move(baseDir));
+        inline_ = std::make_unique<PreviewRenderer>(baseDir, width, height, path_);
+        if (withThumbnails_) inlineThumbnails_ = std::make_unique<ThumbnailRenderer>(std::move(baseDir));
         return;
     }
     thread_ = std::thread([this, baseDir = std::move(baseDir), width, height]() mutable { run(std::move(baseDir), width, height); });
@@ -26,6 +29,39 @@ PreviewWorker::~PreviewWorker() {
         if (s) glDeleteSync(std::exchange(s, nullptr));
 }
 
+void PreviewWorker::abandon() {
+    {
+        std::lock_guard lock(mutex_);
+        stop_ = true;
+    }
+    wake_.notify_all();
+    if (thread_.joinable()) {
+        thread_.detach();
+        ++abandoned_;
+    }
+}
+
+void PreviewWorker::setBaseDir(std::string baseDir) {
+    if (!threaded()) {
+        inline_->setBaseDir(baseDir);
+        if (inlineThumbnails_) inlineThumbnails_->setBaseDir(std::move(baseDir));
+        return;
+    }
+    std::lock_guard lock(mutex_);
+    newBaseDir_ = std::move(baseDir);
+}
+
+void PreviewWorker::applyBaseDir(PreviewRenderer& renderer, ThumbnailRenderer* thumbnails) {
+    std::optional<std::string> dir;
+    {
+        std::lock_guard lock(mutex_);
+        dir = std::exchange(newBaseDir_, std::nullopt);
+    }
+    if (!dir) return;
+    renderer.setBaseDir(*dir);
+    if (thumbnails) thumbnails->setBaseDir(*dir);
+}
+
 void PreviewWorker::submit(const PreviewRequest& request) {
     if (!threaded()) {
         renderOne(request);
@@ -39,6 +75,7 @@ void PreviewWorker::submit(const PreviewRequest& request) {
 }
 
 void PreviewWorker::submitThumbnails(ThumbnailRequest request) {
+    if (!withThumbnails_) return;
     {
         std::lock_guard lock(mutex_);
         thumbnails_ = std::move(request);
@@ -48,7 +85,7 @@ void PreviewWorker::submitThumbnails(ThumbnailRequest request) {
 }
 
 std::vector<ThumbnailResult> PreviewWorker::takeThumbnails(int inlineBudget) {
-    if (!threaded())
+    if (!threaded() && inlineThumbnails_)
         for (int i = 0; i < inlineBudget && renderOneThumbnail(*inlineThumbnails_); ++i) {
         }
     std::lock_guard lock(mutex_);
@@ -124,8 +161,8 @@ void PreviewWorker::run(std::string baseDir, int width, int height) {
         finished_ = std::move(frame);
         return;
     }
-    renderer_ = std::make_unique<PreviewRenderer>(baseDir, width, height);
-    auto thumbnails = std::make_unique<ThumbnailRenderer>(std::move(baseDir));
+    renderer_ = std::make_unique<PreviewRenderer>(baseDir, width, height, path_);
+    auto thumbnails = withThumbnails_ ? std::make_unique<ThumbnailRenderer>(std::move(baseDir)) : nullptr;
     for (;;) {
         PreviewRequest request;
         {
@@ -136,13 +173,15 @@ void PreviewWorker::run(std::string baseDir, int width, int height) {
             if (!pending_) {
                 // Node previews only while no preview request waits, one node at a time.
                 lock.unlock();
-                renderOneThumbnail(*thumbnails);
+                applyBaseDir(*renderer_, thumbnails.get());
+                if (thumbnails) renderOneThumbnail(*thumbnails);
                 continue;
             }
             request = std::move(*pending_);
             pending_.reset();
             rendering_ = true;
         }
+        applyBaseDir(*renderer_, thumbnails.get());
         renderOne(request);
         std::lock_guard lock(mutex_);
         rendering_ = false;

@@ -9,6 +9,7 @@
 // rotate through three sets (shown, finished, being drawn) so the display samples one set while the
 // worker draws another; a fence from the display's context guards a set's reuse.
 #pragma once
+#include <atomic>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -37,9 +38,21 @@ public:
     // bindContext(true) makes the worker's context current on the calling thread (the worker's) and
     // says whether it could; bindContext(false) releases it. Without one, every request is rendered
     // inline in submit(), in the caller's context (a fallback when no shared context could be made).
-    // Must be constructed and destroyed on the display thread with its context current.
-    PreviewWorker(std::function<bool(bool)> bindContext, std::string baseDir, int width, int height);
+    // Must be constructed and destroyed on the display thread with its context current. path: how
+    // its renderer evaluates graphs (PreviewRenderer); withThumbnails: it draws node previews too.
+    PreviewWorker(std::function<bool(bool)> bindContext, std::string baseDir, int width, int height,
+                  EvaluationPath path = EvaluationPath::Interpreted, bool withThumbnails = true);
     ~PreviewWorker();
+    // Leaves the render thread to finish what it draws (a compile may take minutes on a software
+    // driver) and to end by itself; the caller must then drop this object without destroying it
+    // (release its unique_ptr). For quitting and GPU resets, which must never wait for a compile.
+    // Threads left so are counted: the process then ends with std::_Exit (runEditor), so no static
+    // destructor runs under a driver call still in flight.
+    void abandon();
+    static int abandonedThreads() { return abandoned_.load(); }
+
+    // Relative image paths of later requests and node previews resolve against baseDir.
+    void setBaseDir(std::string baseDir);
     PreviewWorker(const PreviewWorker&) = delete;
     PreviewWorker& operator=(const PreviewWorker&) = delete;
 
@@ -58,6 +71,8 @@ public:
 
 private:
     void run(std::string baseDir, int width, int height);
+    // Applies a changed base folder (under mutex_ for the read; the renderers on this thread).
+    void applyBaseDir(PreviewRenderer& renderer, ThumbnailRenderer* thumbnails);
     int freeSet() const;  // under mutex_
     void renderOne(const PreviewRequest& request);
     // Draws the next wanted node preview, if any; false when none was waiting.
@@ -75,6 +90,10 @@ private:
     std::optional<PreviewFrame> finished_;
     bool rendering_ = false;
     bool stop_ = false;
+    EvaluationPath path_;
+    bool withThumbnails_;
+    std::optional<std::string> newBaseDir_;  // set by setBaseDir, taken by the render thread
+    static std::atomic<int> abandoned_;
     int shown_ = -1;
     GLsync released_[PreviewRenderer::kSets] = {};  // display-context fences guarding each set's reuse
     std::unique_ptr<PreviewRenderer> renderer_;      // lives on the worker thread

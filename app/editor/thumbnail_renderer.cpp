@@ -10,7 +10,14 @@
 namespace relevo::editor {
 
 ThumbnailRenderer::ThumbnailRenderer(std::string baseDir)
-    : renderer_(std::make_unique<MaterialRenderer>(&images_, std::move(baseDir), 64)) {}
+    : renderer_(std::make_unique<MaterialRenderer>(&images_, std::move(baseDir), 64)) {
+    renderer_->setEvaluationPath(EvaluationPath::Interpreted);
+}
+
+void ThumbnailRenderer::setBaseDir(std::string baseDir) {
+    renderer_->setBaseDir(std::move(baseDir));
+    rendererGraph_.reset();
+}
 
 std::optional<std::vector<std::uint8_t>> ThumbnailRenderer::render(const Graph& graph, NodeId id) {
     if (!(rendererGraph_ && *rendererGraph_ == graph)) {

@@ -2,9 +2,11 @@
 add_library(relevo_gl STATIC
   headless_context.cpp
   program.cpp
+  program_binary_cache.cpp
   gpu_timer.cpp
   render_target.cpp)
 target_include_directories(relevo_gl PUBLIC ${PROJECT_SOURCE_DIR})
-# glm is header-only (uniform helpers take glm types); dl is used to probe for libEGL before epoxy would abort.
-target_link_libraries(relevo_gl PUBLIC PkgConfig::EPOXY glm::glm PRIVATE ${CMAKE_DL_LIBS})
+# glm is header-only (uniform helpers take glm types); dl is used to probe for libEGL before epoxy would abort;
+# relevo_core for its atomic file writer (the program binary cache).
+target_link_libraries(relevo_gl PUBLIC PkgConfig::EPOXY glm::glm PRIVATE relevo_core ${CMAKE_DL_LIBS})
 target_compile_options(relevo_gl PRIVATE ${RELEVO_WARNINGS})

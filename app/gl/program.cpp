@@ -1,9 +1,13 @@
 // Program compilation, linking, caching and uniform setting.
 #include "app/gl/program.h"
 
+#include "app/gl/program_binary_cache.h"
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include <array>
+#include <iterator>
+#include <optional>
 
 namespace relevo::gl {
 
@@ -89,7 +93,7 @@ std::string ProgramResult::errorText() const {
 }
 
 struct ProgramBuilder {
-    static ProgramResult build(const ProgramSources& sources) {
+    static ProgramResult build(const ProgramSources& sources, const CompileOptions& options) {
         ProgramResult result;
         const bool compute = !sources.compute.empty();
         bool graphics = false;
@@ -139,6 +143,7 @@ struct ProgramBuilder {
             return result;
         }
         for (const auto& shader : shaders) glAttachShader(program.id(), shader.id());
+        if (options.retrievableBinary) glProgramParameteri(program.id(), GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
         glLinkProgram(program.id());
         GLint linked = GL_FALSE;
         glGetProgramiv(program.id(), GL_LINK_STATUS, &linked);
@@ -156,7 +161,11 @@ struct ProgramBuilder {
     }
 };
 
-ProgramResult compileProgram(const ProgramSources& sources) { return ProgramBuilder::build(sources); }
+ProgramResult compileProgram(const ProgramSources& sources) { return ProgramBuilder::build(sources, CompileOptions{}); }
+
+ProgramResult compileProgram(const ProgramSources& sources, const CompileOptions& options) {
+    return ProgramBuilder::build(sources, options);
+}
 
 std::uint64_t hashSources(const ProgramSources& sources) {
     std::uint64_t h = 14695981039346656037ull;
@@ -174,21 +183,97 @@ std::uint64_t hashSources(const ProgramSources& sources) {
     return h;
 }
 
+ProgramCache::ProgramCache(std::size_t capacity) : ProgramCache(capacity, ProgramBinaryCache::fromEnvironment()) {}
+
+ProgramCache::ProgramCache(std::size_t capacity, std::shared_ptr<ProgramBinaryCache> diskCache)
+    : capacity_(capacity > 0 ? capacity : 1), disk_(std::move(diskCache)) {}
+
+ProgramCache::~ProgramCache() = default;
+ProgramCache::ProgramCache(ProgramCache&&) noexcept = default;
+ProgramCache& ProgramCache::operator=(ProgramCache&&) noexcept = default;
+
+std::optional<ProgramCache::Order::iterator> ProgramCache::lookup(const ProgramSources& sources, std::uint64_t hash) const {
+    auto [first, last] = entries_.equal_range(hash);
+    for (auto it = first; it != last; ++it)
+        if (it->second->sources == sources) return it->second;  // the full text, never the hash alone
+    return std::nullopt;
+}
+
+void ProgramCache::unindex(Order::iterator entry) {
+    auto [first, last] = entries_.equal_range(entry->hash);
+    for (auto it = first; it != last; ++it)
+        if (it->second == entry) {
+            entries_.erase(it);
+            return;
+        }
+}
+
+void ProgramCache::evictTo(std::size_t count) {
+    while (order_.size() > count) {
+        auto last = std::prev(order_.end());
+        unindex(last);
+        order_.erase(last);
+        ++evictions_;
+    }
+}
+
 const ProgramResult& ProgramCache::get(const ProgramSources& sources) {
-    const std::uint64_t key = hashSources(sources);
-    if (auto it = entries_.find(key); it != entries_.end()) return it->second;
-    ++compiles_;
-    return entries_.emplace(key, compileProgram(sources)).first->second;
+    const std::uint64_t hash = hash_(sources);
+    if (auto found = lookup(sources, hash)) {
+        order_.splice(order_.begin(), order_, *found);  // most recently used; the node stays where it is
+        return (*found)->result;
+    }
+    // Evict before adding, so the new entry is never the one to go.
+    evictTo(capacity_ - 1);
+    ProgramResult result;
+    const bool disk = disk_ && ProgramBinaryCache::supported();
+    if (disk) {
+        if (std::shared_ptr<LinkedProgram> loaded = disk_->load(sources)) {
+            result.program = std::move(loaded);
+            ++diskHits_;
+        }
+    }
+    if (!result.ok()) {
+        ++compiles_;
+        result = compileProgram(sources, CompileOptions{disk});
+        if (disk && result.ok()) disk_->store(sources, *result.program);
+    }
+    order_.push_front(Entry{hash, sources, std::move(result)});
+    entries_.emplace(hash, order_.begin());
+    return order_.front().result;
 }
 
 const ProgramResult* ProgramCache::find(const ProgramSources& sources) const {
-    auto it = entries_.find(hashSources(sources));
-    return it != entries_.end() ? &it->second : nullptr;
+    auto found = lookup(sources, hash_(sources));
+    return found ? &(*found)->result : nullptr;
 }
 
-bool ProgramCache::erase(const ProgramSources& sources) { return entries_.erase(hashSources(sources)) > 0; }
+bool ProgramCache::erase(const ProgramSources& sources) {
+    auto found = lookup(sources, hash_(sources));
+    if (!found) return false;
+    unindex(*found);
+    order_.erase(*found);
+    return true;
+}
 
-void ProgramCache::clear() { entries_.clear(); }
+void ProgramCache::clear() {
+    entries_.clear();
+    order_.clear();
+}
+
+void ProgramCache::setCapacity(std::size_t capacity) {
+    capacity_ = capacity > 0 ? capacity : 1;
+    evictTo(capacity_);
+}
+
+void ProgramCache::setHashFunctionForTesting(HashFunction hash) {
+    hash_ = hash ? hash : &hashSources;
+    entries_.clear();
+    for (auto it = order_.begin(); it != order_.end(); ++it) {
+        it->hash = hash_(it->sources);
+        entries_.emplace(it->hash, it);
+    }
+}
 
 LinkedProgram::LinkedProgram(Program program) : program_(std::move(program)) {}
 

@@ -1,4 +1,5 @@
-// Compiles and links GL programs from per-stage sources, caches them by source hash, and sets uniforms by name.
+// Compiles and links GL programs from per-stage sources, caches them (in memory: a bounded LRU keyed by
+// the full sources; on disk: app/gl/program_binary_cache.h), and sets uniforms by name.
 #pragma once
 
 #include "app/gl/objects.h"
@@ -6,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <list>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,6 +33,7 @@ struct ProgramSources {
     std::string compute;
 
     const std::string& source(Stage stage) const;
+    bool operator==(const ProgramSources&) const = default;
 };
 
 struct ProgramError {
@@ -101,28 +104,92 @@ struct ProgramResult {
     std::string errorText() const;
 };
 
+struct CompileOptions {
+    // Sets GL_PROGRAM_BINARY_RETRIEVABLE_HINT before linking, for glGetProgramBinary afterwards.
+    bool retrievableBinary = false;
+};
+
 // Needs a current context. Never throws: failures come back as errors.
 ProgramResult compileProgram(const ProgramSources& sources);
+ProgramResult compileProgram(const ProgramSources& sources, const CompileOptions& options);
 
 // FNV-1a over every stage (with stage tags and lengths so moving text between stages changes it).
 std::uint64_t hashSources(const ProgramSources& sources);
 
-// Keyed by hashSources; failed results are cached too so a broken edit is compiled once, not every frame.
+class ProgramBinaryCache;
+
+// Results by sources: a least-recently-used cache of at most capacity() entries. Lookups hash the
+// sources (hashSources) and then compare the full text with the copy each entry keeps, so a hash
+// collision never returns another program. Failed results are cached too, so a broken edit is compiled
+// once, not every frame. On a miss a disk cache (when there is one) is tried before compiling, and a
+// program compiled and linked successfully is stored there.
+//
+// Lifetime: the reference get() returns, the pointer find() returns, and the ProgramResult they point
+// to stay valid until the next call of get(), erase(), clear() or setCapacity() on this cache (or its
+// destruction). In fact only a get() that misses while the cache is full evicts (the least recently
+// used entry), but callers must not rely on more than the rule above. To keep a program beyond it,
+// copy ProgramResult::program (a shared_ptr): an evicted entry's program lives on while someone holds it.
 class ProgramCache {
 public:
-    // The reference stays valid until clear() or erase() of that entry.
+    static constexpr std::size_t kDefaultCapacity = 64;
+
+    // Uses the disk cache the environment names (ProgramBinaryCache::fromEnvironment(): the
+    // RELEVO_PROGRAM_CACHE folder or "off", else $XDG_CACHE_HOME/relevo/programs, else
+    // ~/.cache/relevo/programs), when it can be made.
+    explicit ProgramCache(std::size_t capacity = kDefaultCapacity);
+    // Uses diskCache, or no disk cache when it is null.
+    ProgramCache(std::size_t capacity, std::shared_ptr<ProgramBinaryCache> diskCache);
+    ~ProgramCache();
+    ProgramCache(const ProgramCache&) = delete;
+    ProgramCache& operator=(const ProgramCache&) = delete;
+    ProgramCache(ProgramCache&&) noexcept;
+    ProgramCache& operator=(ProgramCache&&) noexcept;
+
+    // Marks the entry most recently used; compiles (or loads from disk) on a miss, first evicting the
+    // least recently used entry when the cache is full.
     const ProgramResult& get(const ProgramSources& sources);
+    // Does not change the order of use.
     const ProgramResult* find(const ProgramSources& sources) const;
     bool erase(const ProgramSources& sources);
     void clear();
 
+    // At least 1 (0 is taken as 1); lowering it evicts the least recently used entries at once.
+    void setCapacity(std::size_t capacity);
+    std::size_t capacity() const { return capacity_; }
     std::size_t size() const { return entries_.size(); }
-    // How many times get() actually compiled, for checking that the cache works.
+    // How many times get() compiled from source, for checking that the caches work.
     std::size_t compileCount() const { return compiles_; }
+    // How many times get() loaded a program from the disk cache instead of compiling.
+    std::size_t diskHits() const { return diskHits_; }
+    // How many entries were evicted to keep within capacity().
+    std::size_t evictions() const { return evictions_; }
+    // Null when there is no disk cache.
+    ProgramBinaryCache* diskCache() const { return disk_.get(); }
+
+    // For tests: replaces hashSources (e.g. by a constant, to force collisions) and re-indexes.
+    using HashFunction = std::uint64_t (*)(const ProgramSources&);
+    void setHashFunctionForTesting(HashFunction hash);
 
 private:
-    std::unordered_map<std::uint64_t, ProgramResult> entries_;
+    struct Entry {
+        std::uint64_t hash = 0;
+        ProgramSources sources;
+        ProgramResult result;
+    };
+    using Order = std::list<Entry>;  // most recently used first; nodes never move in memory
+
+    std::optional<Order::iterator> lookup(const ProgramSources& sources, std::uint64_t hash) const;
+    void unindex(Order::iterator entry);
+    void evictTo(std::size_t count);
+
+    std::size_t capacity_ = kDefaultCapacity;
+    HashFunction hash_ = &hashSources;
+    Order order_;
+    std::unordered_multimap<std::uint64_t, Order::iterator> entries_;
+    std::shared_ptr<ProgramBinaryCache> disk_;
     std::size_t compiles_ = 0;
+    std::size_t diskHits_ = 0;
+    std::size_t evictions_ = 0;
 };
 
 }  // namespace relevo::gl

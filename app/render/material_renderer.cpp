@@ -86,6 +86,13 @@ bool MaterialRenderer::checkTextureUnits(const MaterialGlsl& material, Diagnosti
     return false;
 }
 
+void MaterialRenderer::setBaseDir(std::string baseDir) {
+    if (baseDir == baseDir_) return;
+    baseDir_ = std::move(baseDir);
+    imageTextures_.clear();
+    bounds_.clear();
+}
+
 bool MaterialRenderer::setGraph(const Graph& graph, Diagnostics& diagnostics) {
     ValidatedGraph validated = validate(graph);
     diagnostics.insert(diagnostics.end(), validated.diagnostics.begin(), validated.diagnostics.end());
@@ -94,6 +101,12 @@ bool MaterialRenderer::setGraph(const Graph& graph, Diagnostics& diagnostics) {
     bounds_.clear();  // bounds depend on parameter values too
     validated_ = std::move(validated);
     material_ = generateMaterial(graph_, validated_);
+    interpreted_ = lowerGraph(graph_, validated_, {}, notInterpretable_);
+    if (interpreted_) {
+        notInterpretable_.clear();
+        interpreterMaterial_ = interpreterMaterial(*interpreted_);
+        interpreterBuffers_.upload(*interpreted_);
+    }
     return checkTextureUnits(material_, diagnostics) && loadImages(material_, diagnostics);
 }
 
@@ -114,16 +127,26 @@ bool MaterialRenderer::loadImages(const MaterialGlsl& material, Diagnostics& dia
     return ok;
 }
 
-std::optional<ShaderProgramSource> MaterialRenderer::source(ProgramKind kind, const ProgramVariant& variant,
-                                                            std::string& error) const {
-    ProgramVariant v = variant;
-    v.noise = noiseLookup_;  // the renderer's choice (the bench compares them)
-    return assembleProgram(kind, material_, v, error);
+std::string_view evaluationPathName(EvaluationPath p) { return p == EvaluationPath::Interpreted ? "interpreted" : "specialised"; }
+
+EvaluationPath MaterialRenderer::drawnPath() const {
+    return path_ == EvaluationPath::Interpreted && interpreted_ ? EvaluationPath::Interpreted : EvaluationPath::Specialised;
 }
 
-bool MaterialRenderer::programCached(ProgramKind kind, const ProgramVariant& variant) const {
+const MaterialGlsl& MaterialRenderer::materialFor(EvaluationPath path) const {
+    return path == EvaluationPath::Interpreted && interpreted_ ? interpreterMaterial_ : material_;
+}
+
+std::optional<ShaderProgramSource> MaterialRenderer::source(ProgramKind kind, const ProgramVariant& variant, std::string& error,
+                                                            EvaluationPath path) const {
+    ProgramVariant v = variant;
+    v.noise = noiseLookup_;  // the renderer's choice (the bench compares them)
+    return assembleProgram(kind, materialFor(path), v, error);
+}
+
+bool MaterialRenderer::programCached(ProgramKind kind, const ProgramVariant& variant, EvaluationPath path) const {
     std::string error;
-    auto src = source(kind, variant, error);
+    auto src = source(kind, variant, error, path);
     return !src || cache_.find(toGl(src->stages)) != nullptr;
 }
 
@@ -162,9 +185,10 @@ gl::LinkedProgram* MaterialRenderer::compile(const ShaderProgramSource& source, 
     return nullptr;
 }
 
-gl::LinkedProgram* MaterialRenderer::program(ProgramKind kind, const ProgramVariant& variant, Diagnostics& diagnostics) {
+gl::LinkedProgram* MaterialRenderer::program(ProgramKind kind, const ProgramVariant& variant, Diagnostics& diagnostics,
+                                             EvaluationPath path) {
     std::string error;
-    auto src = source(kind, variant, error);
+    auto src = source(kind, variant, error, path);
     if (!src) {
         diagnostics.push_back({Severity::Error, error, {}, {}, -1, 0, 0});
         return nullptr;
@@ -189,6 +213,7 @@ void MaterialRenderer::applyUniforms(gl::LinkedProgram& program, ProgramKind kin
     glBindTextureUnit(kHeightTextureUnit, heightTexture_.id());
     glBindTextureUnit(kNormalMapUnit, normalTexture_.id());
     noiseTables_.bind();
+    if (!interpreterBuffers_.empty()) interpreterBuffers_.bind();
     // The samplers of the program's own material: a probe's can differ from the drawn material's.
     for (const SamplerBinding& s : generated.samplers) {
         auto it = imageTextures_.find(resolvePath(baseDir_, s.path));
@@ -203,7 +228,7 @@ void MaterialRenderer::setMaps(const ImagePixels& height, const ImagePixels& nor
 }
 
 std::optional<BakedMaps> MaterialRenderer::bake(int size, const RenderSettings& settings, Diagnostics& diagnostics) {
-    gl::LinkedProgram* p = program(ProgramKind::Bake, programVariant(settings), diagnostics);
+    gl::LinkedProgram* p = program(ProgramKind::Bake, programVariant(settings), diagnostics, drawnPath());
     if (!p) return std::nullopt;
     std::string error;
     auto target = gl::RenderTarget::create({size, size, {gl::ColorFormat::RGBA32F}, gl::DepthFormat::None}, &error);
@@ -215,7 +240,7 @@ std::optional<BakedMaps> MaterialRenderer::bake(int size, const RenderSettings& 
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
     glGetIntegerv(GL_VIEWPORT, viewport);
     target->bind();
-    applyUniforms(*p, ProgramKind::Bake, settings, material_);
+    applyUniforms(*p, ProgramKind::Bake, settings, materialFor(drawnPath()));
     p->set("u_bakeSize", glm::vec2(size, size));
     p->use();
     glDisable(GL_DEPTH_TEST);
@@ -240,12 +265,12 @@ std::optional<BakedMaps> MaterialRenderer::bake(int size, const RenderSettings& 
 // [SECTION] Draw
 bool MaterialRenderer::draw(ProgramKind variant, const RenderSettings& settings, const OrbitCamera& camera, double aspect,
                             Diagnostics& diagnostics) {
-    gl::LinkedProgram* p = program(variant, programVariant(settings), diagnostics);
+    gl::LinkedProgram* p = program(variant, programVariant(settings), diagnostics, drawnPath());
     if (!p) return false;
     RenderSettings s = settings;
     s.maxTessLevel = maxTessLevel_;
     applyDisplacementBounds(s, displacementBounds(s.surface, s.shape));
-    applyUniforms(*p, variant, s, material_);
+    applyUniforms(*p, variant, s, materialFor(drawnPath()));
     GLint viewport[4] = {0, 0, 0, 0};
     glGetIntegerv(GL_VIEWPORT, viewport);
     p->set("u_viewportSize", glm::vec2(viewport[2], viewport[3]));
@@ -310,7 +335,13 @@ std::optional<std::vector<MaterialRenderer::GpuJet>> MaterialRenderer::runEval(
     const std::optional<PinRef>& probe, Diagnostics& diagnostics) {
     GenerateOptions options;
     options.probe = probe;
-    const MaterialGlsl probed = generateMaterial(graph_, validated_, options);
+    // The interpreter runs the probe from buffers of its own; the generated code is generated for it.
+    InterpreterBuffers probeBuffers;
+    std::optional<GraphProgram> lowered;
+    std::string whyNot;
+    if (drawnPath() == EvaluationPath::Interpreted) lowered = lowerGraph(graph_, validated_, options, whyNot);
+    if (lowered) probeBuffers.upload(*lowered);
+    const MaterialGlsl probed = lowered ? interpreterMaterial(*lowered) : generateMaterial(graph_, validated_, options);
     std::string error;
     ProgramVariant evalVariant;
     evalVariant.noise = noiseLookup_;
@@ -343,6 +374,7 @@ std::optional<std::vector<MaterialRenderer::GpuJet>> MaterialRenderer::runEval(
     glNamedBufferStorage(buffers[4].id(), tangents ? 2 * resultBytes : 16, nullptr, GL_MAP_READ_BIT);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, buffers[4].id());
     applyUniforms(*p, ProgramKind::Eval, RenderSettings{}, probed);
+    if (lowered) probeBuffers.bind();
     p->set("u_pointCount", static_cast<int>(n));
     p->set("u_jets", tangents ? 1 : 0);
     if (tangents)

@@ -12,10 +12,12 @@
 #include "app/gl/objects.h"
 #include "app/gl/program.h"
 #include "app/render/camera.h"
+#include "app/render/interpreter_buffers.h"
 #include "app/render/noise_tables.h"
 #include "core/diagnostic.h"
 #include "core/eval.h"
 #include "core/glsl_generator.h"
+#include "core/graph_program.h"
 #include "core/image.h"
 #include "core/render_settings.h"
 
@@ -30,27 +32,50 @@ struct BakedMaps {
     ImagePixels normalPixels() const;  // n · ½ + ½, three channels
 };
 
+// Which code evaluates the graph in draws, bakes and GPU evaluation: the programs generated for it
+// (specialised: compiled per graph, the fastest to run), or the graph interpreter (compiled once
+// per driver; a graph is buffer contents, so a structural edit draws in the next frame). Both give
+// the same values (docs/ARCHITECTURE.md, "The graph interpreter").
+enum class EvaluationPath { Specialised, Interpreted };
+std::string_view evaluationPathName(EvaluationPath p);  // "specialised", "interpreted"
+
 class MaterialRenderer {
 public:
     // images may be null when no graph reads images; relative paths resolve against baseDir.
     MaterialRenderer(ImageLoader* images, std::string baseDir, int maxTessLevel);
+
+    // Where relative image paths resolve from now on (a newly opened preset's folder); forgets the
+    // images and bounds loaded so far, keeps the compiled programs.
+    void setBaseDir(std::string baseDir);
 
     // Validates and generates code; false (with diagnostics) when the graph is invalid or an image
     // cannot be loaded. A value-only edit keeps the same source, so programs stay cached.
     bool setGraph(const Graph& graph, Diagnostics& diagnostics);
     const MaterialGlsl& material() const { return material_; }
 
+    // The path draw(), bake() and evaluate() take (Specialised by default). A graph the interpreter
+    // cannot run (interpretable() false, notInterpretable() says why) always takes its generated programs.
+    void setEvaluationPath(EvaluationPath path) { path_ = path; }
+    EvaluationPath drawnPath() const;
+    bool interpretable() const { return interpreted_.has_value(); }
+    const std::string& notInterpretable() const { return notInterpretable_; }
+    const GraphProgram* interpreterProgram() const { return interpreted_ ? &*interpreted_ : nullptr; }
+
     // The compiled program of a kind; null with diagnostics mapped to nodes when it fails to compile.
-    gl::LinkedProgram* program(ProgramKind kind, const ProgramVariant& variant, Diagnostics& diagnostics);
+    gl::LinkedProgram* program(ProgramKind kind, const ProgramVariant& variant, Diagnostics& diagnostics,
+                               EvaluationPath path = EvaluationPath::Specialised);
     // Whether program(kind) would return at once: its result (success or failure) is in the cache.
     // The editor compiles at most one program per frame and keeps drawing the last good one meanwhile.
-    bool programCached(ProgramKind kind, const ProgramVariant& variant) const;
+    bool programCached(ProgramKind kind, const ProgramVariant& variant, EvaluationPath path = EvaluationPath::Specialised) const;
+    // How many programs this renderer has compiled (cache misses), for tests and the benchmark.
+    std::size_t programsCompiled() const { return cache_.compileCount() + cache_.diskHits(); }
     // Where the noise library reads Perlin's permutation from (the same values either way); programs
     // assembled afterwards use it. For measurement and tests; the default is kDefaultNoiseLookup.
     void setNoiseLookup(NoiseLookup noise) { noiseLookup_ = noise; }
     NoiseLookup noiseLookup() const { return noiseLookup_; }
     // The assembled source of a kind (for export and tests).
-    std::optional<ShaderProgramSource> source(ProgramKind kind, const ProgramVariant& variant, std::string& error) const;
+    std::optional<ShaderProgramSource> source(ProgramKind kind, const ProgramVariant& variant, std::string& error,
+                                              EvaluationPath path = EvaluationPath::Specialised) const;
 
     // Bakes the current graph at size × size on the GPU, uploads the result as the POM height texture
     // and the normal map, and returns it.
@@ -81,6 +106,8 @@ public:
                                                     const std::optional<PinRef>& probe, Diagnostics& diagnostics);
 
 private:
+    // The material a path's programs are assembled from.
+    const MaterialGlsl& materialFor(EvaluationPath path) const;
     void applyUniforms(gl::LinkedProgram& program, ProgramKind kind, const RenderSettings& settings,
                        const MaterialGlsl& generated) const;
     bool loadImages(const MaterialGlsl& material, Diagnostics& diagnostics);
@@ -101,6 +128,11 @@ private:
     Graph graph_;
     ValidatedGraph validated_;
     MaterialGlsl material_;
+    EvaluationPath path_ = EvaluationPath::Specialised;
+    std::optional<GraphProgram> interpreted_;  // the graph lowered for the interpreter, when it fits
+    std::string notInterpretable_;
+    MaterialGlsl interpreterMaterial_;
+    InterpreterBuffers interpreterBuffers_;
     gl::ProgramCache cache_;
     gl::VertexArray emptyVao_;
     gl::Texture heightTexture_, normalTexture_;

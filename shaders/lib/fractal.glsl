@@ -41,29 +41,35 @@ vec3 relevo_noiseJet(mat3 p, float freq) {
     return vec3(n, freq * dot(gradient, p[1]), freq * dot(gradient, p[2]));
 }
 
-// fBm: sum += amp · noise(p · freq).
-void relevo_fbmOctave(vec3 p, inout RelevoOctaves s) { s.sum += s.amp * relevo_noise(p * s.freq); }
-void relevo_fbmOctave(mat3 p, inout RelevoOctaveJets s) { s.sum += s.amp * relevo_noiseJet(p, s.freq); }
+// Each octave's rule takes the octave's noise sample n = noise(p · freq) (a jet: relevo_noiseJet), so
+// the graph interpreter (shaders/interpreter/) samples once for whichever fractal node it runs.
+// fBm: sum += amp · n.
+void relevo_fbmAdd(float n, inout RelevoOctaves s) { s.sum += s.amp * n; }
+void relevo_fbmAdd(vec3 n, inout RelevoOctaveJets s) { s.sum += s.amp * n; }
 
-// Turbulence: sum += amp · |noise(p · freq)|, with |n|' = sign(n) · n' (0 where n = 0).
-void relevo_turbulenceOctave(vec3 p, inout RelevoOctaves s) { s.sum += s.amp * abs(relevo_noise(p * s.freq)); }
-void relevo_turbulenceOctave(mat3 p, inout RelevoOctaveJets s) {
-    vec3 n = relevo_noiseJet(p, s.freq);
-    s.sum += s.amp * sign(n.x) * n;
-}
+// Turbulence: sum += amp · |n|, with |n|' = sign(n) · n' (0 where n = 0).
+void relevo_turbulenceAdd(float n, inout RelevoOctaves s) { s.sum += s.amp * abs(n); }
+void relevo_turbulenceAdd(vec3 n, inout RelevoOctaveJets s) { s.sum += s.amp * sign(n.x) * n; }
 
-// The thesis's ridgedmf: each octave (offset − |noise|)² weighted by the previous one; the chain rule
+// The thesis's ridgedmf: each octave (offset − |n|)² weighted by the previous one; the chain rule
 // runs through the square and through the previous octave's weight.
-void relevo_ridgedOctave(vec3 p, float offset, inout RelevoOctaves s) {
-    float n = offset - abs(relevo_noise(p * s.freq));
+void relevo_ridgedAdd(float noise, float offset, inout RelevoOctaves s) {
+    float n = offset - abs(noise);
     n = n * n;
     s.sum += n * s.amp * s.prev;
     s.prev = n;
 }
-void relevo_ridgedOctave(mat3 p, float offset, inout RelevoOctaveJets s) {
-    vec3 n = relevo_noiseJet(p, s.freq);
+void relevo_ridgedAdd(vec3 n, float offset, inout RelevoOctaveJets s) {
     vec3 ridge = relevo_jetConstant(offset) - sign(n.x) * n;
     ridge = relevo_jetMul(ridge, ridge);
     s.sum += s.amp * relevo_jetMul(ridge, s.prev);
     s.prev = ridge;
 }
+
+// One octave of each at p, for the generated programs' octave loops.
+void relevo_fbmOctave(vec3 p, inout RelevoOctaves s) { relevo_fbmAdd(relevo_noise(p * s.freq), s); }
+void relevo_fbmOctave(mat3 p, inout RelevoOctaveJets s) { relevo_fbmAdd(relevo_noiseJet(p, s.freq), s); }
+void relevo_turbulenceOctave(vec3 p, inout RelevoOctaves s) { relevo_turbulenceAdd(relevo_noise(p * s.freq), s); }
+void relevo_turbulenceOctave(mat3 p, inout RelevoOctaveJets s) { relevo_turbulenceAdd(relevo_noiseJet(p, s.freq), s); }
+void relevo_ridgedOctave(vec3 p, float offset, inout RelevoOctaves s) { relevo_ridgedAdd(relevo_noise(p * s.freq), offset, s); }
+void relevo_ridgedOctave(mat3 p, float offset, inout RelevoOctaveJets s) { relevo_ridgedAdd(relevo_noiseJet(p, s.freq), offset, s); }

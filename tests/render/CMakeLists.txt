@@ -5,6 +5,7 @@ add_executable(relevo_render_tests
   compile_test.cpp
   gpu_eval_test.cpp
   gpu_jet_test.cpp
+  interpreter_test.cpp
   shader_cost_test.cpp
   noise_lookup_test.cpp
   float_precision_gpu_test.cpp
@@ -12,6 +13,7 @@ add_executable(relevo_render_tests
   image_test.cpp
   adaptive_test.cpp
   failure_test.cpp
+  program_cache_test.cpp
   cli_test.cpp)
 target_link_libraries(relevo_render_tests PRIVATE relevo_render relevo_core relevo_image relevo_test_support relevo_test_gl_support GTest::gtest_main)
 target_compile_options(relevo_render_tests PRIVATE ${RELEVO_WARNINGS})

@@ -4,7 +4,6 @@
 // Tolerance: |gpu − cpu| ≤ 1e-3 · max(1, |cpu|, the jet's largest derivative) — float32 keeps ~7
 // digits, and a derivative's rounding error scales with the largest term it sums.
 #include <cmath>
-#include <random>
 
 #include "core/eval.h"
 #include "core/graph_builder.h"
@@ -24,28 +23,6 @@ std::vector<std::array<SurfaceTangent, 2>> tangentPairs() {
     mixed.uv = {0.7, -0.2};
     mixed.normal = {-0.4, 0.6, 0.1};
     return {{partial[0], partial[1]}, {partial[2], partial[3]}, {partial[4], mixed}};
-}
-
-// Random valid parameters in ranges where float32 still resolves every octave at |p| ≤ 4 (the
-// precision warning's domain is tested elsewhere).
-void randomiseParams(Graph& graph, NodeId id, std::mt19937& rng) {
-    Node& node = *graph.findNode(id);
-    const NodeDef& def = *findNodeDef(node.type);
-    if (node.type == "parameter") return;  // its value must stay within its own min and max
-    auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
-    for (const ParamDef& p : def.params) {
-        double lo = std::max(p.min, -3.0), hi = std::min(p.max, 3.0);
-        if (p.name == "frequency") lo = 0.2, hi = 3.0;
-        if (p.name == "lacunarity") lo = 1.0, hi = 2.3;
-        if (p.name == "exponent") lo = 1.0, hi = 4.0;  // below 1 the slope is unbounded near 0
-        if (p.type == ParamType::Float) node.params[p.name] = ParamValue::makeFloat(uniform(lo, hi));
-        if (p.type == ParamType::Int && p.name == "octaves")
-            node.params[p.name] = ParamValue::makeInt(std::uniform_int_distribution<int>(1, 6)(rng));
-        if (p.type == ParamType::Vec3) node.params[p.name] = ParamValue::makeVec3(uniform(lo, hi), uniform(lo, hi), uniform(lo, hi));
-        if (p.type == ParamType::Vec2) node.params[p.name] = ParamValue::makeVec2(uniform(lo, hi), uniform(lo, hi));
-    }
-    if (node.type == "remap") node.params["inMax"] = ParamValue::makeFloat(node.params["inMin"].number[0] + uniform(0.5, 3.0));
-    if (node.type == "clamp") node.params["max"] = ParamValue::makeFloat(node.params["min"].number[0] + uniform(0.2, 2.0));
 }
 
 class GpuJetTest : public RenderTest {

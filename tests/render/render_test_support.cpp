@@ -195,6 +195,26 @@ NodeTypeGraph graphForNodeType(const NodeDef& def) {
     return result;
 }
 
+void randomiseParams(Graph& graph, NodeId id, std::mt19937& rng) {
+    Node& node = *graph.findNode(id);
+    const NodeDef& def = *findNodeDef(node.type);
+    if (node.type == "parameter") return;  // its value must stay within its own min and max
+    auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    for (const ParamDef& p : def.params) {
+        double lo = std::max(p.min, -3.0), hi = std::min(p.max, 3.0);
+        if (p.name == "frequency") lo = 0.2, hi = 3.0;
+        if (p.name == "lacunarity") lo = 1.0, hi = 2.3;
+        if (p.name == "exponent") lo = 1.0, hi = 4.0;  // below 1 the slope is unbounded near 0
+        if (p.type == ParamType::Float) node.params[p.name] = ParamValue::makeFloat(uniform(lo, hi));
+        if (p.type == ParamType::Int && p.name == "octaves")
+            node.params[p.name] = ParamValue::makeInt(std::uniform_int_distribution<int>(1, 6)(rng));
+        if (p.type == ParamType::Vec3) node.params[p.name] = ParamValue::makeVec3(uniform(lo, hi), uniform(lo, hi), uniform(lo, hi));
+        if (p.type == ParamType::Vec2) node.params[p.name] = ParamValue::makeVec2(uniform(lo, hi), uniform(lo, hi));
+    }
+    if (node.type == "remap") node.params["inMax"] = ParamValue::makeFloat(node.params["inMin"].number[0] + uniform(0.5, 3.0));
+    if (node.type == "clamp") node.params["max"] = ParamValue::makeFloat(node.params["min"].number[0] + uniform(0.2, 2.0));
+}
+
 std::vector<SurfacePoint> randomPoints(int count, double maxRadius, unsigned seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> unit(-1.0, 1.0), uvDist(-1.5, 2.5);

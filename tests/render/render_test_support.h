@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,9 @@ struct NodeTypeGraph {
     std::vector<NodeId> subjects;
 };
 NodeTypeGraph graphForNodeType(const NodeDef& def);
+// Random valid parameters for node id, in ranges where float32 still resolves every octave at
+// |p| ≤ 4 (the precision warning's domain is tested elsewhere).
+void randomiseParams(Graph& graph, NodeId id, std::mt19937& rng);
 
 // Random surface points with |position| ≤ maxRadius, uv in [-1.5, 2.5]², unit normals; each
 // component rounded to float so the CPU evaluates exactly what the GPU receives.

@@ -84,7 +84,7 @@ TEST_F(ShaderCostTest, SixtyFourNoiseNodesCompileAndDrawInBoundedTime) {
     ASSERT_TRUE(savePresetFile(preset, (dir / "noise64.json").string(), error)) << error;
     const auto start = std::chrono::steady_clock::now();
     std::string output;
-    const int status = runCommand("MESA_SHADER_CACHE_DISABLE=true " + shellQuote(RELEVO_BINARY) + " render " +
+    const int status = runCommand("MESA_SHADER_CACHE_DISABLE=true RELEVO_PROGRAM_CACHE=off " + shellQuote(RELEVO_BINARY) + " render " +
                                       shellQuote((dir / "noise64.json").string()) + " --variant tess --size 64x48 -o " +
                                       shellQuote((dir / "noise64.png").string()),
                                   output);

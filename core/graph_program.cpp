@@ -1,0 +1,266 @@
+// Lowering for the graph interpreter: post-order from each entry's root, virtual values, then a
+// linear scan that reuses a register once its value's last reader has run.
+#include "core/graph_program.h"
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <optional>
+#include <set>
+
+#include "core/glsl_syntax.h"
+
+namespace relevo {
+namespace {
+
+constexpr std::array<std::string_view, 26> kOps = {
+    "abs",    "add",   "clamp", "color",     "combine", "constant", "constant_vec3", "divide",
+    "fbm",    "image_height", "max", "min", "mix", "multiply", "noise", "parameter",
+    "pow",    "remap", "ridged_multifractal", "sin", "split", "stripes", "subtract", "transform",
+    "turbulence", kSplatOp};
+
+// The surface registers the nodes and fallbacks that read the surface point stand for.
+constexpr int kPosition = 0, kUv = 1, kNormal = 2;
+
+struct Instruction {
+    int op = 0;
+    int params = 0;  // first parameter texel
+    int aux = 0;     // split: the component; image nodes: the image slot
+    std::array<int, 4> inputs{-1, -1, -1, -1};  // values
+    int output = -1;                            // value
+};
+
+// A value is a surface register (0..2) or an instruction's output (kFirstValue + index).
+constexpr int kFirstValue = kInterpreterSurfaceRegisters;
+
+class Lowering {
+public:
+    Lowering(const Graph& g, const ValidatedGraph& v, GraphProgram& p) : graph_(g), validated_(v), program_(p) {}
+
+    // The value of an input pin of a node: what is linked into it, or its fallback.
+    int input(const Node& node, const PinDef& pin) {
+        const PinType to = validated_.pinType(node, pin);
+        if (auto src = validated_.sourceOf.find({node.id, pin.name}); src != validated_.sourceOf.end()) {
+            const Node& from = *graph_.findNode(src->second.node);
+            const NodeDef& fromDef = *findNodeDef(from.type);
+            const int o = fromDef.outputIndex(src->second.pin);
+            return convert(output(from, o), validated_.pinType(from, fromDef.outputs[static_cast<std::size_t>(o)]), to);
+        }
+        switch (pin.fallback) {
+            case InputDefault::Position: return convert(kPosition, PinType::Vec3, to);
+            case InputDefault::Normal: return convert(kNormal, PinType::Vec3, to);
+            case InputDefault::Uv: return convert(kUv, PinType::Vec2, to);
+            case InputDefault::Constant:
+            case InputDefault::Required: break;
+        }
+        return constant(pin.constant);
+    }
+
+    // The value of output o of a node, lowering the node (once per entry) if needed.
+    int output(const Node& node, int o) {
+        if (node.type == "position") return kPosition;
+        if (node.type == "uv") return kUv;
+        if (node.type == "normal") return kNormal;
+        const auto key = std::make_pair(node.id, o);
+        if (auto it = values_.find(key); it != values_.end()) return it->second;
+        const NodeDef& def = *findNodeDef(node.type);
+        Instruction ins;
+        ins.op = interpreterOp(def.type);
+        for (std::size_t i : inputOrder(node)) ins.inputs[i] = input(node, def.inputs[i]);
+        ins.params = static_cast<int>(program_.params.size() / 4);
+        for (const ParamDef& p : def.params)
+            if (p.type != ParamType::String) param(graph_.param(node, p.name).number);
+        if (def.type == "split") ins.aux = o;
+        if (def.readsImage) ins.aux = imageSlot(node);
+        return values_[key] = emit(ins);
+    }
+
+    int constant(const std::array<double, 3>& v) {
+        Instruction ins;
+        ins.op = interpreterOp("constant_vec3");
+        ins.params = static_cast<int>(program_.params.size() / 4);
+        param(v);
+        return emit(ins);
+    }
+
+    // Lowers one entry whose root is `root` of the given dimension, and appends it to the program.
+    void finishEntry(InterpreterEntry entry, int root, int dimension) {
+        // Last readers, then registers: a value's register is free once its last reader has read it
+        // (an instruction reads every input before it writes its output, so it may reuse one).
+        std::map<int, std::size_t> lastUse;
+        for (std::size_t i = 0; i < entry_.size(); ++i)
+            for (int in : entry_[i].inputs)
+                if (in >= kFirstValue) lastUse[in] = i;
+        lastUse[root] = entry_.size();
+        std::map<int, int> reg;
+        for (int s = 0; s < kInterpreterSurfaceRegisters; ++s) reg[s] = s;
+        std::set<int> free;
+        for (int r = kInterpreterSurfaceRegisters; r < kInterpreterRegisters; ++r) free.insert(r);
+        const int first = static_cast<int>(program_.code.size() / 4);
+        int used = kInterpreterSurfaceRegisters;
+        for (std::size_t i = 0; i < entry_.size(); ++i) {
+            const Instruction& ins = entry_[i];
+            std::array<int, 4> in{0, 0, 0, 0};
+            for (std::size_t k = 0; k < 4; ++k)
+                if (ins.inputs[k] >= 0) in[k] = reg.at(ins.inputs[k]);
+            for (int v : ins.inputs)
+                if (v >= kFirstValue && lastUse.at(v) == i) free.insert(reg.at(v));
+            if (free.empty()) {
+                overflow_ = true;
+                return;
+            }
+            const int out = *free.begin();
+            free.erase(free.begin());
+            reg[ins.output] = out;
+            used = std::max(used, out + 1);
+            if (!lastUse.count(ins.output)) free.insert(out);  // nobody reads it (e.g. an unused split part)
+            program_.code.insert(program_.code.end(), {ins.op, out, ins.params, ins.aux, in[0], in[1], in[2], in[3]});
+        }
+        const int index = static_cast<int>(entry);
+        const int count = static_cast<int>(entry_.size());
+        program_.code[static_cast<std::size_t>(4 * index)] = first;
+        program_.code[static_cast<std::size_t>(4 * index + 1)] = count;
+        program_.code[static_cast<std::size_t>(4 * index + 2)] = reg.at(root);
+        program_.code[static_cast<std::size_t>(4 * index + 3)] = dimension;
+        program_.registers = std::max(program_.registers, used);
+        program_.instructions += count;
+        tooLong_ = tooLong_ || count > kInterpreterInstructions;
+        entry_.clear();
+        values_.clear();
+    }
+
+    bool overflow() const { return overflow_; }
+    bool tooLong() const { return tooLong_; }
+
+private:
+    // Sethi–Ullman: the input whose subgraph needs the most registers first, so a value waits in a
+    // register only while smaller subgraphs run (a right-leaning chain of adds needs two, not its depth).
+    std::vector<std::size_t> inputOrder(const Node& node) {
+        const NodeDef& def = *findNodeDef(node.type);
+        std::vector<std::size_t> order;
+        for (std::size_t i = 0; i < def.inputs.size() && i < 4; ++i) order.push_back(i);
+        std::vector<int> needs;
+        for (std::size_t i : order) needs.push_back(inputNeed(node, def.inputs[i]));
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return needs[a] > needs[b]; });
+        return order;
+    }
+    int inputNeed(const Node& node, const PinDef& pin) {
+        auto src = validated_.sourceOf.find({node.id, pin.name});
+        return src == validated_.sourceOf.end() ? 1 : need(*graph_.findNode(src->second.node));
+    }
+    // The registers a node's subgraph needs, counted as a tree (shared nodes may need fewer).
+    int need(const Node& node) {
+        if (auto it = needs_.find(node.id); it != needs_.end()) return it->second;
+        const NodeDef& def = *findNodeDef(node.type);
+        std::vector<int> inputs;
+        for (const PinDef& pin : def.inputs) inputs.push_back(inputNeed(node, pin));
+        std::sort(inputs.rbegin(), inputs.rend());
+        int n = 1;
+        for (std::size_t i = 0; i < inputs.size(); ++i) n = std::max(n, inputs[i] + static_cast<int>(i));
+        return needs_[node.id] = n;
+    }
+
+    int emit(Instruction ins) {
+        ins.output = kFirstValue + next_++;
+        entry_.push_back(ins);
+        return ins.output;
+    }
+
+    // conversionTable() allows float → vecN splats besides identity; a narrower type reads lane 0 on.
+    int convert(int value, PinType from, PinType to) {
+        if (from != PinType::Float || to == PinType::Float) return value;
+        Instruction ins;
+        ins.op = interpreterOp(kSplatOp);
+        ins.inputs[0] = value;
+        return emit(ins);
+    }
+
+    void param(const std::array<double, 3>& v) {
+        for (double x : v) program_.params.push_back(static_cast<float>(x));
+        program_.params.push_back(0.0f);
+    }
+
+    int imageSlot(const Node& node) {
+        for (const SamplerBinding& s : program_.images)
+            if (s.node == node.id) return s.unit;
+        const int slot = static_cast<int>(program_.images.size());
+        program_.images.push_back({"u_interpImages[" + std::to_string(slot) + "]", node.id, graph_.param(node, "path").text, slot});
+        return slot;
+    }
+
+    const Graph& graph_;
+    const ValidatedGraph& validated_;
+    GraphProgram& program_;
+    std::vector<Instruction> entry_;
+    std::map<std::pair<NodeId, int>, int> values_;
+    std::map<NodeId, int> needs_;
+    int next_ = 0;
+    bool overflow_ = false, tooLong_ = false;
+};
+
+}  // namespace
+
+std::span<const std::string_view> interpreterOps() { return kOps; }
+
+int interpreterOp(std::string_view name) {
+    const auto it = std::find(kOps.begin(), kOps.end(), name);
+    return it == kOps.end() ? -1 : static_cast<int>(it - kOps.begin());
+}
+
+std::optional<GraphProgram> lowerGraph(const Graph& graph, const ValidatedGraph& validated, const GenerateOptions& options,
+                                       std::string& whyNot) {
+    GraphProgram program;
+    program.code.assign(4 * kInterpreterEntries, 0);
+    Lowering lowering(graph, validated, program);
+    const Node& out = *graph.findNode(validated.outputNode);
+    const NodeDef& outDef = *findNodeDef(out.type);
+    auto outputInput = [&](std::string_view pin) { return outDef.inputs[static_cast<std::size_t>(outDef.inputIndex(pin))]; };
+    lowering.finishEntry(InterpreterEntry::Displacement, lowering.input(out, outputInput("displacement")), 1);
+    lowering.finishEntry(InterpreterEntry::BaseColor, lowering.input(out, outputInput("base_color")), 3);
+
+    // The probe, as relevo_probe in core/glsl_generator.cpp: a node's output, an input of the output
+    // node, the displacement when there is none, zero when it names nothing.
+    int probe = -1, probeDimension = 1;
+    if (!options.probe) {
+        probe = lowering.input(out, outputInput("displacement"));
+    } else if (const Node* probed = graph.findNode(options.probe->node)) {
+        const NodeDef& def = *findNodeDef(probed->type);
+        if (const int o = def.outputIndex(options.probe->pin); o >= 0) {
+            probe = lowering.output(*probed, o);
+            probeDimension = dimension(validated.pinType(*probed, def.outputs[static_cast<std::size_t>(o)]));
+        } else if (probed->id == out.id && def.inputIndex(options.probe->pin) >= 0) {
+            const PinDef& pin = def.inputs[static_cast<std::size_t>(def.inputIndex(options.probe->pin))];
+            probe = lowering.input(out, pin);
+            probeDimension = dimension(pin.type);
+        }
+    }
+    if (probe < 0) {
+        probe = lowering.constant({0.0, 0.0, 0.0});
+        probeDimension = 3;
+    }
+    lowering.finishEntry(InterpreterEntry::Probe, probe, probeDimension);
+
+    if (program.images.size() > static_cast<std::size_t>(kInterpreterImages)) {
+        whyNot = std::to_string(program.images.size()) + " image nodes; the interpreter samples at most " +
+                 std::to_string(kInterpreterImages);
+        return std::nullopt;
+    }
+    if (lowering.overflow()) {
+        whyNot = "more values live at once than the interpreter's " + std::to_string(kInterpreterRegisters) + " registers";
+        return std::nullopt;
+    }
+    if (lowering.tooLong()) {
+        whyNot = "more than " + std::to_string(kInterpreterInstructions) + " instructions in one function";
+        return std::nullopt;
+    }
+    return program;
+}
+
+MaterialGlsl interpreterMaterial(const GraphProgram& program) {
+    MaterialGlsl m;
+    m.code = glsl::includeLine("interpreter/material.glsl") + "\n";
+    m.samplers = program.images;
+    return m;
+}
+
+}  // namespace relevo

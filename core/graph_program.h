@@ -1,0 +1,59 @@
+// A validated graph lowered to a compact instruction list for the GPU graph interpreter
+// (shaders/interpreter/): fixed programs, compiled once per driver, that evaluate any such list. A
+// structural edit is then new buffer contents, not a new shader (docs/ARCHITECTURE.md, "The graph
+// interpreter").
+//
+// Layout, shared with shaders/interpreter/interpreter.glsl:
+//   code    — 4-int texels (an RGBA32I buffer texture). Texels 0..2 are the entries' headers
+//             (first instruction texel, instruction count, result register, result dimension) for
+//             the displacement, the base colour and the probe; then two texels per instruction:
+//             (op, output register, first parameter texel, aux) and (input registers 0..3).
+//   params  — 4-float texels (RGBA32F): the parameters of each instruction, one texel each.
+// Registers 0, 1 and 2 hold the surface point (position, uv, normal); the nodes that read them
+// take no instruction. Every value sits in a vec3 register (a float in .x, a vec2 in .xy; jets in a
+// mat3, lane by lane), so componentwise generic nodes run their vec3 form for any type.
+#pragma once
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/glsl_generator.h"
+
+namespace relevo {
+
+inline constexpr int kInterpreterRegisters = 32;        // RELEVO_INTERPRETER_REGISTERS
+inline constexpr int kInterpreterImages = 8;            // RELEVO_INTERPRETER_IMAGES: image nodes per graph
+inline constexpr int kInterpreterInstructions = 16384;  // RELEVO_INTERPRETER_INSTRUCTIONS, per entry
+inline constexpr int kInterpreterSurfaceRegisters = 3;  // position, uv, normal
+
+enum class InterpreterEntry { Displacement = 0, BaseColor = 1, Probe = 2 };
+inline constexpr int kInterpreterEntries = 3;
+
+// The interpreter's op codes, in the order of their numbers: the node types it evaluates, then the
+// float → vecN splat. shaders/interpreter/ops.glsl defines RELEVO_OP_<NAME> with the same numbers
+// (a test checks it).
+std::span<const std::string_view> interpreterOps();
+inline constexpr std::string_view kSplatOp = "splat";
+int interpreterOp(std::string_view name);  // -1 when the interpreter has no such op
+
+struct GraphProgram {
+    std::vector<std::int32_t> code;  // 4 per texel
+    std::vector<float> params;       // 4 per texel
+    std::vector<SamplerBinding> images;  // unit = slot in u_interpImages
+    int registers = 0;                   // the most registers an entry uses
+    int instructions = 0;                // over all entries
+};
+
+// Lowers the displacement, base colour and probe (options.probe; else the displacement) of a
+// validated graph. Fails with a reason when the graph needs more registers, image nodes or
+// instructions than the interpreter has: such a graph draws only through its generated programs.
+std::optional<GraphProgram> lowerGraph(const Graph& graph, const ValidatedGraph& validated, const GenerateOptions& options,
+                                       std::string& whyNot);
+
+// The interpreter as a material for assembleProgram: the same templates, any graph. Its samplers
+// are the program's images; it declares no per-node uniforms.
+MaterialGlsl interpreterMaterial(const GraphProgram& program);
+
+}  // namespace relevo

@@ -1,0 +1,231 @@
+// The graph interpreter: evaluates any graph that core/graph_program.cpp lowered into the code and
+// parameter buffers (its header documents the layout), by looping over the instructions and calling
+// the node library's own functions, so values are those of the generated programs. One fixed text:
+// a driver compiles it once, and a structural edit only changes the buffers.
+//
+// Registers: values in vec3s (a float in .x, a vec2 in .xy), jets in mat3s lane by lane (a float jet
+// (v, d1, d2) is row 0: r[0].x, r[1].x, r[2].x). Generic nodes are componentwise, so their vec3 (mat3)
+// forms serve every type. Register, texel and octave indices are masked or clamped, so bad buffer
+// contents give wrong values, never an out-of-bounds access or an endless loop.
+#pragma relevo include "interpreter/ops.glsl"
+#pragma relevo include "lib/jet.glsl"
+#pragma relevo include "lib/fractal.glsl"
+#pragma relevo include "nodes/abs.glsl"
+#pragma relevo include "nodes/add.glsl"
+#pragma relevo include "nodes/clamp.glsl"
+#pragma relevo include "nodes/color.glsl"
+#pragma relevo include "nodes/combine.glsl"
+#pragma relevo include "nodes/constant.glsl"
+#pragma relevo include "nodes/constant_vec3.glsl"
+#pragma relevo include "nodes/divide.glsl"
+#pragma relevo include "nodes/image_height.glsl"
+#pragma relevo include "nodes/max.glsl"
+#pragma relevo include "nodes/min.glsl"
+#pragma relevo include "nodes/mix.glsl"
+#pragma relevo include "nodes/multiply.glsl"
+#pragma relevo include "lib/noise.glsl"
+#pragma relevo include "nodes/parameter.glsl"
+#pragma relevo include "nodes/pow.glsl"
+#pragma relevo include "nodes/remap.glsl"
+#pragma relevo include "nodes/sin.glsl"
+#pragma relevo include "nodes/split.glsl"
+#pragma relevo include "nodes/stripes.glsl"
+#pragma relevo include "nodes/subtract.glsl"
+#pragma relevo include "nodes/transform.glsl"
+
+#ifndef RELEVO_INTERPRETER_GLSL
+#define RELEVO_INTERPRETER_GLSL
+
+const int RELEVO_INTERPRETER_REGISTERS = 32;  // a power of two: indices are masked with it
+const int RELEVO_INTERPRETER_IMAGES = 8;
+const int RELEVO_INTERPRETER_INSTRUCTIONS = 16384;
+
+// Reserved units (app/render/interpreter_buffers.h); the images take the image nodes' units from 2 on
+// (kFirstImageUnit), slot by slot.
+layout(binding = 30) uniform isamplerBuffer u_interpCode;
+layout(binding = 31) uniform samplerBuffer u_interpParams;
+layout(binding = 2) uniform sampler2D u_interpImages[RELEVO_INTERPRETER_IMAGES];
+
+vec4 relevo_interpParam(int base, int k) { return texelFetch(u_interpParams, base + k); }
+int relevo_interpRegister(int r) { return r & (RELEVO_INTERPRETER_REGISTERS - 1); }
+
+// An entry's header: (first instruction texel, instruction count, result register, result dimension).
+ivec4 relevo_interpEntry(int entry) {
+    ivec4 h = texelFetch(u_interpCode, entry);
+    return ivec4(h.x, clamp(h.y, 0, RELEVO_INTERPRETER_INSTRUCTIONS), relevo_interpRegister(h.z), h.w);
+}
+
+// Zeroes the lanes past a result's dimension, as the generated programs pad a probe (a select, not a
+// product: an unused lane may hold inf or NaN, e.g. of a float divide's 0 / 0).
+vec3 relevo_interpPad(vec3 v, int dimension) { return vec3(v.x, dimension > 1 ? v.y : 0.0, dimension > 2 ? v.z : 0.0); }
+mat3 relevo_interpPad(mat3 j, int dimension) {
+    return mat3(relevo_interpPad(j[0], dimension), relevo_interpPad(j[1], dimension), relevo_interpPad(j[2], dimension));
+}
+
+// Float and vec2 jets in and out of a mat3 register.
+vec3 relevo_interpFloatJet(mat3 r) { return vec3(r[0].x, r[1].x, r[2].x); }
+mat3x2 relevo_interpVec2Jet(mat3 r) { return mat3x2(r[0].xy, r[1].xy, r[2].xy); }
+mat3 relevo_interpJetRegister(vec3 floatJet) { return relevo_jetPad3(floatJet); }
+mat3 relevo_interpJetRegister(mat3x2 vec2Jet) { return relevo_jetPad3(vec2Jet); }
+
+// Perlin noise, fBm, turbulence and ridged multifractal share one octave loop and one noise sample
+// per octave: noise is a one-octave fBm whose sample point is shifted by its offset (sum = 0 + a · n
+// is a · n exactly). Drivers that run every branch of a SIMD group (llvmpipe masks them) then pay
+// for one noise per instruction, not one per noise-reading case.
+struct RelevoInterpOctaves {
+    int octaves;
+    vec3 offset;
+    float lacunarity, gain, ridge;
+};
+RelevoInterpOctaves relevo_interpOctaves(int op, int params) {
+    bool single = op == RELEVO_OP_NOISE;
+    vec4 c = relevo_interpParam(params, 2);
+    int octaves = op == RELEVO_OP_FBM || op == RELEVO_OP_TURBULENCE || op == RELEVO_OP_RIDGED_MULTIFRACTAL ? int(c.x) : 0;
+    return RelevoInterpOctaves(single ? 1 : octaves, single ? c.xyz : vec3(0.0), relevo_interpParam(params, 3).x,
+                               relevo_interpParam(params, 4).x, relevo_interpParam(params, 5).x);
+}
+float relevo_interpNoise(int op, vec3 p, int params) {
+    RelevoInterpOctaves o = relevo_interpOctaves(op, params);
+    RelevoOctaves s = relevo_octavesBegin(relevo_interpParam(params, 0).x, relevo_interpParam(params, 1).x);
+    for (int i = 0; i < RELEVO_MAX_OCTAVES; ++i) {
+        if (i >= o.octaves) break;
+        float n = relevo_noise(p * s.freq + o.offset);
+        if (op == RELEVO_OP_TURBULENCE) relevo_turbulenceAdd(n, s);
+        else if (op == RELEVO_OP_RIDGED_MULTIFRACTAL) relevo_ridgedAdd(n, o.ridge, s);
+        else relevo_fbmAdd(n, s);
+        relevo_octaveAdvance(s, o.lacunarity, o.gain);
+    }
+    return s.sum;
+}
+vec3 relevo_interpNoiseJet(int op, mat3 p, int params) {
+    RelevoInterpOctaves o = relevo_interpOctaves(op, params);
+    RelevoOctaveJets s = relevo_octaveJetsBegin(relevo_interpParam(params, 0).x, relevo_interpParam(params, 1).x);
+    for (int i = 0; i < RELEVO_MAX_OCTAVES; ++i) {
+        if (i >= o.octaves) break;
+        vec3 gradient;
+        float value = relevo_noiseGradient(p[0] * s.freq + o.offset, gradient);
+        vec3 n = vec3(value, s.freq * dot(gradient, p[1]), s.freq * dot(gradient, p[2]));  // relevo_noiseJet, shifted
+        if (op == RELEVO_OP_TURBULENCE) relevo_turbulenceAdd(n, s);
+        else if (op == RELEVO_OP_RIDGED_MULTIFRACTAL) relevo_ridgedAdd(n, o.ridge, s);
+        else relevo_fbmAdd(n, s);
+        relevo_octaveAdvance(s, o.lacunarity, o.gain);
+    }
+    return s.sum;
+}
+
+// Runs one entry at a surface point and returns its result register, padded.
+vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
+    ivec4 header = relevo_interpEntry(entry);
+    vec3 r[RELEVO_INTERPRETER_REGISTERS];
+    r[0] = posObject;
+    r[1] = vec3(uv, 0.0);
+    r[2] = normalObject;
+    for (int k = 0; k < header.y; ++k) {
+        ivec4 ins = texelFetch(u_interpCode, header.x + 2 * k);  // op, output, params, aux
+        ivec4 args = texelFetch(u_interpCode, header.x + 2 * k + 1);
+        vec3 x = r[relevo_interpRegister(args.x)], y = r[relevo_interpRegister(args.y)], z = r[relevo_interpRegister(args.z)];
+        int p = ins.z;
+        vec4 p0 = relevo_interpParam(p, 0), p1 = relevo_interpParam(p, 1);
+        vec3 v = vec3(0.0);
+        float f = 0.0;
+        switch (ins.x) {
+            case RELEVO_OP_ABS: node_abs(x, v); break;
+            case RELEVO_OP_ADD: node_add(x, y, v); break;
+            case RELEVO_OP_CLAMP: node_clamp(x, p0.x, p1.x, v); break;
+            case RELEVO_OP_COLOR: node_color(p0.xyz, v); break;
+            case RELEVO_OP_COMBINE: node_combine(x.x, y.x, z.x, v); break;
+            case RELEVO_OP_CONSTANT: node_constant(p0.x, f); v.x = f; break;
+            case RELEVO_OP_CONSTANT_VEC3: node_constant_vec3(p0.xyz, v); break;
+            case RELEVO_OP_DIVIDE: node_divide(x, y, v); break;
+            case RELEVO_OP_IMAGE_HEIGHT:
+                node_image_height(x.xy, p0.xy, int(p1.x), u_interpImages[clamp(ins.w, 0, RELEVO_INTERPRETER_IMAGES - 1)], f);
+                v.x = f;
+                break;
+            case RELEVO_OP_MAX: node_max(x, y, v); break;
+            case RELEVO_OP_MIN: node_min(x, y, v); break;
+            case RELEVO_OP_MIX: node_mix(x, y, z, v); break;
+            case RELEVO_OP_MULTIPLY: node_multiply(x, y, v); break;
+            case RELEVO_OP_PARAMETER: node_parameter(p0.x, p1.x, relevo_interpParam(p, 2).x, f); v.x = f; break;
+            case RELEVO_OP_POW: node_pow(x, p0.x, v); break;
+            case RELEVO_OP_REMAP:
+                node_remap(x, p0.x, p1.x, relevo_interpParam(p, 2).x, relevo_interpParam(p, 3).x, v);
+                break;
+            case RELEVO_OP_SIN: node_sin(x, v); break;
+            case RELEVO_OP_SPLIT: v.x = x[clamp(ins.w, 0, 2)]; break;
+            case RELEVO_OP_STRIPES: node_stripes(x.x, p0.x, f); v.x = f; break;
+            case RELEVO_OP_SUBTRACT: node_subtract(x, y, v); break;
+            case RELEVO_OP_TRANSFORM: node_transform(x, p0.xyz, p1.xyz, v); break;
+            case RELEVO_OP_NOISE:
+            case RELEVO_OP_FBM:
+            case RELEVO_OP_TURBULENCE:
+            case RELEVO_OP_RIDGED_MULTIFRACTAL: v.x = relevo_interpNoise(ins.x, x, p); break;
+            case RELEVO_OP_SPLAT: v = vec3(x.x); break;
+            default: break;
+        }
+        r[relevo_interpRegister(ins.y)] = v;
+    }
+    return relevo_interpPad(r[header.z], header.w);
+}
+
+// The same with jets of the surface point: every value with its derivatives along two tangents.
+mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject) {
+    ivec4 header = relevo_interpEntry(entry);
+    mat3 r[RELEVO_INTERPRETER_REGISTERS];
+    r[0] = posObject;
+    r[1] = relevo_interpJetRegister(uv);
+    r[2] = normalObject;
+    for (int k = 0; k < header.y; ++k) {
+        ivec4 ins = texelFetch(u_interpCode, header.x + 2 * k);
+        ivec4 args = texelFetch(u_interpCode, header.x + 2 * k + 1);
+        mat3 x = r[relevo_interpRegister(args.x)], y = r[relevo_interpRegister(args.y)], z = r[relevo_interpRegister(args.z)];
+        int p = ins.z;
+        vec4 p0 = relevo_interpParam(p, 0), p1 = relevo_interpParam(p, 1);
+        mat3 v = mat3(0.0);
+        vec3 f = vec3(0.0);
+        bool scalar = false;  // the result is a float jet in f
+        switch (ins.x) {
+            case RELEVO_OP_ABS: node_abs_jet(x, v); break;
+            case RELEVO_OP_ADD: node_add_jet(x, y, v); break;
+            case RELEVO_OP_CLAMP: node_clamp_jet(x, p0.x, p1.x, v); break;
+            case RELEVO_OP_COLOR: node_color_jet(p0.xyz, v); break;
+            case RELEVO_OP_COMBINE:
+                node_combine_jet(relevo_interpFloatJet(x), relevo_interpFloatJet(y), relevo_interpFloatJet(z), v);
+                break;
+            case RELEVO_OP_CONSTANT: node_constant_jet(p0.x, f); scalar = true; break;
+            case RELEVO_OP_CONSTANT_VEC3: node_constant_vec3_jet(p0.xyz, v); break;
+            case RELEVO_OP_DIVIDE: node_divide_jet(x, y, v); break;
+            case RELEVO_OP_IMAGE_HEIGHT:
+                node_image_height_jet(relevo_interpVec2Jet(x), p0.xy, int(p1.x),
+                                      u_interpImages[clamp(ins.w, 0, RELEVO_INTERPRETER_IMAGES - 1)], f);
+                scalar = true;
+                break;
+            case RELEVO_OP_MAX: node_max_jet(x, y, v); break;
+            case RELEVO_OP_MIN: node_min_jet(x, y, v); break;
+            case RELEVO_OP_MIX: node_mix_jet(x, y, z, v); break;
+            case RELEVO_OP_MULTIPLY: node_multiply_jet(x, y, v); break;
+            case RELEVO_OP_PARAMETER:
+                node_parameter_jet(p0.x, p1.x, relevo_interpParam(p, 2).x, f);
+                scalar = true;
+                break;
+            case RELEVO_OP_POW: node_pow_jet(x, p0.x, v); break;
+            case RELEVO_OP_REMAP:
+                node_remap_jet(x, p0.x, p1.x, relevo_interpParam(p, 2).x, relevo_interpParam(p, 3).x, v);
+                break;
+            case RELEVO_OP_SIN: node_sin_jet(x, v); break;
+            case RELEVO_OP_SPLIT: f = relevo_jetComponent(x, clamp(ins.w, 0, 2)); scalar = true; break;
+            case RELEVO_OP_STRIPES: node_stripes_jet(relevo_interpFloatJet(x), p0.x, f); scalar = true; break;
+            case RELEVO_OP_SUBTRACT: node_subtract_jet(x, y, v); break;
+            case RELEVO_OP_TRANSFORM: node_transform_jet(x, p0.xyz, p1.xyz, v); break;
+            case RELEVO_OP_NOISE:
+            case RELEVO_OP_FBM:
+            case RELEVO_OP_TURBULENCE:
+            case RELEVO_OP_RIDGED_MULTIFRACTAL: f = relevo_interpNoiseJet(ins.x, x, p); scalar = true; break;
+            case RELEVO_OP_SPLAT: v = relevo_jetSplat3(relevo_interpFloatJet(x)); break;
+            default: break;
+        }
+        r[relevo_interpRegister(ins.y)] = scalar ? relevo_interpJetRegister(f) : v;
+    }
+    return relevo_interpPad(r[header.z], header.w);
+}
+
+#endif  // RELEVO_INTERPRETER_GLSL

@@ -1,0 +1,248 @@
+// Issue #13 item 2: the graph interpreter (core/graph_program.h, shaders/interpreter/) gives the
+// values, derivatives and pixels of the generated programs, for every node type and shipped preset,
+// and a structural edit on it compiles nothing.
+#include <cctype>
+#include <cmath>
+#include <random>
+#include <regex>
+#include <sstream>
+
+#include "core/graph_builder.h"
+#include "core/shader_library.h"
+#include "render_test_support.h"
+
+namespace relevo::render_test {
+namespace {
+
+constexpr double kValueTolerance = 1e-5;  // relative to max(1, |value|)
+constexpr int kPoints = 40;
+
+bool near(double a, double b, double scale) {
+    if (!std::isfinite(a) || !std::isfinite(b)) return a == b || (std::isnan(a) && std::isnan(b));
+    return std::abs(a - b) <= kValueTolerance * std::max(1.0, scale);
+}
+
+TEST(InterpreterOps, TheGlslOpCodesAreTheLoweringsOps) {
+    const std::optional<std::string> text = shaderFile("interpreter/ops.glsl");
+    ASSERT_TRUE(text);
+    std::map<std::string, int> defined;
+    static const std::regex define(R"(#define RELEVO_OP_([A-Z0-9_]+) (\d+))");
+    for (std::sregex_iterator it(text->begin(), text->end(), define), end; it != end; ++it)
+        defined[(*it)[1].str()] = std::stoi((*it)[2].str());
+    const auto ops = interpreterOps();
+    EXPECT_EQ(defined.size(), ops.size());
+    for (std::size_t i = 0; i < ops.size(); ++i) {
+        std::string name(ops[i]);
+        for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+        EXPECT_EQ(defined.count(name) ? defined[name] : -1, static_cast<int>(i)) << name;
+    }
+    // Every node type is an op, except the output and the surface-point nodes (registers 0..2).
+    for (const NodeDef& def : nodeLibrary()) {
+        const bool register_ = def.type == "position" || def.type == "uv" || def.type == "normal";
+        EXPECT_EQ(interpreterOp(def.type) >= 0, def.type != kOutputNodeType && !register_) << def.type;
+    }
+}
+
+class InterpreterTest : public RenderTest {
+protected:
+    // Values and jets of one probe on both paths.
+    void compareProbe(MaterialRenderer& renderer, const std::vector<SurfacePoint>& points, const std::optional<PinRef>& probe,
+                      const std::string& what) {
+        const std::array<SurfaceTangent, 2> tangents = {partialTangents(true)[0], partialTangents(true)[3]};
+        Diagnostics d;
+        renderer.setEvaluationPath(EvaluationPath::Specialised);
+        auto values = renderer.evaluate(points, probe, d);
+        auto jets = renderer.evaluateJets(points, tangents, probe, d);
+        renderer.setEvaluationPath(EvaluationPath::Interpreted);
+        ASSERT_EQ(renderer.drawnPath(), EvaluationPath::Interpreted) << what << ": " << renderer.notInterpretable();
+        auto interpreted = renderer.evaluate(points, probe, d);
+        auto interpretedJets = renderer.evaluateJets(points, tangents, probe, d);
+        ASSERT_TRUE(values && jets && interpreted && interpretedJets) << what << ": " << (d.empty() ? "" : d.front().message);
+        for (std::size_t i = 0; i < points.size(); ++i)
+            for (std::size_t c = 0; c < 3; ++c) {
+                const double v = (*values)[i][c];
+                EXPECT_PRED3(near, (*interpreted)[i][c], v, std::abs(v)) << what << " point " << i << " [" << c << "]";
+                const auto& want = (*jets)[i];
+                const auto& got = (*interpretedJets)[i];
+                double scale = std::abs(want.value[c]);
+                for (const auto& dk : want.derivatives) scale = std::max(scale, std::abs(dk[c]));
+                EXPECT_PRED3(near, got.value[c], want.value[c], scale) << what << " jet value " << i;
+                for (std::size_t k = 0; k < 2; ++k)
+                    EXPECT_PRED3(near, got.derivatives[k][c], want.derivatives[k][c], scale) << what << " jet d" << k << " " << i;
+            }
+    }
+};
+
+TEST_F(InterpreterTest, EveryNodeTypeGivesTheGeneratedProgramsValuesAndDerivatives) {
+    FakeImageLoader images;
+    addFakeImages(images);
+    std::mt19937 rng(1313);
+    for (const NodeDef& def : nodeLibrary()) {
+        NodeTypeGraph t = graphForNodeType(def);
+        for (NodeId id : t.subjects) randomiseParams(t.graph, id, rng);
+        MaterialRenderer renderer(&images, kFakeBaseDir, maxTessLevel());
+        Diagnostics d;
+        ASSERT_TRUE(renderer.setGraph(t.graph, d)) << def.type;
+        ASSERT_TRUE(renderer.interpretable()) << def.type << ": " << renderer.notInterpretable();
+        const std::vector<SurfacePoint> points = randomPoints(kPoints, 4.0, 31);
+        compareProbe(renderer, points, std::nullopt, def.type + " displacement");
+        for (NodeId id : t.subjects) {
+            const Node& node = *t.graph.findNode(id);
+            const NodeDef& nodeDef = *findNodeDef(node.type);
+            const auto& pins = nodeDef.type == kOutputNodeType ? nodeDef.inputs : nodeDef.outputs;
+            for (const PinDef& pin : pins) compareProbe(renderer, points, PinRef{id, pin.name}, def.type + "." + pin.name);
+        }
+        if (HasFailure()) return;  // one type's failure is enough detail
+    }
+}
+
+// The comparison can fail: another frequency on the interpreter's side is caught.
+TEST_F(InterpreterTest, ADifferentGraphIsDetected) {
+    Graph g;
+    GraphBuilder b(g);
+    const NodeId fbm = b.add("fbm");
+    b.link(fbm, "out", b.add("output"), "displacement");
+    MaterialRenderer specialised(nullptr, {}, maxTessLevel()), interpreted(nullptr, {}, maxTessLevel());
+    Diagnostics d;
+    ASSERT_TRUE(specialised.setGraph(g, d));
+    g.findNode(fbm)->params["lacunarity"] = ParamValue::makeFloat(2.01);
+    ASSERT_TRUE(interpreted.setGraph(g, d));
+    interpreted.setEvaluationPath(EvaluationPath::Interpreted);
+    const std::vector<SurfacePoint> points = randomPoints(kPoints, 2.0, 5);
+    auto a = specialised.evaluate(points, std::nullopt, d);
+    auto c = interpreted.evaluate(points, std::nullopt, d);
+    ASSERT_TRUE(a && c);
+    int differ = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) differ += !near((*a)[i][0], (*c)[i][0], std::abs((*a)[i][0]));
+    EXPECT_GT(differ, kPoints / 2);
+}
+
+RenderSettings presetSettings(const Graph& graph) {
+    RenderSettings s = renderSettingsFor(graph.settings);
+    s.maxTessLevel = 16;  // a few thousand triangles per patch: enough surface to compare, quick on llvmpipe
+    return s;
+}
+
+TEST_F(InterpreterTest, ShippedPresetsDrawTheSamePixelsOnBothPaths) {
+    for (const auto& path : shippedPresets()) {
+        const Graph graph = loadPresetGraph(path);
+        MaterialRenderer renderer(nullptr, path.parent_path().string(), maxTessLevel());
+        Diagnostics d;
+        if (!renderer.setGraph(graph, d)) continue;  // presets with images: covered per node type
+        RenderSettings s = presetSettings(graph);
+        OrbitCamera camera;
+        camera.distance = 3.2;
+        std::array<Image, 2> images[2];
+        for (int path_ = 0; path_ < 2; ++path_) {
+            renderer.setEvaluationPath(path_ ? EvaluationPath::Interpreted : EvaluationPath::Specialised);
+            if (auto maps = renderer.bake(64, s, d)) s.heightRange = {maps->hmin, maps->hmax};
+            images[path_][0] = drawVariant(renderer, ProgramKind::Tessellated, s, camera, 96, 72);
+            images[path_][1] = drawVariant(renderer, ProgramKind::Pom, s, camera, 96, 72);
+        }
+        ASSERT_EQ(renderer.drawnPath(), EvaluationPath::Interpreted) << path;
+        for (int v = 0; v < 2; ++v) {
+            const ImageDifference diff = compareImages(images[0][v], images[1][v], 1);
+            EXPECT_GT(diff.compared, 0) << path;
+            EXPECT_EQ(diff.fractionOver, 0.0) << path << (v ? " POM" : " tessellated") << ": mean " << diff.meanAbs;
+            EXPECT_EQ(countDifferent(coverageMask(images[0][v]), coverageMask(images[1][v])), 0) << path;
+        }
+    }
+}
+
+TEST_F(InterpreterTest, AStructuralEditDrawsWithoutACompile) {
+    const Graph marble = loadPresetGraph(sourceDir() / "materials" / "marble.json");
+    MaterialRenderer renderer(nullptr, (sourceDir() / "materials").string(), maxTessLevel());
+    renderer.setEvaluationPath(EvaluationPath::Interpreted);
+    Diagnostics d;
+    ASSERT_TRUE(renderer.setGraph(marble, d));
+    const RenderSettings s = presetSettings(marble);
+    OrbitCamera camera;
+    camera.distance = 3.2;
+    const Image before = drawVariant(renderer, ProgramKind::Tessellated, s, camera, 64, 48);
+    const std::size_t compiled = renderer.programsCompiled();
+    Graph edited = marble;
+    for (Node& n : edited.nodes)
+        if (n.type == "add") n.type = "multiply";  // a new graph structure: the generated code would change
+    ASSERT_TRUE(renderer.setGraph(edited, d));
+    const Image after = drawVariant(renderer, ProgramKind::Tessellated, s, camera, 64, 48);
+    EXPECT_EQ(renderer.programsCompiled(), compiled);
+    EXPECT_GT(compareImages(before, after, 2).fractionOver, 0.01);  // and the picture did change
+}
+
+// A graph holding more values at once than the interpreter has registers (forty noise values, each
+// read by two chains) and one with more images than it samples draw through their generated programs.
+TEST_F(InterpreterTest, GraphsTheInterpreterCannotHoldFallBackToTheirPrograms) {
+    Graph wide;
+    GraphBuilder b(wide);
+    NodeId sum = b.add("constant"), product = b.add("constant");
+    for (int i = 0; i < 40; ++i) {
+        const NodeId n = b.add("noise");
+        wide.findNode(n)->params["frequency"] = ParamValue::makeFloat(1.0 + 0.1 * i);
+        const NodeId a = b.add("add"), m = b.add("multiply");
+        b.link(sum, "out", a, "a");
+        b.link(n, "out", a, "b");
+        b.link(product, "out", m, "a");
+        b.link(n, "out", m, "b");
+        sum = a;
+        product = m;
+    }
+    const NodeId total = b.add("add");
+    b.link(sum, "out", total, "a");
+    b.link(product, "out", total, "b");
+    b.link(total, "out", b.add("output"), "displacement");
+    std::string whyNot;
+    const ValidatedGraph v = validate(wide);
+    ASSERT_TRUE(v.ok);
+    EXPECT_FALSE(lowerGraph(wide, v, {}, whyNot));
+    EXPECT_NE(whyNot.find("registers"), std::string::npos) << whyNot;
+
+    MaterialRenderer renderer(nullptr, {}, maxTessLevel());
+    renderer.setEvaluationPath(EvaluationPath::Interpreted);
+    Diagnostics d;
+    ASSERT_TRUE(renderer.setGraph(wide, d));
+    EXPECT_FALSE(renderer.interpretable());
+    EXPECT_EQ(renderer.drawnPath(), EvaluationPath::Specialised);
+    auto values = renderer.evaluate(randomPoints(4, 1.0, 2), std::nullopt, d);
+    EXPECT_TRUE(values);
+
+    Graph images;
+    GraphBuilder ib(images);
+    NodeId acc = ib.add("constant");
+    for (int i = 0; i <= kInterpreterImages; ++i) {
+        const NodeId img = ib.add("image_height");
+        images.findNode(img)->params["path"] = ParamValue::makeString(kFakeImage);
+        const NodeId a = ib.add("add");
+        ib.link(acc, "out", a, "a");
+        ib.link(img, "out", a, "b");
+        acc = a;
+    }
+    ib.link(acc, "out", ib.add("output"), "displacement");
+    const ValidatedGraph vi = validate(images);
+    ASSERT_TRUE(vi.ok);
+    EXPECT_FALSE(lowerGraph(images, vi, {}, whyNot));
+    EXPECT_NE(whyNot.find("image nodes"), std::string::npos) << whyNot;
+}
+
+TEST(InterpreterLowering, ARightLeaningChainNeedsFewRegisters) {
+    Graph g;
+    GraphBuilder b(g);
+    NodeId chain = b.add("noise");
+    for (int i = 0; i < 200; ++i) {
+        const NodeId a = b.add("add"), n = b.add("noise");
+        b.link(n, "out", a, "a");  // the short side first in pin order: lowered last
+        b.link(chain, "out", a, "b");
+        chain = a;
+    }
+    b.link(chain, "out", b.add("output"), "displacement");
+    const ValidatedGraph v = validate(g);
+    ASSERT_TRUE(v.ok);
+    std::string whyNot;
+    auto program = lowerGraph(g, v, {}, whyNot);
+    ASSERT_TRUE(program) << whyNot;
+    EXPECT_LE(program->registers, kInterpreterSurfaceRegisters + 3);
+    // Displacement and the default probe: each node once per entry, the base colour a constant.
+    EXPECT_EQ(program->instructions, 2 * 401 + 1);
+}
+
+}  // namespace
+}  // namespace relevo::render_test
