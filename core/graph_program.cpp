@@ -83,28 +83,35 @@ public:
         return emit(ins);
     }
 
-    // Lowers one entry whose root is `root` of the given dimension, and appends it to the program.
+    // Lowers one entry whose root is `root` of the given dimension, and appends it to the program:
+    // its phases, then its instructions in phase order.
     void finishEntry(InterpreterEntry entry, int root, int dimension) {
+        const std::vector<Phase> phases = schedule();
+        std::vector<std::size_t> order;
+        for (const Phase& ph : phases) {
+            order.insert(order.end(), ph.noise.begin(), ph.noise.end());
+            order.insert(order.end(), ph.alu.begin(), ph.alu.end());
+        }
         // Last readers, then registers: a value's register is free once its last reader has read it
         // (an instruction reads every input before it writes its output, so it may reuse one).
         std::map<int, std::size_t> lastUse;
-        for (std::size_t i = 0; i < entry_.size(); ++i)
-            for (int in : entry_[i].inputs)
-                if (in >= kFirstValue) lastUse[in] = i;
-        lastUse[root] = entry_.size();
+        for (std::size_t at = 0; at < order.size(); ++at)
+            for (int in : entry_[order[at]].inputs)
+                if (in >= kFirstValue) lastUse[in] = at;
+        lastUse[root] = order.size();
         std::map<int, int> reg;
         for (int s = 0; s < kInterpreterSurfaceRegisters; ++s) reg[s] = s;
         std::set<int> free;
         for (int r = kInterpreterSurfaceRegisters; r < kInterpreterRegisters; ++r) free.insert(r);
-        const int first = static_cast<int>(program_.code.size() / 4);
+        std::vector<std::int32_t> texels;
         int used = kInterpreterSurfaceRegisters;
-        for (std::size_t i = 0; i < entry_.size(); ++i) {
-            const Instruction& ins = entry_[i];
+        for (std::size_t at = 0; at < order.size(); ++at) {
+            const Instruction& ins = entry_[order[at]];
             std::array<int, 4> in{0, 0, 0, 0};
             for (std::size_t k = 0; k < 4; ++k)
                 if (ins.inputs[k] >= 0) in[k] = reg.at(ins.inputs[k]);
             for (int v : ins.inputs)
-                if (v >= kFirstValue && lastUse.at(v) == i) free.insert(reg.at(v));
+                if (v >= kFirstValue && lastUse.at(v) == at) free.insert(reg.at(v));
             if (free.empty()) {
                 overflow_ = true;
                 return;
@@ -114,16 +121,26 @@ public:
             reg[ins.output] = out;
             used = std::max(used, out + 1);
             if (!lastUse.count(ins.output)) free.insert(out);  // nobody reads it (e.g. an unused split part)
-            program_.code.insert(program_.code.end(), {ins.op, out, ins.params, ins.aux, in[0], in[1], in[2], in[3]});
+            texels.insert(texels.end(), {ins.op, out, ins.params, ins.aux, in[0], in[1], in[2], in[3]});
         }
-        const int index = static_cast<int>(entry);
+        // The phase table: (first noise instruction texel, count, first other instruction texel, count).
+        const int firstPhase = static_cast<int>(program_.code.size() / 4);
+        int next = firstPhase + static_cast<int>(phases.size());
+        for (const Phase& ph : phases) {
+            const int noise = static_cast<int>(ph.noise.size()), alu = static_cast<int>(ph.alu.size());
+            program_.code.insert(program_.code.end(), {next, noise, next + 2 * noise, alu});
+            next += 2 * (noise + alu);
+        }
+        program_.code.insert(program_.code.end(), texels.begin(), texels.end());
+        const std::size_t header = static_cast<std::size_t>(4 * static_cast<int>(entry));
+        program_.code[header] = firstPhase;
+        program_.code[header + 1] = static_cast<int>(phases.size());
+        program_.code[header + 2] = reg.at(root);
+        program_.code[header + 3] = dimension;
         const int count = static_cast<int>(entry_.size());
-        program_.code[static_cast<std::size_t>(4 * index)] = first;
-        program_.code[static_cast<std::size_t>(4 * index + 1)] = count;
-        program_.code[static_cast<std::size_t>(4 * index + 2)] = reg.at(root);
-        program_.code[static_cast<std::size_t>(4 * index + 3)] = dimension;
         program_.registers = std::max(program_.registers, used);
         program_.instructions += count;
+        program_.phases += static_cast<int>(phases.size());
         tooLong_ = tooLong_ || count > kInterpreterInstructions;
         entry_.clear();
         values_.clear();
@@ -133,6 +150,44 @@ public:
     bool tooLong() const { return tooLong_; }
 
 private:
+    // A phase runs its noise instructions, then the others (interpreter.glsl). Drivers that run every
+    // branch of a SIMD group (llvmpipe masks branches; only a loop's back edge really jumps) then pay
+    // for Perlin noise once per noise octave, not once per instruction; an empty batch costs one
+    // masked pass of its loop, so the schedule avoids them.
+    struct Phase {
+        std::vector<std::size_t> noise, alu;  // indices into entry_, each batch in list order
+    };
+    static bool isNoise(int op) {
+        return op == interpreterOp("noise") || op == interpreterOp("fbm") || op == interpreterOp("turbulence") ||
+               op == interpreterOp("ridged_multifractal");
+    }
+    // List order (the register-frugal post-order) is kept: a phase is a run of noise instructions and
+    // the run of others after it. Only to fill an empty noise batch does a noise instruction move up,
+    // before the others of the current phase (none of which it reads), so a graph that starts with
+    // other nodes wastes no pass; the next noise instruction after the others opens a new phase.
+    std::vector<Phase> schedule() const {
+        std::vector<Phase> phases(1);
+        std::set<int> others;  // outputs of the current phase's non-noise batch
+        for (std::size_t i = 0; i < entry_.size(); ++i) {
+            const Instruction& ins = entry_[i];
+            Phase& current = phases.back();
+            if (!isNoise(ins.op)) {
+                current.alu.push_back(i);
+                others.insert(ins.output);
+                continue;
+            }
+            bool readsOthers = false;
+            for (int in : ins.inputs) readsOthers = readsOthers || others.count(in);
+            if (current.alu.empty() || (current.noise.empty() && !readsOthers)) {
+                current.noise.push_back(i);
+                continue;
+            }
+            phases.emplace_back().noise.push_back(i);
+            others.clear();
+        }
+        return phases;
+    }
+
     // Sethi–Ullman: the input whose subgraph needs the most registers first, so a value waits in a
     // register only while smaller subgraphs run (a right-leaning chain of adds needs two, not its depth).
     std::vector<std::size_t> inputOrder(const Node& node) {

@@ -5,9 +5,12 @@
 //
 // Layout, shared with shaders/interpreter/interpreter.glsl:
 //   code    — 4-int texels (an RGBA32I buffer texture). Texels 0..2 are the entries' headers
-//             (first instruction texel, instruction count, result register, result dimension) for
-//             the displacement, the base colour and the probe; then two texels per instruction:
-//             (op, output register, first parameter texel, aux) and (input registers 0..3).
+//             (first phase texel, phase count, result register, result dimension) for the
+//             displacement, the base colour and the probe. Each entry then has its phase table, one
+//             texel per phase (first noise instruction texel, their count, first other instruction
+//             texel, their count): a phase runs its Perlin-noise instructions, then the others; and
+//             its instructions, two texels each: (op, output register, first parameter texel, aux)
+//             and (input registers 0..3).
 //   params  — 4-float texels (RGBA32F): the parameters of each instruction, one texel each.
 // Registers 0, 1 and 2 hold the surface point (position, uv, normal); the nodes that read them
 // take no instruction. Every value sits in a vec3 register (a float in .x, a vec2 in .xy; jets in a
@@ -44,6 +47,7 @@ struct GraphProgram {
     std::vector<SamplerBinding> images;  // unit = slot in u_interpImages
     int registers = 0;                   // the most registers an entry uses
     int instructions = 0;                // over all entries
+    int phases = 0;                      // over all entries
 };
 
 // Lowers the displacement, base colour and probe (options.probe; else the displacement) of a

@@ -33,8 +33,10 @@ const char* const kBenchUsage =
     "               finite-difference normals against analytic ones — frame time and the normals' error\n"
     "               (median, p95, max °) against the CPU's exact normal where each pixel shaded\n"
     "  --table all  1, 2, adaptive and normals (default)\n"
-    "  --table editor  the editor's responsiveness: structural edit → first frame, parameter edit → frame,\n"
-    "               codegen of a 200-node graph (Markdown table on stdout; --size is the viewport, default 320x240)\n"
+    "  --table editor  the editor's responsiveness: structural edit → first frame (interpreter) and → the\n"
+    "               generated programs drawn, parameter edit → frame, codegen of a 200-node graph, node previews,\n"
+    "               the 64-noise-node compile, each path's frame cost (Markdown on stdout, --out's editor.csv;\n"
+    "               --size is the viewport, default 320x240)\n"
     "  --warmup N   untimed frames before each case (default 30)\n"
     "  --case-seconds S  stop timing a case after S seconds (at least 10 frames; the CSV's frames\n"
     "               column records how many were timed); default: no limit\n"
@@ -66,6 +68,7 @@ int runBenchCommand(const std::vector<std::string>& argv, const std::string& pro
             r.width = (*size)[0];
             r.height = (*size)[1];
         }
+        r.outDir = args.value("--out").value_or("bench-results");
         r.commandLine = program + " bench";
         for (const std::string& a : argv) r.commandLine += " " + a;
         return bench::runResponsiveness(r, std::cout, std::cerr);

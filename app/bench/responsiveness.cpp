@@ -8,11 +8,13 @@
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <optional>
 
 #include "app/bench/memory_image_loader.h"
 #include "app/gl/headless_context.h"
 #include "app/gl/render_target.h"
 #include "app/render/material_renderer.h"
+#include "core/atomic_file.h"
 #include "core/glsl_generator.h"
 #include "core/preset.h"
 #include "core/surface.h"
@@ -61,102 +63,148 @@ Graph generatedGraph(int variant) {
     return g;
 }
 
+// n noise nodes of the four noise types in turn, summed by a chain of adds (issue #13's 64-node graph).
+Graph summedNoise(int n) {
+    static const char* const kTypes[] = {"noise", "fbm", "turbulence", "ridged_multifractal"};
+    Graph g;
+    NodeId sum = g.addNode(kTypes[0]);
+    for (int i = 1; i < n; ++i) {
+        const NodeId add = g.addNode("add");
+        g.links.push_back({{sum, "out"}, {add, "a"}});
+        g.links.push_back({{g.addNode(kTypes[i % 4]), "out"}, {add, "b"}});
+        sum = add;
+    }
+    g.links.push_back({{sum, "out"}, {g.addNode("output"), "displacement"}});
+    return g;
+}
+
+struct Row {
+    std::string measure, what;
+    Stat stat;
+};
+
 }  // namespace
 
 int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::ostream& log) {
-    // Mesa's on-disk shader cache would turn a rerun's compiles into cache hits.
+    // Mesa's on-disk shader cache (and ours) would turn a rerun's compiles into cache hits.
     ::setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
     ::setenv("MESA_GLSL_CACHE_DISABLE", "true", 0);
-    ::setenv("RELEVO_PROGRAM_CACHE", "off", 0);  // and so would Relevo's program binary cache
+    ::setenv("RELEVO_PROGRAM_CACHE", "off", 0);
     std::string error;
     auto context = gl::HeadlessContext::create(error);
     if (!context) {
         log << "relevo bench: cannot create an OpenGL 4.5 context: " << error << "\n";
         return 1;
     }
-    PresetLoad load = loadPresetFile((std::filesystem::path(o.presetsDir) / "marble.json").string());
-    if (!load.preset) {
-        log << "relevo bench: cannot load marble.json from " << o.presetsDir << "\n";
-        return 1;
-    }
+    auto loadGraph = [&](const char* name) -> std::optional<Graph> {
+        PresetLoad load = loadPresetFile((std::filesystem::path(o.presetsDir) / name).string());
+        if (!load.preset) {
+            log << "relevo bench: cannot load " << name << " from " << o.presetsDir << "\n";
+            return std::nullopt;
+        }
+        Graph g = load.preset->graph;
+        g.settings.surface = SurfaceKind::Torus;
+        return g;
+    };
+    const std::optional<Graph> marble = loadGraph("marble.json");
+    if (!marble) return 1;
     auto target = gl::RenderTarget::create({o.width, o.height, {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24}, &error);
     if (!target) {
         log << "relevo bench: " << error << "\n";
         return 1;
     }
     MemoryImageLoader images;
-    MaterialRenderer renderer(&images, o.presetsDir, context->maxTessGenLevel());
-    Graph graph = load.preset->graph;
-    graph.settings.surface = SurfaceKind::Torus;
-    RenderSettings settings = renderSettingsFor(graph.settings);
+    MaterialRenderer specialised(&images, o.presetsDir, context->maxTessGenLevel());
+    MaterialRenderer interpreted(&images, o.presetsDir, context->maxTessGenLevel());
+    interpreted.setEvaluationPath(EvaluationPath::Interpreted);
+    const RenderSettings settings = renderSettingsFor(marble->settings);
     OrbitCamera camera;
     camera.distance = framingDistance(surfaceMaxExtent(settings.surface, settings.shape) * 1.1, camera.fovYDegrees, 0.85);
     const double aspect = double(o.width) / o.height;
     Diagnostics d;
 
-    // One preview frame as the editor draws it: bake (POM heights), tessellated, POM.
-    auto frame = [&](const Graph& g) {
+    // One preview frame as the editor draws it: bake (POM heights), tessellated, POM (bake: false,
+    // the draws alone).
+    auto frame = [&](MaterialRenderer& r, const Graph& g, bool bake = true) {
         RenderSettings s = renderSettingsFor(g.settings);
-        if (auto maps = renderer.bake(256, s, d)) s.heightRange = {maps->hmin, maps->hmax};
+        if (bake)
+            if (auto maps = r.bake(256, s, d)) s.heightRange = {maps->hmin, maps->hmax};
         target->bind();
         target->clear(glm::vec4(0.1f));
-        bool ok = renderer.draw(ProgramKind::Tessellated, s, camera, aspect, d);
+        bool ok = r.draw(ProgramKind::Tessellated, s, camera, aspect, d);
         target->clear(glm::vec4(0.1f));
-        ok = renderer.draw(ProgramKind::Pom, s, camera, aspect, d) && ok;
+        ok = r.draw(ProgramKind::Pom, s, camera, aspect, d) && ok;
         glFinish();
         return ok;
     };
-    if (!renderer.setGraph(graph, d) || !frame(graph)) {
+    std::vector<Row> rows;
+    auto row = [&](std::string measure, std::string what, std::vector<double> v) { rows.push_back({std::move(measure), std::move(what), stat(std::move(v))}); };
+
+    // The interpreter's programs compile once per driver (the editor's first frame ever, then Mesa's
+    // and Relevo's program caches): reported apart, not part of any edit below.
+    auto t0 = Clock::now();
+    if (!interpreted.setGraph(*marble, d) || !frame(interpreted, *marble)) {
+        log << "relevo bench: the marble does not draw through the interpreter\n";
+        return 1;
+    }
+    row("interpreter_first_compile", "the interpreter's programs: compile, link and first frame (once per driver)", {msSince(t0)});
+    if (!specialised.setGraph(*marble, d) || !frame(specialised, *marble)) {
         log << "relevo bench: the marble does not draw\n";
         return 1;
     }
 
     // Structural edits: node 5 and 8 (marble's adds) swapped through binary types, each source new.
     static const char* types[] = {"add", "subtract", "multiply", "max", "min"};
-    std::vector<double> structural, structuralTess, generate;
-    int made = 0;
-    for (int i = 0; i < 5 && made < o.edits; ++i)
-        for (int k = 0; k < 5 && made < o.edits; ++k) {
+    std::vector<Graph> edits;
+    for (int i = 0; i < 5 && static_cast<int>(edits.size()) < o.edits; ++i)
+        for (int k = 0; k < 5 && static_cast<int>(edits.size()) < o.edits; ++k) {
             if (i == 0 && k == 0) continue;  // the marble itself
-            Graph g = graph;
+            Graph g = *marble;
             g.findNode(5)->type = types[i];
             g.findNode(8)->type = types[k];
-            const auto t0 = Clock::now();
-            if (!renderer.setGraph(g, d)) continue;
-            generate.push_back(msSince(t0));
-            // Tessellated alone: what the editor shows first.
-            renderer.program(ProgramKind::Tessellated, programVariant(settings), d);
-            target->bind();
-            target->clear(glm::vec4(0.1f));
-            renderer.draw(ProgramKind::Tessellated, settings, camera, aspect, d);
-            glFinish();
-            structuralTess.push_back(msSince(t0));
-            renderer.program(ProgramKind::Bake, programVariant(settings), d);
-            renderer.program(ProgramKind::Pom, programVariant(settings), d);
-            frame(g);
-            structural.push_back(msSince(t0));
-            ++made;
-            log << "structural edit " << made << ": " << structural.back() << " ms\n";
+            edits.push_back(std::move(g));
         }
+    std::vector<double> firstFrame, specialisedFrame, generate;
+    for (const Graph& g : edits) {
+        t0 = Clock::now();
+        if (!interpreted.setGraph(g, d)) continue;
+        frame(interpreted, g);
+        firstFrame.push_back(msSince(t0));
+        t0 = Clock::now();
+        specialised.setGraph(g, d);
+        generate.push_back(msSince(t0));
+        frame(specialised, g);
+        specialisedFrame.push_back(msSince(t0));
+        log << "structural edit " << firstFrame.size() << ": interpreted " << firstFrame.back() << " ms, specialised "
+            << specialisedFrame.back() << " ms\n";
+    }
+    row("structural_first_frame", "structural edit → both viewports, interpreter (setGraph + bake 256² + two draws)", firstFrame);
+    row("structural_specialised", "structural edit → both viewports, generated programs (+ compile + link + first draws)",
+        specialisedFrame);
+    row("structural_generate", "  of which validate + generate + lower (setGraph)", generate);
 
     // Parameter edits: constant #10's value; same source, so only uniforms, the bake and the draws.
-    renderer.setGraph(graph, d);
-    frame(graph);
-    std::vector<double> parameter;
-    for (int i = 0; i < o.edits; ++i) {
-        Graph g = graph;
-        g.findNode(10)->params["value"] = ParamValue::makeFloat(0.02 + 0.01 * i);
-        const auto t0 = Clock::now();
-        renderer.setGraph(g, d);
-        frame(g);
-        parameter.push_back(msSince(t0));
+    for (MaterialRenderer* r : {&specialised, &interpreted}) {
+        r->setGraph(*marble, d);
+        frame(*r, *marble);
+        std::vector<double> parameter;
+        for (int i = 0; i < o.edits; ++i) {
+            Graph g = *marble;
+            g.findNode(10)->params["value"] = ParamValue::makeFloat(0.02 + 0.01 * i);
+            t0 = Clock::now();
+            r->setGraph(g, d);
+            frame(*r, g);
+            parameter.push_back(msSince(t0));
+        }
+        if (r == &specialised) row("parameter_frame", "parameter edit → both viewports, generated programs (uniforms + bake + draws)", parameter);
+        else row("parameter_frame_interpreted", "parameter edit → both viewports, interpreter", parameter);
     }
 
     // Codegen for 200 nodes: validate + generateMaterial + assembleProgram (tess, POM, bake).
     std::vector<double> codegen;
     for (int i = 0; i < 20; ++i) {
         const Graph g = generatedGraph(i);
-        const auto t0 = Clock::now();
+        t0 = Clock::now();
         const ValidatedGraph v = validate(g);
         if (!v.ok) {
             log << "relevo bench: the generated 200-node graph is invalid\n";
@@ -167,23 +215,87 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
         for (ProgramKind k : {ProgramKind::Tessellated, ProgramKind::Pom, ProgramKind::Bake}) assembleProgram(k, m, TessSpacing::Equal, e);
         codegen.push_back(msSince(t0));
     }
+    row("codegen_200", "codegen, 200-node graph (validate + generate + assemble 3 programs)", codegen);
+
+    // Node previews of the 200-node graph: every node's output over 32² points, through the interpreter.
+    std::vector<double> previews;
+    for (int variant = 0; variant < 3; ++variant) {
+        const Graph g = generatedGraph(variant);
+        std::vector<SurfacePoint> points(32 * 32);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const double u = (double(i % 32) + 0.5) / 32, v = (double(i / 32) + 0.5) / 32;
+            const SurfaceFrame f = evaluateSurface(SurfaceKind::Plane, u, v);
+            points[i] = {f.position, {u, v}, f.normal};
+        }
+        t0 = Clock::now();
+        interpreted.setGraph(g, d);
+        for (const Node& n : g.nodes) {
+            const NodeDef* def = findNodeDef(n.type);
+            if (def && !def->outputs.empty()) interpreted.evaluate(points, PinRef{n.id, def->outputs.front().name}, d);
+        }
+        previews.push_back(msSince(t0));
+    }
+    row("node_previews_200", "node previews of every node of a 200-node graph (32² points each, interpreter)", previews);
+
+    // The 64-noise-node graph of item 1, generated programs: compile, link and first draw of the tessellated variant.
+    {
+        const Graph g = summedNoise(64);
+        MaterialRenderer fresh(&images, o.presetsDir, context->maxTessGenLevel());
+        t0 = Clock::now();
+        bool ok = fresh.setGraph(g, d);
+        target->bind();
+        ok = ok && fresh.draw(ProgramKind::Tessellated, renderSettingsFor(g.settings), camera, aspect, d);
+        glFinish();
+        if (ok) row("compile_64_noise", "64 summed noise nodes: compile + link + first tessellated frame, generated programs", {msSince(t0)});
+        else log << "relevo bench: the 64-noise-node graph does not draw\n";
+        t0 = Clock::now();
+        interpreted.setGraph(g, d);
+        frame(interpreted, g);
+        row("first_frame_64_noise", "the same graph's first frame (both viewports) through the interpreter", {msSince(t0)});
+    }
+
+    // Frame cost of each path for the thesis's materials: both viewports' draws, no bake.
+    for (const char* name : {"lumpy", "marble", "ridge"}) {
+        const std::optional<Graph> g = loadGraph((std::string(name) + ".json").c_str());
+        if (!g) return 1;
+        for (MaterialRenderer* r : {&specialised, &interpreted}) {
+            r->setGraph(*g, d);
+            frame(*r, *g);  // compiles and bakes
+            std::vector<double> frames;
+            for (int i = 0; i < 10; ++i) {
+                t0 = Clock::now();
+                frame(*r, *g, false);
+                frames.push_back(msSince(t0));
+            }
+            const bool interp = r == &interpreted;
+            row(std::string("frame_") + name + (interp ? "_interpreted" : "_specialised"),
+                std::string(name) + ": both viewports' draws, " + (interp ? "interpreter" : "generated programs"), frames);
+        }
+    }
 
     char date[64];
     const std::time_t now = std::time(nullptr);
     std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
     out << "Device: " << context->renderer() << " | " << context->version() << " | " << date << "\n";
-    out << "Command: `" << o.commandLine << "` (" << o.width << "×" << o.height << " per viewport, torus, marble)\n\n";
-    out << "| measurement | median ms | min | max | n |\n|---|---:|---:|---:|---:|\n";
-    auto row = [&](const char* what, const Stat& s) {
-        char line[256];
-        std::snprintf(line, sizeof line, "| %s | %.1f | %.1f | %.1f | %zu |\n", what, s.median, s.min, s.max, s.n);
+    out << "Command: `" << o.commandLine << "` (" << o.width << "×" << o.height << " per viewport, torus)\n\n";
+    out << "| measure | what | median ms | min | max | n |\n|---|---|---:|---:|---:|---:|\n";
+    std::string csv = "measure,median_ms,min_ms,max_ms\n";
+    for (const Row& r : rows) {
+        char line[512];
+        std::snprintf(line, sizeof line, "| %s | %s | %.1f | %.1f | %.1f | %zu |\n", r.measure.c_str(), r.what.c_str(), r.stat.median,
+                      r.stat.min, r.stat.max, r.stat.n);
         out << line;
-    };
-    row("structural edit → first tessellated frame (generate + compile + link + draw)", stat(structuralTess));
-    row("structural edit → both viewports (+ bake and POM programs, bake, POM draw)", stat(structural));
-    row("  of which validate + generate (setGraph)", stat(generate));
-    row("parameter edit → both viewports (uniforms + bake 256² + two draws)", stat(parameter));
-    row("codegen, 200-node graph (validate + generate + assemble 3 programs)", stat(codegen));
+        std::snprintf(line, sizeof line, "%s,%.3f,%.3f,%.3f\n", r.measure.c_str(), r.stat.median, r.stat.min, r.stat.max);
+        csv += line;
+    }
+    std::error_code ec;
+    std::filesystem::create_directories(o.outDir, ec);
+    const std::string path = (std::filesystem::path(o.outDir) / "editor.csv").string();
+    if (!writeFileAtomically(path, csv, error)) {
+        log << "relevo bench: " << error << "\n";
+        return 1;
+    }
+    log << "wrote " << path << "\n";
     return 0;
 }
 

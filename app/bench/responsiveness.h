@@ -12,10 +12,12 @@ struct ResponsivenessOptions {
     std::string presetsDir;  // materials/ (marble.json is the edited material)
     int width = 320, height = 240;  // one preview viewport
     int edits = 12;                 // distinct structural edits (and parameter edits), median reported
+    std::string outDir = "bench-results";  // editor.csv goes here
     std::string commandLine;
 };
 
-// Prints a Markdown table (device, driver, date, command, then the rows) to out; progress to log.
+// Prints a Markdown table (device, driver, date, command, then the rows) to out, writes the rows to
+// OUT/editor.csv (measure, median_ms, min_ms, max_ms); progress to log.
 int runResponsiveness(const ResponsivenessOptions& options, std::ostream& out, std::ostream& log);
 
 }  // namespace relevo::bench

@@ -1071,7 +1071,11 @@ ScriptHost::ActionResult EditorApp::hostAction(const std::string& name, const nl
     } else if (name == "wait_preview") {
         // Time, not frames: the frame loop runs on while the render thread compiles.
         if (waited == 0) waitStarted_ = glfwGetTime();
-        if (!preview_->showing(doc_.graph()))
+        // path: until the images of that path show (the compiled ones arrive after the interpreter's).
+        const std::string path = j.value("path", std::string());
+        if (!path.empty() && path != "interpreted" && path != "compiled") return failWith("path: interpreted or compiled");
+        const bool pathShown = path.empty() || (preview_->shownPath() && (*preview_->shownPath() == EvaluationPath::Interpreted) == (path == "interpreted"));
+        if (!preview_->showing(doc_.graph()) || !pathShown)
             return glfwGetTime() - waitStarted_ < j.value("seconds", 120.0) ? R::Wait : failWith("the preview did not update in time");
     } else if (name == "save_preview") {
         const std::string v = j.value("viewport", std::string("tess"));
@@ -1123,6 +1127,14 @@ std::string EditorApp::hostExpect(const nlohmann::json& j) {
         return std::string("expected the preview ") + (j["preview_older"].get<bool>() ? "to keep an older image" : "to show the graph");
     if (j.contains("context_resets") && contextResets_ != j["context_resets"].get<int>())
         return "expected " + j["context_resets"].dump() + " context resets, got " + std::to_string(contextResets_);
+    if (j.contains("preview_path")) {
+        const std::string want = j["preview_path"].get<std::string>();
+        const auto shown = preview_->shownPath();
+        const std::string got = !shown ? "none" : *shown == EvaluationPath::Interpreted ? "interpreted" : "compiled";
+        if (got != want) return "expected the preview drawn " + want + ", got " + got;
+    }
+    if (j.contains("compiling") && preview_->compiling() != j["compiling"].get<bool>())
+        return std::string("expected ") + (j["compiling"].get<bool>() ? "a compile in flight" : "no compile in flight");
     if (j.contains("preview_threaded") && preview_->threaded() != j["preview_threaded"].get<bool>())
         return std::string("expected the preview to render ") + (j["preview_threaded"].get<bool>() ? "on its own thread" : "inline");
     if (j.contains("frames_during_last_update")) {

@@ -1,6 +1,9 @@
 // The preview's render thread and the hand-over of finished images.
 #include "app/editor/preview_worker.h"
 
+#include <chrono>
+#include <cstdlib>
+
 namespace relevo::editor {
 
 std::atomic<int> PreviewWorker::abandoned_{0};
@@ -182,6 +185,12 @@ void PreviewWorker::run(std::string baseDir, int width, int height) {
             rendering_ = true;
         }
         applyBaseDir(*renderer_, thumbnails.get());
+        // RELEVO_PREVIEW_COMPILE_DELAY=S (tests): the compiling thread sleeps S seconds before each
+        // request, uninterruptibly like a driver's compile, so the order interpreter-then-compiled and
+        // quitting during a compile can be tested on any machine.
+        if (path_ == EvaluationPath::Specialised)
+            if (const char* delay = std::getenv("RELEVO_PREVIEW_COMPILE_DELAY"))
+                std::this_thread::sleep_for(std::chrono::duration<double>(std::strtod(delay, nullptr)));
         renderOne(request);
         std::lock_guard lock(mutex_);
         rendering_ = false;

@@ -49,10 +49,15 @@ layout(binding = 2) uniform sampler2D u_interpImages[RELEVO_INTERPRETER_IMAGES];
 vec4 relevo_interpParam(int base, int k) { return texelFetch(u_interpParams, base + k); }
 int relevo_interpRegister(int r) { return r & (RELEVO_INTERPRETER_REGISTERS - 1); }
 
-// An entry's header: (first instruction texel, instruction count, result register, result dimension).
+// An entry's header: (first phase texel, phase count, result register, result dimension).
 ivec4 relevo_interpEntry(int entry) {
     ivec4 h = texelFetch(u_interpCode, entry);
     return ivec4(h.x, clamp(h.y, 0, RELEVO_INTERPRETER_INSTRUCTIONS), relevo_interpRegister(h.z), h.w);
+}
+// A phase: (first noise instruction texel, their count, first other instruction texel, their count).
+ivec4 relevo_interpPhase(ivec4 header, int phase) {
+    ivec4 p = texelFetch(u_interpCode, header.x + phase);
+    return ivec4(p.x, clamp(p.y, 0, RELEVO_INTERPRETER_INSTRUCTIONS), p.z, clamp(p.w, 0, RELEVO_INTERPRETER_INSTRUCTIONS));
 }
 
 // Zeroes the lanes past a result's dimension, as the generated programs pad a probe (a select, not a
@@ -70,8 +75,9 @@ mat3 relevo_interpJetRegister(mat3x2 vec2Jet) { return relevo_jetPad3(vec2Jet); 
 
 // Perlin noise, fBm, turbulence and ridged multifractal share one octave loop and one noise sample
 // per octave: noise is a one-octave fBm whose sample point is shifted by its offset (sum = 0 + a · n
-// is a · n exactly). Drivers that run every branch of a SIMD group (llvmpipe masks them) then pay
-// for one noise per instruction, not one per noise-reading case.
+// is a · n exactly). They run in a loop of their own, apart from the other instructions (phases,
+// core/graph_program.cpp): drivers that run every branch of a SIMD group (llvmpipe masks branches;
+// only a loop's back edge really jumps) then pay for a noise sample per octave, not per instruction.
 struct RelevoInterpOctaves {
     int octaves;
     vec3 offset;
@@ -120,49 +126,53 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
     r[0] = posObject;
     r[1] = vec3(uv, 0.0);
     r[2] = normalObject;
-    for (int k = 0; k < header.y; ++k) {
-        ivec4 ins = texelFetch(u_interpCode, header.x + 2 * k);  // op, output, params, aux
-        ivec4 args = texelFetch(u_interpCode, header.x + 2 * k + 1);
-        vec3 x = r[relevo_interpRegister(args.x)], y = r[relevo_interpRegister(args.y)], z = r[relevo_interpRegister(args.z)];
-        int p = ins.z;
-        vec4 p0 = relevo_interpParam(p, 0), p1 = relevo_interpParam(p, 1);
-        vec3 v = vec3(0.0);
-        float f = 0.0;
-        switch (ins.x) {
-            case RELEVO_OP_ABS: node_abs(x, v); break;
-            case RELEVO_OP_ADD: node_add(x, y, v); break;
-            case RELEVO_OP_CLAMP: node_clamp(x, p0.x, p1.x, v); break;
-            case RELEVO_OP_COLOR: node_color(p0.xyz, v); break;
-            case RELEVO_OP_COMBINE: node_combine(x.x, y.x, z.x, v); break;
-            case RELEVO_OP_CONSTANT: node_constant(p0.x, f); v.x = f; break;
-            case RELEVO_OP_CONSTANT_VEC3: node_constant_vec3(p0.xyz, v); break;
-            case RELEVO_OP_DIVIDE: node_divide(x, y, v); break;
-            case RELEVO_OP_IMAGE_HEIGHT:
-                node_image_height(x.xy, p0.xy, int(p1.x), u_interpImages[clamp(ins.w, 0, RELEVO_INTERPRETER_IMAGES - 1)], f);
-                v.x = f;
-                break;
-            case RELEVO_OP_MAX: node_max(x, y, v); break;
-            case RELEVO_OP_MIN: node_min(x, y, v); break;
-            case RELEVO_OP_MIX: node_mix(x, y, z, v); break;
-            case RELEVO_OP_MULTIPLY: node_multiply(x, y, v); break;
-            case RELEVO_OP_PARAMETER: node_parameter(p0.x, p1.x, relevo_interpParam(p, 2).x, f); v.x = f; break;
-            case RELEVO_OP_POW: node_pow(x, p0.x, v); break;
-            case RELEVO_OP_REMAP:
-                node_remap(x, p0.x, p1.x, relevo_interpParam(p, 2).x, relevo_interpParam(p, 3).x, v);
-                break;
-            case RELEVO_OP_SIN: node_sin(x, v); break;
-            case RELEVO_OP_SPLIT: v.x = x[clamp(ins.w, 0, 2)]; break;
-            case RELEVO_OP_STRIPES: node_stripes(x.x, p0.x, f); v.x = f; break;
-            case RELEVO_OP_SUBTRACT: node_subtract(x, y, v); break;
-            case RELEVO_OP_TRANSFORM: node_transform(x, p0.xyz, p1.xyz, v); break;
-            case RELEVO_OP_NOISE:
-            case RELEVO_OP_FBM:
-            case RELEVO_OP_TURBULENCE:
-            case RELEVO_OP_RIDGED_MULTIFRACTAL: v.x = relevo_interpNoise(ins.x, x, p); break;
-            case RELEVO_OP_SPLAT: v = vec3(x.x); break;
-            default: break;
+    for (int phase = 0; phase < header.y; ++phase) {
+        ivec4 batches = relevo_interpPhase(header, phase);
+        for (int k = 0; k < batches.y; ++k) {  // Perlin noise and the fractal sums
+            ivec4 ins = texelFetch(u_interpCode, batches.x + 2 * k);
+            vec3 x = r[relevo_interpRegister(texelFetch(u_interpCode, batches.x + 2 * k + 1).x)];
+            r[relevo_interpRegister(ins.y)] = vec3(relevo_interpNoise(ins.x, x, ins.z), 0.0, 0.0);
         }
-        r[relevo_interpRegister(ins.y)] = v;
+        for (int k = 0; k < batches.w; ++k) {  // everything else
+            ivec4 ins = texelFetch(u_interpCode, batches.z + 2 * k);  // op, output, params, aux
+            ivec4 args = texelFetch(u_interpCode, batches.z + 2 * k + 1);
+            vec3 x = r[relevo_interpRegister(args.x)], y = r[relevo_interpRegister(args.y)], z = r[relevo_interpRegister(args.z)];
+            int p = ins.z;
+            vec4 p0 = relevo_interpParam(p, 0), p1 = relevo_interpParam(p, 1);
+            vec3 v = vec3(0.0);
+            float f = 0.0;
+            switch (ins.x) {
+                case RELEVO_OP_ABS: node_abs(x, v); break;
+                case RELEVO_OP_ADD: node_add(x, y, v); break;
+                case RELEVO_OP_CLAMP: node_clamp(x, p0.x, p1.x, v); break;
+                case RELEVO_OP_COLOR: node_color(p0.xyz, v); break;
+                case RELEVO_OP_COMBINE: node_combine(x.x, y.x, z.x, v); break;
+                case RELEVO_OP_CONSTANT: node_constant(p0.x, f); v.x = f; break;
+                case RELEVO_OP_CONSTANT_VEC3: node_constant_vec3(p0.xyz, v); break;
+                case RELEVO_OP_DIVIDE: node_divide(x, y, v); break;
+                case RELEVO_OP_IMAGE_HEIGHT:
+                    node_image_height(x.xy, p0.xy, int(p1.x), u_interpImages[clamp(ins.w, 0, RELEVO_INTERPRETER_IMAGES - 1)], f);
+                    v.x = f;
+                    break;
+                case RELEVO_OP_MAX: node_max(x, y, v); break;
+                case RELEVO_OP_MIN: node_min(x, y, v); break;
+                case RELEVO_OP_MIX: node_mix(x, y, z, v); break;
+                case RELEVO_OP_MULTIPLY: node_multiply(x, y, v); break;
+                case RELEVO_OP_PARAMETER: node_parameter(p0.x, p1.x, relevo_interpParam(p, 2).x, f); v.x = f; break;
+                case RELEVO_OP_POW: node_pow(x, p0.x, v); break;
+                case RELEVO_OP_REMAP:
+                    node_remap(x, p0.x, p1.x, relevo_interpParam(p, 2).x, relevo_interpParam(p, 3).x, v);
+                    break;
+                case RELEVO_OP_SIN: node_sin(x, v); break;
+                case RELEVO_OP_SPLIT: v.x = x[clamp(ins.w, 0, 2)]; break;
+                case RELEVO_OP_STRIPES: node_stripes(x.x, p0.x, f); v.x = f; break;
+                case RELEVO_OP_SUBTRACT: node_subtract(x, y, v); break;
+                case RELEVO_OP_TRANSFORM: node_transform(x, p0.xyz, p1.xyz, v); break;
+                case RELEVO_OP_SPLAT: v = vec3(x.x); break;
+                default: break;
+            }
+            r[relevo_interpRegister(ins.y)] = v;
+        }
     }
     return relevo_interpPad(r[header.z], header.w);
 }
@@ -174,56 +184,60 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
     r[0] = posObject;
     r[1] = relevo_interpJetRegister(uv);
     r[2] = normalObject;
-    for (int k = 0; k < header.y; ++k) {
-        ivec4 ins = texelFetch(u_interpCode, header.x + 2 * k);
-        ivec4 args = texelFetch(u_interpCode, header.x + 2 * k + 1);
-        mat3 x = r[relevo_interpRegister(args.x)], y = r[relevo_interpRegister(args.y)], z = r[relevo_interpRegister(args.z)];
-        int p = ins.z;
-        vec4 p0 = relevo_interpParam(p, 0), p1 = relevo_interpParam(p, 1);
-        mat3 v = mat3(0.0);
-        vec3 f = vec3(0.0);
-        bool scalar = false;  // the result is a float jet in f
-        switch (ins.x) {
-            case RELEVO_OP_ABS: node_abs_jet(x, v); break;
-            case RELEVO_OP_ADD: node_add_jet(x, y, v); break;
-            case RELEVO_OP_CLAMP: node_clamp_jet(x, p0.x, p1.x, v); break;
-            case RELEVO_OP_COLOR: node_color_jet(p0.xyz, v); break;
-            case RELEVO_OP_COMBINE:
-                node_combine_jet(relevo_interpFloatJet(x), relevo_interpFloatJet(y), relevo_interpFloatJet(z), v);
-                break;
-            case RELEVO_OP_CONSTANT: node_constant_jet(p0.x, f); scalar = true; break;
-            case RELEVO_OP_CONSTANT_VEC3: node_constant_vec3_jet(p0.xyz, v); break;
-            case RELEVO_OP_DIVIDE: node_divide_jet(x, y, v); break;
-            case RELEVO_OP_IMAGE_HEIGHT:
-                node_image_height_jet(relevo_interpVec2Jet(x), p0.xy, int(p1.x),
-                                      u_interpImages[clamp(ins.w, 0, RELEVO_INTERPRETER_IMAGES - 1)], f);
-                scalar = true;
-                break;
-            case RELEVO_OP_MAX: node_max_jet(x, y, v); break;
-            case RELEVO_OP_MIN: node_min_jet(x, y, v); break;
-            case RELEVO_OP_MIX: node_mix_jet(x, y, z, v); break;
-            case RELEVO_OP_MULTIPLY: node_multiply_jet(x, y, v); break;
-            case RELEVO_OP_PARAMETER:
-                node_parameter_jet(p0.x, p1.x, relevo_interpParam(p, 2).x, f);
-                scalar = true;
-                break;
-            case RELEVO_OP_POW: node_pow_jet(x, p0.x, v); break;
-            case RELEVO_OP_REMAP:
-                node_remap_jet(x, p0.x, p1.x, relevo_interpParam(p, 2).x, relevo_interpParam(p, 3).x, v);
-                break;
-            case RELEVO_OP_SIN: node_sin_jet(x, v); break;
-            case RELEVO_OP_SPLIT: f = relevo_jetComponent(x, clamp(ins.w, 0, 2)); scalar = true; break;
-            case RELEVO_OP_STRIPES: node_stripes_jet(relevo_interpFloatJet(x), p0.x, f); scalar = true; break;
-            case RELEVO_OP_SUBTRACT: node_subtract_jet(x, y, v); break;
-            case RELEVO_OP_TRANSFORM: node_transform_jet(x, p0.xyz, p1.xyz, v); break;
-            case RELEVO_OP_NOISE:
-            case RELEVO_OP_FBM:
-            case RELEVO_OP_TURBULENCE:
-            case RELEVO_OP_RIDGED_MULTIFRACTAL: f = relevo_interpNoiseJet(ins.x, x, p); scalar = true; break;
-            case RELEVO_OP_SPLAT: v = relevo_jetSplat3(relevo_interpFloatJet(x)); break;
-            default: break;
+    for (int phase = 0; phase < header.y; ++phase) {
+        ivec4 batches = relevo_interpPhase(header, phase);
+        for (int k = 0; k < batches.y; ++k) {
+            ivec4 ins = texelFetch(u_interpCode, batches.x + 2 * k);
+            mat3 x = r[relevo_interpRegister(texelFetch(u_interpCode, batches.x + 2 * k + 1).x)];
+            r[relevo_interpRegister(ins.y)] = relevo_interpJetRegister(relevo_interpNoiseJet(ins.x, x, ins.z));
         }
-        r[relevo_interpRegister(ins.y)] = scalar ? relevo_interpJetRegister(f) : v;
+        for (int k = 0; k < batches.w; ++k) {
+            ivec4 ins = texelFetch(u_interpCode, batches.z + 2 * k);
+            ivec4 args = texelFetch(u_interpCode, batches.z + 2 * k + 1);
+            mat3 x = r[relevo_interpRegister(args.x)], y = r[relevo_interpRegister(args.y)], z = r[relevo_interpRegister(args.z)];
+            int p = ins.z;
+            vec4 p0 = relevo_interpParam(p, 0), p1 = relevo_interpParam(p, 1);
+            mat3 v = mat3(0.0);
+            vec3 f = vec3(0.0);
+            bool scalar = false;  // the result is a float jet in f
+            switch (ins.x) {
+                case RELEVO_OP_ABS: node_abs_jet(x, v); break;
+                case RELEVO_OP_ADD: node_add_jet(x, y, v); break;
+                case RELEVO_OP_CLAMP: node_clamp_jet(x, p0.x, p1.x, v); break;
+                case RELEVO_OP_COLOR: node_color_jet(p0.xyz, v); break;
+                case RELEVO_OP_COMBINE:
+                    node_combine_jet(relevo_interpFloatJet(x), relevo_interpFloatJet(y), relevo_interpFloatJet(z), v);
+                    break;
+                case RELEVO_OP_CONSTANT: node_constant_jet(p0.x, f); scalar = true; break;
+                case RELEVO_OP_CONSTANT_VEC3: node_constant_vec3_jet(p0.xyz, v); break;
+                case RELEVO_OP_DIVIDE: node_divide_jet(x, y, v); break;
+                case RELEVO_OP_IMAGE_HEIGHT:
+                    node_image_height_jet(relevo_interpVec2Jet(x), p0.xy, int(p1.x),
+                                          u_interpImages[clamp(ins.w, 0, RELEVO_INTERPRETER_IMAGES - 1)], f);
+                    scalar = true;
+                    break;
+                case RELEVO_OP_MAX: node_max_jet(x, y, v); break;
+                case RELEVO_OP_MIN: node_min_jet(x, y, v); break;
+                case RELEVO_OP_MIX: node_mix_jet(x, y, z, v); break;
+                case RELEVO_OP_MULTIPLY: node_multiply_jet(x, y, v); break;
+                case RELEVO_OP_PARAMETER:
+                    node_parameter_jet(p0.x, p1.x, relevo_interpParam(p, 2).x, f);
+                    scalar = true;
+                    break;
+                case RELEVO_OP_POW: node_pow_jet(x, p0.x, v); break;
+                case RELEVO_OP_REMAP:
+                    node_remap_jet(x, p0.x, p1.x, relevo_interpParam(p, 2).x, relevo_interpParam(p, 3).x, v);
+                    break;
+                case RELEVO_OP_SIN: node_sin_jet(x, v); break;
+                case RELEVO_OP_SPLIT: f = relevo_jetComponent(x, clamp(ins.w, 0, 2)); scalar = true; break;
+                case RELEVO_OP_STRIPES: node_stripes_jet(relevo_interpFloatJet(x), p0.x, f); scalar = true; break;
+                case RELEVO_OP_SUBTRACT: node_subtract_jet(x, y, v); break;
+                case RELEVO_OP_TRANSFORM: node_transform_jet(x, p0.xyz, p1.xyz, v); break;
+                case RELEVO_OP_SPLAT: v = relevo_jetSplat3(relevo_interpFloatJet(x)); break;
+                default: break;
+            }
+            r[relevo_interpRegister(ins.y)] = scalar ? relevo_interpJetRegister(f) : v;
+        }
     }
     return relevo_interpPad(r[header.z], header.w);
 }

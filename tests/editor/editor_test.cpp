@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <csignal>
 #include <cmath>
 #include <cstdio>
@@ -341,6 +342,52 @@ TEST_F(Editor, AStructuralEditCompilesOnTheRenderThreadWhileFramesGoOn) {
     const CommandRun r = relevo("edit " + marblePath() + " --script " + path("script.json"), "MESA_SHADER_CACHE_DISABLE=true");
     ASSERT_EQ(r.exitCode, 0) << r.out;
     EXPECT_FALSE(samePixels(loadPng(path("before.png")), loadPng(path("after.png")))) << "the structural edit did not reach the preview";
+}
+
+// Issue #13 item 3: an edit shows through the graph interpreter first, the generated programs take
+// over when drawn, and the two give the same pixels. The compiling thread is held back 4 s per
+// request (RELEVO_PREVIEW_COMPILE_DELAY), so once the interpreter's programs exist the order does not
+// depend on this machine's speed.
+TEST_F(Editor, EditsShowThroughTheInterpreterFirstThenTheCompiledPrograms) {
+    json s = json::array();
+    // At start the interpreter's own programs compile too, so either path may draw first.
+    s.push_back(act("wait_preview", {{"path", "compiled"}}));
+    s.push_back(act("expect", {{"preview_path", "compiled"}, {"compiling", false}}));
+    s.push_back(act("save_preview", {{"path", path("before.png")}}));
+    s.push_back(act("frame_all"));
+    s.push_back(act("drag_link_to_empty", {{"from", pin(9, "out")}, {"at", {700, 440}}, {"type", "abs"}}));
+    s.push_back(act("link", {{"from", pin(13, "out")}, {"to", pin(11, "b")}}));
+    s.push_back(act("wait_preview", {{"path", "interpreted"}}));
+    s.push_back(act("expect", {{"preview_path", "interpreted"}, {"compiling", true}, {"no_badge", 13}}));
+    s.push_back(act("save_preview", {{"path", path("interpreted.png")}}));
+    s.push_back(act("wait_preview", {{"path", "compiled"}}));
+    s.push_back(act("save_preview", {{"path", path("compiled.png")}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    const CommandRun r = relevoEnv("RELEVO_PREVIEW_COMPILE_DELAY=4", "edit " + marblePath() + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    const ImagePixels before = loadPng(path("before.png")), interpreted = loadPng(path("interpreted.png")),
+                      compiled = loadPng(path("compiled.png"));
+    EXPECT_FALSE(samePixels(before, interpreted)) << "the structural edit did not reach the interpreter's images";
+    ASSERT_EQ(interpreted.data.size(), compiled.data.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < compiled.data.size(); ++i) worst = std::max(worst, double(std::abs(interpreted.data[i] - compiled.data[i])));
+    EXPECT_LE(worst, 1.0 / 255.0 + 1e-6) << "the interpreter and the compiled programs drew different pixels";
+}
+
+// Quitting while a compile runs ends at once: the compiling thread sleeps 600 s uninterruptibly
+// before its first request, and the editor must not wait for it.
+TEST_F(Editor, QuittingDoesNotWaitForACompile) {
+    json s = json::array();
+    s.push_back(act("wait_preview", {{"path", "interpreted"}}));
+    s.push_back(act("expect", {{"compiling", true}}));
+    s.push_back(act("save", {{"path", path("saved.json")}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    const auto start = std::chrono::steady_clock::now();
+    const CommandRun r = relevoEnv("RELEVO_PREVIEW_COMPILE_DELAY=600", "edit " + marblePath() + " --script " + path("script.json"));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_LT(seconds, 300.0) << "the editor waited for the compile";
+    EXPECT_TRUE(fs::exists(path("saved.json")));
 }
 
 TEST_F(Editor, WithoutARenderThreadThePreviewAndNodePreviewsRenderInline) {
