@@ -26,8 +26,9 @@ struct Instruction {
     int op = 0;
     int params = 0;  // first parameter texel
     int aux = 0;     // split: the component; image nodes: the image slot
-    std::array<int, 4> inputs{-1, -1, -1, -1};  // values
-    int output = -1;                            // value
+    std::array<int, 3> inputs{-1, -1, -1};  // values
+    int output = -1;                        // value
+    int trace = -1;                         // trace slot
 };
 
 // A value is a surface register (0..2) or an instruction's output (kFirstValue + index).
@@ -107,8 +108,8 @@ public:
         int used = kInterpreterSurfaceRegisters;
         for (std::size_t at = 0; at < order.size(); ++at) {
             const Instruction& ins = entry_[order[at]];
-            std::array<int, 4> in{0, 0, 0, 0};
-            for (std::size_t k = 0; k < 4; ++k)
+            std::array<int, 3> in{0, 0, 0};
+            for (std::size_t k = 0; k < in.size(); ++k)
                 if (ins.inputs[k] >= 0) in[k] = reg.at(ins.inputs[k]);
             for (int v : ins.inputs)
                 if (v >= kFirstValue && lastUse.at(v) == at) free.insert(reg.at(v));
@@ -121,7 +122,7 @@ public:
             reg[ins.output] = out;
             used = std::max(used, out + 1);
             if (!lastUse.count(ins.output)) free.insert(out);  // nobody reads it (e.g. an unused split part)
-            texels.insert(texels.end(), {ins.op, out, ins.params, ins.aux, in[0], in[1], in[2], in[3]});
+            texels.insert(texels.end(), {ins.op, out, ins.params, ins.aux, in[0], in[1], in[2], ins.trace});
         }
         // The phase table: (first noise instruction texel, count, first other instruction texel, count).
         const int firstPhase = static_cast<int>(program_.code.size() / 4);
@@ -144,6 +145,12 @@ public:
         tooLong_ = tooLong_ || count > kInterpreterInstructions;
         entry_.clear();
         values_.clear();
+        producers_.clear();
+    }
+
+    // Marks the instruction that made `value` (if one did) to write it to a trace slot.
+    void trace(int value, int slot) {
+        if (auto it = producers_.find(value); it != producers_.end()) entry_[it->second].trace = slot;
     }
 
     bool overflow() const { return overflow_; }
@@ -193,7 +200,7 @@ private:
     std::vector<std::size_t> inputOrder(const Node& node) {
         const NodeDef& def = *findNodeDef(node.type);
         std::vector<std::size_t> order;
-        for (std::size_t i = 0; i < def.inputs.size() && i < 4; ++i) order.push_back(i);
+        for (std::size_t i = 0; i < def.inputs.size() && i < 3; ++i) order.push_back(i);
         std::vector<int> needs;
         for (std::size_t i : order) needs.push_back(inputNeed(node, def.inputs[i]));
         std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return needs[a] > needs[b]; });
@@ -217,6 +224,7 @@ private:
 
     int emit(Instruction ins) {
         ins.output = kFirstValue + next_++;
+        producers_[ins.output] = entry_.size();
         entry_.push_back(ins);
         return ins.output;
     }
@@ -249,6 +257,7 @@ private:
     std::vector<Instruction> entry_;
     std::map<std::pair<NodeId, int>, int> values_;
     std::map<NodeId, int> needs_;
+    std::map<int, std::size_t> producers_;  // value → its instruction in entry_
     int next_ = 0;
     bool overflow_ = false, tooLong_ = false;
 };
@@ -262,39 +271,17 @@ int interpreterOp(std::string_view name) {
     return it == kOps.end() ? -1 : static_cast<int>(it - kOps.begin());
 }
 
-std::optional<GraphProgram> lowerGraph(const Graph& graph, const ValidatedGraph& validated, const GenerateOptions& options,
-                                       std::string& whyNot) {
-    GraphProgram program;
-    program.code.assign(4 * kInterpreterEntries, 0);
-    Lowering lowering(graph, validated, program);
-    const Node& out = *graph.findNode(validated.outputNode);
-    const NodeDef& outDef = *findNodeDef(out.type);
-    auto outputInput = [&](std::string_view pin) { return outDef.inputs[static_cast<std::size_t>(outDef.inputIndex(pin))]; };
-    lowering.finishEntry(InterpreterEntry::Displacement, lowering.input(out, outputInput("displacement")), 1);
-    lowering.finishEntry(InterpreterEntry::BaseColor, lowering.input(out, outputInput("base_color")), 3);
+namespace {
 
-    // The probe, as relevo_probe in core/glsl_generator.cpp: a node's output, an input of the output
-    // node, the displacement when there is none, zero when it names nothing.
-    int probe = -1, probeDimension = 1;
-    if (!options.probe) {
-        probe = lowering.input(out, outputInput("displacement"));
-    } else if (const Node* probed = graph.findNode(options.probe->node)) {
-        const NodeDef& def = *findNodeDef(probed->type);
-        if (const int o = def.outputIndex(options.probe->pin); o >= 0) {
-            probe = lowering.output(*probed, o);
-            probeDimension = dimension(validated.pinType(*probed, def.outputs[static_cast<std::size_t>(o)]));
-        } else if (probed->id == out.id && def.inputIndex(options.probe->pin) >= 0) {
-            const PinDef& pin = def.inputs[static_cast<std::size_t>(def.inputIndex(options.probe->pin))];
-            probe = lowering.input(out, pin);
-            probeDimension = dimension(pin.type);
-        }
-    }
-    if (probe < 0) {
-        probe = lowering.constant({0.0, 0.0, 0.0});
-        probeDimension = 3;
-    }
-    lowering.finishEntry(InterpreterEntry::Probe, probe, probeDimension);
+// The displacement and base colour entries every lowered program has.
+void lowerOutputs(Lowering& lowering, const Node& out) {
+    const NodeDef& def = *findNodeDef(out.type);
+    auto pin = [&](std::string_view name) { return def.inputs[static_cast<std::size_t>(def.inputIndex(name))]; };
+    lowering.finishEntry(InterpreterEntry::Displacement, lowering.input(out, pin("displacement")), 1);
+    lowering.finishEntry(InterpreterEntry::BaseColor, lowering.input(out, pin("base_color")), 3);
+}
 
+std::optional<GraphProgram> checked(GraphProgram program, const Lowering& lowering, std::string& whyNot) {
     if (program.images.size() > static_cast<std::size_t>(kInterpreterImages)) {
         whyNot = std::to_string(program.images.size()) + " image nodes; the interpreter samples at most " +
                  std::to_string(kInterpreterImages);
@@ -311,9 +298,62 @@ std::optional<GraphProgram> lowerGraph(const Graph& graph, const ValidatedGraph&
     return program;
 }
 
-MaterialGlsl interpreterMaterial(const GraphProgram& program) {
+}  // namespace
+
+std::optional<GraphProgram> lowerGraph(const Graph& graph, const ValidatedGraph& validated, const GenerateOptions& options,
+                                       std::string& whyNot) {
+    GraphProgram program;
+    program.code.assign(4 * kInterpreterEntries, 0);
+    Lowering lowering(graph, validated, program);
+    const Node& out = *graph.findNode(validated.outputNode);
+    lowerOutputs(lowering, out);
+
+    // The probe, as relevo_probe in core/glsl_generator.cpp: a node's output, an input of the output
+    // node, the displacement when there is none, zero when it names nothing.
+    const NodeDef& outDef = *findNodeDef(out.type);
+    int probe = -1, probeDimension = 1;
+    if (!options.probe) {
+        probe = lowering.input(out, outDef.inputs[static_cast<std::size_t>(outDef.inputIndex("displacement"))]);
+    } else if (const Node* probed = graph.findNode(options.probe->node)) {
+        const NodeDef& def = *findNodeDef(probed->type);
+        if (const int o = def.outputIndex(options.probe->pin); o >= 0) {
+            probe = lowering.output(*probed, o);
+            probeDimension = dimension(validated.pinType(*probed, def.outputs[static_cast<std::size_t>(o)]));
+        } else if (probed->id == out.id && def.inputIndex(options.probe->pin) >= 0) {
+            const PinDef& pin = def.inputs[static_cast<std::size_t>(def.inputIndex(options.probe->pin))];
+            probe = lowering.input(out, pin);
+            probeDimension = dimension(pin.type);
+        }
+    }
+    if (probe < 0) {
+        probe = lowering.constant({0.0, 0.0, 0.0});
+        probeDimension = 3;
+    }
+    lowering.finishEntry(InterpreterEntry::Probe, probe, probeDimension);
+    return checked(std::move(program), lowering, whyNot);
+}
+
+std::optional<GraphProgram> lowerGraphForTrace(const Graph& graph, const ValidatedGraph& validated, std::string& whyNot) {
+    GraphProgram program;
+    program.code.assign(4 * kInterpreterEntries, 0);
+    Lowering lowering(graph, validated, program);
+    lowerOutputs(lowering, *graph.findNode(validated.outputNode));
+    int last = -1;
+    for (NodeId id : validated.order) {
+        const Node& node = *graph.findNode(id);
+        const NodeDef& def = *findNodeDef(node.type);
+        if (def.outputs.empty() || def.readsSurfacePoint) continue;  // the output; position, uv, normal
+        last = lowering.output(node, 0);
+        lowering.trace(last, static_cast<int>(program.traced.size()));
+        program.traced.push_back(id);
+    }
+    lowering.finishEntry(InterpreterEntry::Probe, last < 0 ? lowering.constant({0.0, 0.0, 0.0}) : last, 3);
+    return checked(std::move(program), lowering, whyNot);
+}
+
+MaterialGlsl interpreterMaterial(const GraphProgram& program, bool traced) {
     MaterialGlsl m;
-    m.code = glsl::includeLine("interpreter/material.glsl") + "\n";
+    m.code = glsl::includeLine(traced ? "interpreter/trace_material.glsl" : "interpreter/material.glsl") + "\n";
     m.samplers = program.images;
     return m;
 }

@@ -10,7 +10,7 @@
 //             texel per phase (first noise instruction texel, their count, first other instruction
 //             texel, their count): a phase runs its Perlin-noise instructions, then the others; and
 //             its instructions, two texels each: (op, output register, first parameter texel, aux)
-//             and (input registers 0..3).
+//             and (input registers 0..2, trace slot or -1).
 //   params  — 4-float texels (RGBA32F): the parameters of each instruction, one texel each.
 // Registers 0, 1 and 2 hold the surface point (position, uv, normal); the nodes that read them
 // take no instruction. Every value sits in a vec3 register (a float in .x, a vec2 in .xy; jets in a
@@ -48,6 +48,7 @@ struct GraphProgram {
     int registers = 0;                   // the most registers an entry uses
     int instructions = 0;                // over all entries
     int phases = 0;                      // over all entries
+    std::vector<NodeId> traced;          // lowerGraphForTrace: the node whose first output each trace slot holds
 };
 
 // Lowers the displacement, base colour and probe (options.probe; else the displacement) of a
@@ -56,8 +57,14 @@ struct GraphProgram {
 std::optional<GraphProgram> lowerGraph(const Graph& graph, const ValidatedGraph& validated, const GenerateOptions& options,
                                        std::string& whyNot);
 
+// The same, with a probe entry that evaluates every node but the output and the surface-point nodes,
+// recording each one's first output in a trace slot (GraphProgram::traced): what node previews need,
+// in one pass over the graph instead of one pass per node.
+std::optional<GraphProgram> lowerGraphForTrace(const Graph& graph, const ValidatedGraph& validated, std::string& whyNot);
+
 // The interpreter as a material for assembleProgram: the same templates, any graph. Its samplers
-// are the program's images; it declares no per-node uniforms.
-MaterialGlsl interpreterMaterial(const GraphProgram& program);
+// are the program's images; it declares no per-node uniforms. traced: the eval program also writes
+// every traced value (shaders/interpreter/trace_material.glsl; compute only).
+MaterialGlsl interpreterMaterial(const GraphProgram& program, bool traced = false);
 
 }  // namespace relevo

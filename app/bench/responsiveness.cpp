@@ -229,13 +229,12 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
         }
         t0 = Clock::now();
         interpreted.setGraph(g, d);
-        for (const Node& n : g.nodes) {
-            const NodeDef* def = findNodeDef(n.type);
-            if (def && !def->outputs.empty()) interpreted.evaluate(points, PinRef{n.id, def->outputs.front().name}, d);
-        }
+        interpreted.evaluateNodes(points, d);                        // every node but the output, one pass
+        interpreted.evaluate(points, std::nullopt, d);               // the output node's preview
         previews.push_back(msSince(t0));
     }
-    row("node_previews_200", "node previews of every node of a 200-node graph (32² points each, interpreter)", previews);
+    row("node_previews_200", "node previews of every node of a 200-node graph (32² points each, one traced interpreter pass)",
+        previews);
 
     // The 64-noise-node graph of item 1, generated programs: compile, link and first draw of the tessellated variant.
     {

@@ -9,6 +9,21 @@
 
 namespace relevo::editor {
 
+namespace {
+// The uv plane, kSize² points, top row first.
+std::vector<SurfacePoint> previewPoints() {
+    constexpr int n = ThumbnailRenderer::kSize;
+    std::vector<SurfacePoint> points(static_cast<std::size_t>(n) * n);
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            const double u = (x + 0.5) / n, v = 1.0 - (y + 0.5) / n;
+            const SurfaceFrame f = evaluateSurface(SurfaceKind::Plane, u, v);
+            points[static_cast<std::size_t>(y) * n + x] = {f.position, {u, v}, f.normal};
+        }
+    return points;
+}
+}  // namespace
+
 ThumbnailRenderer::ThumbnailRenderer(std::string baseDir)
     : renderer_(std::make_unique<MaterialRenderer>(&images_, std::move(baseDir), 64)) {
     renderer_->setEvaluationPath(EvaluationPath::Interpreted);
@@ -20,11 +35,14 @@ void ThumbnailRenderer::setBaseDir(std::string baseDir) {
 }
 
 std::optional<std::vector<std::uint8_t>> ThumbnailRenderer::render(const Graph& graph, NodeId id) {
+    const std::vector<SurfacePoint> points = previewPoints();
     if (!(rendererGraph_ && *rendererGraph_ == graph)) {
         Diagnostics ignored;
         rendererOk_ = renderer_->setGraph(graph, ignored);
         rendererGraph_ = graph;
         validated_ = validate(graph);
+        nodeValues_.reset();
+        if (rendererOk_) nodeValues_ = renderer_->evaluateNodes(points, ignored);
     }
     if (!rendererOk_) return std::nullopt;
     const Node* n = graph.findNode(id);
@@ -32,15 +50,13 @@ std::optional<std::vector<std::uint8_t>> ThumbnailRenderer::render(const Graph& 
     if (!def) return std::nullopt;
     std::optional<PinRef> probe;
     if (!def->outputs.empty()) probe = PinRef{id, def->outputs.front().name};
-    std::vector<SurfacePoint> points(static_cast<std::size_t>(kSize) * kSize);
-    for (int y = 0; y < kSize; ++y)
-        for (int x = 0; x < kSize; ++x) {
-            const double u = (x + 0.5) / kSize, v = 1.0 - (y + 0.5) / kSize;  // top row first
-            const SurfaceFrame f = evaluateSurface(SurfaceKind::Plane, u, v);
-            points[static_cast<std::size_t>(y) * kSize + x] = {f.position, {u, v}, f.normal};
-        }
     Diagnostics diagnostics;
-    const auto values = renderer_->evaluate(points, probe, diagnostics);
+    // Every node's values come from the graph's one traced pass; the output node (and a graph that
+    // cannot be traced) takes a pass of its own.
+    std::optional<std::vector<std::array<double, 3>>> values;
+    if (nodeValues_ && probe)
+        if (auto it = nodeValues_->find(id); it != nodeValues_->end()) values = it->second;
+    if (!values) values = renderer_->evaluate(points, probe, diagnostics);
     std::vector<std::uint8_t> rgba(points.size() * 4, 0);
     if (!values) {
         for (std::size_t i = 0; i < points.size(); ++i) {

@@ -34,6 +34,7 @@ private:
     std::optional<Graph> rendererGraph_;
     bool rendererOk_ = false;
     ValidatedGraph validated_;
+    std::optional<MaterialRenderer::NodeValues> nodeValues_;  // every node's preview values, one pass per graph
 };
 
 }  // namespace relevo::editor

@@ -330,18 +330,50 @@ std::optional<std::vector<MaterialRenderer::GpuJet>> MaterialRenderer::evaluateJ
     return runEval(points, &tangents, probe, diagnostics);
 }
 
+std::optional<MaterialRenderer::NodeValues> MaterialRenderer::evaluateNodes(const std::vector<SurfacePoint>& points,
+                                                                          Diagnostics& diagnostics) {
+    std::string whyNot;
+    const std::optional<GraphProgram> traced = lowerGraphForTrace(graph_, validated_, whyNot);
+    if (!traced) return std::nullopt;
+    std::vector<float> values;
+    if (!runEval(points, nullptr, std::nullopt, diagnostics, &*traced, &values)) return std::nullopt;
+    NodeValues out;
+    const std::size_t n = points.size();
+    for (std::size_t slot = 0; slot < traced->traced.size(); ++slot) {
+        const Node& node = *graph_.findNode(traced->traced[slot]);
+        // Registers hold garbage past a value's dimension; a probe pads it with zeros.
+        const std::size_t dims = static_cast<std::size_t>(dimension(validated_.pinType(node, findNodeDef(node.type)->outputs.front())));
+        std::vector<std::array<double, 3>>& v = out[node.id];
+        v.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t c = 0; c < dims; ++c) v[i][c] = values[4 * (slot * n + i) + c];
+    }
+    // The surface-point nodes take no instruction: their values are the points'.
+    for (const Node& node : graph_.nodes) {
+        if (node.type != "position" && node.type != "uv" && node.type != "normal") continue;
+        std::vector<std::array<double, 3>>& v = out[node.id];
+        v.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+            v[i] = node.type == "position" ? points[i].position
+                   : node.type == "normal" ? points[i].normal
+                                           : std::array<double, 3>{points[i].uv[0], points[i].uv[1], 0.0};
+    }
+    return out;
+}
+
 std::optional<std::vector<MaterialRenderer::GpuJet>> MaterialRenderer::runEval(
     const std::vector<SurfacePoint>& points, const std::array<SurfaceTangent, 2>* tangents,
-    const std::optional<PinRef>& probe, Diagnostics& diagnostics) {
+    const std::optional<PinRef>& probe, Diagnostics& diagnostics, const GraphProgram* traced, std::vector<float>* traceValues) {
     GenerateOptions options;
     options.probe = probe;
     // The interpreter runs the probe from buffers of its own; the generated code is generated for it.
     InterpreterBuffers probeBuffers;
     std::optional<GraphProgram> lowered;
     std::string whyNot;
-    if (drawnPath() == EvaluationPath::Interpreted) lowered = lowerGraph(graph_, validated_, options, whyNot);
+    if (traced) lowered = *traced;
+    else if (drawnPath() == EvaluationPath::Interpreted) lowered = lowerGraph(graph_, validated_, options, whyNot);
     if (lowered) probeBuffers.upload(*lowered);
-    const MaterialGlsl probed = lowered ? interpreterMaterial(*lowered) : generateMaterial(graph_, validated_, options);
+    const MaterialGlsl probed = lowered ? interpreterMaterial(*lowered, traced != nullptr) : generateMaterial(graph_, validated_, options);
     std::string error;
     ProgramVariant evalVariant;
     evalVariant.noise = noiseLookup_;
@@ -375,6 +407,14 @@ std::optional<std::vector<MaterialRenderer::GpuJet>> MaterialRenderer::runEval(
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, buffers[4].id());
     applyUniforms(*p, ProgramKind::Eval, RenderSettings{}, probed);
     if (lowered) probeBuffers.bind();
+    gl::Buffer traceBuffer = gl::Buffer::create();
+    const GLsizeiptr traceBytes =
+        static_cast<GLsizeiptr>(std::max<std::size_t>(traced ? traced->traced.size() * n : 0, 1) * 4 * sizeof(float));
+    if (traced) {
+        glNamedBufferStorage(traceBuffer.id(), traceBytes, nullptr, GL_MAP_READ_BIT);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, traceBuffer.id());
+        p->set("u_tracePoints", static_cast<int>(n));
+    }
     p->set("u_pointCount", static_cast<int>(n));
     p->set("u_jets", tangents ? 1 : 0);
     if (tangents)
@@ -393,6 +433,10 @@ std::optional<std::vector<MaterialRenderer::GpuJet>> MaterialRenderer::runEval(
     std::vector<float> out(position.size()), derivatives(tangents ? 2 * position.size() : 0);
     glGetNamedBufferSubData(buffers[3].id(), 0, resultBytes, out.data());
     if (tangents) glGetNamedBufferSubData(buffers[4].id(), 0, 2 * resultBytes, derivatives.data());
+    if (traced && traceValues) {
+        traceValues->resize(static_cast<std::size_t>(traceBytes) / sizeof(float));
+        glGetNamedBufferSubData(traceBuffer.id(), 0, traceBytes, traceValues->data());
+    }
     std::vector<GpuJet> jets(n);
     for (std::size_t i = 0; i < n; ++i) {
         jets[i].value = {out[4 * i], out[4 * i + 1], out[4 * i + 2]};

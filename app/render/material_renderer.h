@@ -105,6 +105,12 @@ public:
                                                     const std::array<SurfaceTangent, 2>& tangents,
                                                     const std::optional<PinRef>& probe, Diagnostics& diagnostics);
 
+    // The first output of every node (the output node's displacement excepted) at points, in one pass
+    // of the graph interpreter: node previews of a whole graph without a program or a pass per node.
+    // nullopt (nothing reported) when the graph cannot be traced (e.g. too many live values).
+    using NodeValues = std::map<NodeId, std::vector<std::array<double, 3>>>;
+    std::optional<NodeValues> evaluateNodes(const std::vector<SurfacePoint>& points, Diagnostics& diagnostics);
+
 private:
     // The material a path's programs are assembled from.
     const MaterialGlsl& materialFor(EvaluationPath path) const;
@@ -116,9 +122,12 @@ private:
     gl::ProgramSources toGl(const StageSources& s) const;
     gl::LinkedProgram* compile(const ShaderProgramSource& source, Diagnostics& diagnostics);
     // Runs the eval program; with tangents, the jets too (else GpuJet::derivatives stay zero).
+    // With traced (a lowerGraphForTrace program), the trace's values go to traceValues too: slot s of
+    // point i at 4 · (s · points + i).
     std::optional<std::vector<GpuJet>> runEval(const std::vector<SurfacePoint>& points,
                                                const std::array<SurfaceTangent, 2>* tangents,
-                                               const std::optional<PinRef>& probe, Diagnostics& diagnostics);
+                                               const std::optional<PinRef>& probe, Diagnostics& diagnostics,
+                                               const GraphProgram* traced = nullptr, std::vector<float>* traceValues = nullptr);
 
     ImageLoader* images_;
     std::string baseDir_;

@@ -47,6 +47,14 @@ layout(binding = 31) uniform samplerBuffer u_interpParams;
 layout(binding = 2) uniform sampler2D u_interpImages[RELEVO_INTERPRETER_IMAGES];
 
 vec4 relevo_interpParam(int base, int k) { return texelFetch(u_interpParams, base + k); }
+
+// The trace material (interpreter/trace_material.glsl) records each instruction's value that has a
+// trace slot (texel 2's w, -1 for none); elsewhere tracing compiles to nothing.
+#ifdef RELEVO_INTERPRETER_TRACE
+#define RELEVO_INTERP_TRACE(slot, value) if ((slot) >= 0) relevo_interpTrace(slot, value)
+#else
+#define RELEVO_INTERP_TRACE(slot, value)
+#endif
 int relevo_interpRegister(int r) { return r & (RELEVO_INTERPRETER_REGISTERS - 1); }
 
 // An entry's header: (first phase texel, phase count, result register, result dimension).
@@ -130,8 +138,10 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
         ivec4 batches = relevo_interpPhase(header, phase);
         for (int k = 0; k < batches.y; ++k) {  // Perlin noise and the fractal sums
             ivec4 ins = texelFetch(u_interpCode, batches.x + 2 * k);
-            vec3 x = r[relevo_interpRegister(texelFetch(u_interpCode, batches.x + 2 * k + 1).x)];
-            r[relevo_interpRegister(ins.y)] = vec3(relevo_interpNoise(ins.x, x, ins.z), 0.0, 0.0);
+            ivec4 args = texelFetch(u_interpCode, batches.x + 2 * k + 1);
+            vec3 v = vec3(relevo_interpNoise(ins.x, r[relevo_interpRegister(args.x)], ins.z), 0.0, 0.0);
+            RELEVO_INTERP_TRACE(args.w, v);
+            r[relevo_interpRegister(ins.y)] = v;
         }
         for (int k = 0; k < batches.w; ++k) {  // everything else
             ivec4 ins = texelFetch(u_interpCode, batches.z + 2 * k);  // op, output, params, aux
@@ -171,6 +181,7 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
                 case RELEVO_OP_SPLAT: v = vec3(x.x); break;
                 default: break;
             }
+            RELEVO_INTERP_TRACE(args.w, v);
             r[relevo_interpRegister(ins.y)] = v;
         }
     }

@@ -246,3 +246,40 @@ TEST(InterpreterLowering, ARightLeaningChainNeedsFewRegisters) {
 
 }  // namespace
 }  // namespace relevo::render_test
+
+namespace relevo::render_test {
+namespace {
+
+// Node previews' one-pass trace (MaterialRenderer::evaluateNodes) gives each node's first output as a
+// pass of its own would, for the shipped presets and every node type's graph.
+TEST_F(InterpreterTest, OneTracedPassGivesEveryNodesOwnValues) {
+    FakeImageLoader images;
+    addFakeImages(images);
+    std::vector<Graph> graphs;
+    for (const auto& path : shippedPresets()) graphs.push_back(loadPresetGraph(path));
+    for (const NodeDef& def : nodeLibrary()) graphs.push_back(graphForNodeType(def).graph);
+    const std::vector<SurfacePoint> points = randomPoints(48, 2.0, 8);
+    int compared = 0;
+    for (const Graph& g : graphs) {
+        MaterialRenderer renderer(&images, kFakeBaseDir, maxTessLevel());
+        renderer.setEvaluationPath(EvaluationPath::Interpreted);
+        Diagnostics d;
+        if (!renderer.setGraph(g, d)) continue;  // a preset's own images: covered by the node-type graphs
+        const auto all = renderer.evaluateNodes(points, d);
+        ASSERT_TRUE(all);
+        for (const Node& n : g.nodes) {
+            const NodeDef& def = *findNodeDef(n.type);
+            if (def.outputs.empty()) continue;
+            ASSERT_TRUE(all->count(n.id)) << n.type;
+            const auto one = renderer.evaluate(points, PinRef{n.id, def.outputs.front().name}, d);
+            ASSERT_TRUE(one);
+            for (std::size_t i = 0; i < points.size(); ++i)
+                for (std::size_t c = 0; c < 3; ++c, ++compared)
+                    EXPECT_PRED3(near, all->at(n.id)[i][c], (*one)[i][c], std::abs((*one)[i][c])) << n.type << " node " << n.id;
+        }
+    }
+    EXPECT_GT(compared, 1000);
+}
+
+}  // namespace
+}  // namespace relevo::render_test
