@@ -1,6 +1,7 @@
 // GLSL spelling of types, literals and conversions.
 #include "core/glsl_syntax.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -87,8 +88,20 @@ std::string padJetToVec3(const std::string& expression, PinType from) {
 std::string nodeFunction(std::string_view nodeType) { return "node_" + std::string(nodeType); }
 std::string includeLine(const std::string& shaderPath) { return "#pragma relevo include \"" + shaderPath + "\""; }
 std::string lineMarker(int line, int sourceNumber) {
-    return "#line " + std::to_string(static_cast<long long>(sourceNumber) * kLinesPerSource + line) + " " +
-           std::to_string(sourceNumber);
+    std::string marker;
+    appendLineMarker(marker, line, sourceNumber);
+    marker.pop_back();  // the '\n'
+    return marker;
+}
+
+void appendLineMarker(std::string& out, int line, int sourceNumber) {
+    // "#line ", up to 20 characters of a long long, ' ', up to 11 of an int, '\n': one append.
+    char marker[48] = "#line ";
+    char* end = std::to_chars(marker + 6, marker + 26, static_cast<long long>(sourceNumber) * kLinesPerSource + line).ptr;
+    *end++ = ' ';
+    end = std::to_chars(end, end + 11, sourceNumber).ptr;
+    *end++ = '\n';
+    out.append(marker, end);
 }
 
 }  // namespace relevo::glsl

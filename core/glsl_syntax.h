@@ -30,5 +30,8 @@ std::string includeLine(const std::string& shaderPath);  // #pragma relevo inclu
 // driver reports source 0 (Mesa does for semantic errors).
 inline constexpr long long kLinesPerSource = 1000;
 std::string lineMarker(int line, int sourceNumber);
+// The same marker and its '\n', appended to out without temporaries: the generator and assembler
+// write one for every node line and every pragma.
+void appendLineMarker(std::string& out, int line, int sourceNumber);
 
 }  // namespace relevo::glsl

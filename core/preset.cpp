@@ -79,6 +79,66 @@ std::size_t invalidUtf8(std::string_view text) {
     return std::string_view::npos;
 }
 
+// Duplicate object keys (nlohmann's DOM keeps the last silently): the JSON pointer of every second
+// (third, ...) occurrence, found by a SAX pass over text that json::parse accepted. A stack of the
+// open containers gives the pointer; an array's frame counts the elements read so far. (nlohmann's
+// parser callback would do it in the DOM pass, but its DOM builder then rescans the enclosing
+// container after every object, quadratic in a long array of objects.)
+class DuplicateKeys final : public nlohmann::json_sax<json> {
+public:
+    struct Found {
+        std::string pointer;
+        std::string key;
+    };
+    const std::vector<Found>& found() const { return found_; }
+
+    bool null() override { return element(); }
+    bool boolean(bool) override { return element(); }
+    bool number_integer(number_integer_t) override { return element(); }
+    bool number_unsigned(number_unsigned_t) override { return element(); }
+    bool number_float(number_float_t, const string_t&) override { return element(); }
+    bool string(string_t&) override { return element(); }
+    bool binary(binary_t&) override { return element(); }
+    bool start_object(std::size_t) override { return open(false); }
+    bool start_array(std::size_t) override { return open(true); }
+    bool end_object() override { return close(); }
+    bool end_array() override { return close(); }
+    bool key(string_t& name) override {
+        if (frames_.empty() || frames_.back().array) return false;
+        Frame& f = frames_.back();
+        f.key = name;
+        if (!f.keys.insert(name).second) {
+            std::string pointer;
+            for (const Frame& frame : frames_) pointer += "/" + (frame.array ? std::to_string(frame.index) : escapeKey(frame.key));
+            found_.push_back({std::move(pointer), name});
+        }
+        return true;
+    }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::json::exception&) override { return false; }
+
+private:
+    struct Frame {
+        bool array = false;
+        std::size_t index = 0;  // array: elements read so far
+        std::string key;        // object: the key being read
+        std::set<std::string> keys;
+    };
+    bool element() {
+        if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+        return true;
+    }
+    bool open(bool array) {
+        frames_.push_back({array, 0, {}, {}});
+        return true;
+    }
+    bool close() {
+        if (!frames_.empty()) frames_.pop_back();
+        return element();
+    }
+    std::vector<Frame> frames_;
+    std::vector<Found> found_;
+};
+
 void lineColumn(std::string_view text, std::size_t byte, int& line, int& column) {
     line = 1;
     column = 1;
@@ -429,11 +489,17 @@ PresetLoad parsePreset(std::string_view text, const std::string& fileName) {
         root = json::parse(text.begin(), text.end());
     } catch (const json::parse_error& e) {
         Diagnostic d{Severity::Error, "", fileName, "", -1, 0, 0};
-        lineColumn(text, e.byte > 0 ? e.byte - 1 : 0, d.line, d.column);
+        const std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
+        lineColumn(text, at, d.line, d.column);
         // nlohmann's message starts with "[json.exception.parse_error.101] parse error at line..": keep the reason.
         std::string what = e.what();
         const std::size_t colon = what.find(": ", what.find("parse error"));
-        d.message = "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2));
+        const std::string reason = colon == std::string::npos ? what : what.substr(colon + 2);
+        // A complete document followed by more (a second document, garbage): say where it ends.
+        if (reason.find("expected end of input") != std::string::npos)
+            d.message = "invalid JSON: bytes after the JSON document, from byte offset " + std::to_string(at) + " (" + reason + ")";
+        else
+            d.message = "invalid JSON: " + reason;
         result.diagnostics.push_back(std::move(d));
         return result;
     } catch (const json::exception& e) {
@@ -442,6 +508,26 @@ PresetLoad parsePreset(std::string_view text, const std::string& fileName) {
         const std::size_t bracket = what.find("] ");
         r.error("", "invalid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)));
         return result;
+    }
+    // nlohmann's lexer takes a NUL byte outside a string for the end of the input and ignores what
+    // follows; a raw NUL inside a string is a syntax error, so after a successful parse the first NUL
+    // is where the ignored bytes begin.
+    if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+        Diagnostic d{Severity::Error, "", fileName, "", -1, 0, 0};
+        lineColumn(text, nul, d.line, d.column);
+        d.message = "invalid JSON: bytes after the JSON document, from byte offset " + std::to_string(nul) + " (a NUL byte, then " +
+                    std::to_string(text.size() - nul - 1) + " more bytes)";
+        result.diagnostics.push_back(std::move(d));
+        return result;
+    }
+    DuplicateKeys duplicates;
+    json::sax_parse(text.begin(), text.end(), &duplicates);  // the same text parsed above: no error
+    for (const DuplicateKeys::Found& f : duplicates.found()) {
+        // Editor state is cosmetic (a warning, as every problem there); anywhere else the file would
+        // mean different things to readers that keep the first and those that keep the last.
+        const bool editor = f.pointer == "/editor" || f.pointer.rfind("/editor/", 0) == 0;
+        if (editor) r.warning(f.pointer, "duplicate key '" + f.key + "'; the last one is used");
+        else r.error(f.pointer, "duplicate key '" + f.key + "'");
     }
     if (!root.is_object()) {
         r.error("", "expected a JSON object at the top level, got " + describe(root));

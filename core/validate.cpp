@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/float_precision.h"
+#include "core/numeric_guards.h"
 
 namespace relevo {
 namespace {
@@ -22,11 +23,12 @@ std::string formatNumber(double x) {
 
 class Validator {
 public:
-    explicit Validator(const Graph& g) : graph_(g) {}
+    explicit Validator(const Graph& g) : graph_(g) { indexNodes(); }
 
     ValidatedGraph run() {
         checkNodes();
         checkLinks();
+        indexLinksInto();
         checkRequiredInputs();
         checkOutput();
         order();
@@ -34,6 +36,7 @@ public:
         result_.ok = !hasErrors(result_.diagnostics);
         if (!result_.ok) result_.order.clear();
         if (result_.ok) checkFloatPrecision();
+        if (result_.ok) appendNumericGuardWarnings(graph_, result_.diagnostics);  // core/numeric_guards.h
         return std::move(result_);
     }
 
@@ -44,15 +47,48 @@ private:
     void warning(std::string message, NodeId node, std::string pointer) {
         result_.diagnostics.push_back({Severity::Warning, std::move(message), {}, std::move(pointer), node, 0, 0});
     }
+
+    // [SECTION] The node index. Each id's first node in file order, sorted by id, so that a link end
+    // costs one binary search instead of a scan of the node list (which made validation quadratic).
+    struct NodeSlot {
+        NodeId id = 0;
+        std::size_t position = 0;             // in graph_.nodes
+        const NodeDef* def = nullptr;         // set by checkNodes; null for an unknown type
+        PinType genericType = PinType::Float;  // set by resolveTypes
+    };
+    void indexNodes() {
+        slots_.reserve(graph_.nodes.size());
+        for (std::size_t i = 0; i < graph_.nodes.size(); ++i) slots_.push_back({graph_.nodes[i].id, i});
+        std::stable_sort(slots_.begin(), slots_.end(), [](const NodeSlot& a, const NodeSlot& b) { return a.id < b.id; });
+        // unique keeps the first of equal ids, which the stable sort left as the earliest in the file.
+        slots_.erase(std::unique(slots_.begin(), slots_.end(), [](const NodeSlot& a, const NodeSlot& b) { return a.id == b.id; }),
+                     slots_.end());
+    }
+    // The slot's index in slots_ (slots_.size() when no node has the id).
+    std::size_t slotIndex(NodeId id) const {
+        auto it = std::lower_bound(slots_.begin(), slots_.end(), id, [](const NodeSlot& s, NodeId i) { return s.id < i; });
+        return it != slots_.end() && it->id == id ? static_cast<std::size_t>(it - slots_.begin()) : slots_.size();
+    }
+    const NodeSlot* slotOf(NodeId id) const {
+        const std::size_t i = slotIndex(id);
+        return i < slots_.size() ? &slots_[i] : nullptr;
+    }
     std::string nodePointer(NodeId id) const {
-        for (std::size_t i = 0; i < graph_.nodes.size(); ++i)
-            if (graph_.nodes[i].id == id) return "/nodes/" + std::to_string(i);
-        return {};
+        const NodeSlot* slot = slotOf(id);
+        return slot ? "/nodes/" + std::to_string(slot->position) : std::string();
     }
     const NodeDef* defOf(NodeId id) const {
-        auto it = defs_.find(id);
-        return it == defs_.end() ? nullptr : it->second;
+        const NodeSlot* slot = slotOf(id);
+        return slot ? slot->def : nullptr;
     }
+
+    // A link whose two ends exist and have definitions, resolved once by checkLinks.
+    struct ResolvedLink {
+        std::size_t index = 0;          // in graph_.links
+        std::size_t from = 0, to = 0;   // slots
+        int output = 0, input = 0;      // pin indices in the two definitions
+        bool linked = false;            // it is the one link into its input, held in sourceOf
+    };
 
     // Where the GPU's float32 will not follow the reference (core/float_precision.h): warnings only,
     // since the material is valid and the CPU evaluates it fine.
@@ -61,74 +97,94 @@ private:
     }
 
     void checkNodes() {
-        std::set<NodeId> seen;
         for (std::size_t i = 0; i < graph_.nodes.size(); ++i) {
             const Node& n = graph_.nodes[i];
-            const std::string ptr = "/nodes/" + std::to_string(i);
-            if (n.id < 1) error("node id " + std::to_string(n.id) + " must be a positive integer", n.id, ptr + "/id");
-            if (!seen.insert(n.id).second) {
-                error("duplicate node id " + std::to_string(n.id), n.id, ptr + "/id");
+            auto ptr = [i] { return "/nodes/" + std::to_string(i); };  // made only for an error
+            if (n.id < 1) error("node id " + std::to_string(n.id) + " must be a positive integer", n.id, ptr() + "/id");
+            NodeSlot& slot = slots_[slotIndex(n.id)];
+            if (slot.position != i) {
+                error("duplicate node id " + std::to_string(n.id), n.id, ptr() + "/id");
                 continue;
             }
             const NodeDef* def = findNodeDef(n.type);
             if (!def) {
-                error("unknown node type '" + n.type + "'", n.id, ptr + "/type");
+                error("unknown node type '" + n.type + "'", n.id, ptr() + "/type");
                 continue;
             }
-            defs_[n.id] = def;
+            slot.def = def;
+            ++definedNodes_;
             for (const auto& [name, value] : n.params) {
                 const int pi = def->paramIndex(name);
                 if (pi < 0) {
-                    error("node type '" + n.type + "' has no parameter '" + name + "'", n.id, ptr + "/params/" + name);
+                    error("node type '" + n.type + "' has no parameter '" + name + "'", n.id, ptr() + "/params/" + name);
                     continue;
                 }
                 if (auto problem = checkParamValue(def->params[static_cast<std::size_t>(pi)], value))
-                    error(*problem, n.id, ptr + "/params/" + name);
+                    error(*problem, n.id, ptr() + "/params/" + name);
             }
-            for (const std::string& problem : checkNodeParams(*def, n, graph_)) error(problem, n.id, ptr + "/params");
+            for (const std::string& problem : checkNodeParams(*def, n, graph_)) error(problem, n.id, ptr() + "/params");
         }
     }
 
     void checkLinks() {
         for (std::size_t i = 0; i < graph_.links.size(); ++i) {
             const Link& l = graph_.links[i];
-            const std::string ptr = "/links/" + std::to_string(i);
+            auto ptr = [i] { return "/links/" + std::to_string(i); };
             bool ok = true;
-            const NodeDef* fromDef = defOf(l.from.node);
-            const NodeDef* toDef = defOf(l.to.node);
-            if (!graph_.findNode(l.from.node)) {
-                error("dangling link: source node " + std::to_string(l.from.node) + " does not exist", l.to.node, ptr + "/from");
+            const std::size_t from = slotIndex(l.from.node), to = slotIndex(l.to.node);
+            const NodeDef* fromDef = from < slots_.size() ? slots_[from].def : nullptr;
+            const NodeDef* toDef = to < slots_.size() ? slots_[to].def : nullptr;
+            const int output = fromDef ? fromDef->outputIndex(l.from.pin) : -1;
+            const int input = toDef ? toDef->inputIndex(l.to.pin) : -1;
+            if (from == slots_.size()) {
+                error("dangling link: source node " + std::to_string(l.from.node) + " does not exist", l.to.node, ptr() + "/from");
                 ok = false;
-            } else if (fromDef && fromDef->outputIndex(l.from.pin) < 0) {
+            } else if (fromDef && output < 0) {
                 error("dangling link: node " + std::to_string(l.from.node) + " (" + fromDef->type + ") has no output '" +
                           l.from.pin + "'",
-                      l.from.node, ptr + "/from");
+                      l.from.node, ptr() + "/from");
                 ok = false;
             }
-            if (!graph_.findNode(l.to.node)) {
-                error("dangling link: target node " + std::to_string(l.to.node) + " does not exist", l.from.node, ptr + "/to");
+            if (to == slots_.size()) {
+                error("dangling link: target node " + std::to_string(l.to.node) + " does not exist", l.from.node, ptr() + "/to");
                 ok = false;
-            } else if (toDef && toDef->inputIndex(l.to.pin) < 0) {
+            } else if (toDef && input < 0) {
                 error("dangling link: node " + std::to_string(l.to.node) + " (" + toDef->type + ") has no input '" +
                           l.to.pin + "'",
-                      l.to.node, ptr + "/to");
+                      l.to.node, ptr() + "/to");
                 ok = false;
             }
             if (!ok || !fromDef || !toDef) continue;
-            if (!result_.sourceOf.emplace(l.to, l.from).second) {
-                error("input " + pinName(l.to) + " takes at most one link; it has several", l.to.node, ptr + "/to");
-                continue;
-            }
-            validLinks_.push_back(l);
+            const bool linked = result_.sourceOf.emplace(l.to, l.from).second;
+            resolvedLinks_.push_back({i, from, to, output, input, linked});
+            if (!linked) error("input " + pinName(l.to) + " takes at most one link; it has several", l.to.node, ptr() + "/to");
         }
+    }
+
+    // The links sourceOf holds into each slot: linksInto_[linksIntoFirst_[s] .. linksIntoFirst_[s + 1]).
+    void indexLinksInto() {
+        linksIntoFirst_.assign(slots_.size() + 1, 0);
+        for (const ResolvedLink& l : resolvedLinks_) linksIntoFirst_[l.to + 1] += l.linked;
+        for (std::size_t s = 0; s < slots_.size(); ++s) linksIntoFirst_[s + 1] += linksIntoFirst_[s];
+        linksInto_.resize(linksIntoFirst_.back());
+        std::vector<std::size_t> filled(linksIntoFirst_.begin(), linksIntoFirst_.end() - 1);
+        for (const ResolvedLink& l : resolvedLinks_)
+            if (l.linked) linksInto_[filled[l.to]++] = &l;
+    }
+    // The link into input `input` of the node in slot `slot` (sourceOf's entry), or null.
+    const ResolvedLink* linkInto(std::size_t slot, std::size_t input) const {
+        for (std::size_t k = linksIntoFirst_[slot]; k < linksIntoFirst_[slot + 1]; ++k)
+            if (linksInto_[k]->input == static_cast<int>(input)) return linksInto_[k];
+        return nullptr;
     }
 
     void checkRequiredInputs() {
         for (const Node& n : graph_.nodes) {
-            const NodeDef* def = defOf(n.id);
+            const std::size_t slot = slotIndex(n.id);
+            const NodeDef* def = slots_[slot].def;
             if (!def) continue;
-            for (const PinDef& pin : def->inputs)
-                if (pin.fallback == InputDefault::Required && !result_.sourceOf.count({n.id, pin.name}))
+            for (std::size_t p = 0; p < def->inputs.size(); ++p)
+                if (const PinDef& pin = def->inputs[p]; pin.fallback == InputDefault::Required && !linkInto(slot, p))
                     error("missing required input '" + pin.name + "' of node " + std::to_string(n.id) + " (" + def->type + ")",
                           n.id, nodePointer(n.id));
         }
@@ -147,28 +203,43 @@ private:
     }
 
     // Kahn's algorithm, always taking the smallest ready id, so the order never depends on file
-    // order or container iteration.
+    // order or container iteration. It runs over slot indices (ascending ids) in flat arrays.
     void order() {
-        std::map<NodeId, int> indegree;
-        std::map<NodeId, std::vector<NodeId>> successors;
-        for (const auto& [id, def] : defs_) indegree[id] = 0;
-        for (const Link& l : validLinks_) {
-            successors[l.from.node].push_back(l.to.node);
-            ++indegree[l.to.node];
-        }
-        std::priority_queue<NodeId, std::vector<NodeId>, std::greater<>> ready;
-        for (const auto& [id, d] : indegree)
-            if (d == 0) ready.push(id);
+        const std::size_t n = slots_.size();
+        std::vector<int> indegree(n, 0);
+        // The successors of slot s are successors[first[s] .. first[s + 1]), in link order.
+        std::vector<std::size_t> first(n + 1, 0), successors(resolvedLinks_.size());
+        for (const ResolvedLink& l : resolvedLinks_)
+            if (l.linked) {
+                ++first[l.from + 1];
+                ++indegree[l.to];
+            }
+        for (std::size_t s = 0; s < n; ++s) first[s + 1] += first[s];
+        std::vector<std::size_t> filled(first.begin(), first.end() - 1);
+        for (const ResolvedLink& l : resolvedLinks_)
+            if (l.linked) successors[filled[l.from]++] = l.to;
+        std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>> ready;
+        for (std::size_t s = 0; s < n; ++s)
+            if (slots_[s].def && indegree[s] == 0) ready.push(s);
+        result_.order.reserve(definedNodes_);
         while (!ready.empty()) {
-            const NodeId id = ready.top();
+            const std::size_t s = ready.top();
             ready.pop();
-            result_.order.push_back(id);
-            for (NodeId next : successors[id])
-                if (--indegree[next] == 0) ready.push(next);
+            result_.order.push_back(slots_[s].id);
+            for (std::size_t k = first[s]; k < first[s + 1]; ++k)
+                if (--indegree[successors[k]] == 0) ready.push(successors[k]);
         }
-        if (result_.order.size() == indegree.size()) return;
+        if (result_.order.size() == definedNodes_) return;
         cycleFree_ = false;
-        reportCycles(indegree, successors);
+        // The cycle report is rare and not timed: it takes the nodes' remaining indegrees and
+        // successor lists as maps by id.
+        std::map<NodeId, int> remaining;
+        for (std::size_t s = 0; s < n; ++s)
+            if (slots_[s].def) remaining[slots_[s].id] = indegree[s];
+        std::map<NodeId, std::vector<NodeId>> successorIds;
+        for (const ResolvedLink& l : resolvedLinks_)
+            if (l.linked) successorIds[slots_[l.from].id].push_back(slots_[l.to].id);
+        reportCycles(remaining, successorIds);
     }
 
     void reportCycles(const std::map<NodeId, int>& indegree, std::map<NodeId, std::vector<NodeId>>& successors) {
@@ -226,18 +297,26 @@ private:
         }
     }
 
+    // The concrete type of output `output` of the node in slot `slot`, once its types are resolved.
+    PinType outputType(std::size_t slot, int output) const {
+        const PinType declared = slots_[slot].def->outputs[static_cast<std::size_t>(output)].type;
+        return declared == PinType::Generic ? slots_[slot].genericType : declared;
+    }
+
+    // Runs in topological order, so every node's inputs come from nodes already resolved.
     void resolveTypes() {
-        std::map<PinRef, PinType> outputTypes;
         for (NodeId id : result_.order) {
-            const NodeDef* def = defOf(id);
+            const std::size_t slot = slotIndex(id);
+            const NodeDef* def = slots_[slot].def;
             // The generic type is the widest type linked into a generic input; vec2 with vec3 is an error.
             int width = 1;
             std::string widthFrom;
-            for (const PinDef& pin : def->inputs) {
+            for (std::size_t p = 0; p < def->inputs.size(); ++p) {
+                const PinDef& pin = def->inputs[p];
                 if (pin.type != PinType::Generic) continue;
-                auto src = result_.sourceOf.find({id, pin.name});
-                if (src == result_.sourceOf.end()) continue;
-                const int d = dimension(outputTypes[src->second]);
+                const ResolvedLink* src = linkInto(slot, p);
+                if (!src) continue;
+                const int d = dimension(outputType(src->from, src->output));
                 if (d > 1 && width > 1 && d != width) {
                     error("type mismatch at node " + std::to_string(id) + " (" + def->type + "): input '" + pin.name +
                               "' is " + std::string(pinTypeName(vectorType(d))) + " but " + widthFrom + " is " +
@@ -250,36 +329,30 @@ private:
                     widthFrom = "'" + pin.name + "'";
                 }
             }
-            result_.genericTypes[id] = vectorType(width);
-            for (const PinDef& pin : def->outputs)
-                outputTypes[{id, pin.name}] = pin.type == PinType::Generic ? vectorType(width) : pin.type;
+            slots_[slot].genericType = vectorType(width);
+            result_.genericTypes.emplace(id, slots_[slot].genericType);
         }
-        for (std::size_t i = 0; i < graph_.links.size(); ++i) {
-            const Link& l = graph_.links[i];
-            auto fromType = outputTypes.find(l.from);
-            if (fromType == outputTypes.end() || !defOf(l.to.node)) continue;
-            const NodeDef* toDef = defOf(l.to.node);
-            const int pi = toDef->inputIndex(l.to.pin);
-            if (pi < 0) continue;
-            const PinType toType = pinTypeOf(l.to.node, toDef->inputs[static_cast<std::size_t>(pi)]);
-            if (!conversionBetween(fromType->second, toType))
-                error("type mismatch: " + pinName(l.from) + " is " + std::string(pinTypeName(fromType->second)) + " but " +
+        // Every link whose ends are known, in link order, including the extra ones into an input.
+        for (const ResolvedLink& r : resolvedLinks_) {
+            const Link& l = graph_.links[r.index];
+            const PinType fromType = outputType(r.from, r.output);
+            const PinDef& toPin = slots_[r.to].def->inputs[static_cast<std::size_t>(r.input)];
+            const PinType toType = toPin.type == PinType::Generic ? slots_[r.to].genericType : toPin.type;
+            if (!conversionBetween(fromType, toType))
+                error("type mismatch: " + pinName(l.from) + " is " + std::string(pinTypeName(fromType)) + " but " +
                           pinName(l.to) + " takes " + std::string(pinTypeName(toType)) +
-                          (dimension(fromType->second) > dimension(toType) ? " (use a 'split' node to pick a component)" : ""),
-                      l.to.node, "/links/" + std::to_string(i));
+                          (dimension(fromType) > dimension(toType) ? " (use a 'split' node to pick a component)" : ""),
+                      l.to.node, "/links/" + std::to_string(r.index));
         }
-    }
-
-    PinType pinTypeOf(NodeId id, const PinDef& pin) const {
-        if (pin.type != PinType::Generic) return pin.type;
-        auto it = result_.genericTypes.find(id);
-        return it == result_.genericTypes.end() ? PinType::Float : it->second;
     }
 
     const Graph& graph_;
     ValidatedGraph result_;
-    std::map<NodeId, const NodeDef*> defs_;
-    std::vector<Link> validLinks_;
+    std::vector<NodeSlot> slots_;
+    std::size_t definedNodes_ = 0;  // nodes with a definition: those the order must hold
+    std::vector<ResolvedLink> resolvedLinks_;  // in link order
+    std::vector<std::size_t> linksIntoFirst_;   // see indexLinksInto
+    std::vector<const ResolvedLink*> linksInto_;  // into resolvedLinks_, which is complete by then
     bool cycleFree_ = true;
 };
 

@@ -69,6 +69,7 @@ int runBenchCommand(const std::vector<std::string>& argv, const std::string& pro
             r.height = (*size)[1];
         }
         r.outDir = args.value("--out").value_or("bench-results");
+        r.quick = args.has("--quick");
         r.commandLine = program + " bench";
         for (const std::string& a : argv) r.commandLine += " " + a;
         return bench::runResponsiveness(r, std::cout, std::cerr);

@@ -125,10 +125,11 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
 
     // One preview frame as the editor draws it: bake (POM heights), tessellated, POM (bake: false,
     // the draws alone).
+    const int bakeSize = o.quick ? 64 : 256, edits = o.quick ? 2 : o.edits, framesPerMaterial = o.quick ? 2 : 10;
     auto frame = [&](MaterialRenderer& r, const Graph& g, bool bake = true) {
         RenderSettings s = renderSettingsFor(g.settings);
         if (bake)
-            if (auto maps = r.bake(256, s, d)) s.heightRange = {maps->hmin, maps->hmax};
+            if (auto maps = r.bake(bakeSize, s, d)) s.heightRange = {maps->hmin, maps->hmax};
         target->bind();
         target->clear(glm::vec4(0.1f));
         bool ok = r.draw(ProgramKind::Tessellated, s, camera, aspect, d);
@@ -155,17 +156,17 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
 
     // Structural edits: node 5 and 8 (marble's adds) swapped through binary types, each source new.
     static const char* types[] = {"add", "subtract", "multiply", "max", "min"};
-    std::vector<Graph> edits;
-    for (int i = 0; i < 5 && static_cast<int>(edits.size()) < o.edits; ++i)
-        for (int k = 0; k < 5 && static_cast<int>(edits.size()) < o.edits; ++k) {
+    std::vector<Graph> structures;
+    for (int i = 0; i < 5 && static_cast<int>(structures.size()) < edits; ++i)
+        for (int k = 0; k < 5 && static_cast<int>(structures.size()) < edits; ++k) {
             if (i == 0 && k == 0) continue;  // the marble itself
             Graph g = *marble;
             g.findNode(5)->type = types[i];
             g.findNode(8)->type = types[k];
-            edits.push_back(std::move(g));
+            structures.push_back(std::move(g));
         }
     std::vector<double> firstFrame, specialisedFrame, generate;
-    for (const Graph& g : edits) {
+    for (const Graph& g : structures) {
         t0 = Clock::now();
         if (!interpreted.setGraph(g, d)) continue;
         frame(interpreted, g);
@@ -188,7 +189,7 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
         r->setGraph(*marble, d);
         frame(*r, *marble);
         std::vector<double> parameter;
-        for (int i = 0; i < o.edits; ++i) {
+        for (int i = 0; i < edits; ++i) {
             Graph g = *marble;
             g.findNode(10)->params["value"] = ParamValue::makeFloat(0.02 + 0.01 * i);
             t0 = Clock::now();
@@ -261,7 +262,7 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
             r->setGraph(*g, d);
             frame(*r, *g);  // compiles and bakes
             std::vector<double> frames;
-            for (int i = 0; i < 10; ++i) {
+            for (int i = 0; i < framesPerMaterial; ++i) {
                 t0 = Clock::now();
                 frame(*r, *g, false);
                 frames.push_back(msSince(t0));

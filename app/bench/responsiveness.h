@@ -13,6 +13,7 @@ struct ResponsivenessOptions {
     int width = 320, height = 240;  // one preview viewport
     int edits = 12;                 // distinct structural edits (and parameter edits), median reported
     std::string outDir = "bench-results";  // editor.csv goes here
+    bool quick = false;  // smoke test: 2 edits, a 64² bake, 2 frames per material (not for publishing)
     std::string commandLine;
 };
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -303,4 +304,32 @@ TEST(BenchMerge, ABadResultsCsvNamesTheLineAndColumn) {
     env.width = 640;
     EXPECT_FALSE(relevo::bench::parseResultsCsv(relevo::bench::csvHeader() + csvRow(a, env) + row.replace(row.find(",wide,"), 6, ",800,"), size, error));
     EXPECT_NE(error.find("frame size"), std::string::npos) << error;
+}
+
+// Issue #13 item 7: the editor table writes editor.csv with the measures the issue names (a quick,
+// smoke-size run: the numbers are not for publishing).
+TEST(BenchEditor, EditorCsvHasTheNamedMeasures) {
+    const fs::path dir = fs::temp_directory_path() / ("relevo-bench-editor-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    const std::string cmd = std::string("\"") + RELEVO_RENDER_BINARY + "\" bench --table editor --quick --size 48x36" +
+                            " --presets \"" + RELEVO_SOURCE_DIR + "/materials\" --out \"" + dir.string() + "\" >/dev/null 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    const std::vector<std::string> rows = lines(relevo::test::readBytes(dir / "editor.csv"));
+    ASSERT_FALSE(rows.empty());
+    EXPECT_EQ(rows[0], "measure,median_ms,min_ms,max_ms");
+    std::map<std::string, std::vector<std::string>> byMeasure;
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+        const std::vector<std::string> cells = splitCsv(rows[i]);
+        ASSERT_EQ(cells.size(), 4u) << rows[i];
+        byMeasure[cells[0]] = cells;
+    }
+    for (const char* m : {"structural_first_frame", "structural_specialised", "parameter_frame", "codegen_200", "compile_64_noise",
+                          "node_previews_200", "frame_lumpy_interpreted", "frame_marble_specialised", "frame_ridge_interpreted"}) {
+        ASSERT_TRUE(byMeasure.count(m)) << m;
+        const double median = std::stod(byMeasure[m][1]), lo = std::stod(byMeasure[m][2]), hi = std::stod(byMeasure[m][3]);
+        EXPECT_GT(median, 0.0) << m;
+        EXPECT_LE(lo, median) << m;
+        EXPECT_LE(median, hi) << m;
+    }
+    fs::remove_all(dir);
 }

@@ -1,0 +1,17 @@
+// Numeric guards: warnings for parameters that the GPU's float32 cannot follow where the CPU's
+// double can — remap spans that are zero (or subnormal) in float32 or whose scale overflows it, and
+// divisions by a constant zero. Like the float32 precision warnings (core/float_precision.h) they
+// are warnings: the material is valid, `relevo validate` prints them and exits 0. docs/LIMITS.md,
+// "Numeric guards", gives the rules.
+#pragma once
+#include "core/diagnostic.h"
+#include "core/graph.h"
+
+namespace relevo {
+
+// Appends a warning for each problem of the graph to diagnostics; each names the node (nodeId), the
+// parameter or input and has the JSON pointer of the node's entry (/nodes/N/params/NAME or /nodes/N).
+// Meant for a graph that validated without errors (ids unique, links resolved); validate() calls it.
+void appendNumericGuardWarnings(const Graph& graph, Diagnostics& diagnostics);
+
+}  // namespace relevo
