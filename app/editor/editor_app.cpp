@@ -290,7 +290,10 @@ void EditorApp::recoverFromContextLoss() {
     presets_.clear();
     // A render thread left compiling (PreviewWorker::abandon) still has its context current: its
     // window stays until the process ends.
-    if (PreviewWorker::abandonedThreads() > abandoned) static_cast<void>(gfx_.release());
+    if (PreviewWorker::abandonedThreads() > abandoned) {
+        gfx_->detachImGui();
+        static_cast<void>(gfx_.release());
+    }
     gfx_.reset();
     window_ = nullptr;
     gfx_ = EditorWindow::create(width, height, vsync(), error);

@@ -49,11 +49,15 @@ std::unique_ptr<EditorWindow> EditorWindow::create(int width, int height, bool v
     return w;
 }
 
+void EditorWindow::detachImGui() {
+    if (!imgui_) return;
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    imgui_ = false;
+}
+
 EditorWindow::~EditorWindow() {
-    if (imgui_) {
-        ImGui_ImplOpenGL3_Shutdown();
-        ImGui_ImplGlfw_Shutdown();
-    }
+    detachImGui();
     if (compileWindow_) glfwDestroyWindow(compileWindow_);
     if (renderWindow_) glfwDestroyWindow(renderWindow_);
     if (window_) glfwDestroyWindow(window_);

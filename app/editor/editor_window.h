@@ -26,6 +26,9 @@ public:
     // Installs Dear ImGui's GLFW and OpenGL 3 backends on this window (an ImGui context must exist);
     // the destructor removes them.
     bool attachImGui(const std::string& glslVersionLine);
+    // Removes them now (the destructor would): for a window that is left alive, unowned, while a
+    // render thread still uses its context, so that another window can take Dear ImGui.
+    void detachImGui();
     // Makes the render context current on the calling thread (true) or releases it (false); empty
     // when there is no render window.
     std::function<bool(bool)> renderContextBinder() const;
