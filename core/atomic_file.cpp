@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -146,6 +147,63 @@ bool readFile(const std::string& path, std::string& contents, std::string& error
         return false;
     }
     return true;
+}
+
+namespace {
+
+// Why the open file fd may not be read as one of this user's own small files ("" when it may).
+std::string ownRegularFileRefusal(int fd, std::size_t maxBytes) {
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) return "cannot stat: " + describeErrno();
+    if (!S_ISREG(st.st_mode)) return std::string("it is ") + entryKind(st) + ", not a regular file";
+    if (st.st_uid != ::geteuid())
+        return "owned by user " + std::to_string(st.st_uid) + ", not by this user (" + std::to_string(::geteuid()) + ")";
+    if (static_cast<std::uintmax_t>(st.st_size) > maxBytes)
+        return "file larger than the limit of " + std::to_string(maxBytes) + " bytes";
+    return "";
+}
+
+// Reads fd to its end, failing once more than maxBytes arrive (the file may grow after fstat).
+bool readAtMost(int fd, std::size_t maxBytes, std::string& contents, std::string& why) {
+    contents.clear();
+    char buffer[65536];
+    for (;;) {
+        const ssize_t n = ::read(fd, buffer, sizeof buffer);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            why = "read failed: " + describeErrno();
+            return false;
+        }
+        if (n == 0) return true;
+        contents.append(buffer, static_cast<std::size_t>(n));
+        if (contents.size() > maxBytes) {
+            why = "file larger than the limit of " + std::to_string(maxBytes) + " bytes";
+            return false;
+        }
+    }
+}
+
+}  // namespace
+
+bool readOwnRegularFile(const std::string& path, std::string& contents, std::string& error, std::size_t maxBytes, bool* missing) {
+    if (missing) *missing = false;
+    // O_NOFOLLOW: a link at the name fails with ELOOP instead of being followed. O_NONBLOCK: opening a
+    // FIFO with no writer returns at once (a blocking open would wait forever for one).
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) {
+        const int e = errno;
+        if (e == ENOENT && missing) *missing = true;
+        error = path + ": " + (e == ELOOP ? std::string("it is a symbolic link; not followed") : "cannot open: " + std::string(std::strerror(e)));
+        return false;
+    }
+    std::string why = ownRegularFileRefusal(fd, maxBytes);
+    const bool ok = why.empty() && readAtMost(fd, maxBytes, contents, why);
+    ::close(fd);
+    if (!ok) {
+        contents.clear();
+        error = path + ": " + why;
+    }
+    return ok;
 }
 
 }  // namespace relevo

@@ -34,4 +34,12 @@ std::string replaceRefusal(const std::string& path, const AtomicWriteOptions& op
 // Reads a whole file, refusing files larger than maxBytes. Returns false with error naming the file.
 bool readFile(const std::string& path, std::string& contents, std::string& error, std::size_t maxBytes);
 
+// Reads a whole file the editor keeps for itself (recovery files, the recent-files list), which a
+// planted file must not be able to stand in for: only a regular file owned by this user (st_uid ==
+// geteuid()), never through a symbolic link (O_NOFOLLOW), at most maxBytes. It is opened O_NONBLOCK
+// and checked with fstat before any read, so a FIFO or device never blocks. Returns false with error
+// naming the file and the reason; a missing file sets missing (callers ignore it without a log line).
+bool readOwnRegularFile(const std::string& path, std::string& contents, std::string& error, std::size_t maxBytes,
+                        bool* missing = nullptr);
+
 }  // namespace relevo

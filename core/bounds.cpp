@@ -9,6 +9,7 @@
 #include "core/eval.h"
 #include "core/graph.h"
 #include "core/image.h"
+#include "core/material_images.h"
 #include "core/surface.h"
 #include "core/validate.h"
 
@@ -46,22 +47,6 @@ void sanitize(ValueBounds& v) {
         if (std::isnan(c.lo) || std::isnan(c.hi) || c.lo > c.hi) c = Interval::entire();
     if (!(v.rate >= 0.0)) v.rate = kInf;
     if (!(v.frequency >= 0.0)) v.frequency = kInf;
-}
-
-std::shared_ptr<const ImageSampler> loadImage(const Graph& graph, const Node& node, ImageLoader* images,
-                                              const std::string& baseDir, Diagnostics& diagnostics) {
-    // The same messages as Evaluator::create.
-    const std::string path = graph.param(node, "path").text;
-    std::string error;
-    std::shared_ptr<const ImageSampler> image;
-    if (path.empty())
-        error = "no image file chosen";
-    else if (!images)
-        error = "cannot read image '" + path + "': no image loader available";
-    else
-        image = images->load(resolvePath(baseDir, path), error);
-    if (!image) diagnostics.push_back({Severity::Error, error, {}, {}, node.id, 0, 0});
-    return image;
 }
 
 }  // namespace
@@ -177,6 +162,8 @@ GraphBounds graphBounds(const Graph& graph, const ValidatedGraph& validated, con
     result.maxFrequency = result.rate = kInf;
     if (!validated.ok) return result;
 
+    // An image that cannot be read (or the material's images over budget) leaves its node unbounded.
+    const MaterialImages loaded = loadMaterialImages(graph, imageNodes(graph), images, baseDir, result.diagnostics);
     std::map<PinRef, ValueBounds> outputOf;
     for (NodeId id : validated.order) {
         const Node& node = *graph.findNode(id);
@@ -191,8 +178,7 @@ GraphBounds graphBounds(const Graph& graph, const ValidatedGraph& validated, con
                                                              : convertBounds(outputOf.at(src->second), type));
         }
         std::optional<ImageBounds> image;
-        if (def->readsImage)
-            if (auto sampler = loadImage(graph, node, images, baseDir, result.diagnostics)) image = imageBounds(sampler->pixels());
+        if (auto it = loaded.byNode.find(id); it != loaded.byNode.end()) image = imageBounds(it->second->pixels());
 
         std::vector<ValueBounds> outputs(def->outputs.size());
         if (def->bounds) {

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <limits>
 
+#include "core/material_images.h"
+
 namespace relevo {
 
 std::string resolvePath(const std::string& baseDir, const std::string& path) {
@@ -20,8 +22,10 @@ std::optional<Evaluator> Evaluator::create(const Graph& graph, Diagnostics& diag
     diagnostics.insert(diagnostics.end(), e.validated_.diagnostics.begin(), e.validated_.diagnostics.end());
     if (!e.validated_.ok) return std::nullopt;
 
+    // Every image node's file, headers and budget checked before any decode (core/material_images.h).
+    const MaterialImages loaded = loadMaterialImages(graph, imageNodes(graph), images, baseDir, diagnostics);
+    if (!loaded.ok) return std::nullopt;
     std::map<PinRef, int> slotOf;
-    bool imagesOk = true;
     for (NodeId id : e.validated_.order) {
         const Node& node = *graph.findNode(id);
         const NodeDef* def = findNodeDef(node.type);
@@ -33,24 +37,10 @@ std::optional<Evaluator> Evaluator::create(const Graph& graph, Diagnostics& diag
             step.inputTypes.push_back(e.validated_.pinType(node, pin));
         }
         for (const PinDef& pin : def->outputs) slotOf[{id, pin.name}] = e.slotCount_++;
-        if (def->readsImage) {
-            const std::string path = graph.param(node, "path").text;
-            std::string error;
-            if (path.empty())
-                error = "no image file chosen";
-            else if (!images)
-                error = "cannot read image '" + path + "': no image loader available";
-            else
-                step.image = images->load(resolvePath(baseDir, path), error);
-            if (!step.image) {
-                diagnostics.push_back({Severity::Error, error, {}, {}, id, 0, 0});
-                imagesOk = false;
-            }
-        }
+        if (def->readsImage) step.image = loaded.byNode.at(id);
         if (node.type == kOutputNodeType) e.outputStep_ = static_cast<int>(e.steps_.size());
         e.steps_.push_back(std::move(step));
     }
-    if (!imagesOk) return std::nullopt;
     return e;
 }
 

@@ -2,6 +2,7 @@
 // (OpenImageIO), behind ImageLoader, so core stays free of image libraries.
 #pragma once
 #include <array>
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
@@ -40,11 +41,29 @@ private:
     ImagePixels pixels_;
 };
 
+// What an image file's header says, read without decoding a pixel: enough to check budgets first.
+struct ImageHeader {
+    std::string identity;  // equal for two paths of one file (hard links, symbolic links)
+    int width = 0;
+    int height = 0;
+    int channels = 0;
+    // What decoding allocates and keeps: float per channel (ImagePixels), and the same again as a GL
+    // texture when rendering (uploadTexture keeps the channel count).
+    std::size_t decodedBytes() const {
+        return static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * static_cast<std::size_t>(channels) * sizeof(float);
+    }
+};
+
 class ImageLoader {
 public:
     virtual ~ImageLoader() = default;
-    // Returns null and sets error (naming the file) when the image cannot be read.
+    // Returns null and sets error (naming the file) when the image cannot be read. Paths of one file
+    // (ImageHeader::identity) give the same sampler, decoded once.
     virtual std::shared_ptr<const ImageSampler> load(const std::string& path, std::string& error) = 0;
+    // The file's header, every per-image check done, no pixel decoded; nullopt and error (naming the
+    // file) when it would be refused. This default, for loaders whose images are in memory already,
+    // describes load()'s result, its identity the path.
+    virtual std::optional<ImageHeader> inspect(const std::string& path, std::string& error);
 };
 
 }  // namespace relevo

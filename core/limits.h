@@ -19,5 +19,22 @@ inline constexpr double kHeightScale = 100.0;
 // kMaxImageChannels there): at most this many bytes once decoded to float, e.g. 16384² × 1 channel
 // or 8192² × 4. Also given to OpenImageIO as limits:imagesize_MB.
 inline constexpr std::size_t kImageDecodedBytes = std::size_t(1) << 30;
+// All images of one material together (core/material_images.cpp): the sum over distinct files (a file
+// read by several nodes, through hard links too, counts once) of their decoded bytes, checked on the
+// headers before any pixel is decoded. Rendering keeps a GL texture of the same size per file.
+inline constexpr std::size_t kMaterialImageBytes = std::size_t(1) << 30;
+// `relevo eval --points FILE` (app/cli/cmd_eval.cpp): the file's size and its number of points.
+inline constexpr std::size_t kPointsFileBytes = std::size_t(64) << 20;
+inline constexpr std::size_t kEvalPoints = std::size_t(1) << 20;
+// Bakes (`relevo bake --size`, `render --bake-size`, the editor's map export): the side in texels. A
+// bake holds about 81 bytes per texel at its peak (the float target, its read-back, the height and
+// normal images and their upload to the POM textures; measured with /usr/bin/time on llvmpipe), so
+// 4096² stays under 1.4 GB.
+inline constexpr int kBakeSize = 4096;
+// Graph cost (core/graph_cost.h), checked by validate(): what one sample of the graph evaluates. Every
+// program evaluates the graph per TES vertex, fragment, bake texel and Newton step, so these bound
+// the compile and frame time of any valid graph (docs/LIMITS.md, "Graph cost", has the measured times).
+inline constexpr int kNodesPerSample = 1024;          // nodes the output depends on
+inline constexpr int kNoiseEvaluationsPerSample = 512;  // Perlin evaluations, fractal octaves counted
 
 }  // namespace relevo::limits

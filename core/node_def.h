@@ -111,6 +111,8 @@ struct NodeDef {
     // _octave, _end) that the generator runs in a loop shared with the other fractal nodes ready at
     // the same time, instead of one node function with a loop of its own (core/glsl_generator.cpp).
     bool octaveLoop = false;
+    // Perlin noise evaluations per sample (per octave when octaveLoop): what core/graph_cost.h counts.
+    int noiseEvaluations = 0;
 
     int inputIndex(std::string_view name) const;   // -1 when absent
     int outputIndex(std::string_view name) const;

@@ -187,6 +187,7 @@ NodeDef noiseNode(std::string type, std::string title, std::string description, 
     d.type = std::move(type);
     d.title = std::move(title);
     d.category = NodeCategory::Noise;
+    d.noiseEvaluations = 1;
     d.description = std::move(description);
     d.inputs = {fallback("p", PinType::Vec3, InputDefault::Position,
                          "Point to sample (unlinked: the undisplaced object-space position)")};

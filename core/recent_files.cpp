@@ -26,15 +26,36 @@ RecentFiles::RecentFiles(std::string path) : path_(std::move(path)) {
     }
 }
 
-void RecentFiles::load() {
+namespace {
+
+// A path the Open Recent menu may show and open: absolute, at most PATH_MAX, no control characters
+// (a newline or escape in a menu label, a NUL cut short by the C API).
+bool usableRecentPath(const std::string& p) {
+    if (p.empty() || p.front() != '/' || p.size() > RecentFiles::kMaxPathBytes) return false;
+    return std::none_of(p.begin(), p.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
+}
+
+}  // namespace
+
+std::string RecentFiles::load() {
     entries_.clear();
-    if (path_.empty()) return;
+    if (path_.empty()) return {};
     std::string text, error;
-    if (!readFile(path_, text, error, 1 << 20)) return;
+    bool missing = false;
+    if (!readOwnRegularFile(path_, text, error, kMaxFileBytes, &missing)) return missing ? std::string() : error + "; ignored";
+    // nlohmann's parser is iterative (no recursion however deep the text nests) and no value is used
+    // before its type is checked.
     const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-    if (!j.is_array()) return;
-    for (const auto& e : j)
-        if (e.is_string() && entries_.size() < kMaxEntries) entries_.push_back(e.get<std::string>());
+    if (j.is_discarded() || !j.is_array()) return path_ + ": not a JSON array of paths; ignored";
+    std::size_t dropped = 0;
+    for (const auto& e : j) {
+        if (!e.is_string() || !usableRecentPath(e.get_ref<const std::string&>())) {
+            ++dropped;
+            continue;
+        }
+        if (entries_.size() < kMaxEntries) entries_.push_back(e.get<std::string>());
+    }
+    return dropped == 0 ? std::string() : path_ + ": " + std::to_string(dropped) + " entries that are not absolute paths dropped";
 }
 
 bool RecentFiles::save(std::string& error) const {

@@ -7,6 +7,8 @@
 #include <set>
 
 #include "core/float_precision.h"
+#include "core/graph_cost.h"
+#include "core/limits.h"
 #include "core/numeric_guards.h"
 
 namespace relevo {
@@ -34,6 +36,8 @@ public:
         order();
         if (cycleFree_) resolveTypes();
         result_.ok = !hasErrors(result_.diagnostics);
+        if (!result_.ok) result_.order.clear();
+        if (result_.ok) checkCost();
         if (!result_.ok) result_.order.clear();
         if (result_.ok) checkFloatPrecision();
         if (result_.ok) appendNumericGuardWarnings(graph_, result_.diagnostics);  // core/numeric_guards.h
@@ -89,6 +93,22 @@ private:
         int output = 0, input = 0;      // pin indices in the two definitions
         bool linked = false;            // it is the one link into its input, held in sourceOf
     };
+
+    // A valid graph above the cost limits would compile and draw for minutes on a software driver
+    // (core/graph_cost.h): refused, with what to change.
+    void checkCost() {
+        const GraphCost cost = graphCost(graph_, result_);
+        if (cost.nodes > limits::kNodesPerSample)
+            error("the graph is too costly to draw: the output depends on " + std::to_string(cost.nodes) +
+                      " nodes (limit " + std::to_string(limits::kNodesPerSample) + ")",
+                  -1, "/nodes");
+        if (cost.noiseEvaluations > limits::kNoiseEvaluationsPerSample)
+            error("the graph is too costly to draw: " + std::to_string(cost.noiseEvaluations) +
+                      " noise evaluations per sample (limit " + std::to_string(limits::kNoiseEvaluationsPerSample) +
+                      "; a fractal node counts each octave): use fewer noise nodes or octaves",
+                  -1, "/nodes");
+        result_.ok = !hasErrors(result_.diagnostics);
+    }
 
     // Where the GPU's float32 will not follow the reference (core/float_precision.h): warnings only,
     // since the material is valid and the CPU evaluates it fine.

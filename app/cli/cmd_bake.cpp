@@ -9,6 +9,7 @@
 #include "app/cli/render_options.h"
 #include "app/render/material_export.h"
 #include "core/atomic_file.h"
+#include "core/limits.h"
 
 namespace relevo::cli {
 
@@ -22,7 +23,7 @@ int runBake(const std::vector<std::string>& argv) {
     args.expectPositionals(1);
     const auto out = args.value("-o");
     if (!out) throw UsageError{"missing -o height.png"};
-    const int size = args.integer("--size", 1, 8192).value_or(1024);
+    const int size = args.integer("--size", 1, limits::kBakeSize).value_or(1024);
     auto preset = loadValidPreset(path);
     if (!preset) return kBadInput;
     const RenderSettings settings = renderSettingsFrom(args, preset->graph.settings);
@@ -40,9 +41,9 @@ int runBake(const std::vector<std::string>& argv) {
     auto maps = exportBakedMaps(*session->renderer, size, settings, *out, normal,
                                 [&](const std::string& p, const ImagePixels& pixels, std::string& e) { return writeImage(p, pixels, 16, e, writeOptions); },
                                 diagnostics, error);
+    printDiagnostics(diagnostics, path);  // a successful bake's warnings too (non-finite texels repaired)
     if (!maps) {
-        if (!diagnostics.empty()) printDiagnostics(diagnostics, path);
-        else std::cerr << error << "\n";
+        if (!hasErrors(diagnostics)) std::cerr << error << "\n";
         return kBadInput;
     }
     std::cout << *out << "\n";

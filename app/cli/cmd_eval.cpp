@@ -1,10 +1,10 @@
 // relevo eval PRESET --at x,y,z [--uv u,v] | --points FILE [--gradient]: displacement from the CPU reference
 // evaluator; with --gradient also its partial derivatives (forward mode, Evaluator::evaluateJet).
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
@@ -12,6 +12,7 @@
 #include "app/cli/preset_io.h"
 #include "core/atomic_file.h"
 #include "core/eval.h"
+#include "core/limits.h"
 
 namespace relevo::cli {
 namespace {
@@ -58,37 +59,59 @@ std::array<double, 3> normalFor(const std::array<double, 3>& p, const std::optio
     return {p[0] / len, p[1] / len, p[2] / len};
 }
 
+// One line's numbers (text after '#' ignored), or nothing when a field is not a finite number.
+std::optional<std::vector<double>> lineNumbers(std::string_view line) {
+    if (auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    std::vector<double> v;
+    const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
+    for (std::size_t i = 0; i < line.size();) {
+        if (space(line[i])) {
+            ++i;
+            continue;
+        }
+        std::size_t j = i;
+        while (j < line.size() && !space(line[j])) ++j;
+        double x = 0;
+        const char* first = line.data() + i;
+        const char* last = line.data() + j;
+        if (*first == '+') ++first;  // strtod's syntax, which from_chars lacks
+        const auto [end, ec] = std::from_chars(first, last, x);
+        if (ec != std::errc() || end != last || !std::isfinite(x)) return std::nullopt;
+        v.push_back(x);
+        i = j;
+    }
+    return v;
+}
+
+// The points file: at most limits::kPointsFileBytes, at most limits::kEvalPoints points (checked as
+// they are read, so memory stays proportional to the limit, not to the file).
 bool readPoints(const std::string& path, std::vector<EvalPoint>& points) {
     std::string text, error;
-    if (!readFile(path, text, error, 256u << 20)) {
+    if (!readFile(path, text, error, limits::kPointsFileBytes)) {
         std::cerr << error << "\n";
         return false;
     }
-    std::istringstream lines(text);
-    std::string line;
+    const std::string_view all(text);
     int number = 0;
-    while (std::getline(lines, line)) {
+    for (std::size_t begin = 0; begin < all.size();) {
+        const std::size_t newline = std::min(all.find('\n', begin), all.size());
+        const std::string_view line = all.substr(begin, newline - begin);
+        begin = newline + 1;
         ++number;
-        if (auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
-        std::istringstream fields(line);
-        std::vector<double> v;
-        std::string field;
-        bool ok = true;
-        while (fields >> field) {
-            char* end = nullptr;
-            const double x = std::strtod(field.c_str(), &end);
-            ok = ok && *end == '\0' && std::isfinite(x);
-            v.push_back(x);
-        }
-        if (v.empty() && ok) continue;
-        if (!ok || (v.size() != 3 && v.size() != 5)) {
+        const auto v = lineNumbers(line);
+        if (v && v->empty()) continue;
+        if (!v || (v->size() != 3 && v->size() != 5)) {
             std::cerr << path << ":" << number << ": error: expected 'x y z' or 'x y z u v' (finite numbers)\n";
             return false;
         }
+        if (points.size() == limits::kEvalPoints) {
+            std::cerr << path << ":" << number << ": error: more than " << limits::kEvalPoints << " points (the limit)\n";
+            return false;
+        }
         EvalPoint p;
-        p.point.position = {v[0], v[1], v[2]};
-        p.hasUv = v.size() == 5;
-        if (p.hasUv) p.point.uv = {v[3], v[4]};
+        p.point.position = {(*v)[0], (*v)[1], (*v)[2]};
+        p.hasUv = v->size() == 5;
+        if (p.hasUv) p.point.uv = {(*v)[3], (*v)[4]};
         p.point.normal = normalFor(p.point.position, std::nullopt);
         points.push_back(p);
     }

@@ -11,6 +11,7 @@
 #include "app/gl/render_target.h"
 #include "core/atomic_file.h"
 #include "core/graph_builder.h"
+#include "core/limits.h"
 
 namespace relevo::cli {
 namespace {
@@ -40,7 +41,7 @@ int runRender(const std::vector<std::string>& argv) {
     if (!out) throw UsageError{"missing -o out.png"};
     const std::string variant = args.choice("--variant", {"tess", "pom", "both"}, "both");
     const auto size = args.size("--size", 16, 8192).value_or(std::array<int, 2>{variant == "both" ? 1600 : 800, 600});
-    const int bakeSize = args.integer("--bake-size", 16, 4096).value_or(1024);
+    const int bakeSize = args.integer("--bake-size", 16, limits::kBakeSize).value_or(1024);
     const auto heightMap = args.value("--height-map");
     const auto normalMap = args.value("--normal-map");
     const AtomicWriteOptions writeOptions{.force = args.has("--force")};
@@ -54,16 +55,16 @@ int runRender(const std::vector<std::string>& argv) {
     if (!preset) return kBadInput;
     if (heightMap) useHeightMap(*preset, std::filesystem::absolute(*heightMap).string());
     RenderSettings settings = renderSettingsFrom(args, preset->graph.settings);
-    auto session = GpuSession::open(*preset, path, evaluationPathFrom(args));
+    // A --height-map graph is made here, not read from PRESET: its diagnostics have no pointer into it.
+    auto session = GpuSession::open(*preset, path, evaluationPathFrom(args), !heightMap);
     if (!session) return kBadInput;
     MaterialRenderer& renderer = *session->renderer;
 
     Diagnostics diagnostics;
     auto baked = renderer.bake(bakeSize, settings, diagnostics);
-    if (!baked) {
-        printDiagnostics(diagnostics, path);
-        return kBadInput;
-    }
+    printDiagnostics(diagnostics, path);  // a successful bake's warnings too (non-finite texels repaired)
+    if (!baked) return kBadInput;
+    diagnostics.clear();
     settings.heightRange = {baked->hmin, baked->hmax};
     applyDisplacementBounds(settings, renderer.displacementBounds(settings.surface, settings.shape));  // for the framing
     if (normalMap) {

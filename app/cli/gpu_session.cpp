@@ -13,7 +13,8 @@ EvaluationPath evaluationPathFrom(const Args& args) {
                                                                                                    : EvaluationPath::Specialised;
 }
 
-std::optional<GpuSession> GpuSession::open(const Preset& preset, const std::string& presetPath, EvaluationPath path) {
+std::optional<GpuSession> GpuSession::open(const Preset& preset, const std::string& presetPath, EvaluationPath path,
+                                           bool fromFile) {
     GpuSession s;
     std::string error;
     s.context = gl::HeadlessContext::create(error);
@@ -27,6 +28,8 @@ std::optional<GpuSession> GpuSession::open(const Preset& preset, const std::stri
     s.renderer->setEvaluationPath(path);
     Diagnostics diagnostics;
     if (!s.renderer->setGraph(preset.graph, diagnostics)) {
+        if (!fromFile)
+            for (Diagnostic& d : diagnostics) d.pointer.clear(), d.nodeId = -1;
         printDiagnostics(diagnostics, presetPath);
         return std::nullopt;
     }

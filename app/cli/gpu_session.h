@@ -24,8 +24,10 @@ struct GpuSession {
 
     // Creates the context and loads the graph; prints diagnostics (with the preset's path) on failure.
     // The renderer draws, bakes and evaluates through `path`.
+    // fromFile false: the graph was made by the command (render --height-map), so diagnostics lose
+    // their JSON pointers, which would point into a file that does not hold it.
     static std::optional<GpuSession> open(const Preset& preset, const std::string& presetPath,
-                                          EvaluationPath path = EvaluationPath::Specialised);
+                                          EvaluationPath path = EvaluationPath::Specialised, bool fromFile = true);
 };
 
 }  // namespace relevo::cli

@@ -69,11 +69,10 @@ std::optional<Evaluator> makeEvaluator(const Preset& preset, const std::string& 
     Diagnostics diagnostics;
     const std::string folder = std::filesystem::path(presetPath).parent_path().string();
     auto evaluator = Evaluator::create(preset.graph, diagnostics, &images, folder);
-    // Validation problems were printed by loadValidPreset already; print the rest (images).
-    Diagnostics rest;
-    for (const Diagnostic& d : diagnostics)
-        if (d.pointer.empty()) rest.push_back(d);
-    printDiagnostics(rest, presetPath);
+    // Validation's diagnostics come first and loadValidPreset printed them already; print the rest
+    // (images, located at /nodes/N/params/path like validation's, so told apart by position).
+    const std::size_t validation = std::min(validate(preset.graph).diagnostics.size(), diagnostics.size());
+    printDiagnostics(Diagnostics(diagnostics.begin() + static_cast<long>(validation), diagnostics.end()), presetPath);
     return evaluator;
 }
 

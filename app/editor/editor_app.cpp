@@ -26,6 +26,7 @@
 #include "app/render/material_export.h"
 #include "core/autosave.h"
 #include "core/bounds.h"
+#include "core/limits.h"
 #include "core/recent_files.h"
 #include "core/render_settings.h"
 #include "core/surface.h"
@@ -135,6 +136,10 @@ private:
     void drawRecoveryPrompt();
     void drawUnsavedPrompt();
     void remember(const std::string& path);
+    // One line for a file read at start and ignored (recovery, recent files), in the log and on stderr.
+    void logIgnored(const std::string& line);
+    // Was no PRESET given (the default material opened)? Then unsaved work is offered back too.
+    bool startedWithoutFile() const;
     void makePreview(const std::string& baseDir);
     void frame();
     void drawMenus();
@@ -251,7 +256,8 @@ bool EditorApp::setUp() {
     }
     if (!fontLoaded && xscale > 1.01f) io.FontGlobalScale = xscale;
     if (!attachGraphics()) return false;
-    recent_.load();
+    // A recent-files list that cannot be read (a FIFO, a link, garbage) is ignored, never waited on.
+    if (const std::string ignored = recent_.load(); !ignored.empty()) logIgnored(ignored);
     autosaveInterval_ = autosaveIntervalSeconds();
     return true;
 }
@@ -331,6 +337,18 @@ void EditorApp::makePreview(const std::string& baseDir) {
     canvas_.thumbnail = [this](NodeId id) { return thumbnails_ ? thumbnails_->texture(id) : std::nullopt; };
 }
 
+bool EditorApp::startedWithoutFile() const {
+    // `relevo edit` without a PRESET opens the default material, app/cli/cmd_edit.cpp's
+    // defaultMaterialPath(): materialsDir + "/marble.json", the string compared here.
+    return options_.presetPath.empty() || options_.presetPath == options_.materialsDir + "/marble.json";
+}
+
+void EditorApp::logIgnored(const std::string& line) {
+    // The log for the user, stderr for whoever started the editor (and for tests).
+    log_.error(line);
+    std::cerr << "relevo edit: " << line << "\n";
+}
+
 void EditorApp::remember(const std::string& path) {
     std::string error;
     if (!recent_.add(path, error)) log_.error(error);
@@ -407,8 +425,13 @@ int EditorApp::run() {
     if (!setUp()) return 1;
     if (!options_.presetPath.empty() && !open(options_.presetPath)) return 1;
     if (options_.presetPath.empty()) doc_ = Document(newMaterial(), "");
-    // Work autosaved by a process that did not exit cleanly: offer it back.
-    recoveries_ = autosave_.pending();
+    // Work autosaved by a process that did not exit cleanly: offer it back, only this document's
+    // (core/autosave.h); a start without a file also offers unsaved work of earlier sessions.
+    std::vector<std::string> ignored;
+    recoveries_ = autosave_.pending(doc_.path(), &ignored);
+    if (startedWithoutFile() && !doc_.path().empty())
+        for (Autosave::Recovery& r : autosave_.pending("", &ignored)) recoveries_.push_back(std::move(r));
+    for (const std::string& line : ignored) logIgnored("recovery file ignored: " + line);
     openRecovery_ = !recoveries_.empty();
     lastAutosave_ = glfwGetTime();
     if (options_.script) runner_ = std::make_unique<ScriptRunner>(*options_.script);
@@ -973,7 +996,7 @@ void EditorApp::drawExportPopups() {
         ImGui::InputText("normal map", exportNormal_, sizeof exportNormal_);
         ImGui::SetNextItemWidth(120);
         ImGui::InputInt("size", &exportSize_);
-        exportSize_ = std::clamp(exportSize_, 1, 8192);
+        exportSize_ = std::clamp(exportSize_, 1, limits::kBakeSize);
         std::string error;
         if (ImGui::Button("Export") && exportMaps(exportHeight_, exportNormal_, exportSize_, error)) ImGui::CloseCurrentPopup();
         ImGui::SameLine();
@@ -1058,11 +1081,15 @@ ScriptHost::ActionResult EditorApp::hostAction(const std::string& name, const nl
         recoveries_.clear();
         std::error_code ec;
         if (j["accept"].get<bool>()) {
-            doc_ = Document(r.preset, r.documentPath);
+            // A document's recovery (offered only when it records the open document) stays that
+            // document's: Save writes the file the user opened. Unsaved work stays unsaved: Save asks.
+            // The path inside the recovery file is never a save target.
+            const std::string path = r.documentPath.empty() ? std::string() : doc_.path();
+            doc_ = Document(r.preset, path);
             doc_.markModified();
             canvas_.resetView();
-            makePreview(r.documentPath.empty() ? std::string() : fs::path(r.documentPath).parent_path().string());
-            log_.info("recovered autosaved work" + (r.documentPath.empty() ? std::string() : " of " + r.documentPath));
+            makePreview(path.empty() ? std::string() : fs::absolute(path).parent_path().string());
+            log_.info("recovered autosaved work" + (path.empty() ? std::string() : " of " + path));
         }
         // Recovered work is autosaved again under its own name at the next tick.
         fs::remove(r.recoveryFile, ec);

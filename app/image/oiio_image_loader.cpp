@@ -4,7 +4,9 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <stdlib.h>
+#include <sys/stat.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -51,49 +53,147 @@ std::optional<std::string> truncatedPng(const std::string& path) {
     }
 }
 
-}  // namespace
+// The formats docs/LIMITS.md documents, and nothing else: each extension names one OpenImageIO reader
+// (by its format name, so that ImageInput::create never guesses from the path and never falls back to
+// another plugin), and the file's first bytes must be that format's signature.
+struct ImageFormat {
+    const char* oiioName;  // ImageInput::format_name()
+    const char* label;     // for messages
+};
+constexpr ImageFormat kPng{"png", "PNG"}, kJpeg{"jpeg", "JPEG"}, kTiff{"tiff", "TIFF"}, kExr{"openexr", "OpenEXR"},
+    kHdr{"hdr", "Radiance HDR"};
+constexpr const char* kReadableFormats = "PNG (.png), JPEG (.jpg, .jpeg), TIFF (.tif, .tiff), OpenEXR (.exr), Radiance HDR (.hdr)";
 
-OiioImageLoader::OiioImageLoader() {
-    // Refuse absurd images before OIIO allocates for them (our own checks below are stricter).
-    OIIO::attribute("limits:channels", kMaxImageChannels * 4);
-    OIIO::attribute("limits:imagesize_MB", static_cast<int>(limits::kImageDecodedBytes >> 20));
+// The format the path's extension names (case-insensitive), or null for any other extension.
+const ImageFormat* formatOfExtension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".png") return &kPng;
+    if (ext == ".jpg" || ext == ".jpeg") return &kJpeg;
+    if (ext == ".tif" || ext == ".tiff") return &kTiff;
+    if (ext == ".exr") return &kExr;
+    if (ext == ".hdr") return &kHdr;
+    return nullptr;
 }
 
-std::shared_ptr<const ImageSampler> OiioImageLoader::load(const std::string& path, std::string& error) {
-    if (auto it = cache_.find(path); it != cache_.end()) return it->second;
+// Which of the readable formats the file's first bytes are the signature of, or null (another
+// format, text, or too short). TIFF includes BigTIFF; Radiance files start with "#?" (e.g. #?RADIANCE).
+const ImageFormat* formatOfContent(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    unsigned char b[8] = {};
+    in.read(reinterpret_cast<char*>(b), 8);
+    const std::streamsize n = in.gcount();
+    auto starts = [&](const char* magic, std::streamsize length) { return n >= length && std::memcmp(b, magic, static_cast<std::size_t>(length)) == 0; };
+    if (starts("\x89PNG\r\n\x1a\n", 8)) return &kPng;
+    if (starts("\xff\xd8\xff", 3)) return &kJpeg;
+    if (starts("II*\0", 4) || starts("MM\0*", 4) || starts("II+\0", 4) || starts("MM\0+", 4)) return &kTiff;
+    if (starts("\x76\x2f\x31\x01", 4)) return &kExr;
+    if (starts("#?", 2)) return &kHdr;
+    return nullptr;
+}
+
+// Why the file at path is not one the documented reader may open, or nothing: checked before any
+// OpenImageIO plugin sees the path.
+std::optional<std::string> formatRefusal(const std::string& path, const ImageFormat*& format) {
+    format = formatOfExtension(path);
+    const std::string ext = std::filesystem::path(path).extension().string();
+    if (!format)
+        return (ext.empty() ? std::string("the file name has no extension") : "'" + ext + "' is not an image format Relevo reads") +
+               "; it reads " + kReadableFormats;
+    const ImageFormat* content = formatOfContent(path);
+    if (content == format) return std::nullopt;
+    if (content) return std::string("the file is ") + content->label + ", not " + format->label + " as its extension says";
+    std::error_code ec;
+    if (std::filesystem::file_size(path, ec) == 0 && !ec) return std::string("the file is empty");
+    return std::string("not a ") + format->label + " file (it does not start with the " + format->label + " signature)";
+}
+
+// The file's identity: equal for two paths of one file (hard links, symbolic links), so that it is
+// counted against budgets and decoded once. Empty when it cannot be stat'ed.
+std::string fileIdentity(const std::string& path) {
+    struct ::stat st {};
+    if (::stat(path.c_str(), &st) != 0) return {};
+    return std::to_string(static_cast<unsigned long long>(st.st_dev)) + ":" + std::to_string(static_cast<unsigned long long>(st.st_ino));
+}
+
+// The header's problems against the per-image limits, or nothing.
+std::optional<std::string> specRefusal(const std::string& path, const OIIO::ImageSpec& spec) {
+    if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension)
+        return "image '" + path + "' is " + std::to_string(spec.width) + "×" + std::to_string(spec.height) + "; the limit is " +
+               std::to_string(kMaxImageDimension) + " on a side";
+    if (spec.nchannels <= 0 || spec.nchannels > kMaxImageChannels)
+        return "image '" + path + "' has " + std::to_string(spec.nchannels) + " channels; a height map has 1 to " +
+               std::to_string(kMaxImageChannels);
+    const ImageHeader header{{}, spec.width, spec.height, spec.nchannels};
+    if (header.decodedBytes() > limits::kImageDecodedBytes)
+        return "image '" + path + "' is " + std::to_string(spec.width) + "×" + std::to_string(spec.height) + " with " +
+               std::to_string(spec.nchannels) + " channels: " + std::to_string(header.decodedBytes() >> 20) +
+               " MiB decoded; the limit is " + std::to_string(limits::kImageDecodedBytes >> 20) + " MiB";
+    return std::nullopt;
+}
+
+// The file opened by the one reader its extension names, its header within the per-image limits; null
+// with error (naming the path) otherwise. No pixel is decoded.
+std::unique_ptr<OIIO::ImageInput> openChecked(const std::string& path, std::string& error) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) {
         error = "cannot read image '" + path + "': " + (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
         return nullptr;
     }
-    if (auto problem = truncatedPng(path)) {
+    const ImageFormat* format = nullptr;
+    std::optional<std::string> problem = formatRefusal(path, format);
+    if (!problem && format == &kPng) problem = truncatedPng(path);
+    if (problem) {
         error = "cannot read image '" + path + "': " + *problem;
         return nullptr;
     }
-    auto input = OIIO::ImageInput::open(path);
-    if (!input) {
-        error = "cannot read image '" + path + "': " + oneLine(OIIO::geterror());
+    // create() given a bare format name makes that reader without opening anything (a file name would
+    // let it pick by extension and, if that reader fails, try every other plugin on the file).
+    std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::create(format->oiioName);
+    OIIO::ImageSpec spec;
+    if (!input || !input->open(path, spec)) {
+        error = "cannot read image '" + path + "': " + oneLine(input ? input->geterror() : OIIO::geterror());
         return nullptr;
     }
+    if (input->format_name() != std::string_view(format->oiioName)) {  // never expected: create() took the name
+        error = "cannot read image '" + path + "': read as '" + input->format_name() + "', not " + format->label;
+        return nullptr;
+    }
+    if (auto refusal = specRefusal(path, input->spec())) {
+        error = *refusal;
+        return nullptr;
+    }
+    return input;
+}
+
+}  // namespace
+
+OiioImageLoader::OiioImageLoader() {
+    // Refuse absurd images before OIIO allocates for them (our own checks below are stricter), and
+    // never let OIIO try other readers on a file (openChecked names the reader; this is the backstop).
+    OIIO::attribute("limits:channels", kMaxImageChannels * 4);
+    OIIO::attribute("limits:imagesize_MB", static_cast<int>(limits::kImageDecodedBytes >> 20));
+    OIIO::attribute("try_all_readers", 0);
+}
+
+std::optional<ImageHeader> OiioImageLoader::inspect(const std::string& path, std::string& error) {
+    const std::string identity = fileIdentity(path);
+    if (auto it = cache_.find(identity); !identity.empty() && it != cache_.end()) {
+        const ImagePixels& p = it->second->pixels();
+        return ImageHeader{identity, p.width, p.height, p.channels};
+    }
+    std::unique_ptr<OIIO::ImageInput> input = openChecked(path, error);
+    if (!input) return std::nullopt;
     const OIIO::ImageSpec& spec = input->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension) {
-        error = "image '" + path + "' is " + std::to_string(spec.width) + "×" + std::to_string(spec.height) +
-                "; the limit is " + std::to_string(kMaxImageDimension) + " on a side";
-        return nullptr;
-    }
-    if (spec.nchannels <= 0 || spec.nchannels > kMaxImageChannels) {
-        error = "image '" + path + "' has " + std::to_string(spec.nchannels) + " channels; a height map has 1 to " +
-                std::to_string(kMaxImageChannels);
-        return nullptr;
-    }
-    const std::size_t decodedBytes = static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) *
-                                     static_cast<std::size_t>(spec.nchannels) * sizeof(float);
-    if (decodedBytes > limits::kImageDecodedBytes) {
-        error = "image '" + path + "' is " + std::to_string(spec.width) + "×" + std::to_string(spec.height) + " with " +
-                std::to_string(spec.nchannels) + " channels: " + std::to_string(decodedBytes >> 20) +
-                " MiB decoded; the limit is " + std::to_string(limits::kImageDecodedBytes >> 20) + " MiB";
-        return nullptr;
-    }
+    return ImageHeader{identity.empty() ? path : identity, spec.width, spec.height, spec.nchannels};
+}
+
+std::shared_ptr<const ImageSampler> OiioImageLoader::load(const std::string& path, std::string& error) {
+    const std::string identity = fileIdentity(path);
+    if (auto it = cache_.find(identity); !identity.empty() && it != cache_.end()) return it->second;
+    std::unique_ptr<OIIO::ImageInput> input = openChecked(path, error);
+    if (!input) return nullptr;
+    const OIIO::ImageSpec& spec = input->spec();
     ImagePixels pixels;
     pixels.width = spec.width;
     pixels.height = spec.height;
@@ -116,10 +216,12 @@ std::shared_ptr<const ImageSampler> OiioImageLoader::load(const std::string& pat
         }
         pixels.data.insert(pixels.data.end(), band.begin(), band.end());
     }
+    // Every format is read through the float conversion above, so this covers them all: EXR and float
+    // TIFF can hold NaN/inf, and a height map must not.
     for (float& v : pixels.data)
-        if (!std::isfinite(v)) v = 0.0f;  // float formats can hold NaN/inf; a height map must not
+        if (!std::isfinite(v)) v = 0.0f;
     auto sampler = std::make_shared<const ImageSampler>(std::move(pixels));
-    cache_[path] = sampler;
+    if (!identity.empty()) cache_[identity] = sampler;
     return sampler;
 }
 

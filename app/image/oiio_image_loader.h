@@ -15,11 +15,15 @@ inline constexpr int kMaxImageChannels = 4;
 class OiioImageLoader : public ImageLoader {
 public:
     OiioImageLoader();
-    // Decodes the whole image to float, checking every step (open, spec limits, pixel read).
+    // Decodes the whole image to float, checking every step (format, open, spec limits, pixel read).
+    // Only PNG, JPEG, TIFF, OpenEXR and Radiance HDR, chosen by the extension and confirmed by the
+    // file's signature, each through its own OpenImageIO reader and no other (docs/LIMITS.md, "Images").
     std::shared_ptr<const ImageSampler> load(const std::string& path, std::string& error) override;
+    // The same checks on the header alone; the identity is the file's (st_dev, st_ino).
+    std::optional<ImageHeader> inspect(const std::string& path, std::string& error) override;
 
 private:
-    std::map<std::string, std::shared_ptr<const ImageSampler>> cache_;
+    std::map<std::string, std::shared_ptr<const ImageSampler>> cache_;  // by file identity: one decode per file
 };
 
 // Writes pixels (values in [0, 1], top row first) as an image whose format follows the extension, with

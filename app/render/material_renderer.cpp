@@ -3,11 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <set>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "app/gl/render_target.h"
 #include "core/bounds.h"
 #include "core/eval.h"
+#include "core/material_images.h"
 #include "core/patch_grid.h"
 
 namespace relevo {
@@ -48,6 +51,60 @@ gl::Texture uploadTexture(const ImagePixels& pixels, bool precise) {
     return t;
 }
 
+namespace {
+
+// Drains GL's error flags (a bounded number: a lost context reports GL_CONTEXT_LOST every time), so
+// that the next glGetError is about the calls after this one.
+void clearGlErrors() {
+    for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
+    }
+}
+
+std::string glErrorText(GLenum e) {
+    switch (e) {
+        case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+        case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+        case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+        case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+        default: return "GL error " + std::to_string(e);
+    }
+}
+
+}  // namespace
+
+std::optional<gl::Texture> uploadImageTexture(const ImagePixels& pixels, std::string& error) {
+    static constexpr GLenum kInternal[4] = {GL_R32F, GL_RG32F, GL_RGB32F, GL_RGBA32F};
+    static constexpr GLenum kFormat[4] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
+    static constexpr GLint kChannel[4] = {GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA};
+    const int w = pixels.width, h = pixels.height, n = std::clamp(pixels.channels, 1, 4);
+    const std::size_t rowFloats = static_cast<std::size_t>(w) * static_cast<std::size_t>(n);
+    if (w <= 0 || h <= 0 || pixels.data.size() != rowFloats * static_cast<std::size_t>(h)) {
+        error = "image of " + std::to_string(w) + "×" + std::to_string(h) + " has no pixels to upload";
+        return std::nullopt;
+    }
+    clearGlErrors();
+    gl::Texture t = gl::Texture::create(GL_TEXTURE_2D);
+    glTextureStorage2D(t.id(), 1, kInternal[n - 1], w, h);
+    // Row by row, flipped, straight from the decoded pixels: no second full-size copy in memory.
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    for (int y = 0; y < h; ++y)
+        glTextureSubImage2D(t.id(), 0, 0, h - 1 - y, w, 1, kFormat[n - 1], GL_FLOAT, pixels.data.data() + rowFloats * static_cast<std::size_t>(y));
+    const GLint swizzle[4] = {kChannel[0], kChannel[std::min(1, n - 1)], kChannel[std::min(2, n - 1)], kChannel[std::min(3, n - 1)]};
+    glTextureParameteriv(t.id(), GL_TEXTURE_SWIZZLE_RGBA, swizzle);
+    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
+    if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
+        const ImageHeader size{{}, w, h, n};
+        error = "the GPU refused a " + std::to_string(w) + "×" + std::to_string(h) + " texture of " + std::to_string(n) +
+                " float channels (" + std::to_string(size.decodedBytes() >> 20) + " MiB): " + glErrorText(e);
+        clearGlErrors();
+        return std::nullopt;
+    }
+    return t;
+}
+
 // [SECTION] Programs
 MaterialRenderer::MaterialRenderer(ImageLoader* images, std::string baseDir, int maxTessLevel)
     : images_(images), baseDir_(std::move(baseDir)), maxTessLevel_(maxTessLevel), emptyVao_(gl::VertexArray::create()),
@@ -63,6 +120,18 @@ MaterialRenderer::MaterialRenderer(ImageLoader* images, std::string baseDir, int
         if (n > 0) units = units > 0 ? std::min(units, n) : n;
     }
     if (units <= 0) units = 16;
+    // A texture larger than this is incomplete and samples as 0: such images are refused instead.
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &driverMaxTextureSize_);
+    if (driverMaxTextureSize_ <= 0) driverMaxTextureSize_ = 16384;  // GL 4.5 guarantees at least 16384
+    maxTextureSize_ = driverMaxTextureSize_;
+    // The generated programs keep every parameter in a uniform; the smallest stage limit bounds them.
+    GLint components = 0;
+    for (GLenum limit : {GL_MAX_TESS_EVALUATION_UNIFORM_COMPONENTS, GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, GL_MAX_COMPUTE_UNIFORM_COMPONENTS}) {
+        GLint n = 0;
+        glGetIntegerv(limit, &n);
+        if (n > 0) components = components > 0 ? std::min(components, n) : n;
+    }
+    if (components > 0) uniformComponentLimit_ = components;
     maxImageNodes_ = std::clamp(units - kFirstImageUnit, 0, kNoisePermutationUnit - kFirstImageUnit);  // below the noise tables' units
     // Mesa 22's llvmpipe rasterises only the first ~65 536 tessellated vertices of a draw and
     // silently drops the rest (seen with 16 × 16 patches at level 32); 15 patches at level 64 stay
@@ -89,9 +158,28 @@ bool MaterialRenderer::checkTextureUnits(const MaterialGlsl& material, Diagnosti
 void MaterialRenderer::setBaseDir(std::string baseDir) {
     if (baseDir == baseDir_) return;
     baseDir_ = std::move(baseDir);
+    nodeImages_.clear();
     imageTextures_.clear();
     bounds_.clear();
 }
+
+namespace {
+
+// Uniform components the template's own uniforms take in one stage, at most (matrices, camera,
+// tessellation and POM settings: about 150 today), kept free for them.
+constexpr int kTemplateUniformComponents = 256;
+
+// Why the generated programs' uniforms do not fit a stage ("" when they do). Components are counted
+// as the default uniform block may lay them out: a vec3 takes a whole vec4.
+std::string uniformOverflow(const MaterialGlsl& material, int limit) {
+    int components = kTemplateUniformComponents;
+    for (const UniformBinding& u : material.uniforms) components += u.glslType == "vec2" ? 2 : u.glslType == "vec3" || u.glslType == "vec4" ? 4 : 1;
+    if (components <= limit) return {};
+    return "the generated programs would need " + std::to_string(components) + " uniform components in a stage (the driver allows " +
+           std::to_string(limit) + ")";
+}
+
+}  // namespace
 
 bool MaterialRenderer::setGraph(const Graph& graph, Diagnostics& diagnostics) {
     ValidatedGraph validated = validate(graph);
@@ -107,22 +195,60 @@ bool MaterialRenderer::setGraph(const Graph& graph, Diagnostics& diagnostics) {
         interpreterMaterial_ = interpreterMaterial(*interpreted_);
         interpreterBuffers_.upload(*interpreted_);
     }
-    return checkTextureUnits(material_, diagnostics) && loadImages(material_, diagnostics);
+    notSpecialisable_ = uniformOverflow(material_, uniformComponentLimit_);
+    if (!notSpecialisable_.empty()) {
+        if (!interpreted_) {
+            diagnostics.push_back({Severity::Error, notSpecialisable_ + ", and the graph interpreter cannot run it: " + notInterpretable_, {}, {}, -1, 0, 0});
+            return false;
+        }
+        diagnostics.push_back({Severity::Warning, notSpecialisable_ + ": drawn through the graph interpreter", {}, {}, -1, 0, 0});
+    }
+    nodeImages_.clear();
+    const bool ok = checkTextureUnits(material_, diagnostics) && loadImages(material_, diagnostics);
+    dropUnusedTextures();
+    return ok;
+}
+
+void MaterialRenderer::dropUnusedTextures() {
+    std::set<const ImageSampler*> used;
+    for (const auto& [node, image] : nodeImages_) used.insert(image.get());
+    std::erase_if(imageTextures_, [&](const auto& entry) { return !used.count(entry.first); });
 }
 
 bool MaterialRenderer::loadImages(const MaterialGlsl& material, Diagnostics& diagnostics) {
-    bool ok = true;
-    for (const SamplerBinding& s : material.samplers) {
-        const std::string path = resolvePath(baseDir_, s.path);
-        if (imageTextures_.count(path)) continue;
-        std::string error = s.path.empty() ? "no image file chosen" : "cannot read image '" + path + "': no image loader";
-        std::shared_ptr<const ImageSampler> image = images_ && !s.path.empty() ? images_->load(path, error) : nullptr;
-        if (!image) {
-            diagnostics.push_back({Severity::Error, error, {}, {}, s.node, 0, 0});
+    // The nodes loaded already go in again (the loader has them decoded), so that the budget covers
+    // everything this renderer holds for the graph, a probe's extra images included.
+    std::vector<NodeId> nodes;
+    bool fresh = false;
+    for (const auto& [node, image] : nodeImages_) nodes.push_back(node);
+    for (const SamplerBinding& s : material.samplers)
+        if (std::find(nodes.begin(), nodes.end(), s.node) == nodes.end()) {
+            nodes.push_back(s.node);
+            fresh = true;
+        }
+    if (!fresh) return true;
+    MaterialImageLimits limits;
+    limits.maxSide = maxTextureSize_;
+    limits.sideLimit = "GL_MAX_TEXTURE_SIZE of this GPU";
+    const MaterialImages loaded = loadMaterialImages(graph_, nodes, images_, baseDir_, diagnostics, limits);
+    bool ok = loaded.ok;
+    std::map<const ImageSampler*, std::string> refused;  // by the GPU: reported at each node, tried once
+    for (const auto& [node, image] : loaded.byNode) {
+        if (!imageTextures_.count(image.get()) && !refused.count(image.get())) {
+            std::string error;
+            if (std::optional<gl::Texture> texture = uploadImageTexture(image->pixels(), error))
+                imageTextures_.emplace(image.get(), ImageTexture{image, std::move(*texture)});
+            else
+                refused[image.get()] = error;
+        }
+        if (auto it = refused.find(image.get()); it != refused.end()) {
+            const Node* n = graph_.findNode(node);
+            const std::string path = n ? resolvePath(baseDir_, graph_.param(*n, "path").text) : std::string();
+            diagnostics.push_back({Severity::Error, "cannot use image '" + path + "': " + it->second, {}, imagePathPointer(graph_, node), node, 0, 0});
             ok = false;
             continue;
         }
-        imageTextures_.emplace(path, uploadTexture(image->pixels(), true));
+        nodeImages_[node] = image;
     }
     return ok;
 }
@@ -130,7 +256,8 @@ bool MaterialRenderer::loadImages(const MaterialGlsl& material, Diagnostics& dia
 std::string_view evaluationPathName(EvaluationPath p) { return p == EvaluationPath::Interpreted ? "interpreted" : "specialised"; }
 
 EvaluationPath MaterialRenderer::drawnPath() const {
-    return path_ == EvaluationPath::Interpreted && interpreted_ ? EvaluationPath::Interpreted : EvaluationPath::Specialised;
+    const bool interpret = path_ == EvaluationPath::Interpreted || !notSpecialisable_.empty();
+    return interpret && interpreted_ ? EvaluationPath::Interpreted : EvaluationPath::Specialised;
 }
 
 const MaterialGlsl& MaterialRenderer::materialFor(EvaluationPath path) const {
@@ -216,8 +343,10 @@ void MaterialRenderer::applyUniforms(gl::LinkedProgram& program, ProgramKind kin
     if (!interpreterBuffers_.empty()) interpreterBuffers_.bind();
     // The samplers of the program's own material: a probe's can differ from the drawn material's.
     for (const SamplerBinding& s : generated.samplers) {
-        auto it = imageTextures_.find(resolvePath(baseDir_, s.path));
-        if (it != imageTextures_.end()) glBindTextureUnit(static_cast<GLuint>(kFirstImageUnit + s.unit), it->second.id());
+        auto image = nodeImages_.find(s.node);
+        if (image == nodeImages_.end()) continue;
+        if (auto it = imageTextures_.find(image->second.get()); it != imageTextures_.end())
+            glBindTextureUnit(static_cast<GLuint>(kFirstImageUnit + s.unit), it->second.texture.id());
     }
 }
 
@@ -251,15 +380,73 @@ std::optional<BakedMaps> MaterialRenderer::bake(int size, const RenderSettings& 
     maps.heightNormal = target->readPixelsFloat(0);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
     glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);  // the caller's, not the bake's
-    maps.hmin = maps.hmax = maps.heightNormal.empty() ? 0.0 : maps.heightNormal[0];
-    for (std::size_t i = 0; i < maps.heightNormal.size(); i += 4) {
-        float& h = maps.heightNormal[i];
-        if (!std::isfinite(h)) h = 0.0f;  // e.g. a divide by zero in the graph
-        maps.hmin = std::min(maps.hmin, double(h));
-        maps.hmax = std::max(maps.hmax, double(h));
-    }
+    if (!repairNonFiniteTexels(maps, diagnostics)) return std::nullopt;
     setMaps(maps.heightPixels(), maps.normalPixels());
     return maps;
+}
+
+namespace {
+
+// The range of the finite heights of RGBA texels (h in R); false when none is finite.
+bool finiteHeightRange(const std::vector<float>& texels, double& lo, double& hi) {
+    bool any = false;
+    lo = hi = 0.0;
+    for (std::size_t i = 0; i < texels.size(); i += 4) {
+        const double h = texels[i];
+        if (!std::isfinite(h)) continue;
+        lo = any ? std::min(lo, h) : h;
+        hi = any ? std::max(hi, h) : h;
+        any = true;
+    }
+    return any;
+}
+
+// The uv of texel index (top row first) of a size² bake: its centre, as bake.frag evaluates it.
+std::string texelUv(std::size_t texel, int size) {
+    const std::size_t n = static_cast<std::size_t>(std::max(size, 1));
+    const double u = (double(texel % n) + 0.5) / double(n), v = (double(n - 1 - texel / n) + 0.5) / double(n);
+    char text[64];
+    std::snprintf(text, sizeof text, "uv (%.9g, %.9g)", u, v);
+    return text;
+}
+
+}  // namespace
+
+bool repairNonFiniteTexels(BakedMaps& maps, Diagnostics& diagnostics) {
+    std::vector<float>& texels = maps.heightNormal;
+    const bool anyFinite = finiteHeightRange(texels, maps.hmin, maps.hmax);
+    std::size_t nans = 0, infinities = 0, badNormals = 0, first = texels.size();
+    for (std::size_t i = 0; i + 3 < texels.size(); i += 4) {
+        float& h = texels[i];
+        const bool badNormal = !std::isfinite(texels[i + 1]) || !std::isfinite(texels[i + 2]) || !std::isfinite(texels[i + 3]);
+        if (std::isfinite(h) && !badNormal) continue;
+        first = std::min(first, i / 4);
+        if (std::isnan(h)) {
+            ++nans;
+            h = static_cast<float>(std::clamp(0.0, maps.hmin, maps.hmax));  // NaN has no side: 0, within the range
+        } else if (!std::isfinite(h)) {
+            ++infinities;
+            h = static_cast<float>(h > 0 ? maps.hmax : maps.hmin);  // a peak beyond every finite texel: the range's end
+        }
+        if (badNormal) {
+            ++badNormals;
+            texels[i + 1] = 0.0f, texels[i + 2] = 0.0f, texels[i + 3] = 1.0f;  // flat, in tangent space
+        }
+    }
+    if (first == texels.size()) return true;
+    const std::string counts = std::to_string(nans) + " NaN and " + std::to_string(infinities) + " infinite heights and " +
+                               std::to_string(badNormals) + " non-finite normals among " + std::to_string(texels.size() / 4) +
+                               " texels, the first at " + texelUv(first, maps.size) +
+                               "; a divide whose divisor reaches 0 is the usual cause";
+    if (!anyFinite) {
+        diagnostics.push_back({Severity::Error, "the bake has no finite height: " + counts, {}, {}, -1, 0, 0});
+        return false;
+    }
+    diagnostics.push_back({Severity::Warning,
+                           "the bake has " + counts + ". The height range is that of the finite heights: ±inf became its " +
+                               "ends, NaN 0 clamped into it, and those texels' normals flat",
+                           {}, {}, -1, 0, 0});
+    return true;
 }
 
 // [SECTION] Draw

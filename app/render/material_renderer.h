@@ -3,7 +3,9 @@
 // and POM variants, and evaluates it on the GPU. Needs a current GL 4.5 context; no image library,
 // no window: images arrive through core's ImageLoader.
 #pragma once
+#include <algorithm>
 #include <array>
+#include <memory>
 #include <map>
 #include <optional>
 #include <string>
@@ -37,6 +39,13 @@ struct BakedMaps {
 // per driver; a graph is buffer contents, so a structural edit draws in the next frame). Both give
 // the same values (docs/ARCHITECTURE.md, "The graph interpreter").
 enum class EvaluationPath { Specialised, Interpreted };
+
+// Texels of a bake whose height or normal is NaN or ±inf (e.g. the graph divides by a value that
+// reaches 0) can be neither stored nor drawn: hmin/hmax become the range of the finite heights, an
+// infinite height the range's end on its side, a NaN height 0 clamped into the range, and such a
+// texel's normal flat (0, 0, 1); one warning counts them and gives the first one's uv. False, with an
+// error, when no height is finite. MaterialRenderer::bake applies it to every bake.
+bool repairNonFiniteTexels(BakedMaps& maps, Diagnostics& diagnostics);
 std::string_view evaluationPathName(EvaluationPath p);  // "specialised", "interpreted"
 
 class MaterialRenderer {
@@ -60,6 +69,13 @@ public:
     bool interpretable() const { return interpreted_.has_value(); }
     const std::string& notInterpretable() const { return notInterpretable_; }
     const GraphProgram* interpreterProgram() const { return interpreted_ ? &*interpreted_ : nullptr; }
+    // Why the generated programs cannot run the graph ("" when they can): more uniform components
+    // than a stage of the driver takes. Then every draw takes the interpreter (its parameters are
+    // buffer contents), or setGraph refuses the graph when the interpreter cannot run it either.
+    const std::string& notSpecialisable() const { return notSpecialisable_; }
+    // The uniform components a stage may use: the smallest of the driver's per-stage limits, queried
+    // at construction; tests lower it to reach the fallback with a small graph.
+    void setUniformComponentLimit(int components) { uniformComponentLimit_ = components; }
 
     // The compiled program of a kind; null with diagnostics mapped to nodes when it fails to compile.
     gl::LinkedProgram* program(ProgramKind kind, const ProgramVariant& variant, Diagnostics& diagnostics,
@@ -86,6 +102,13 @@ public:
     // Draws one variant into the bound framebuffer's current viewport.
     bool draw(ProgramKind variant, const RenderSettings& settings, const OrbitCamera& camera, double aspect,
               Diagnostics& diagnostics);
+
+    // The largest image side this renderer makes a texture of: the context's GL_MAX_TEXTURE_SIZE, or
+    // less when set (tests fake a small limit instead of a huge image). Takes effect at the next setGraph.
+    int maxTextureSize() const { return maxTextureSize_; }
+    void setMaxTextureSize(int size) { maxTextureSize_ = std::clamp(size, 1, driverMaxTextureSize_); }
+    // How many image textures are alive: one per distinct file the current graph samples.
+    std::size_t imageTextureCount() const { return imageTextures_.size(); }
 
     // The guaranteed bounds of the current graph's displacement over a surface (interval analysis),
     // cached until the graph changes. draw() applies them (applyDisplacementBounds); cameras frame with them.
@@ -116,7 +139,11 @@ private:
     const MaterialGlsl& materialFor(EvaluationPath path) const;
     void applyUniforms(gl::LinkedProgram& program, ProgramKind kind, const RenderSettings& settings,
                        const MaterialGlsl& generated) const;
+    // The images material samples, through loadMaterialImages (headers, budget and texture size before
+    // any decode; errors at /nodes/N/params/path), and one texture per distinct file.
     bool loadImages(const MaterialGlsl& material, Diagnostics& diagnostics);
+    // Forgets the textures of files the current graph no longer samples.
+    void dropUnusedTextures();
     // The material's image nodes fit the driver's texture units (an error on the first that does not).
     bool checkTextureUnits(const MaterialGlsl& material, Diagnostics& diagnostics) const;
     gl::ProgramSources toGl(const StageSources& s) const;
@@ -140,6 +167,8 @@ private:
     EvaluationPath path_ = EvaluationPath::Specialised;
     std::optional<GraphProgram> interpreted_;  // the graph lowered for the interpreter, when it fits
     std::string notInterpretable_;
+    std::string notSpecialisable_;
+    int uniformComponentLimit_ = 1024;  // GL 4.5's guaranteed minimum until the constructor asks the driver
     MaterialGlsl interpreterMaterial_;
     InterpreterBuffers interpreterBuffers_;
     gl::ProgramCache cache_;
@@ -147,7 +176,15 @@ private:
     gl::Texture heightTexture_, normalTexture_;
     NoiseLookup noiseLookup_ = kDefaultNoiseLookup;
     NoiseTables noiseTables_;  // bound with every program's uniforms, in whichever context draws
-    std::map<std::string, gl::Texture> imageTextures_;  // by resolved path
+    int driverMaxTextureSize_ = 0, maxTextureSize_ = 0;  // GL_MAX_TEXTURE_SIZE, and the limit applied
+    // The decoded image of each image node loaded for the current graph, and one texture per decoded
+    // image (the loader gives paths of one file, hard links included, the same image).
+    std::map<NodeId, std::shared_ptr<const ImageSampler>> nodeImages_;
+    struct ImageTexture {
+        std::shared_ptr<const ImageSampler> image;
+        gl::Texture texture;
+    };
+    std::map<const ImageSampler*, ImageTexture> imageTextures_;
     std::map<std::pair<int, std::array<float, 4>>, DisplacementBounds> bounds_;  // by surface and shape
 };
 
@@ -155,5 +192,10 @@ private:
 // or GL_RGBA16 (baked maps, the size the thesis's maps had). Channels past the image's repeat its last one, like
 // ImageSampler), rows flipped so uv (0, 0) is the image's bottom-left; linear filtering, repeat.
 gl::Texture uploadTexture(const ImagePixels& pixels, bool precise);
+// An image node's texture: float32 with the image's own channel count (GL_R32F … GL_RGBA32F, so it
+// takes what the decoded image takes), the channels past it swizzled to repeat the last one, rows
+// flipped; linear filtering, repeat. nullopt with error when the driver refuses it (GL_OUT_OF_MEMORY),
+// which would otherwise leave a texture that samples as 0.
+std::optional<gl::Texture> uploadImageTexture(const ImagePixels& pixels, std::string& error);
 
 }  // namespace relevo

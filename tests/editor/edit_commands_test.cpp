@@ -293,24 +293,28 @@ TEST(RecentFiles, NewestFirstWithoutDuplicatesCappedAndPersisted) {
 }
 
 TEST(Autosave, WritesFindsAndDiscardsRecoveryFiles) {
+    // Each document finds only its own recovery file (tests/core/autosave_test.cpp checks the refusals).
     const fs::path dir = scratch("autosave");
-    relevo::Autosave a((dir / "recovery").string());
+    relevo::Autosave a((dir / "recovery").string()), earlier((dir / "recovery").string());
     relevo::Preset p;
     p.description = "work";
     p.graph.addNode("output");
     std::string error;
-    ASSERT_TRUE(a.write(p, "", error)) << error;
+    ASSERT_TRUE(earlier.write(p, "", error)) << error;
     ASSERT_TRUE(a.write(p, (dir / "marble.json").string(), error)) << error;
     EXPECT_NE(a.recoveryPath((dir / "marble.json").string()), a.recoveryPath((dir / "other" / "marble.json").string()));
-    auto pending = a.pending();
-    ASSERT_EQ(pending.size(), 2u);
-    for (const auto& r : pending) EXPECT_EQ(r.preset, p);
-    EXPECT_TRUE(a.discard(""));
-    pending = a.pending();
+    auto pending = a.pending("");
     ASSERT_EQ(pending.size(), 1u);
-    EXPECT_EQ(pending[0].documentPath, (dir / "marble.json").string());
+    EXPECT_EQ(pending[0].preset, p);
+    EXPECT_TRUE(pending[0].documentPath.empty());
+    pending = a.pending((dir / "marble.json").string());
+    ASSERT_EQ(pending.size(), 1u);
+    EXPECT_EQ(pending[0].preset, p);
+    EXPECT_EQ(pending[0].documentPath, relevo::Autosave::canonicalDocument((dir / "marble.json").string()));
+    EXPECT_TRUE(earlier.discard(""));
+    EXPECT_TRUE(a.pending("").empty());
     EXPECT_TRUE(a.discard((dir / "marble.json").string()));
-    EXPECT_TRUE(a.pending().empty());
+    EXPECT_TRUE(a.pending((dir / "marble.json").string()).empty());
     fs::remove_all(dir);
 }
 

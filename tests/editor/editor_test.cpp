@@ -1,6 +1,7 @@
 // The editor run as a user would, under Xvfb: scripted UI actions through the real canvas, inspector,
 // menus and shortcuts; saved presets, undo/redo to identical bytes, screenshots.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,11 +12,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <set>
 #include <sstream>
 
 #include "app/image/oiio_image_loader.h"
+#include "core/autosave.h"
 #include "core/eval.h"
 #include "core/graph_builder.h"
 #include "core/preset.h"
@@ -518,7 +522,7 @@ TEST_F(Editor, WorkIsRecoveredAfterTheProcessIsKilled) {
     for (int i = 0; i < 600 && !written; ++i) {
         std::error_code ec;
         if (fs::is_directory(recovery, ec))
-            for (const auto& e : fs::directory_iterator(recovery, ec)) written |= e.path().string().find(".autosave.json") != std::string::npos;
+            for (const auto& e : fs::directory_iterator(recovery, ec)) written |= e.path().extension() == ".autosave";
         if (!written) ::usleep(100000);
     }
     ::usleep(200000);
@@ -544,8 +548,114 @@ TEST_F(Editor, WorkIsRecoveredAfterTheProcessIsKilled) {
     // Saved and exited cleanly: no recovery file is left.
     std::error_code ec;
     std::size_t left = 0;
-    for (const auto& e : fs::directory_iterator(recovery, ec)) left += e.path().string().find(".autosave.json") != std::string::npos;
+    for (const auto& e : fs::directory_iterator(recovery, ec)) left += e.path().extension() == ".autosave";
     EXPECT_EQ(left, 0u);
+}
+
+// Every regular file under root with its bytes, skipping those skip names: what a run may not change.
+std::map<std::string, std::string> regularFiles(const fs::path& root, const std::set<std::string>& skip) {
+    std::map<std::string, std::string> out;
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+        if (it->is_regular_file(ec) && !it->is_symlink(ec) && !skip.count(it->path().string())) out[it->path().string()] = readFile(it->path());
+    return out;
+}
+
+// Autosaved work for the open document, beside planted files: the victim's own recovery, the victim's
+// recovery copied to a name of unsaved work, a FIFO among the recovery files and as recent.json. Only
+// the open document's is offered; Recover + Save writes that document and no other file changes.
+TEST_F(Editor, RecoverAndSaveWriteOnlyTheOpenDocument) {
+    const fs::path config = dir_ / "config", recovery = config / "relevo" / "recovery";
+    fs::create_directories(recovery);
+    fs::copy_file(marblePath(), path("a.json"));
+    fs::copy_file(path("empty.json"), path("victim.json"));
+    PresetLoad marble = loadPresetFile(marblePath());
+    ASSERT_TRUE(marble.preset);
+    Preset work = *marble.preset, planted = *marble.preset;
+    work.graph.findNode(10)->params["value"] = ParamValue::makeFloat(0.25);
+    planted.description = "planted";
+    Autosave earlier(recovery.string());
+    std::string error;
+    ASSERT_TRUE(earlier.write(work, path("a.json"), error)) << error;
+    ASSERT_TRUE(earlier.write(planted, path("victim.json"), error)) << error;
+    fs::copy_file(earlier.recoveryPath(path("victim.json")), recovery / "untitled-00000000000000aa.autosave");
+    ASSERT_EQ(::mkfifo((recovery / "zz-00000000000000ff.autosave").c_str(), 0600), 0);
+    ASSERT_EQ(::mkfifo((config / "relevo" / "recent.json").c_str(), 0600), 0);
+    const std::string ownRecovery = earlier.recoveryPath(path("a.json"));
+    const auto before = regularFiles(dir_, {path("a.json"), ownRecovery});
+
+    json s = json::array();
+    s.push_back(act("expect", {{"prompt", "recovery"}}));
+    s.push_back(act("recover", {{"accept", true}}));
+    s.push_back(act("expect", {{"path", path("a.json")}, {"dirty", true}, {"param", {10, "value", 0.25}}, {"prompt", "none"}}));
+    s.push_back(act("save"));
+    s.push_back(act("expect", {{"dirty", false}, {"path", path("a.json")}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    const auto started = std::chrono::steady_clock::now();
+    // timeout: a FIFO that blocked the start fails the test (exit 124) instead of hanging it.
+    const CommandRun r = relevoEnv("XDG_CONFIG_HOME=" + config.string() + " timeout -k 5 60", "edit " + path("a.json") + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(30));
+    EXPECT_NE(r.out.find("recent.json: it is a FIFO"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("recovery file ignored"), std::string::npos) << "only the open document's file is a candidate: " << r.out;
+
+    PresetLoad saved = loadPresetFile(path("a.json"));
+    ASSERT_TRUE(saved.preset);
+    EXPECT_EQ(saved.preset->graph, work.graph);
+    std::error_code ec;
+    EXPECT_FALSE(fs::exists(ownRecovery, ec)) << "saved work needs no recovery file";
+    // Nothing else changed; the only file that may appear is the editor's window layout.
+    auto after = regularFiles(dir_, {path("a.json"), path("script.json"), (config / "relevo" / "editor-layout.ini").string()});
+    auto expected = before;
+    expected.erase(path("script.json"));
+    EXPECT_EQ(after, expected);
+    EXPECT_TRUE(fs::is_fifo(recovery / "zz-00000000000000ff.autosave", ec) && fs::is_fifo(config / "relevo" / "recent.json", ec));
+}
+
+// The open document's recovery file recording another document: ignored with a line naming it, nothing
+// offered, the other document untouched. Then a start without a file: a FIFO, a number and deep
+// nesting as unsaved work are ignored (no hang, no failure) and good unsaved work is recovered unsaved.
+TEST_F(Editor, RefusedRecoveryFilesAreLoggedAndNotOffered) {
+    const fs::path config = dir_ / "config", recovery = config / "relevo" / "recovery";
+    fs::create_directories(recovery);
+    fs::copy_file(marblePath(), path("a.json"));
+    fs::copy_file(path("empty.json"), path("victim.json"));
+    const std::string victimBytes = readFile(path("victim.json"));
+    Autosave earlier(recovery.string());
+    std::string error;
+    ASSERT_TRUE(earlier.write(*loadPresetFile(path("empty.json")).preset, path("victim.json"), error)) << error;
+    fs::rename(earlier.recoveryPath(path("victim.json")), earlier.recoveryPath(path("a.json")));
+    json s = json::array();
+    s.push_back(act("frames", {{"count", 3}}));
+    s.push_back(act("expect", {{"prompt", "none"}, {"path", path("a.json")}}));
+    s.push_back(act("save"));
+    std::ofstream(path("script.json")) << s.dump(1);
+    const std::string env = "XDG_CONFIG_HOME=" + config.string() + " timeout -k 5 60";  // a hang fails, exit 124
+    CommandRun r = relevoEnv(env, "edit " + path("a.json") + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_NE(r.out.find("recovery file ignored: " + earlier.recoveryPath(path("a.json")) + ": it records the document"), std::string::npos) << r.out;
+    EXPECT_EQ(readFile(path("victim.json")), victimBytes);
+
+    // A start without a file (the default material) also reads unsaved work of earlier sessions.
+    ASSERT_EQ(::mkfifo((recovery / "untitled-0000000000000001.autosave").c_str(), 0600), 0);
+    std::ofstream(recovery / "untitled-0000000000000002.autosave") << "42\n";
+    std::ofstream(recovery / "untitled-0000000000000003.autosave") << std::string(100000, '[');
+    Preset unsaved = *loadPresetFile(path("empty.json")).preset;
+    unsaved.description = "unsaved work";
+    unsaved.editor.nodePositions[unsaved.graph.addNode("constant")] = {100, 100};
+    ASSERT_TRUE(Autosave(recovery.string()).write(unsaved, "", error)) << error;
+    const std::string marbleBytes = readFile(marblePath());
+    json t = json::array();
+    t.push_back(act("expect", {{"prompt", "recovery"}}));
+    t.push_back(act("recover", {{"accept", true}}));
+    t.push_back(act("expect", {{"prompt", "none"}, {"path", ""}, {"nodes", 2}, {"dirty", true}}));
+    std::ofstream(path("script2.json")) << t.dump(1);
+    r = relevoEnv(env, "edit --script " + path("script2.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    for (const char* why : {"0000000000000001.autosave: it is a FIFO", "0000000000000002.autosave: not a recovery file: line 1 is not a JSON object",
+                            "0000000000000003.autosave: not a recovery file: no header line"})
+        EXPECT_NE(r.out.find(why), std::string::npos) << why << "\n" << r.out;
+    EXPECT_EQ(readFile(marblePath()), marbleBytes);
 }
 
 TEST_F(Editor, NodePreviewsOfA200NodeGraphStayWithinTheirPerFrameBudget) {

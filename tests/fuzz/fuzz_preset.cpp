@@ -1,5 +1,6 @@
 // libFuzzer target: preset text → parsePreset → validate → generateMaterial → assembleProgram for every
-// ProgramKind → glslang (the reference GLSL front end: compile every stage, link), plus the invariants
+// ProgramKind and the interpreter's lowering → glslang (the reference GLSL front end: compile every
+// stage, link; not in relevo_fuzz_codegen, built with RELEVO_FUZZ_NO_GLSLANG), plus the invariants
 // the editor relies on (canonical save round-trips, CPU evaluation is finite-safe). A valid graph
 // whose generated GLSL glslang rejects is a generator bug. Parameters are uniforms, so most mutated
 // inputs generate a source seen before; each distinct program goes through glslang once.
@@ -13,11 +14,14 @@
 #include <unordered_set>
 #include <vector>
 
+#ifndef RELEVO_FUZZ_NO_GLSLANG
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
+#endif
 
 #include "core/eval.h"
 #include "core/glsl_generator.h"
+#include "core/graph_program.h"
 #include "core/preset.h"
 #include "core/validate.h"
 
@@ -28,6 +32,7 @@ namespace {
     std::abort();
 }
 
+#ifndef RELEVO_FUZZ_NO_GLSLANG
 // Compiles and links the program's stages as OpenGL 4.50 core; the info logs on failure.
 std::optional<std::string> glslangRejects(const relevo::StageSources& s) {
     static const bool initialised = glslang::InitializeProcess();
@@ -59,6 +64,7 @@ std::uint64_t fnv1a(const relevo::StageSources& s) {
     }
     return h;
 }
+#endif
 
 }  // namespace
 
@@ -85,9 +91,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         std::string error;
         const auto program = assembleProgram(kind, material, TessSpacing::FractionalOdd, error);
         if (!program) fail("assembleProgram failed", error);
+#ifndef RELEVO_FUZZ_NO_GLSLANG
         static std::unordered_set<std::uint64_t> checked;
         if (checked.insert(fnv1a(program->stages)).second)
             if (auto log = glslangRejects(program->stages)) fail("glslang rejects the generated GLSL", *log);
+#endif
+    }
+    // The interpreter's lowering: a graph it cannot run says why; one it can run has a program
+    // whose material assembles.
+    std::string notInterpretable;
+    if (auto lowered = lowerGraph(graph, validated, {}, notInterpretable)) {
+        std::string error;
+        if (!assembleProgram(ProgramKind::Tessellated, interpreterMaterial(*lowered), TessSpacing::FractionalOdd, error))
+            fail("the interpreter's program does not assemble", error);
+    } else if (notInterpretable.empty()) {
+        fail("a graph the interpreter refuses has no reason");
     }
     // The CPU evaluator (without images) at a few points.
     Diagnostics diagnostics;

@@ -2,7 +2,11 @@
 # naming the file, quickly, without changing a byte; generated GLSL never carries preset text;
 # crash-safe saving under SIGKILL and a full disk; one atomic writer for every output (links, devices,
 # read-only targets, EFBIG, all-or-nothing export); generated programs pass glslangValidator.
-add_executable(relevo_hostile_tests hostile_test.cpp atomic_save_kill_test.cpp file_writing_test.cpp text_hardening_test.cpp)
+# image_errors_test: formats by extension and signature, located image errors, the material's image
+# budget (hard links count once), NaN/inf bake texels. budgets_test: points files, bake sizes and
+# graph cost refused before any work.
+add_executable(relevo_hostile_tests hostile_test.cpp atomic_save_kill_test.cpp file_writing_test.cpp text_hardening_test.cpp
+  image_errors_test.cpp budgets_test.cpp)
 target_link_libraries(relevo_hostile_tests PRIVATE relevo_core relevo_test_support GTest::gtest_main)
 target_compile_definitions(relevo_hostile_tests PRIVATE
   RELEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RELEVO_HOSTILE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

@@ -106,7 +106,11 @@ TEST(Hostile, EveryPresetIsRefusedQuicklyWithoutChangingFiles) {
         const bool image = name.rfind("image_", 0) == 0;
         const CommandRun r = image ? relevo(dir, "eval " + quote(name) + " --at 0,0,0") : relevo(dir, "validate " + quote(name));
         expectRefused(r, name, timeLimit(1.0));
-        if (image) continue;
+        if (image) {  // every image error is located at its node's path (image_errors_test.cpp has the messages)
+            EXPECT_NE(r.out.find(name + ":/nodes/"), std::string::npos) << r.out;
+            EXPECT_NE(r.out.find("/params/path: error: "), std::string::npos) << r.out;
+            continue;
+        }
         // format on a copy: a file that does not load is never written; one that loads (graph problems
         // are kept by format) is rewritten whole.
         const fs::path copy = scratch / name;

@@ -143,7 +143,30 @@ write("images/sixteen_channels.tif", tiff(4, 4, 16))
 write("images/truncated.tif", tiff(64, 64, 1, truncate=200))
 write("images/text_named.tif", "this is not a TIFF\n")
 write("images/garbage.exr", b"\x76\x2f\x31\x01" + bytes((i * 131 + 7) % 256 for i in range(300)))
-for image in sorted(os.listdir(os.path.join(here, "images"))):
+# --- formats: only PNG, JPEG, TIFF, OpenEXR and Radiance HDR, the reader chosen by the extension and the
+# content's signature checked, before any other OpenImageIO plugin sees the path (docs/LIMITS.md)
+write("images/png_named.tif", good)
+write("images/tif_named.png", tiff(4, 4, 1))
+write("images/jpeg_named.png", b"\xff\xd8\xff\xe0\x00\x10JFIF\x00\x01\x01\x00\x00\x01\x00\x01\x00\x00")
+write("images/hdr_named.exr", "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 1 +X 1\n\x80\x80\x80\x80")
+write("images/png_named.hdr", good)
+write("images/png_without_extension", good)
+write("images/dicom.dcm", b"\x00" * 128 + b"DICM" + b"\x02\x00\x00\x00UL\x04\x00\x00\x00\x00\x00")
+write("images/movie.mp4", struct.pack(">I", 24) + b"ftypisom\x00\x00\x02\x00isomiso2")
+write("images/photo.heic", struct.pack(">I", 24) + b"ftypheic\x00\x00\x00\x00mif1heic")
+write("images/volume.vdb", b"\x20\x42\x44\x56" + bytes(12))
+write("images/camera.raw", bytes(64))
+write("images/generated.nul", b"")  # OpenImageIO's null reader makes pixels of any size from nothing
+# --- the budget of one material: 1 GiB decoded over its distinct files, checked on the headers. Each of
+# these claims 16384² grey (1 GiB as float) in a few bytes; its pixels never decode (the IDAT is short).
+big = png(16384, 16384, idat=zlib.compress(b"\x00" * 4096))
+write("images/budget_a.png", big)
+write("images/budget_b.png", big)
+write("image_budget_two_files.json", preset(
+    '[{"id": 1, "type": "image_height", "params": {"path": "images/budget_a.png"}}, '
+    '{"id": 3, "type": "image_height", "params": {"path": "images/budget_b.png"}}, {"id": 4, "type": "add"}, ' + OUT + ']',
+    "[" + ", ".join([link(1, "out", 4, "a"), link(3, "out", 4, "b"), link(4, "out", 2, "displacement")]) + "]"))
+for image in sorted(f for f in os.listdir(os.path.join(here, "images")) if os.path.isfile(os.path.join(here, "images", f))):
     stem = os.path.splitext(image)[0] + "_" + os.path.splitext(image)[1][1:]
     write("image_" + stem + ".json", preset(
         '[{"id": 1, "type": "image_height", "params": {"path": "images/%s"}}, %s]' % (image, OUT), L12))
@@ -151,6 +174,57 @@ write("image_missing_file.json", preset(
     '[{"id": 1, "type": "image_height", "params": {"path": "images/does_not_exist.png"}}, ' + OUT + ']', L12))
 write("image_path_is_folder.json", preset(
     '[{"id": 1, "type": "image_height", "params": {"path": "images"}}, ' + OUT + ']', L12))
+
+# --- bakes that give NaN or ±inf (bake/): valid presets, so `relevo bake` and `relevo render` must succeed
+# with a warning and a finite height range. On the plane, x = 2 (u − ½); the 16² bake's texel centre
+# u = 8.5 / 16 has x = 0.0625 exactly, so x − 0.0625 is 0 there: 0 / 0 is NaN, 1 / 0 is +inf.
+os.makedirs(os.path.join(here, "bake"), exist_ok=True)
+def zero_column(divide_links):
+    return preset('[{"id": 1, "type": "position"}, {"id": 3, "type": "split"}, '
+                  '{"id": 4, "type": "constant", "params": {"value": 0.0625}}, {"id": 5, "type": "subtract"}, '
+                  '{"id": 6, "type": "constant", "params": {"value": 1.0}}, {"id": 7, "type": "divide"}, ' + OUT + ']',
+                  "[" + ", ".join([link(1, "out", 3, "v"), link(3, "x", 5, "a"), link(4, "out", 5, "b")] + divide_links +
+                                  [link(7, "out", 2, "displacement")]) + "]",
+                  '"settings": {"surface": "plane", "heightScale": 0.2}, ')
+write("bake/nan_divide.json", zero_column([link(5, "out", 7, "a"), link(5, "out", 7, "b")]))
+write("bake/inf_divide.json", zero_column([link(6, "out", 7, "a"), link(5, "out", 7, "b")]))
+
+# --- graph cost (core/graph_cost.h): valid graphs too costly to draw, refused by validate
+def summed(count, node, extra=""):
+    nodes, links, total = [], [], None
+    for i in range(count):
+        nid = i + 1
+        nodes.append('{"id": %d, %s}' % (nid, node))
+        if total is None:
+            total = nid
+            continue
+        add = count + i
+        nodes.append('{"id": %d, "type": "add"}' % add)
+        links += [link(total, "out", add, "a"), link(nid, "out", add, "b")]
+        total = add
+    out = 2 * count
+    nodes.append('{"id": %d, "type": "output"}' % out)
+    links.append(link(total, "out", out, "displacement"))
+    return preset("[" + ", ".join(nodes) + "]", "[" + ", ".join(links) + "]", extra)
+FBM16 = '"type": "fbm", "params": {"octaves": 16}'
+write("cost_fbm16_x256.json", summed(256, FBM16))    # 4096 noise evaluations per sample
+write("cost_fbm16_x1023.json", summed(1023, FBM16))  # 16368, 2046 nodes
+write("cost_ridged_max_x64.json", summed(64, '"type": "ridged_multifractal", "params": {"octaves": 16, "frequency": 1000, "lacunarity": 8}', ))
+chain = ['{"id": 1, "type": "transform", "params": {"scale": [1.0001, 1, 1]}}']
+chain_links = []
+for i in range(2, 2047):
+    chain.append('{"id": %d, "type": "transform", "params": {"scale": [1.0001, 1, 1]}}' % i)
+    chain_links.append(link(i - 1, "out", i, "p"))
+chain += ['{"id": 2047, "type": "noise"}', '{"id": 2048, "type": "output"}']
+chain_links += [link(2046, "out", 2047, "p"), link(2047, "out", 2048, "displacement")]
+write("cost_transform_x2046.json", preset("[" + ", ".join(chain) + "]", "[" + ", ".join(chain_links) + "]"))
+
+# Every format refusal in one material: each image node's error printed, located at its own node.
+FORMAT_REFUSALS = ["png_named.tif", "tif_named.png", "jpeg_named.png", "hdr_named.exr", "png_named.hdr", "png_without_extension",
+                   "dicom.dcm", "movie.mp4", "photo.heic", "volume.vdb", "camera.raw", "generated.nul"]
+write("image_every_format_refusal.json", preset(
+    "[" + ", ".join('{"id": %d, "type": "image_height", "params": {"path": "images/%s"}}' % (10 + i, f)
+                    for i, f in enumerate(FORMAT_REFUSALS)) + ", " + OUT + "]", "[" + link(10, "out", 2, "displacement") + "]"))
 
 # Valid seeds for the image fuzz target (not hostile): tests/fuzz/seeds/image/
 seeds = os.path.join(here, "..", "fuzz", "seeds", "image")

@@ -11,6 +11,7 @@ add_executable(relevo_render_tests
   float_precision_gpu_test.cpp
   export_test.cpp
   image_test.cpp
+  image_loading_test.cpp
   adaptive_test.cpp
   failure_test.cpp
   program_cache_test.cpp

@@ -223,6 +223,62 @@ TEST_F(InterpreterTest, GraphsTheInterpreterCannotHoldFallBackToTheirPrograms) {
     EXPECT_NE(whyNot.find("image nodes"), std::string::npos) << whyNot;
 }
 
+// A graph whose generated programs would take more uniform components than the driver allows is
+// drawn through the interpreter (parameters in a buffer), with a warning; with the interpreter out of
+// reach too, setGraph refuses it instead of failing at link time. The limit is lowered so that a
+// small graph reaches it.
+TEST_F(InterpreterTest, GraphsOverTheDriversUniformLimitTakeTheInterpreter) {
+    Graph g;
+    GraphBuilder b(g);
+    NodeId p = b.add("transform");
+    for (int i = 1; i < 24; ++i) {
+        const NodeId t = b.add("transform");
+        g.findNode(t)->params["translate"] = ParamValue::makeVec3(0.01 * i, 0, 0);
+        b.link(p, "out", t, "p");
+        p = t;
+    }
+    const NodeId noise = b.add("noise");
+    b.link(p, "out", noise, "p").link(noise, "out", b.add("output"), "displacement");
+    MaterialRenderer reference(nullptr, {}, maxTessLevel()), limited(nullptr, {}, maxTessLevel());
+    limited.setUniformComponentLimit(300);  // 256 for the template, 24 transforms · 2 vec3 do not fit
+    Diagnostics d, warnings;
+    ASSERT_TRUE(reference.setGraph(g, d));
+    EXPECT_TRUE(reference.notSpecialisable().empty()) << reference.notSpecialisable();
+    ASSERT_TRUE(limited.setGraph(g, warnings));
+    EXPECT_NE(limited.notSpecialisable().find("uniform components in a stage (the driver allows 300)"), std::string::npos)
+        << limited.notSpecialisable();
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0].severity, Severity::Warning);
+    EXPECT_NE(warnings[0].message.find("drawn through the graph interpreter"), std::string::npos) << warnings[0].message;
+    EXPECT_EQ(limited.drawnPath(), EvaluationPath::Interpreted);  // though the path asked for is Specialised
+    const std::vector<SurfacePoint> points = randomPoints(kPoints, 2.0, 9);
+    auto want = reference.evaluate(points, std::nullopt, d);
+    auto got = limited.evaluate(points, std::nullopt, d);
+    ASSERT_TRUE(want && got);
+    for (std::size_t i = 0; i < points.size(); ++i) EXPECT_PRED3(near, (*got)[i][0], (*want)[i][0], std::abs((*want)[i][0])) << i;
+
+    // Too many registers for the interpreter as well (the fallback test's wide graph): refused.
+    Graph wide;
+    GraphBuilder w(wide);
+    NodeId sum = w.add("constant"), product = w.add("constant");
+    for (int i = 0; i < 40; ++i) {
+        const NodeId n = w.add("noise");
+        const NodeId a = w.add("add"), m = w.add("multiply");
+        w.link(sum, "out", a, "a").link(n, "out", a, "b").link(product, "out", m, "a").link(n, "out", m, "b");
+        sum = a;
+        product = m;
+    }
+    const NodeId total = w.add("add");
+    w.link(sum, "out", total, "a").link(product, "out", total, "b").link(total, "out", w.add("output"), "displacement");
+    MaterialRenderer tiny(nullptr, {}, maxTessLevel());
+    tiny.setUniformComponentLimit(260);
+    Diagnostics refused;
+    EXPECT_FALSE(tiny.setGraph(wide, refused));
+    ASSERT_FALSE(refused.empty());
+    EXPECT_EQ(refused.back().severity, Severity::Error);
+    EXPECT_NE(refused.back().message.find("the graph interpreter cannot run it"), std::string::npos) << refused.back().message;
+}
+
 TEST(InterpreterLowering, ARightLeaningChainNeedsFewRegisters) {
     Graph g;
     GraphBuilder b(g);
