@@ -9,7 +9,6 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 
 namespace relevo {
 namespace {
@@ -121,34 +120,6 @@ bool writeFileAtomically(const std::string& path, std::string_view contents, std
     return true;
 }
 
-bool readFile(const std::string& path, std::string& contents, std::string& error, std::size_t maxBytes) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) {
-        error = path + ": is a folder, not a file";
-        return false;
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        error = path + ": cannot open: " + describeErrno();
-        return false;
-    }
-    contents.clear();
-    char buffer[65536];
-    while (in) {
-        in.read(buffer, sizeof buffer);
-        contents.append(buffer, static_cast<std::size_t>(in.gcount()));
-        if (contents.size() > maxBytes) {
-            error = path + ": file larger than the limit of " + std::to_string(maxBytes) + " bytes";
-            return false;
-        }
-    }
-    if (in.bad()) {
-        error = path + ": read failed";
-        return false;
-    }
-    return true;
-}
-
 namespace {
 
 // Why the open file fd may not be read as one of this user's own small files ("" when it may).
@@ -184,6 +155,26 @@ bool readAtMost(int fd, std::size_t maxBytes, std::string& contents, std::string
 }
 
 }  // namespace
+
+bool readFile(const std::string& path, std::string& contents, std::string& error, std::size_t maxBytes) {
+    // O_NONBLOCK: opening a FIFO with no writer returns at once (a blocking open waits forever); FIFOs
+    // and devices are then refused before any read, like folders.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) {
+        error = path + ": cannot open: " + describeErrno();
+        return false;
+    }
+    struct stat st {};
+    std::string why;
+    if (::fstat(fd, &st) != 0) why = "cannot stat: " + describeErrno();
+    else if (S_ISDIR(st.st_mode)) why = "is a folder, not a file";
+    else if (!S_ISREG(st.st_mode)) why = std::string("it is ") + entryKind(st) + ", not a regular file";
+    else if (static_cast<std::uintmax_t>(st.st_size) > maxBytes) why = "file larger than the limit of " + std::to_string(maxBytes) + " bytes";
+    const bool ok = why.empty() && readAtMost(fd, maxBytes, contents, why);
+    ::close(fd);
+    if (!ok) error = path + ": " + why;
+    return ok;
+}
 
 bool readOwnRegularFile(const std::string& path, std::string& contents, std::string& error, std::size_t maxBytes, bool* missing) {
     if (missing) *missing = false;

@@ -31,7 +31,8 @@ bool writeFileAtomically(const std::string& path, std::string_view contents, std
 // writeFileAtomically checks this itself; writers that must know before doing expensive work call it.
 std::string replaceRefusal(const std::string& path, const AtomicWriteOptions& options = {});
 
-// Reads a whole file, refusing files larger than maxBytes. Returns false with error naming the file.
+// Reads a whole file, refusing files larger than maxBytes and anything but a regular file (folders,
+// FIFOs, devices: never opened blocking, never read). Returns false with error naming the file.
 bool readFile(const std::string& path, std::string& contents, std::string& error, std::size_t maxBytes);
 
 // Reads a whole file the editor keeps for itself (recovery files, the recent-files list), which a

@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "core/node_def.h"
+#include "core/settings_table.h"
 #include "core/validate.h"
 
 namespace relevo {
@@ -204,6 +205,10 @@ public:
                     error = "the graph already has an output node (" + std::to_string(n.id) + ")";
                     return false;
                 }
+        if (auto full = p.graph.roomFor(1)) {
+            error = "cannot add a node: " + *full;
+            return false;
+        }
         id_ = p.graph.addNode(type_);
         p.editor.nodePositions[id_] = at_;
         return true;
@@ -301,6 +306,10 @@ public:
             index_ = static_cast<std::size_t>(it - links.begin());
             *it = link_;  // the new link takes the old one's place, so the order stays stable
         } else {
+            if (links.size() >= limits::kLinks) {
+                error = "cannot link: the graph has " + std::to_string(links.size()) + " links, the limit";
+                return false;
+            }
             replaced_.reset();
             index_ = links.size();
             links.push_back(link_);
@@ -366,6 +375,10 @@ public:
         const ParamDef& pd = def->params[static_cast<std::size_t>(index)];
         if (to_.type != pd.type && componentCount(to_.type) == componentCount(pd.type) && pd.type != ParamType::String)
             to_.type = pd.type;  // e.g. a number given for an int, or a vec3 for a colour
+        // Only what the file holds: components past the type's and a number type's text are dropped,
+        // so the edited graph equals the one its saved file loads.
+        for (std::size_t c = static_cast<std::size_t>(componentCount(to_.type)); c < to_.number.size(); ++c) to_.number[c] = 0.0;
+        if (to_.type != ParamType::String) to_.text.clear();
         if (auto why = checkParamValue(pd, to_)) {
             error = titleOf(n->type) + "." + param_ + ": " + *why;
             return false;
@@ -400,23 +413,25 @@ private:
 
 class SetSettings final : public EditCommand {
 public:
-    SetSettings(MaterialSettings s, std::string what) : to_(s), what_(std::move(what)) {}
+    // `what` names a setting of core/settings_table.h (key or script name) for History and merging;
+    // any other text is kept as it is.
+    SetSettings(MaterialSettings s, std::string what) : to_(s), what_(std::move(what)) {
+        if (const SettingDef* d = findSetting(what_)) {
+            label_ = d->label;
+            mergeKey_ = d->mergeKey;
+        } else {
+            label_ = mergeKey_ = what_;
+        }
+    }
     bool apply(Preset& p, std::string& error) override {
-        if (to_.pomMinSamples > to_.pomMaxSamples) {
-            error = "POM minimum samples above the maximum";
+        // The loader's limits (core/settings_table.h), so an edit never makes a file it refuses:
+        // out-of-range values are clamped as a widget would, impossible ones refused.
+        MaterialSettings to = to_;
+        if (auto why = conformSettings(to)) {
+            error = "cannot set " + label_ + ": " + *why;
             return false;
         }
-        // The loader's limits (core/preset.cpp), so an edit never makes a file it refuses.
-        const bool autoGrid = to_.patches[0] == 0 && to_.patches[1] == 0;
-        const auto inGrid = [](int n) { return n >= 1 && n <= limits::kPatchesPerSide; };
-        if (!autoGrid && !(inGrid(to_.patches[0]) && inGrid(to_.patches[1]))) {
-            error = "patches must be 1..128 each (or both 0 for the surface's default grid)";
-            return false;
-        }
-        if (!(to_.pixelsPerEdge >= limits::kMinPixelsPerEdge && to_.pixelsPerEdge <= limits::kMaxPixelsPerEdge)) {
-            error = "pixels per edge must be in [0.5, 256]";
-            return false;
-        }
+        to_ = to;
         if (!recorded_) {
             from_ = p.graph.settings;
             recorded_ = true;
@@ -425,13 +440,13 @@ public:
         return true;
     }
     void revert(Preset& p) override { p.graph.settings = from_; }
-    std::string description() const override { return "Set " + what_; }
-    std::string mergeKey() const override { return "settings:" + what_; }
+    std::string description() const override { return "Set " + label_; }
+    std::string mergeKey() const override { return "settings:" + mergeKey_; }
     void mergeFrom(const EditCommand& later) override { to_ = static_cast<const SetSettings&>(later).to_; }
 
 private:
     MaterialSettings to_, from_;
-    std::string what_;
+    std::string what_, label_, mergeKey_;
     bool recorded_ = false;
 };
 
@@ -451,14 +466,37 @@ public:
             minPos = {std::min(minPos[0], it->second[0]), std::min(minPos[1], it->second[1])};
         }
         if (minPos[0] > 1e299) minPos = {0, 0};
-        std::map<NodeId, NodeId> remap;
-        NodeId next = p.graph.nextFreeId();
-        created_.clear();
-        for (Node n : clip->graph.nodes) {
+        // What pastes (an output only where the graph has none), checked against the loader's
+        // limits before anything changes.
+        std::vector<const Node*> pasted;
+        for (const Node& n : clip->graph.nodes) {
             if (n.type == kOutputNodeType && hasOutput) continue;
             hasOutput |= n.type == kOutputNodeType;
+            pasted.push_back(&n);
+        }
+        if (pasted.empty()) {
+            error = "nothing to paste";
+            return false;
+        }
+        if (auto full = p.graph.roomFor(pasted.size())) {
+            error = "cannot paste " + countNodes(pasted.size()) + ": " + *full;
+            return false;
+        }
+        const std::vector<NodeId> ids = p.graph.newIds(pasted.size());
+        std::map<NodeId, NodeId> remap;
+        for (std::size_t i = 0; i < pasted.size(); ++i) remap[pasted[i]->id] = ids[i];
+        std::size_t newLinks = 0;
+        for (const Link& l : clip->graph.links) newLinks += remap.count(l.from.node) && remap.count(l.to.node);
+        if (p.graph.links.size() + newLinks > limits::kLinks) {
+            error = "cannot paste: " + std::to_string(p.graph.links.size()) + " links and " + std::to_string(newLinks) +
+                    " more would pass the limit of " + std::to_string(limits::kLinks) + " links";
+            return false;
+        }
+        created_.clear();
+        for (const Node* source : pasted) {
+            Node n = *source;
             const NodeId old = n.id;
-            n.id = remap[old] = next++;
+            n.id = remap[old];
             auto pos = clip->editor.nodePositions.find(old);
             const CanvasPoint rel = pos == clip->editor.nodePositions.end() ? CanvasPoint{0, 0} : pos->second;
             p.editor.nodePositions[n.id] = {at_[0] + rel[0] - minPos[0], at_[1] + rel[1] - minPos[1]};
@@ -470,10 +508,6 @@ public:
             if (!remap.count(l.from.node) || !remap.count(l.to.node)) continue;
             p.graph.links.push_back({{remap[l.from.node], l.from.pin}, {remap[l.to.node], l.to.pin}});
             ++linkCount_;
-        }
-        if (created_.empty()) {
-            error = "nothing to paste";
-            return false;
         }
         return true;
     }

@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <utility>
 
+#include "core/limits.h"
 #include "core/node_def.h"
+#include "core/settings_table.h"
 
 namespace relevo {
 
@@ -21,9 +23,33 @@ NodeId Graph::nextFreeId() const {
     return id + 1;
 }
 
+std::optional<std::string> Graph::roomFor(std::size_t count) const {
+    if (count <= limits::kNodes && nodes.size() <= limits::kNodes - count) return std::nullopt;
+    return std::to_string(nodes.size()) + " nodes and " + std::to_string(count) + " more would pass the limit of " +
+           std::to_string(limits::kNodes) + " nodes";
+}
+
+std::vector<NodeId> Graph::newIds(std::size_t count) const {
+    if (roomFor(count)) return {};
+    std::vector<NodeId> out;
+    for (NodeId id = nextFreeId(); out.size() < count && id <= limits::kMaxNodeId; ++id) out.push_back(id);
+    if (out.size() == count) return out;
+    // Counting up would pass kMaxNodeId: the lowest ids not in use instead (always enough of them,
+    // kNodes being far below it).
+    out.clear();
+    std::vector<NodeId> used;
+    for (const Node& n : nodes) used.push_back(n.id);
+    std::sort(used.begin(), used.end());
+    for (NodeId id = 1; out.size() < count && id <= limits::kMaxNodeId; ++id)
+        if (!std::binary_search(used.begin(), used.end(), id)) out.push_back(id);
+    return out.size() == count ? out : std::vector<NodeId>{};
+}
+
 NodeId Graph::addNode(std::string type) {
+    const std::vector<NodeId> ids = newIds(1);
+    if (ids.empty()) return 0;
     Node node;
-    node.id = nextFreeId();
+    node.id = ids.front();
     node.type = std::move(type);
     if (const NodeDef* def = findNodeDef(node.type))
         for (const ParamDef& p : def->params) node.params[p.name] = p.defaultValue;
@@ -38,34 +64,28 @@ ParamValue Graph::param(const Node& node, std::string_view name) const {
     return {};
 }
 
+// The names are the settings table's (core/settings_table.cpp), the one list of them.
 std::string_view surfaceName(SurfaceKind s) {
-    switch (s) {
-        case SurfaceKind::Sphere: return "sphere";
-        case SurfaceKind::Cylinder: return "cylinder";
-        case SurfaceKind::Torus: return "torus";
-        case SurfaceKind::Plane: return "plane";
-    }
-    return "sphere";
+    const SettingDef& d = settingDef("surface");
+    const SettingChoice* c = d.choiceOf(static_cast<int>(s));
+    return c ? c->name : d.choices.front().name;
 }
 
 bool parseSurface(std::string_view name, SurfaceKind& out) {
-    for (SurfaceKind s : {SurfaceKind::Sphere, SurfaceKind::Cylinder, SurfaceKind::Torus, SurfaceKind::Plane})
-        if (surfaceName(s) == name) {
-            out = s;
-            return true;
-        }
-    return false;
+    const SettingChoice* c = settingDef("surface").choice(name);
+    if (c) out = static_cast<SurfaceKind>(c->value);
+    return c != nullptr;
 }
 
-std::string_view tessModeName(TessMode m) { return m == TessMode::Uniform ? "uniform" : "adaptive"; }
+std::string_view tessModeName(TessMode m) {
+    const SettingChoice* c = settingDef("tessellation").choiceOf(static_cast<int>(m));
+    return c ? c->name : "uniform";
+}
 
 bool parseTessMode(std::string_view name, TessMode& out) {
-    for (TessMode m : {TessMode::Uniform, TessMode::Adaptive})
-        if (tessModeName(m) == name) {
-            out = m;
-            return true;
-        }
-    return false;
+    const SettingChoice* c = settingDef("tessellation").choice(name);
+    if (c) out = static_cast<TessMode>(c->value);
+    return c != nullptr;
 }
 
 }  // namespace relevo

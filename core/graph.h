@@ -3,6 +3,7 @@
 #pragma once
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,7 +62,15 @@ public:
     const Node* findNode(NodeId id) const;
     Node* findNode(NodeId id);
     NodeId nextFreeId() const;  // one more than the largest id in use (1 for an empty graph)
-    NodeId addNode(std::string type);  // with default parameters; returns its id
+    // `count` unused ids for new nodes, each in [1, limits::kMaxNodeId] (the loader's range): counting
+    // up from nextFreeId(), or the lowest unused ones when that would pass the limit. Empty when
+    // `count` more nodes would exceed limits::kNodes (roomFor says why).
+    std::vector<NodeId> newIds(std::size_t count) const;
+    // Why `count` more nodes do not fit within limits::kNodes, or nothing.
+    std::optional<std::string> roomFor(std::size_t count) const;
+    // With default parameters and an id from newIds; returns its id, or 0 (nothing added) when the
+    // graph already holds limits::kNodes nodes.
+    NodeId addNode(std::string type);
     // The parameter's value on the node, or its definition's default.
     ParamValue param(const Node& node, std::string_view name) const;
     bool operator==(const Graph&) const = default;

@@ -15,6 +15,7 @@ inline constexpr int kPatchesPerSide = 128;  // patch grid U and V
 inline constexpr double kMinPixelsPerEdge = 0.5, kMaxPixelsPerEdge = 256.0;
 inline constexpr int kPomSamples = 256;
 inline constexpr double kHeightScale = 100.0;
+inline constexpr double kLightDirection = 1000.0;  // each component of lightDirection, in [-this, this]
 // Images (app/image/oiio_image_loader.cpp; the side and channel limits are kMaxImageDimension and
 // kMaxImageChannels there): at most this many bytes once decoded to float, e.g. 16384² × 1 channel
 // or 8192² × 4. Also given to OpenImageIO as limits:imagesize_MB.

@@ -8,6 +8,7 @@
 
 #include "core/limits.h"
 #include "core/node_def.h"
+#include "core/settings_table.h"
 #include "core/validate.h"
 
 namespace relevo {
@@ -329,64 +330,67 @@ bool readPinRef(Reader& r, const json& j, const std::string& pointer, PinRef& ou
     return ok;
 }
 
+bool readSetting(Reader& r, const SettingDef& d, const json& j, const std::string& pointer, MaterialSettings& s) {
+    SettingValue v = d.get(s);
+    switch (d.type) {
+        case SettingType::Number:
+            if (!r.number(j, pointer, d.min, d.max, v[0])) return false;
+            break;
+        case SettingType::Integer: {
+            int x = 0;
+            if (!r.integer(j, pointer, static_cast<int>(d.min), static_cast<int>(d.max), x)) return false;
+            v[0] = x;
+            break;
+        }
+        case SettingType::Bool: {
+            bool b = false;
+            if (!r.boolean(j, pointer, b)) return false;
+            v[0] = b ? 1 : 0;
+            break;
+        }
+        case SettingType::Choice: {
+            std::string name;
+            if (!r.string(j, pointer, name, 32)) return false;
+            const SettingChoice* c = d.choice(name);
+            if (!c) {
+                r.error(pointer, d.expectedChoices() + ", got \"" + name + "\"");
+                return false;
+            }
+            v[0] = c->value;
+            break;
+        }
+        case SettingType::Patches:
+            if (!r.numbers(j, pointer, d.components, d.min, d.max, v.data())) return false;
+            for (int c = 0; c < d.components; ++c)
+                if (v[static_cast<std::size_t>(c)] != std::floor(v[static_cast<std::size_t>(c)])) {
+                    r.error(pointer, "expected two whole numbers [U, V]");
+                    return false;
+                }
+            break;
+        case SettingType::Direction:
+            if (!r.numbers(j, pointer, d.components, d.min, d.max, v.data())) return false;
+            break;
+    }
+    d.set(s, v);
+    return true;
+}
+
+// Every key of core/settings_table.h, then the rules between settings once each one read.
 bool readSettings(Reader& r, const json& j, MaterialSettings& s) {
     const std::string at = "/settings";
     if (!j.is_object()) {
         r.error(at, "expected an object, got " + describe(j));
         return false;
     }
-    r.unknownKeys(j, at, {"heightScale", "surface", "tessInner", "tessOuter", "tessellation", "patches", "pixelsPerEdge",
-                          "pomMinSamples", "pomMaxSamples", "pomSoftShadows", "lightDirection"});
+    for (const auto& [key, value] : j.items())
+        if (const SettingDef* d = findSetting(key); !d || d->key != key) r.error(at + "/" + escapeKey(key), "unknown key '" + key + "'");
     bool ok = true;
-    if (j.contains("heightScale")) ok = r.number(j["heightScale"], at + "/heightScale", 0.0, limits::kHeightScale, s.heightScale) && ok;
-    if (j.contains("surface")) {
-        std::string name;
-        if (r.string(j["surface"], at + "/surface", name, 32) && !parseSurface(name, s.surface)) {
-            r.error(at + "/surface", "expected one of \"sphere\", \"cylinder\", \"torus\", \"plane\", got \"" + name + "\"");
-            ok = false;
-        }
-    }
-    if (j.contains("tessInner")) ok = r.integer(j["tessInner"], at + "/tessInner", 1, limits::kTessLevel, s.tessInner) && ok;
-    if (j.contains("tessOuter")) ok = r.integer(j["tessOuter"], at + "/tessOuter", 1, limits::kTessLevel, s.tessOuter) && ok;
-    if (j.contains("tessellation")) {
-        std::string name;
-        if (r.string(j["tessellation"], at + "/tessellation", name, 32) && !parseTessMode(name, s.tessellation)) {
-            r.error(at + "/tessellation", "expected \"adaptive\" or \"uniform\", got \"" + name + "\"");
-            ok = false;
-        }
-    }
-    if (j.contains("patches")) {
-        double grid[2] = {0, 0};
-        if (r.numbers(j["patches"], at + "/patches", 2, 1, limits::kPatchesPerSide, grid)) {
-            if (grid[0] != std::floor(grid[0]) || grid[1] != std::floor(grid[1])) {
-                r.error(at + "/patches", "expected two whole numbers [U, V]");
-                ok = false;
-            } else {
-                s.patches = {static_cast<int>(grid[0]), static_cast<int>(grid[1])};
-            }
-        } else {
-            ok = false;
-        }
-    }
-    if (j.contains("pixelsPerEdge"))
-        ok = r.number(j["pixelsPerEdge"], at + "/pixelsPerEdge", limits::kMinPixelsPerEdge, limits::kMaxPixelsPerEdge,
-                      s.pixelsPerEdge) && ok;
-    if (j.contains("pomMinSamples"))
-        ok = r.integer(j["pomMinSamples"], at + "/pomMinSamples", 1, limits::kPomSamples, s.pomMinSamples) && ok;
-    if (j.contains("pomMaxSamples"))
-        ok = r.integer(j["pomMaxSamples"], at + "/pomMaxSamples", 1, limits::kPomSamples, s.pomMaxSamples) && ok;
-    if (ok && s.pomMinSamples > s.pomMaxSamples) {
-        r.error(at + "/pomMinSamples", "pomMinSamples (" + std::to_string(s.pomMinSamples) + ") is above pomMaxSamples (" +
-                                           std::to_string(s.pomMaxSamples) + ")");
+    for (const SettingDef& d : settingDefs())
+        if (const std::string key(d.key); j.contains(key)) ok = readSetting(r, d, j[key], at + "/" + key, s) && ok;
+    if (!ok) return false;
+    for (const SettingProblem& p : settingsConflicts(s)) {
+        r.error(at + "/" + p.key, p.message);
         ok = false;
-    }
-    if (j.contains("pomSoftShadows")) ok = r.boolean(j["pomSoftShadows"], at + "/pomSoftShadows", s.pomSoftShadows) && ok;
-    if (j.contains("lightDirection")) {
-        if (r.numbers(j["lightDirection"], at + "/lightDirection", 3, -1e3, 1e3, s.lightDirection.data()) &&
-            s.lightDirection[0] == 0 && s.lightDirection[1] == 0 && s.lightDirection[2] == 0) {
-            r.error(at + "/lightDirection", "the light direction must not be (0, 0, 0)");
-            ok = false;
-        }
     }
     return ok;
 }
@@ -615,23 +619,32 @@ std::string serializePreset(const Preset& preset) {
         links.push_back(link);
     }
     root["links"] = links;
-    const MaterialSettings& s = preset.graph.settings;
     ordered settings;
-    settings["heightScale"] = s.heightScale;
-    settings["surface"] = surfaceName(s.surface);
-    settings["tessInner"] = s.tessInner;
-    settings["tessOuter"] = s.tessOuter;
-    settings["tessellation"] = tessModeName(s.tessellation);
-    if (s.patches[0] > 0) settings["patches"] = ordered::array({s.patches[0], s.patches[1]});
-    settings["pixelsPerEdge"] = s.pixelsPerEdge;
-    settings["pomMinSamples"] = s.pomMinSamples;
-    settings["pomMaxSamples"] = s.pomMaxSamples;
-    settings["pomSoftShadows"] = s.pomSoftShadows;
-    settings["lightDirection"] = ordered::array({s.lightDirection[0], s.lightDirection[1], s.lightDirection[2]});
+    for (const SettingDef& d : settingDefs()) {
+        const SettingValue v = d.get(preset.graph.settings);
+        const std::string key(d.key);
+        switch (d.type) {
+            case SettingType::Number: settings[key] = v[0]; break;
+            case SettingType::Integer: settings[key] = static_cast<int>(v[0]); break;
+            case SettingType::Bool: settings[key] = v[0] != 0; break;
+            case SettingType::Choice: {
+                const SettingChoice* c = d.choiceOf(static_cast<int>(v[0]));
+                settings[key] = std::string(c ? c->name : d.choices.front().name);
+                break;
+            }
+            case SettingType::Patches:  // absent: the surface's default grid
+                if (v[0] > 0) settings[key] = ordered::array({static_cast<int>(v[0]), static_cast<int>(v[1])});
+                break;
+            case SettingType::Direction: settings[key] = ordered::array({v[0], v[1], v[2]}); break;
+        }
+    }
     root["settings"] = settings;
     ordered editor;
     ordered positions = ordered::object();
-    for (const auto& [id, pos] : preset.editor.nodePositions) positions[std::to_string(id)] = ordered::array({pos[0], pos[1]});
+    // Appended to the object's vector as they come: the ids are unique and in order already, and
+    // ordered_json's operator[] would search every key so far (quadratic in the nodes).
+    auto& entries = static_cast<ordered::object_t::Container&>(positions.get_ref<ordered::object_t&>());
+    for (const auto& [id, pos] : preset.editor.nodePositions) entries.emplace_back(std::to_string(id), ordered::array({pos[0], pos[1]}));
     editor["nodes"] = positions;
     ordered view;
     view["pan"] = ordered::array({preset.editor.pan[0], preset.editor.pan[1]});

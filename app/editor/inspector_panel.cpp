@@ -5,9 +5,12 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <type_traits>
+#include <vector>
 
 #include "core/limits.h"
 #include "core/node_def.h"
+#include "core/settings_table.h"
 
 namespace relevo::editor {
 namespace {
@@ -188,40 +191,51 @@ void InspectorPanel::drawSettings() {
         }
         if (ImGui::IsItemDeactivated()) endEdit();
     };
-    const double hsLo = 0.0, hsHi = limits::kHeightScale;
-    commit(ImGui::DragScalar("height scale", ImGuiDataType_Double, &s.heightScale, 0.01f, &hsLo, &hsHi, "%.3f",
-                             ImGuiSliderFlags_AlwaysClamp),
-           "height scale");
-    int surface = static_cast<int>(s.surface);
-    const char* surfaces[] = {"sphere", "cylinder", "torus", "plane"};
-    const bool surfaceChanged = ImGui::Combo("surface", &surface, surfaces, 4);
-    if (surfaceChanged) s.surface = static_cast<SurfaceKind>(surface);
-    commit(surfaceChanged, "surface");
-    if (surfaceChanged) endEdit();
-    int mode = static_cast<int>(s.tessellation);
-    const char* modes[] = {"uniform (thesis)", "adaptive"};
-    const bool modeChanged = ImGui::Combo("tessellation", &mode, modes, 2);
-    if (modeChanged) s.tessellation = static_cast<TessMode>(mode);
-    commit(modeChanged, "tessellation mode");
-    if (modeChanged) endEdit();
+    // Ranges, labels and choices from core/settings_table.h; `what` is the setting's key.
+    auto number = [&](const char* key, double& value, float speed, const char* format) {
+        const SettingDef& d = settingDef(key);
+        const std::string label(d.label);
+        commit(ImGui::DragScalar(label.c_str(), ImGuiDataType_Double, &value, speed, &d.min, &d.max, format, ImGuiSliderFlags_AlwaysClamp), key);
+    };
+    auto integer = [&](const char* key, int& value) {
+        const SettingDef& d = settingDef(key);
+        const std::string label(d.label);
+        commit(ImGui::SliderInt(label.c_str(), &value, static_cast<int>(d.min), static_cast<int>(d.max), "%d", ImGuiSliderFlags_AlwaysClamp), key);
+    };
+    auto choice = [&](const char* key, auto& value) {
+        const SettingDef& d = settingDef(key);
+        const std::string label(d.label);
+        std::vector<std::string> names;
+        std::vector<const char*> items;
+        int index = -1;
+        for (const SettingChoice& c : d.choices) {
+            if (c.value == static_cast<int>(value)) index = static_cast<int>(names.size());
+            names.emplace_back(c.label);
+        }
+        for (const std::string& n : names) items.push_back(n.c_str());
+        const bool changed = ImGui::Combo(label.c_str(), &index, items.data(), static_cast<int>(items.size()));
+        if (changed) value = static_cast<std::remove_reference_t<decltype(value)>>(d.choices[static_cast<std::size_t>(index)].value);
+        commit(changed, key);
+        if (changed) endEdit();
+    };
+    number("heightScale", s.heightScale, 0.01f, "%.3f");
+    choice("surface", s.surface);
+    choice("tessellation", s.tessellation);
     if (s.tessellation == TessMode::Adaptive) {
-        const double ppeLo = limits::kMinPixelsPerEdge, ppeHi = limits::kMaxPixelsPerEdge;
-        commit(ImGui::DragScalar("pixels per edge", ImGuiDataType_Double, &s.pixelsPerEdge, 0.05f, &ppeLo, &ppeHi, "%.2f",
-                                 ImGuiSliderFlags_AlwaysClamp),
-               "pixels per edge");
+        number("pixelsPerEdge", s.pixelsPerEdge, 0.05f, "%.2f");
     } else {
-        commit(ImGui::SliderInt("tess inner", &s.tessInner, 1, limits::kTessLevel, "%d", ImGuiSliderFlags_AlwaysClamp), "tessellation inner level");
-        commit(ImGui::SliderInt("tess outer", &s.tessOuter, 1, limits::kTessLevel, "%d", ImGuiSliderFlags_AlwaysClamp), "tessellation outer level");
+        integer("tessInner", s.tessInner);
+        integer("tessOuter", s.tessOuter);
     }
-    commit(ImGui::SliderInt("POM min samples", &s.pomMinSamples, 1, limits::kPomSamples, "%d", ImGuiSliderFlags_AlwaysClamp), "POM min samples");
-    commit(ImGui::SliderInt("POM max samples", &s.pomMaxSamples, 1, limits::kPomSamples, "%d", ImGuiSliderFlags_AlwaysClamp), "POM max samples");
-    const bool shadows = ImGui::Checkbox("POM soft shadows", &s.pomSoftShadows);
-    commit(shadows, "POM soft shadows");
+    integer("pomMinSamples", s.pomMinSamples);
+    integer("pomMaxSamples", s.pomMaxSamples);
+    const bool shadows = ImGui::Checkbox(std::string(settingDef("pomSoftShadows").label).c_str(), &s.pomSoftShadows);
+    commit(shadows, "pomSoftShadows");
     if (shadows) endEdit();
-    const double lo = -1.0, hi = 1.0;
-    commit(ImGui::DragScalarN("light direction", ImGuiDataType_Double, s.lightDirection.data(), 3, 0.01f, &lo, &hi, "%.2f",
-                              ImGuiSliderFlags_AlwaysClamp),
-           "light direction");
+    const SettingDef& light = settingDef("lightDirection");
+    commit(ImGui::DragScalarN(std::string(light.label).c_str(), ImGuiDataType_Double, s.lightDirection.data(), 3, 0.01f, &light.min,
+                              &light.max, "%.2f", ImGuiSliderFlags_AlwaysClamp),
+           "lightDirection");
     ImGui::PopItemWidth();
 }
 

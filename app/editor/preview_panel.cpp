@@ -5,14 +5,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/render_settings.h"
+#include "core/settings_table.h"
 #include "core/surface.h"
 
 namespace relevo::editor {
 namespace {
-const char* kSurfaceNames[] = {"sphere", "cylinder", "torus", "plane"};
 
 // What the generated programs depend on: the nodes, their types and links, and the settings but
 // for those that are only uniforms (parameter values, height scale, light).
@@ -155,26 +157,42 @@ void PreviewPanel::draw(const Graph& graph) {
     update(graph);
 
     // Controls: surface, height scale, light, wireframe, difference, reset.
+    // Ranges, labels and surface names from core/settings_table.h; `what` is the setting's key.
     MaterialSettings s = graph.settings;
-    int surface = static_cast<int>(s.surface);
+    const SettingDef& surfaceDef = settingDef("surface");
+    std::vector<std::string> surfaceNames;
+    std::vector<const char*> surfaceItems;
+    int surface = -1;
+    for (const SettingChoice& c : surfaceDef.choices) {
+        if (c.value == static_cast<int>(s.surface)) surface = static_cast<int>(surfaceNames.size());
+        surfaceNames.emplace_back(c.label);
+    }
+    for (const std::string& n : surfaceNames) surfaceItems.push_back(n.c_str());
     ImGui::SetNextItemWidth(110);
-    if (ImGui::Combo("surface", &surface, kSurfaceNames, 4) && editSettings) {
-        s.surface = static_cast<SurfaceKind>(surface);
+    if (ImGui::Combo(std::string(surfaceDef.label).c_str(), &surface, surfaceItems.data(), static_cast<int>(surfaceItems.size())) &&
+        editSettings) {
+        s.surface = static_cast<SurfaceKind>(surfaceDef.choices[static_cast<std::size_t>(surface)].value);
         editSettings(s, "surface");
     }
     ImGui::SameLine();
+    const SettingDef& heightDef = settingDef("heightScale");
     float height = static_cast<float>(s.heightScale);
     ImGui::SetNextItemWidth(110);
-    if (ImGui::DragFloat("height", &height, 0.01f, 0.0f, 10.0f, "%.3f") && editSettings) {
+    if (ImGui::DragFloat(std::string(heightDef.label).c_str(), &height, 0.01f, static_cast<float>(heightDef.min),
+                         static_cast<float>(heightDef.max), "%.3f", ImGuiSliderFlags_AlwaysClamp) &&
+        editSettings) {
         s.heightScale = height;
-        editSettings(s, "height_scale");
+        editSettings(s, "heightScale");
     }
     ImGui::SameLine();
+    const SettingDef& lightDef = settingDef("lightDirection");
     float light[3] = {static_cast<float>(s.lightDirection[0]), static_cast<float>(s.lightDirection[1]), static_cast<float>(s.lightDirection[2])};
     ImGui::SetNextItemWidth(170);
-    if (ImGui::DragFloat3("light", light, 0.01f, -1.0f, 1.0f, "%.2f") && editSettings) {
+    if (ImGui::DragFloat3(std::string(lightDef.label).c_str(), light, 0.01f, static_cast<float>(lightDef.min),
+                          static_cast<float>(lightDef.max), "%.2f", ImGuiSliderFlags_AlwaysClamp) &&
+        editSettings) {
         s.lightDirection = {light[0], light[1], light[2]};
-        editSettings(s, "light_direction");
+        editSettings(s, "lightDirection");
     }
     ImGui::Checkbox("wireframe", &wireframe);
     ImGui::SameLine();

@@ -11,6 +11,7 @@
 #include "app/editor/inspector_panel.h"
 #include "app/editor/node_canvas.h"
 #include "core/node_def.h"
+#include "core/settings_table.h"
 
 namespace relevo::editor {
 namespace {
@@ -28,6 +29,8 @@ struct ActionSpec {
     std::vector<FieldSpec> fields;
     const char* help;
 };
+
+const char* setSettingHelp();  // from the settings table
 
 const std::vector<ActionSpec>& actionSpecs() {
     static const std::vector<ActionSpec> specs{
@@ -47,8 +50,7 @@ const std::vector<ActionSpec>& actionSpecs() {
         {"begin_drag", {{"node", Field::Int, true}, {"param", Field::String, true}}, "start dragging a parameter's slider"},
         {"drag", {{"value", Field::Any, true}}, "the dragged slider's value now"},
         {"end_drag", {}, "release the slider: the drag is one undo step"},
-        {"set_setting", {{"setting", Field::String, true}, {"value", Field::Any, true}},
-         "material setting: height_scale, surface, tessellation (adaptive|uniform), pixels_per_edge, patches ([U, V]), tess_inner, tess_outer, pom_min_samples, pom_max_samples, pom_soft_shadows, light_direction"},
+        {"set_setting", {{"setting", Field::String, true}, {"value", Field::Any, true}}, setSettingHelp()},
         {"key", {{"keys", Field::String, true}}, "press a key combination, e.g. \"ctrl+shift+z\", \"tab\", \"f\", \"home\""},
         {"menu", {{"path", Field::Strings, true}}, "click a menu item, e.g. [\"Edit\", \"Undo\"]"},
         {"undo", {}, "Ctrl+Z"},
@@ -215,39 +217,38 @@ std::optional<ParamValue> paramFromJson(const ParamDef& def, const json& j) {
     return std::nullopt;
 }
 
+// The inspector's edit of one setting (core/settings_table.h, by its script name or JSON key): the
+// value's type must fit; out of its range it is clamped by the edit as a widget's would be.
 bool applySetting(MaterialSettings& s, const std::string& name, const json& j, std::string& error) {
-    auto integer = [&](int& out) {
-        if (!j.is_number_integer()) return false;
-        out = j.get<int>();
-        return true;
-    };
-    bool ok = false;
-    if (name == "height_scale" && j.is_number()) {
-        s.heightScale = j.get<double>();
-        ok = true;
-    } else if (name == "surface" && j.is_string()) {
-        ok = parseSurface(j.get<std::string>(), s.surface);
-    } else if (name == "tess_inner") ok = integer(s.tessInner);
-    else if (name == "tess_outer") ok = integer(s.tessOuter);
-    else if (name == "tessellation" && j.is_string()) ok = parseTessMode(j.get<std::string>(), s.tessellation);
-    else if (name == "pixels_per_edge" && j.is_number()) {
-        s.pixelsPerEdge = j.get<double>();
-        ok = true;
-    } else if (name == "patches" && j.is_array() && j.size() == 2 && j[0].is_number_integer() && j[1].is_number_integer()) {
-        s.patches = {j[0].get<int>(), j[1].get<int>()};
-        ok = true;
+    const SettingDef* d = findSetting(name);
+    if (!d) {
+        error = "no setting '" + name + "'";
+        return false;
     }
-    else if (name == "pom_min_samples") ok = integer(s.pomMinSamples);
-    else if (name == "pom_max_samples") ok = integer(s.pomMaxSamples);
-    else if (name == "pom_soft_shadows" && j.is_boolean()) {
-        s.pomSoftShadows = j.get<bool>();
-        ok = true;
-    } else if (name == "light_direction" && j.is_array() && j.size() == 3 && j[0].is_number() && j[1].is_number() && j[2].is_number()) {
-        s.lightDirection = {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
-        ok = true;
-    }
-    if (!ok) error = "bad value for setting '" + name + "'";
-    return ok;
+    const auto v = settingValueFromJson(*d, j, error);
+    if (!v) return false;
+    d->set(s, *v);
+    return true;
+}
+
+const char* setSettingHelp() {
+    static const std::string help = [] {
+        std::string out = "material setting (clamped into its range, as the inspector's widget):";
+        for (const SettingDef& d : settingDefs()) {
+            out += (d.key == settingDefs().front().key ? " " : ", ") + std::string(d.scriptName);
+            if (d.type == SettingType::Choice) {
+                out += " (";
+                for (const SettingChoice& c : d.choices) out += (&c == &d.choices.front() ? "" : "|") + std::string(c.name);
+                out += ")";
+            } else if (d.type == SettingType::Patches) {
+                out += " ([U, V])";
+            } else if (d.type == SettingType::Direction) {
+                out += " ([x, y, z])";
+            }
+        }
+        return out;
+    }();
+    return help.c_str();
 }
 
 }  // namespace
@@ -623,7 +624,7 @@ void ScriptRunner::start(const ScriptAction& action, ScriptHost& host) {
             MaterialSettings s = h.document().graph().settings;
             std::string error;
             if (!applySetting(s, name, value, error)) return fail(error);
-            if (!h.inspector().editSettings(s, name, error)) return fail(error);
+            if (!h.inspector().editSettings(s, std::string(findSetting(name)->key), error)) return fail(error);
             h.inspector().endEdit();
         });
     } else if (a == "key") {

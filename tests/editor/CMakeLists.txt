@@ -1,6 +1,6 @@
 # Editor tests: the command model without a display, and the real editor under Xvfb (the wrapper
 # starts its own server, so CI needs nothing running).
-add_executable(relevo_edit_commands_tests edit_commands_test.cpp)
+add_executable(relevo_edit_commands_tests edit_commands_test.cpp random_edits_test.cpp)
 target_link_libraries(relevo_edit_commands_tests PRIVATE relevo_core GTest::gtest_main)
 target_compile_options(relevo_edit_commands_tests PRIVATE ${RELEVO_WARNINGS})
 gtest_discover_tests(relevo_edit_commands_tests DISCOVERY_TIMEOUT 60)

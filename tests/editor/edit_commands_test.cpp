@@ -122,23 +122,36 @@ TEST(EditCommands, RefusedCommandsLeaveNoStep) {
 }
 
 // Tessellation settings an edit may set are exactly those the loader accepts: an edited and saved
-// file always reopens.
+// file always reopens. Values no clamp can fix are refused; out-of-range ones are clamped (a widget's
+// edit), which tests/editor/random_edits_test.cpp covers for every setting.
 TEST(EditCommands, TessellationSettingsStayInsideTheLoadersLimits) {
     Preset p = marblePreset();
     CommandStack stack;
     std::string error;
     const std::string before = serializePreset(p);
-    for (std::array<int, 2> grid : {std::array<int, 2>{0, 4}, {129, 4}, {4, -1}}) {
+    for (std::array<int, 2> grid : {std::array<int, 2>{0, 4}, {4, 0}, {4, -1}}) {
         MaterialSettings s = p.graph.settings;
         s.patches = grid;
         EXPECT_FALSE(stack.execute(p, makeSetSettings(s, "patches"), error)) << grid[0] << "x" << grid[1];
     }
-    for (double pixels : {0.25, 300.0, std::nan("")}) {
+    for (double pixels : {std::nan(""), HUGE_VAL}) {
         MaterialSettings s = p.graph.settings;
         s.pixelsPerEdge = pixels;
-        EXPECT_FALSE(stack.execute(p, makeSetSettings(s, "pixels per edge"), error)) << pixels;
+        EXPECT_FALSE(stack.execute(p, makeSetSettings(s, "pixelsPerEdge"), error)) << pixels;
     }
     EXPECT_EQ(stack.size(), 0u);
+    EXPECT_EQ(serializePreset(p), before);
+    for (const auto& [pixels, clamped] : {std::pair{0.25, 0.5}, std::pair{300.0, 256.0}}) {
+        MaterialSettings s = p.graph.settings;
+        s.pixelsPerEdge = pixels;
+        ASSERT_TRUE(stack.execute(p, makeSetSettings(s, "pixelsPerEdge"), error)) << error;
+        EXPECT_EQ(p.graph.settings.pixelsPerEdge, clamped);
+    }
+    MaterialSettings wide = p.graph.settings;
+    wide.patches = {129, 4};
+    ASSERT_TRUE(stack.execute(p, makeSetSettings(wide, "patches"), error)) << error;
+    EXPECT_EQ(p.graph.settings.patches, (std::array<int, 2>{128, 4}));
+    stack.jumpTo(p, 0);
     EXPECT_EQ(serializePreset(p), before);
     MaterialSettings s = p.graph.settings;
     s.tessellation = TessMode::Uniform;

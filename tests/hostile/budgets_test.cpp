@@ -1,8 +1,10 @@
-// Budgets for every input (issue #18 item 2), checked before any work through the built `relevo`: the
-// points file of `eval --points` (size and number of points), the bake size, and the graph cost that
-// validation refuses (core/graph_cost.h; the corpus's cost_*.json go through every command in
-// hostile_test.cpp too). Each refusal: exit code, a message naming the file and the place, quickly.
+// Budgets for every input (issue #18 items 1 and 2), checked before any work through the built
+// `relevo`: the points file of `eval --points` (size and number of points), the bake size, the graph
+// cost that validation refuses (core/graph_cost.h; the corpus's cost_*.json go through every command
+// in hostile_test.cpp too), and inputs that are not regular files (FIFOs, devices), which must be
+// refused without blocking. Each refusal: exit code, a message naming the file and the place, quickly.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -23,9 +25,10 @@ struct TimedRun {
     double seconds = 0;
 };
 
+// Under `timeout`, so an input that blocks fails the test (exit 124) instead of hanging the suite.
 TimedRun relevo(const std::string& args) {
     const auto start = std::chrono::steady_clock::now();
-    TimedRun r{relevo::test::runShell(std::string(RELEVO_BINARY) + " " + args), 0};
+    TimedRun r{relevo::test::runShell("timeout 60 " + std::string(RELEVO_BINARY) + " " + args), 0};
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
 }
@@ -141,6 +144,35 @@ TEST(Budgets, GraphsAboveTheCostLimitsAreRefusedWithTheirCost) {
         }
     }
     EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "relevo-budgets-never.png"));
+}
+
+// A FIFO with no writer blocked `validate`, `render` and `eval --points` forever; a character device
+// (/dev/zero) would be read without end. Both are refused at open, before a byte is read.
+TEST(Budgets, FifosAndDevicesAreRefusedAsInputsWithoutBlocking) {
+    const fs::path dir = scratchDir("fifo");
+    const fs::path fifo = dir / "preset.json";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+    const std::string preset = constantPreset(dir);
+    const struct {
+        std::string args, path, kind;
+    } cases[] = {
+        {"validate " + fifo.string(), fifo.string(), "a FIFO"},
+        {"render " + fifo.string() + " -o " + (dir / "out.png").string(), fifo.string(), "a FIFO"},
+        {"eval " + preset + " --points " + fifo.string(), fifo.string(), "a FIFO"},
+        {"validate /dev/zero", "/dev/zero", "a character device"},
+        {"eval " + preset + " --points /dev/zero", "/dev/zero", "a character device"},
+    };
+    for (const auto& c : cases) {
+        const TimedRun r = relevo(c.args);
+        EXPECT_EQ(r.result.exitCode, 1) << c.args << "\n" << r.result.out;
+        // Presets print as diagnostics ("PATH: error: …"), the points file as "PATH: …".
+        const bool located = r.result.out.find(c.path + ": error: it is " + c.kind + ", not a regular file") != std::string::npos ||
+                             r.result.out.find(c.path + ": it is " + c.kind + ", not a regular file") != std::string::npos;
+        EXPECT_TRUE(located) << c.args << "\n" << r.result.out;
+        EXPECT_LT(r.seconds, kQuick) << c.args;
+    }
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
+    fs::remove_all(dir);
 }
 
 }  // namespace

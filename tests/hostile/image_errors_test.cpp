@@ -4,7 +4,6 @@
 // headers, a file counted once however many hard links name it; a bake with NaN or ±inf texels gives
 // a warning and a finite height range, never a blank render. Nothing in tests/hostile changes.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
@@ -16,32 +15,18 @@
 #include <string>
 
 #include "tests/support/files.h"
+#include "tests/support/process.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-    int exitCode = -1;
-    std::string out;  // stdout and stderr together
-};
-
-std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
+using CommandRun = relevo::test::CommandResult;
+using relevo::test::shellQuote;
 
 // Runs relevo in dir, so relative image paths and messages stay short.
 CommandRun relevo(const fs::path& dir, const std::string& args) {
-    const std::string command = "cd " + quote(dir.string()) + " && " + quote(RELEVO_BINARY) + " " + args + " 2>&1";
-    FILE* pipe = ::popen(command.c_str(), "r");
-    CommandRun r;
-    std::array<char, 4096> buf{};
-    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) r.out.append(buf.data(), n);
-    const int status = ::pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return relevo::test::runShellIn(dir.string(), shellQuote(RELEVO_BINARY) + " " + args);
 }
 
 // Every file under dir and its bytes (not the tests' own sources): nothing may change, appear or go.
@@ -138,8 +123,8 @@ TEST(ImageErrors, FormatAndBudgetRefusalsNameTheNodesPathOnTheGpu) {
         SCOPED_TRACE(name);
         const std::string line = std::string(name) + ":" + expectedLines().at(name);
         const fs::path out = scratch / "out.png";
-        expectLocatedError(relevo(dir, "render " + quote(name) + " -o " + quote(out.string()) + " --size 32x16 --bake-size 16"), line);
-        expectLocatedError(relevo(dir, "bake " + quote(name) + " -o " + quote(out.string()) + " --size 16"), line);
+        expectLocatedError(relevo(dir, "render " + shellQuote(name) + " -o " + shellQuote(out.string()) + " --size 32x16 --bake-size 16"), line);
+        expectLocatedError(relevo(dir, "bake " + shellQuote(name) + " -o " + shellQuote(out.string()) + " --size 16"), line);
         EXPECT_FALSE(fs::exists(out));
     }
     EXPECT_TRUE(fs::is_empty(scratch));
@@ -218,15 +203,15 @@ TEST_P(NonFiniteBake, GivesAWarningAndAFiniteRange) {
     const auto before = snapshot(dir);
     const fs::path scratch = scratchDir(std::string("bake-") + c.preset);
     const fs::path height = scratch / "height.png", normal = scratch / "normal.png", render = scratch / "render.png";
-    const CommandRun bake = relevo(dir, std::string("bake ") + c.preset + " -o " + quote(height.string()) + " --normal " +
-                                            quote(normal.string()) + " --size 16");
+    const CommandRun bake = relevo(dir, std::string("bake ") + c.preset + " -o " + shellQuote(height.string()) + " --normal " +
+                                            shellQuote(normal.string()) + " --size 16");
     EXPECT_EQ(bake.exitCode, 0) << bake.out;
     EXPECT_NE(bake.out.find(std::string(c.preset) + ": " + c.warning), std::string::npos) << bake.out;
     EXPECT_NE(bake.out.find("texels, the first at uv (0.53125, 0.96875)"), std::string::npos) << bake.out;
     EXPECT_EQ(heightRange(bake.out), c.range) << bake.out;
     EXPECT_TRUE(fs::exists(height) && fs::exists(normal));
     const CommandRun draw =
-        relevo(dir, std::string("render ") + c.preset + " -o " + quote(render.string()) + " --size 64x32 --bake-size 16");
+        relevo(dir, std::string("render ") + c.preset + " -o " + shellQuote(render.string()) + " --size 64x32 --bake-size 16");
     EXPECT_EQ(draw.exitCode, 0) << draw.out;
     EXPECT_NE(draw.out.find(c.warning), std::string::npos) << draw.out;
     EXPECT_TRUE(fs::exists(render));

@@ -5,11 +5,8 @@
 // diagnostics are printed followed by one "… and N more" line with the exit code unchanged, and the
 // numeric guards' warnings reach `relevo validate` (exit 0).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -17,6 +14,7 @@
 
 #include "core/diagnostic.h"
 #include "tests/support/files.h"
+#include "tests/support/process.h"
 
 namespace {
 
@@ -24,28 +22,12 @@ namespace fs = std::filesystem;
 using relevo::test::TempDir;
 using relevo::test::writeBytes;
 
-struct CliRun {
-    int exitCode = -1;
-    std::string out;  // stdout and stderr together
-};
-
-std::string quote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
+using CliRun = relevo::test::CommandResult;
+using relevo::test::shellQuote;
 
 // relevo ARGS run in dir (messages then carry the bare file name).
 CliRun relevo(const fs::path& dir, const std::string& args) {
-    const std::string command = "cd " + quote(dir.string()) + " && " + quote(RELEVO_BINARY) + " " + args + " 2>&1";
-    FILE* pipe = ::popen(command.c_str(), "r");
-    CliRun r;
-    if (!pipe) return r;
-    std::array<char, 4096> buf{};
-    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) r.out.append(buf.data(), n);
-    const int status = ::pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return relevo::test::runShellIn(dir.string(), shellQuote(RELEVO_BINARY) + " " + args);
 }
 
 std::vector<std::string> lines(const std::string& text) {
@@ -74,7 +56,7 @@ struct PresetText {
 
 CliRun validateText(const TempDir& dir, const std::string& name, const std::string& text) {
     writeBytes(dir.path() / name, text);
-    return relevo(dir.path(), "validate " + quote(name));
+    return relevo(dir.path(), "validate " + shellQuote(name));
 }
 
 TEST(TextHardening, ValidPresetStillValidates) {
@@ -201,7 +183,7 @@ TEST(TextHardening, ControlCharactersFromTheFileArePrintedEscaped) {
     // A file name with a newline and an ESC: escaped where it is printed, the message still one line.
     const std::string name = "bad\nname\x1b[0m.json";
     writeBytes(dir.path() / name, "{\"format\": \"relevo-material\"");
-    r = relevo(dir.path(), "validate " + quote(name));
+    r = relevo(dir.path(), "validate " + shellQuote(name));
     EXPECT_EQ(r.exitCode, 1) << r.out;
     ASSERT_EQ(lines(r.out).size(), 1u) << r.out;
     EXPECT_EQ(r.out.rfind("bad\\nname\\x1b[0m.json:", 0), 0u) << r.out;

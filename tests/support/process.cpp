@@ -19,4 +19,14 @@ CommandResult runShell(const std::string& command) {
     return result;
 }
 
+CommandResult runShellIn(const std::string& dir, const std::string& command) {
+    return runShell("cd " + shellQuote(dir) + " && " + command);
+}
+
+std::string shellQuote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
 }  // namespace relevo::test

@@ -11,5 +11,10 @@ struct CommandResult {
 
 // Runs `command` through the shell with stderr merged into stdout.
 CommandResult runShell(const std::string& command);
+// The same, run in folder dir (relative paths and the messages that name them stay short).
+CommandResult runShellIn(const std::string& dir, const std::string& command);
+
+// s as one single-quoted shell word, whatever it holds.
+std::string shellQuote(const std::string& s);
 
 }  // namespace relevo::test
