@@ -135,7 +135,7 @@ TEST(Budgets, GraphsAboveTheCostLimitsAreRefusedWithTheirCost) {
     };
     for (const auto& c : cases) {
         const std::string file = (corpus / c.file).string();
-        for (const std::string command : {"validate " + file, "render " + file + " -o " + (fs::temp_directory_path() / "relevo-budgets-never.png").string()}) {
+        for (const std::string& command : {"validate " + file, "render " + file + " -o " + (fs::temp_directory_path() / "relevo-budgets-never.png").string()}) {
             const TimedRun r = relevo(command);
             EXPECT_EQ(r.result.exitCode, 1) << command << "\n" << r.result.out.substr(0, 600);
             EXPECT_NE(r.result.out.find(file + ":/nodes: error: the graph is too costly to draw: " + c.expected), std::string::npos)
