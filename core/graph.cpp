@@ -71,6 +71,12 @@ std::string_view surfaceName(SurfaceKind s) {
     return c ? c->name : d.choices.front().name;
 }
 
+std::vector<std::string> surfaceNames() {
+    std::vector<std::string> names;
+    for (const SettingChoice& c : settingDef("surface").choices) names.emplace_back(c.name);
+    return names;
+}
+
 bool parseSurface(std::string_view name, SurfaceKind& out) {
     const SettingChoice* c = settingDef("surface").choice(name);
     if (c) out = static_cast<SurfaceKind>(c->value);

@@ -78,6 +78,7 @@ public:
 
 std::string_view surfaceName(SurfaceKind s);  // "sphere", ...
 bool parseSurface(std::string_view name, SurfaceKind& out);
+std::vector<std::string> surfaceNames();  // every surface's name, in the settings table's order
 std::string_view tessModeName(TessMode m);  // "uniform", "adaptive"
 bool parseTessMode(std::string_view name, TessMode& out);
 

@@ -18,7 +18,7 @@ int runBounds(const std::vector<std::string>& argv) {
     auto preset = loadValidPreset(path);
     if (!preset) return kBadInput;
     SurfaceKind surface = preset->graph.settings.surface;
-    parseSurface(args.choice("--surface", {"sphere", "cylinder", "torus", "plane"}, std::string(surfaceName(surface))), surface);
+    parseSurface(args.choice("--surface", surfaceNames(), std::string(surfaceName(surface))), surface);
 
     const GraphBounds bounds = presetBounds(*preset, path, surface, SurfaceShape{});
     if (!bounds.diagnostics.empty()) return kBadInput;

@@ -38,7 +38,7 @@ const char* kRenderOptionsHelp =
 
 RenderSettings renderSettingsFrom(const Args& args, const MaterialSettings& material) {
     RenderSettings s = renderSettingsFor(material);
-    const std::string surface = args.choice("--surface", {"sphere", "cylinder", "torus", "plane"}, std::string(surfaceName(s.surface)));
+    const std::string surface = args.choice("--surface", surfaceNames(), std::string(surfaceName(s.surface)));
     parseSurface(surface, s.surface);
     if (auto tess = args.value("--tess")) {
         if (*tess == "adaptive") {
