@@ -34,4 +34,7 @@ std::string escapeControlCharacters(std::string_view text);
 
 bool hasErrors(const Diagnostics& diagnostics);
 
+// A number as messages write it: integers plainly (1000000), others with %g (0.04, 1e+07).
+std::string formatNumber(double x);
+
 }  // namespace relevo

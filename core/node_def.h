@@ -91,6 +91,11 @@ struct NodeTangentContext {
 // library and the exact displaced normal", lists the choices made where a node is not differentiable).
 using NodeTangentFunction = std::function<void(const NodeTangentContext&, std::span<Value> outputTangents)>;
 
+// Rules between a node's parameters that their ranges cannot state (remap's inMin ≠ inMax): each
+// broken rule appended as a sentence, which validate() reports at the node's /params. Parameters in
+// the definition's order, missing ones at their defaults.
+using NodeParamCheck = std::function<void(std::span<const ParamValue> params, std::vector<std::string>& problems)>;
+
 enum class NodeCategory { Input, Noise, Math, Vector, Image, Output };
 std::string_view categoryName(NodeCategory c);
 
@@ -105,6 +110,7 @@ struct NodeDef {
     NodeEvalFunction evaluate;
     NodeBoundsFunction bounds;  // guaranteed bounds of the outputs (every node type has one)
     NodeTangentFunction tangent;  // derivatives of the outputs from those of the inputs (every node type has one)
+    NodeParamCheck checkParams;   // optional
     bool readsImage = false;         // its "path" parameter names an image file
     bool readsSurfacePoint = false;  // its GLSL function takes (posObject, uv, normalObject) first
     // A fractal sum over an "octaves" parameter: its GLSL snippet is an octave protocol (_begin,

@@ -16,13 +16,6 @@ namespace {
 
 std::string pinName(const PinRef& p) { return std::to_string(p.node) + "." + p.pin; }
 
-std::string formatNumber(double x) {
-    if (x == std::floor(x) && std::abs(x) < 1e15) return std::to_string(static_cast<long long>(x));
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", x);
-    return buf;
-}
-
 class Validator {
 public:
     explicit Validator(const Graph& g) : graph_(g) { indexNodes(); }
@@ -413,13 +406,11 @@ std::optional<std::string> checkParamValue(const ParamDef& def, const ParamValue
 
 std::vector<std::string> checkNodeParams(const NodeDef& def, const Node& node, const Graph& graph) {
     std::vector<std::string> problems;
-    auto number = [&](const char* name) { return graph.param(node, name).number[0]; };
-    if (def.type == "remap" && number("inMin") == number("inMax"))
-        problems.push_back("remap needs inMin ≠ inMax (both are " + formatNumber(number("inMin")) + ")");
-    if (def.type == "parameter" && number("min") > number("max"))
-        problems.push_back("parameter's min (" + formatNumber(number("min")) + ") is above its max (" + formatNumber(number("max")) + ")");
-    if (def.type == "parameter" && (number("value") < number("min") || number("value") > number("max")))
-        problems.push_back("parameter's value " + formatNumber(number("value")) + " is outside [min, max]");
+    if (!def.checkParams) return problems;
+    std::vector<ParamValue> params;
+    params.reserve(def.params.size());
+    for (const ParamDef& p : def.params) params.push_back(graph.param(node, p.name));
+    def.checkParams(params, problems);
     return problems;
 }
 

@@ -1,0 +1,11 @@
+// Color node types (core/nodes/node_groups.h).
+#include "core/node_builders.h"
+#include "core/nodes/node_groups.h"
+
+namespace relevo {
+
+using namespace node_builders;
+
+void addColorNodes(std::vector<NodeDef>&) {}
+
+}  // namespace relevo

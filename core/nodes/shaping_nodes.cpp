@@ -1,0 +1,11 @@
+// Shaping node types (core/nodes/node_groups.h).
+#include "core/node_builders.h"
+#include "core/nodes/node_groups.h"
+
+namespace relevo {
+
+using namespace node_builders;
+
+void addShapingNodes(std::vector<NodeDef>&) {}
+
+}  // namespace relevo
