@@ -30,7 +30,7 @@ ValueBounds vectorBounds(PinType type, const Interval* components, double rate) 
 }
 
 // What an unlinked input reads (Evaluator::fallbackValue).
-ValueBounds fallbackBounds(const PinDef& pin, PinType type, const BoundsDomain& domain) {
+ValueBounds fallbackBounds(const PinDef& pin, PinType type, const BoundsDomain& domain, std::span<const ParamValue> params) {
     switch (pin.fallback) {
         case InputDefault::Position: return vectorBounds(PinType::Vec3, domain.position.data(), 1.0);
         case InputDefault::Normal: return vectorBounds(PinType::Vec3, domain.normal.data(), domain.normalRate);
@@ -38,7 +38,7 @@ ValueBounds fallbackBounds(const PinDef& pin, PinType type, const BoundsDomain& 
         case InputDefault::Constant:
         case InputDefault::Required: break;
     }
-    return constantBounds(type, pin.constant);
+    return constantBounds(type, constantInputValue(pin, params));
 }
 
 // Nothing known: a rule's answer that came out NaN, or a node type without a rule.
@@ -174,7 +174,7 @@ GraphBounds graphBounds(const Graph& graph, const ValidatedGraph& validated, con
         for (const PinDef& pin : def->inputs) {
             const PinType type = validated.pinType(node, pin);
             auto src = validated.sourceOf.find({id, pin.name});
-            inputs.push_back(src == validated.sourceOf.end() ? fallbackBounds(pin, type, domain)
+            inputs.push_back(src == validated.sourceOf.end() ? fallbackBounds(pin, type, domain, params)
                                                              : convertBounds(outputOf.at(src->second), type));
         }
         std::optional<ImageBounds> image;

@@ -44,7 +44,7 @@ std::optional<Evaluator> Evaluator::create(const Graph& graph, Diagnostics& diag
     return e;
 }
 
-Value Evaluator::fallbackValue(const PinDef& pin, PinType type, const SurfacePoint& point) const {
+Value Evaluator::fallbackValue(const PinDef& pin, PinType type, const SurfacePoint& point, std::span<const ParamValue> params) {
     switch (pin.fallback) {
         case InputDefault::Position: return Value::vec3(point.position[0], point.position[1], point.position[2]);
         case InputDefault::Normal: return Value::vec3(point.normal[0], point.normal[1], point.normal[2]);
@@ -52,7 +52,7 @@ Value Evaluator::fallbackValue(const PinDef& pin, PinType type, const SurfacePoi
         case InputDefault::Constant:
         case InputDefault::Required: break;
     }
-    return {type, pin.constant};
+    return {type, constantInputValue(pin, params)};
 }
 
 void Evaluator::run(const SurfacePoint& point, std::vector<Value>& slots, std::size_t stepCount) const {
@@ -65,7 +65,7 @@ void Evaluator::run(const SurfacePoint& point, std::vector<Value>& slots, std::s
             const int slot = step.inputSlots[i];
             const PinDef& pin = step.def->inputs[i];
             inputs.push_back(slot >= 0 ? convertValue(slots[static_cast<std::size_t>(slot)], step.inputTypes[i])
-                                       : fallbackValue(pin, step.inputTypes[i], point));
+                                       : fallbackValue(pin, step.inputTypes[i], point, step.params));
         }
         NodeEvalContext context{point, inputs, step.params, step.genericType, step.image.get()};
         std::span<Value> outputs(slots.data() + step.firstOutputSlot, step.def->outputs.size());
@@ -121,7 +121,7 @@ Value Evaluator::inputValue(const Step& step, std::size_t i, const std::vector<V
                             const SurfacePoint& point) const {
     const int slot = step.inputSlots[i];
     return slot >= 0 ? convertValue(values[static_cast<std::size_t>(slot)], step.inputTypes[i])
-                     : fallbackValue(step.def->inputs[i], step.inputTypes[i], point);
+                     : fallbackValue(step.def->inputs[i], step.inputTypes[i], point, step.params);
 }
 
 // The conversions are linear (identity, splat), so a derivative converts as its value does.

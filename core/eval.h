@@ -85,7 +85,7 @@ private:
     Value inputValue(const Step& step, std::size_t i, const std::vector<Value>& values, const SurfacePoint& point) const;
     void inputTangents(const Step& step, std::size_t i, const JetSlots& slots, std::span<const SurfaceTangent> tangents,
                        std::span<Value> out) const;
-    Value fallbackValue(const PinDef& pin, PinType type, const SurfacePoint& point) const;
+    static Value fallbackValue(const PinDef& pin, PinType type, const SurfacePoint& point, std::span<const ParamValue> params);
     static Value fallbackTangent(const PinDef& pin, PinType type, const SurfaceTangent& tangent);
 
     ValidatedGraph validated_;

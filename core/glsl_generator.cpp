@@ -2,6 +2,7 @@
 // core/glsl_assembly.cpp).
 #include "core/glsl_generator.h"
 
+#include <algorithm>
 #include <charconv>
 #include <set>
 #include <span>
@@ -223,7 +224,7 @@ public:
         if (withInputs)
             for (std::size_t i = 0; i < def.inputs.size(); ++i) appendInputExpression(args.next(), n, i, flavour);
         for (std::size_t p = 0; p < def.params.size(); ++p)
-            if (def.params[p].type != ParamType::String) appendUniformName(args.next(), n.id, static_cast<int>(p));
+            if (def.params[p].type != ParamType::String && !def.params[p].inputValue) appendUniformName(args.next(), n.id, static_cast<int>(p));
         if (def.readsImage) appendSamplerName(args.next(), n.id);
     }
     std::string inputsAndParams(const NodeEntry& n, Flavour flavour, bool withInputs) const {
@@ -278,6 +279,12 @@ public:
             case InputDefault::Uv: out += convert("uv", PinType::Vec2, to); return;
             case InputDefault::Constant:
             case InputDefault::Required: break;
+        }
+        if (pin.valueParam >= 0) {  // the inline value's uniform, as wide as the pin's type
+            const PinType stored = pin.type == PinType::Generic ? PinType::Vec3 : pin.type;
+            const std::string value = glsl::leadingComponents(uniformName(n.id, pin.valueParam), stored, to);
+            out += flavour == Flavour::Jet ? glsl::jetConstant(value) : value;
+            return;
         }
         out += flavour == Flavour::Jet ? glsl::jetLiteral(to, pin.constant) : glsl::literal(to, pin.constant);
     }
@@ -409,12 +416,15 @@ MaterialGlsl generateMaterial(const Graph& graph, const ValidatedGraph& validate
     e.resumeGlue();
 
     int unit = 0;
-    for (const NodeEntry* n : emitted) {
+    Nodes declared = emitted;  // and the output node: its unlinked inputs read inline values
+    if (std::find(emitted.begin(), emitted.end(), &index.at(out)) == emitted.end()) declared.push_back(&index.at(out));
+    for (const NodeEntry* n : declared) {
         const NodeId id = n->id;
         const NodeDef& def = *n->def;
         for (std::size_t p = 0; p < def.params.size(); ++p) {
             const ParamDef& param = def.params[p];
-            if (param.type == ParamType::String) continue;
+            if (param.type == ParamType::String || (param.inputValue && n->inputs[static_cast<std::size_t>(def.inputIndex(param.name))].node))
+                continue;  // text never reaches GLSL; a linked input's inline value is not read
             UniformBinding u{uniformName(id, static_cast<int>(p)), glsl::typeName(param.type), id, param.name, param.type};
             e.beginNodeLine(id).append("uniform ").append(u.glslType).append(" ").append(u.name).append(";");
             e.endNodeLine();

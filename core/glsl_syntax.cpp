@@ -71,8 +71,12 @@ std::string jetTypeName(PinType t) {
     return "vec3";
 }
 
-std::string jetLiteral(PinType t, const std::array<double, 3>& v) {
-    return "relevo_jetConstant(" + literal(t, v) + ")";
+std::string jetLiteral(PinType t, const std::array<double, 3>& v) { return jetConstant(literal(t, v)); }
+std::string jetConstant(const std::string& expression) { return "relevo_jetConstant(" + expression + ")"; }
+
+std::string leadingComponents(const std::string& expression, PinType from, PinType to) {
+    if (from == to) return expression;
+    return expression + (to == PinType::Float ? ".x" : to == PinType::Vec2 ? ".xy" : ".xyz");
 }
 
 std::string jetConvert(const std::string& expression, PinType from, PinType to) {

@@ -20,6 +20,11 @@ std::string padToVec3(const std::string& expression, PinType from);
 // mat3; constants have zero derivatives.
 std::string jetTypeName(PinType t);  // vec3, mat3x2, mat3
 std::string jetLiteral(PinType t, const std::array<double, 3>& v);
+// The jet of a constant expression: its value with zero derivatives.
+std::string jetConstant(const std::string& expression);
+// The first dimension(to) components of an expression of type `from` (to no wider than from), e.g.
+// "u.xy"; the expression itself when the types are equal.
+std::string leadingComponents(const std::string& expression, PinType from, PinType to);
 std::string jetConvert(const std::string& expression, PinType from, PinType to);
 std::string padJetToVec3(const std::string& expression, PinType from);  // a mat3 jet
 

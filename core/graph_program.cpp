@@ -54,7 +54,7 @@ public:
             case InputDefault::Constant:
             case InputDefault::Required: break;
         }
-        return constant(pin.constant);
+        return constant(pin.valueParam >= 0 ? graph_.param(node, pin.name).number : pin.constant);
     }
 
     // The value of output o of a node, lowering the node (once per entry) if needed.
@@ -70,7 +70,7 @@ public:
         for (std::size_t i : inputOrder(node)) ins.inputs[i] = input(node, def.inputs[i]);
         ins.params = static_cast<int>(program_.params.size() / 4);
         for (const ParamDef& p : def.params)
-            if (p.type != ParamType::String) param(graph_.param(node, p.name).number);
+            if (p.type != ParamType::String && !p.inputValue) param(graph_.param(node, p.name).number);
         if (def.type == "split") ins.aux = o;
         if (def.readsImage) ins.aux = imageSlot(node);
         return values_[key] = emit(ins);

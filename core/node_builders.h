@@ -21,6 +21,12 @@ inline PinDef fallback(std::string name, PinType type, InputDefault source, std:
 inline PinDef constantFallback(std::string name, PinType type, std::array<double, 3> value, std::string description) {
     return {std::move(name), type, std::move(description), InputDefault::Constant, value};
 }
+// A linear RGB colour input whose inline value starts at `value` (edited with a colour picker).
+inline PinDef colorInput(std::string name, std::array<double, 3> value, std::string description) {
+    PinDef p = constantFallback(std::move(name), PinType::Vec3, value, std::move(description));
+    p.color = true;
+    return p;
+}
 inline PinDef output(std::string name, PinType type, std::string description) {
     return {std::move(name), type, std::move(description), InputDefault::Required, {0, 0, 0}};
 }
@@ -117,19 +123,22 @@ using UnaryDerivative = double (*)(double x, double dx, const NodeEvalContext& c
 using BinaryBounds = ValueBounds (*)(const ValueBounds& a, const ValueBounds& b);
 using UnaryBounds = ValueBounds (*)(const ValueBounds& x, const NodeBoundsContext& c);
 
-inline PinDef genericIn(std::string name, std::string description) {
-    return required(std::move(name), PinType::Generic, std::move(description));
+// A generic input whose inline value (unlinked) starts at `value` in every component.
+inline PinDef genericIn(std::string name, std::string description, double value = 0.0) {
+    return constantFallback(std::move(name), PinType::Generic, {value, value, value}, std::move(description));
 }
 inline PinDef genericOut() { return output("out", PinType::Generic, "Result, of the inputs' type"); }
 
+// `identity`: the inline values a and b start at (1 for multiply and divide, so that linking one
+// input leaves the other a factor of 1).
 inline NodeDef binaryMath(std::string type, std::string title, std::string description, double (*op)(double, double),
-                   BinaryDerivative derivative, BinaryBounds bounds) {
+                   BinaryDerivative derivative, BinaryBounds bounds, double identity = 0.0) {
     NodeDef d;
     d.type = std::move(type);
     d.title = std::move(title);
     d.category = NodeCategory::Math;
     d.description = std::move(description);
-    d.inputs = {genericIn("a", "First operand"), genericIn("b", "Second operand")};
+    d.inputs = {genericIn("a", "First operand", identity), genericIn("b", "Second operand", identity)};
     d.outputs = {genericOut()};
     d.evaluate = componentwise([op](const NodeEvalContext& c, int i) { return op(in(c, 0)[i], in(c, 1)[i]); });
     d.tangent = componentwiseTangent([derivative](const NodeTangentContext& c, int i, std::size_t k) {

@@ -20,7 +20,11 @@ struct PinDef {
     PinType type = PinType::Float;
     std::string description;
     InputDefault fallback = InputDefault::Required;
-    std::array<double, 3> constant{0.0, 0.0, 0.0};  // for InputDefault::Constant
+    std::array<double, 3> constant{0.0, 0.0, 0.0};  // for InputDefault::Constant: the default value
+    // InputDefault::Constant: the index of the node's parameter that holds what the unlinked input
+    // reads (its inline value, named as the pin); set by nodeLibrary(), -1 otherwise.
+    int valueParam = -1;
+    bool color = false;  // a Vec3 that is a linear RGB colour: its inline value is a Color parameter
 };
 
 struct ParamDef {
@@ -31,6 +35,9 @@ struct ParamDef {
     double max = 0.0;
     std::string description;
     std::vector<std::string> enumNames;  // Enum only
+    // The inline value of the input pin of the same name (PinDef::valueParam): read where that input
+    // is unlinked, never passed to the node's functions (they take the input instead).
+    bool inputValue = false;
 };
 
 // The surface point a graph is evaluated at: the undisplaced object-space position, its uv, normal.
@@ -124,6 +131,12 @@ struct NodeDef {
     int outputIndex(std::string_view name) const;
     int paramIndex(std::string_view name) const;
 };
+
+// The value an unlinked input reads when its fallback is InputDefault::Constant: its inline value from
+// `params` (the node's parameters in definition order), else the pin's own constant.
+inline const std::array<double, 3>& constantInputValue(const PinDef& pin, std::span<const ParamValue> params) {
+    return pin.valueParam >= 0 ? params[static_cast<std::size_t>(pin.valueParam)].number : pin.constant;
+}
 
 // The node library, sorted by type name.
 const std::vector<NodeDef>& nodeLibrary();

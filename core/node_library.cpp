@@ -16,6 +16,36 @@ namespace {
 using namespace node_builders;
 
 
+// Every input with a constant fallback gets a parameter of its name that holds its inline value (what
+// the editor shows on the node while the input is unlinked; a preset's "params" store it). Generic
+// inputs keep three components and read as many as their resolved type has.
+void addInputValueParams(NodeDef& d) {
+    for (PinDef& pin : d.inputs) {
+        if (pin.fallback != InputDefault::Constant) continue;
+        ParamDef p;
+        p.name = pin.name;
+        p.inputValue = true;
+        p.description = "Value of the input '" + pin.name + "' while it is unlinked";
+        const auto& c = pin.constant;
+        switch (pin.type) {
+            case PinType::Float: p.type = ParamType::Float; p.defaultValue = ParamValue::makeFloat(c[0]); break;
+            case PinType::Vec2: p.type = ParamType::Vec2; p.defaultValue = ParamValue::makeVec2(c[0], c[1]); break;
+            case PinType::Vec3:
+            case PinType::Generic: p.type = ParamType::Vec3; p.defaultValue = ParamValue::makeVec3(c[0], c[1], c[2]); break;
+        }
+        p.min = -1e6;
+        p.max = 1e6;
+        if (pin.color) {
+            p.type = ParamType::Color;
+            p.defaultValue = ParamValue::makeColor(c[0], c[1], c[2]);
+            p.min = 0.0;
+            p.max = 1.0;
+        }
+        pin.valueParam = static_cast<int>(d.params.size());
+        d.params.push_back(std::move(p));
+    }
+}
+
 // [SECTION] The library
 std::vector<NodeDef> buildLibrary() {
     std::vector<NodeDef> lib;
@@ -162,7 +192,7 @@ std::vector<NodeDef> buildLibrary() {
         d.title = "Stripes";
         d.category = NodeCategory::Noise;
         d.description = "Smooth stripes: t = ½ + ½ sin(2π · frequency · x), out = t² − ½";
-        d.inputs = {required("x", PinType::Float, "Coordinate across the stripes")};
+        d.inputs = {constantFallback("x", PinType::Float, {0, 0, 0}, "Coordinate across the stripes")};
         d.outputs = {output("out", PinType::Float, "Stripe value in [−½, ½]")};
         d.params = {floatParam("frequency", 1.0, 0.0, 1000.0, "Stripes per unit of x")};
         d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(stripes(in(c, 0)[0], num(c, 0))); };
@@ -180,9 +210,9 @@ std::vector<NodeDef> buildLibrary() {
     lib.push_back(binaryMath("subtract", "Subtract", "a − b", [](double a, double b) { return a - b; },
                              [](double, double, double da, double db) { return da - db; }, subtractBounds));
     lib.push_back(binaryMath("multiply", "Multiply", "a · b", [](double a, double b) { return a * b; },
-                             [](double a, double b, double da, double db) { return da * b + a * db; }, multiplyBounds));
+                             [](double a, double b, double da, double db) { return da * b + a * db; }, multiplyBounds, 1.0));
     lib.push_back(binaryMath("divide", "Divide", "a / b (IEEE: division by zero gives ±inf)", [](double a, double b) { return a / b; },
-                             [](double a, double b, double da, double db) { return (da * b - a * db) / (b * b); }, divideBounds));
+                             [](double a, double b, double da, double db) { return (da * b - a * db) / (b * b); }, divideBounds, 1.0));
     lib.push_back(binaryMath("min", "Minimum", "min(a, b)", [](double a, double b) { return std::min(a, b); },
                              // At a = b the derivative is a's (the GLSL twin makes the same choice).
                              [](double a, double b, double da, double db) { return a <= b ? da : db; }, minBounds));
@@ -194,7 +224,7 @@ std::vector<NodeDef> buildLibrary() {
         d.title = "Mix";
         d.category = NodeCategory::Math;
         d.description = "Linear blend: a · (1 − t) + b · t";
-        d.inputs = {genericIn("a", "Value at t = 0"), genericIn("b", "Value at t = 1"), genericIn("t", "Blend factor")};
+        d.inputs = {genericIn("a", "Value at t = 0"), genericIn("b", "Value at t = 1", 1.0), genericIn("t", "Blend factor", 0.5)};
         d.outputs = {genericOut()};
         d.evaluate = componentwise([](const NodeEvalContext& c, int i) {
             return in(c, 0)[i] * (1.0 - in(c, 2)[i]) + in(c, 1)[i] * in(c, 2)[i];
@@ -251,7 +281,7 @@ std::vector<NodeDef> buildLibrary() {
         d.title = "Split vector";
         d.category = NodeCategory::Vector;
         d.description = "The components of a vec3";
-        d.inputs = {required("v", PinType::Vec3, "Vector to split")};
+        d.inputs = {constantFallback("v", PinType::Vec3, {0, 0, 0}, "Vector to split")};
         d.outputs = {output("x", PinType::Float, "First component"), output("y", PinType::Float, "Second component"),
                      output("z", PinType::Float, "Third component")};
         d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) {
@@ -272,9 +302,9 @@ std::vector<NodeDef> buildLibrary() {
         d.title = "Combine vector";
         d.category = NodeCategory::Vector;
         d.description = "A vec3 from three numbers";
-        d.inputs = {constantFallback("x", PinType::Float, {0, 0, 0}, "First component (unlinked: 0)"),
-                    constantFallback("y", PinType::Float, {0, 0, 0}, "Second component (unlinked: 0)"),
-                    constantFallback("z", PinType::Float, {0, 0, 0}, "Third component (unlinked: 0)")};
+        d.inputs = {constantFallback("x", PinType::Float, {0, 0, 0}, "First component"),
+                    constantFallback("y", PinType::Float, {0, 0, 0}, "Second component"),
+                    constantFallback("z", PinType::Float, {0, 0, 0}, "Third component")};
         d.outputs = {output("out", PinType::Vec3, "(x, y, z)")};
         d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) {
             o[0] = Value::vec3(in(c, 0)[0], in(c, 1)[0], in(c, 2)[0]);
@@ -357,7 +387,7 @@ std::vector<NodeDef> buildLibrary() {
         d.category = NodeCategory::Output;
         d.description = "The material: displacement along the normal (times the height scale) and base colour";
         d.inputs = {required("displacement", PinType::Float, "Height above the surface, in object units"),
-                    constantFallback("base_color", PinType::Vec3, {0.8, 0.8, 0.8}, "Albedo (unlinked: light grey)")};
+                    colorInput("base_color", {0.8, 0.8, 0.8}, "Albedo")};
         d.evaluate = [](const NodeEvalContext&, std::span<Value>) {};
         d.tangent = constantTangent;  // no outputs; Evaluator::evaluateJet reads its displacement input
         d.bounds = [](const NodeBoundsContext&, std::span<ValueBounds>) {};  // graphBounds reads its displacement
@@ -371,6 +401,7 @@ std::vector<NodeDef> buildLibrary() {
     addGradientNoiseNodes(lib);
     addCellularNodes(lib);
 
+    for (NodeDef& d : lib) addInputValueParams(d);
     std::sort(lib.begin(), lib.end(), [](const NodeDef& a, const NodeDef& b) { return a.type < b.type; });
     return lib;
 }

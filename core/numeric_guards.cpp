@@ -97,8 +97,9 @@ ConstantInput constantInputB(const Graph& graph, const Node& node, const NodeDef
             if (pin.name == "b" && pin.fallback == InputDefault::Constant) {
                 c.known = true;
                 c.components = 3;
-                for (int i = 0; i < 3; ++i) c.value[i] = pin.constant[static_cast<std::size_t>(i)];
-                c.source = "is unlinked and takes its default";
+                const auto value = pin.valueParam >= 0 ? graph.param(node, pin.name).number : pin.constant;
+                for (int i = 0; i < 3; ++i) c.value[i] = value[static_cast<std::size_t>(i)];
+                c.source = "is unlinked and takes its inline value";
             }
         return c;
     }

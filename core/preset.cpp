@@ -267,6 +267,11 @@ bool readParam(Reader& r, const ParamDef& def, const json& j, const std::string&
         case ParamType::Vec2:
         case ParamType::Vec3:
         case ParamType::Color:
+            if (def.inputValue && def.type == ParamType::Vec3 && j.is_number()) {  // a generic input's value: one number
+                if (!r.number(j, pointer, def.min, def.max, out.number[0])) return false;
+                out.number[1] = out.number[2] = out.number[0];
+                return true;
+            }
             return r.numbers(j, pointer, componentCount(def.type), def.min, def.max, out.number.data());
         case ParamType::String: {
             if (!r.string(j, pointer, out.text, static_cast<std::size_t>(def.max))) return false;
@@ -456,6 +461,9 @@ ordered writeParam(const ParamDef& def, const ParamValue& v) {
         case ParamType::Enum: return def.enumNames.at(static_cast<std::size_t>(v.asInt()));
         case ParamType::Vec2: return ordered::array({v.number[0], v.number[1]});
         case ParamType::Vec3:
+            // A generic input's value with equal components reads back from one number.
+            if (def.inputValue && v.number[0] == v.number[1] && v.number[1] == v.number[2]) return v.number[0];
+            return ordered::array({v.number[0], v.number[1], v.number[2]});
         case ParamType::Color: return ordered::array({v.number[0], v.number[1], v.number[2]});
         case ParamType::String: return v.text;
     }
@@ -606,7 +614,12 @@ std::string serializePreset(const Preset& preset) {
         node["type"] = n.type;
         ordered params = ordered::object();
         if (const NodeDef* def = findNodeDef(n.type))
-            for (const ParamDef& p : def->params) params[p.name] = writeParam(p, preset.graph.param(n, p.name));
+            for (const ParamDef& p : def->params) {
+                const ParamValue value = preset.graph.param(n, p.name);
+                // Inline values only where set: a file stays as it was until the user types one.
+                if (p.inputValue && value.number == p.defaultValue.number) continue;
+                params[p.name] = writeParam(p, value);
+            }
         node["params"] = params;
         nodes.push_back(node);
     }

@@ -8,6 +8,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "app/editor/param_widgets.h"
 #include "core/limits.h"
 #include "core/node_def.h"
 #include "core/settings_table.h"
@@ -22,6 +23,11 @@ bool isImageFile(const std::filesystem::path& p) {
     return ext == ".png" || ext == ".exr" || ext == ".tif" || ext == ".tiff" || ext == ".jpg" || ext == ".jpeg" || ext == ".hdr";
 }
 }  // namespace
+
+bool InspectorPanel::isLinked(NodeId node, const std::string& input) const {
+    return std::any_of(doc_.graph().links.begin(), doc_.graph().links.end(),
+                       [&](const Link& l) { return l.to == PinRef{node, input}; });
+}
 
 bool InspectorPanel::editParam(NodeId node, const std::string& param, ParamValue value, std::string& error) {
     return doc_.execute(makeSetParam(node, param, std::move(value)), error);
@@ -63,48 +69,17 @@ void InspectorPanel::drawNode(const Node& node) {
         ImGui::PushID(pd.name.c_str());
         ParamValue v = doc_.graph().param(node, pd.name);
         bool changed = false;
-        const double lo = pd.min, hi = pd.max;
+        if (pd.inputValue && isLinked(node.id, pd.name)) {  // the input's link wins: its value is not read
+            ImGui::PopID();
+            continue;
+        }
         switch (pd.type) {
             case ParamType::Float:
-                if (hi - lo <= 100.0)
-                    changed = ImGui::SliderScalar(pd.name.c_str(), ImGuiDataType_Double, &v.number[0], &lo, &hi, "%.4g",
-                                                  ImGuiSliderFlags_AlwaysClamp);
-                else
-                    changed = ImGui::DragScalar(pd.name.c_str(), ImGuiDataType_Double, &v.number[0], 0.01f, &lo, &hi, "%.4g",
-                                                ImGuiSliderFlags_AlwaysClamp);
-                break;
-            case ParamType::Int: {
-                int x = v.asInt();
-                const int ilo = static_cast<int>(lo), ihi = static_cast<int>(hi);
-                changed = ihi - ilo <= 64 ? ImGui::SliderInt(pd.name.c_str(), &x, ilo, ihi, "%d", ImGuiSliderFlags_AlwaysClamp)
-                                          : ImGui::DragInt(pd.name.c_str(), &x, 0.2f, ilo, ihi, "%d", ImGuiSliderFlags_AlwaysClamp);
-                v.number[0] = x;
-                break;
-            }
+            case ParamType::Int:
             case ParamType::Vec2:
             case ParamType::Vec3:
-                changed = ImGui::DragScalarN(pd.name.c_str(), ImGuiDataType_Double, v.number.data(), componentCount(pd.type), 0.01f,
-                                             &lo, &hi, "%.3g", ImGuiSliderFlags_AlwaysClamp);
-                break;
-            case ParamType::Color: {
-                float c[3] = {static_cast<float>(v.number[0]), static_cast<float>(v.number[1]), static_cast<float>(v.number[2])};
-                changed = ImGui::ColorEdit3(pd.name.c_str(), c, ImGuiColorEditFlags_Float);
-                for (int i = 0; i < 3; ++i) v.number[static_cast<std::size_t>(i)] = std::clamp(double(c[i]), 0.0, 1.0);
-                break;
-            }
-            case ParamType::Enum: {
-                const int current = v.asInt();
-                const char* preview = current >= 0 && current < static_cast<int>(pd.enumNames.size()) ? pd.enumNames[static_cast<std::size_t>(current)].c_str() : "?";
-                if (ImGui::BeginCombo(pd.name.c_str(), preview)) {
-                    for (std::size_t i = 0; i < pd.enumNames.size(); ++i)
-                        if (ImGui::Selectable(pd.enumNames[i].c_str(), static_cast<int>(i) == current)) {
-                            v.number[0] = double(i);
-                            changed = true;
-                        }
-                    ImGui::EndCombo();
-                }
-                break;
-            }
+            case ParamType::Color:
+            case ParamType::Enum: changed = numericParamWidget(pd.name.c_str(), pd, v); break;
             case ParamType::String: {
                 char buf[limits::kStringBytes + 1];
                 const std::size_t n = std::min(v.text.size(), limits::kStringBytes);

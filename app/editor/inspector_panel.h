@@ -22,6 +22,7 @@ public:
 
 private:
     void drawNode(const Node& node);
+    bool isLinked(NodeId node, const std::string& input) const;
     void drawSettings();
     bool filePicker(std::string& path);
     void after(bool edited, bool released);

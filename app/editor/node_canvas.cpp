@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/editor/param_widgets.h"
 #include "core/node_def.h"
 
 namespace relevo::editor {
@@ -26,9 +27,14 @@ ImVec2 add(ImVec2 a, ImVec2 b) { return {a.x + b.x, a.y + b.y}; }
 ImVec2 sub(ImVec2 a, ImVec2 b) { return {a.x - b.x, a.y - b.y}; }
 float length(ImVec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 
+// Rows as Blender lays them out: the outputs, then the inputs (each with room for its inline value),
+// then the parameters that are not inputs' values.
+std::size_t shownParamCount(const NodeDef& def) {
+    return static_cast<std::size_t>(std::count_if(def.params.begin(), def.params.end(), [](const ParamDef& p) { return !p.inputValue; }));
+}
 double nodeHeight(const NodeDef& def) {
-    const std::size_t rows = std::max(def.inputs.size(), def.outputs.size());
-    return kTitleHeight + double(rows) * kRowHeight + double(def.params.size()) * kRowHeight + 6.0;
+    const std::size_t rows = def.inputs.size() + def.outputs.size() + shownParamCount(def);
+    return kTitleHeight + double(rows) * kRowHeight + 6.0;
 }
 
 std::string formatParam(const ParamDef& def, const ParamValue& v) {
@@ -124,7 +130,8 @@ std::optional<ImVec2> NodeCanvas::pinScreen(const PinRef& pin, bool input) const
     const int i = input ? def->inputIndex(pin.pin) : def->outputIndex(pin.pin);
     if (i < 0) return std::nullopt;
     const CanvasPoint p = nodePosition(pin.node);
-    return toScreen({p[0] + (input ? 0.0 : kNodeWidth), p[1] + kTitleHeight + (i + 0.5) * kRowHeight});
+    const int row = input ? static_cast<int>(def->outputs.size()) + i : i;  // nodeHeight's rows
+    return toScreen({p[0] + (input ? 0.0 : kNodeWidth), p[1] + kTitleHeight + (row + 0.5) * kRowHeight});
 }
 
 std::optional<ImVec2> NodeCanvas::nodeTitleScreen(NodeId node) const {
@@ -189,7 +196,9 @@ void NodeCanvas::draw(const NodeBadges& badges) {
 
     ImGui::InvisibleButton("##canvas", size,
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
+    ImGui::SetItemAllowOverlap();  // the nodes' inline value widgets lie over it
     hovered_ = ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenBlockedByActiveItem);
+    inlineHovered_ = false;  // drawNode sets it for this frame's widgets
 
     ImDrawList* dl = ImGui::GetWindowDrawList();
     dl->PushClipRect(regionMin_, regionMax_, true);
@@ -319,9 +328,14 @@ void NodeCanvas::drawNode(ImDrawList* dl, const Node& node, const NodeBadges& ba
             }
             if (showRows) {
                 const float y = at->y - textSize * 0.5f;
-                const std::string label = pd.name + (pd.fallback == InputDefault::Required || side == 1 ? "" : " ·");
+                const bool inlineValue = side == 0 && !linked && pd.valueParam >= 0;
+                const std::string label = pd.name + (pd.fallback == InputDefault::Required || side == 1 || inlineValue ? "" : " ·");
                 if (side == 0) dl->AddText(font, textSize, {at->x + pinR + pad, y}, IM_COL32(210, 210, 215, 255), label.c_str());
-                else {
+                if (inlineValue) {
+                    const float x0 = at->x + pinR + 2 * pad + font->CalcTextSizeA(textSize, 1e9f, 0, label.c_str()).x;
+                    drawInlineValue(node, pd, {x0, at->y}, b.x - pad, textSize / baseSize);
+                }
+                if (side == 1) {
                     const ImVec2 ts = font->CalcTextSizeA(textSize, 1e9f, 0, pd.name.c_str());
                     dl->AddText(font, textSize, {at->x - pinR - pad - ts.x, y}, IM_COL32(210, 210, 215, 255), pd.name.c_str());
                 }
@@ -329,9 +343,10 @@ void NodeCanvas::drawNode(ImDrawList* dl, const Node& node, const NodeBadges& ba
         }
     }
     if (showRows) {
-        const std::size_t rows = std::max(def->inputs.size(), def->outputs.size());
+        const std::size_t rows = def->inputs.size() + def->outputs.size();
         double y = p[1] + kTitleHeight + double(rows) * kRowHeight;
         for (const ParamDef& pd : def->params) {
+            if (pd.inputValue) continue;  // on its input's row
             const ImVec2 at = toScreen({p[0] + 8, y + (kRowHeight - textSize / zoom_) * 0.5});
             const ParamValue v = doc_.graph().param(node, pd.name);
             const std::string text = pd.name + ": " + formatParam(pd, v);
@@ -348,8 +363,34 @@ void NodeCanvas::drawNode(ImDrawList* dl, const Node& node, const NodeBadges& ba
     }
 }
 
+// An unlinked input's value as a widget on its row (Blender's inline values), from x0 to x1 at the
+// row's centre y; edits are parameter edits, a drag one undo step.
+void NodeCanvas::drawInlineValue(const Node& node, const PinDef& pin, ImVec2 centreLeft, float x1, float fontScale) {
+    const NodeDef& def = *findNodeDef(node.type);
+    const ParamDef& pd = def.params[static_cast<std::size_t>(pin.valueParam)];
+    const float width = x1 - centreLeft.x;
+    if (width < 24.0f) return;
+    ParamValue v = doc_.graph().param(node, pd.name);
+    ImGui::PushID(node.id);
+    ImGui::PushID(pin.name.c_str());
+    ImGui::SetWindowFontScale(fontScale);
+    ImGui::SetCursorScreenPos({centreLeft.x, centreLeft.y - ImGui::GetFrameHeight() * 0.5f});
+    ImGui::SetNextItemWidth(width);
+    const bool changed = numericParamWidget("##value", pd, v, dimension(shownType(node, pin)), true);
+    inlineHovered_ = inlineHovered_ || ImGui::IsItemHovered() || ImGui::IsItemActive();
+    if (changed) {
+        std::string error;
+        if (!doc_.execute(makeSetParam(node.id, pd.name, v), error)) refuse(error);
+    }
+    if (ImGui::IsItemDeactivated()) doc_.closeMerge();
+    ImGui::SetWindowFontScale(1.0f);
+    ImGui::PopID();
+    ImGui::PopID();
+}
+
 // [SECTION] Input
 void NodeCanvas::handleMouse() {
+    if (inlineHovered_) hovered_ = false;  // the gesture is the inline value widget's
     ImGuiIO& io = ImGui::GetIO();
     const ImVec2 mouse = io.MousePos;
     const bool space = ImGui::IsKeyDown(GLFW_KEY_SPACE) && !io.WantTextInput;

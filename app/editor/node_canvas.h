@@ -64,6 +64,7 @@ private:
     void drawGrid(ImDrawList* dl) const;
     void drawLinks(ImDrawList* dl) const;
     void drawNode(ImDrawList* dl, const Node& node, const NodeBadges& badges);
+    void drawInlineValue(const Node& node, const PinDef& pin, ImVec2 centreLeft, float x1, float fontScale);
     void drawAddMenu();
     void handleMouse();
     void handleKeys();
@@ -84,6 +85,7 @@ private:
     double zoom_ = 1.0;
     ImVec2 regionMin_{0, 0}, regionMax_{0, 0};
     bool hovered_ = false;
+    bool inlineHovered_ = false;  // an inline value widget has the mouse (this frame)
     bool firstFrame_ = true;
 
     Drag drag_ = Drag::None;

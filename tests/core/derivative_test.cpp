@@ -163,8 +163,15 @@ NodeUnderTest graphAround(const NodeDef& def, std::mt19937& rng) {
         b.set(t.node, "min", ParamValue::makeFloat(v[0])).set(t.node, "value", ParamValue::makeFloat(v[1]));
         b.set(t.node, "max", ParamValue::makeFloat(v[2]));
     }
+    if (def.type == "clamp") {  // min > max clamps everything to max: no derivative left to test
+        const double lo = t.graph.param(*t.graph.findNode(t.node), "min").number[0];
+        const double hi = t.graph.param(*t.graph.findNode(t.node), "max").number[0];
+        b.set(t.node, "min", ParamValue::makeFloat(std::min(lo, hi))).set(t.node, "max", ParamValue::makeFloat(std::max(lo, hi)));
+    }
     for (const PinDef& pin : def.inputs) {
-        if (pin.fallback != InputDefault::Required && coin()) continue;
+        // The first input is always linked, so that the node's own derivative is what moves; the others
+        // are left to their fallbacks (inline values, the surface point) half of the time.
+        if (pin.fallback != InputDefault::Required && &pin != &def.inputs.front() && coin()) continue;
         const bool asVec3 = pin.type == PinType::Vec3 || (pin.type == PinType::Generic && coin());
         if (pin.type == PinType::Vec2) {
             b.link(b.add("uv"), "out", t.node, pin.name);

@@ -183,5 +183,36 @@ TEST(AtomicSave, KeepsPermissionsOfTheReplacedFile) {
               fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
 }
 
+
+// Inline values are parameters named as their inputs: a generic one may be one number, only values
+// that differ from the defaults are written, and they read back exactly.
+TEST(Preset, InlineValuesRoundTripAndOnlySetOnesAreWritten) {
+    const std::string text = R"({"format": "relevo-material", "version": 1,
+        "nodes": [{"id": 1, "type": "noise"}, {"id": 2, "type": "multiply", "params": {"b": 0.04}},
+                  {"id": 3, "type": "mix", "params": {"a": [1, 2, 3]}},
+                  {"id": 4, "type": "output", "params": {"base_color": [0.7, 0.3, 0.2]}}],
+        "links": [{"from": {"node": 1, "pin": "out"}, "to": {"node": 2, "pin": "a"}},
+                  {"from": {"node": 2, "pin": "out"}, "to": {"node": 4, "pin": "displacement"}}]})";
+    PresetLoad load = parsePreset(text, "inline.json");
+    ASSERT_TRUE(load.preset) << (load.diagnostics.empty() ? "" : formatDiagnostic(load.diagnostics[0]));
+    const Graph& g = load.preset->graph;
+    EXPECT_EQ(g.param(*g.findNode(2), "b").number, (std::array<double, 3>{0.04, 0.04, 0.04}));
+    EXPECT_EQ(g.param(*g.findNode(3), "a").number, (std::array<double, 3>{1, 2, 3}));
+    EXPECT_EQ(g.param(*g.findNode(4), "base_color").number, (std::array<double, 3>{0.7, 0.3, 0.2}));
+    const std::string written = serializePreset(*load.preset);
+    EXPECT_NE(written.find("\"b\": 0.04"), std::string::npos) << written;
+    EXPECT_EQ(written.find("\"t\""), std::string::npos) << "mix's t was never set: " << written;
+    PresetLoad again = parsePreset(written, "memory");
+    ASSERT_TRUE(again.preset);
+    EXPECT_EQ(*again.preset, *load.preset);
+    // The colour's range is the colour's: the loader refuses 2.0 at the component's pointer.
+    std::string bad = text;
+    bad.replace(bad.find("0.7, 0.3"), 3, "2.0");
+    PresetLoad refused = parsePreset(bad, "inline.json");
+    EXPECT_FALSE(refused.preset);
+    ASSERT_FALSE(refused.diagnostics.empty());
+    EXPECT_EQ(refused.diagnostics[0].pointer, "/nodes/3/params/base_color/0");
+}
+
 }  // namespace
 }  // namespace relevo

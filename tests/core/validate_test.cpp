@@ -1,6 +1,7 @@
 // Graph validation: every kind of problem is reported with its node, and the order is deterministic.
 #include <gtest/gtest.h>
 
+#include "core/eval.h"
 #include "core/graph_builder.h"
 #include "core/validate.h"
 #include "test_support.h"
@@ -134,13 +135,35 @@ TEST(Validate, ImplicitSplatIsAllowedAndSpelledOutInOneTable) {
 TEST(Validate, MissingRequiredInput) {
     Graph g;
     GraphBuilder b(g);
-    const NodeId add = b.add("add");
-    b.link(b.constant(1), "out", add, "a");
-    b.link(add, "out", b.add("output"), "displacement");
+    const NodeId out = b.add("output");
     const ValidatedGraph v = validate(g);
-    const Diagnostic* d = find(v.diagnostics, "missing required input 'b'");
+    const Diagnostic* d = find(v.diagnostics, "missing required input 'displacement'");
     ASSERT_NE(d, nullptr);
-    EXPECT_EQ(d->nodeId, add);
+    EXPECT_EQ(d->nodeId, out);
+}
+
+// An unlinked math input reads its inline value (a parameter named as the pin), so a constant needs
+// no Constant node; linked, the value is ignored.
+TEST(Validate, UnlinkedInputsReadTheirInlineValues) {
+    Graph g;
+    GraphBuilder b(g);
+    const NodeId multiply = b.add("multiply"), add = b.add("add");
+    b.link(b.add("constant"), "out", multiply, "a");  // 0 · b: b must not matter
+    b.set(add, "a", ParamValue::makeVec3(0.25, 0.25, 0.25)).set(add, "b", ParamValue::makeVec3(2.0, 2.0, 2.0));
+    b.link(add, "out", b.add("output"), "displacement");
+    Diagnostics d;
+    auto e = Evaluator::create(g, d);
+    ASSERT_TRUE(e) << (d.empty() ? "" : d[0].message);
+    EXPECT_DOUBLE_EQ(e->evaluate(SurfacePoint{}).displacement, 2.25);
+    const NodeDef& def = *findNodeDef("add");
+    ASSERT_GE(def.inputs[1].valueParam, 0);
+    EXPECT_EQ(def.params[static_cast<std::size_t>(def.inputs[1].valueParam)].name, "b");
+    EXPECT_TRUE(def.params[static_cast<std::size_t>(def.inputs[1].valueParam)].inputValue);
+    const NodeId mix = b.add("mix");
+    b.set(mix, "t", ParamValue::makeVec3(7.0, 7.0, 7.0));  // out of nothing's range: 1e6 is the limit
+    EXPECT_TRUE(validate(g).ok);
+    b.set(mix, "t", ParamValue::makeVec3(2e6, 0, 0));
+    EXPECT_TRUE(hasErrorContaining(validate(g).diagnostics, "expected number in"));
 }
 
 TEST(Validate, NoOutputAndTwoOutputs) {
@@ -186,10 +209,11 @@ TEST(Validate, ReportsEveryProblemNotJustTheFirst) {
     GraphBuilder b(g);
     const NodeId add = b.add("add");
     b.link(9, "out", add, "a");
+    b.set(add, "octaves", ParamValue::makeInt(3));
     const ValidatedGraph v = validate(g);
     EXPECT_TRUE(hasErrorContaining(v.diagnostics, "unknown node type"));
     EXPECT_TRUE(hasErrorContaining(v.diagnostics, "dangling link"));
-    EXPECT_TRUE(hasErrorContaining(v.diagnostics, "missing required input 'b'"));
+    EXPECT_TRUE(hasErrorContaining(v.diagnostics, "has no parameter 'octaves'"));
     EXPECT_TRUE(hasErrorContaining(v.diagnostics, "no material output"));
 }
 

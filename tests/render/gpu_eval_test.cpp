@@ -37,7 +37,7 @@ protected:
             for (const char* pin : {"displacement", "base_color"}) {
                 Diagnostics diagnostics;
                 auto gpu = renderer.evaluate(points, PinRef{id, pin}, diagnostics);
-                EXPECT_TRUE(gpu) << what << "." << pin;
+                EXPECT_TRUE(gpu) << what << "." << pin << ": " << (diagnostics.empty() ? "" : formatDiagnostic(diagnostics[0]));
                 if (!gpu) continue;
                 for (std::size_t i = 0; i < points.size(); ++i) {
                     const MaterialSample s = cpu.evaluate(points[i]);
@@ -92,6 +92,33 @@ TEST_F(GpuEvalTest, EveryNodeTypeMatchesTheCpuEvaluator) {
         if (HasFailure()) return;  // one type's failure is enough detail
     }
     EXPECT_EQ(types, static_cast<int>(nodeLibrary().size()));
+}
+
+// Unlinked inputs read their inline values on the GPU as on the CPU, on both evaluation paths, and a
+// new value is a parameter edit: the generated programs read it from a uniform.
+TEST_F(GpuEvalTest, InlineValuesMatchTheCpuOnBothPaths) {
+    Graph g;
+    GraphBuilder b(g);
+    const NodeId noise = b.add("noise"), multiply = b.add("multiply"), add = b.add("add"), mix = b.add("mix"), out = b.add("output");
+    b.set(multiply, "b", ParamValue::makeVec3(0.3, 0.3, 0.3)).set(add, "b", ParamValue::makeVec3(-0.05, -0.05, -0.05));
+    b.set(mix, "a", ParamValue::makeVec3(0.9, 0.2, 0.1)).set(mix, "b", ParamValue::makeVec3(0.1, 0.3, 0.8));
+    b.set(out, "base_color", ParamValue::makeColor(0.5, 0.6, 0.7));
+    b.link(noise, "out", multiply, "a").link(multiply, "out", add, "a").link(add, "out", out, "displacement");
+    // A float into mix's t: the generic type resolves from links (float), so a and b read .x.
+    b.link(noise, "out", mix, "t");
+    const std::vector<SurfacePoint> points = randomPoints(kPoints, 2.0, 77);
+    for (EvaluationPath path : {EvaluationPath::Specialised, EvaluationPath::Interpreted}) {
+        MaterialRenderer renderer(nullptr, {}, maxTessLevel());
+        renderer.setEvaluationPath(path);
+        Diagnostics d;
+        ASSERT_TRUE(renderer.setGraph(g, d));
+        auto cpu = Evaluator::create(g, d);
+        ASSERT_TRUE(cpu);
+        const std::string what = std::string(evaluationPathName(path));
+        EXPECT_GE(compareNode(renderer, *cpu, g, add, points, what), kPoints * 3);
+        EXPECT_GE(compareNode(renderer, *cpu, g, mix, points, what), kPoints * 3);
+        EXPECT_GE(compareNode(renderer, *cpu, g, out, points, what), kPoints * 6);
+    }
 }
 
 // The comparison must be able to fail: a GPU value from a different parameter than the CPU's is caught.

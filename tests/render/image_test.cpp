@@ -61,6 +61,15 @@ struct GoldenCase {
     ProgramKind variant;
 };
 
+// The shipped lumpy in the default light grey, so that these images measure shape and shading, not
+// the preset's choice of colour.
+Graph greyLumpy() {
+    Graph g = loadPresetGraph(sourceDir() / "materials" / "lumpy.json");
+    for (Node& n : g.nodes)
+        if (n.type == kOutputNodeType) n.params.erase("base_color");
+    return g;
+}
+
 class GoldenTest : public RenderTest, public ::testing::WithParamInterface<GoldenCase> {};
 
 std::string goldenName(const GoldenCase& c) {
@@ -70,7 +79,7 @@ std::string goldenName(const GoldenCase& c) {
 TEST_P(GoldenTest, MatchesTheReferenceImage) {
     const GoldenCase c = GetParam();
     // The thesis's lumpy (0.2 · noise(2p)) at height scale 0.5: relief visible on every surface.
-    Graph graph = loadPresetGraph(sourceDir() / "materials" / "lumpy.json");
+    Graph graph = greyLumpy();
     graph.settings.heightScale = 0.5;
     Scene scene = makeScene(graph, c.surface, maxTessLevel());
     const Image image = drawVariant(*scene.renderer, c.variant, scene.settings, framedCamera(scene.settings, 30.0, 25.0),
@@ -164,7 +173,7 @@ TEST_F(SilhouetteTest, TessellationChangesTheOutlineAndPomKeepsTheTopShells) {
 class HeadOnTest : public RenderTest {};
 
 TEST_F(HeadOnTest, PlaneVariantsAgreeHeadOnBetterThanAtAGrazingAngle) {
-    Graph lumpy = loadPresetGraph(sourceDir() / "materials" / "lumpy.json");
+    Graph lumpy = greyLumpy();
     lumpy.settings.heightScale = 0.5;
     Scene scene = makeScene(lumpy, SurfaceKind::Plane, maxTessLevel());
     RenderSettings& s = scene.settings;
