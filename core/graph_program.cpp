@@ -13,11 +13,13 @@
 namespace relevo {
 namespace {
 
-constexpr std::array<std::string_view, 26> kOps = {
+constexpr std::array<std::string_view, 28> kOps = {
     "abs",    "add",   "clamp", "color",     "combine", "constant", "constant_vec3", "divide",
     "fbm",    "image_height", "max", "min", "mix", "multiply", "noise", "parameter",
     "pow",    "remap", "ridged_multifractal", "sin", "split", "stripes", "subtract", "transform",
-    "turbulence", kSplatOp};
+    "turbulence", kSplatOp,
+    // Ramps (interpreter.glsl: RELEVO_INTERP_RAMPS).
+    "color_ramp", "float_curve"};
 
 // The surface registers the nodes and fallbacks that read the surface point stand for.
 constexpr int kPosition = 0, kUv = 1, kNormal = 2;

@@ -38,6 +38,9 @@ struct ParamDef {
     // The inline value of the input pin of the same name (PinDef::valueParam): read where that input
     // is unlinked, never passed to the node's functions (they take the input instead).
     bool inputValue = false;
+    // Of a list (a ramp's stops, a curve's points): the entry this parameter belongs to, in use while
+    // below the node's count (NodeDef::listCount); -1 otherwise.
+    int listSlot = -1;
 };
 
 // The surface point a graph is evaluated at: the undisplaced object-space position, its uv, normal.
@@ -104,6 +107,9 @@ using NodeTangentFunction = std::function<void(const NodeTangentContext&, std::s
 using NodeParamCheck = std::function<void(std::span<const ParamValue> params, std::vector<std::string>& problems)>;
 
 enum class NodeCategory { Input, Noise, Math, Vector, Image, Output };
+
+// A widget the inspector draws for the node besides its parameters' rows (app/editor/ramp_widgets.h).
+enum class NodeEditorWidget { None, ColorRamp, FloatCurve };
 std::string_view categoryName(NodeCategory c);
 
 struct NodeDef {
@@ -118,6 +124,8 @@ struct NodeDef {
     NodeBoundsFunction bounds;  // guaranteed bounds of the outputs (every node type has one)
     NodeTangentFunction tangent;  // derivatives of the outputs from those of the inputs (every node type has one)
     NodeParamCheck checkParams;   // optional
+    NodeEditorWidget editor = NodeEditorWidget::None;
+    int listCount = -1;  // the Int parameter that counts the list entries in use (ParamDef::listSlot)
     bool readsImage = false;         // its "path" parameter names an image file
     bool readsSurfacePoint = false;  // its GLSL function takes (posObject, uv, normalObject) first
     // A fractal sum over an "octaves" parameter: its GLSL snippet is an octave protocol (_begin,

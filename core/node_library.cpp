@@ -400,6 +400,7 @@ std::vector<NodeDef> buildLibrary() {
     addColorNodes(lib);
     addGradientNoiseNodes(lib);
     addCellularNodes(lib);
+    addRampNodes(lib);
 
     for (NodeDef& d : lib) addInputValueParams(d);
     std::sort(lib.begin(), lib.end(), [](const NodeDef& a, const NodeDef& b) { return a.type < b.type; });

@@ -2,7 +2,7 @@
 include(GoogleTest)
 
 # Helpers every test executable may use (file reads/writes, temporary folders).
-add_library(relevo_test_support STATIC support/files.cpp support/process.cpp)
+add_library(relevo_test_support STATIC support/files.cpp support/list_params.cpp support/process.cpp)
 target_include_directories(relevo_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(relevo_test_support PRIVATE ${RELEVO_WARNINGS})
 # The shared OpenGL context and fixture of the GL, surface and renderer tests.

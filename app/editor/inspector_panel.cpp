@@ -63,13 +63,14 @@ void InspectorPanel::drawNode(const Node& node) {
     ImGui::Text("%s  #%d", def->title.c_str(), node.id);
     ImGui::TextDisabled("%s", def->description.c_str());
     ImGui::Separator();
+    ramps_.draw(node);
     if (def->params.empty()) ImGui::TextDisabled("No parameters.");
     ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * (1 - kLabelWidth));
     for (const ParamDef& pd : def->params) {
         ImGui::PushID(pd.name.c_str());
         ParamValue v = doc_.graph().param(node, pd.name);
         bool changed = false;
-        if (pd.inputValue && isLinked(node.id, pd.name)) {  // the input's link wins: its value is not read
+        if ((pd.inputValue && isLinked(node.id, pd.name)) || !paramInUse(doc_.graph(), node, *def, pd)) {  // not read
             ImGui::PopID();
             continue;
         }

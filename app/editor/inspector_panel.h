@@ -6,12 +6,13 @@
 
 #include "app/editor/document.h"
 #include "app/editor/editor_log.h"
+#include "app/editor/ramp_widgets.h"
 
 namespace relevo::editor {
 
 class InspectorPanel {
 public:
-    InspectorPanel(Document& document, EditorLog& log) : doc_(document), log_(log) {}
+    InspectorPanel(Document& document, EditorLog& log) : doc_(document), log_(log), ramps_(document, log) {}
     void draw(const std::set<NodeId>& selection);
 
     // The code path of every widget (and of scripts): while an edit is open, edits of the same
@@ -29,6 +30,7 @@ private:
 
     Document& doc_;
     EditorLog& log_;
+    RampWidgets ramps_;
     std::string browseDir_;
 };
 

@@ -29,11 +29,13 @@ float length(ImVec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 
 // Rows as Blender lays them out: the outputs, then the inputs (each with room for its inline value),
 // then the parameters that are not inputs' values.
-std::size_t shownParamCount(const NodeDef& def) {
-    return static_cast<std::size_t>(std::count_if(def.params.begin(), def.params.end(), [](const ParamDef& p) { return !p.inputValue; }));
+std::size_t shownParamCount(const Graph& graph, const Node& node, const NodeDef& def) {
+    return static_cast<std::size_t>(std::count_if(def.params.begin(), def.params.end(), [&](const ParamDef& p) {
+        return !p.inputValue && paramInUse(graph, node, def, p);
+    }));
 }
-double nodeHeight(const NodeDef& def) {
-    const std::size_t rows = def.inputs.size() + def.outputs.size() + shownParamCount(def);
+double nodeHeight(const Graph& graph, const Node& node, const NodeDef& def) {
+    const std::size_t rows = def.inputs.size() + def.outputs.size() + shownParamCount(graph, node, def);
     return kTitleHeight + double(rows) * kRowHeight + 6.0;
 }
 
@@ -169,7 +171,7 @@ std::optional<NodeId> NodeCanvas::nodeAt(ImVec2 s) const {
         const NodeDef* def = findNodeDef(it->type);
         if (!def) continue;
         const CanvasPoint c = toCanvas(s), p = nodePosition(it->id);
-        if (c[0] >= p[0] && c[0] <= p[0] + kNodeWidth && c[1] >= p[1] && c[1] <= p[1] + nodeHeight(*def)) return it->id;
+        if (c[0] >= p[0] && c[0] <= p[0] + kNodeWidth && c[1] >= p[1] && c[1] <= p[1] + nodeHeight(doc_.graph(), *it, *def)) return it->id;
     }
     return std::nullopt;
 }
@@ -263,7 +265,7 @@ void NodeCanvas::drawNode(ImDrawList* dl, const Node& node, const NodeBadges& ba
     const NodeDef* def = findNodeDef(node.type);
     if (!def) return;
     const CanvasPoint p = nodePosition(node.id);
-    const ImVec2 a = toScreen(p), b = toScreen({p[0] + kNodeWidth, p[1] + nodeHeight(*def)});
+    const ImVec2 a = toScreen(p), b = toScreen({p[0] + kNodeWidth, p[1] + nodeHeight(doc_.graph(), node, *def)});
     if (b.x < regionMin_.x || a.x > regionMax_.x || b.y < regionMin_.y || a.y > regionMax_.y) return;
     const float rounding = f(5 * zoom_);
     const bool selected = selection_.count(node.id) > 0;
@@ -346,7 +348,7 @@ void NodeCanvas::drawNode(ImDrawList* dl, const Node& node, const NodeBadges& ba
         const std::size_t rows = def->inputs.size() + def->outputs.size();
         double y = p[1] + kTitleHeight + double(rows) * kRowHeight;
         for (const ParamDef& pd : def->params) {
-            if (pd.inputValue) continue;  // on its input's row
+            if (pd.inputValue || !paramInUse(doc_.graph(), node, *def, pd)) continue;  // on its input's row, or unused
             const ImVec2 at = toScreen({p[0] + 8, y + (kRowHeight - textSize / zoom_) * 0.5});
             const ParamValue v = doc_.graph().param(node, pd.name);
             const std::string text = pd.name + ": " + formatParam(pd, v);
@@ -495,7 +497,7 @@ void NodeCanvas::handleMouse() {
                 const NodeDef* def = findNodeDef(n.type);
                 if (!def) continue;
                 const CanvasPoint p = nodePosition(n.id);
-                if (p[0] <= x1 && p[0] + kNodeWidth >= x0 && p[1] <= y1 && p[1] + nodeHeight(*def) >= y0) selection_.insert(n.id);
+                if (p[0] <= x1 && p[0] + kNodeWidth >= x0 && p[1] <= y1 && p[1] + nodeHeight(doc_.graph(), n, *def) >= y0) selection_.insert(n.id);
             }
         }
     }
@@ -633,7 +635,7 @@ void NodeCanvas::frame(const std::set<NodeId>& nodes) {
         x0 = std::min(x0, p[0]);
         y0 = std::min(y0, p[1]);
         x1 = std::max(x1, p[0] + kNodeWidth);
-        y1 = std::max(y1, p[1] + nodeHeight(*def));
+        y1 = std::max(y1, p[1] + nodeHeight(doc_.graph(), n, *def));
     }
     if (x0 > x1) return;
     const double margin = 40;

@@ -13,5 +13,6 @@ void addPatternNodes(std::vector<NodeDef>& lib);       // core/nodes/pattern_nod
 void addColorNodes(std::vector<NodeDef>& lib);         // core/nodes/color_nodes.cpp
 void addGradientNoiseNodes(std::vector<NodeDef>& lib); // core/nodes/gradient_noise_nodes.cpp
 void addCellularNodes(std::vector<NodeDef>& lib);      // core/nodes/cellular_nodes.cpp
+void addRampNodes(std::vector<NodeDef>& lib);          // core/nodes/ramp_nodes.cpp
 
 }  // namespace relevo

@@ -32,6 +32,9 @@
 #pragma relevo include "nodes/stripes.glsl"
 #pragma relevo include "nodes/subtract.glsl"
 #pragma relevo include "nodes/transform.glsl"
+#ifdef RELEVO_INTERP_RAMPS
+#pragma relevo include "lib/ramp_curve.glsl"
+#endif
 
 #ifndef RELEVO_INTERPRETER_GLSL
 #define RELEVO_INTERPRETER_GLSL
@@ -127,6 +130,25 @@ vec3 relevo_interpNoiseJet(int op, mat3 p, int params) {
     return s.sum;
 }
 
+#ifdef RELEVO_INTERP_RAMPS
+// A colour ramp's texels: interpolation, stop count, then (position, colour) per stop; a float curve's:
+// point count, then its points.
+vec3 relevo_interpColorRamp(float t, int params, out vec3 slope) {
+    float p[RELEVO_RAMP_SLOTS];
+    vec3 c[RELEVO_RAMP_SLOTS];
+    for (int i = 0; i < RELEVO_RAMP_SLOTS; ++i) {
+        p[i] = relevo_interpParam(params, 2 + 2 * i).x;
+        c[i] = relevo_interpParam(params, 3 + 2 * i).xyz;
+    }
+    return relevo_colorRamp(t, int(relevo_interpParam(params, 0).x), int(relevo_interpParam(params, 1).x), p, c, slope);
+}
+float relevo_interpFloatCurve(float x, int params, out float slope) {
+    vec2 p[RELEVO_RAMP_SLOTS];
+    for (int i = 0; i < RELEVO_RAMP_SLOTS; ++i) p[i] = relevo_interpParam(params, 1 + i).xy;
+    return relevo_floatCurve(x, int(relevo_interpParam(params, 0).x), p, slope);
+}
+#endif
+
 // Runs one entry at a surface point and returns its result register, padded.
 vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
     ivec4 header = relevo_interpEntry(entry);
@@ -179,6 +201,18 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
                 case RELEVO_OP_SUBTRACT: node_subtract(x, y, v); break;
                 case RELEVO_OP_TRANSFORM: node_transform(x, p0.xyz, p1.xyz, v); break;
                 case RELEVO_OP_SPLAT: v = vec3(x.x); break;
+#ifdef RELEVO_INTERP_RAMPS
+                case RELEVO_OP_COLOR_RAMP: {
+                    vec3 slope;
+                    v = relevo_interpColorRamp(x.x, p, slope);
+                    break;
+                }
+                case RELEVO_OP_FLOAT_CURVE: {
+                    float slope;
+                    v.x = relevo_interpFloatCurve(x.x, p, slope);
+                    break;
+                }
+#endif
                 default: break;
             }
             RELEVO_INTERP_TRACE(args.w, v);
@@ -245,6 +279,20 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
                 case RELEVO_OP_SUBTRACT: node_subtract_jet(x, y, v); break;
                 case RELEVO_OP_TRANSFORM: node_transform_jet(x, p0.xyz, p1.xyz, v); break;
                 case RELEVO_OP_SPLAT: v = relevo_jetSplat3(relevo_interpFloatJet(x)); break;
+#ifdef RELEVO_INTERP_RAMPS
+                case RELEVO_OP_COLOR_RAMP: {
+                    vec3 slope;
+                    vec3 color = relevo_interpColorRamp(x[0].x, p, slope);
+                    v = mat3(color, slope * x[1].x, slope * x[2].x);
+                    break;
+                }
+                case RELEVO_OP_FLOAT_CURVE: {
+                    float slope;
+                    f = relevo_jetChain(relevo_interpFloatJet(x), relevo_interpFloatCurve(x[0].x, p, slope), slope);
+                    scalar = true;
+                    break;
+                }
+#endif
                 default: break;
             }
             r[relevo_interpRegister(ins.y)] = scalar ? relevo_interpJetRegister(f) : v;

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/support/list_params.h"
 #include "core/bounds.h"
 #include "core/eval.h"
 #include "core/graph_builder.h"
@@ -426,6 +427,7 @@ public:
     NodeId randomNode(const std::string& type) {
         const NodeId id = b_.add(type);
         randomParams(id, *findNodeDef(type));
+        test::orderListParams(g_, id);
         return id;
     }
 

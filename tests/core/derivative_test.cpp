@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/list_params.h"
 #include "core/bounds.h"
 #include "core/eval.h"
 #include "core/graph_builder.h"
@@ -156,6 +157,7 @@ NodeUnderTest graphAround(const NodeDef& def, std::mt19937& rng) {
     };
     t.node = b.add(def.type);
     for (const ParamDef& p : def.params) b.set(t.node, p.name, randomParam(p, rng));
+    test::orderListParams(t.graph, t.node);
     if (def.type == "parameter") {  // min ≤ value ≤ max is required
         std::array<double, 3> v{};
         for (double& x : v) x = randomParam(def.params[1], rng).number[0];
@@ -177,6 +179,10 @@ NodeUnderTest graphAround(const NodeDef& def, std::mt19937& rng) {
             b.link(b.add("uv"), "out", t.node, pin.name);
         } else if (asVec3) {
             b.link(vec3Driver(), "out", t.node, pin.name);
+        } else if (def.type == "color_ramp") {  // its stops lie in [0, 1]: a factor there, |sin|
+            const auto [from, component] = floatDriver();
+            const NodeId sine = b.add("sin"), magnitude = b.add("abs");
+            b.link(from, component, sine, "x").link(sine, "out", magnitude, "x").link(magnitude, "out", t.node, pin.name);
         } else {
             const auto [from, component] = floatDriver();
             b.link(from, component, t.node, pin.name);

@@ -219,8 +219,9 @@ TEST(Nodes, OutputBaseColour) {
 }
 
 TEST(Nodes, EveryTypeIsCoveredAndWellFormed) {
-    // If a node type is added, this list (and a hand-computed test above) must grow with it.
-    const std::set<std::string> tested{"abs", "add", "clamp", "color", "combine", "constant", "constant_vec3", "divide",
+    // If a node type is added, this list (and a hand-computed test above, or in its group's test file:
+    // ramp_nodes_test.cpp) must grow with it.
+    const std::set<std::string> tested{"abs", "add", "clamp", "color", "color_ramp", "combine", "float_curve", "constant", "constant_vec3", "divide",
                                        "fbm", "image_height", "max", "min", "mix", "multiply", "noise", "normal",
                                        "output", "parameter", "position", "pow", "remap", "ridged_multifractal", "sin",
                                        "split", "stripes", "subtract", "transform", "turbulence", "uv"};

@@ -11,6 +11,7 @@
 
 #include "app/gl/render_target.h"
 #include "app/image/oiio_image_loader.h"
+#include "tests/support/list_params.h"
 #include "core/eval.h"
 #include "core/graph_builder.h"
 #include "core/preset.h"
@@ -211,6 +212,7 @@ void randomiseParams(Graph& graph, NodeId id, std::mt19937& rng) {
         if (p.type == ParamType::Vec3) node.params[p.name] = ParamValue::makeVec3(uniform(lo, hi), uniform(lo, hi), uniform(lo, hi));
         if (p.type == ParamType::Vec2) node.params[p.name] = ParamValue::makeVec2(uniform(lo, hi), uniform(lo, hi));
     }
+    test::orderListParams(graph, id);
     if (node.type == "remap") node.params["inMax"] = ParamValue::makeFloat(node.params["inMin"].number[0] + uniform(0.5, 3.0));
     if (node.type == "clamp") node.params["max"] = ParamValue::makeFloat(node.params["min"].number[0] + uniform(0.2, 2.0));
 }
