@@ -13,11 +13,15 @@
 namespace relevo {
 namespace {
 
-constexpr std::array<std::string_view, 26> kOps = {
+constexpr std::array<std::string_view, 47> kOps = {
     "abs",    "add",   "clamp", "color",     "combine", "constant", "constant_vec3", "divide",
     "fbm",    "image_height", "max", "min", "mix", "multiply", "noise", "parameter",
     "pow",    "remap", "ridged_multifractal", "sin", "split", "stripes", "subtract", "transform",
-    "turbulence", kSplatOp};
+    "turbulence", kSplatOp,
+    // Cheap ALU nodes (core/nodes/shaping_nodes.cpp, vector_math_nodes.cpp, pattern_nodes.cpp, color_nodes.cpp).
+    "smoothstep", "step", "fract", "floor", "modulo", "terrace", "map_range", "dot_product", "cross_product",
+    "length", "distance", "normalize", "vector_scale", "vector_rotate", "checker", "bricks", "hex_tiles",
+    "wave", "gradient_texture", "mix_color", "hsv"};
 
 // The surface registers the nodes and fallbacks that read the surface point stand for.
 constexpr int kPosition = 0, kUv = 1, kNormal = 2;
@@ -25,7 +29,7 @@ constexpr int kPosition = 0, kUv = 1, kNormal = 2;
 struct Instruction {
     int op = 0;
     int params = 0;  // first parameter texel
-    int aux = 0;     // split: the component; image nodes: the image slot
+    int aux = 0;     // nodes with several outputs (split …): which one; image nodes: the image slot
     std::array<int, 3> inputs{-1, -1, -1};  // values
     int output = -1;                        // value
     int trace = -1;                         // trace slot
@@ -71,7 +75,7 @@ public:
         ins.params = static_cast<int>(program_.params.size() / 4);
         for (const ParamDef& p : def.params)
             if (p.type != ParamType::String) param(graph_.param(node, p.name).number);
-        if (def.type == "split") ins.aux = o;
+        if (def.outputs.size() > 1) ins.aux = o;  // which output: split's component, a pattern's fac or colour …
         if (def.readsImage) ins.aux = imageSlot(node);
         return values_[key] = emit(ins);
     }

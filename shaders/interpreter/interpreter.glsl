@@ -32,6 +32,28 @@
 #pragma relevo include "nodes/stripes.glsl"
 #pragma relevo include "nodes/subtract.glsl"
 #pragma relevo include "nodes/transform.glsl"
+// Cheap ALU nodes: their cases sit in both switches below.
+#pragma relevo include "nodes/smoothstep.glsl"
+#pragma relevo include "nodes/step.glsl"
+#pragma relevo include "nodes/fract.glsl"
+#pragma relevo include "nodes/floor.glsl"
+#pragma relevo include "nodes/modulo.glsl"
+#pragma relevo include "nodes/terrace.glsl"
+#pragma relevo include "nodes/map_range.glsl"
+#pragma relevo include "nodes/dot_product.glsl"
+#pragma relevo include "nodes/cross_product.glsl"
+#pragma relevo include "nodes/length.glsl"
+#pragma relevo include "nodes/distance.glsl"
+#pragma relevo include "nodes/normalize.glsl"
+#pragma relevo include "nodes/vector_scale.glsl"
+#pragma relevo include "nodes/vector_rotate.glsl"
+#pragma relevo include "nodes/checker.glsl"
+#pragma relevo include "nodes/bricks.glsl"
+#pragma relevo include "nodes/hex_tiles.glsl"
+#pragma relevo include "nodes/wave.glsl"
+#pragma relevo include "nodes/gradient_texture.glsl"
+#pragma relevo include "nodes/mix_color.glsl"
+#pragma relevo include "nodes/hsv.glsl"
 
 #ifndef RELEVO_INTERPRETER_GLSL
 #define RELEVO_INTERPRETER_GLSL
@@ -127,6 +149,53 @@ vec3 relevo_interpNoiseJet(int op, mat3 p, int params) {
     return s.sum;
 }
 
+// The cheap ALU nodes with several outputs or many parameters: output `o` of one, from its parameter
+// texels (definition order; enums and ints arrive as floats).
+float relevo_interpP(int p, int k) { return relevo_interpParam(p, k).x; }
+vec3 relevo_interpMapRange(vec3 x, int p) {
+    vec3 v;
+    node_map_range(x, relevo_interpP(p, 0), relevo_interpP(p, 1), relevo_interpP(p, 2), relevo_interpP(p, 3), int(relevo_interpP(p, 4)),
+                   relevo_interpP(p, 5), int(relevo_interpP(p, 6)), v);
+    return v;
+}
+mat3 relevo_interpMapRangeJet(mat3 x, int p) {
+    mat3 v;
+    node_map_range_jet(x, relevo_interpP(p, 0), relevo_interpP(p, 1), relevo_interpP(p, 2), relevo_interpP(p, 3),
+                       int(relevo_interpP(p, 4)), relevo_interpP(p, 5), int(relevo_interpP(p, 6)), v);
+    return v;
+}
+vec3 relevo_interpChecker(vec3 x, int p, int o) {
+    vec3 c;
+    float f;
+    node_checker(x, relevo_interpP(p, 0), relevo_interpParam(p, 1).xyz, relevo_interpParam(p, 2).xyz, c, f);
+    return o == 0 ? c : vec3(f, 0.0, 0.0);
+}
+mat3 relevo_interpCheckerJet(mat3 x, int p, int o) {
+    mat3 c;
+    vec3 f;
+    node_checker_jet(x, relevo_interpP(p, 0), relevo_interpParam(p, 1).xyz, relevo_interpParam(p, 2).xyz, c, f);
+    return o == 0 ? c : relevo_interpJetRegister(f);
+}
+mat3 relevo_interpBricksJet(mat3x2 uv, int p, int o) {
+    mat3 c;
+    vec3 f;
+    node_bricks_jet(uv, relevo_interpP(p, 0), relevo_interpP(p, 1), relevo_interpP(p, 2), relevo_interpP(p, 3), relevo_interpP(p, 4),
+                    relevo_interpP(p, 5), int(relevo_interpP(p, 6)), relevo_interpParam(p, 7).xyz, relevo_interpParam(p, 8).xyz,
+                    relevo_interpParam(p, 9).xyz, c, f);
+    return o == 0 ? c : relevo_interpJetRegister(f);
+}
+mat3 relevo_interpHexTilesJet(mat3x2 uv, int p, int o) {
+    vec3 fac, distance, id;
+    node_hex_tiles_jet(uv, relevo_interpP(p, 0), relevo_interpP(p, 1), relevo_interpP(p, 2), fac, distance, id);
+    return relevo_interpJetRegister(o == 0 ? fac : o == 1 ? distance : id);
+}
+vec3 relevo_interpWaveJet(mat3 x, int p) {
+    vec3 f;
+    node_wave_jet(x, int(relevo_interpP(p, 0)), int(relevo_interpP(p, 1)), int(relevo_interpP(p, 2)), int(relevo_interpP(p, 3)),
+                  relevo_interpP(p, 4), relevo_interpP(p, 5), f);
+    return f;
+}
+
 // Runs one entry at a surface point and returns its result register, padded.
 vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
     ivec4 header = relevo_interpEntry(entry);
@@ -179,6 +248,27 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
                 case RELEVO_OP_SUBTRACT: node_subtract(x, y, v); break;
                 case RELEVO_OP_TRANSFORM: node_transform(x, p0.xyz, p1.xyz, v); break;
                 case RELEVO_OP_SPLAT: v = vec3(x.x); break;
+                case RELEVO_OP_SMOOTHSTEP: node_smoothstep(x, p0.x, p1.x, v); break;
+                case RELEVO_OP_STEP: node_step(x, p0.x, v); break;
+                case RELEVO_OP_FRACT: node_fract(x, v); break;
+                case RELEVO_OP_FLOOR: node_floor(x, v); break;
+                case RELEVO_OP_MODULO: node_modulo(x, p0.x, v); break;
+                case RELEVO_OP_TERRACE: node_terrace(x, int(p0.x), p1.x, v); break;
+                case RELEVO_OP_MAP_RANGE: v = relevo_interpMapRange(x, p); break;
+                case RELEVO_OP_DOT_PRODUCT: node_dot_product(x, y, f); v.x = f; break;
+                case RELEVO_OP_CROSS_PRODUCT: node_cross_product(x, y, v); break;
+                case RELEVO_OP_LENGTH: node_length(x, f); v.x = f; break;
+                case RELEVO_OP_DISTANCE: node_distance(x, y, f); v.x = f; break;
+                case RELEVO_OP_NORMALIZE: node_normalize(x, v); break;
+                case RELEVO_OP_VECTOR_SCALE: node_vector_scale(x, y.x, v); break;
+                case RELEVO_OP_VECTOR_ROTATE: node_vector_rotate(x, y, z.x, p0.xyz, v); break;
+                case RELEVO_OP_CHECKER: v = relevo_interpChecker(x, p, ins.w); break;
+                case RELEVO_OP_BRICKS: v = relevo_interpBricksJet(relevo_jetConstant(x.xy), p, ins.w)[0]; break;
+                case RELEVO_OP_HEX_TILES: v = relevo_interpHexTilesJet(relevo_jetConstant(x.xy), p, ins.w)[0]; break;
+                case RELEVO_OP_WAVE: v.x = relevo_interpWaveJet(relevo_jetConstant(x), p).x; break;
+                case RELEVO_OP_GRADIENT_TEXTURE: node_gradient_texture(x, int(p0.x), f); v.x = f; break;
+                case RELEVO_OP_MIX_COLOR: node_mix_color(x.x, y, z, int(p0.x), int(p1.x), int(relevo_interpP(p, 2)), v); break;
+                case RELEVO_OP_HSV: node_hsv(x, y.x, p0.x, p1.x, relevo_interpP(p, 2), v); break;
                 default: break;
             }
             RELEVO_INTERP_TRACE(args.w, v);
@@ -245,6 +335,29 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
                 case RELEVO_OP_SUBTRACT: node_subtract_jet(x, y, v); break;
                 case RELEVO_OP_TRANSFORM: node_transform_jet(x, p0.xyz, p1.xyz, v); break;
                 case RELEVO_OP_SPLAT: v = relevo_jetSplat3(relevo_interpFloatJet(x)); break;
+                case RELEVO_OP_SMOOTHSTEP: node_smoothstep_jet(x, p0.x, p1.x, v); break;
+                case RELEVO_OP_STEP: node_step_jet(x, p0.x, v); break;
+                case RELEVO_OP_FRACT: node_fract_jet(x, v); break;
+                case RELEVO_OP_FLOOR: node_floor_jet(x, v); break;
+                case RELEVO_OP_MODULO: node_modulo_jet(x, p0.x, v); break;
+                case RELEVO_OP_TERRACE: node_terrace_jet(x, int(p0.x), p1.x, v); break;
+                case RELEVO_OP_MAP_RANGE: v = relevo_interpMapRangeJet(x, p); break;
+                case RELEVO_OP_DOT_PRODUCT: node_dot_product_jet(x, y, f); scalar = true; break;
+                case RELEVO_OP_CROSS_PRODUCT: node_cross_product_jet(x, y, v); break;
+                case RELEVO_OP_LENGTH: node_length_jet(x, f); scalar = true; break;
+                case RELEVO_OP_DISTANCE: node_distance_jet(x, y, f); scalar = true; break;
+                case RELEVO_OP_NORMALIZE: node_normalize_jet(x, v); break;
+                case RELEVO_OP_VECTOR_SCALE: node_vector_scale_jet(x, relevo_interpFloatJet(y), v); break;
+                case RELEVO_OP_VECTOR_ROTATE: node_vector_rotate_jet(x, y, relevo_interpFloatJet(z), p0.xyz, v); break;
+                case RELEVO_OP_CHECKER: v = relevo_interpCheckerJet(x, p, ins.w); break;
+                case RELEVO_OP_BRICKS: v = relevo_interpBricksJet(relevo_interpVec2Jet(x), p, ins.w); break;
+                case RELEVO_OP_HEX_TILES: v = relevo_interpHexTilesJet(relevo_interpVec2Jet(x), p, ins.w); break;
+                case RELEVO_OP_WAVE: f = relevo_interpWaveJet(x, p); scalar = true; break;
+                case RELEVO_OP_GRADIENT_TEXTURE: node_gradient_texture_jet(x, int(p0.x), f); scalar = true; break;
+                case RELEVO_OP_MIX_COLOR:
+                    node_mix_color_jet(relevo_interpFloatJet(x), y, z, int(p0.x), int(p1.x), int(relevo_interpP(p, 2)), v);
+                    break;
+                case RELEVO_OP_HSV: node_hsv_jet(x, relevo_interpFloatJet(y), p0.x, p1.x, relevo_interpP(p, 2), v); break;
                 default: break;
             }
             r[relevo_interpRegister(ins.y)] = scalar ? relevo_interpJetRegister(f) : v;

@@ -395,6 +395,19 @@ public:
     }
 
     void randomParams(NodeId id, const NodeDef& def) {
+        // Drawn again (a few times) while the draw breaks one of the type's cross-parameter rules
+        // (NodeDef::checkParams: smoothstep's edge0 = edge1 when both land on an end of the range).
+        for (int attempt = 0; attempt < 8; ++attempt) {
+            drawParams(id, def);
+            if (!def.checkParams) return;
+            std::vector<ParamValue> values;
+            for (const ParamDef& p : def.params) values.push_back(g_.param(*g_.findNode(id), p.name));
+            std::vector<std::string> problems;
+            def.checkParams(values, problems);
+            if (problems.empty()) return;
+        }
+    }
+    void drawParams(NodeId id, const NodeDef& def) {
         for (const ParamDef& p : def.params) {
             ParamValue v = p.defaultValue;
             switch (p.type) {

@@ -182,6 +182,9 @@ NodeUnderTest graphAround(const NodeDef& def, std::mt19937& rng) {
 bool outputsAreConstant(const std::string& type) {
     return type == "constant" || type == "constant_vec3" || type == "color" || type == "parameter";
 }
+// Piecewise-constant types: their derivative is 0 between the jumps (a jump within the step makes the
+// differences at h and h/2 disagree, so those samples are skipped like kinks).
+bool outputsArePiecewiseConstant(const std::string& type) { return type == "step" || type == "floor" || type == "checker"; }
 
 TEST(Derivatives, EveryNodeTypeBringsItsDerivativeRule) {
     for (const NodeDef& def : nodeLibrary()) EXPECT_TRUE(bool(def.tangent)) << def.type << " has no NodeDef::tangent";
@@ -217,7 +220,7 @@ TEST(Derivatives, EveryNodeTypeMatchesCentralDifferences) {
             }
         }
         EXPECT_GE(tally.compared, tally.samples * 9 / 10) << def.type << ": too few samples away from kinks";
-        if (!outputsAreConstant(def.type)) {
+        if (!outputsAreConstant(def.type) && !outputsArePiecewiseConstant(def.type)) {
             EXPECT_GE(tally.nonZero, tally.samples / 10) << def.type << ": derivatives all 0";
         }
     }

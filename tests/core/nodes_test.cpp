@@ -223,7 +223,12 @@ TEST(Nodes, EveryTypeIsCoveredAndWellFormed) {
     const std::set<std::string> tested{"abs", "add", "clamp", "color", "combine", "constant", "constant_vec3", "divide",
                                        "fbm", "image_height", "max", "min", "mix", "multiply", "noise", "normal",
                                        "output", "parameter", "position", "pow", "remap", "ridged_multifractal", "sin",
-                                       "split", "stripes", "subtract", "transform", "turbulence", "uv"};
+                                       "split", "stripes", "subtract", "transform", "turbulence", "uv",
+                                       // tests/core/alu_nodes_test.cpp
+                                       "smoothstep", "step", "fract", "floor", "modulo", "terrace", "map_range",
+                                       "dot_product", "cross_product", "length", "distance", "normalize", "vector_scale",
+                                       "vector_rotate", "checker", "bricks", "hex_tiles", "wave", "gradient_texture",
+                                       "mix_color", "hsv"};
     std::set<std::string> library;
     for (const NodeDef& d : nodeLibrary()) {
         library.insert(d.type);

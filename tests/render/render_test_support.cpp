@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <set>
 
 #include "app/gl/render_target.h"
 #include "app/image/oiio_image_loader.h"
@@ -103,12 +104,48 @@ void setParams(GraphBuilder& b, const std::string& type, NodeId id) {
     } else if (type == "transform") {
         b.set(id, "scale", ParamValue::makeVec3(2.0, -1.0, 0.5));
         b.set(id, "translate", ParamValue::makeVec3(0.1, 0.2, -0.3));
+    } else if (type == "smoothstep") {
+        f("edge0", -0.5);
+        f("edge1", 1.5);
+    } else if (type == "step") {
+        f("edge", 0.3);
+    } else if (type == "modulo") {
+        f("divisor", 0.7);
+    } else if (type == "terrace") {
+        b.set(id, "steps", ParamValue::makeInt(3));
+        f("smoothness", 0.6);
+    } else if (type == "map_range") {
+        f("from_min", -1.0);
+        f("from_max", 2.0);
+        f("to_min", 0.5);
+        f("to_max", -1.0);
+        b.set(id, "interpolation_type", ParamValue::makeEnum(2));
+    } else if (type == "vector_rotate") {
+        b.set(id, "axis", ParamValue::makeVec3(1.0, 2.0, -0.5));
+    } else if (type == "wave") {
+        b.set(id, "wave_type", ParamValue::makeEnum(1));
+        b.set(id, "wave_profile", ParamValue::makeEnum(2));
+        f("scale", 0.5);
+        f("phase_offset", 0.4);
+    } else if (type == "gradient_texture") {
+        b.set(id, "gradient_type", ParamValue::makeEnum(2));
+    } else if (type == "mix_color") {
+        b.set(id, "blend_type", ParamValue::makeEnum(9));
+    } else if (type == "hsv") {
+        f("hue", 0.3);
+        f("saturation", 1.5);
+        f("value", 0.8);
     } else if (type == "image_height") {
         b.set(id, "path", ParamValue::makeString(kFakeImage));
         b.set(id, "tiling", ParamValue::makeVec2(2.0, 3.0));
         b.set(id, "channel", ParamValue::makeEnum(1));
     }
 }
+
+// Inputs with a constant fallback that are linked to something varying (the others keep their
+// fallbacks), so that the node's output moves.
+const std::set<std::pair<std::string, std::string>> linkedConstantInputs = {
+    {"mix_color", "fac"}, {"mix_color", "a"}, {"hsv", "color"}, {"vector_scale", "scale"}, {"vector_rotate", "angle"}};
 
 }  // namespace
 
@@ -157,6 +194,15 @@ NodeTypeGraph graphForNodeType(const NodeDef& def) {
                 if (pin.name == "x") b.link(split, "y", id, pin.name);
                 else if (pin.name == "z") b.link(b.constant(0.25), "out", id, pin.name);
                 // y stays unlinked: its constant fallback.
+            } else if (linkedConstantInputs.count({def.type, pin.name})) {
+                if (pin.type == PinType::Float) b.link(split, "y", id, pin.name);
+                else b.link(position, "out", id, pin.name);
+            } else if (pin.fallback == InputDefault::Required && pin.type == PinType::Vec3 && i > 0 &&
+                       def.inputs[i - 1].type == PinType::Vec3) {
+                // A second vector (dot, cross, distance): a moved and stretched position, not the same one.
+                const NodeId moved = b.add("transform");
+                b.set(moved, "scale", ParamValue::makeVec3(0.5, -1.5, 2.0)).set(moved, "translate", ParamValue::makeVec3(0.3, 0.1, -0.2));
+                b.link(position, "out", moved, "p").link(moved, "out", id, pin.name);
             } else if (pin.fallback == InputDefault::Required) {
                 if (pin.type == PinType::Float) b.link(split, "x", id, pin.name);
                 else if (pin.type == PinType::Vec2) b.link(uv, "out", id, pin.name);
@@ -212,6 +258,12 @@ void randomiseParams(Graph& graph, NodeId id, std::mt19937& rng) {
         if (p.type == ParamType::Vec2) node.params[p.name] = ParamValue::makeVec2(uniform(lo, hi), uniform(lo, hi));
     }
     if (node.type == "remap") node.params["inMax"] = ParamValue::makeFloat(node.params["inMin"].number[0] + uniform(0.5, 3.0));
+    for (const char* edges : {"smoothstep", "map_range"}) {
+        if (node.type != edges) continue;
+        const std::string lo = node.type == "smoothstep" ? "edge0" : "from_min", hi = node.type == "smoothstep" ? "edge1" : "from_max";
+        node.params[hi] = ParamValue::makeFloat(node.params[lo].number[0] + uniform(0.5, 3.0));  // not too steep for floats
+    }
+    if (node.type == "modulo") node.params["divisor"] = ParamValue::makeFloat(uniform(0.5, 3.0));
     if (node.type == "clamp") node.params["max"] = ParamValue::makeFloat(node.params["min"].number[0] + uniform(0.2, 2.0));
 }
 

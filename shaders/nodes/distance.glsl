@@ -1,0 +1,8 @@
+// Node 'distance': |a − b|; its derivative where a = b is 0 (C++ twin: core/nodes/vector_math_nodes.cpp)
+// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
+#pragma relevo include "lib/jet.glsl"
+#pragma relevo include "lib/alu.glsl"
+void node_distance(vec3 a, vec3 b, out float value) { value = relevo_length3(a - b); }
+
+// Its jet.
+void node_distance_jet(mat3 a, mat3 b, out vec3 value) { value = relevo_length3Jet(a - b); }
