@@ -1,6 +1,5 @@
 // Node 'hsv': Blender's Hue/Saturation/Value after Cycles' svm_node_hsv (C++ twin: core/nodes/color_nodes.cpp, hsvAdjust).
 // Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
-// Written once on float jets (lib/alu.glsl); the value functions run them with zero derivatives.
 #pragma relevo include "lib/jet.glsl"
 #pragma relevo include "lib/alu.glsl"
 void node_hsv_jet(mat3 color, vec3 fac, float hue, float saturation, float value, out mat3 result) {
@@ -42,8 +41,37 @@ void node_hsv_jet(mat3 color, vec3 fac, float hue, float saturation, float value
     o2 = relevo_jetMax(relevo_jetMul(fac, o2) + relevo_jetMul(one - fac, b), vec3(0.0));
     result = relevo_jetVec3(o0, o1, o2);
 }
+// The values alone (the same branches as the jet).
 void node_hsv(vec3 color, float fac, float hue, float saturation, float value, out vec3 result) {
-    mat3 r;
-    node_hsv_jet(relevo_jetConstant(color), vec3(fac, 0.0, 0.0), hue, saturation, value, r);
-    result = r[0];
+    float cmax = max(color.r, max(color.g, color.b)), cmin = min(color.r, min(color.g, color.b));
+    float delta = cmax - cmin;
+    float h = 0.0, s = 0.0;
+    if (cmax != 0.0) s = delta / cmax;
+    if (s != 0.0) {
+        vec3 c = (cmax - color) / delta;
+        if (color.r == cmax) h = c.b - c.g;
+        else if (color.g == cmax) h = 2.0 + c.r - c.b;
+        else h = 4.0 + c.g - c.r;
+        h = h / 6.0;
+        if (h < 0.0) h += 1.0;
+    }
+    h = h + hue + 0.5;
+    h = h - floor(h);
+    s = clamp(s * saturation, 0.0, 1.0);
+    float v = cmax * value;
+    vec3 o = vec3(v);
+    if (s != 0.0) {
+        if (h == 1.0) h = 0.0;
+        h = h * 6.0;
+        float sector = floor(h);
+        float f = h - sector;
+        float p = v * (1.0 - s), q = v * (1.0 - s * f), t = v * (1.0 - s * (1.0 - f));
+        if (sector == 0.0) o = vec3(v, t, p);
+        else if (sector == 1.0) o = vec3(q, v, p);
+        else if (sector == 2.0) o = vec3(p, v, t);
+        else if (sector == 3.0) o = vec3(p, q, v);
+        else if (sector == 4.0) o = vec3(t, p, v);
+        else o = vec3(v, p, q);
+    }
+    result = max(fac * o + (1.0 - fac) * color, vec3(0.0));
 }

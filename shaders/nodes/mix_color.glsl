@@ -1,6 +1,5 @@
 // Node 'mix_color': Blender's Mix (colour) with Cycles' blend formulas (C++ twin: core/nodes/color_nodes.cpp).
 // Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
-// Written once on float jets (lib/alu.glsl); the value functions run them with zero derivatives.
 #pragma relevo include "lib/jet.glsl"
 #pragma relevo include "lib/alu.glsl"
 vec3 relevo_lerpJet(vec3 a, vec3 b, vec3 t) { return relevo_jetMul(a, vec3(1.0, 0.0, 0.0) - t) + relevo_jetMul(b, t); }
@@ -34,8 +33,22 @@ void node_mix_color_jet(vec3 fac, mat3 a, mat3 b, int blend_type, int clamp_fact
     }
     result = relevo_jetVec3(c[0], c[1], c[2]);
 }
+// The values alone, all three channels at once (the same formulas; the interpreter's value switch and
+// the generated value functions compile this, not the jet).
+vec3 relevo_blend3(int mode, vec3 a, vec3 b, float t) {
+    float tm = 1.0 - t;
+    if (mode == 1) return min(a, b) * t + a * tm;
+    if (mode == 2) return a * (1.0 - t) + (a * b) * t;
+    if (mode == 3) return max(a, b * t);
+    if (mode == 4) return 1.0 - (tm + t * (1.0 - b)) * (1.0 - a);
+    if (mode == 5) return a * (1.0 - t) + (a + b) * t;
+    if (mode == 6) return a * (1.0 - t) + (a - b) * t;
+    if (mode == 7) return a * (1.0 - t) + abs(a - b) * t;
+    if (mode == 8) return mix(1.0 - (tm + 2.0 * t * (1.0 - b)) * (1.0 - a), a * (tm + 2.0 * t * b), lessThan(a, vec3(0.5)));
+    if (mode == 9) return tm * a + t * ((1.0 - a) * b * a + a * (1.0 - (1.0 - b) * (1.0 - a)));
+    return a * (1.0 - t) + b * t;
+}
 void node_mix_color(float fac, vec3 a, vec3 b, int blend_type, int clamp_factor, int clamp_result, out vec3 result) {
-    mat3 r;
-    node_mix_color_jet(vec3(fac, 0.0, 0.0), relevo_jetConstant(a), relevo_jetConstant(b), blend_type, clamp_factor, clamp_result, r);
-    result = r[0];
+    result = relevo_blend3(blend_type, a, b, clamp_factor != 0 ? clamp(fac, 0.0, 1.0) : fac);
+    if (clamp_result != 0) result = clamp(result, 0.0, 1.0);
 }
