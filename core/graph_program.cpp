@@ -13,11 +13,15 @@
 namespace relevo {
 namespace {
 
-constexpr std::array<std::string_view, 28> kOps = {
+constexpr std::array<std::string_view, 49> kOps = {
     "abs",    "add",   "clamp", "color",     "combine", "constant", "constant_vec3", "divide",
     "fbm",    "image_height", "max", "min", "mix", "multiply", "noise", "parameter",
     "pow",    "remap", "ridged_multifractal", "sin", "split", "stripes", "subtract", "transform",
     "turbulence", kSplatOp,
+    // Cheap ALU nodes (core/nodes/shaping_nodes.cpp, vector_math_nodes.cpp, pattern_nodes.cpp, color_nodes.cpp).
+    "smoothstep", "step", "fract", "floor", "modulo", "terrace", "map_range", "dot_product", "cross_product",
+    "length", "distance", "normalize", "vector_scale", "vector_rotate", "checker", "bricks", "hex_tiles",
+    "wave", "gradient_texture", "mix_color", "hsv",
     // Ramps (interpreter.glsl: RELEVO_INTERP_RAMPS).
     "color_ramp", "float_curve"};
 
@@ -27,7 +31,7 @@ constexpr int kPosition = 0, kUv = 1, kNormal = 2;
 struct Instruction {
     int op = 0;
     int params = 0;  // first parameter texel
-    int aux = 0;     // split: the component; image nodes: the image slot
+    int aux = 0;     // nodes with several outputs (split …): which one; image nodes: the image slot
     std::array<int, 3> inputs{-1, -1, -1};  // values
     int output = -1;                        // value
     int trace = -1;                         // trace slot
@@ -73,7 +77,7 @@ public:
         ins.params = static_cast<int>(program_.params.size() / 4);
         for (const ParamDef& p : def.params)
             if (p.type != ParamType::String && !p.inputValue) param(graph_.param(node, p.name).number);
-        if (def.type == "split") ins.aux = o;
+        if (def.outputs.size() > 1) ins.aux = o;  // which output: split's component, a pattern's fac or colour …
         if (def.readsImage) ins.aux = imageSlot(node);
         return values_[key] = emit(ins);
     }
