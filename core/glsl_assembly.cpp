@@ -73,7 +73,7 @@ struct Pragma {
 bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r'; }
 
 // Reads a line as `#pragma relevo include "file"` (file of [A-Za-z0-9_./]), `#pragma relevo material`
-// or `#pragma relevo spacing|noise_lookup|normals|pom_height`, with blanks around and between the
+// or `#pragma relevo spacing|noise_lookup|lattice_hash|normals|pom_height`, with blanks around and between the
 // words; any other line is kind None and stays as it is.
 Pragma parsePragma(std::string_view line) {
     std::size_t i = 0;
@@ -107,7 +107,8 @@ Pragma parsePragma(std::string_view line) {
     skipBlanks();
     if (i != line.size()) return {};
     if (name == "material") return {PragmaKind::Material, {}};
-    if (name == "spacing" || name == "noise_lookup" || name == "normals" || name == "pom_height") return {PragmaKind::Choice, name};
+    if (name == "spacing" || name == "noise_lookup" || name == "lattice_hash" || name == "normals" || name == "pom_height")
+        return {PragmaKind::Choice, name};
     return {};
 }
 
@@ -298,6 +299,8 @@ private:
     std::string choiceFile(std::string_view pragma) const {
         if (pragma == "spacing") return "spacing/" + std::string(spacingName(variant_.spacing)) + ".glsl";
         if (pragma == "noise_lookup") return "lib/noise_lookup_" + std::string(noiseLookupName(variant_.noise)) + ".glsl";
+        // The lattice hashes' single-entry permutation lookup where the noise lookup has none (lib/lattice_hash.glsl).
+        if (pragma == "lattice_hash") return "lib/lattice_hash_" + std::string(noiseLookupName(variant_.noise)) + ".glsl";
         if (pragma == "normals") return "normals/" + std::string(normalSourceName(variant_.normals)) + ".glsl";
         return "pom_height/" + std::string(pomHeightSourceName(variant_.pomHeight)) + ".glsl";
     }

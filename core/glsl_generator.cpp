@@ -2,6 +2,7 @@
 // core/glsl_assembly.cpp).
 #include "core/glsl_generator.h"
 
+#include <algorithm>
 #include <charconv>
 #include <set>
 #include <span>
@@ -222,8 +223,11 @@ public:
         }
         if (withInputs)
             for (std::size_t i = 0; i < def.inputs.size(); ++i) appendInputExpression(args.next(), n, i, flavour);
-        for (std::size_t p = 0; p < def.params.size(); ++p)
-            if (def.params[p].type != ParamType::String) appendUniformName(args.next(), n.id, static_cast<int>(p));
+        for (std::size_t p = 0; p < def.params.size(); ++p) {
+            if (def.params[p].type == ParamType::String) continue;
+            if (isSpecialised(def, p)) appendNumber(args.next(), specialisedValue(n, p));
+            else appendUniformName(args.next(), n.id, static_cast<int>(p));
+        }
         if (def.readsImage) appendSamplerName(args.next(), n.id);
     }
     std::string inputsAndParams(const NodeEntry& n, Flavour flavour, bool withInputs) const {
@@ -231,6 +235,16 @@ public:
         Arguments args(text);
         appendInputsAndParams(args, n, flavour, withInputs);
         return text;
+    }
+
+    // NodeDef::specialisedParams: an integer constant in the code instead of a uniform.
+    static bool isSpecialised(const NodeDef& def, std::size_t p) {
+        return std::find(def.specialisedParams.begin(), def.specialisedParams.end(), static_cast<int>(p)) != def.specialisedParams.end();
+    }
+    static long long specialisedValue(const NodeEntry& n, std::size_t p) {
+        const ParamDef& param = n.def->params[p];
+        const auto it = n.node->params.find(param.name);
+        return (it != n.node->params.end() ? it->second : param.defaultValue).asInt();
     }
 
     // "float n5_0; " (or the jet's type and name).
@@ -414,7 +428,7 @@ MaterialGlsl generateMaterial(const Graph& graph, const ValidatedGraph& validate
         const NodeDef& def = *n->def;
         for (std::size_t p = 0; p < def.params.size(); ++p) {
             const ParamDef& param = def.params[p];
-            if (param.type == ParamType::String) continue;
+            if (param.type == ParamType::String || Emitter::isSpecialised(def, p)) continue;
             UniformBinding u{uniformName(id, static_cast<int>(p)), glsl::typeName(param.type), id, param.name, param.type};
             e.beginNodeLine(id).append("uniform ").append(u.glslType).append(" ").append(u.name).append(";");
             e.endNodeLine();

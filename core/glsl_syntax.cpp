@@ -1,6 +1,7 @@
 // GLSL spelling of types, literals and conversions.
 #include "core/glsl_syntax.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -87,6 +88,13 @@ std::string padJetToVec3(const std::string& expression, PinType from) {
 
 std::string nodeFunction(std::string_view nodeType) { return "node_" + std::string(nodeType); }
 std::string includeLine(const std::string& shaderPath) { return "#pragma relevo include \"" + shaderPath + "\""; }
+std::string defineLine(std::string_view macro) {
+    const bool identifier = !macro.empty() && !(macro[0] >= '0' && macro[0] <= '9') &&
+                            std::all_of(macro.begin(), macro.end(), [](char c) {
+                                return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+                            });
+    return identifier ? "#define " + std::string(macro) + "\n" : std::string();
+}
 std::string lineMarker(int line, int sourceNumber) {
     std::string marker;
     appendLineMarker(marker, line, sourceNumber);

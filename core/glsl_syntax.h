@@ -25,6 +25,9 @@ std::string padJetToVec3(const std::string& expression, PinType from);  // a mat
 
 std::string nodeFunction(std::string_view nodeType);  // node_<type>
 std::string includeLine(const std::string& shaderPath);  // #pragma relevo include "path"
+// "#define NAME\n" for one of the generator's own fixed macro names (letters, digits, '_'; never text
+// from a preset: anything else is refused as an empty string).
+std::string defineLine(std::string_view macro);
 // #line marker for line `line` of source-string `sourceNumber`. The emitted line number is
 // sourceNumber · kLinesPerSource + line, so the origin can be recovered from the line alone when a
 // driver reports source 0 (Mesa does for semantic errors).

@@ -9,9 +9,16 @@ namespace {
 
 // Perlin evaluations of one node per sample: its definition's count, times its octaves for a fractal.
 int noiseEvaluationsOf(const Graph& graph, const Node& node, const NodeDef& def) {
-    if (def.noiseEvaluations == 0) return 0;
-    if (!def.octaveLoop) return def.noiseEvaluations;
-    return def.noiseEvaluations * static_cast<int>(graph.param(node, "octaves").number[0]);
+    int perOctave = def.noiseEvaluations;
+    if (def.noiseCost) {
+        std::vector<ParamValue> params;
+        params.reserve(def.params.size());
+        for (const ParamDef& p : def.params) params.push_back(graph.param(node, p.name));
+        perOctave = def.noiseCost(params);
+    }
+    if (perOctave == 0) return 0;
+    if (!def.octaveLoop) return perOctave;
+    return perOctave * static_cast<int>(graph.param(node, "octaves").number[0]);
 }
 
 }  // namespace

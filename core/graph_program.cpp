@@ -13,11 +13,14 @@
 namespace relevo {
 namespace {
 
-constexpr std::array<std::string_view, 26> kOps = {
+constexpr std::array<std::string_view, 34> kOps = {
     "abs",    "add",   "clamp", "color",     "combine", "constant", "constant_vec3", "divide",
     "fbm",    "image_height", "max", "min", "mix", "multiply", "noise", "parameter",
     "pow",    "remap", "ridged_multifractal", "sin", "split", "stripes", "subtract", "transform",
-    "turbulence", kSplatOp};
+    "turbulence", kSplatOp,
+    // Noise bases (core/nodes/gradient_noise_nodes.cpp, cellular_nodes.cpp): their cases are compiled
+    // only into programs whose graph uses their family (GraphProgram::families).
+    "value_noise", "value_noise_2d", "simplex", "simplex_2d", "fractal", "domain_warp", "voronoi", "voronoi_2d"};
 
 // The surface registers the nodes and fallbacks that read the surface point stand for.
 constexpr int kPosition = 0, kUv = 1, kNormal = 2;
@@ -71,8 +74,9 @@ public:
         ins.params = static_cast<int>(program_.params.size() / 4);
         for (const ParamDef& p : def.params)
             if (p.type != ParamType::String) param(graph_.param(node, p.name).number);
-        if (def.type == "split") ins.aux = o;
+        if (def.outputs.size() > 1) ins.aux = o;  // split: the component; voronoi: distance or colour
         if (def.readsImage) ins.aux = imageSlot(node);
+        program_.families |= interpreterFamilies(graph_, node);
         return values_[key] = emit(ins);
     }
 
@@ -266,6 +270,16 @@ private:
 
 std::span<const std::string_view> interpreterOps() { return kOps; }
 
+unsigned interpreterFamilies(const Graph& graph, const Node& node) {
+    const std::string_view type = node.type;
+    if (type == "voronoi" || type == "voronoi_2d") return kInterpCellular;
+    // A fractal's basis is a parameter, known here: its case holds each basis under its own family.
+    if (type == "fractal") return graph.param(node, "basis").asInt() == 2 ? kInterpCellular : kInterpGradientNoise;
+    if (type == "value_noise" || type == "value_noise_2d" || type == "simplex" || type == "simplex_2d" || type == "domain_warp")
+        return kInterpGradientNoise;
+    return 0;
+}
+
 int interpreterOp(std::string_view name) {
     const auto it = std::find(kOps.begin(), kOps.end(), name);
     return it == kOps.end() ? -1 : static_cast<int>(it - kOps.begin());
@@ -353,7 +367,11 @@ std::optional<GraphProgram> lowerGraphForTrace(const Graph& graph, const Validat
 
 MaterialGlsl interpreterMaterial(const GraphProgram& program, bool traced) {
     MaterialGlsl m;
-    m.code = glsl::includeLine(traced ? "interpreter/trace_material.glsl" : "interpreter/material.glsl") + "\n";
+    // The families' #defines first (fixed names, never preset text): a graph without them compiles
+    // the interpreter exactly as before, without their cases.
+    if (program.families & kInterpGradientNoise) m.code += glsl::defineLine(kInterpGradientNoiseDefine);
+    if (program.families & kInterpCellular) m.code += glsl::defineLine(kInterpCellularDefine);
+    m.code += glsl::includeLine(traced ? "interpreter/trace_material.glsl" : "interpreter/material.glsl") + "\n";
     m.samplers = program.images;
     return m;
 }

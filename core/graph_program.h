@@ -41,6 +41,17 @@ std::span<const std::string_view> interpreterOps();
 inline constexpr std::string_view kSplatOp = "splat";
 int interpreterOp(std::string_view name);  // -1 when the interpreter has no such op
 
+// Families of heavy node types whose interpreter cases sit behind a #define
+// (shaders/interpreter/interpreter.glsl), so that graphs without them do not pay for them: value,
+// simplex, fractal over simplex or value, domain warp → gradient noise; voronoi, fractal over
+// Voronoi F1 → cellular.
+inline constexpr unsigned kInterpGradientNoise = 1u;
+inline constexpr unsigned kInterpCellular = 2u;
+inline constexpr std::string_view kInterpGradientNoiseDefine = "RELEVO_INTERP_GRADIENT_NOISE";
+inline constexpr std::string_view kInterpCellularDefine = "RELEVO_INTERP_CELLULAR";
+// The families one node's instruction needs (0 for the others).
+unsigned interpreterFamilies(const Graph& graph, const Node& node);
+
 struct GraphProgram {
     std::vector<std::int32_t> code;  // 4 per texel
     std::vector<float> params;       // 4 per texel
@@ -49,6 +60,7 @@ struct GraphProgram {
     int instructions = 0;                // over all entries
     int phases = 0;                      // over all entries
     std::vector<NodeId> traced;          // lowerGraphForTrace: the node whose first output each trace slot holds
+    unsigned families = 0;               // kInterpGradientNoise | kInterpCellular: what interpreterMaterial enables
 };
 
 // Lowers the displacement, base colour and probe (options.probe; else the displacement) of a

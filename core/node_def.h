@@ -119,6 +119,14 @@ struct NodeDef {
     bool octaveLoop = false;
     // Perlin noise evaluations per sample (per octave when octaveLoop): what core/graph_cost.h counts.
     int noiseEvaluations = 0;
+    // Indices of Int/Enum parameters the generated programs take as integer constants instead of
+    // uniforms, so the GLSL compiler folds away the branches they pick (a Voronoi's feature and metric,
+    // a fractal's basis): a program then holds only the code its choice runs. Changing one changes the
+    // generated code (a new program); the graph interpreter reads them from its buffers like any other.
+    std::vector<int> specialisedParams;
+    // Optional: the same count from the node's parameters (in the definition's order), where they set
+    // it (a fractal's basis, a warp's octaves); per octave when octaveLoop. Overrides noiseEvaluations.
+    std::function<int(std::span<const ParamValue> params)> noiseCost;
 
     int inputIndex(std::string_view name) const;   // -1 when absent
     int outputIndex(std::string_view name) const;

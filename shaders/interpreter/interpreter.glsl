@@ -32,6 +32,23 @@
 #pragma relevo include "nodes/stripes.glsl"
 #pragma relevo include "nodes/subtract.glsl"
 #pragma relevo include "nodes/transform.glsl"
+// The noise bases, only where the material defines their family (core/graph_program.h,
+// GraphProgram::families): a graph without them compiles none of their code. Each file is included
+// once per stage, so what both families share comes first, under either.
+#if defined(RELEVO_INTERP_GRADIENT_NOISE) || defined(RELEVO_INTERP_CELLULAR)
+#pragma relevo include "lib/lattice_hash.glsl"
+#endif
+#ifdef RELEVO_INTERP_GRADIENT_NOISE
+#pragma relevo include "nodes/value_noise.glsl"
+#pragma relevo include "nodes/value_noise_2d.glsl"
+#pragma relevo include "nodes/simplex.glsl"
+#pragma relevo include "nodes/simplex_2d.glsl"
+#pragma relevo include "nodes/domain_warp.glsl"
+#endif
+#ifdef RELEVO_INTERP_CELLULAR
+#pragma relevo include "nodes/voronoi.glsl"
+#pragma relevo include "nodes/voronoi_2d.glsl"
+#endif
 
 #ifndef RELEVO_INTERPRETER_GLSL
 #define RELEVO_INTERPRETER_GLSL
@@ -127,6 +144,34 @@ vec3 relevo_interpNoiseJet(int op, mat3 p, int params) {
     return s.sum;
 }
 
+#if defined(RELEVO_INTERP_GRADIENT_NOISE) || defined(RELEVO_INTERP_CELLULAR)
+// The fractal node (nodes/fractal.glsl's octaves) with its own loop: octaves 0 unless active (this
+// instruction is a fractal), so the masked case costs other instructions no octaves. Each basis is
+// compiled under its family; the lowering defines the family of the basis the graph chose.
+vec3 relevo_interpFractalJet(mat3 p, int params, bool active) {
+    int octaves = active ? int(relevo_interpParam(params, 2).x) : 0, basis = int(relevo_interpParam(params, 5).x);
+    float lacunarity = relevo_interpParam(params, 3).x, gain = relevo_interpParam(params, 4).x;
+    RelevoOctaveJets s = relevo_octaveJetsBegin(relevo_interpParam(params, 0).x, relevo_interpParam(params, 1).x);
+    for (int i = 0; i < RELEVO_MAX_OCTAVES; ++i) {
+        if (i >= octaves) break;
+        vec3 q = p[0] * s.freq, gradient = vec3(0.0);
+        float n = 0.0;
+#ifdef RELEVO_INTERP_GRADIENT_NOISE
+        if (basis == 0) n = relevo_simplex3(q, gradient);
+        else if (basis == 1) n = relevo_valueNoiseGradient(q, gradient);
+#endif
+#ifdef RELEVO_INTERP_CELLULAR
+        vec3 color;
+        if (basis == 2) n = relevo_voronoi(q, false, 1.0, 0, 0, 1, gradient, color);
+#endif
+        relevo_fbmAdd(vec3(n, s.freq * dot(gradient, p[1]), s.freq * dot(gradient, p[2])), s);
+        relevo_octaveAdvance(s, lacunarity, gain);
+    }
+    return s.sum;
+}
+float relevo_interpFractal(vec3 p, int params, bool active) { return relevo_interpFractalJet(relevo_jetConstant(p), params, active).x; }
+#endif
+
 // Runs one entry at a surface point and returns its result register, padded.
 vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
     ivec4 header = relevo_interpEntry(entry);
@@ -179,6 +224,31 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
                 case RELEVO_OP_SUBTRACT: node_subtract(x, y, v); break;
                 case RELEVO_OP_TRANSFORM: node_transform(x, p0.xyz, p1.xyz, v); break;
                 case RELEVO_OP_SPLAT: v = vec3(x.x); break;
+#ifdef RELEVO_INTERP_GRADIENT_NOISE
+                case RELEVO_OP_VALUE_NOISE: node_value_noise(x, p0.x, p1.x, relevo_interpParam(p, 2).xyz, f); v.x = f; break;
+                case RELEVO_OP_VALUE_NOISE_2D: node_value_noise_2d(x.xy, p0.x, p1.x, relevo_interpParam(p, 2).xy, f); v.x = f; break;
+                case RELEVO_OP_SIMPLEX: node_simplex(x, p0.x, p1.x, relevo_interpParam(p, 2).xyz, f); v.x = f; break;
+                case RELEVO_OP_SIMPLEX_2D: node_simplex_2d(x.xy, p0.x, p1.x, relevo_interpParam(p, 2).xy, f); v.x = f; break;
+                case RELEVO_OP_DOMAIN_WARP:
+                    node_domain_warp(x, p0.x, p1.x, ins.x == RELEVO_OP_DOMAIN_WARP ? int(relevo_interpParam(p, 2).x) : 0, v);
+                    break;
+#endif
+#if defined(RELEVO_INTERP_GRADIENT_NOISE) || defined(RELEVO_INTERP_CELLULAR)
+                case RELEVO_OP_FRACTAL: v.x = relevo_interpFractal(x, p, ins.x == RELEVO_OP_FRACTAL); break;
+#endif
+#ifdef RELEVO_INTERP_CELLULAR
+                case RELEVO_OP_VORONOI:
+                case RELEVO_OP_VORONOI_2D: {  // aux: output 0 the distance, 1 the colour
+                    bool planar = ins.x == RELEVO_OP_VORONOI_2D;
+                    int feature = int(relevo_interpParam(p, 2).x);
+                    int passes = ins.x == RELEVO_OP_VORONOI || planar ? relevo_voronoiPasses(feature) : 0;
+                    vec3 gradient, color;
+                    f = relevo_voronoi(planar ? vec3(x.xy * p0.x, 0.0) : x * p0.x, planar, p1.x, feature,
+                                       int(relevo_interpParam(p, 3).x), passes, gradient, color);
+                    v = ins.w == 1 ? color : vec3(f, 0.0, 0.0);
+                    break;
+                }
+#endif
                 default: break;
             }
             RELEVO_INTERP_TRACE(args.w, v);
@@ -245,6 +315,43 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
                 case RELEVO_OP_SUBTRACT: node_subtract_jet(x, y, v); break;
                 case RELEVO_OP_TRANSFORM: node_transform_jet(x, p0.xyz, p1.xyz, v); break;
                 case RELEVO_OP_SPLAT: v = relevo_jetSplat3(relevo_interpFloatJet(x)); break;
+#ifdef RELEVO_INTERP_GRADIENT_NOISE
+                case RELEVO_OP_VALUE_NOISE: node_value_noise_jet(x, p0.x, p1.x, relevo_interpParam(p, 2).xyz, f); scalar = true; break;
+                case RELEVO_OP_VALUE_NOISE_2D:
+                    node_value_noise_2d_jet(relevo_interpVec2Jet(x), p0.x, p1.x, relevo_interpParam(p, 2).xy, f);
+                    scalar = true;
+                    break;
+                case RELEVO_OP_SIMPLEX: node_simplex_jet(x, p0.x, p1.x, relevo_interpParam(p, 2).xyz, f); scalar = true; break;
+                case RELEVO_OP_SIMPLEX_2D:
+                    node_simplex_2d_jet(relevo_interpVec2Jet(x), p0.x, p1.x, relevo_interpParam(p, 2).xy, f);
+                    scalar = true;
+                    break;
+                case RELEVO_OP_DOMAIN_WARP:
+                    node_domain_warp_jet(x, p0.x, p1.x, ins.x == RELEVO_OP_DOMAIN_WARP ? int(relevo_interpParam(p, 2).x) : 0, v);
+                    break;
+#endif
+#if defined(RELEVO_INTERP_GRADIENT_NOISE) || defined(RELEVO_INTERP_CELLULAR)
+                case RELEVO_OP_FRACTAL: f = relevo_interpFractalJet(x, p, ins.x == RELEVO_OP_FRACTAL); scalar = true; break;
+#endif
+#ifdef RELEVO_INTERP_CELLULAR
+                case RELEVO_OP_VORONOI:
+                case RELEVO_OP_VORONOI_2D: {
+                    bool planar = ins.x == RELEVO_OP_VORONOI_2D;
+                    int feature = int(relevo_interpParam(p, 2).x);
+                    int passes = ins.x == RELEVO_OP_VORONOI || planar ? relevo_voronoiPasses(feature) : 0;
+                    vec3 gradient, color;
+                    float d = relevo_voronoi(planar ? vec3(x[0].xy * p0.x, 0.0) : x[0] * p0.x, planar, p1.x, feature,
+                                             int(relevo_interpParam(p, 3).x), passes, gradient, color);
+                    if (ins.w == 1) {
+                        v = relevo_jetConstant(color);
+                    } else {
+                        // distance' = scale · ∇distance · p' (a vec2 point's third lanes are 0).
+                        f = vec3(d, p0.x * dot(gradient, x[1]), p0.x * dot(gradient, x[2]));
+                        scalar = true;
+                    }
+                    break;
+                }
+#endif
                 default: break;
             }
             r[relevo_interpRegister(ins.y)] = scalar ? relevo_interpJetRegister(f) : v;

@@ -223,7 +223,10 @@ TEST(Nodes, EveryTypeIsCoveredAndWellFormed) {
     const std::set<std::string> tested{"abs", "add", "clamp", "color", "combine", "constant", "constant_vec3", "divide",
                                        "fbm", "image_height", "max", "min", "mix", "multiply", "noise", "normal",
                                        "output", "parameter", "position", "pow", "remap", "ridged_multifractal", "sin",
-                                       "split", "stripes", "subtract", "transform", "turbulence", "uv"};
+                                       "split", "stripes", "subtract", "transform", "turbulence", "uv",
+                                       // tests/core/noise_basis_nodes_test.cpp
+                                       "domain_warp", "fractal", "simplex", "simplex_2d", "value_noise", "value_noise_2d",
+                                       "voronoi", "voronoi_2d"};
     std::set<std::string> library;
     for (const NodeDef& d : nodeLibrary()) {
         library.insert(d.type);
