@@ -145,11 +145,11 @@ vec3 relevo_interpNoiseJet(int op, mat3 p, int params) {
 }
 
 #if defined(RELEVO_INTERP_GRADIENT_NOISE) || defined(RELEVO_INTERP_CELLULAR)
-// The fractal node (nodes/fractal.glsl's octaves) with its own loop: octaves 0 unless active (this
+// The fractal node (nodes/fractal.glsl's octaves) with its own loop: octaves 0 unless running (this
 // instruction is a fractal), so the masked case costs other instructions no octaves. Each basis is
 // compiled under its family; the lowering defines the family of the basis the graph chose.
-vec3 relevo_interpFractalJet(mat3 p, int params, bool active) {
-    int octaves = active ? int(relevo_interpParam(params, 2).x) : 0, basis = int(relevo_interpParam(params, 5).x);
+vec3 relevo_interpFractalJet(mat3 p, int params, bool running) {
+    int octaves = running ? int(relevo_interpParam(params, 2).x) : 0, basis = int(relevo_interpParam(params, 5).x);
     float lacunarity = relevo_interpParam(params, 3).x, gain = relevo_interpParam(params, 4).x;
     RelevoOctaveJets s = relevo_octaveJetsBegin(relevo_interpParam(params, 0).x, relevo_interpParam(params, 1).x);
     for (int i = 0; i < RELEVO_MAX_OCTAVES; ++i) {
@@ -161,15 +161,14 @@ vec3 relevo_interpFractalJet(mat3 p, int params, bool active) {
         else if (basis == 1) n = relevo_valueNoiseGradient(q, gradient);
 #endif
 #ifdef RELEVO_INTERP_CELLULAR
-        vec3 color;
-        if (basis == 2) n = relevo_voronoi(q, false, 1.0, 0, 0, 1, gradient, color);
+        if (basis == 2) n = relevo_voronoiF1(q, 1.0, 27, gradient);
 #endif
         relevo_fbmAdd(vec3(n, s.freq * dot(gradient, p[1]), s.freq * dot(gradient, p[2])), s);
         relevo_octaveAdvance(s, lacunarity, gain);
     }
     return s.sum;
 }
-float relevo_interpFractal(vec3 p, int params, bool active) { return relevo_interpFractalJet(relevo_jetConstant(p), params, active).x; }
+float relevo_interpFractal(vec3 p, int params, bool running) { return relevo_interpFractalJet(relevo_jetConstant(p), params, running).x; }
 #endif
 
 // Runs one entry at a surface point and returns its result register, padded.

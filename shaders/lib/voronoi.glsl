@@ -113,3 +113,24 @@ float relevo_voronoi(vec3 p, bool planar, float jitter, int feature, int metric,
     gradient = -normal;
     return found ? edge : 0.0;
 }
+
+// F1 alone, Euclidean (the fractal's Voronoi basis): squared distances, no second point, no second
+// pass — a leaner loop body for a search that runs once per octave. cells: 27, or 0 to skip.
+float relevo_voronoiF1(vec3 p, float jitter, int cells, out vec3 gradient) {
+    vec3 cell = floor(p);
+    ivec3 c = ivec3(cell) & 255;
+    vec3 f = p - cell;
+    float best = RELEVO_VORONOI_FAR;
+    vec3 nearest = vec3(0.0);
+    for (int i = 0; i < cells; ++i) {
+        ivec3 o = ivec3(i % 3 - 1, (i / 3) % 3 - 1, i / 9 - 1);
+        vec3 d = vec3(o) + jitter * relevo_voronoiOffset(relevo_hash3(c + o)) - f;
+        float d2 = dot(d, d);
+        if (d2 < best) {
+            best = d2;
+            nearest = d;
+        }
+    }
+    gradient = relevo_voronoiGradient(nearest, 0);
+    return sqrt(best);
+}

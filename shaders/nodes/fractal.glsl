@@ -12,8 +12,7 @@
 float relevo_fractalBasis(vec3 q, int basis, int octaves, out vec3 gradient) {
     if (basis == 0) return relevo_simplex3(q, gradient);
     if (basis == 1) return relevo_valueNoiseGradient(q, gradient);
-    vec3 color;
-    return relevo_voronoi(q, false, 1.0, 0, 0, basis == 2 && octaves > 0 ? 1 : 0, gradient, color);
+    return relevo_voronoiF1(q, 1.0, basis == 2 && octaves > 0 ? 27 : 0, gradient);
 }
 
 void node_fractal_begin(float frequency, float amplitude, int octaves, float lacunarity, float gain, int basis, out RelevoOctaves s) { s = relevo_octavesBegin(frequency, amplitude); }

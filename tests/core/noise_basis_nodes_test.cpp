@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include "core/graph_builder.h"
 #include "core/graph_cost.h"
@@ -219,6 +220,20 @@ TEST(NoiseBasisNodes, CostsCountCellsAndOctaves) {
     EXPECT_EQ(cost("fractal", {{"octaves", ParamValue::makeInt(8)}}), 8);
     EXPECT_EQ(cost("fractal", {{"octaves", ParamValue::makeInt(8)}, {"basis", ParamValue::makeEnum(2)}}), 64);
     EXPECT_EQ(cost("domain_warp", {{"octaves", ParamValue::makeInt(5)}}), 15);
+}
+
+TEST(NoiseBasisNodes, ParametersOutsideTheirRangesAreRefused) {
+    for (const auto& [type, name, value] : std::vector<std::tuple<std::string, std::string, ParamValue>>{
+             {"voronoi", "jitter", ParamValue::makeFloat(1.5)},
+             {"voronoi_2d", "jitter", ParamValue::makeFloat(-0.1)},
+             {"voronoi", "feature", ParamValue::makeEnum(5)},
+             {"fractal", "octaves", ParamValue::makeInt(17)},
+             {"fractal", "basis", ParamValue::makeEnum(3)},
+             {"domain_warp", "octaves", ParamValue::makeInt(0)}}) {
+        OneNode t = oneNode(type, {{name, value}});
+        EXPECT_FALSE(validate(t.graph).ok) << type << "." << name;
+    }
+    EXPECT_TRUE(validate(oneNode("voronoi", {{"jitter", ParamValue::makeFloat(0.0)}}).graph).ok);
 }
 
 TEST(NoiseBasisNodes, OnlyGraphsUsingAFamilyEnableItsInterpreterCases) {

@@ -94,6 +94,35 @@ TEST_F(GpuEvalTest, EveryNodeTypeMatchesTheCpuEvaluator) {
     EXPECT_EQ(types, static_cast<int>(nodeLibrary().size()));
 }
 
+// The noise bases' enum choices beyond the defaults (the generated programs take them as constants:
+// NodeDef::specialisedParams): every Voronoi feature, the other metrics, every fractal basis.
+TEST_F(GpuEvalTest, NoiseBasisChoicesMatchTheCpuEvaluator) {
+    const std::vector<SurfacePoint> points = randomPoints(kPoints, 4.0, 77);
+    std::vector<std::pair<std::string, std::vector<std::pair<std::string, int>>>> cases;
+    for (const char* type : {"voronoi", "voronoi_2d"}) {
+        for (int feature = 0; feature < 5; ++feature) cases.push_back({type, {{"feature", feature}, {"metric", 0}}});
+        for (int metric = 1; metric < 3; ++metric) cases.push_back({type, {{"feature", 2}, {"metric", metric}}});
+    }
+    for (int basis = 0; basis < 3; ++basis) cases.push_back({"fractal", {{"basis", basis}}});
+    for (const auto& [type, choices] : cases) {
+        NodeTypeGraph t = graphForNodeType(*findNodeDef(type));
+        std::string what = type;
+        for (const auto& [name, value] : choices) {
+            for (NodeId id : t.subjects) t.graph.findNode(id)->params[name] = ParamValue::makeEnum(value);
+            what += " " + name + "=" + std::to_string(value);
+        }
+        MaterialRenderer renderer(nullptr, {}, maxTessLevel());
+        Diagnostics diagnostics;
+        ASSERT_TRUE(renderer.setGraph(t.graph, diagnostics)) << what;
+        auto cpu = Evaluator::create(t.graph, diagnostics);
+        ASSERT_TRUE(cpu) << what;
+        int compared = 0;
+        for (NodeId id : t.subjects) compared += compareNode(renderer, *cpu, t.graph, id, points, what);
+        EXPECT_GE(compared, kPoints * 3) << what;
+        if (HasFailure()) return;
+    }
+}
+
 // The comparison must be able to fail: a GPU value from a different parameter than the CPU's is caught.
 TEST_F(GpuEvalTest, AMismatchIsDetected) {
     Graph g = thesisLumpy();
