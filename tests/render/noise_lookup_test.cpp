@@ -11,6 +11,7 @@
 #include "app/gl/program.h"
 #include "app/render/material_export.h"
 #include "app/render/noise_tables.h"
+#include "core/graph_builder.h"
 #include "core/perlin.h"
 #include "render_test_support.h"
 #include "tests/support/files.h"
@@ -196,6 +197,42 @@ TEST_F(NoiseLookupTest, EveryProgramKindGivesTheSameResultsWithEveryVariant) {
         EXPECT_TRUE(r.pom.rgba == reference.pom.rgba) << name << ": pom";
         EXPECT_TRUE(r.evaluated == reference.evaluated) << name << ": GPU evaluation";
     }
+}
+
+// The noise bases' lattice hashes (lib/lattice_hash_<variant>.glsl) give the same integers with every
+// lookup: value noise, simplex, Voronoi and a Voronoi-basis fractal evaluate bit for bit alike.
+TEST_F(NoiseLookupTest, NoiseBasesGiveTheSameValuesWithEveryVariant) {
+    Graph graph;
+    GraphBuilder b(graph);
+    const char* types[] = {"value_noise", "simplex", "simplex_2d", "voronoi", "voronoi_2d", "fractal"};
+    NodeId sum = -1;
+    for (const char* type : types) {
+        const NodeId n = b.add(type);
+        if (std::string(type) == "fractal") b.set(n, "basis", ParamValue::makeEnum(2));
+        const std::string pin = findNodeDef(type)->outputs[0].name;
+        if (sum < 0) {
+            sum = n;
+            continue;
+        }
+        const NodeId add = b.add("add");
+        b.link(sum, "out", add, "a").link(n, pin, add, "b");
+        sum = add;
+    }
+    b.link(sum, "out", b.add("output"), "displacement");
+    const std::vector<SurfacePoint> points = randomPoints(4096, 3.0, 11);
+    auto evaluated = [&](NoiseLookup lookup) {
+        MaterialRenderer renderer(nullptr, "", maxTessLevel());
+        renderer.setNoiseLookup(lookup);
+        Diagnostics d;
+        EXPECT_TRUE(renderer.setGraph(graph, d));
+        std::vector<std::array<double, 3>> values;
+        if (auto v = renderer.evaluate(points, std::nullopt, d)) values = *v;
+        EXPECT_TRUE(d.empty()) << noiseLookupName(lookup) << ": " << (d.empty() ? "" : d.front().message);
+        return values;
+    };
+    const auto reference = evaluated(NoiseLookup::ConstArray);
+    ASSERT_EQ(reference.size(), points.size());
+    for (NoiseLookup lookup : kNoiseLookups) EXPECT_TRUE(evaluated(lookup) == reference) << noiseLookupName(lookup);
 }
 
 }  // namespace
