@@ -255,6 +255,23 @@ TEST(NoiseBasisNodes, OnlyGraphsUsingAFamilyEnableItsInterpreterCases) {
     EXPECT_EQ(voronoi.find(cellular), 0u);  // before the include
     EXPECT_NE(material("simplex_2d", {}).find(gradient), std::string::npos);
     EXPECT_EQ(material("simplex_2d", {}).find(cellular), std::string::npos);
+    // In the assembled interpreter program the families' code is behind #ifdefs that only a
+    // family's #define (from the material, before the interpreter's text) opens.
+    auto program = [](const std::string& materialCode) {
+        MaterialGlsl m;
+        m.code = materialCode;
+        std::string error;
+        const auto source = assembleProgram(ProgramKind::Eval, m, ProgramVariant{}, error);
+        EXPECT_TRUE(source) << error;
+        return source ? source->stages.compute : std::string();
+    };
+    const std::string perlinProgram = program(material("fbm", {})), voronoiProgram = program(voronoi);
+    EXPECT_EQ(perlinProgram.find(cellular), std::string::npos);
+    EXPECT_EQ(perlinProgram.find(gradient), std::string::npos);
+    EXPECT_NE(perlinProgram.find("#ifdef RELEVO_INTERP_CELLULAR"), std::string::npos);
+    ASSERT_NE(voronoiProgram.find(cellular), std::string::npos);
+    EXPECT_LT(voronoiProgram.find(cellular), voronoiProgram.find("#ifdef RELEVO_INTERP_CELLULAR"));
+    EXPECT_EQ(voronoiProgram.find(gradient), std::string::npos);
     // A fractal's family follows its basis.
     EXPECT_NE(material("fractal", {}).find(gradient), std::string::npos);
     const std::string cellularFractal = material("fractal", {{"basis", ParamValue::makeEnum(2)}});
