@@ -160,15 +160,58 @@ vec3 relevo_interpFractalJet(mat3 p, int params, bool running) {
         if (basis == 0) n = relevo_simplex3(q, gradient);
         else if (basis == 1) n = relevo_valueNoiseGradient(q, gradient);
 #endif
-#ifdef RELEVO_INTERP_CELLULAR
-        if (basis == 2) n = relevo_voronoiF1(q, 1.0, 27, gradient);
-#endif
         relevo_fbmAdd(vec3(n, s.freq * dot(gradient, p[1]), s.freq * dot(gradient, p[2])), s);
         relevo_octaveAdvance(s, lacunarity, gain);
     }
     return s.sum;
 }
-float relevo_interpFractal(vec3 p, int params, bool running) { return relevo_interpFractalJet(relevo_jetConstant(p), params, running).x; }
+#endif
+#ifdef RELEVO_INTERP_CELLULAR
+// The fractal over Voronoi F1 (relevo_voronoiF1 with jitter 1, octave by octave) as one loop over
+// (octave, cell) pairs: a cell loop inside the octave loop inside the instruction loop made the
+// interpreter's cellular variant take 21 s instead of 8 s to compile on llvmpipe.
+vec3 relevo_interpFractalCellsJet(mat3 p, int params, bool running) {
+    int octaves = running ? clamp(int(relevo_interpParam(params, 2).x), 0, RELEVO_MAX_OCTAVES) : 0;
+    float lacunarity = relevo_interpParam(params, 3).x, gain = relevo_interpParam(params, 4).x;
+    RelevoOctaveJets s = relevo_octaveJetsBegin(relevo_interpParam(params, 0).x, relevo_interpParam(params, 1).x);
+    ivec3 c = ivec3(0);
+    vec3 f = vec3(0.0), nearest = vec3(0.0);
+    float best = RELEVO_VORONOI_FAR;
+    for (int k = 0; k < octaves * 27; ++k) {
+        int i = k % 27;
+        if (i == 0) {
+            vec3 q = p[0] * s.freq, cell = floor(q);
+            c = ivec3(cell) & 255;
+            f = q - cell;
+            best = RELEVO_VORONOI_FAR;
+        }
+        ivec3 o = ivec3(i % 3 - 1, (i / 3) % 3 - 1, i / 9 - 1);
+        vec3 d = vec3(o) + 1.0 * relevo_voronoiOffset(relevo_hash3(c + o)) - f;
+        float d2 = dot(d, d);
+        if (d2 < best) {
+            best = d2;
+            nearest = d;
+        }
+        if (i == 26) {
+            vec3 gradient = relevo_voronoiGradient(nearest, 0);
+            relevo_fbmAdd(vec3(sqrt(best), s.freq * dot(gradient, p[1]), s.freq * dot(gradient, p[2])), s);
+            relevo_octaveAdvance(s, lacunarity, gain);
+        }
+    }
+    return s.sum;
+}
+#endif
+#if defined(RELEVO_INTERP_GRADIENT_NOISE) || defined(RELEVO_INTERP_CELLULAR)
+// The fractal's case: the lowering enabled the family of its basis (2: Voronoi F1, cellular).
+vec3 relevo_interpFractalAnyJet(mat3 p, int params, bool running) {
+    bool cells = int(relevo_interpParam(params, 5).x) == 2;
+    vec3 sum = relevo_interpFractalJet(p, params, running && !cells);
+#ifdef RELEVO_INTERP_CELLULAR
+    if (cells) sum = relevo_interpFractalCellsJet(p, params, running);
+#endif
+    return sum;
+}
+float relevo_interpFractal(vec3 p, int params, bool running) { return relevo_interpFractalAnyJet(relevo_jetConstant(p), params, running).x; }
 #endif
 
 // Runs one entry at a surface point and returns its result register, padded.
@@ -330,7 +373,7 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
                     break;
 #endif
 #if defined(RELEVO_INTERP_GRADIENT_NOISE) || defined(RELEVO_INTERP_CELLULAR)
-                case RELEVO_OP_FRACTAL: f = relevo_interpFractalJet(x, p, ins.x == RELEVO_OP_FRACTAL); scalar = true; break;
+                case RELEVO_OP_FRACTAL: f = relevo_interpFractalAnyJet(x, p, ins.x == RELEVO_OP_FRACTAL); scalar = true; break;
 #endif
 #ifdef RELEVO_INTERP_CELLULAR
                 case RELEVO_OP_VORONOI:
