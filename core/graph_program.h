@@ -41,6 +41,23 @@ std::span<const std::string_view> interpreterOps();
 inline constexpr std::string_view kSplatOp = "splat";
 int interpreterOp(std::string_view name);  // -1 when the interpreter has no such op
 
+// Families of heavy node types whose interpreter cases sit behind a #define
+// (shaders/interpreter/interpreter.glsl), so that graphs without them do not pay for them (llvmpipe
+// runs every case of the switch, masked, for every instruction; every driver compiles them): value,
+// simplex, fractal over simplex or value, domain warp → gradient noise; voronoi, fractal over
+// Voronoi F1 → cellular; the pattern and colour nodes (checker, bricks, hex tiles, wave, gradient
+// texture, mix colour, hsv) → patterns; colour ramp and float curve → ramps.
+inline constexpr unsigned kInterpGradientNoise = 1u;
+inline constexpr unsigned kInterpCellular = 2u;
+inline constexpr unsigned kInterpPatterns = 4u;
+inline constexpr unsigned kInterpRamps = 8u;
+inline constexpr std::string_view kInterpGradientNoiseDefine = "RELEVO_INTERP_GRADIENT_NOISE";
+inline constexpr std::string_view kInterpCellularDefine = "RELEVO_INTERP_CELLULAR";
+inline constexpr std::string_view kInterpPatternsDefine = "RELEVO_INTERP_PATTERNS";
+inline constexpr std::string_view kInterpRampsDefine = "RELEVO_INTERP_RAMPS";
+// The families one node's instruction needs (0 for the others).
+unsigned interpreterFamilies(const Graph& graph, const Node& node);
+
 struct GraphProgram {
     std::vector<std::int32_t> code;  // 4 per texel
     std::vector<float> params;       // 4 per texel
@@ -49,6 +66,7 @@ struct GraphProgram {
     int instructions = 0;                // over all entries
     int phases = 0;                      // over all entries
     std::vector<NodeId> traced;          // lowerGraphForTrace: the node whose first output each trace slot holds
+    unsigned families = 0;               // kInterpGradientNoise | kInterpCellular: what interpreterMaterial enables
 };
 
 // Lowers the displacement, base colour and probe (options.probe; else the displacement) of a

@@ -47,6 +47,7 @@
 #pragma relevo include "nodes/normalize.glsl"
 #pragma relevo include "nodes/vector_scale.glsl"
 #pragma relevo include "nodes/vector_rotate.glsl"
+#ifdef RELEVO_INTERP_PATTERNS
 #pragma relevo include "nodes/checker.glsl"
 #pragma relevo include "nodes/bricks.glsl"
 #pragma relevo include "nodes/hex_tiles.glsl"
@@ -54,8 +55,25 @@
 #pragma relevo include "nodes/gradient_texture.glsl"
 #pragma relevo include "nodes/mix_color.glsl"
 #pragma relevo include "nodes/hsv.glsl"
+#endif
 #ifdef RELEVO_INTERP_RAMPS
 #pragma relevo include "lib/ramp_curve.glsl"
+// The noise bases, only where the material defines their family (core/graph_program.h,
+// GraphProgram::families): a graph without them compiles none of their code. Each file is included
+// once per stage, so what both families share comes first, under either.
+#if defined(RELEVO_INTERP_GRADIENT_NOISE) || defined(RELEVO_INTERP_CELLULAR)
+#pragma relevo include "lib/lattice_hash.glsl"
+#endif
+#ifdef RELEVO_INTERP_GRADIENT_NOISE
+#pragma relevo include "nodes/value_noise.glsl"
+#pragma relevo include "nodes/value_noise_2d.glsl"
+#pragma relevo include "nodes/simplex.glsl"
+#pragma relevo include "nodes/simplex_2d.glsl"
+#pragma relevo include "nodes/domain_warp.glsl"
+#endif
+#ifdef RELEVO_INTERP_CELLULAR
+#pragma relevo include "nodes/voronoi.glsl"
+#pragma relevo include "nodes/voronoi_2d.glsl"
 #endif
 
 #ifndef RELEVO_INTERPRETER_GLSL
@@ -167,6 +185,7 @@ mat3 relevo_interpMapRangeJet(mat3 x, int p) {
                        int(relevo_interpP(p, 4)), relevo_interpP(p, 5), int(relevo_interpP(p, 6)), v);
     return v;
 }
+#ifdef RELEVO_INTERP_PATTERNS
 vec3 relevo_interpChecker(vec3 x, int p, int o) {
     vec3 c;
     float f;
@@ -198,6 +217,7 @@ vec3 relevo_interpWaveJet(mat3 x, int p) {
                   relevo_interpP(p, 4), relevo_interpP(p, 5), f);
     return f;
 }
+#endif
 #ifdef RELEVO_INTERP_RAMPS
 // A colour ramp's texels: interpolation, stop count, then (position, colour) per stop; a float curve's:
 // point count, then its points.
@@ -215,6 +235,75 @@ float relevo_interpFloatCurve(float x, int params, out float slope) {
     for (int i = 0; i < RELEVO_RAMP_SLOTS; ++i) p[i] = relevo_interpParam(params, 1 + i).xy;
     return relevo_floatCurve(x, int(relevo_interpParam(params, 0).x), p, slope);
 }
+#endif
+#if defined(RELEVO_INTERP_GRADIENT_NOISE) || defined(RELEVO_INTERP_CELLULAR)
+// The fractal node (nodes/fractal.glsl's octaves) with its own loop: octaves 0 unless running (this
+// instruction is a fractal), so the masked case costs other instructions no octaves. Each basis is
+// compiled under its family; the lowering defines the family of the basis the graph chose.
+vec3 relevo_interpFractalJet(mat3 p, int params, bool running) {
+    int octaves = running ? int(relevo_interpParam(params, 2).x) : 0, basis = int(relevo_interpParam(params, 5).x);
+    float lacunarity = relevo_interpParam(params, 3).x, gain = relevo_interpParam(params, 4).x;
+    RelevoOctaveJets s = relevo_octaveJetsBegin(relevo_interpParam(params, 0).x, relevo_interpParam(params, 1).x);
+    for (int i = 0; i < RELEVO_MAX_OCTAVES; ++i) {
+        if (i >= octaves) break;
+        vec3 q = p[0] * s.freq, gradient = vec3(0.0);
+        float n = 0.0;
+#ifdef RELEVO_INTERP_GRADIENT_NOISE
+        if (basis == 0) n = relevo_simplex3(q, gradient);
+        else if (basis == 1) n = relevo_valueNoiseGradient(q, gradient);
+#endif
+        relevo_fbmAdd(vec3(n, s.freq * dot(gradient, p[1]), s.freq * dot(gradient, p[2])), s);
+        relevo_octaveAdvance(s, lacunarity, gain);
+    }
+    return s.sum;
+}
+#endif
+#ifdef RELEVO_INTERP_CELLULAR
+// The fractal over Voronoi F1 (relevo_voronoiF1 with jitter 1, octave by octave) as one loop over
+// (octave, cell) pairs: a cell loop inside the octave loop inside the instruction loop made the
+// interpreter's cellular variant take 21 s instead of 8 s to compile on llvmpipe.
+vec3 relevo_interpFractalCellsJet(mat3 p, int params, bool running) {
+    int octaves = running ? clamp(int(relevo_interpParam(params, 2).x), 0, RELEVO_MAX_OCTAVES) : 0;
+    float lacunarity = relevo_interpParam(params, 3).x, gain = relevo_interpParam(params, 4).x;
+    RelevoOctaveJets s = relevo_octaveJetsBegin(relevo_interpParam(params, 0).x, relevo_interpParam(params, 1).x);
+    ivec3 c = ivec3(0);
+    vec3 f = vec3(0.0), nearest = vec3(0.0);
+    float best = RELEVO_VORONOI_FAR;
+    for (int k = 0; k < octaves * 27; ++k) {
+        int i = k % 27;
+        if (i == 0) {
+            vec3 q = p[0] * s.freq, cell = floor(q);
+            c = ivec3(cell) & 255;
+            f = q - cell;
+            best = RELEVO_VORONOI_FAR;
+        }
+        ivec3 o = ivec3(i % 3 - 1, (i / 3) % 3 - 1, i / 9 - 1);
+        vec3 d = vec3(o) + 1.0 * relevo_voronoiOffset(relevo_hash3(c + o)) - f;
+        float d2 = dot(d, d);
+        if (d2 < best) {
+            best = d2;
+            nearest = d;
+        }
+        if (i == 26) {
+            vec3 gradient = relevo_voronoiGradient(nearest, 0);
+            relevo_fbmAdd(vec3(sqrt(best), s.freq * dot(gradient, p[1]), s.freq * dot(gradient, p[2])), s);
+            relevo_octaveAdvance(s, lacunarity, gain);
+        }
+    }
+    return s.sum;
+}
+#endif
+#if defined(RELEVO_INTERP_GRADIENT_NOISE) || defined(RELEVO_INTERP_CELLULAR)
+// The fractal's case: the lowering enabled the family of its basis (2: Voronoi F1, cellular).
+vec3 relevo_interpFractalAnyJet(mat3 p, int params, bool running) {
+    bool cells = int(relevo_interpParam(params, 5).x) == 2;
+    vec3 sum = relevo_interpFractalJet(p, params, running && !cells);
+#ifdef RELEVO_INTERP_CELLULAR
+    if (cells) sum = relevo_interpFractalCellsJet(p, params, running);
+#endif
+    return sum;
+}
+float relevo_interpFractal(vec3 p, int params, bool running) { return relevo_interpFractalAnyJet(relevo_jetConstant(p), params, running).x; }
 #endif
 
 // Runs one entry at a surface point and returns its result register, padded.
@@ -283,6 +372,7 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
                 case RELEVO_OP_NORMALIZE: node_normalize(x, v); break;
                 case RELEVO_OP_VECTOR_SCALE: node_vector_scale(x, y.x, v); break;
                 case RELEVO_OP_VECTOR_ROTATE: node_vector_rotate(x, y, z.x, p0.xyz, v); break;
+#ifdef RELEVO_INTERP_PATTERNS
                 case RELEVO_OP_CHECKER: v = relevo_interpChecker(x, p, ins.w); break;
                 case RELEVO_OP_BRICKS: v = relevo_interpBricksJet(relevo_jetConstant(x.xy), p, ins.w)[0]; break;
                 case RELEVO_OP_HEX_TILES: v = relevo_interpHexTilesJet(relevo_jetConstant(x.xy), p, ins.w)[0]; break;
@@ -290,6 +380,7 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
                 case RELEVO_OP_GRADIENT_TEXTURE: node_gradient_texture(x, int(p0.x), f); v.x = f; break;
                 case RELEVO_OP_MIX_COLOR: node_mix_color(x.x, y, z, int(p0.x), int(p1.x), int(relevo_interpP(p, 2)), v); break;
                 case RELEVO_OP_HSV: node_hsv(x, y.x, p0.x, p1.x, relevo_interpP(p, 2), v); break;
+#endif
 #ifdef RELEVO_INTERP_RAMPS
                 case RELEVO_OP_COLOR_RAMP: {
                     vec3 slope;
@@ -299,6 +390,28 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
                 case RELEVO_OP_FLOAT_CURVE: {
                     float slope;
                     v.x = relevo_interpFloatCurve(x.x, p, slope);
+#ifdef RELEVO_INTERP_GRADIENT_NOISE
+                case RELEVO_OP_VALUE_NOISE: node_value_noise(x, p0.x, p1.x, relevo_interpParam(p, 2).xyz, f); v.x = f; break;
+                case RELEVO_OP_VALUE_NOISE_2D: node_value_noise_2d(x.xy, p0.x, p1.x, relevo_interpParam(p, 2).xy, f); v.x = f; break;
+                case RELEVO_OP_SIMPLEX: node_simplex(x, p0.x, p1.x, relevo_interpParam(p, 2).xyz, f); v.x = f; break;
+                case RELEVO_OP_SIMPLEX_2D: node_simplex_2d(x.xy, p0.x, p1.x, relevo_interpParam(p, 2).xy, f); v.x = f; break;
+                case RELEVO_OP_DOMAIN_WARP:
+                    node_domain_warp(x, p0.x, p1.x, ins.x == RELEVO_OP_DOMAIN_WARP ? int(relevo_interpParam(p, 2).x) : 0, v);
+                    break;
+#endif
+#if defined(RELEVO_INTERP_GRADIENT_NOISE) || defined(RELEVO_INTERP_CELLULAR)
+                case RELEVO_OP_FRACTAL: v.x = relevo_interpFractal(x, p, ins.x == RELEVO_OP_FRACTAL); break;
+#endif
+#ifdef RELEVO_INTERP_CELLULAR
+                case RELEVO_OP_VORONOI:
+                case RELEVO_OP_VORONOI_2D: {  // aux: output 0 the distance, 1 the colour
+                    bool planar = ins.x == RELEVO_OP_VORONOI_2D;
+                    int feature = int(relevo_interpParam(p, 2).x);
+                    int passes = ins.x == RELEVO_OP_VORONOI || planar ? relevo_voronoiPasses(feature) : 0;
+                    vec3 gradient, color;
+                    f = relevo_voronoi(planar ? vec3(x.xy * p0.x, 0.0) : x * p0.x, planar, p1.x, feature,
+                                       int(relevo_interpParam(p, 3).x), passes, gradient, color);
+                    v = ins.w == 1 ? color : vec3(f, 0.0, 0.0);
                     break;
                 }
 #endif
@@ -382,6 +495,7 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
                 case RELEVO_OP_NORMALIZE: node_normalize_jet(x, v); break;
                 case RELEVO_OP_VECTOR_SCALE: node_vector_scale_jet(x, relevo_interpFloatJet(y), v); break;
                 case RELEVO_OP_VECTOR_ROTATE: node_vector_rotate_jet(x, y, relevo_interpFloatJet(z), p0.xyz, v); break;
+#ifdef RELEVO_INTERP_PATTERNS
                 case RELEVO_OP_CHECKER: v = relevo_interpCheckerJet(x, p, ins.w); break;
                 case RELEVO_OP_BRICKS: v = relevo_interpBricksJet(relevo_interpVec2Jet(x), p, ins.w); break;
                 case RELEVO_OP_HEX_TILES: v = relevo_interpHexTilesJet(relevo_interpVec2Jet(x), p, ins.w); break;
@@ -391,6 +505,7 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
                     node_mix_color_jet(relevo_interpFloatJet(x), y, z, int(p0.x), int(p1.x), int(relevo_interpP(p, 2)), v);
                     break;
                 case RELEVO_OP_HSV: node_hsv_jet(x, relevo_interpFloatJet(y), p0.x, p1.x, relevo_interpP(p, 2), v); break;
+#endif
 #ifdef RELEVO_INTERP_RAMPS
                 case RELEVO_OP_COLOR_RAMP: {
                     vec3 slope;
@@ -402,6 +517,41 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
                     float slope;
                     f = relevo_jetChain(relevo_interpFloatJet(x), relevo_interpFloatCurve(x[0].x, p, slope), slope);
                     scalar = true;
+                    break;
+#ifdef RELEVO_INTERP_GRADIENT_NOISE
+                case RELEVO_OP_VALUE_NOISE: node_value_noise_jet(x, p0.x, p1.x, relevo_interpParam(p, 2).xyz, f); scalar = true; break;
+                case RELEVO_OP_VALUE_NOISE_2D:
+                    node_value_noise_2d_jet(relevo_interpVec2Jet(x), p0.x, p1.x, relevo_interpParam(p, 2).xy, f);
+                    scalar = true;
+                    break;
+                case RELEVO_OP_SIMPLEX: node_simplex_jet(x, p0.x, p1.x, relevo_interpParam(p, 2).xyz, f); scalar = true; break;
+                case RELEVO_OP_SIMPLEX_2D:
+                    node_simplex_2d_jet(relevo_interpVec2Jet(x), p0.x, p1.x, relevo_interpParam(p, 2).xy, f);
+                    scalar = true;
+                    break;
+                case RELEVO_OP_DOMAIN_WARP:
+                    node_domain_warp_jet(x, p0.x, p1.x, ins.x == RELEVO_OP_DOMAIN_WARP ? int(relevo_interpParam(p, 2).x) : 0, v);
+                    break;
+#endif
+#if defined(RELEVO_INTERP_GRADIENT_NOISE) || defined(RELEVO_INTERP_CELLULAR)
+                case RELEVO_OP_FRACTAL: f = relevo_interpFractalAnyJet(x, p, ins.x == RELEVO_OP_FRACTAL); scalar = true; break;
+#endif
+#ifdef RELEVO_INTERP_CELLULAR
+                case RELEVO_OP_VORONOI:
+                case RELEVO_OP_VORONOI_2D: {
+                    bool planar = ins.x == RELEVO_OP_VORONOI_2D;
+                    int feature = int(relevo_interpParam(p, 2).x);
+                    int passes = ins.x == RELEVO_OP_VORONOI || planar ? relevo_voronoiPasses(feature) : 0;
+                    vec3 gradient, color;
+                    float d = relevo_voronoi(planar ? vec3(x[0].xy * p0.x, 0.0) : x[0] * p0.x, planar, p1.x, feature,
+                                             int(relevo_interpParam(p, 3).x), passes, gradient, color);
+                    if (ins.w == 1) {
+                        v = relevo_jetConstant(color);
+                    } else {
+                        // distance' = scale · ∇distance · p' (a vec2 point's third lanes are 0).
+                        f = vec3(d, p0.x * dot(gradient, x[1]), p0.x * dot(gradient, x[2]));
+                        scalar = true;
+                    }
                     break;
                 }
 #endif

@@ -229,7 +229,10 @@ TEST(Nodes, EveryTypeIsCoveredAndWellFormed) {
                                        "smoothstep", "step", "fract", "floor", "modulo", "terrace", "map_range",
                                        "dot_product", "cross_product", "length", "distance", "normalize", "vector_scale",
                                        "vector_rotate", "checker", "bricks", "hex_tiles", "wave", "gradient_texture",
-                                       "mix_color", "hsv"};
+                                       "mix_color", "hsv",
+                                       // tests/core/noise_basis_nodes_test.cpp
+                                       "domain_warp", "fractal", "simplex", "simplex_2d", "value_noise", "value_noise_2d",
+                                       "voronoi", "voronoi_2d"};
     std::set<std::string> library;
     for (const NodeDef& d : nodeLibrary()) {
         library.insert(d.type);
