@@ -11,6 +11,7 @@
 
 #include "core/bounds.h"
 #include "core/interval.h"
+#include "core/node_builders.h"
 #include "core/node_def.h"
 
 namespace relevo::alu {
@@ -143,5 +144,20 @@ inline int paramAt(const std::vector<ParamDef>& params, std::string_view name) {
 }
 inline double numberAt(std::span<const ParamValue> p, int index) { return p[static_cast<std::size_t>(index)].number[0]; }
 inline int intAt(std::span<const ParamValue> p, int index) { return p[static_cast<std::size_t>(index)].asInt(); }
+
+// A node's parameters, and its vec3 and float inputs as values or as duals along tangent k.
+using Params = std::span<const ParamValue>;
+template <typename T>
+using V3 = std::array<T, 3>;
+inline V3<double> vin(const NodeEvalContext& c, int i) {
+    const Value& v = node_builders::in(c, i);
+    return {v[0], v[1], v[2]};
+}
+inline V3<Dual> vin(const NodeTangentContext& c, int i, std::size_t k) {
+    const Value& v = node_builders::in(c.values, i);
+    const Value& d = c.inputTangent(i, k);
+    return {Dual(v[0], d[0]), Dual(v[1], d[1]), Dual(v[2], d[2])};
+}
+inline Dual fin(const NodeTangentContext& c, int i, std::size_t k) { return {node_builders::in(c.values, i)[0], c.inputTangent(i, k)[0]}; }
 
 }  // namespace relevo::alu

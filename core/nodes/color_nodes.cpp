@@ -12,9 +12,6 @@ using namespace alu;
 
 namespace {
 
-using Params = std::span<const ParamValue>;
-template <typename T>
-using V3 = std::array<T, 3>;
 
 enum Blend { kMix, kDarken, kMultiply, kLighten, kScreen, kAdd, kSubtract, kDifference, kOverlay, kSoftLight };
 
@@ -123,13 +120,6 @@ V3<T> hsvAdjust(const V3<T>& rgb, T fac, double hue, double saturation, double v
     return out;
 }
 
-V3<double> vin(const NodeEvalContext& c, int i) { return {in(c, i)[0], in(c, i)[1], in(c, i)[2]}; }
-V3<Dual> vin(const NodeTangentContext& c, int i, std::size_t k) {
-    const Value& v = in(c.values, i);
-    const Value& d = c.inputTangent(i, k);
-    return {Dual(v[0], d[0]), Dual(v[1], d[1]), Dual(v[2], d[2])};
-}
-Dual fin(const NodeTangentContext& c, int i, std::size_t k) { return {in(c.values, i)[0], c.inputTangent(i, k)[0]}; }
 
 NodeDef colorNode(std::string type, std::string title, std::string description) {
     NodeDef d;
@@ -147,8 +137,8 @@ void addColorNodes(std::vector<NodeDef>& lib) {
         NodeDef d = colorNode("mix_color", "Mix colour",
                               "Blender's Mix (colour): blends b over a by the factor with a blend mode (Cycles' formulas)");
         d.inputs = {constantFallback("fac", PinType::Float, {0.5, 0.0, 0.0}, "Factor (unlinked: ½)"),
-                    constantFallback("a", PinType::Vec3, {0.5, 0.5, 0.5}, "First colour (unlinked: grey)"),
-                    constantFallback("b", PinType::Vec3, {0.5, 0.5, 0.5}, "Second colour (unlinked: grey)")};
+                    colorInput("a", {0.5, 0.5, 0.5}, "First colour"),
+                    colorInput("b", {0.5, 0.5, 0.5}, "Second colour")};
         d.outputs = {output("result", PinType::Vec3, "The blended colour")};
         d.params = {enumParam("blend_type", 0,
                               {"mix", "darken", "multiply", "lighten", "screen", "add", "subtract", "difference", "overlay", "soft_light"},
@@ -191,7 +181,7 @@ void addColorNodes(std::vector<NodeDef>& lib) {
     {
         NodeDef d = colorNode("hsv", "Hue/saturation/value",
                               "Blender's Hue/Saturation/Value: shifts the hue, scales saturation and value, mixed with the input by fac");
-        d.inputs = {constantFallback("color", PinType::Vec3, {0.8, 0.8, 0.8}, "Colour to adjust (unlinked: light grey)"),
+        d.inputs = {colorInput("color", {0.8, 0.8, 0.8}, "Colour to adjust"),
                     constantFallback("fac", PinType::Float, {1.0, 0.0, 0.0}, "Amount of the adjustment (unlinked: 1)")};
         d.outputs = {output("color", PinType::Vec3, "The adjusted colour (negatives clamped to 0)")};
         d.params = {floatParam("hue", 0.5, 0.0, 1.0, "Hue shift: 0.5 keeps the hue, 0 and 1 turn it half around"),

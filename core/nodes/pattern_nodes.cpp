@@ -14,18 +14,9 @@ using namespace alu;
 
 namespace {
 
-using Params = std::span<const ParamValue>;
-template <typename T>
-using V3 = std::array<T, 3>;
 
 constexpr double kSqrt3 = 1.7320508075688772;
 
-V3<double> vin(const NodeEvalContext& c, int i) { return {in(c, i)[0], in(c, i)[1], in(c, i)[2]}; }
-V3<Dual> vin(const NodeTangentContext& c, int i, std::size_t k) {
-    const Value& v = in(c.values, i);
-    const Value& d = c.inputTangent(i, k);
-    return {Dual(v[0], d[0]), Dual(v[1], d[1]), Dual(v[2], d[2])};
-}
 Vec3d colorAt(Params p, int i) { return vec3Of(p[static_cast<std::size_t>(i)]); }
 ValueBounds scalarBounds(const Interval& x, double rate, double frequency) {
     ValueBounds o;

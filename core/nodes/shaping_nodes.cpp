@@ -13,7 +13,6 @@ using namespace alu;
 
 namespace {
 
-using Params = std::span<const ParamValue>;
 
 // How far the rounded smoothstep polynomials (values in [0, 1]) can stray from a monotone function.
 constexpr double kSmoothSlack = 64.0 * std::numeric_limits<double>::epsilon();  // Horner over terms up to 15: ~30 ulps

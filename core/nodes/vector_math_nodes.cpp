@@ -14,9 +14,6 @@ using namespace alu;
 namespace {
 
 template <typename T>
-using V3 = std::array<T, 3>;
-
-template <typename T>
 T dot3(const V3<T>& a, const V3<T>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 template <typename T>
 V3<T> cross3(const V3<T>& a, const V3<T>& b) {
@@ -53,13 +50,6 @@ Vec3d unitAxis(const ParamValue& p) {
 }
 
 // Input i of a node as a vec3 of doubles, or of duals along tangent k.
-V3<double> vin(const NodeEvalContext& c, int i) { return {in(c, i)[0], in(c, i)[1], in(c, i)[2]}; }
-V3<Dual> vin(const NodeTangentContext& c, int i, std::size_t k) {
-    const Value& v = in(c.values, i);
-    const Value& d = c.inputTangent(i, k);
-    return {Dual(v[0], d[0]), Dual(v[1], d[1]), Dual(v[2], d[2])};
-}
-Dual fin(const NodeTangentContext& c, int i, std::size_t k) { return {in(c.values, i)[0], c.inputTangent(i, k)[0]}; }
 
 Value vecValue(const V3<double>& v) { return Value::vec3(v[0], v[1], v[2]); }
 Value vecDerivative(const V3<Dual>& v) { return Value::vec3(v[0].d, v[1].d, v[2].d); }
