@@ -203,8 +203,9 @@ std::optional<ParamValue> paramFromJson(const ParamDef& def, const json& j) {
             }
         return std::nullopt;
     }
-    if (n == 1 && j.is_number()) {
-        v.number[0] = j.get<double>();
+    if ((n == 1 || (def.inputValue && def.type == ParamType::Vec3)) && j.is_number()) {  // a generic input's value: one number
+        v.number.fill(0.0);
+        for (int i = 0; i < n; ++i) v.number[static_cast<std::size_t>(i)] = j.get<double>();
         return v;
     }
     if (j.is_array() && static_cast<int>(j.size()) == n) {

@@ -173,6 +173,38 @@ TEST_F(Editor, BuildsTheThesisMarbleFromAnEmptyGraphThroughTheUiAndUndoesAndRedo
     EXPECT_GT(content, std::size_t(980 * 660 / 8)) << content;
 }
 
+// Blender's way: a constant is an inline value on the node, not a Constant node; a colour ramp's stops
+// are parameters too. Both are parameter edits (undoable, saved), and the canvas draws the inline
+// value widgets and the inspector the ramp's gradient editor without trouble.
+TEST_F(Editor, InlineValuesAndRampStopsAreParameterEditsThatSave) {
+    json s = json::array();
+    s.push_back(act("add_node", {{"type", "noise"}, {"at", {20, 20}}}));        // 2
+    s.push_back(act("add_node", {{"type", "multiply"}, {"at", {240, 20}}}));    // 3
+    s.push_back(act("add_node", {{"type", "color_ramp"}, {"at", {240, 200}}}));  // 4
+    s.push_back(act("link", {{"from", pin(2, "out")}, {"to", pin(3, "a")}}));
+    s.push_back(act("link", {{"from", pin(3, "out")}, {"to", pin(1, "displacement")}}));
+    s.push_back(act("link", {{"from", pin(2, "out")}, {"to", pin(4, "fac")}}));
+    s.push_back(act("link", {{"from", pin(4, "color")}, {"to", pin(1, "base_color")}}));
+    s.push_back(act("set_param", {{"node", 3}, {"param", "b"}, {"value", 0.1}}));
+    s.push_back(act("set_param", {{"node", 4}, {"param", "stops"}, {"value", 3}}));
+    s.push_back(act("set_param", {{"node", 4}, {"param", "color_2"}, {"value", {0.9, 0.2, 0.1}}}));
+    s.push_back(act("expect", {{"nodes", 4}, {"links", 4}, {"param", {3, "b", {0.1, 0.1, 0.1}}}}));
+    s.push_back(act("select", {{"nodes", {4}}}));
+    s.push_back(act("frames", {{"count", 5}}));
+    s.push_back(act("save", {{"path", path("inline.json")}}));
+    s.push_back(act("undo"));
+    s.push_back(act("expect", {{"param", {4, "color_2", {1, 1, 1}}}}));
+    const CommandRun r = runScript(s);
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    PresetLoad load = loadPresetFile(path("inline.json"));
+    ASSERT_TRUE(load.preset);
+    const Graph& g = load.preset->graph;
+    EXPECT_EQ(g.param(*g.findNode(3), "b").number[0], 0.1);
+    EXPECT_EQ(g.param(*g.findNode(4), "stops").asInt(), 3);
+    EXPECT_EQ(g.param(*g.findNode(4), "color_2").number, (std::array<double, 3>{0.9, 0.2, 0.1}));
+    EXPECT_EQ(g.nodes.size(), 4u);  // no Constant node for the 0.1
+}
+
 TEST_F(Editor, CanvasGesturesClipboardSelectionAndMenusGoThroughCommands) {
     json s = json::array();
     s.push_back(act("add_node", {{"type", "noise"}, {"at", {300, 100}}}));
