@@ -106,7 +106,8 @@ using NodeTangentFunction = std::function<void(const NodeTangentContext&, std::s
 // the definition's order, missing ones at their defaults.
 using NodeParamCheck = std::function<void(std::span<const ParamValue> params, std::vector<std::string>& problems)>;
 
-enum class NodeCategory { Input, Noise, Math, Vector, Image, Output };
+// In the order the editor's add menu lists them; Blender's names where it has them.
+enum class NodeCategory { Input, Noise, Texture, Math, Vector, Color, Image, Output };
 
 // A widget the inspector draws for the node besides its parameters' rows (app/editor/ramp_widgets.h).
 enum class NodeEditorWidget { None, ColorRamp, FloatCurve };

@@ -419,6 +419,8 @@ std::string_view categoryName(NodeCategory c) {
     switch (c) {
         case NodeCategory::Input: return "Input";
         case NodeCategory::Noise: return "Noise";
+        case NodeCategory::Texture: return "Texture";
+        case NodeCategory::Color: return "Color";
         case NodeCategory::Math: return "Math";
         case NodeCategory::Vector: return "Vector";
         case NodeCategory::Image: return "Image";

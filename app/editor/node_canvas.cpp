@@ -281,6 +281,8 @@ void NodeCanvas::drawNode(ImDrawList* dl, const Node& node, const NodeBadges& ba
         }
     const ImVec2 titleMax{b.x, a.y + f(kTitleHeight * zoom_)};
     const ImU32 titleCol = def->category == NodeCategory::Noise    ? IM_COL32(70, 95, 140, 255)
+                           : def->category == NodeCategory::Texture ? IM_COL32(120, 90, 50, 255)
+                           : def->category == NodeCategory::Color  ? IM_COL32(110, 80, 120, 255)
                            : def->category == NodeCategory::Output ? IM_COL32(140, 70, 70, 255)
                            : def->category == NodeCategory::Input  ? IM_COL32(80, 120, 80, 255)
                                                                    : IM_COL32(85, 85, 100, 255);

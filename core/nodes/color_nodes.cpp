@@ -125,7 +125,7 @@ NodeDef colorNode(std::string type, std::string title, std::string description) 
     NodeDef d;
     d.type = std::move(type);
     d.title = std::move(title);
-    d.category = NodeCategory::Math;
+    d.category = NodeCategory::Color;
     d.description = std::move(description);
     return d;
 }

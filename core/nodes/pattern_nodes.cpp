@@ -158,7 +158,7 @@ void addPatternNodes(std::vector<NodeDef>& lib) {
         NodeDef d;
         d.type = "checker";
         d.title = "Checker texture";
-        d.category = NodeCategory::Noise;
+        d.category = NodeCategory::Texture;
         d.description = "Blender's Checker Texture: alternating cells of vector · scale, color1 where ⌊x⌋ + ⌊y⌋ + ⌊z⌋ is odd";
         d.inputs = {fallback("vector", PinType::Vec3, InputDefault::Position, "Where to sample (unlinked: the object-space position)")};
         d.outputs = {output("color", PinType::Vec3, "color1 or color2"), output("fac", PinType::Float, "1 in color1's cells, else 0")};
@@ -199,7 +199,7 @@ void addPatternNodes(std::vector<NodeDef>& lib) {
         NodeDef d;
         d.type = "bricks";
         d.title = "Brick texture";
-        d.category = NodeCategory::Noise;
+        d.category = NodeCategory::Texture;
         d.description =
             "Blender's Brick Texture over uv · scale: rows of bricks (every offset_frequency-th row shifted), fac 1 on a brick and 0 in "
             "the mortar with a smoothstep bevel of width mortar_smooth, and a colour per brick between color1 and color2";
@@ -276,7 +276,7 @@ void addPatternNodes(std::vector<NodeDef>& lib) {
         NodeDef d;
         d.type = "hex_tiles";
         d.title = "Hexagonal tiles";
-        d.category = NodeCategory::Noise;
+        d.category = NodeCategory::Texture;
         d.description =
             "Hexagonal tiles over uv · scale (pointy-top, one unit across the flats): fac 1 on a tile and 0 in the gaps with a "
             "smoothstep bevel, the distance to the tile's edge, and a random id per tile";
@@ -327,7 +327,7 @@ void addPatternNodes(std::vector<NodeDef>& lib) {
         NodeDef d;
         d.type = "wave";
         d.title = "Wave texture";
-        d.category = NodeCategory::Noise;
+        d.category = NodeCategory::Texture;
         d.description = "Blender's Wave Texture (no distortion): bands or rings of vector · scale with a sine, saw or triangle profile";
         d.inputs = {fallback("vector", PinType::Vec3, InputDefault::Position, "Where to sample (unlinked: the object-space position)")};
         d.outputs = {output("fac", PinType::Float, "Wave value in [0, 1]")};
@@ -402,7 +402,7 @@ void addPatternNodes(std::vector<NodeDef>& lib) {
         NodeDef d;
         d.type = "gradient_texture";
         d.title = "Gradient texture";
-        d.category = NodeCategory::Noise;
+        d.category = NodeCategory::Texture;
         d.description = "Blender's Gradient Texture: a ramp of the vector (linear, quadratic, easing, diagonal, spherical, "
                         "quadratic sphere or radial), clamped to [0, 1]";
         d.inputs = {fallback("vector", PinType::Vec3, InputDefault::Position, "Where to sample (unlinked: the object-space position)")};

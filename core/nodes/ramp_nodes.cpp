@@ -69,7 +69,7 @@ NodeDef colorRamp() {
     NodeDef d;
     d.type = "color_ramp";
     d.title = "Color ramp";
-    d.category = NodeCategory::Math;
+    d.category = NodeCategory::Color;
     d.description = "Maps a factor to a colour through up to 8 stops (Blender's Color Ramp): constant, linear or ease between them";
     d.inputs = {constantFallback("fac", PinType::Float, {0.5, 0, 0}, "Position along the ramp")};
     d.outputs = {output("color", PinType::Vec3, "The ramp's colour at fac")};
