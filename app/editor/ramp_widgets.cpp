@@ -57,7 +57,8 @@ void RampWidgets::drawColorRamp(const Node& node, const NodeDef&) {
     const int columns = static_cast<int>(width / 2);
     for (int x = 0; x < columns; ++x) {
         const double t = (x + 0.5) / columns;
-        dl->AddRectFilled({at.x + width * x / columns, at.y}, {at.x + width * (x + 1) / columns, at.y + height}, toColor(rampColor(stops, mode, t)));
+        const float x0 = at.x + width * float(x) / float(columns), x1 = at.x + width * float(x + 1) / float(columns);
+        dl->AddRectFilled({x0, at.y}, {x1, at.y + height}, toColor(rampColor(stops, mode, t)));
     }
     dl->AddRect(at, {at.x + width, at.y + height}, IM_COL32(90, 90, 100, 255));
     ImGui::Dummy({width, height});
