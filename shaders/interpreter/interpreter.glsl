@@ -58,6 +58,7 @@
 #endif
 #ifdef RELEVO_INTERP_RAMPS
 #pragma relevo include "lib/ramp_curve.glsl"
+#endif
 // The noise bases, only where the material defines their family (core/graph_program.h,
 // GraphProgram::families): a graph without them compiles none of their code. Each file is included
 // once per stage, so what both families share comes first, under either.
@@ -390,6 +391,9 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
                 case RELEVO_OP_FLOAT_CURVE: {
                     float slope;
                     v.x = relevo_interpFloatCurve(x.x, p, slope);
+                    break;
+                }
+#endif
 #ifdef RELEVO_INTERP_GRADIENT_NOISE
                 case RELEVO_OP_VALUE_NOISE: node_value_noise(x, p0.x, p1.x, relevo_interpParam(p, 2).xyz, f); v.x = f; break;
                 case RELEVO_OP_VALUE_NOISE_2D: node_value_noise_2d(x.xy, p0.x, p1.x, relevo_interpParam(p, 2).xy, f); v.x = f; break;
@@ -518,6 +522,8 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
                     f = relevo_jetChain(relevo_interpFloatJet(x), relevo_interpFloatCurve(x[0].x, p, slope), slope);
                     scalar = true;
                     break;
+                }
+#endif
 #ifdef RELEVO_INTERP_GRADIENT_NOISE
                 case RELEVO_OP_VALUE_NOISE: node_value_noise_jet(x, p0.x, p1.x, relevo_interpParam(p, 2).xyz, f); scalar = true; break;
                 case RELEVO_OP_VALUE_NOISE_2D:

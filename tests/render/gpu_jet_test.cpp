@@ -68,9 +68,10 @@ protected:
 TEST_F(GpuJetTest, EveryNodeTypesDerivativesMatchTheCpu) {
     FakeImageLoader images;
     addFakeImages(images);
-    std::mt19937 rng(1212);
     int types = 0;
     for (const NodeDef& def : nodeLibrary()) {
+        // Each type its own draws: adding a node type does not change another's parameters.
+        std::mt19937 rng(1212u + static_cast<unsigned>(std::hash<std::string>{}(def.type) & 0xffffu));
         int compared = 0;
         for (int trial = 0; trial < 3; ++trial) {
             NodeTypeGraph t = graphForNodeType(def);
