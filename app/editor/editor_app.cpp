@@ -355,6 +355,9 @@ void EditorApp::remember(const std::string& path) {
 }
 
 void EditorApp::shutdown() {
+    // The layout first: an abandoned render thread below leaves ImGui's context undestroyed, and
+    // with it the save DestroyContext would have made.
+    if (imguiReady_ && ImGui::GetIO().IniFilename) ImGui::SaveIniSettingsToDisk(ImGui::GetIO().IniFilename);
     thumbnails_.reset();
     preview_.reset();
     if (PreviewWorker::abandonedThreads() > 0) {
