@@ -30,16 +30,6 @@ double grad(int hash, double x, double y, double z) {
     return ((h & 1) == 0 ? u : -u) + ((h & 2) == 0 ? v : -v);
 }
 
-// The gradient vector grad() dots with, so the noise derivative can be formed exactly.
-std::array<double, 3> gradVector(int hash) {
-    const int h = hash & 15;
-    std::array<double, 3> g{0, 0, 0};
-    const int uAxis = h < 8 ? 0 : 1;
-    const int vAxis = h < 4 ? 1 : h == 12 || h == 14 ? 0 : 2;
-    g[static_cast<std::size_t>(uAxis)] += (h & 1) == 0 ? 1.0 : -1.0;
-    g[static_cast<std::size_t>(vAxis)] += (h & 2) == 0 ? 1.0 : -1.0;
-    return g;
-}
 
 struct Cell {
     int X, Y, Z;
@@ -71,6 +61,17 @@ Cell locate(double x, double y, double z) {
 }
 
 }  // namespace
+
+// The gradient vector grad() dots with, so the noise derivative can be formed exactly.
+std::array<double, 3> perlinGradientVector(int hash) {
+    const int h = hash & 15;
+    std::array<double, 3> g{0, 0, 0};
+    const int uAxis = h < 8 ? 0 : 1;
+    const int vAxis = h < 4 ? 1 : h == 12 || h == 14 ? 0 : 2;
+    g[static_cast<std::size_t>(uAxis)] += (h & 1) == 0 ? 1.0 : -1.0;
+    g[static_cast<std::size_t>(vAxis)] += (h & 2) == 0 ? 1.0 : -1.0;
+    return g;
+}
 
 const std::array<int, 256>& perlinPermutation() {
     static const std::array<int, 256> permutation{
@@ -113,7 +114,7 @@ std::array<double, 3> perlinNoiseGradient(double x, double y, double z) {
     for (int corner = 0; corner < 8; ++corner) {
         const int ix = corner & 1, iy = (corner >> 1) & 1, iz = (corner >> 2) & 1;
         const double ox = c.x - ix, oy = c.y - iy, oz = c.z - iz;
-        const std::array<double, 3> g = gradVector(hashes[corner]);
+        const std::array<double, 3> g = perlinGradientVector(hashes[corner]);
         const double value = g[0] * ox + g[1] * oy + g[2] * oz;
         const double wx = ix ? u : 1 - u, wy = iy ? v : 1 - v, wz = iz ? w : 1 - w;
         const double dwx = ix ? du : -du, dwy = iy ? dv : -dv, dwz = iz ? dw : -dw;

@@ -18,4 +18,8 @@ double perlinNoise(double x, double y, double z);
 // components for an infinite or NaN coordinate, as perlinNoise.
 std::array<double, 3> perlinNoiseGradient(double x, double y, double z);
 
+// The gradient vector of a corner hash (the low 4 bits pick one of 12 cube edges): what Perlin's grad()
+// dots with, shared by the simplex noise of core/simplex_noise.cpp.
+std::array<double, 3> perlinGradientVector(int hash);
+
 }  // namespace relevo

@@ -3,20 +3,11 @@
 #include <cmath>
 
 #include "core/lattice_hash.h"
+#include "core/perlin.h"
 
 namespace relevo {
 namespace {
 
-// Perlin's 3D gradient directions (core/perlin.cpp's grad): the low 4 bits pick one of 12 edges.
-std::array<double, 3> gradient3(int hash) {
-    const int h = hash & 15;
-    std::array<double, 3> g{0, 0, 0};
-    const int uAxis = h < 8 ? 0 : 1;
-    const int vAxis = h < 4 ? 1 : h == 12 || h == 14 ? 0 : 2;
-    g[static_cast<std::size_t>(uAxis)] += (h & 1) == 0 ? 1.0 : -1.0;
-    g[static_cast<std::size_t>(vAxis)] += (h & 2) == 0 ? 1.0 : -1.0;
-    return g;
-}
 // Gustavson's 2D directions: the low 3 bits pick (±1, ±2) or (±2, ±1).
 std::array<double, 2> gradient2(int hash) {
     const int h = hash & 7;
@@ -62,10 +53,10 @@ NoiseSample simplexNoise3(double x, double y, double z) {
     const std::array<double, 3> d3{d0[0] - 1 + 3 * G3, d0[1] - 1 + 3 * G3, d0[2] - 1 + 3 * G3};
     const int I = lattice::wrap(fi), J = lattice::wrap(fj), K = lattice::wrap(fk);
     NoiseSample n;
-    addCorner(d0, gradient3(lattice::hash3(I, J, K)), n);
-    addCorner(d1, gradient3(lattice::hash3(I + i1, J + j1, K + k1)), n);
-    addCorner(d2, gradient3(lattice::hash3(I + i2, J + j2, K + k2)), n);
-    addCorner(d3, gradient3(lattice::hash3(I + 1, J + 1, K + 1)), n);
+    addCorner(d0, perlinGradientVector(lattice::hash3(I, J, K)), n);
+    addCorner(d1, perlinGradientVector(lattice::hash3(I + i1, J + j1, K + k1)), n);
+    addCorner(d2, perlinGradientVector(lattice::hash3(I + i2, J + j2, K + k2)), n);
+    addCorner(d3, perlinGradientVector(lattice::hash3(I + 1, J + 1, K + 1)), n);
     n.value *= kSimplex3Scale;
     for (double& g : n.gradient) g *= kSimplex3Scale;
     return n;
