@@ -31,7 +31,7 @@ endif()
 
 # relevo_editor: the GLFW + Dear ImGui node editor (app/editor), linked into relevo.
 if(NOT RELEVO_RENDER_ONLY)
-  file(GLOB RELEVO_EDITOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/editor/*.cpp)
+  file(GLOB RELEVO_EDITOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/editor/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/editor/script/*.cpp)
   add_library(relevo_editor STATIC ${RELEVO_EDITOR_SOURCES})
   target_include_directories(relevo_editor PUBLIC ${PROJECT_SOURCE_DIR})
   find_package(Threads REQUIRED)  # the preview renders on a thread of its own

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "app/editor/script.h"
+#include "app/editor/script/script.h"
 
 namespace relevo::editor {
 

@@ -1,43 +1,16 @@
-// The node canvas: drawing, hit testing, and the mouse/keyboard handlers that turn gestures into
-// commands (link, move, select, add, copy/paste, delete). Index: [SECTION] Geometry, Drawing, Input,
-// Actions, Add-node menu.
+// The node canvas: geometry, drawing and the actions the handlers, menus and scripts share. The
+// mouse and keyboard handlers are in canvas_input.cpp, the add-node menu in add_node_menu.cpp.
 #include "app/editor/node_canvas.h"
 
 #include <GLFW/glfw3.h>
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 
-#include "app/editor/param_widgets.h"
-#include "core/node_def.h"
+#include "app/editor/canvas_layout.h"
 
 namespace relevo::editor {
+using namespace canvas;
 namespace {
-
-constexpr double kNodeWidth = 180.0;
-constexpr double kTitleHeight = 24.0;
-constexpr double kRowHeight = 20.0;
-constexpr double kPinRadius = 5.0;
-constexpr double kGridStep = 32.0;
-constexpr double kMinZoom = 0.2, kMaxZoom = 3.0;
-
-float f(double x) { return static_cast<float>(x); }
-ImVec2 add(ImVec2 a, ImVec2 b) { return {a.x + b.x, a.y + b.y}; }
-ImVec2 sub(ImVec2 a, ImVec2 b) { return {a.x - b.x, a.y - b.y}; }
-float length(ImVec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
-
-// Rows as Blender lays them out: the outputs, then the inputs (each with room for its inline value),
-// then the parameters that are not inputs' values.
-std::size_t shownParamCount(const Graph& graph, const Node& node, const NodeDef& def) {
-    return static_cast<std::size_t>(std::count_if(def.params.begin(), def.params.end(), [&](const ParamDef& p) {
-        return !p.inputValue && paramInUse(graph, node, def, p);
-    }));
-}
-double nodeHeight(const Graph& graph, const Node& node, const NodeDef& def) {
-    const std::size_t rows = def.inputs.size() + def.outputs.size() + shownParamCount(graph, node, def);
-    return kTitleHeight + double(rows) * kRowHeight + 6.0;
-}
 
 std::string formatParam(const ParamDef& def, const ParamValue& v) {
     char buf[96];
@@ -58,9 +31,6 @@ std::string formatParam(const ParamDef& def, const ParamValue& v) {
     return buf;
 }
 
-double now() { return ImGui::GetTime(); }
-
-bool keyPressed(int key) { return ImGui::IsKeyPressed(key, false); }
 
 }  // namespace
 
@@ -72,6 +42,10 @@ ImU32 pinColor(PinType type) {
         case PinType::Generic: return IM_COL32(180, 120, 230, 255);
     }
     return IM_COL32_WHITE;
+}
+
+std::string NodeBadge::label() const {
+    return (kind == Kind::Error ? "error: " : kind == Kind::Warning ? "warning: " : "shader: ") + message;
 }
 
 NodeCanvas::NodeCanvas(Document& document, EditorLog& log) : doc_(document), log_(log) { resetView(); }
@@ -311,7 +285,7 @@ void NodeCanvas::drawNode(ImDrawList* dl, const Node& node, const NodeBadges& ba
         if (showTitle) dl->AddText(font, textSize, {c.x - textSize * 0.15f, c.y - textSize * 0.5f}, IM_COL32_WHITE, "!");
         if (hovered_ && length(sub(mouse, c)) <= std::max(r, 8.0f) && drag_ == Drag::None) {
             ImGui::BeginTooltip();
-            for (const std::string& m : badges.at(node.id)) ImGui::TextUnformatted(m.c_str());
+            for (const NodeBadge& badge : badges.at(node.id)) ImGui::TextUnformatted(badge.label().c_str());
             ImGui::EndTooltip();
         }
     }
@@ -392,189 +366,6 @@ void NodeCanvas::drawInlineValue(const Node& node, const PinDef& pin, ImVec2 cen
     ImGui::PopID();
 }
 
-// [SECTION] Input
-void NodeCanvas::handleMouse() {
-    if (inlineHovered_) hovered_ = false;  // the gesture is the inline value widget's
-    ImGuiIO& io = ImGui::GetIO();
-    const ImVec2 mouse = io.MousePos;
-    const bool space = ImGui::IsKeyDown(GLFW_KEY_SPACE) && !io.WantTextInput;
-
-    // Zoom about the cursor.
-    if (hovered_ && io.MouseWheel != 0.0f && drag_ == Drag::None) {
-        const CanvasPoint c = toCanvas(mouse);
-        zoom_ = std::clamp(zoom_ * std::pow(1.15, double(io.MouseWheel)), kMinZoom, kMaxZoom);
-        pan_ = {c[0] - double(mouse.x - regionMin_.x) / zoom_, c[1] - double(mouse.y - regionMin_.y) / zoom_};
-    }
-    // Pan: middle drag, or space + left drag.
-    if (hovered_ && drag_ == Drag::None && (ImGui::IsMouseClicked(ImGuiMouseButton_Middle) || (space && ImGui::IsMouseClicked(0)))) {
-        drag_ = Drag::Pan;
-        dragStart_ = mouse;
-    }
-    if (drag_ == Drag::Pan) {
-        pan_[0] -= double(io.MouseDelta.x) / zoom_;
-        pan_[1] -= double(io.MouseDelta.y) / zoom_;
-        if (!ImGui::IsMouseDown(ImGuiMouseButton_Middle) && !ImGui::IsMouseDown(0)) drag_ = Drag::None;
-        return;
-    }
-
-    if (hovered_ && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && drag_ == Drag::None) {
-        if (auto n = nodeAt(mouse); n && !selection_.count(*n)) selection_ = {*n};
-        if (!nodeAt(mouse)) openAddMenu();
-        else ImGui::OpenPopup("##nodemenu");
-    }
-    if (ImGui::BeginPopup("##nodemenu")) {
-        if (ImGui::MenuItem("Duplicate", "Ctrl+D")) duplicate();
-        if (ImGui::MenuItem("Copy", "Ctrl+C")) copy();
-        if (ImGui::MenuItem("Cut", "Ctrl+X")) cut();
-        if (ImGui::MenuItem("Delete", "Del / X")) deleteSelection();
-        if (ImGui::MenuItem("Frame", "F")) frameSelection();
-        ImGui::EndPopup();
-    }
-
-    if (hovered_ && ImGui::IsMouseClicked(0) && drag_ == Drag::None) {
-        dragStart_ = mouse;
-        dragMoved_ = false;
-        if (auto pin = pinAt(mouse)) {
-            drag_ = Drag::Link;
-            detaching_.reset();
-            linkFrom_ = *pin;
-            if (pin->input) {
-                // Pressing on a linked input picks its link up, to re-plug or detach it.
-                for (const Link& l : doc_.graph().links)
-                    if (l.to == pin->pin) {
-                        detaching_ = l.to;
-                        linkFrom_ = {l.from, false};
-                    }
-            }
-        } else if (auto node = nodeAt(mouse)) {
-            if (io.KeyCtrl || io.KeyShift) {
-                if (!selection_.erase(*node)) selection_.insert(*node);
-            } else if (!selection_.count(*node)) {
-                selection_ = {*node};
-            }
-            drag_ = Drag::Nodes;
-            dragNodesStart_.clear();
-            for (NodeId id : selection_) dragNodesStart_[id] = nodePosition(id);
-        } else {
-            drag_ = Drag::Box;
-            if (!io.KeyCtrl && !io.KeyShift) selection_.clear();
-        }
-    }
-
-    if (drag_ == Drag::Nodes) {
-        const ImVec2 d = sub(mouse, dragStart_);
-        if (length(d) > 0.0f && !dragNodesStart_.empty()) {
-            std::map<NodeId, CanvasPoint> to;
-            for (const auto& [id, p] : dragNodesStart_) to[id] = {p[0] + double(d.x) / zoom_, p[1] + double(d.y) / zoom_};
-            if (dragMoved_ || length(d) >= 2.0f) {
-                dragMoved_ = true;
-                run(makeMoveNodes(std::move(to)));  // merged into one step while the drag lasts
-            }
-        }
-        if (!ImGui::IsMouseDown(0)) {
-            doc_.closeMerge();
-            drag_ = Drag::None;
-        }
-    } else if (drag_ == Drag::Link) {
-        linkProblem_.reset();
-        if (auto target = pinAt(mouse); target && !(target->pin == linkFrom_.pin && target->input == linkFrom_.input)) {
-            if (target->input == linkFrom_.input) linkProblem_ = std::string(target->input ? "both pins are inputs" : "both pins are outputs");
-            else {
-                const PinRef from = linkFrom_.input ? target->pin : linkFrom_.pin;
-                const PinRef to = linkFrom_.input ? linkFrom_.pin : target->pin;
-                if (!(detaching_ && *detaching_ == to)) linkProblem_ = checkLink(doc_.graph(), from, to);
-            }
-        }
-        if (!ImGui::IsMouseDown(0)) {
-            drag_ = Drag::None;
-            finishLinkDrag(mouse);
-        }
-    } else if (drag_ == Drag::Box) {
-        if (!ImGui::IsMouseDown(0)) {
-            drag_ = Drag::None;
-            const CanvasPoint a = toCanvas(dragStart_), b = toCanvas(mouse);
-            const double x0 = std::min(a[0], b[0]), x1 = std::max(a[0], b[0]);
-            const double y0 = std::min(a[1], b[1]), y1 = std::max(a[1], b[1]);
-            for (const Node& n : doc_.graph().nodes) {
-                const NodeDef* def = findNodeDef(n.type);
-                if (!def) continue;
-                const CanvasPoint p = nodePosition(n.id);
-                if (p[0] <= x1 && p[0] + kNodeWidth >= x0 && p[1] <= y1 && p[1] + nodeHeight(doc_.graph(), n, *def) >= y0) selection_.insert(n.id);
-            }
-        }
-    }
-}
-
-void NodeCanvas::finishLinkDrag(ImVec2 mouse) {
-    const auto target = pinAt(mouse);
-    if (!target) {
-        if (detaching_) {
-            run(makeDisconnect(*detaching_));  // dragged off an input: detach
-        } else if (!nodeAt(mouse)) {
-            addAt_ = toCanvas(mouse);
-            addPending_ = linkFrom_;
-            addMenuRequested_ = true;  // dropped on empty canvas: add a node and connect it
-        }
-        detaching_.reset();
-        return;
-    }
-    if (target->pin == linkFrom_.pin || (detaching_ && target->input && target->pin == *detaching_)) {
-        detaching_.reset();
-        return;
-    }
-    if (target->input == linkFrom_.input) {
-        refuse(target->input ? "cannot link two inputs" : "cannot link two outputs");
-        detaching_.reset();
-        return;
-    }
-    const Link link = linkFrom_.input ? Link{target->pin, linkFrom_.pin} : Link{linkFrom_.pin, target->pin};
-    if (detaching_) {
-        std::vector<std::unique_ptr<EditCommand>> steps;
-        steps.push_back(makeDisconnect(*detaching_));
-        steps.push_back(makeConnect(link));
-        run(makeGroup(std::move(steps), "Relink " + std::to_string(link.to.node) + "." + link.to.pin));
-    } else {
-        run(makeConnect(link));
-    }
-    detaching_.reset();
-}
-
-void NodeCanvas::handleKeys() {
-    ImGuiIO& io = ImGui::GetIO();
-    if (io.WantTextInput || addMenuOpen_) return;
-    if (!hovered_ && !ImGui::IsWindowFocused()) return;
-    const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
-    if (keyPressed(GLFW_KEY_TAB) || (shift && keyPressed(GLFW_KEY_A))) openAddMenu();
-    else if (ctrl && keyPressed(GLFW_KEY_A)) selectAll();
-    if ((ctrl || shift) && keyPressed(GLFW_KEY_D)) duplicate();
-    if (ctrl && keyPressed(GLFW_KEY_C)) copy();
-    if (ctrl && keyPressed(GLFW_KEY_X)) cut();
-    else if (!ctrl && keyPressed(GLFW_KEY_X)) deleteSelection();
-    if (ctrl && keyPressed(GLFW_KEY_V)) paste();
-    if (keyPressed(GLFW_KEY_DELETE) || keyPressed(GLFW_KEY_BACKSPACE)) deleteSelection();
-    if (!ctrl && keyPressed(GLFW_KEY_F)) frameSelection();
-    if (keyPressed(GLFW_KEY_HOME)) frameAll();
-    if (keyPressed(GLFW_KEY_ESCAPE)) {
-        if (drag_ == Drag::Link || drag_ == Drag::Box) drag_ = Drag::None;
-        else selection_.clear();
-    }
-}
-
-void NodeCanvas::refuse(const std::string& why) {
-    refusal_ = why;
-    refusalUntil_ = now() + 2.5;
-    log_.error(why);
-}
-
-bool NodeCanvas::run(std::unique_ptr<EditCommand> command) {
-    std::string error;
-    if (doc_.execute(std::move(command), error)) {
-        refusal_.clear();
-        return true;
-    }
-    refuse(error);
-    return false;
-}
 
 // [SECTION] Actions
 void NodeCanvas::setSelection(std::set<NodeId> nodes) {
@@ -649,101 +440,5 @@ void NodeCanvas::frame(const std::set<NodeId>& nodes) {
 void NodeCanvas::frameSelection() { frame(selection_); }
 void NodeCanvas::frameAll() { frame({}); }
 
-// [SECTION] Add-node menu
-void NodeCanvas::openAddMenu(std::optional<PinRef> pendingFrom, bool pendingIsOutput) {
-    const ImVec2 mouse = ImGui::GetIO().MousePos;
-    addAt_ = toCanvas(mouse);
-    addPending_.reset();
-    if (pendingFrom) addPending_ = PinHit{*pendingFrom, !pendingIsOutput};
-    addMenuRequested_ = true;
-}
-
-void NodeCanvas::addFromMenu(const std::string& type) {
-    std::vector<std::unique_ptr<EditCommand>> steps;
-    steps.push_back(makeAddNode(type, addAt_));
-    std::string description = "Add " + findNodeDef(type)->title;
-    if (addPending_) {
-        // Connect the new node's first pin that takes the link, judged on the graph with it added.
-        Graph preview = doc_.graph();
-        const NodeId id = preview.addNode(type);
-        const NodeDef* def = findNodeDef(type);
-        std::optional<Link> link;
-        for (const PinDef& pd : addPending_->input ? def->outputs : def->inputs) {
-            const Link candidate = addPending_->input ? Link{{id, pd.name}, addPending_->pin} : Link{addPending_->pin, {id, pd.name}};
-            if (!checkLink(preview, candidate.from, candidate.to)) {
-                link = candidate;
-                break;
-            }
-        }
-        if (link) {
-            steps.push_back(makeConnect(*link));
-            description += " (linked)";
-        } else {
-            log_.error(def->title + " has no pin that can take the link; added unlinked");
-        }
-    }
-    if (run(makeGroup(std::move(steps), description))) setSelection({doc_.lastCreated().begin(), doc_.lastCreated().end()});
-    addPending_.reset();
-}
-
-void NodeCanvas::drawAddMenu() {
-    if (addMenuRequested_) {
-        addMenuRequested_ = false;
-        addFilter_[0] = '\0';
-        addHighlight_ = 0;
-        ImGui::SetNextWindowPos(ImGui::GetIO().MousePos);
-        ImGui::OpenPopup("Add node");
-    }
-    addMenuOpen_ = ImGui::BeginPopup("Add node");
-    if (!addMenuOpen_) {
-        addPending_.reset();
-        return;
-    }
-    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    ImGui::SetNextItemWidth(220);
-    const bool enter = ImGui::InputTextWithHint("##search", "search nodes…", addFilter_, sizeof addFilter_,
-                                                ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
-    // Matches: exact type first, then prefix of type or title, then anywhere; the library's order within each.
-    std::string filter = addFilter_;
-    std::transform(filter.begin(), filter.end(), filter.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    bool hasOutput = false;
-    for (const Node& n : doc_.graph().nodes) hasOutput |= n.type == kOutputNodeType;
-    std::vector<std::pair<int, const NodeDef*>> matches;
-    for (const NodeDef& def : nodeLibrary()) {
-        if (def.type == kOutputNodeType && hasOutput) continue;
-        std::string title = def.title;
-        std::transform(title.begin(), title.end(), title.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-        int rank = -1;
-        if (filter.empty()) rank = static_cast<int>(def.category);
-        else if (def.type == filter) rank = 0;
-        else if (def.type.rfind(filter, 0) == 0 || title.rfind(filter, 0) == 0) rank = 1;
-        else if (def.type.find(filter) != std::string::npos || title.find(filter) != std::string::npos) rank = 2;
-        if (rank >= 0) matches.push_back({rank, &def});
-    }
-    std::stable_sort(matches.begin(), matches.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    if (ImGui::IsKeyPressed(GLFW_KEY_DOWN)) addHighlight_++;
-    if (ImGui::IsKeyPressed(GLFW_KEY_UP)) addHighlight_--;
-    addHighlight_ = std::clamp(addHighlight_, 0, std::max(0, static_cast<int>(matches.size()) - 1));
-    std::string picked;
-    if (enter && !matches.empty()) picked = matches[static_cast<std::size_t>(addHighlight_)].second->type;
-    ImGui::BeginChild("##matches", {260, 300});
-    int lastCategory = -1;
-    for (std::size_t i = 0; i < matches.size(); ++i) {
-        const NodeDef& def = *matches[i].second;
-        if (filter.empty() && static_cast<int>(def.category) != lastCategory) {
-            lastCategory = static_cast<int>(def.category);
-            ImGui::TextDisabled("%s", std::string(categoryName(def.category)).c_str());
-        }
-        if (ImGui::Selectable(def.title.c_str(), static_cast<int>(i) == addHighlight_)) picked = def.type;
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n%s", def.type.c_str(), def.description.c_str());
-    }
-    ImGui::EndChild();
-    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) ImGui::CloseCurrentPopup();
-    if (!picked.empty()) {
-        addFromMenu(picked);
-        ImGui::CloseCurrentPopup();
-    }
-    ImGui::EndPopup();
-}
 
 }  // namespace relevo::editor

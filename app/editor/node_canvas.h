@@ -15,8 +15,15 @@
 
 namespace relevo::editor {
 
-// Problems to show on nodes: validation and shader-compile errors, by node id.
-using NodeBadges = std::map<NodeId, std::vector<std::string>>;
+// A problem shown on a node: a validation error or warning, or a shader-compile error the preview
+// mapped back to the node.
+struct NodeBadge {
+    enum class Kind { Error, Warning, Shader } kind;
+    std::string message;
+    // "error: …", "warning: …", "shader: …"
+    std::string label() const;
+};
+using NodeBadges = std::map<NodeId, std::vector<NodeBadge>>;
 
 class NodeCanvas {
 public:

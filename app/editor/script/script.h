@@ -1,6 +1,7 @@
 // Scripted input: a JSON list of UI actions (add node, link, move, set parameter, undo, save…) played
 // into the running editor. Gestures become synthetic mouse and keyboard input fed to ImGui, so they run
-// through the same handlers as a user's; inspector edits call the inspector's own edit path.
+// through the same handlers as a user's; inspector edits call the inspector's own edit path. The
+// actions are one table (script_actions.h): a new action is one row there.
 #pragma once
 #include <imgui.h>
 
@@ -8,17 +9,22 @@
 #include <functional>
 #include <memory>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "app/editor/node_canvas.h"
+
 namespace relevo::editor {
 
 class Document;
-class NodeCanvas;
+class EditorLog;
 class InspectorPanel;
+class NodeThumbnails;
+class PreviewPanel;
+class ScriptSteps;
+class WorkSession;
 
 struct ScriptAction {
     std::string name;     // "add_node", ...
@@ -49,64 +55,57 @@ struct SyntheticInput {
     void apply(ImGuiIO& io);
 };
 
-// What the runner needs from the editor.
+// The parts of the editor a script reaches.
 class ScriptHost {
 public:
     virtual ~ScriptHost() = default;
-    virtual Document& document() = 0;
+    virtual WorkSession& session() = 0;
     virtual NodeCanvas& canvas() = 0;
     virtual InspectorPanel& inspector() = 0;
+    virtual PreviewPanel& preview() = 0;
+    virtual NodeThumbnails& thumbnails() = 0;
+    virtual EditorLog& log() = 0;
     virtual SyntheticInput& input() = 0;
-    virtual bool save(const std::string& path, std::string& error) = 0;
-    virtual void requestScreenshot(const std::string& path) = 0;
     // The screen rectangle of a menu or menu item drawn last frame, e.g. "Edit" or "Edit/Undo".
     virtual std::optional<std::pair<ImVec2, ImVec2>> menuRect(const std::string& path) const = 0;
+    virtual void requestScreenshot(const std::string& path) = 0;
+    // Files dropped onto the window.
+    virtual void drop(const std::vector<std::string>& paths) = 0;
+    // As the window's close button (through the unsaved-changes prompt).
+    virtual void close() = 0;
+    virtual void showPresetBrowser(bool visible) = 0;
+    // Makes the next frame see a GPU reset of the OpenGL context.
+    virtual void simulateContextLoss() = 0;
+    virtual int contextResets() const = 0;
+    // Frames the editor drew while the preview's last update was on its render thread.
+    virtual int framesDuringLastUpdate() const = 0;
+    // The badges the canvas draws on nodes (validation and shader errors).
+    virtual NodeBadges badges() = 0;
 
-    // Editor-level actions (files, preview, per-node previews, recovery): called once per frame until
-    // it returns Done or Failed (error set); Wait runs it again next frame (framesWaited counts them).
-    enum class ActionResult { Done, Wait, Failed };
-    virtual ActionResult hostAction(const std::string& name, const nlohmann::json& action, int framesWaited,
-                                    std::string& error) = 0;
-    // Checks the editor-level fields of an "expect" action; an error message, or empty when they hold.
-    virtual std::string hostExpect(const nlohmann::json& action) = 0;
+    Document& document();
 };
 
 // Plays a script, one step per frame: call beforeFrame() after the platform backend's NewFrame and
 // before ImGui::NewFrame().
 class ScriptRunner {
 public:
-    explicit ScriptRunner(Script script) : script_(std::move(script)) {}
+    explicit ScriptRunner(Script script);
+    ~ScriptRunner();
     void beforeFrame(ScriptHost& host);
     bool finished() const { return finished_; }
     bool failed() const { return !error_.empty(); }
     const std::string& error() const { return error_; }  // "FILE:/POINTER: error: ..."
 
 private:
-    using Step = std::function<void(ScriptHost&)>;
-    void start(const ScriptAction& action, ScriptHost& host);
+    friend class ScriptSteps;
     void fail(const std::string& message);
-    void idle(int frames = 1);
-    void keys(const std::string& combo);
-    void moveTo(std::function<std::optional<ImVec2>(ScriptHost&)> where, const std::string& what);
-    void mouseButton(int button, bool down);
-    void dragTo(std::function<std::optional<ImVec2>(ScriptHost&)> where, const std::string& what, int frames);
-    void typeAndEnter(const std::string& text);
-    void ensureMouseOnCanvas();
-    void expectNewNode(const std::string& type);
-    void clickMenu(const std::vector<std::string>& path);
-    void hostStep(const std::string& name, const nlohmann::json& action, int waited, bool front);
 
     Script script_;
+    std::unique_ptr<ScriptSteps> steps_;
     std::size_t next_ = 0;
-    std::deque<Step> steps_;
     const ScriptAction* current_ = nullptr;
-    bool finished_ = false;
+    bool started_ = false, finished_ = false;
     std::string error_;
-    // State shared between the steps of one action.
-    std::size_t nodesBefore_ = 0;
-    int dragNode_ = -1;
-    std::string dragParam_;
-    bool started_ = false;
 };
 
 }  // namespace relevo::editor

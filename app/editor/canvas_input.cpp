@@ -1,0 +1,195 @@
+// The node canvas's mouse and keyboard handlers: gestures become edit commands (link, move, select,
+// box select, pan, zoom, delete, copy/paste) or refusals shown at the mouse.
+#include <GLFW/glfw3.h>
+
+#include "app/editor/canvas_layout.h"
+#include "app/editor/node_canvas.h"
+
+namespace relevo::editor {
+using namespace canvas;
+
+void NodeCanvas::handleMouse() {
+    if (inlineHovered_) hovered_ = false;  // the gesture is the inline value widget's
+    ImGuiIO& io = ImGui::GetIO();
+    const ImVec2 mouse = io.MousePos;
+    const bool space = ImGui::IsKeyDown(GLFW_KEY_SPACE) && !io.WantTextInput;
+
+    // Zoom about the cursor.
+    if (hovered_ && io.MouseWheel != 0.0f && drag_ == Drag::None) {
+        const CanvasPoint c = toCanvas(mouse);
+        zoom_ = std::clamp(zoom_ * std::pow(1.15, double(io.MouseWheel)), kMinZoom, kMaxZoom);
+        pan_ = {c[0] - double(mouse.x - regionMin_.x) / zoom_, c[1] - double(mouse.y - regionMin_.y) / zoom_};
+    }
+    // Pan: middle drag, or space + left drag.
+    if (hovered_ && drag_ == Drag::None && (ImGui::IsMouseClicked(ImGuiMouseButton_Middle) || (space && ImGui::IsMouseClicked(0)))) {
+        drag_ = Drag::Pan;
+        dragStart_ = mouse;
+    }
+    if (drag_ == Drag::Pan) {
+        pan_[0] -= double(io.MouseDelta.x) / zoom_;
+        pan_[1] -= double(io.MouseDelta.y) / zoom_;
+        if (!ImGui::IsMouseDown(ImGuiMouseButton_Middle) && !ImGui::IsMouseDown(0)) drag_ = Drag::None;
+        return;
+    }
+
+    if (hovered_ && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && drag_ == Drag::None) {
+        if (auto n = nodeAt(mouse); n && !selection_.count(*n)) selection_ = {*n};
+        if (!nodeAt(mouse)) openAddMenu();
+        else ImGui::OpenPopup("##nodemenu");
+    }
+    if (ImGui::BeginPopup("##nodemenu")) {
+        if (ImGui::MenuItem("Duplicate", "Ctrl+D")) duplicate();
+        if (ImGui::MenuItem("Copy", "Ctrl+C")) copy();
+        if (ImGui::MenuItem("Cut", "Ctrl+X")) cut();
+        if (ImGui::MenuItem("Delete", "Del / X")) deleteSelection();
+        if (ImGui::MenuItem("Frame", "F")) frameSelection();
+        ImGui::EndPopup();
+    }
+
+    if (hovered_ && ImGui::IsMouseClicked(0) && drag_ == Drag::None) {
+        dragStart_ = mouse;
+        dragMoved_ = false;
+        if (auto pin = pinAt(mouse)) {
+            drag_ = Drag::Link;
+            detaching_.reset();
+            linkFrom_ = *pin;
+            if (pin->input) {
+                // Pressing on a linked input picks its link up, to re-plug or detach it.
+                for (const Link& l : doc_.graph().links)
+                    if (l.to == pin->pin) {
+                        detaching_ = l.to;
+                        linkFrom_ = {l.from, false};
+                    }
+            }
+        } else if (auto node = nodeAt(mouse)) {
+            if (io.KeyCtrl || io.KeyShift) {
+                if (!selection_.erase(*node)) selection_.insert(*node);
+            } else if (!selection_.count(*node)) {
+                selection_ = {*node};
+            }
+            drag_ = Drag::Nodes;
+            dragNodesStart_.clear();
+            for (NodeId id : selection_) dragNodesStart_[id] = nodePosition(id);
+        } else {
+            drag_ = Drag::Box;
+            if (!io.KeyCtrl && !io.KeyShift) selection_.clear();
+        }
+    }
+
+    if (drag_ == Drag::Nodes) {
+        const ImVec2 d = sub(mouse, dragStart_);
+        if (length(d) > 0.0f && !dragNodesStart_.empty()) {
+            std::map<NodeId, CanvasPoint> to;
+            for (const auto& [id, p] : dragNodesStart_) to[id] = {p[0] + double(d.x) / zoom_, p[1] + double(d.y) / zoom_};
+            if (dragMoved_ || length(d) >= 2.0f) {
+                dragMoved_ = true;
+                run(makeMoveNodes(std::move(to)));  // merged into one step while the drag lasts
+            }
+        }
+        if (!ImGui::IsMouseDown(0)) {
+            doc_.closeMerge();
+            drag_ = Drag::None;
+        }
+    } else if (drag_ == Drag::Link) {
+        linkProblem_.reset();
+        if (auto target = pinAt(mouse); target && !(target->pin == linkFrom_.pin && target->input == linkFrom_.input)) {
+            if (target->input == linkFrom_.input) linkProblem_ = std::string(target->input ? "both pins are inputs" : "both pins are outputs");
+            else {
+                const PinRef from = linkFrom_.input ? target->pin : linkFrom_.pin;
+                const PinRef to = linkFrom_.input ? linkFrom_.pin : target->pin;
+                if (!(detaching_ && *detaching_ == to)) linkProblem_ = checkLink(doc_.graph(), from, to);
+            }
+        }
+        if (!ImGui::IsMouseDown(0)) {
+            drag_ = Drag::None;
+            finishLinkDrag(mouse);
+        }
+    } else if (drag_ == Drag::Box) {
+        if (!ImGui::IsMouseDown(0)) {
+            drag_ = Drag::None;
+            const CanvasPoint a = toCanvas(dragStart_), b = toCanvas(mouse);
+            const double x0 = std::min(a[0], b[0]), x1 = std::max(a[0], b[0]);
+            const double y0 = std::min(a[1], b[1]), y1 = std::max(a[1], b[1]);
+            for (const Node& n : doc_.graph().nodes) {
+                const NodeDef* def = findNodeDef(n.type);
+                if (!def) continue;
+                const CanvasPoint p = nodePosition(n.id);
+                if (p[0] <= x1 && p[0] + kNodeWidth >= x0 && p[1] <= y1 && p[1] + nodeHeight(doc_.graph(), n, *def) >= y0) selection_.insert(n.id);
+            }
+        }
+    }
+}
+
+void NodeCanvas::finishLinkDrag(ImVec2 mouse) {
+    const auto target = pinAt(mouse);
+    if (!target) {
+        if (detaching_) {
+            run(makeDisconnect(*detaching_));  // dragged off an input: detach
+        } else if (!nodeAt(mouse)) {
+            addAt_ = toCanvas(mouse);
+            addPending_ = linkFrom_;
+            addMenuRequested_ = true;  // dropped on empty canvas: add a node and connect it
+        }
+        detaching_.reset();
+        return;
+    }
+    if (target->pin == linkFrom_.pin || (detaching_ && target->input && target->pin == *detaching_)) {
+        detaching_.reset();
+        return;
+    }
+    if (target->input == linkFrom_.input) {
+        refuse(target->input ? "cannot link two inputs" : "cannot link two outputs");
+        detaching_.reset();
+        return;
+    }
+    const Link link = linkFrom_.input ? Link{target->pin, linkFrom_.pin} : Link{linkFrom_.pin, target->pin};
+    if (detaching_) {
+        std::vector<std::unique_ptr<EditCommand>> steps;
+        steps.push_back(makeDisconnect(*detaching_));
+        steps.push_back(makeConnect(link));
+        run(makeGroup(std::move(steps), "Relink " + std::to_string(link.to.node) + "." + link.to.pin));
+    } else {
+        run(makeConnect(link));
+    }
+    detaching_.reset();
+}
+
+void NodeCanvas::handleKeys() {
+    ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput || addMenuOpen_) return;
+    if (!hovered_ && !ImGui::IsWindowFocused()) return;
+    const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
+    if (keyPressed(GLFW_KEY_TAB) || (shift && keyPressed(GLFW_KEY_A))) openAddMenu();
+    else if (ctrl && keyPressed(GLFW_KEY_A)) selectAll();
+    if ((ctrl || shift) && keyPressed(GLFW_KEY_D)) duplicate();
+    if (ctrl && keyPressed(GLFW_KEY_C)) copy();
+    if (ctrl && keyPressed(GLFW_KEY_X)) cut();
+    else if (!ctrl && keyPressed(GLFW_KEY_X)) deleteSelection();
+    if (ctrl && keyPressed(GLFW_KEY_V)) paste();
+    if (keyPressed(GLFW_KEY_DELETE) || keyPressed(GLFW_KEY_BACKSPACE)) deleteSelection();
+    if (!ctrl && keyPressed(GLFW_KEY_F)) frameSelection();
+    if (keyPressed(GLFW_KEY_HOME)) frameAll();
+    if (keyPressed(GLFW_KEY_ESCAPE)) {
+        if (drag_ == Drag::Link || drag_ == Drag::Box) drag_ = Drag::None;
+        else selection_.clear();
+    }
+}
+
+void NodeCanvas::refuse(const std::string& why) {
+    refusal_ = why;
+    refusalUntil_ = now() + 2.5;
+    log_.error(why);
+}
+
+bool NodeCanvas::run(std::unique_ptr<EditCommand> command) {
+    std::string error;
+    if (doc_.execute(std::move(command), error)) {
+        refusal_.clear();
+        return true;
+    }
+    refuse(error);
+    return false;
+}
+
+
+}  // namespace relevo::editor

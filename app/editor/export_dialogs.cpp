@@ -1,0 +1,108 @@
+// The export dialogs and the exports they run.
+#include "app/editor/export_dialogs.h"
+
+#include <epoxy/gl.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <utility>
+
+#include "app/image/oiio_image_loader.h"
+#include "app/render/material_export.h"
+#include "core/bounds.h"
+#include "core/limits.h"
+#include "core/render_settings.h"
+#include "core/surface.h"
+
+namespace relevo::editor {
+namespace fs = std::filesystem;
+namespace {
+
+std::string folderOf(const Document& doc) { return doc.path().empty() ? std::string() : fs::absolute(doc.path()).parent_path().string(); }
+
+// "marble" for marble.json, and the folder beside it (the working directory for an unsaved document).
+std::string stemOf(const std::string& documentPath) {
+    return documentPath.empty() ? std::string("untitled") : fs::path(documentPath).stem().string();
+}
+fs::path dirOf(const std::string& documentPath) { return documentPath.empty() ? fs::path(".") : fs::absolute(documentPath).parent_path(); }
+
+}  // namespace
+
+bool exportDocumentGlsl(const Document& doc, const std::string& dir, EditorLog& log, std::string& error) {
+    RenderSettings settings = renderSettingsFor(doc.graph().settings);
+    // The guaranteed bounds size and cull patches and frame the camera in uniforms.json, as relevo export.
+    OiioImageLoader images;
+    applyDisplacementBounds(settings, displacementBoundsOf(graphBounds(doc.graph(), validate(doc.graph()),
+                                                                       surfaceDomain(settings.surface, settings.shape), &images, folderOf(doc))));
+    const std::string source = doc.path().empty() ? std::string("untitled.json") : fs::path(doc.path()).filename().string();
+    if (!exportShaderSet(doc.graph(), source, settings, defaultExportCamera(settings), dir, error)) {
+        log.error("export GLSL: " + error);
+        return false;
+    }
+    log.info("exported GLSL to " + dir);
+    return true;
+}
+
+bool exportDocumentMaps(const Document& doc, const std::string& heightPath, const std::string& normalPath, int size,
+                        EditorLog& log, std::string& error) {
+    OiioImageLoader images;
+    GLint maxLevel = 64;
+    glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &maxLevel);
+    MaterialRenderer renderer(&images, folderOf(doc), maxLevel);
+    Diagnostics diagnostics;
+    const bool ok = renderer.setGraph(doc.graph(), diagnostics) &&
+                    exportBakedMaps(renderer, size, renderSettingsFor(doc.graph().settings), heightPath, normalPath,
+                                    [](const std::string& p, const ImagePixels& pixels, std::string& e) { return writeImage(p, pixels, 16, e); },
+                                    diagnostics, error);
+    if (!ok) {
+        if (error.empty() && !diagnostics.empty()) error = formatDiagnostic(diagnostics.front());
+        log.error("export baked maps: " + error);
+        return false;
+    }
+    log.info("exported baked maps to " + heightPath);
+    return true;
+}
+
+void ExportDialogs::showGlsl(const std::string& documentPath) {
+    std::snprintf(dir_, sizeof dir_, "%s", (dirOf(documentPath) / (stemOf(documentPath) + "-glsl")).string().c_str());
+    openGlsl_ = true;
+}
+
+void ExportDialogs::showMaps(const std::string& documentPath) {
+    std::snprintf(height_, sizeof height_, "%s", (dirOf(documentPath) / (stemOf(documentPath) + "-height.png")).string().c_str());
+    std::snprintf(normal_, sizeof normal_, "%s", (dirOf(documentPath) / (stemOf(documentPath) + "-normal.png")).string().c_str());
+    openMaps_ = true;
+}
+
+void ExportDialogs::draw(const Document& doc, EditorLog& log) {
+    if (std::exchange(openGlsl_, false)) ImGui::OpenPopup("Export GLSL");
+    if (std::exchange(openMaps_, false)) ImGui::OpenPopup("Export baked maps");
+    std::string error;  // a failure is in the log; the dialog stays open to try again
+    if (ImGui::BeginPopupModal("Export GLSL", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::TextDisabled("The shader set and uniforms.json, as relevo export writes them.");
+        ImGui::SetNextItemWidth(520);
+        ImGui::InputText("folder", dir_, sizeof dir_);
+        if (ImGui::Button("Export") && exportDocumentGlsl(doc, dir_, log, error)) ImGui::CloseCurrentPopup();
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
+    }
+    if (ImGui::BeginPopupModal("Export baked maps", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::TextDisabled("16-bit height and normal maps, as relevo bake writes them.");
+        ImGui::SetNextItemWidth(520);
+        ImGui::InputText("height map", height_, sizeof height_);
+        ImGui::SetNextItemWidth(520);
+        ImGui::InputText("normal map", normal_, sizeof normal_);
+        ImGui::SetNextItemWidth(120);
+        ImGui::InputInt("size", &size_);
+        size_ = std::clamp(size_, 1, limits::kBakeSize);
+        if (ImGui::Button("Export") && exportDocumentMaps(doc, height_, normal_, size_, log, error)) ImGui::CloseCurrentPopup();
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
+    }
+}
+
+}  // namespace relevo::editor

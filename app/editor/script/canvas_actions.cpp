@@ -1,0 +1,217 @@
+// Script actions that are gestures on the canvas, keys and menus.
+#include <memory>
+#include <set>
+
+#include "app/editor/script/script_actions.h"
+
+namespace relevo::editor {
+namespace {
+
+using json = nlohmann::json;
+using Steps = ScriptSteps;
+using Check = std::optional<std::pair<std::string, std::string>>;
+
+ScriptSteps::Where pinAt(PinRef pin, bool input) {
+    return [pin, input](ScriptHost& h) { return h.canvas().pinScreen(pin, input); };
+}
+ScriptSteps::Where canvasAt(CanvasPoint p) {
+    return [p](ScriptHost& h) { return std::optional<ImVec2>(h.canvas().toScreen(p)); };
+}
+std::string pinName(const PinRef& p) { return "pin " + std::to_string(p.node) + "." + p.pin; }
+
+void addNode(Steps& s, const json& j) {
+    const std::string type = j["type"].get<std::string>();
+    s.then([&s](ScriptHost& h) { s.nodesBefore = h.document().graph().nodes.size(); });
+    s.moveTo(canvasAt(pointOf(j["at"])), "canvas point");
+    s.idle();
+    s.keys("tab");
+    s.typeAndEnter(type);
+    s.expectNewNode(type);
+}
+
+void link(Steps& s, const json& j) {
+    const PinRef from = pinOf(j["from"]), to = pinOf(j["to"]);
+    const bool refused = j.value("expect_refused", false);
+    const std::string reason = j.value("reason", std::string());
+    s.moveTo(pinAt(from, false), "output " + pinName(from));
+    s.mouseButton(0, true);
+    s.dragTo(pinAt(to, true), "input " + pinName(to), 3);
+    s.idle();
+    s.mouseButton(0, false);
+    s.idle();
+    s.then([&s, from, to, refused, reason](ScriptHost& h) {
+        bool linked = false;
+        for (const Link& l : h.document().graph().links) linked |= l.from == from && l.to == to;
+        const std::string why = h.canvas().lastRefusal();
+        if (refused && linked) return s.fail("expected the link to be refused, but it was made");
+        if (!refused && !linked) return s.fail("the link was not made" + (why.empty() ? std::string() : ": " + why));
+        // The reason is the message the user reads: the script checks its wording.
+        if (refused && why.find(reason) == std::string::npos)
+            return s.fail("refused with \"" + why + "\", expected a reason containing \"" + reason + "\"");
+    });
+}
+
+void dragLinkToEmpty(Steps& s, const json& j) {
+    const bool fromOutput = j.contains("from");
+    const PinRef pin = pinOf(fromOutput ? j["from"] : j["to"]);
+    const std::string type = j["type"].get<std::string>();
+    s.then([&s](ScriptHost& h) { s.nodesBefore = h.document().graph().nodes.size(); });
+    s.moveTo(pinAt(pin, !fromOutput), pinName(pin));
+    s.mouseButton(0, true);
+    s.dragTo(canvasAt(pointOf(j["at"])), "canvas point", 3);
+    s.mouseButton(0, false);
+    s.idle(2);
+    s.typeAndEnter(type);
+    s.expectNewNode(type);
+    s.then([&s, pin, fromOutput](ScriptHost& h) {
+        const NodeId created = h.document().graph().nodes.back().id;
+        bool linked = false;
+        for (const Link& l : h.document().graph().links)
+            linked |= fromOutput ? (l.from == pin && l.to.node == created) : (l.to == pin && l.from.node == created);
+        if (!linked) s.fail("the new node was not linked to " + std::to_string(pin.node) + "." + pin.pin);
+    });
+}
+
+Check oneEndOfTheLink(const json& a) {
+    if (a.contains("from") == a.contains("to"))
+        return std::pair{std::string(), std::string("drag_link_to_empty needs exactly one of \"from\" (an output) and \"to\" (an input)")};
+    return std::nullopt;
+}
+
+void detach(Steps& s, const json& j) {
+    const PinRef input = pinOf(j["input"]);
+    s.moveTo(pinAt(input, true), "input " + pinName(input));
+    s.mouseButton(0, true);
+    if (j.contains("at")) s.dragTo(canvasAt(pointOf(j["at"])), "canvas point", 3);
+    else
+        s.dragTo([input](ScriptHost& h) -> std::optional<ImVec2> {
+            auto p = h.canvas().pinScreen(input, true);
+            if (p) p->x -= 60;
+            return p;
+        }, "a point left of the input", 3);
+    s.mouseButton(0, false);
+    s.idle();
+    s.then([&s, input](ScriptHost& h) {
+        for (const Link& l : h.document().graph().links)
+            if (l.to == input) return s.fail("the link into " + std::to_string(input.node) + "." + input.pin + " is still there");
+    });
+}
+
+// Presses a node's title (shift held for shift), then runs between() with the button down.
+void pressNode(Steps& s, const json& j, const std::function<void()>& between) {
+    const NodeId node = j["node"].get<int>();
+    s.moveTo([node](ScriptHost& h) { return h.canvas().nodeTitleScreen(node); }, "node " + std::to_string(node));
+    const bool shift = j.value("shift", false);
+    if (shift) s.then([](ScriptHost& h) { h.input().shift = true; });
+    s.mouseButton(0, true);
+    between();
+    s.mouseButton(0, false);
+    if (shift) s.then([](ScriptHost& h) { h.input().shift = false; });
+    s.idle();
+}
+
+void move(Steps& s, const json& j) {
+    const NodeId node = j["node"].get<int>();
+    const CanvasPoint by = pointOf(j["by"]);
+    auto target = std::make_shared<CanvasPoint>();
+    pressNode(s, j, [&] {
+        s.then([node, by, target](ScriptHost& h) {
+            const CanvasPoint p = h.canvas().nodePosition(node);
+            *target = {p[0] + by[0], p[1] + by[1]};
+        });
+        for (int i = 1; i <= 4; ++i)
+            s.then([by](ScriptHost& h) {
+                SyntheticInput& in = h.input();
+                in.mouse.x += static_cast<float>(by[0] * h.canvas().zoom() / 4);
+                in.mouse.y += static_cast<float>(by[1] * h.canvas().zoom() / 4);
+            });
+    });
+    s.then([&s, node, target](ScriptHost& h) {
+        const CanvasPoint p = h.canvas().nodePosition(node);
+        if (std::abs(p[0] - (*target)[0]) > 1.0 || std::abs(p[1] - (*target)[1]) > 1.0)
+            s.fail("node " + std::to_string(node) + " did not move to the expected position");
+    });
+}
+
+void boxSelect(Steps& s, const json& j) {
+    s.moveTo(canvasAt(pointOf(j["from"])), "canvas point");
+    s.mouseButton(0, true);
+    s.dragTo(canvasAt(pointOf(j["to"])), "canvas point", 3);
+    s.mouseButton(0, false);
+    s.idle();
+}
+
+Check knownKeys(const json& a) {
+    if (!parseKeyCombo(a["keys"].get<std::string>())) return std::pair{std::string("/keys"), std::string("unknown key combination")};
+    return std::nullopt;
+}
+
+Check frameCount(const json& a) {
+    if (a["count"].get<int>() < 0 || a["count"].get<int>() > 10000) return std::pair{std::string("/count"), std::string("expected 0 to 10000")};
+    return std::nullopt;
+}
+
+// An action that is a shortcut pressed over the canvas.
+template <const char* Combo>
+void shortcut(Steps& s, const json&) {
+    s.ensureMouseOnCanvas();
+    s.keys(Combo);
+}
+constexpr char kUndo[] = "ctrl+z", kRedo[] = "ctrl+shift+z", kCopy[] = "ctrl+c", kCut[] = "ctrl+x", kDuplicate[] = "ctrl+d",
+               kDelete[] = "delete", kSelectAll[] = "ctrl+a", kFrameAll[] = "home", kFrameSelection[] = "f";
+
+}  // namespace
+
+std::vector<ScriptActionDef> canvasActions() {
+    return {
+        {"add_node", {{"type", Field::String, true}, {"at", Field::Point, true}}, "Tab at the canvas point `at`, type `type`, Enter", addNode},
+        {"link", {{"from", Field::Pin, true}, {"to", Field::Pin, true}, {"expect_refused", Field::Bool, false}, {"reason", Field::String, false}},
+         "drag from output pin [id, name] to input pin; expect_refused: the link must be refused (reason: text it contains)", link},
+        {"drag_link_to_empty", {{"from", Field::Pin, false}, {"to", Field::Pin, false}, {"at", Field::Point, true}, {"type", Field::String, true}},
+         "drag from an output (from) or unlinked input (to) to the empty canvas point `at`, pick `type` in the add menu", dragLinkToEmpty, oneEndOfTheLink},
+        {"detach", {{"input", Field::Pin, true}, {"at", Field::Point, false}}, "drag a link off an input onto empty canvas", detach},
+        {"move", {{"node", Field::Int, true}, {"by", Field::Point, true}}, "drag a node (and the selection it is in) by [dx, dy] canvas units", move},
+        {"click", {{"node", Field::Int, true}, {"shift", Field::Bool, false}}, "click a node's title (shift: add to the selection)",
+         [](Steps& s, const json& j) { pressNode(s, j, [] {}); }},
+        {"box_select", {{"from", Field::Point, true}, {"to", Field::Point, true}}, "drag a selection box between two canvas points", boxSelect},
+        {"select", {{"nodes", Field::Ids, true}}, "set the selection",
+         [](Steps& s, const json& j) {
+             std::set<NodeId> ids;
+             for (const json& e : j["nodes"]) ids.insert(e.get<int>());
+             s.then([ids](ScriptHost& h) { h.canvas().setSelection(ids); });
+         }},
+        {"key", {{"keys", Field::String, true}}, "press a key combination, e.g. \"ctrl+shift+z\", \"tab\", \"f\", \"home\"",
+         [](Steps& s, const json& j) {
+             s.ensureMouseOnCanvas();
+             s.keys(j["keys"].get<std::string>());
+         },
+         knownKeys},
+        {"menu", {{"path", Field::Strings, true}}, "click a menu item, e.g. [\"Edit\", \"Undo\"]",
+         [](Steps& s, const json& j) { s.clickMenu(j["path"].get<std::vector<std::string>>()); }},
+        {"undo", {}, "Ctrl+Z", shortcut<kUndo>},
+        {"redo", {}, "Ctrl+Shift+Z", shortcut<kRedo>},
+        {"copy", {}, "Ctrl+C", shortcut<kCopy>},
+        {"cut", {}, "Ctrl+X", shortcut<kCut>},
+        {"paste", {{"at", Field::Point, false}}, "Ctrl+V (with the mouse at `at`)",
+         [](Steps& s, const json& j) {
+             if (j.contains("at")) s.moveTo(canvasAt(pointOf(j["at"])), "canvas point");
+             else s.ensureMouseOnCanvas();
+             s.keys("ctrl+v");
+         }},
+        {"duplicate", {}, "Ctrl+D", shortcut<kDuplicate>},
+        {"delete", {}, "Delete", shortcut<kDelete>},
+        {"select_all", {}, "Ctrl+A", shortcut<kSelectAll>},
+        {"frame_all", {}, "Home", shortcut<kFrameAll>},
+        {"frame_selection", {}, "F", shortcut<kFrameSelection>},
+        {"screenshot", {{"path", Field::String, true}}, "save the window as a PNG after this frame",
+         [](Steps& s, const json& j) {
+             const std::string path = j["path"].get<std::string>();
+             s.then([path](ScriptHost& h) { h.requestScreenshot(path); });
+             s.idle();
+         }},
+        {"frames", {{"count", Field::Int, true}}, "let count frames pass", [](Steps& s, const json& j) { s.idle(j["count"].get<int>()); },
+         frameCount},
+    };
+}
+
+}  // namespace relevo::editor

@@ -1,0 +1,167 @@
+// The "expect" action's fields: each checks one thing about the editor's state.
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+#include "app/editor/node_thumbnails.h"
+#include "app/editor/preview_panel.h"
+#include "app/editor/script/script_actions.h"
+#include "app/editor/script/script_values.h"
+#include "app/editor/work_session.h"
+
+namespace relevo::editor {
+namespace fs = std::filesystem;
+namespace {
+
+using json = nlohmann::json;
+
+std::string yesNo(bool b) { return b ? "true" : "false"; }
+std::string mismatch(const std::string& what, const json& want, const std::string& got) {
+    return "expected " + what + " " + want.dump() + ", got " + got;
+}
+
+// A node's badge that is a problem (an error or a shader error; warnings are not).
+bool problemBadge(ScriptHost& h, NodeId id) {
+    const NodeBadges b = h.badges();
+    auto it = b.find(id);
+    return it != b.end() && std::any_of(it->second.begin(), it->second.end(), [](const NodeBadge& x) { return x.kind != NodeBadge::Kind::Warning; });
+}
+
+std::string shownPathName(const PreviewPanel& p) {
+    const auto shown = p.shownPath();
+    return !shown ? "none" : *shown == EvaluationPath::Interpreted ? "interpreted" : "compiled";
+}
+
+std::string linkHolds(ScriptHost& h, const json& l, bool want, const char* key) {
+    if (!l.is_array() || l.size() != 2 || !isPin(l[0]) || !isPin(l[1])) return std::string(key) + ": expected [[id, pin], [id, pin]]";
+    const Link link{pinOf(l[0]), pinOf(l[1])};
+    const auto& links = h.document().graph().links;
+    const bool found = std::find(links.begin(), links.end(), link) != links.end();
+    return found == want ? std::string() : std::string(key) + " " + l.dump() + " does not hold";
+}
+
+std::string paramHolds(ScriptHost& h, const json& p) {
+    if (!p.is_array() || p.size() != 3 || !p[0].is_number_integer() || !p[1].is_string()) return "param: expected [node id, \"name\", value]";
+    const Graph& g = h.document().graph();
+    const Node* n = g.findNode(p[0].get<int>());
+    const NodeDef* def = n ? findNodeDef(n->type) : nullptr;
+    const int pi = def ? def->paramIndex(p[1].get<std::string>()) : -1;
+    if (pi < 0) return "param: no such node parameter";
+    const auto want = paramFromJson(def->params[static_cast<std::size_t>(pi)], p[2]);
+    return want && g.param(*n, p[1].get<std::string>()) == *want ? std::string() : "param " + p.dump() + " does not hold";
+}
+
+std::string selectionIs(ScriptHost& h, const json& v) {
+    std::set<NodeId> want;
+    for (const json& e : v) want.insert(e.get<int>());
+    if (want == h.canvas().selection()) return {};
+    std::string got;
+    for (NodeId id : h.canvas().selection()) got += (got.empty() ? "" : ",") + std::to_string(id);
+    return mismatch("selection", v, "[" + got + "]");
+}
+
+std::string recentStartsWith(ScriptHost& h, const json& v) {
+    std::vector<std::string> want;
+    for (const auto& e : v) want.push_back(fs::absolute(e.get<std::string>()).lexically_normal().string());
+    const auto& got = h.session().recent().entries();
+    if (got.size() >= want.size() && std::equal(want.begin(), want.end(), got.begin())) return {};
+    return "expected recent files " + json(want).dump() + " first, got " + json(got).dump();
+}
+
+}  // namespace
+
+const std::vector<Expectation>& expectations() {
+    static const std::vector<Expectation> table{
+        {"badge", Field::Int, [](ScriptHost& h, const json& v) {
+             return problemBadge(h, v.get<int>()) ? std::string() : "expected a badge on node " + v.dump();
+         }},
+        {"no_badge", Field::Int, [](ScriptHost& h, const json& v) {
+             return problemBadge(h, v.get<int>()) ? "expected no badge on node " + v.dump() : std::string();
+         }},
+        {"preview_older", Field::Bool, [](ScriptHost& h, const json& v) {
+             if (h.preview().showingOlder() == v.get<bool>()) return std::string();
+             return std::string("expected the preview ") + (v.get<bool>() ? "to keep an older image" : "to show the graph");
+         }},
+        {"context_resets", Field::Int, [](ScriptHost& h, const json& v) {
+             return h.contextResets() == v.get<int>() ? std::string()
+                                                     : "expected " + v.dump() + " context resets, got " + std::to_string(h.contextResets());
+         }},
+        {"preview_path", Field::String, [](ScriptHost& h, const json& v) {
+             const std::string got = shownPathName(h.preview());
+             return got == v.get<std::string>() ? std::string() : "expected the preview drawn " + v.get<std::string>() + ", got " + got;
+         }},
+        {"compiling", Field::Bool, [](ScriptHost& h, const json& v) {
+             if (h.preview().compiling() == v.get<bool>()) return std::string();
+             return std::string("expected ") + (v.get<bool>() ? "a compile in flight" : "no compile in flight");
+         }},
+        {"preview_threaded", Field::Bool, [](ScriptHost& h, const json& v) {
+             if (h.preview().threaded() == v.get<bool>()) return std::string();
+             return std::string("expected the preview to render ") + (v.get<bool>() ? "on its own thread" : "inline");
+         }},
+        {"frames_during_last_update", Field::Int, [](ScriptHost& h, const json& v) {
+             const int frames = h.framesDuringLastUpdate();
+             if (frames >= v.get<int>()) return std::string();
+             return "expected at least " + v.dump() + " frames during the last preview update, got " + std::to_string(frames);
+         }},
+        {"path", Field::String, [](ScriptHost& h, const json& v) {
+             const std::string& got = h.document().path();
+             return got == v.get<std::string>() ? std::string() : "expected the file " + v.dump() + ", got \"" + got + "\"";
+         }},
+        {"recent", Field::Strings, recentStartsWith},
+        {"prompt", Field::String, [](ScriptHost& h, const json& v) {
+             const std::string got = h.session().promptPending() ? "unsaved" : !h.session().recoveries().empty() ? "recovery" : "none";
+             return got == v.get<std::string>() ? std::string() : "expected prompt " + v.get<std::string>() + ", got " + got;
+         }},
+        {"max_thumbnail_uploads_per_frame", Field::Int, [](ScriptHost& h, const json& v) {
+             const int got = h.thumbnails().maxUploadsPerFrame();
+             return got == v.get<int>() ? std::string()
+                                        : "expected the busiest frame to upload " + v.dump() + " node previews, it uploaded " + std::to_string(got);
+         }},
+        {"thumbnails_pending", Field::Int, [](ScriptHost& h, const json& v) {
+             const auto got = h.thumbnails().pending();
+             return int(got) == v.get<int>() ? std::string() : "expected " + v.dump() + " pending node previews, got " + std::to_string(got);
+         }},
+        {"thumbnail", Field::Int, [](ScriptHost& h, const json& v) {
+             return h.thumbnails().texture(v.get<int>()) ? std::string() : "expected a preview on node " + v.dump();
+         }},
+        {"no_thumbnail", Field::Int, [](ScriptHost& h, const json& v) {
+             return h.thumbnails().texture(v.get<int>()) ? "expected no preview on node " + v.dump() : std::string();
+         }},
+        {"recovery_file", Field::Bool, [](ScriptHost& h, const json& v) {
+             std::error_code ec;
+             const bool exists = fs::exists(h.session().recoveryFile(), ec);
+             return exists == v.get<bool>() ? std::string() : std::string("expected the recovery file ") + (exists ? "gone" : "written");
+         }},
+        {"nodes", Field::Int, [](ScriptHost& h, const json& v) {
+             const auto n = h.document().graph().nodes.size();
+             return n == v.get<std::size_t>() ? std::string() : mismatch("nodes", v, std::to_string(n));
+         }},
+        {"links", Field::Int, [](ScriptHost& h, const json& v) {
+             const auto n = h.document().graph().links.size();
+             return n == v.get<std::size_t>() ? std::string() : mismatch("links", v, std::to_string(n));
+         }},
+        {"selected", Field::Ids, selectionIs},
+        {"can_undo", Field::Bool, [](ScriptHost& h, const json& v) {
+             const bool got = h.document().stack().canUndo();
+             return got == v.get<bool>() ? std::string() : mismatch("can_undo", v, yesNo(got));
+         }},
+        {"can_redo", Field::Bool, [](ScriptHost& h, const json& v) {
+             const bool got = h.document().stack().canRedo();
+             return got == v.get<bool>() ? std::string() : mismatch("can_redo", v, yesNo(got));
+         }},
+        {"history", Field::Int, [](ScriptHost& h, const json& v) {
+             const auto n = h.document().stack().size();
+             return n == v.get<std::size_t>() ? std::string() : mismatch("history size", v, std::to_string(n));
+         }},
+        {"dirty", Field::Bool, [](ScriptHost& h, const json& v) {
+             const bool got = h.document().dirty();
+             return got == v.get<bool>() ? std::string() : mismatch("dirty", v, yesNo(got));
+         }},
+        {"link", Field::Any, [](ScriptHost& h, const json& v) { return linkHolds(h, v, true, "link"); }},
+        {"no_link", Field::Any, [](ScriptHost& h, const json& v) { return linkHolds(h, v, false, "no_link"); }},
+        {"param", Field::Any, paramHolds},
+    };
+    return table;
+}
+
+}  // namespace relevo::editor

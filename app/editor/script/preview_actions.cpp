@@ -1,0 +1,106 @@
+// Script actions on the preview and the node previews: waits, images, camera and switches.
+#include <algorithm>
+
+#include "app/editor/node_thumbnails.h"
+#include "app/editor/preview_panel.h"
+#include "app/editor/script/script_actions.h"
+#include "app/image/oiio_image_loader.h"
+
+namespace relevo::editor {
+namespace {
+
+using json = nlohmann::json;
+using Steps = ScriptSteps;
+using Poll = ScriptSteps::Poll;
+
+Poll waitOr(bool done, double seconds, const json& j, const char* timeout, std::string& error) {
+    if (done) return Poll::Done;
+    if (seconds < j.value("seconds", 120.0)) return Poll::Wait;
+    error = timeout;
+    return Poll::Failed;
+}
+
+void waitPreview(Steps& s, const json& j) {
+    // path: until the images of that path show (the compiled ones arrive after the interpreter's).
+    const std::string path = j.value("path", std::string());
+    s.poll([j, path](ScriptHost& h, int, double seconds, std::string& error) {
+        if (!path.empty() && path != "interpreted" && path != "compiled") {
+            error = "path: interpreted or compiled";
+            return Poll::Failed;
+        }
+        const PreviewPanel& p = h.preview();
+        const bool pathShown = path.empty() || (p.shownPath() && (*p.shownPath() == EvaluationPath::Interpreted) == (path == "interpreted"));
+        return waitOr(p.showing(h.document().graph()) && pathShown, seconds, j, "the preview did not update in time", error);
+    });
+}
+
+void savePreview(Steps& s, const json& j) {
+    s.poll([j](ScriptHost& h, int, double, std::string& error) {
+        const std::string v = j.value("viewport", std::string("tess"));
+        const int index = v == "pom" ? 1 : v == "difference" ? 2 : v == "tess" ? 0 : -1;
+        if (index < 0) error = "viewport: tess, pom or difference";
+        else if (auto pixels = h.preview().pixels(index); !pixels) error = "no preview image";
+        else if (!writeImage(j["path"].get<std::string>(), *pixels, 8, error) && error.empty()) error = "the image was not written";
+        return error.empty() ? Poll::Done : Poll::Failed;
+    });
+}
+
+void previewControls(Steps& s, const json& j) {
+    s.poll([j](ScriptHost& h, int, double, std::string&) {
+        PreviewPanel& p = h.preview();
+        if (j.contains("wireframe")) p.wireframe = j["wireframe"].get<bool>();
+        if (j.contains("difference")) p.difference = j["difference"].get<bool>();
+        if (j.value("reset", false)) p.resetCamera();
+        OrbitCamera& c = p.camera();
+        if (j.contains("rotate")) {
+            c.azimuthDegrees += j["rotate"][0].get<double>();
+            c.elevationDegrees = std::clamp(c.elevationDegrees + j["rotate"][1].get<double>(), -89.0, 89.0);
+        }
+        if (j.contains("zoom")) c.distance = std::clamp(c.distance / j["zoom"].get<double>(), 0.2, 200.0);
+        if (j.contains("pan")) c.target += glm::vec3(j["pan"][0].get<float>(), j["pan"][1].get<float>(), 0.0f);
+        return Poll::Done;
+    });
+}
+
+void thumbnailSwitches(Steps& s, const json& j) {
+    s.poll([j](ScriptHost& h, int, double, std::string&) {
+        NodeThumbnails& t = h.thumbnails();
+        if (j.contains("enabled")) t.enabled = j["enabled"].get<bool>();
+        if (j.contains("budget")) t.budgetCount = j["budget"].get<int>();
+        if (j.contains("node")) {
+            const NodeId id = j["node"].get<int>();
+            if (j.value("show", t.hidden.count(id) > 0)) t.hidden.erase(id);
+            else t.hidden.insert(id);
+        }
+        return Poll::Done;
+    });
+}
+
+void waitThumbnails(Steps& s, const json& j) {
+    s.poll([j](ScriptHost& h, int waited, double seconds, std::string& error) {
+        const NodeThumbnails& t = h.thumbnails();
+        const bool done = j.contains("node") ? !t.stale(j["node"].get<int>()) : t.pending() == 0;
+        return waitOr(done && waited >= 2, seconds, j, "node previews did not finish in time", error);
+    });
+}
+
+}  // namespace
+
+std::vector<ScriptActionDef> previewActions() {
+    return {
+        {"wait_preview", {{"seconds", Field::Number, false}, {"path", Field::String, false}},
+         "wait (up to seconds, default 120) until the preview shows the graph or shows its error; with path (interpreted, compiled), drawn by that path",
+         waitPreview},
+        {"save_preview", {{"path", Field::String, true}, {"viewport", Field::String, false}},
+         "write a preview viewport's image (tess, pom or difference; default tess) as a PNG", savePreview},
+        {"preview", {{"wireframe", Field::Bool, false}, {"difference", Field::Bool, false}, {"reset", Field::Bool, false},
+                     {"rotate", Field::Point, false}, {"zoom", Field::Number, false}, {"pan", Field::Point, false}},
+         "preview controls: wireframe, difference view, reset camera, rotate [daz, del] degrees, zoom factor, pan [dx, dy]", previewControls},
+        {"thumbnails", {{"enabled", Field::Bool, false}, {"node", Field::Int, false}, {"show", Field::Bool, false}, {"budget", Field::Int, false}},
+         "per-node previews: globally on/off, one node's on/off, renders per frame", thumbnailSwitches},
+        {"wait_thumbnails", {{"seconds", Field::Number, false}, {"node", Field::Int, false}},
+         "wait (up to seconds, default 120) until every node preview (or node's) is up to date", waitThumbnails},
+    };
+}
+
+}  // namespace relevo::editor
