@@ -2,7 +2,7 @@
 add_subdirectory(gl)
 
 if(NOT RELEVO_RENDER_ONLY)
-  add_library(relevo_image STATIC image/oiio_image_loader.cpp)
+  add_library(relevo_image STATIC image/oiio_image_loader.cpp image/image_cache.cpp)
   target_include_directories(relevo_image PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(relevo_image PUBLIC relevo_core PkgConfig::OIIO)
   target_compile_options(relevo_image PRIVATE ${RELEVO_WARNINGS})

@@ -249,7 +249,7 @@ int EditorApp::run() {
 void EditorApp::frame() {
     ImGui::NewFrame();
     Document& doc = session_.document();
-    if (thumbnails_) thumbnails_->update(doc.graph());
+    if (thumbnails_) thumbnails_->update(doc.graph(), preview_->imageFilesVersion());
     globalShortcuts();
     drawMenus();
     drawPanels();

@@ -41,18 +41,23 @@ std::map<NodeId, std::string> NodeThumbnails::upstreamKeys(const Graph& graph) {
     return keys;
 }
 
-void NodeThumbnails::update(const Graph& graph) {
+void NodeThumbnails::update(const Graph& graph, const std::string& filesVersion) {
     uploadsLastFrame_ = 0;
     if (!enabled) return;
-    if (!(graph_ && *graph_ == graph)) {
+    const bool filesChanged = filesVersion != filesVersion_;
+    if (!(graph_ && *graph_ == graph) || filesChanged) {
         graph_ = graph;
-        // An invalid graph keeps the stale images and asks for nothing.
+        filesVersion_ = filesVersion;
+        // An invalid graph keeps the stale images and asks for nothing. A changed image file changes
+        // every key (a node's upstream may read it).
         wanted_ = validate(graph).ok ? upstreamKeys(graph) : std::map<NodeId, std::string>{};
+        if (!filesVersion.empty())
+            for (auto& [id, key] : wanted_) key += "|files:" + filesVersion;
         for (auto it = entries_.begin(); it != entries_.end();)
             it = graph.findNode(it->first) ? std::next(it) : entries_.erase(it);
     }
     // One request per graph and visibility: the render thread works down its list meanwhile.
-    if (askedHidden_ != hidden || !askedGraph_ || !(*askedGraph_ == graph)) {
+    if (askedHidden_ != hidden || !askedGraph_ || !(*askedGraph_ == graph) || filesChanged) {
         std::vector<std::pair<NodeId, std::string>> ask;
         for (const auto& [id, key] : wanted_)
             if (!hidden.count(id) && stale(id)) ask.emplace_back(id, key);

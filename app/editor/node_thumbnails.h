@@ -29,7 +29,8 @@ public:
     std::set<NodeId> hidden; // nodes whose thumbnail is toggled off
 
     // Asks for what is out of date and uploads what is done, within the budget. Once per frame.
-    void update(const Graph& graph);
+    // filesVersion: the versions of the image files the graph reads; when it changes, every preview is redrawn.
+    void update(const Graph& graph, const std::string& filesVersion = {});
     // The node's texture (possibly stale); nullopt when it has none or thumbnails are off for it.
     std::optional<unsigned> texture(NodeId node) const;
     bool stale(NodeId node) const;
@@ -51,6 +52,7 @@ private:
 
     PreviewWorker& worker_;
     std::optional<Graph> graph_;
+    std::string filesVersion_;  // graph_'s image file versions
     std::map<NodeId, std::string> wanted_;
     std::map<NodeId, Entry> entries_;
     std::optional<Graph> askedGraph_;  // what the last request was for

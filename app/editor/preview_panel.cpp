@@ -9,6 +9,7 @@
 #include <vector>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "app/image/image_cache.h"
 #include "core/render_settings.h"
 #include "core/settings_table.h"
 #include "core/surface.h"
@@ -31,7 +32,7 @@ Graph structureOf(const Graph& graph) {
 
 PreviewPanel::PreviewPanel(std::string baseDir, int width, int height, std::function<bool(bool)> bindWorkerContext,
                            std::function<bool(bool)> bindCompileContext)
-    : worker_(std::make_unique<PreviewWorker>(std::move(bindWorkerContext), baseDir, width, height, EvaluationPath::Interpreted)) {
+    : baseDir_(baseDir), worker_(std::make_unique<PreviewWorker>(std::move(bindWorkerContext), baseDir, width, height, EvaluationPath::Interpreted)) {
     if (bindCompileContext)
         compiler_ = std::make_unique<PreviewWorker>(std::move(bindCompileContext), std::move(baseDir), width, height,
                                                     EvaluationPath::Specialised, false);
@@ -46,7 +47,26 @@ PreviewPanel::~PreviewPanel() {
         }
 }
 
+std::vector<std::string> PreviewPanel::imageFiles(const Graph& graph) {
+    // Looked at twice a second (a stat per image node), and at once when the graph changes.
+    const auto now = std::chrono::steady_clock::now();
+    if (!(imageFilesGraph_ && *imageFilesGraph_ == graph) || now - imageFilesCheckedAt_ > std::chrono::milliseconds(500)) {
+        imageFiles_ = imageFileKeys(graph, baseDir_);
+        imageFilesGraph_ = graph;
+        imageFilesCheckedAt_ = now;
+    }
+    return imageFiles_;
+}
+
+std::string PreviewPanel::imageFilesVersion() const {
+    std::string joined;
+    for (const std::string& k : imageFiles_) joined += k + ";";
+    return joined;
+}
+
 void PreviewPanel::setBaseDir(const std::string& baseDir) {
+    baseDir_ = baseDir;
+    imageFilesGraph_.reset();
     worker_->setBaseDir(baseDir);
     if (compiler_) compiler_->setBaseDir(baseDir);
     compiledStructure_.reset();
@@ -70,7 +90,7 @@ void PreviewPanel::restore(const ViewState& state) {
 }
 
 bool PreviewPanel::showing(const Graph& graph) const {
-    return shown_ && shown_->request.graph == graph && shown_->request.view == view();
+    return shown_ && shown_->request.graph == graph && shown_->request.view == view() && shown_->request.imageFiles == imageFiles_;
 }
 
 void PreviewPanel::update(const Graph& graph) {
@@ -80,7 +100,7 @@ void PreviewPanel::update(const Graph& graph) {
         framed_ = true;
         framedSurface_ = settings.surface;
     }
-    PreviewRequest request{graph, view()};
+    PreviewRequest request{graph, view(), imageFiles(graph)};
     if (!(submitted_ && *submitted_ == request)) {
         if (compiler_) compiler_->submit(request);
         if (!(compiler_ && compiledStructure_ && *compiledStructure_ == structureOf(graph))) worker_->submit(request);

@@ -12,6 +12,7 @@
 // waits for an older compile (PreviewWorker::abandon). A graph whose code fails keeps the last good
 // image while its errors go to the nodes (diagnostics()).
 #pragma once
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -47,7 +48,8 @@ public:
     const Diagnostics& diagnostics() const { return diagnostics_; }
     // Finished frames shown so far.
     int renders() const { return renders_; }
-    // Whether the images are final for this graph and view: it is shown, or it failed and the old one stays.
+    // Whether the images are final for this graph, view and image files: it is shown, or it failed and
+    // the old one stays.
     bool showing(const Graph& graph) const;
     // The newest graph failed to compile (or validate); the image shows an older one.
     bool showingOlder() const { return shown_ && shown_->failed; }
@@ -61,6 +63,8 @@ public:
     bool threaded() const { return worker_->threaded(); }
     // The render thread, which node previews share.
     PreviewWorker& worker() { return *worker_; }
+    // The versions of the image files the graph reads, as one string (for the node previews' keys).
+    std::string imageFilesVersion() const;
     // The render thread's context reported a GPU reset.
     bool contextLost() const { return shown_ && shown_->contextLost; }
 
@@ -82,11 +86,17 @@ public:
 
 private:
     PreviewView view() const { return {camera_, wireframe, difference}; }
+    // The graph's image file versions, looked at again when the graph changes or half a second passed.
+    std::vector<std::string> imageFiles(const Graph& graph);
     void drawViewport(int index, const char* label, float w, float h);
     // Shows a finished frame unless the shown one is better: for the newest request where the frame
     // is not, or compiled where the frame is interpreted.
     void offer(PreviewFrame frame);
 
+    std::string baseDir_;
+    std::optional<Graph> imageFilesGraph_;
+    std::vector<std::string> imageFiles_;
+    std::chrono::steady_clock::time_point imageFilesCheckedAt_{};
     std::unique_ptr<PreviewWorker> worker_;    // the interpreter's thread (and the node previews')
     std::unique_ptr<PreviewWorker> compiler_;  // the generated programs' thread; null without a context for it
     // The graph structure whose generated programs the compiler last drew: later requests of the same

@@ -61,12 +61,13 @@ PreviewFrame PreviewRenderer::renderFrame(const PreviewRequest& request, int set
     for (int i = 0; i < 3; ++i) frame.textures[i] = targets_[set][i]->colorTexture();
 
     const Graph& graph = request.graph;
-    if (!(rendererGraph_ && *rendererGraph_ == graph)) {
+    if (!(rendererGraph_ && *rendererGraph_ == graph && rendererImageFiles_ == request.imageFiles)) {
         if (!renderer_->setGraph(graph, frame.diagnostics)) {  // invalid, or an unreadable image
             keepLastGood(request, set, frame);
             return frame;
         }
         rendererGraph_ = graph;
+        rendererImageFiles_ = request.imageFiles;
     }
     const RenderSettings settings = renderSettingsFor(graph.settings);
     frame.path = renderer_->drawnPath();
@@ -94,6 +95,7 @@ void PreviewRenderer::keepLastGood(const PreviewRequest& request, int set, Previ
     Diagnostics ignored;
     if (!renderer_->setGraph(*lastGood_, ignored)) return;
     rendererGraph_ = lastGood_;
+    rendererImageFiles_ = request.imageFiles;
     PreviewFrame redrawn = frame;
     if (draw(*lastGood_, request.view, set, redrawn)) {
         frame.stats = redrawn.stats;

@@ -30,6 +30,9 @@ struct PreviewView {
 struct PreviewRequest {
     Graph graph;
     PreviewView view;
+    // The versions of the image files the graph reads (imageFileKeys): a file changed on disk makes
+    // a new request, which loads it again.
+    std::vector<std::string> imageFiles;
     bool operator==(const PreviewRequest&) const = default;
 };
 
@@ -79,6 +82,7 @@ private:
     gl::VertexArray vao_;
     Diagnostics setupErrors_;
     std::optional<Graph> rendererGraph_;  // what renderer_ holds
+    std::vector<std::string> rendererImageFiles_;  // the versions of its images
     std::optional<Graph> lastGood_;
 };
 

@@ -110,12 +110,6 @@ std::optional<std::string> formatRefusal(const std::string& path, const ImageFor
 
 // The file's identity: equal for two paths of one file (hard links, symbolic links), so that it is
 // counted against budgets and decoded once. Empty when it cannot be stat'ed.
-std::string fileIdentity(const std::string& path) {
-    struct ::stat st {};
-    if (::stat(path.c_str(), &st) != 0) return {};
-    return std::to_string(static_cast<unsigned long long>(st.st_dev)) + ":" + std::to_string(static_cast<unsigned long long>(st.st_ino));
-}
-
 // The header's problems against the per-image limits, or nothing.
 std::optional<std::string> specRefusal(const std::string& path, const OIIO::ImageSpec& spec) {
     if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension)
@@ -168,7 +162,7 @@ std::unique_ptr<OIIO::ImageInput> openChecked(const std::string& path, std::stri
 
 }  // namespace
 
-OiioImageLoader::OiioImageLoader() {
+OiioImageLoader::OiioImageLoader(ImageCache& cache) : cache_(cache) {
     // Refuse absurd images before OIIO allocates for them (our own checks below are stricter), and
     // never let OIIO try other readers on a file (openChecked names the reader; this is the backstop).
     OIIO::attribute("limits:channels", kMaxImageChannels * 4);
@@ -177,9 +171,9 @@ OiioImageLoader::OiioImageLoader() {
 }
 
 std::optional<ImageHeader> OiioImageLoader::inspect(const std::string& path, std::string& error) {
-    const std::string identity = fileIdentity(path);
-    if (auto it = cache_.find(identity); !identity.empty() && it != cache_.end()) {
-        const ImagePixels& p = it->second->pixels();
+    const std::string identity = ImageCache::fileKey(path);
+    if (auto cached = identity.empty() ? nullptr : cache_.find(identity)) {
+        const ImagePixels& p = cached->pixels();
         return ImageHeader{identity, p.width, p.height, p.channels};
     }
     std::unique_ptr<OIIO::ImageInput> input = openChecked(path, error);
@@ -189,8 +183,8 @@ std::optional<ImageHeader> OiioImageLoader::inspect(const std::string& path, std
 }
 
 std::shared_ptr<const ImageSampler> OiioImageLoader::load(const std::string& path, std::string& error) {
-    const std::string identity = fileIdentity(path);
-    if (auto it = cache_.find(identity); !identity.empty() && it != cache_.end()) return it->second;
+    const std::string identity = ImageCache::fileKey(path);
+    if (auto cached = identity.empty() ? nullptr : cache_.find(identity)) return cached;
     std::unique_ptr<OIIO::ImageInput> input = openChecked(path, error);
     if (!input) return nullptr;
     const OIIO::ImageSpec& spec = input->spec();
@@ -221,7 +215,7 @@ std::shared_ptr<const ImageSampler> OiioImageLoader::load(const std::string& pat
     for (float& v : pixels.data)
         if (!std::isfinite(v)) v = 0.0f;
     auto sampler = std::make_shared<const ImageSampler>(std::move(pixels));
-    if (!identity.empty()) cache_[identity] = sampler;
+    if (!identity.empty()) cache_.insert(identity, sampler);
     return sampler;
 }
 

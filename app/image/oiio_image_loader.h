@@ -1,9 +1,9 @@
 // Image files through OpenImageIO: the ImageLoader core/ uses for height maps, and 16-bit writing for bakes.
 #pragma once
-#include <map>
 #include <memory>
 #include <string>
 
+#include "app/image/image_cache.h"
 #include "core/atomic_file.h"
 #include "core/image.h"
 
@@ -14,16 +14,17 @@ inline constexpr int kMaxImageChannels = 4;
 
 class OiioImageLoader : public ImageLoader {
 public:
-    OiioImageLoader();
+    // Decoded images are kept in cache (the process's shared one unless a test gives its own).
+    explicit OiioImageLoader(ImageCache& cache = ImageCache::shared());
     // Decodes the whole image to float, checking every step (format, open, spec limits, pixel read).
     // Only PNG, JPEG, TIFF, OpenEXR and Radiance HDR, chosen by the extension and confirmed by the
     // file's signature, each through its own OpenImageIO reader and no other (docs/LIMITS.md, "Images").
     std::shared_ptr<const ImageSampler> load(const std::string& path, std::string& error) override;
-    // The same checks on the header alone; the identity is the file's (st_dev, st_ino).
+    // The same checks on the header alone; the identity is the file's version (ImageCache::fileKey).
     std::optional<ImageHeader> inspect(const std::string& path, std::string& error) override;
 
 private:
-    std::map<std::string, std::shared_ptr<const ImageSampler>> cache_;  // by file identity: one decode per file
+    ImageCache& cache_;  // by file version: one decode per file, again when it changes
 };
 
 // Writes pixels (values in [0, 1], top row first) as an image whose format follows the extension, with

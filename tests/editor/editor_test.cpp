@@ -358,6 +358,40 @@ TEST_F(Editor, ParameterEditChangesThePreviewAndABrokenShaderBadgesTheNodeWhileT
     EXPECT_TRUE(samePixels(loadPng(path("b_pom.png")), loadPng(path("c_pom.png"))));
 }
 
+// #16 item 4: one image cache for the process, keyed by the file's version. An image file changed
+// on disk while the editor runs (another program saving it) reaches the preview without any edit.
+TEST_F(Editor, AnImageFileChangedOnDiskReachesThePreview) {
+    auto flat = [](float v) {
+        ImagePixels p{16, 16, 1, {}};
+        p.data.assign(256, v);
+        return p;
+    };
+    std::string error;
+    ASSERT_TRUE(writeImage(path("dark.png"), flat(0.0f), 8, error)) << error;
+    ASSERT_TRUE(writeImage(path("bright.png"), flat(1.0f), 8, error)) << error;
+    fs::copy_file(path("dark.png"), path("height.png"));
+    Preset p;
+    Graph& g = p.graph;
+    GraphBuilder b(g);
+    const NodeId image = b.add("image_height");
+    b.set(image, "path", ParamValue::makeString("height.png"));  // relative to the preset
+    b.link(image, "out", b.add("output"), "displacement");
+    g.settings.heightScale = 0.3;
+    ASSERT_TRUE(savePresetFile(p, path("image.json"), error)) << error;
+    json s = json::array();
+    s.push_back(act("wait_preview"));
+    s.push_back(act("save_preview", {{"path", path("before.png")}}));
+    s.push_back(act("copy_file", {{"from", path("bright.png")}, {"to", path("height.png")}}));
+    s.push_back(act("frames", {{"count", 150}}));  // the panel looks at the files twice a second
+    s.push_back(act("wait_preview"));
+    s.push_back(act("expect", {{"preview_older", false}}));
+    s.push_back(act("save_preview", {{"path", path("after.png")}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    const CommandRun r = relevo("edit " + path("image.json") + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_FALSE(samePixels(loadPng(path("before.png")), loadPng(path("after.png")))) << "the changed image did not reach the preview";
+}
+
 TEST_F(Editor, AStructuralEditCompilesOnTheRenderThreadWhileFramesGoOn) {
     // A new node type means new programs: generate, compile, link and the driver's first draws
     // take hundreds of milliseconds on llvmpipe. They run on the preview's thread, so the frame loop

@@ -12,6 +12,7 @@ add_executable(relevo_render_tests
   export_test.cpp
   image_test.cpp
   image_loading_test.cpp
+  image_cache_test.cpp
   adaptive_test.cpp
   failure_test.cpp
   program_cache_test.cpp

@@ -1,4 +1,6 @@
 // Script actions on the work session: files, the prompts, exports, the preset browser, a GPU reset.
+#include <filesystem>
+
 #include "app/editor/export_dialogs.h"
 #include "app/editor/script/script_actions.h"
 #include "app/editor/work_session.h"
@@ -86,6 +88,15 @@ std::vector<ScriptActionDef> sessionActions() {
         {"preset_browser", {{"open", Field::Bool, false}}, "show (or hide) the preset browser",
          [](Steps& s, const json& j) {
              once(s, [open = j.value("open", true)](ScriptHost& h) { return h.showPresetBrowser(open), std::string(); });
+         }},
+        {"copy_file", {{"from", Field::String, true}, {"to", Field::String, true}},
+         "copy a file over another, as another program changing a file the material reads would",
+         [](Steps& s, const json& j) {
+             once(s, [from = j["from"].get<std::string>(), to = j["to"].get<std::string>()](ScriptHost&) {
+                 std::error_code ec;
+                 std::filesystem::copy_file(from, to, std::filesystem::copy_options::overwrite_existing, ec);
+                 return ec ? "cannot copy " + from + " to " + to + ": " + ec.message() : std::string();
+             });
          }},
         {"simulate_context_loss", {}, "make the next frame see a GPU reset of the OpenGL context (as glGetGraphicsResetStatus would report)",
          [](Steps& s, const json&) { once(s, [](ScriptHost& h) { return h.simulateContextLoss(), std::string(); }); }},
