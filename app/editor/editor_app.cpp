@@ -256,9 +256,9 @@ void EditorApp::frame() {
     if (showHistory_) drawHistoryWindow(doc, showHistory_);
     if (showShortcuts_) drawShortcutsWindow(showShortcuts_);
     if (const auto choice = fileBrowser_.draw()) chooseFile(*choice);
-    exports_.draw(doc, log_);
+    exports_.draw(doc, log_, preview_->worker());
     if (presetBrowser_.visible)
-        if (const auto preset = presetBrowser_.draw()) session_.requestOpen(*preset);
+        if (const auto preset = presetBrowser_.draw(preview_->worker())) session_.requestOpen(*preset);
     session_.drawPrompts();
     updateTitle();
 }

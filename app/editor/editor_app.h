@@ -47,6 +47,7 @@ public:
     void drop(const std::vector<std::string>& paths) override;
     void close() override;
     void showPresetBrowser(bool visible) override { presetBrowser_.visible = visible; }
+    int presetThumbnails() const override { return presetBrowser_.thumbnails(); }
     void simulateContextLoss() override { gfx_->simulateLoss(); }
     int contextResets() const override { return contextResets_; }
     int framesDuringLastUpdate() const override { return std::max(lastUpdateFrames_, framesWhileUpdating_); }

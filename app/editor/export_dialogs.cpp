@@ -45,24 +45,42 @@ bool exportDocumentGlsl(const Document& doc, const std::string& dir, EditorLog& 
     return true;
 }
 
-bool exportDocumentMaps(const Document& doc, const std::string& heightPath, const std::string& normalPath, int size,
-                        EditorLog& log, std::string& error) {
+namespace {
+
+// The bake itself, where a GL context is current (the render thread's).
+bool bakeMaps(const Graph& graph, const std::string& folder, const std::string& heightPath, const std::string& normalPath, int size,
+              std::string& error) {
     OiioImageLoader images;
     GLint maxLevel = 64;
     glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &maxLevel);
-    MaterialRenderer renderer(&images, folderOf(doc), maxLevel);
+    MaterialRenderer renderer(&images, folder, maxLevel);
     Diagnostics diagnostics;
-    const bool ok = renderer.setGraph(doc.graph(), diagnostics) &&
-                    exportBakedMaps(renderer, size, renderSettingsFor(doc.graph().settings), heightPath, normalPath,
+    const bool ok = renderer.setGraph(graph, diagnostics) &&
+                    exportBakedMaps(renderer, size, renderSettingsFor(graph.settings), heightPath, normalPath,
                                     [](const std::string& p, const ImagePixels& pixels, std::string& e) { return writeImage(p, pixels, 16, e); },
                                     diagnostics, error);
-    if (!ok) {
-        if (error.empty() && !diagnostics.empty()) error = formatDiagnostic(diagnostics.front());
-        log.error("export baked maps: " + error);
-        return false;
-    }
-    log.info("exported baked maps to " + heightPath);
-    return true;
+    if (!ok && error.empty()) error = diagnostics.empty() ? std::string("the bake failed") : formatDiagnostic(diagnostics.front());
+    return ok;
+}
+
+}  // namespace
+
+std::shared_ptr<MapExport> startMapExport(PreviewWorker& worker, const Document& doc, const std::string& heightPath,
+                                          const std::string& normalPath, int size) {
+    auto job = std::make_shared<MapExport>();
+    job->heightPath_ = heightPath;
+    worker.submitJob([job, graph = doc.graph(), folder = folderOf(doc), heightPath, normalPath, size](bool run) {
+        if (run) job->ok_ = bakeMaps(graph, folder, heightPath, normalPath, size, job->error_);
+        else job->error_ = "the render thread cannot draw (its OpenGL context failed)";
+        job->done_.store(true);
+    });
+    return job;
+}
+
+void MapExport::report(EditorLog& log) {
+    if (!done() || std::exchange(reported_, true)) return;
+    if (ok_) log.info("exported baked maps to " + heightPath_);
+    else log.error("export baked maps: " + error_);
 }
 
 void ExportDialogs::showGlsl(const std::string& documentPath) {
@@ -76,14 +94,14 @@ void ExportDialogs::showMaps(const std::string& documentPath) {
     openMaps_ = true;
 }
 
-void ExportDialogs::draw(const Document& doc, EditorLog& log) {
+void ExportDialogs::draw(const Document& doc, EditorLog& log, PreviewWorker& worker) {
     if (std::exchange(openGlsl_, false)) ImGui::OpenPopup("Export GLSL");
     if (std::exchange(openMaps_, false)) ImGui::OpenPopup("Export baked maps");
-    std::string error;  // a failure is in the log; the dialog stays open to try again
     if (ImGui::BeginPopupModal("Export GLSL", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::TextDisabled("The shader set and uniforms.json, as relevo export writes them.");
         ImGui::SetNextItemWidth(520);
         ImGui::InputText("folder", dir_, sizeof dir_);
+        std::string error;  // a failure is in the log; the dialog stays open to try again
         if (ImGui::Button("Export") && exportDocumentGlsl(doc, dir_, log, error)) ImGui::CloseCurrentPopup();
         ImGui::SameLine();
         if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
@@ -98,10 +116,20 @@ void ExportDialogs::draw(const Document& doc, EditorLog& log) {
         ImGui::SetNextItemWidth(120);
         ImGui::InputInt("size", &size_);
         size_ = std::clamp(size_, 1, limits::kBakeSize);
-        if (ImGui::Button("Export") && exportDocumentMaps(doc, height_, normal_, size_, log, error)) ImGui::CloseCurrentPopup();
+        if (running_ && running_->done()) {
+            running_->report(log);
+            if (running_->ok()) ImGui::CloseCurrentPopup();  // a failure is in the log: the dialog stays to try again
+            running_.reset();
+        }
+        ImGui::BeginDisabled(running_ != nullptr);
+        if (ImGui::Button(running_ ? "Exporting…" : "Export")) running_ = startMapExport(worker, doc, height_, normal_, size_);
+        ImGui::EndDisabled();
         ImGui::SameLine();
-        if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+        if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();  // a bake in flight finishes and is logged
         ImGui::EndPopup();
+    } else if (running_ && running_->done()) {
+        running_->report(log);
+        running_.reset();
     }
 }
 

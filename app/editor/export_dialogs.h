@@ -1,27 +1,47 @@
 // File → Export GLSL and File → Export baked maps: the two dialogs and the exports they run (also
 // run by scripts), writing what `relevo export` and `relevo bake` write.
 #pragma once
+#include <atomic>
+#include <memory>
 #include <string>
 
 #include "app/editor/document.h"
 #include "app/editor/editor_log.h"
+#include "app/editor/preview_worker.h"
 
 namespace relevo::editor {
 
 // The shader set and uniforms.json of the document's graph into dir. Logged either way.
 bool exportDocumentGlsl(const Document& doc, const std::string& dir, EditorLog& log, std::string& error);
-// 16-bit height and normal maps (normalPath may be empty) of size² texels. Needs a current GL context.
-bool exportDocumentMaps(const Document& doc, const std::string& heightPath, const std::string& normalPath, int size,
-                        EditorLog& log, std::string& error);
+// A bake of 16-bit height and normal maps (normalPath may be empty) of size² texels, run on the
+// render thread: started by startMapExport, finished when done.
+class MapExport {
+public:
+    bool done() const { return done_.load(); }
+    // Once done: whether it worked, and why not.
+    bool ok() const { return ok_; }
+    const std::string& error() const { return error_; }
+    // Once done, the first call logs the outcome; later calls do nothing.
+    void report(EditorLog& log);
+
+private:
+    friend std::shared_ptr<MapExport> startMapExport(PreviewWorker&, const Document&, const std::string&, const std::string&, int);
+    std::atomic<bool> done_{false};
+    bool ok_ = false, reported_ = false;
+    std::string error_, heightPath_;
+};
+std::shared_ptr<MapExport> startMapExport(PreviewWorker& worker, const Document& doc, const std::string& heightPath,
+                                          const std::string& normalPath, int size);
 
 class ExportDialogs {
 public:
     // Shows a dialog from the next frame, its paths beside the document.
     void showGlsl(const std::string& documentPath);
     void showMaps(const std::string& documentPath);
-    void draw(const Document& doc, EditorLog& log);
+    void draw(const Document& doc, EditorLog& log, PreviewWorker& worker);
 
 private:
+    std::shared_ptr<MapExport> running_;  // the dialog's bake in flight
     bool openGlsl_ = false, openMaps_ = false;
     char dir_[1024] = {}, height_[1024] = {}, normal_[1024] = {};
     int size_ = 1024;

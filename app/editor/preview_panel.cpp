@@ -113,6 +113,12 @@ void PreviewPanel::update(const Graph& graph) {
             offer(std::move(*frame));
         }
     if (auto frame = worker_->takeFinished()) offer(std::move(*frame));
+    // A render thread that cannot draw says so every frame: its requests are dropped, so no frame of
+    // its own will tell again.
+    diagnostics_ = shown_ ? shown_->diagnostics : Diagnostics{};
+    for (const PreviewWorker* w : {worker_.get(), compiler_.get()})
+        if (w)
+            if (auto why = w->failure()) diagnostics_.push_back({Severity::Error, *why, {}, {}, -1, 0, 0});
 }
 
 void PreviewPanel::offer(PreviewFrame frame) {
@@ -124,7 +130,6 @@ void PreviewPanel::offer(PreviewFrame frame) {
     // adds nothing but a flash of the old image, or none where the interpreter itself cannot compile.
     if (frame.failed && frame.path == EvaluationPath::Interpreted && compiler_) return;
     shown_ = std::move(frame);
-    diagnostics_ = shown_->diagnostics;
     for (int i = 0; i < 2; ++i)
         if (shown_->hasImage) stats_[i] = shown_->stats[i];
     ++renders_;

@@ -72,9 +72,31 @@ void PreviewWorker::submit(const PreviewRequest& request) {
     }
     {
         std::lock_guard lock(mutex_);
+        if (failure_) return;  // nothing will draw it: busy() must not stay true
         pending_ = request;
     }
     wake_.notify_one();
+}
+
+void PreviewWorker::submitJob(Job job) {
+    if (!threaded()) {
+        job(true);
+        return;
+    }
+    {
+        std::lock_guard lock(mutex_);
+        if (!failure_ && !stop_) {
+            jobs_.push_back(std::move(job));
+            job = nullptr;
+        }
+    }
+    if (job) job(false);
+    else wake_.notify_one();
+}
+
+std::optional<std::string> PreviewWorker::failure() const {
+    std::lock_guard lock(mutex_);
+    return failure_;
 }
 
 void PreviewWorker::submitThumbnails(ThumbnailRequest request) {
@@ -157,11 +179,19 @@ void PreviewWorker::renderOne(const PreviewRequest& request) {
 
 void PreviewWorker::run(std::string baseDir, int width, int height) {
     if (!bindContext_(true)) {
+        const std::string why = "preview: the render thread's OpenGL context could not be made current";
         PreviewFrame frame;
         frame.failed = true;
-        frame.diagnostics.push_back({Severity::Error, "preview: the render thread's OpenGL context could not be made current", {}, {}, -1, 0, 0});
-        std::lock_guard lock(mutex_);
-        finished_ = std::move(frame);
+        frame.diagnostics.push_back({Severity::Error, why, {}, {}, -1, 0, 0});
+        std::deque<Job> dropped;
+        {
+            std::lock_guard lock(mutex_);
+            failure_ = why;
+            pending_.reset();
+            dropped = std::exchange(jobs_, {});
+            finished_ = std::move(frame);
+        }
+        for (Job& job : dropped) job(false);
         return;
     }
     renderer_ = std::make_unique<PreviewRenderer>(baseDir, width, height, path_);
@@ -171,8 +201,16 @@ void PreviewWorker::run(std::string baseDir, int width, int height) {
         {
             std::unique_lock lock(mutex_);
             const auto thumbnailWaits = [this] { return thumbnails_.graph && nextThumbnail_ < thumbnails_.nodes.size(); };
-            wake_.wait(lock, [&] { return stop_ || pending_.has_value() || thumbnailWaits(); });
+            wake_.wait(lock, [&] { return stop_ || pending_.has_value() || !jobs_.empty() || thumbnailWaits(); });
             if (stop_) break;
+            if (!pending_ && !jobs_.empty()) {
+                Job job = std::move(jobs_.front());
+                jobs_.pop_front();
+                lock.unlock();
+                applyBaseDir(*renderer_, thumbnails.get());
+                job(true);
+                continue;
+            }
             if (!pending_) {
                 // Node previews only while no preview request waits, one node at a time.
                 lock.unlock();
@@ -195,6 +233,12 @@ void PreviewWorker::run(std::string baseDir, int width, int height) {
         std::lock_guard lock(mutex_);
         rendering_ = false;
     }
+    std::deque<Job> dropped;
+    {
+        std::lock_guard lock(mutex_);
+        dropped = std::exchange(jobs_, {});
+    }
+    for (Job& job : dropped) job(false);
     renderer_.reset();  // their GL objects belong to this thread's context
     thumbnails.reset();
     glFinish();

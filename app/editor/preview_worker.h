@@ -11,6 +11,7 @@
 #pragma once
 #include <atomic>
 #include <condition_variable>
+#include <deque>
 #include <functional>
 #include <mutex>
 #include <optional>
@@ -60,8 +61,18 @@ public:
     // The newest frame finished since the last call, which becomes the shown one; the set shown
     // before is released for reuse once the display context's commands so far have run.
     std::optional<PreviewFrame> takeFinished();
-    // A request is waiting or being drawn.
+    // A request is waiting or being drawn (never while the render context failed).
     bool busy() const;
+    // Why the render thread cannot draw (its context could not be made current); nullopt while it can.
+    // Requests and jobs are then dropped, and the first frame taken reports it.
+    std::optional<std::string> failure() const;
+
+    // GPU work besides the preview (a bake, the preset browser's thumbnails): run on the render thread
+    // with its context current, after any waiting preview request and before node previews; inline
+    // when there is no render thread. The job reports through what it captures; it is given false
+    // instead of run when the render context failed (or the worker stops first).
+    using Job = std::function<void(bool run)>;
+    void submitJob(Job job);
 
     // Replaces the node previews still to draw. Inline (no render thread), up to `inlineBudget` are
     // drawn per takeThumbnails() call instead.
@@ -87,6 +98,8 @@ private:
     mutable std::mutex mutex_;
     std::condition_variable wake_;
     std::optional<PreviewRequest> pending_;
+    std::deque<Job> jobs_;
+    std::optional<std::string> failure_;
     std::optional<PreviewFrame> finished_;
     bool rendering_ = false;
     bool stop_ = false;

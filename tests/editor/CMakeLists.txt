@@ -14,3 +14,9 @@ add_dependencies(relevo_editor_tests relevo)
 add_test(NAME relevo_editor_tests
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh $<TARGET_FILE:relevo_editor_tests>)
 set_tests_properties(relevo_editor_tests PROPERTIES TIMEOUT 900 LABELS "editor;xvfb")
+
+# The editor's render thread (PreviewWorker) headless on llvmpipe: jobs and a failing context.
+add_executable(relevo_preview_worker_tests preview_worker_test.cpp)
+target_link_libraries(relevo_preview_worker_tests PRIVATE relevo_editor relevo_test_gl_support GTest::gtest_main)
+target_compile_options(relevo_preview_worker_tests PRIVATE ${RELEVO_WARNINGS})
+gtest_discover_tests(relevo_preview_worker_tests DISCOVERY_TIMEOUT 60)

@@ -392,6 +392,19 @@ TEST_F(Editor, AnImageFileChangedOnDiskReachesThePreview) {
     EXPECT_FALSE(samePixels(loadPng(path("before.png")), loadPng(path("after.png")))) << "the changed image did not reach the preview";
 }
 
+// #16 item 4: the preset browser's thumbnails render on the render thread as jobs; frames go on
+// meanwhile, and the thumbnails arrive.
+TEST_F(Editor, PresetBrowserThumbnailsRenderOnTheRenderThread) {
+    json s = json::array();
+    s.push_back(act("wait_preview"));
+    s.push_back(act("preset_browser", {{"open", true}}));
+    s.push_back(act("wait_thumbnails", {{"presets", 2}}));
+    s.push_back(act("screenshot", {{"path", path("presets.png")}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    const CommandRun r = relevo("edit " + marblePath() + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+}
+
 TEST_F(Editor, AStructuralEditCompilesOnTheRenderThreadWhileFramesGoOn) {
     // A new node type means new programs: generate, compile, link and the driver's first draws
     // take hundreds of milliseconds on llvmpipe. They run on the preview's thread, so the frame loop

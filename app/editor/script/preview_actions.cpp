@@ -79,7 +79,9 @@ void thumbnailSwitches(Steps& s, const json& j) {
 void waitThumbnails(Steps& s, const json& j) {
     s.poll([j](ScriptHost& h, int waited, double seconds, std::string& error) {
         const NodeThumbnails& t = h.thumbnails();
-        const bool done = j.contains("node") ? !t.stale(j["node"].get<int>()) : t.pending() == 0;
+        const bool done = j.contains("presets") ? h.presetThumbnails() >= j["presets"].get<int>()
+                          : j.contains("node")  ? !t.stale(j["node"].get<int>())
+                                                : t.pending() == 0;
         return waitOr(done && waited >= 2, seconds, j, "node previews did not finish in time", error);
     });
 }
@@ -98,8 +100,9 @@ std::vector<ScriptActionDef> previewActions() {
          "preview controls: wireframe, difference view, reset camera, rotate [daz, del] degrees, zoom factor, pan [dx, dy]", previewControls},
         {"thumbnails", {{"enabled", Field::Bool, false}, {"node", Field::Int, false}, {"show", Field::Bool, false}, {"budget", Field::Int, false}},
          "per-node previews: globally on/off, one node's on/off, renders per frame", thumbnailSwitches},
-        {"wait_thumbnails", {{"seconds", Field::Number, false}, {"node", Field::Int, false}},
-         "wait (up to seconds, default 120) until every node preview (or node's) is up to date", waitThumbnails},
+        {"wait_thumbnails", {{"seconds", Field::Number, false}, {"node", Field::Int, false}, {"presets", Field::Int, false}},
+         "wait (up to seconds, default 120) until every node preview (or node's) is up to date, or the preset browser shows `presets` thumbnails",
+         waitThumbnails},
     };
 }
 

@@ -2,6 +2,7 @@
 #include <filesystem>
 
 #include "app/editor/export_dialogs.h"
+#include "app/editor/preview_panel.h"
 #include "app/editor/script/script_actions.h"
 #include "app/editor/work_session.h"
 
@@ -79,10 +80,15 @@ std::vector<ScriptActionDef> sessionActions() {
         {"export_maps", {{"path", Field::String, true}, {"normal", Field::String, false}, {"size", Field::Int, false}},
          "File > Export baked maps (what relevo bake writes; size default 1024)",
          [](Steps& s, const json& j) {
-             once(s, [height = j["path"].get<std::string>(), normal = j.value("normal", std::string()), size = j.value("size", 1024)](ScriptHost& h) {
-                 std::string error;
-                 if (!exportDocumentMaps(h.document(), height, normal, size, h.log(), error) && error.empty()) error = "the export failed";
-                 return error;
+             // On the render thread, as the dialog's: the script waits for it.
+             auto job = std::make_shared<std::shared_ptr<MapExport>>();
+             s.poll([job, height = j["path"].get<std::string>(), normal = j.value("normal", std::string()), size = j.value("size", 1024)](
+                        ScriptHost& h, int, double, std::string& error) {
+                 if (!*job) *job = startMapExport(h.preview().worker(), h.document(), height, normal, size);
+                 if (!(*job)->done()) return Poll::Wait;
+                 (*job)->report(h.log());
+                 error = (*job)->error();
+                 return (*job)->ok() ? Poll::Done : Poll::Failed;
              });
          }},
         {"preset_browser", {{"open", Field::Bool, false}}, "show (or hide) the preset browser",
