@@ -16,23 +16,59 @@ void NodeCanvas::openAddMenu(std::optional<PinRef> pendingFrom, bool pendingIsOu
     addMenuRequested_ = true;
 }
 
+std::optional<Link> NodeCanvas::pendingLink(const std::string& type) const {
+    if (!addPending_) return std::nullopt;
+    // The new node's first pin that takes the link, judged on the graph with it added.
+    Graph preview = doc_.graph();
+    const NodeId id = preview.addNode(type);
+    const NodeDef* def = findNodeDef(type);
+    for (const PinDef& pd : addPending_->input ? def->outputs : def->inputs) {
+        const Link candidate = addPending_->input ? Link{{id, pd.name}, addPending_->pin} : Link{addPending_->pin, {id, pd.name}};
+        if (!checkLink(preview, candidate.from, candidate.to)) return candidate;
+    }
+    return std::nullopt;
+}
+
+CanvasPoint NodeCanvas::freePlace(const std::string& type, CanvasPoint at) const {
+    // The new node's rectangle: inside the view, then moved down past the nodes it would cover.
+    const NodeDef* def = findNodeDef(type);
+    Node probe;
+    probe.type = type;
+    const double h = nodeHeight(doc_.graph(), probe, *def);
+    const CanvasPoint lo = toCanvas(regionMin_), hi = toCanvas(regionMax_);
+    const double margin = 8.0 / zoom_;
+    auto inside = [&](CanvasPoint p) {
+        p[0] = std::clamp(p[0], lo[0] + margin, std::max(lo[0] + margin, hi[0] - kNodeWidth - margin));
+        p[1] = std::clamp(p[1], lo[1] + margin, std::max(lo[1] + margin, hi[1] - h - margin));
+        return p;
+    };
+    auto overlaps = [&](CanvasPoint p) {
+        for (const Node& n : doc_.graph().nodes) {
+            const NodeDef* d = findNodeDef(n.type);
+            if (!d) continue;
+            const CanvasPoint q = nodePosition(n.id);
+            const double nh = boxHeight(n, *d);
+            if (p[0] < q[0] + kNodeWidth + 10 && q[0] < p[0] + kNodeWidth + 10 && p[1] < q[1] + nh + 10 && q[1] < p[1] + h + 10) return true;
+        }
+        return false;
+    };
+    CanvasPoint p = inside(at);
+    // Down the column first, then the next columns to the right; the cursor's place when all is full.
+    for (int column = 0; column < 6; ++column)
+        for (int step = 0; step < 40; ++step) {
+            const CanvasPoint c = inside({at[0] + column * (kNodeWidth + 20), at[1] + step * 20.0});
+            if (!overlaps(c)) return c;
+        }
+    return p;
+}
+
 void NodeCanvas::addFromMenu(const std::string& type) {
     std::vector<std::unique_ptr<EditCommand>> steps;
-    steps.push_back(makeAddNode(type, addAt_));
+    steps.push_back(makeAddNode(type, freePlace(type, addAt_)));
     std::string description = "Add " + findNodeDef(type)->title;
     if (addPending_) {
-        // Connect the new node's first pin that takes the link, judged on the graph with it added.
-        Graph preview = doc_.graph();
-        const NodeId id = preview.addNode(type);
         const NodeDef* def = findNodeDef(type);
-        std::optional<Link> link;
-        for (const PinDef& pd : addPending_->input ? def->outputs : def->inputs) {
-            const Link candidate = addPending_->input ? Link{{id, pd.name}, addPending_->pin} : Link{addPending_->pin, {id, pd.name}};
-            if (!checkLink(preview, candidate.from, candidate.to)) {
-                link = candidate;
-                break;
-            }
-        }
+        const std::optional<Link> link = pendingLink(type);
         if (link) {
             steps.push_back(makeConnect(*link));
             description += " (linked)";
@@ -69,6 +105,7 @@ void NodeCanvas::drawAddMenu() {
     std::vector<std::pair<int, const NodeDef*>> matches;
     for (const NodeDef& def : nodeLibrary()) {
         if (def.type == kOutputNodeType && hasOutput) continue;
+        if (addPending_ && !pendingLink(def.type)) continue;  // from a pin: only types that can take its link
         std::string title = def.title;
         std::transform(title.begin(), title.end(), title.begin(), [](unsigned char c) { return char(std::tolower(c)); });
         int rank = -1;
@@ -93,7 +130,14 @@ void NodeCanvas::drawAddMenu() {
             ImGui::TextDisabled("%s", std::string(categoryName(def.category)).c_str());
         }
         if (ImGui::Selectable(def.title.c_str(), static_cast<int>(i) == addHighlight_)) picked = def.type;
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n%s", def.type.c_str(), def.description.c_str());
+        if (ImGui::IsItemHovered()) {
+            ImGui::BeginTooltip();
+            ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28);
+            ImGui::TextUnformatted(def.type.c_str());
+            ImGui::TextUnformatted(def.description.c_str());
+            ImGui::PopTextWrapPos();
+            ImGui::EndTooltip();
+        }
     }
     ImGui::EndChild();
     if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) ImGui::CloseCurrentPopup();

@@ -114,7 +114,7 @@ void NodeCanvas::handleMouse() {
                 const NodeDef* def = findNodeDef(n.type);
                 if (!def) continue;
                 const CanvasPoint p = nodePosition(n.id);
-                if (p[0] <= x1 && p[0] + kNodeWidth >= x0 && p[1] <= y1 && p[1] + nodeHeight(doc_.graph(), n, *def) >= y0) selection_.insert(n.id);
+                if (p[0] <= x1 && p[0] + kNodeWidth >= x0 && p[1] <= y1 && p[1] + boxHeight(n, *def) >= y0) selection_.insert(n.id);
             }
         }
     }

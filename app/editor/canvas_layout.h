@@ -15,6 +15,9 @@ inline constexpr double kNodeWidth = 180.0;
 inline constexpr double kTitleHeight = 24.0;
 inline constexpr double kRowHeight = 20.0;
 inline constexpr double kPinRadius = 5.0;
+// A node preview's side in canvas units: at zoom 1 one texel per pixel (ThumbnailRenderer::kSize).
+inline constexpr double kThumbnailSide = 64.0;
+inline constexpr double kThumbnailPad = 6.0;
 inline constexpr double kGridStep = 32.0;
 inline constexpr double kMinZoom = 0.2, kMaxZoom = 3.0;
 

@@ -127,7 +127,7 @@ void EditorApp::makePreview(const std::string& folder) {
         if (!inspector_.editSettings(s, what, error)) log_.error(error);
     };
     thumbnails_ = std::make_unique<NodeThumbnails>(preview_->worker());
-    canvas_.thumbnail = [this](NodeId id) { return thumbnails_ ? thumbnails_->texture(id) : std::nullopt; };
+    canvas_.thumbnail = [this](NodeId id) { return thumbnails_ ? thumbnails_->forCanvas(id) : std::nullopt; };
 }
 
 bool EditorApp::startedWithoutFile() const {
@@ -359,6 +359,18 @@ void EditorApp::queueDrop(std::vector<std::string> paths) {
 
 void EditorApp::close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 
+namespace {
+// How a preset names a dropped image: relative to the preset's folder (the file and its images move
+// together), absolute for a material not saved yet.
+std::string imagePathFor(const std::string& image, const std::string& documentPath) {
+    std::error_code ec;
+    const fs::path absolute = fs::absolute(image, ec).lexically_normal();
+    if (documentPath.empty()) return absolute.string();
+    const fs::path relative = absolute.lexically_relative(fs::absolute(documentPath, ec).parent_path().lexically_normal());
+    return relative.empty() ? absolute.string() : relative.generic_string();
+}
+}  // namespace
+
 void EditorApp::drop(const std::vector<std::string>& paths) {
     Document& doc = session_.document();
     for (const std::string& p : paths) {
@@ -382,9 +394,8 @@ void EditorApp::drop(const std::vector<std::string>& paths) {
             continue;
         }
         const NodeId id = doc.lastCreated().front();
-        std::error_code ec;
         doc.closeMerge();
-        if (!doc.execute(makeSetParam(id, "path", ParamValue::makeString(fs::absolute(p, ec).string())), error)) log_.error(error);
+        if (!doc.execute(makeSetParam(id, "path", ParamValue::makeString(imagePathFor(p, doc.path()))), error)) log_.error(error);
         doc.closeMerge();
         canvas_.setSelection({id});
         log_.info("added image " + p);

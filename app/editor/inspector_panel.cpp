@@ -61,7 +61,9 @@ void InspectorPanel::drawNode(const Node& node) {
         return;
     }
     ImGui::Text("%s  #%d", def->title.c_str(), node.id);
+    ImGui::PushTextWrapPos(0.0f);  // wrapped at the panel's edge, never cut
     ImGui::TextDisabled("%s", def->description.c_str());
+    ImGui::PopTextWrapPos();
     ImGui::Separator();
     ramps_.draw(node);
     if (def->params.empty()) ImGui::TextDisabled("No parameters.");

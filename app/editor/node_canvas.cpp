@@ -145,7 +145,7 @@ std::optional<NodeId> NodeCanvas::nodeAt(ImVec2 s) const {
         const NodeDef* def = findNodeDef(it->type);
         if (!def) continue;
         const CanvasPoint c = toCanvas(s), p = nodePosition(it->id);
-        if (c[0] >= p[0] && c[0] <= p[0] + kNodeWidth && c[1] >= p[1] && c[1] <= p[1] + nodeHeight(doc_.graph(), *it, *def)) return it->id;
+        if (c[0] >= p[0] && c[0] <= p[0] + kNodeWidth && c[1] >= p[1] && c[1] <= p[1] + boxHeight(*it, *def)) return it->id;
     }
     return std::nullopt;
 }
@@ -157,7 +157,54 @@ PinType NodeCanvas::shownType(const Node& node, const PinDef& pin) const {
     return it == v.genericTypes.end() ? PinType::Generic : it->second;
 }
 
+double NodeCanvas::thumbnailSpace(NodeId node) const {
+    return thumbnail && thumbnail(node) ? kThumbnailSide + 2 * kThumbnailPad : 0.0;
+}
+
+double NodeCanvas::boxHeight(const Node& node, const NodeDef& def) const {
+    return nodeHeight(doc_.graph(), node, def) + thumbnailSpace(node.id);
+}
+
+std::optional<std::pair<ImVec2, ImVec2>> NodeCanvas::nodeScreenRect(NodeId id) const {
+    const Node* n = doc_.graph().findNode(id);
+    const NodeDef* def = n ? findNodeDef(n->type) : nullptr;
+    if (!def) return std::nullopt;
+    const CanvasPoint p = nodePosition(id);
+    return std::pair{toScreen(p), toScreen({p[0] + kNodeWidth, p[1] + boxHeight(*n, *def)})};
+}
+
+std::optional<std::pair<ImVec2, ImVec2>> NodeCanvas::thumbnailScreenRect(NodeId id) const {
+    const Node* n = doc_.graph().findNode(id);
+    const NodeDef* def = n ? findNodeDef(n->type) : nullptr;
+    if (!def || thumbnailSpace(id) <= 0) return std::nullopt;
+    const CanvasPoint p = nodePosition(id);
+    const double x0 = p[0] + (kNodeWidth - kThumbnailSide) * 0.5, y0 = p[1] + nodeHeight(doc_.graph(), *n, *def) + kThumbnailPad;
+    return std::pair{toScreen({x0, y0}), toScreen({x0 + kThumbnailSide, y0 + kThumbnailSide})};
+}
+
 // [SECTION] Drawing
+void NodeCanvas::drawThumbnail(ImDrawList* dl, const Node& node) {
+    if (!thumbnail) return;
+    const auto t = thumbnail(node.id);
+    const auto rect = thumbnailScreenRect(node.id);
+    if (!t || !rect) return;
+    const auto [t0, t1] = *rect;
+    if (t->texture) dl->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(t->texture)), t0, t1);
+    else dl->AddRectFilled(t0, t1, IM_COL32(40, 42, 48, 255));
+    dl->AddRect(t0, t1, IM_COL32(20, 20, 24, 255));
+    if (t->stale) {
+        // Out of date: dimmed, with a marker in the corner until the new image arrives.
+        dl->AddRectFilled(t0, t1, IM_COL32(30, 31, 36, 110));
+        const float r = std::max(3.0f, f(5 * zoom_));
+        const ImVec2 c{t1.x - r - 2, t0.y + r + 2};
+        dl->AddCircleFilled(c, r, IM_COL32(230, 180, 60, 230));
+        dl->AddCircle(c, r, IM_COL32(20, 20, 24, 255));
+    }
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    if (hovered_ && drag_ == Drag::None && mouse.x >= t0.x && mouse.x < t1.x && mouse.y >= t0.y && mouse.y < t1.y && !t->tooltip.empty())
+        ImGui::SetTooltip("%s", t->tooltip.c_str());
+}
+
 void NodeCanvas::draw(const NodeBadges& badges) {
     updateAutoLayout();
     regionMin_ = ImGui::GetCursorScreenPos();
@@ -166,8 +213,9 @@ void NodeCanvas::draw(const NodeBadges& badges) {
     size.y = std::max(size.y, 50.0f);
     regionMax_ = add(regionMin_, size);
     if (firstFrame_) {
+        // A document opens framed unless its saved view already shows every node whole.
         firstFrame_ = false;
-        if (!autoPositions_.empty()) frameAll();
+        if (!autoPositions_.empty() || !everyNodeVisible()) frameAll();
     }
 
     ImGui::InvisibleButton("##canvas", size,
@@ -239,20 +287,13 @@ void NodeCanvas::drawNode(ImDrawList* dl, const Node& node, const NodeBadges& ba
     const NodeDef* def = findNodeDef(node.type);
     if (!def) return;
     const CanvasPoint p = nodePosition(node.id);
-    const ImVec2 a = toScreen(p), b = toScreen({p[0] + kNodeWidth, p[1] + nodeHeight(doc_.graph(), node, *def)});
+    const ImVec2 a = toScreen(p), b = toScreen({p[0] + kNodeWidth, p[1] + boxHeight(node, *def)});
     if (b.x < regionMin_.x || a.x > regionMax_.x || b.y < regionMin_.y || a.y > regionMax_.y) return;
     const float rounding = f(5 * zoom_);
     const bool selected = selection_.count(node.id) > 0;
     const bool hasBadge = badges.count(node.id) > 0;
     dl->AddRectFilled(a, b, IM_COL32(52, 54, 62, 240), rounding);
-    if (thumbnail)
-        if (const auto texture = thumbnail(node.id)) {
-            // Under the node, outside its body, so pins and rows keep their places.
-            const float side = f(kNodeWidth * zoom_ * 0.45);
-            const ImVec2 t0{a.x, b.y + f(3 * zoom_)}, t1{a.x + side, b.y + f(3 * zoom_) + side};
-            dl->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(*texture)), t0, t1);
-            dl->AddRect(t0, t1, IM_COL32(20, 20, 24, 255));
-        }
+    drawThumbnail(dl, node);
     const ImVec2 titleMax{b.x, a.y + f(kTitleHeight * zoom_)};
     const ImU32 titleCol = def->category == NodeCategory::Noise    ? IM_COL32(70, 95, 140, 255)
                            : def->category == NodeCategory::Texture ? IM_COL32(120, 90, 50, 255)
@@ -270,12 +311,16 @@ void NodeCanvas::drawNode(ImDrawList* dl, const Node& node, const NodeBadges& ba
     const float baseSize = ImGui::GetFontSize();
     const float textSize = std::clamp(baseSize * f(zoom_), 9.0f, baseSize * 2.5f);
     const bool showTitle = baseSize * zoom_ >= 5.0;
-    const bool showRows = baseSize * zoom_ >= 8.0;
+    // Rows only while their text is drawn at the nodes' own scale (never enlarged past the row it is on
+    // into the neighbours); titles a little longer, clipped to the title bar.
+    const bool showRows = baseSize * zoom_ >= 9.0;
     const float pad = f(6 * zoom_);
     if (showTitle) {
         const std::string title = def->title + "  #" + std::to_string(node.id);
+        dl->PushClipRect(a, {titleMax.x - f(4 * zoom_), titleMax.y}, true);
         dl->AddText(font, textSize, {a.x + pad, a.y + (titleMax.y - a.y - textSize) * 0.5f}, IM_COL32(240, 240, 240, 255),
                     title.c_str());
+        dl->PopClipRect();
     }
     const ImVec2 mouse = ImGui::GetIO().MousePos;
     if (hasBadge) {
@@ -428,13 +473,20 @@ void NodeCanvas::frame(const std::set<NodeId>& nodes) {
         x0 = std::min(x0, p[0]);
         y0 = std::min(y0, p[1]);
         x1 = std::max(x1, p[0] + kNodeWidth);
-        y1 = std::max(y1, p[1] + nodeHeight(doc_.graph(), n, *def));
+        y1 = std::max(y1, p[1] + boxHeight(n, *def));
     }
     if (x0 > x1) return;
     const double margin = 40;
     const double w = std::max(1.0, double(regionMax_.x - regionMin_.x)), h = std::max(1.0, double(regionMax_.y - regionMin_.y));
     zoom_ = std::clamp(std::min(w / (x1 - x0 + 2 * margin), h / (y1 - y0 + 2 * margin)), kMinZoom, 1.5);
     pan_ = {(x0 + x1) * 0.5 - w * 0.5 / zoom_, (y0 + y1) * 0.5 - h * 0.5 / zoom_};
+}
+
+bool NodeCanvas::everyNodeVisible() const {
+    for (const Node& n : doc_.graph().nodes)
+        if (const auto r = nodeScreenRect(n.id))
+            if (r->first.x < regionMin_.x || r->first.y < regionMin_.y || r->second.x > regionMax_.x || r->second.y > regionMax_.y) return false;
+    return true;
 }
 
 void NodeCanvas::frameSelection() { frame(selection_); }

@@ -32,8 +32,17 @@ public:
     void resetView();  // from the document's editor state
     // Draws into the current ImGui window's content region and handles its input.
     void draw(const NodeBadges& badges);
-    // Per-node preview textures (GL names), drawn under each node; nullopt: none for that node.
-    std::function<std::optional<unsigned>(NodeId)> thumbnail;
+    // A node's preview as the canvas draws it, inside the node below its rows (the node grows to
+    // hold it); nullopt: the node shows none (previews off, or off for it).
+    struct Thumbnail {
+        unsigned texture = 0;  // GL name; 0 while the first image is on its way
+        bool stale = false;    // out of date: being recomputed, or the graph is invalid
+        std::string tooltip;   // what the image shows, e.g. its value range
+    };
+    std::function<std::optional<Thumbnail>(NodeId)> thumbnail;
+    // The screen rectangles of a node and of its preview (for scripts checking the layout).
+    std::optional<std::pair<ImVec2, ImVec2>> nodeScreenRect(NodeId node) const;
+    std::optional<std::pair<ImVec2, ImVec2>> thumbnailScreenRect(NodeId node) const;
 
     // [SECTION] Actions, shared by the mouse/keyboard handlers, menus and scripts
     const std::set<NodeId>& selection() const { return selection_; }
@@ -46,6 +55,11 @@ public:
     void deleteSelection();
     void frameSelection();  // everything when nothing is selected
     void frameAll();
+    // Every node's whole rectangle is inside the canvas's region.
+    bool everyNodeVisible() const;
+    // Lays the selected nodes (all when none is selected) out in columns from the output, each
+    // stacked with the nodes' real heights: one undoable move (canvas_arrange.cpp).
+    void arrange();
     void openAddMenu(std::optional<PinRef> pendingFrom = {}, bool pendingIsOutput = true);
 
     // [SECTION] Geometry, for scripts that drive the canvas with synthetic mouse input
@@ -71,6 +85,7 @@ private:
     void drawGrid(ImDrawList* dl) const;
     void drawLinks(ImDrawList* dl) const;
     void drawNode(ImDrawList* dl, const Node& node, const NodeBadges& badges);
+    void drawThumbnail(ImDrawList* dl, const Node& node);
     void drawInlineValue(const Node& node, const PinDef& pin, ImVec2 centreLeft, float x1, float fontScale);
     void drawAddMenu();
     void handleMouse();
@@ -81,6 +96,14 @@ private:
     void refuse(const std::string& why);
     bool run(std::unique_ptr<EditCommand> command);
     void addFromMenu(const std::string& type);
+    // From a pin, the link a new node of type would make (its first pin that takes it); nullopt when none.
+    std::optional<Link> pendingLink(const std::string& type) const;
+    // Where a new node of type goes for the canvas point at: fully inside the view, not over another node.
+    CanvasPoint freePlace(const std::string& type, CanvasPoint at) const;
+    // Canvas units below a node's rows that its thumbnail takes (0 when it shows none).
+    double thumbnailSpace(NodeId node) const;
+    // The node's whole height in canvas units: its rows and its thumbnail.
+    double boxHeight(const Node& node, const NodeDef& def) const;
     void frame(const std::set<NodeId>& nodes);
     void updateAutoLayout();
     PinType shownType(const Node& node, const PinDef& pin) const;

@@ -1,6 +1,8 @@
 // Per-node thumbnails: upstream keys, requests to the render thread, uploads within a budget.
 #include "app/editor/node_thumbnails.h"
 
+#include <cstdio>
+
 #include <algorithm>
 #include <functional>
 #include <sstream>
@@ -50,7 +52,8 @@ void NodeThumbnails::update(const Graph& graph, const std::string& filesVersion)
         filesVersion_ = filesVersion;
         // An invalid graph keeps the stale images and asks for nothing. A changed image file changes
         // every key (a node's upstream may read it).
-        wanted_ = validate(graph).ok ? upstreamKeys(graph) : std::map<NodeId, std::string>{};
+        graphValid_ = validate(graph).ok;
+        wanted_ = graphValid_ ? upstreamKeys(graph) : std::map<NodeId, std::string>{};
         if (!filesVersion.empty())
             for (auto& [id, key] : wanted_) key += "|files:" + filesVersion;
         for (auto it = entries_.begin(); it != entries_.end();)
@@ -74,7 +77,7 @@ void NodeThumbnails::update(const Graph& graph, const std::string& filesVersion)
         if (w == wanted_.end() || w->second != r.key) continue;  // out of date meanwhile
         Entry& e = entries_[r.node];
         e.key = r.key;  // a failure is not retried until the upstream changes
-        if (r.rgba) upload(e, *r.rgba);
+        if (r.image) upload(e, *r.image);
         ++uploadsLastFrame_;
         ++totalRenders_;
     }
@@ -84,7 +87,10 @@ void NodeThumbnails::update(const Graph& graph, const std::string& filesVersion)
     for (const auto& [id, key] : wanted_) pending_ += !hidden.count(id) && stale(id);
 }
 
-void NodeThumbnails::upload(Entry& e, const std::vector<std::uint8_t>& rgba) {
+void NodeThumbnails::upload(Entry& e, const ThumbnailImage& image) {
+    e.range = image.range;
+    e.colour = image.colour;
+    e.failed = image.failed;
     if (!e.texture.id()) {
         e.texture = gl::Texture::create(GL_TEXTURE_2D);
         glTextureStorage2D(e.texture.id(), 1, GL_RGBA8, kSize, kSize);
@@ -92,7 +98,32 @@ void NodeThumbnails::upload(Entry& e, const std::vector<std::uint8_t>& rgba) {
         glTextureParameteri(e.texture.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     }
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTextureSubImage2D(e.texture.id(), 0, 0, 0, kSize, kSize, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glTextureSubImage2D(e.texture.id(), 0, 0, 0, kSize, kSize, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+}
+
+std::optional<NodeCanvas::Thumbnail> NodeThumbnails::forCanvas(NodeId node) const {
+    if (!enabled || hidden.count(node)) return std::nullopt;
+    auto it = entries_.find(node);
+    const bool has = it != entries_.end() && it->second.texture.id();
+    if (!has && !wanted_.count(node)) return std::nullopt;
+    NodeCanvas::Thumbnail t;
+    t.stale = !graphValid_ || stale(node);
+    if (!has) {
+        t.tooltip = "being computed";
+        return t;
+    }
+    const Entry& e = it->second;
+    t.texture = e.texture.id();
+    auto number = [](double x) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.4g", x);
+        return std::string(buf);
+    };
+    t.tooltip = e.failed ? "cannot be evaluated"
+                : e.colour ? "colour, as shown (linear " + number(e.range[0]) + " to " + number(e.range[1]) + " over the channels)"
+                           : "values " + number(e.range[0]) + " to " + number(e.range[1]) + " shown black to white";
+    if (t.stale) t.tooltip += graphValid_ ? " — being recomputed" : " — out of date: the graph is invalid";
+    return t;
 }
 
 std::optional<unsigned> NodeThumbnails::texture(NodeId node) const {

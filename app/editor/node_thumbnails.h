@@ -5,6 +5,7 @@
 // thumbnail is re-rendered only when the key of its node's upstream subgraph (types, parameter
 // values, links) changes; stale images stay until refreshed. Toggled globally and per node.
 #pragma once
+#include <array>
 #include <map>
 #include <memory>
 #include <optional>
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "app/editor/node_canvas.h"
 #include "app/editor/preview_worker.h"
 #include "app/gl/objects.h"
 #include "core/graph.h"
@@ -33,6 +35,9 @@ public:
     void update(const Graph& graph, const std::string& filesVersion = {});
     // The node's texture (possibly stale); nullopt when it has none or thumbnails are off for it.
     std::optional<unsigned> texture(NodeId node) const;
+    // What the canvas draws for the node: nullopt when previews are off (globally or for it) or the
+    // node has none; else its texture (0 before the first arrives), staleness and value range.
+    std::optional<NodeCanvas::Thumbnail> forCanvas(NodeId node) const;
     bool stale(NodeId node) const;
     int uploadsLastFrame() const { return uploadsLastFrame_; }
     int maxUploadsPerFrame() const { return maxUploadsPerFrame_; }
@@ -47,13 +52,16 @@ private:
     struct Entry {
         gl::Texture texture;
         std::string key;
+        std::array<double, 2> range{};
+        bool colour = false, failed = false;
     };
-    void upload(Entry& entry, const std::vector<std::uint8_t>& rgba);
+    void upload(Entry& entry, const ThumbnailImage& image);
 
     PreviewWorker& worker_;
     std::optional<Graph> graph_;
     std::string filesVersion_;  // graph_'s image file versions
     std::map<NodeId, std::string> wanted_;
+    bool graphValid_ = true;
     std::map<NodeId, Entry> entries_;
     std::optional<Graph> askedGraph_;  // what the last request was for
     std::set<NodeId> askedHidden_;

@@ -31,7 +31,7 @@ struct ThumbnailRequest {
 struct ThumbnailResult {
     NodeId node = 0;
     std::string key;
-    std::optional<std::vector<std::uint8_t>> rgba;  // empty: the node could not be drawn (keep the old image)
+    std::optional<ThumbnailImage> image;  // empty: the node could not be drawn (keep the old image)
 };
 
 class PreviewWorker {

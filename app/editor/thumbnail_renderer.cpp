@@ -34,7 +34,7 @@ void ThumbnailRenderer::setBaseDir(std::string baseDir) {
     rendererGraph_.reset();
 }
 
-std::optional<std::vector<std::uint8_t>> ThumbnailRenderer::render(const Graph& graph, NodeId id) {
+std::optional<ThumbnailImage> ThumbnailRenderer::render(const Graph& graph, NodeId id) {
     const std::vector<SurfacePoint> points = previewPoints();
     if (!(rendererGraph_ && *rendererGraph_ == graph)) {
         Diagnostics ignored;
@@ -57,15 +57,18 @@ std::optional<std::vector<std::uint8_t>> ThumbnailRenderer::render(const Graph& 
     if (nodeValues_ && probe)
         if (auto it = nodeValues_->find(id); it != nodeValues_->end()) values = it->second;
     if (!values) values = renderer_->evaluate(points, probe, diagnostics);
-    std::vector<std::uint8_t> rgba(points.size() * 4, 0);
+    ThumbnailImage image;
+    image.rgba.assign(points.size() * 4, 0);
     if (!values) {
+        image.failed = true;
         for (std::size_t i = 0; i < points.size(); ++i) {
-            rgba[4 * i] = 160;
-            rgba[4 * i + 3] = 255;
+            image.rgba[4 * i] = 160;
+            image.rgba[4 * i + 3] = 255;
         }
-        return rgba;
+        return image;
     }
     const bool scalar = def->outputs.empty() || validated_.pinType(*n, def->outputs.front()) == PinType::Float;
+    image.colour = !scalar && !def->outputs.empty() && def->outputs.front().color;
     double lo = 1e300, hi = -1e300;
     for (const auto& v : *values)
         for (int c = 0; c < (scalar ? 1 : 3); ++c)
@@ -73,17 +76,23 @@ std::optional<std::vector<std::uint8_t>> ThumbnailRenderer::render(const Graph& 
                 lo = std::min(lo, v[static_cast<std::size_t>(c)]);
                 hi = std::max(hi, v[static_cast<std::size_t>(c)]);
             }
+    image.range = lo <= hi ? std::array<double, 2>{lo, hi} : std::array<double, 2>{0.0, 0.0};
     const double range = hi - lo;
     auto map = [&](double x) {
         if (!std::isfinite(x)) return std::uint8_t(255);
+        if (image.colour) {  // linear RGB as the display shows it: sRGB-encoded
+            const double c = std::clamp(x, 0.0, 1.0);
+            const double srgb = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+            return static_cast<std::uint8_t>(std::lround(srgb * 255));
+        }
         const double t = range > 1e-12 ? (x - lo) / range : 0.5;
         return static_cast<std::uint8_t>(std::lround(std::clamp(t, 0.0, 1.0) * 255));
     };
     for (std::size_t i = 0; i < values->size(); ++i) {
-        for (int c = 0; c < 3; ++c) rgba[4 * i + static_cast<std::size_t>(c)] = map((*values)[i][scalar ? 0 : static_cast<std::size_t>(c)]);
-        rgba[4 * i + 3] = 255;
+        for (int c = 0; c < 3; ++c) image.rgba[4 * i + static_cast<std::size_t>(c)] = map((*values)[i][scalar ? 0 : static_cast<std::size_t>(c)]);
+        image.rgba[4 * i + 3] = 255;
     }
-    return rgba;
+    return image;
 }
 
 }  // namespace relevo::editor

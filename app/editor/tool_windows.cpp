@@ -23,6 +23,7 @@ const Shortcut kShortcuts[] = {
     {"F", "Frame selection"},
     {"Home", "Frame all"},
     {"P", "Show or hide the selected nodes' previews"},
+    {"Shift+P", "Arrange the selected nodes (all when none is selected) in columns from the output"},
     {"Middle drag, Space+drag", "Pan"},
     {"Mouse wheel", "Zoom about the cursor"},
     {"Ctrl+Z", "Undo"},

@@ -57,7 +57,7 @@ protected:
         Preset empty;
         empty.description = "empty";
         const NodeId out = empty.graph.addNode("output");
-        empty.editor.nodePositions[out] = {820, 300};
+        empty.editor.nodePositions[out] = {760, 300};  // inside the view, so opening keeps the view as saved
         std::string error;
         ASSERT_TRUE(savePresetFile(empty, path("empty.json"), error)) << error;
     }
@@ -473,6 +473,45 @@ TEST_F(Editor, QuittingDoesNotWaitForACompile) {
     EXPECT_TRUE(fs::exists(path("saved.json")));
 }
 
+// #17 item 2: a node's preview lies inside the node (which grows to hold it), at its texels' size at
+// zoom 1 or more, and says what it shows when hovered.
+TEST_F(Editor, NodePreviewsLieInsideTheirNodes) {
+    json s = json::array();
+    s.push_back(act("wait_thumbnails"));
+    // #17 item 3: a document opens framed, and the shipped layouts leave room for the previews.
+    s.push_back(act("expect", {{"thumbnails_pending", 0}, {"all_nodes_visible", true}, {"no_overlaps", true}}));
+    for (int node : {2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12}) s.push_back(act("expect", {{"thumbnail_inside", node}}));
+    s.push_back(act("screenshot", {{"path", path("marble.png")}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    const CommandRun r = relevo("edit " + marblePath() + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+}
+
+// Arrange (Shift+P): nodes piled on one another are laid out in columns from the output, each
+// column stacked with the nodes' real heights; one undo step puts them back.
+TEST_F(Editor, ArrangeLaysOutPiledNodesWithoutOverlapsInOneUndoStep) {
+    Preset p;
+    GraphBuilder b(p.graph);
+    const NodeId noise = b.add("noise"), fbm = b.add("fbm"), add = b.add("add"), out = b.add("output");
+    b.link(noise, "out", add, "a");
+    b.link(fbm, "out", add, "b");
+    b.link(add, "out", out, "displacement");
+    for (NodeId id : {noise, fbm, add, out}) p.editor.nodePositions[id] = {100.0 + id, 100.0 + id};  // piled up
+    std::string error;
+    ASSERT_TRUE(savePresetFile(p, path("piled.json"), error)) << error;
+    json s = json::array();
+    s.push_back(act("wait_thumbnails"));
+    s.push_back(act("expect", {{"no_overlaps", false}}));
+    s.push_back(act("arrange"));
+    s.push_back(act("frame_all"));
+    s.push_back(act("expect", {{"no_overlaps", true}, {"all_nodes_visible", true}, {"history", 1}, {"dirty", true}}));
+    s.push_back(act("undo"));
+    s.push_back(act("expect", {{"no_overlaps", false}, {"dirty", false}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    const CommandRun r = relevo("edit " + path("piled.json") + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+}
+
 TEST_F(Editor, WithoutARenderThreadThePreviewAndNodePreviewsRenderInline) {
     // The fallback for drivers that give no second shared context: same images, drawn in the frame.
     json s = json::array();
@@ -517,9 +556,9 @@ TEST_F(Editor, MarbleOnTheTorusBesideItsPomVersionSavedReopenedAndExported) {
     s.push_back(act("expect", {{"nodes", 12}, {"path", path("marble.json")}, {"dirty", false}, {"param", {10, "value", 0.04}}}));
     s.push_back(act("export_glsl", {{"dir", path("glsl-editor")}}));
     s.push_back(act("export_maps", {{"path", path("h-editor.png")}, {"normal", path("n-editor.png")}, {"size", 128}}));
-    // A dropped image adds an image node reading it.
+    // A dropped image adds an image node reading it, named relative to the preset (#17 item 3).
     s.push_back(act("drop", {{"paths", {path("h-editor.png")}}}));
-    s.push_back(act("expect", {{"nodes", 13}}));
+    s.push_back(act("expect", {{"nodes", 13}, {"param", {13, "path", "h-editor.png"}}}));
     std::ofstream(path("script.json")) << s.dump(1);
     CommandRun r = relevo("edit " + marblePath() + " --script " + path("script.json"));
     ASSERT_EQ(r.exitCode, 0) << r.out;

@@ -158,7 +158,7 @@ void shortcut(Steps& s, const json&) {
     s.keys(Combo);
 }
 constexpr char kUndo[] = "ctrl+z", kRedo[] = "ctrl+shift+z", kCopy[] = "ctrl+c", kCut[] = "ctrl+x", kDuplicate[] = "ctrl+d",
-               kDelete[] = "delete", kSelectAll[] = "ctrl+a", kFrameAll[] = "home", kFrameSelection[] = "f";
+               kDelete[] = "delete", kSelectAll[] = "ctrl+a", kFrameAll[] = "home", kFrameSelection[] = "f", kArrange[] = "shift+p";
 
 }  // namespace
 
@@ -203,6 +203,7 @@ std::vector<ScriptActionDef> canvasActions() {
         {"select_all", {}, "Ctrl+A", shortcut<kSelectAll>},
         {"frame_all", {}, "Home", shortcut<kFrameAll>},
         {"frame_selection", {}, "F", shortcut<kFrameSelection>},
+        {"arrange", {}, "Shift+P: arrange the selected nodes (all when none is selected) in columns from the output", shortcut<kArrange>},
         {"screenshot", {{"path", Field::String, true}}, "save the window as a PNG after this frame",
          [](Steps& s, const json& j) {
              const std::string path = j["path"].get<std::string>();

@@ -127,6 +127,36 @@ const std::vector<Expectation>& expectations() {
         {"no_thumbnail", Field::Int, [](ScriptHost& h, const json& v) {
              return h.thumbnails().texture(v.get<int>()) ? "expected no preview on node " + v.dump() : std::string();
          }},
+        {"thumbnail_inside", Field::Int, [](ScriptHost& h, const json& v) {
+             // The preview lies inside its node's rectangle, at least its texels' size at zoom 1.
+             const auto node = h.canvas().nodeScreenRect(v.get<int>());
+             const auto image = h.canvas().thumbnailScreenRect(v.get<int>());
+             if (!node || !image) return "expected a preview slot in node " + v.dump();
+             const bool inside = image->first.x >= node->first.x && image->first.y >= node->first.y &&
+                                 image->second.x <= node->second.x && image->second.y <= node->second.y;
+             if (!inside) return "the preview of node " + v.dump() + " is not inside the node";
+             const float side = (image->second.x - image->first.x) / static_cast<float>(h.canvas().zoom());
+             if (side < 63.5f) return "the preview of node " + v.dump() + " is " + std::to_string(side) + " canvas units wide, under 64";
+             return std::string();
+         }},
+        {"all_nodes_visible", Field::Bool, [](ScriptHost& h, const json& v) {
+             const bool got = h.canvas().everyNodeVisible();
+             return got == v.get<bool>() ? std::string() : std::string("expected ") + (v.get<bool>() ? "every node" : "some node not") + " visible in the canvas";
+         }},
+        {"no_overlaps", Field::Bool, [](ScriptHost& h, const json& v) {
+             // No two nodes' rectangles (with their previews) overlap.
+             const auto& nodes = h.document().graph().nodes;
+             std::string overlapping;
+             for (std::size_t i = 0; i < nodes.size() && overlapping.empty(); ++i)
+                 for (std::size_t k = i + 1; k < nodes.size(); ++k) {
+                     const auto a = h.canvas().nodeScreenRect(nodes[i].id), b = h.canvas().nodeScreenRect(nodes[k].id);
+                     if (a && b && a->first.x < b->second.x && b->first.x < a->second.x && a->first.y < b->second.y && b->first.y < a->second.y) {
+                         overlapping = "nodes " + std::to_string(nodes[i].id) + " and " + std::to_string(nodes[k].id) + " overlap";
+                         break;
+                     }
+                 }
+             return overlapping.empty() == v.get<bool>() ? std::string() : overlapping.empty() ? std::string("expected overlapping nodes") : overlapping;
+         }},
         {"recovery_file", Field::Bool, [](ScriptHost& h, const json& v) {
              std::error_code ec;
              const bool exists = fs::exists(h.session().recoveryFile(), ec);
