@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 #include <glm/gtc/matrix_transform.hpp>
@@ -85,6 +86,8 @@ void PreviewPanel::restore(const ViewState& state) {
     camera_ = state.view.camera;
     wireframe = state.view.wireframe;
     difference = state.view.difference;
+    layout = state.view.layout;
+    viewportSize_ = state.view.size;
     framed_ = state.framedFor.has_value();
     if (framed_) framedSurface_ = *state.framedFor;
 }
@@ -130,8 +133,14 @@ void PreviewPanel::offer(PreviewFrame frame) {
     // adds nothing but a flash of the old image, or none where the interpreter itself cannot compile.
     if (frame.failed && frame.path == EvaluationPath::Interpreted && compiler_) return;
     shown_ = std::move(frame);
-    for (int i = 0; i < 2; ++i)
-        if (shown_->hasImage) stats_[i] = shown_->stats[i];
+    // GPU times averaged over the frames drawn (one draw's time jumps with the driver's first-draw
+    // work and the evaluation path); triangles as they are.
+    for (int i = 0; i < 2; ++i) {
+        if (!shown_->hasImage || !shown_->stats[i].gpuMs) continue;
+        const double now = *shown_->stats[i].gpuMs;
+        stats_[i].gpuMs = stats_[i].gpuMs ? 0.75 * *stats_[i].gpuMs + 0.25 * now : now;
+        stats_[i].triangles = shown_->stats[i].triangles;
+    }
     ++renders_;
 }
 
@@ -170,11 +179,15 @@ void PreviewPanel::drawViewport(int index, const char* label, float w, float h) 
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s: drag to rotate, right/middle drag to pan, wheel to zoom", label);
     ImGui::PopID();
+    // The caption wraps within its viewport's width, never runs past it.
+    ImGui::PushTextWrapPos(at.x + w);
     if (index < 2) {
         const ViewportStats& s = stats_[index];
-        if (s.gpuMs) ImGui::Text("%s  %.2f ms GPU  %llu tris", label, *s.gpuMs, static_cast<unsigned long long>(s.triangles));
-        else ImGui::Text("%s  — ms GPU  %llu tris", label, static_cast<unsigned long long>(s.triangles));
-    } else ImGui::TextUnformatted("difference: red tess only, blue POM only, heat = depth");
+        char gpu[32] = "—";
+        if (s.gpuMs) std::snprintf(gpu, sizeof gpu, "%.2f", *s.gpuMs);
+        ImGui::TextWrapped("%s  %s ms GPU  %llu tris", label, gpu, static_cast<unsigned long long>(s.triangles));
+    } else ImGui::TextWrapped("difference: red tessellated only, blue POM only, heat = depth");
+    ImGui::PopTextWrapPos();
     ImGui::EndGroup();
 }
 
@@ -223,25 +236,33 @@ void PreviewPanel::draw(const Graph& graph) {
     ImGui::SameLine();
     ImGui::Checkbox("difference", &difference);
     ImGui::SameLine();
+    int shownLayout = static_cast<int>(layout);
+    const char* layouts[] = {"side by side", "tessellated", "POM"};
+    ImGui::SetNextItemWidth(120);
+    if (ImGui::Combo("##layout", &shownLayout, layouts, 3)) layout = static_cast<PreviewLayout>(shownLayout);
+    ImGui::SameLine();
     if (ImGui::Button("Reset camera")) resetCamera();
 
+    // Each viewport as large as the panel allows (the images are rendered at that size, in the
+    // framebuffer's pixels): the columns share the width, the captions and status take three lines.
     const ImVec2 avail = ImGui::GetContentRegionAvail();
-    const float aspect = shown_ && shown_->height > 0 ? float(shown_->width) / float(shown_->height) : 4.0f / 3.0f;
     const float spacing = ImGui::GetStyle().ItemSpacing.x;
-    const int columns = difference ? 3 : 2;
-    float w = std::max((avail.x - spacing * float(columns - 1)) / float(columns), 16.0f), h = w / aspect;
-    const float textRows = ImGui::GetTextLineHeightWithSpacing() * 2;
-    if (h > avail.y - textRows && avail.y > 40) {
-        h = avail.y - textRows;
-        w = h * aspect;
-    }
-    drawViewport(0, "tessellated", w, h);
-    ImGui::SameLine();
-    drawViewport(1, "POM", w, h);
-    if (difference) {
-        ImGui::SameLine();
-        drawViewport(2, "difference", w, h);
-    }
+    const bool both = layout == PreviewLayout::SideBySide;
+    const int columns = (both ? 2 : 1) + (difference ? 1 : 0);
+    const float w = std::max((avail.x - spacing * float(columns - 1)) / float(columns), 16.0f);
+    const float h = std::clamp(avail.y - ImGui::GetTextLineHeightWithSpacing() * 3, 16.0f, w * 1.25f);
+    const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+    // Whole multiples of 8 pixels, so a panel dragged wider asks for a new size now and then, not every frame.
+    auto pixels8 = [](float x) { return std::max(16, static_cast<int>(std::lround(x / 8.0f)) * 8); };
+    viewportSize_ = {pixels8(w * std::max(scale.x, 1.0f)), pixels8(h * std::max(scale.y, 1.0f))};
+    bool first = true;
+    auto next = [&] {
+        if (!first) ImGui::SameLine();
+        first = false;
+    };
+    if (layout != PreviewLayout::Pom) next(), drawViewport(0, "tessellated", w, h);
+    if (layout != PreviewLayout::Tessellated) next(), drawViewport(1, "POM", w, h);
+    if (difference) next(), drawViewport(2, "difference", w, h);
     int errors = 0;
     for (const Diagnostic& d : diagnostics_) errors += d.severity == Severity::Error;
     if (showingOlder()) ImGui::TextColored({1, 0.4f, 0.3f, 1}, "%d problem(s): showing the last good version (see the nodes)", errors);

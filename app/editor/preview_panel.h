@@ -80,12 +80,19 @@ public:
     void resetCamera();
     bool wireframe = false;
     bool difference = false;
+    PreviewLayout layout = PreviewLayout::SideBySide;
+    // The size the viewports were last drawn at, in the framebuffer's pixels (what is rendered), and
+    // the shown images' size.
+    std::array<int, 2> viewportSize() const { return viewportSize_; }
+    std::optional<std::array<int, 2>> shownSize() const {
+        return shown_ ? std::optional(std::array<int, 2>{shown_->width, shown_->height}) : std::nullopt;
+    }
     // Pixels of a viewport (0 tessellated, 1 POM, 2 difference), top row first, RGBA8.
     std::optional<ImagePixels> pixels(int viewport) const;
     const ViewportStats& stats(int viewport) const { return stats_[viewport]; }
 
 private:
-    PreviewView view() const { return {camera_, wireframe, difference}; }
+    PreviewView view() const { return {camera_, wireframe, difference, layout, viewportSize_}; }
     // The graph's image file versions, looked at again when the graph changes or half a second passed.
     std::vector<std::string> imageFiles(const Graph& graph);
     void drawViewport(int index, const char* label, float w, float h);
@@ -93,6 +100,7 @@ private:
     // is not, or compiled where the frame is interpreted.
     void offer(PreviewFrame frame);
 
+    std::array<int, 2> viewportSize_{320, 240};
     std::string baseDir_;
     std::optional<Graph> imageFilesGraph_;
     std::vector<std::string> imageFiles_;

@@ -15,23 +15,34 @@ Diagnostic previewError(std::string message) { return {Severity::Error, std::mov
 }  // namespace
 
 PreviewRenderer::PreviewRenderer(std::string baseDir, int width, int height, EvaluationPath path)
-    : width_(width), height_(height), vao_(gl::VertexArray::create()) {
+    : vao_(gl::VertexArray::create()) {
     GLint maxLevel = 64;
     glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &maxLevel);
     renderer_ = std::make_unique<MaterialRenderer>(&images_, std::move(baseDir), maxLevel);
     renderer_->setEvaluationPath(path);
-    std::string error;
-    for (auto& set : targets_)
-        for (auto& t : set) {
-            t = gl::RenderTarget::create({width, height, {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24}, &error);
-            if (!t) setupErrors_.push_back(previewError("preview: " + error));
-        }
+    for (int set = 0; set < kSets; ++set) sizeTargets(set, {width, height});
     gl::ProgramSources sources;
     sources.vertex = shaderFile("programs/fullscreen.vert").value_or("");
     sources.fragment = shaderFile("programs/preview_difference.frag").value_or("");
     gl::ProgramResult diff = gl::compileProgram(sources);
     if (diff.ok()) differenceProgram_ = diff.program;
     else setupErrors_.push_back(previewError("preview difference view: " + diff.errorText()));
+}
+
+bool PreviewRenderer::sizeTargets(int set, std::array<int, 2> size) {
+    size = {std::clamp(size[0], 16, 4096), std::clamp(size[1], 16, 4096)};
+    auto& targets = targets_[static_cast<std::size_t>(set)];
+    if (setSize_[static_cast<std::size_t>(set)] == size && targets[0] && targets[1] && targets[2]) return true;
+    std::string error;
+    for (auto& t : targets) {
+        t = gl::RenderTarget::create({size[0], size[1], {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24}, &error);
+        if (!t) {
+            setupErrors_.push_back(previewError("preview: " + error));
+            return false;
+        }
+    }
+    setSize_[static_cast<std::size_t>(set)] = size;
+    return true;
 }
 
 void PreviewRenderer::setBaseDir(std::string baseDir) {
@@ -51,13 +62,13 @@ PreviewFrame PreviewRenderer::renderFrame(const PreviewRequest& request, int set
     PreviewFrame frame;
     frame.request = request;
     frame.set = set;
-    frame.width = width_;
-    frame.height = height_;
     frame.diagnostics = setupErrors_;
-    if (set < 0 || set >= kSets || !targets_[set][0] || !targets_[set][1] || !targets_[set][2]) {
+    if (set < 0 || set >= kSets || !sizeTargets(set, request.view.size)) {
         frame.failed = true;
         return frame;
     }
+    frame.width = setSize_[static_cast<std::size_t>(set)][0];
+    frame.height = setSize_[static_cast<std::size_t>(set)][1];
     for (int i = 0; i < 3; ++i) frame.textures[i] = targets_[set][i]->colorTexture();
 
     const Graph& graph = request.graph;
@@ -113,11 +124,14 @@ bool PreviewRenderer::draw(const Graph& graph, const PreviewView& view, int set,
     bool ok = true;
     if (auto maps = renderer_->bake(kBakeSize, settings, diagnostics)) settings.heightRange = {maps->hmin, maps->hmax};
     else ok = false;
-    const double aspect = double(width_) / height_;
+    const double aspect = double(frame.width) / frame.height;
     const ProgramKind variants[2] = {ProgramKind::Tessellated, ProgramKind::Pom};
+    // A variant not shown is not drawn (the difference view needs both).
+    const bool drawn[2] = {view.difference || view.layout != PreviewLayout::Pom, view.difference || view.layout != PreviewLayout::Tessellated};
     gl::GpuTimer timers[2];
     gl::PipelineStatistics counts[2];
     for (int i = 0; i < 2 && ok; ++i) {
+        if (!drawn[i]) continue;
         gl::RenderTarget& t = *targets_[set][i];
         t.bind();  // before the timer starts: see GpuTimer's llvmpipe note
         t.clear(glm::vec4(0.09f, 0.09f, 0.11f, 1.0f));
@@ -164,6 +178,7 @@ bool PreviewRenderer::draw(const Graph& graph, const PreviewView& view, int set,
     // display and the query results can be read without another round trip.
     glFinish();
     for (int i = 0; i < 2; ++i) {
+        if (!drawn[i]) continue;
         frame.stats[i].gpuMs = timers[i].latestMilliseconds();
         if (auto c = counts[i].result()) frame.stats[i].triangles = c->primitivesGenerated;
     }

@@ -20,10 +20,15 @@
 namespace relevo::editor {
 
 // Everything besides the graph that changes the preview's images.
+// Which viewports the preview shows: both variants side by side, or one of them large.
+enum class PreviewLayout { SideBySide, Tessellated, Pom };
+
 struct PreviewView {
     OrbitCamera camera;
     bool wireframe = false;
     bool difference = false;
+    PreviewLayout layout = PreviewLayout::SideBySide;
+    std::array<int, 2> size{320, 240};  // pixels of each viewport: the panel's, as it is drawn
     bool operator==(const PreviewView&) const = default;
 };
 
@@ -74,7 +79,10 @@ private:
     bool draw(const Graph& graph, const PreviewView& view, int set, PreviewFrame& frame);
     void keepLastGood(const PreviewRequest& request, int set, PreviewFrame& frame);
 
-    int width_, height_;
+    // Makes set's images size[0] × size[1] (a resized panel); false when they cannot be made.
+    bool sizeTargets(int set, std::array<int, 2> size);
+
+    std::array<std::array<int, 2>, kSets> setSize_{};  // each set's images' size
     OiioImageLoader images_;
     std::unique_ptr<MaterialRenderer> renderer_;
     std::array<std::array<std::optional<gl::RenderTarget>, 3>, kSets> targets_;  // [set][tess, POM, difference]

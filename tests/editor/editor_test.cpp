@@ -512,6 +512,26 @@ TEST_F(Editor, ArrangeLaysOutPiledNodesWithoutOverlapsInOneUndoStep) {
     ASSERT_EQ(r.exitCode, 0) << r.out;
 }
 
+// #17 item 1: each viewport is rendered at the size it is drawn (the panel's share), and the large
+// single-viewport layout renders one image twice as wide.
+TEST_F(Editor, PreviewViewportsRenderAtThePanelsSize) {
+    json s = json::array();
+    s.push_back(act("wait_preview"));
+    s.push_back(act("expect", {{"preview_width_at_least", 280}}));
+    s.push_back(act("save_preview", {{"path", path("side.png")}}));
+    s.push_back(act("preview", {{"layout", "tessellated"}}));
+    s.push_back(act("frames", {{"count", 2}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("expect", {{"preview_width_at_least", 560}}));
+    s.push_back(act("save_preview", {{"path", path("single.png")}}));
+    s.push_back(act("screenshot", {{"path", path("window.png")}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    const CommandRun r = relevo("edit " + marblePath() + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    const ImagePixels side = loadPng(path("side.png")), single = loadPng(path("single.png"));
+    EXPECT_GE(single.width, 2 * side.width - 16);
+}
+
 TEST_F(Editor, WithoutARenderThreadThePreviewAndNodePreviewsRenderInline) {
     // The fallback for drivers that give no second shared context: same images, drawn in the frame.
     json s = json::array();

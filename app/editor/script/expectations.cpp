@@ -90,6 +90,17 @@ const std::vector<Expectation>& expectations() {
              const std::string got = shownPathName(h.preview());
              return got == v.get<std::string>() ? std::string() : "expected the preview drawn " + v.get<std::string>() + ", got " + got;
          }},
+        {"preview_width_at_least", Field::Int, [](ScriptHost& h, const json& v) {
+             // The shown images are rendered at the size their viewport is drawn, at least this wide.
+             const auto shown = h.preview().shownSize();
+             const auto drawn = h.preview().viewportSize();
+             if (!shown) return std::string("expected a preview image");
+             if (*shown != drawn)
+                 return "the preview image is " + std::to_string((*shown)[0]) + "×" + std::to_string((*shown)[1]) + ", its viewport " +
+                        std::to_string(drawn[0]) + "×" + std::to_string(drawn[1]);
+             if ((*shown)[0] < v.get<int>()) return "the preview image is " + std::to_string((*shown)[0]) + " wide, expected at least " + v.dump();
+             return std::string();
+         }},
         {"compiling", Field::Bool, [](ScriptHost& h, const json& v) {
              if (h.preview().compiling() == v.get<bool>()) return std::string();
              return std::string("expected ") + (v.get<bool>() ? "a compile in flight" : "no compile in flight");

@@ -50,6 +50,10 @@ void previewControls(Steps& s, const json& j) {
         PreviewPanel& p = h.preview();
         if (j.contains("wireframe")) p.wireframe = j["wireframe"].get<bool>();
         if (j.contains("difference")) p.difference = j["difference"].get<bool>();
+        if (j.contains("layout")) {
+            const std::string l = j["layout"].get<std::string>();
+            p.layout = l == "tessellated" ? PreviewLayout::Tessellated : l == "pom" ? PreviewLayout::Pom : PreviewLayout::SideBySide;
+        }
         if (j.value("reset", false)) p.resetCamera();
         OrbitCamera& c = p.camera();
         if (j.contains("rotate")) {
@@ -96,8 +100,15 @@ std::vector<ScriptActionDef> previewActions() {
         {"save_preview", {{"path", Field::String, true}, {"viewport", Field::String, false}},
          "write a preview viewport's image (tess, pom or difference; default tess) as a PNG", savePreview},
         {"preview", {{"wireframe", Field::Bool, false}, {"difference", Field::Bool, false}, {"reset", Field::Bool, false},
-                     {"rotate", Field::Point, false}, {"zoom", Field::Number, false}, {"pan", Field::Point, false}},
-         "preview controls: wireframe, difference view, reset camera, rotate [daz, del] degrees, zoom factor, pan [dx, dy]", previewControls},
+                     {"rotate", Field::Point, false}, {"zoom", Field::Number, false}, {"pan", Field::Point, false},
+                     {"layout", Field::String, false}},
+         "preview controls: wireframe, difference view, reset camera, rotate [daz, del] degrees, zoom factor, pan [dx, dy], layout (side_by_side, tessellated, pom)",
+         previewControls, [](const json& a) -> std::optional<std::pair<std::string, std::string>> {
+             if (!a.contains("layout")) return std::nullopt;
+             const std::string l = a["layout"].get<std::string>();
+             if (l == "side_by_side" || l == "tessellated" || l == "pom") return std::nullopt;
+             return std::pair{std::string("/layout"), std::string("expected side_by_side, tessellated or pom")};
+         }},
         {"thumbnails", {{"enabled", Field::Bool, false}, {"node", Field::Int, false}, {"show", Field::Bool, false}, {"budget", Field::Int, false}},
          "per-node previews: globally on/off, one node's on/off, renders per frame", thumbnailSwitches},
         {"wait_thumbnails", {{"seconds", Field::Number, false}, {"node", Field::Int, false}, {"presets", Field::Int, false}},
