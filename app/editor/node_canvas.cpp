@@ -245,9 +245,10 @@ void NodeCanvas::draw(const NodeBadges& badges) {
         dl->AddRectFilled(dragStart_, mouse, IM_COL32(90, 140, 230, 40));
         dl->AddRect(dragStart_, mouse, IM_COL32(90, 140, 230, 200));
     }
+    drawMinimap(dl);
     dl->PopClipRect();
 
-    handleMouse();
+    if (!handleMinimap()) handleMouse();
     handleKeys();
     drawAddMenu();
 

@@ -76,7 +76,19 @@ public:
     double zoom() const { return zoom_; }
 
 private:
-    enum class Drag { None, Nodes, Link, Box, Pan };
+    enum class Drag { None, Nodes, Link, Box, Pan, Minimap };
+    // The minimap's place (screen) and mapping (canvas point → origin + scale); canvas_minimap.cpp.
+    struct Minimap {
+        ImVec2 min, max;
+        CanvasPoint origin;
+        double scale;
+    };
+public:
+    std::optional<Minimap> minimap() const;  // nullopt when every node is in view
+
+private:
+    void drawMinimap(ImDrawList* dl) const;
+    bool handleMinimap();  // true when the mouse works the minimap this frame
     struct PinHit {
         PinRef pin;
         bool input = false;

@@ -532,6 +532,38 @@ TEST_F(Editor, PreviewViewportsRenderAtThePanelsSize) {
     EXPECT_GE(single.width, 2 * side.width - 16);
 }
 
+// #17 item 3: a graph larger than the view gets a minimap; a click on it moves the view there.
+TEST_F(Editor, ALargeGraphShowsAMinimap) {
+    Preset p;
+    NodeId prev = p.graph.addNode("noise");
+    p.editor.nodePositions[prev] = {0, 0};
+    for (int i = 1; i < 60; ++i) {
+        const NodeId n = p.graph.addNode("abs");
+        p.editor.nodePositions[n] = {230.0 * i, 150.0 * (i % 3)};
+        p.graph.links.push_back({{prev, "out"}, {n, "x"}});
+        prev = n;
+    }
+    const NodeId out = p.graph.addNode("output");
+    p.editor.nodePositions[out] = {230.0 * 60, 0};
+    p.graph.links.push_back({{prev, "out"}, {out, "displacement"}});
+    std::string error;
+    ASSERT_TRUE(savePresetFile(p, path("long.json"), error)) << error;
+    json s = json::array();
+    s.push_back(act("frames", {{"count", 3}}));
+    s.push_back(act("expect", {{"all_nodes_visible", false}, {"minimap", true}}));
+    s.push_back(act("select", {{"nodes", {1}}}));
+    s.push_back(act("frame_selection"));
+    s.push_back(act("frames", {{"count", 2}}));
+    s.push_back(act("expect", {{"minimap", true}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    const CommandRun r = relevo("edit " + path("long.json") + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    // A small graph has none.
+    std::ofstream(path("script.json")) << json::array({act("frames", {{"count", 3}}), act("expect", {{"minimap", false}})}).dump(1);
+    const CommandRun small = relevo("edit " + marblePath() + " --script " + path("script.json"));
+    ASSERT_EQ(small.exitCode, 0) << small.out;
+}
+
 TEST_F(Editor, WithoutARenderThreadThePreviewAndNodePreviewsRenderInline) {
     // The fallback for drivers that give no second shared context: same images, drawn in the frame.
     json s = json::array();

@@ -154,6 +154,10 @@ const std::vector<Expectation>& expectations() {
              const bool got = h.canvas().everyNodeVisible();
              return got == v.get<bool>() ? std::string() : std::string("expected ") + (v.get<bool>() ? "every node" : "some node not") + " visible in the canvas";
          }},
+        {"minimap", Field::Bool, [](ScriptHost& h, const json& v) {
+             const bool shown = h.canvas().minimap().has_value();
+             return shown == v.get<bool>() ? std::string() : std::string("expected the minimap ") + (v.get<bool>() ? "shown" : "hidden");
+         }},
         {"no_overlaps", Field::Bool, [](ScriptHost& h, const json& v) {
              // No two nodes' rectangles (with their previews) overlap.
              const auto& nodes = h.document().graph().nodes;
