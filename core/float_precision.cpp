@@ -239,7 +239,7 @@ Diagnostics float32PrecisionWarnings(const Graph& graph, const ValidatedGraph& v
     for (NodeId id : validated.order) {
         const Node& node = *graph.findNode(id);
         const NodeDef* def = findNodeDef(node.type);
-        if (!def || def->inputs.empty()) continue;
+        if (!def) continue;
         PrecisionCheck check;
         check.type = node.type;
         check.nodeId = id;
@@ -257,7 +257,10 @@ Diagnostics float32PrecisionWarnings(const Graph& graph, const ValidatedGraph& v
         } else if (node.type != "sin") {
             continue;
         }
-        const auto input = inputBounds(graph, validated, bounds, domain, node, def->inputs[0]);
+        // The input whose magnitude is judged: the noise nodes' point p, the x of stripes and sin.
+        const int judged = def->inputIndex(node.type == "stripes" || node.type == "sin" ? "x" : "p");
+        if (judged < 0) continue;
+        const auto input = inputBounds(graph, validated, bounds, domain, node, def->inputs[static_cast<std::size_t>(judged)]);
         if (!input || !input->bounded()) continue;
         check.inputMagnitude = input->magnitude();
         if (auto message = precisionWarning(check))

@@ -4,6 +4,9 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <span>
+#include <stdexcept>
+#include <string_view>
 #include <utility>
 
 #include "core/bounds_rules.h"
@@ -60,17 +63,84 @@ inline ParamDef enumParam(std::string name, int value, std::vector<std::string> 
 
 inline Vec3d vec3Of(const Value& v) { return {v[0], v[1], v[2]}; }
 inline Vec3d vec3Of(const ParamValue& v) { return {v.number[0], v.number[1], v.number[2]}; }
-// For NodeEvalContext and NodeBoundsContext alike.
-template <typename Context>
-double num(const Context& c, int param) { return c.params[static_cast<std::size_t>(param)].number[0]; }
-inline const Value& in(const NodeEvalContext& c, int input) { return c.inputs[static_cast<std::size_t>(input)]; }
-inline const ValueBounds& in(const NodeBoundsContext& c, int input) { return c.inputs[static_cast<std::size_t>(input)]; }
 
-template <typename Context>
-FractalParams fractalParams(const Context& c) {
-    // Shared parameter order of the fractal nodes: frequency, amplitude, octaves, lacunarity, gain.
-    return {num(c, 0), num(c, 1), c.params[2].asInt(), num(c, 3), num(c, 4)};
+// [SECTION] Parameters and inputs by name
+// A node type's functions (evaluate, tangent, bounds, checkParams, noiseCost) read its parameters and
+// inputs through handles found by name once, when the definition is built, and captured by value in
+// those functions. The definition's own lists are then the only place the order of its parameters and
+// pins is written: a parameter moved, added or renamed there is found again by the same name (or
+// building the library fails at once, naming it) instead of silently reading a neighbour's value, and
+// no evaluation pays a string lookup. Nothing here takes a literal position: the accessors take only
+// handles, so `num(c, 0)` does not compile. (The GLSL side is coupled to the lists by name too:
+// tests/core/glsl_signature_test.cpp checks every snippet's arguments against them.)
+inline constexpr std::size_t kNoHandle = static_cast<std::size_t>(-1);
+struct ParamHandle {
+    std::size_t index = kNoHandle;  // default: none yet (an array of handles filled in a loop)
+    ParamHandle() = default;
+    explicit ParamHandle(std::size_t i) : index(i) {}
+};
+struct InputHandle {
+    std::size_t index = kNoHandle;
+    InputHandle() = default;
+    explicit InputHandle(std::size_t i) : index(i) {}
+};
+
+[[noreturn]] inline void missingName(std::string_view kind, std::string_view name) {
+    throw std::logic_error("node library: no " + std::string(kind) + " named '" + std::string(name) + "'");
 }
+// The parameter of that name in a list of parameters (a definition's, before or after it is assembled).
+inline ParamHandle paramHandle(std::span<const ParamDef> params, std::string_view name) {
+    for (std::size_t i = 0; i < params.size(); ++i)
+        if (params[i].name == name) return ParamHandle(i);
+    missingName("parameter", name);
+}
+inline ParamHandle paramHandle(const NodeDef& d, std::string_view name) { return paramHandle(d.params, name); }
+inline InputHandle inputHandle(const NodeDef& d, std::string_view name) {
+    for (std::size_t i = 0; i < d.inputs.size(); ++i)
+        if (d.inputs[i].name == name) return InputHandle(i);
+    missingName("input", name);
+}
+// Positions as NodeDef keeps them (specialisedParams, listCount).
+inline int indexOf(ParamHandle h) { return static_cast<int>(h.index); }
+
+// A node's parameters in the definition's order (checkParams and noiseCost get them so; contexts hold them).
+using Params = std::span<const ParamValue>;
+inline const ParamValue& paramValue(Params p, ParamHandle h) { return p[h.index]; }
+inline double num(Params p, ParamHandle h) { return p[h.index].number[0]; }
+inline int intOf(Params p, ParamHandle h) { return p[h.index].asInt(); }
+inline Vec3d vec3Of(Params p, ParamHandle h) { return vec3Of(p[h.index]); }
+// The same from a NodeEvalContext or NodeBoundsContext (a tangent rule passes c.values).
+template <typename Context>
+concept HasParams = requires(const Context& c) { Params(c.params); };
+template <HasParams Context>
+const ParamValue& paramValue(const Context& c, ParamHandle h) { return paramValue(Params(c.params), h); }
+template <HasParams Context>
+double num(const Context& c, ParamHandle h) { return num(Params(c.params), h); }
+template <HasParams Context>
+int intOf(const Context& c, ParamHandle h) { return intOf(Params(c.params), h); }
+template <HasParams Context>
+Vec3d vec3Of(const Context& c, ParamHandle h) { return vec3Of(Params(c.params), h); }
+
+inline const Value& in(const NodeEvalContext& c, InputHandle h) { return c.inputs[h.index]; }
+inline const ValueBounds& in(const NodeBoundsContext& c, InputHandle h) { return c.inputs[h.index]; }
+// The derivative of an input along tangent k.
+inline const Value& inputTangent(const NodeTangentContext& c, InputHandle h, std::size_t k) {
+    return c.inputTangent(static_cast<int>(h.index), k);
+}
+
+// The parameters every fractal node shares (fractalParamDefs), found by name.
+struct FractalHandles {
+    ParamHandle frequency, amplitude, octaves, lacunarity, gain;
+    explicit FractalHandles(std::span<const ParamDef> params)
+        : frequency(paramHandle(params, "frequency")), amplitude(paramHandle(params, "amplitude")),
+          octaves(paramHandle(params, "octaves")), lacunarity(paramHandle(params, "lacunarity")),
+          gain(paramHandle(params, "gain")) {}
+    FractalParams read(Params p) const {
+        return {num(p, frequency), num(p, amplitude), intOf(p, octaves), num(p, lacunarity), num(p, gain)};
+    }
+    template <HasParams Context>
+    FractalParams read(const Context& c) const { return read(Params(c.params)); }
+};
 inline std::vector<ParamDef> fractalParamDefs(double frequency, double amplitude, int octaves) {
     return {floatParam("frequency", frequency, 0.0, 1000.0, "Frequency of the first octave"),
             floatParam("amplitude", amplitude, -100.0, 100.0, "Amplitude of the first octave"),
@@ -103,25 +173,22 @@ NodeTangentFunction componentwiseTangent(F f) {
 // evaluator presets them).
 inline void constantTangent(const NodeTangentContext&, std::span<Value>) {}
 
-// The rule of a node whose output is a function of its first input p alone: out' = ∇f(p) · p'.
+// The rule of a node whose output is a function of its input p alone: out' = ∇f(p) · p'.
 template <typename Gradient>
-NodeTangentFunction gradientTangent(Gradient gradient) {
-    return [gradient](const NodeTangentContext& c, std::span<Value> out) {
+NodeTangentFunction gradientTangent(InputHandle p, Gradient gradient) {
+    return [p, gradient](const NodeTangentContext& c, std::span<Value> out) {
         const Vec3d g = gradient(c.values);
         for (std::size_t k = 0; k < c.count(); ++k) {
-            const Value& dp = c.inputTangent(0, k);
+            const Value& dp = inputTangent(c, p, k);
             out[k] = Value::scalar(g[0] * dp[0] + g[1] * dp[1] + g[2] * dp[2]);
         }
     };
 }
 
-// Derivative rules of the math nodes, from values and derivatives of their inputs.
+// Derivative rules of the binary math nodes, from values and derivatives of their inputs.
 using BinaryDerivative = double (*)(double a, double b, double da, double db);
-using UnaryDerivative = double (*)(double x, double dx, const NodeEvalContext& c);
-
 // Bounds rules take their inputs and parameters as values (core/bounds_rules.h).
 using BinaryBounds = ValueBounds (*)(const ValueBounds& a, const ValueBounds& b);
-using UnaryBounds = ValueBounds (*)(const ValueBounds& x, const NodeBoundsContext& c);
 
 // A generic input whose inline value (unlinked) starts at `value` in every component.
 inline PinDef genericIn(std::string name, std::string description, double value = 0.0) {
@@ -140,16 +207,21 @@ inline NodeDef binaryMath(std::string type, std::string title, std::string descr
     d.description = std::move(description);
     d.inputs = {genericIn("a", "First operand", identity), genericIn("b", "Second operand", identity)};
     d.outputs = {genericOut()};
-    d.evaluate = componentwise([op](const NodeEvalContext& c, int i) { return op(in(c, 0)[i], in(c, 1)[i]); });
-    d.tangent = componentwiseTangent([derivative](const NodeTangentContext& c, int i, std::size_t k) {
-        return derivative(in(c.values, 0)[i], in(c.values, 1)[i], c.inputTangent(0, k)[i], c.inputTangent(1, k)[i]);
+    const InputHandle a = inputHandle(d, "a"), b = inputHandle(d, "b");
+    d.evaluate = componentwise([op, a, b](const NodeEvalContext& c, int i) { return op(in(c, a)[i], in(c, b)[i]); });
+    d.tangent = componentwiseTangent([derivative, a, b](const NodeTangentContext& c, int i, std::size_t k) {
+        return derivative(in(c.values, a)[i], in(c.values, b)[i], inputTangent(c, a, k)[i], inputTangent(c, b, k)[i]);
     });
-    d.bounds = [bounds](const NodeBoundsContext& c, std::span<ValueBounds> out) { out[0] = bounds(in(c, 0), in(c, 1)); };
+    d.bounds = [bounds, a, b](const NodeBoundsContext& c, std::span<ValueBounds> out) { out[0] = bounds(in(c, a), in(c, b)); };
     return d;
 }
 
-inline NodeDef unaryMath(std::string type, std::string title, std::string description, std::vector<ParamDef> params,
-                  double (*op)(double, const NodeEvalContext&), UnaryDerivative derivative, UnaryBounds bounds) {
+// A componentwise function of one generic input x and the parameters: op(x, params) its value,
+// derivative(x, dx, params) its derivative, bounds(x bounds, params) its bounds rule. The callables
+// read the parameters through handles they captured (paramHandle on `params`).
+template <typename Op, typename Derivative, typename Bounds>
+NodeDef unaryMath(std::string type, std::string title, std::string description, std::vector<ParamDef> params, Op op,
+                  Derivative derivative, Bounds bounds) {
     NodeDef d;
     d.type = std::move(type);
     d.title = std::move(title);
@@ -158,11 +230,12 @@ inline NodeDef unaryMath(std::string type, std::string title, std::string descri
     d.inputs = {genericIn("x", "Input")};
     d.outputs = {genericOut()};
     d.params = std::move(params);
-    d.evaluate = componentwise([op](const NodeEvalContext& c, int i) { return op(in(c, 0)[i], c); });
-    d.tangent = componentwiseTangent([derivative](const NodeTangentContext& c, int i, std::size_t k) {
-        return derivative(in(c.values, 0)[i], c.inputTangent(0, k)[i], c.values);
+    const InputHandle x = inputHandle(d, "x");
+    d.evaluate = componentwise([op, x](const NodeEvalContext& c, int i) { return op(in(c, x)[i], c.params); });
+    d.tangent = componentwiseTangent([derivative, x](const NodeTangentContext& c, int i, std::size_t k) {
+        return derivative(in(c.values, x)[i], inputTangent(c, x, k)[i], c.values.params);
     });
-    d.bounds = [bounds](const NodeBoundsContext& c, std::span<ValueBounds> out) { out[0] = bounds(in(c, 0), c); };
+    d.bounds = [bounds, x](const NodeBoundsContext& c, std::span<ValueBounds> out) { out[0] = bounds(in(c, x), c.params); };
     return d;
 }
 
@@ -190,8 +263,9 @@ inline NodeDef surfacePointNode(std::string type, std::string title, std::string
     return d;
 }
 
-inline NodeDef noiseNode(std::string type, std::string title, std::string description, std::vector<ParamDef> params,
-                  NodeEvalFunction eval, NodeTangentFunction tangent, NodeBoundsFunction bounds) {
+// A noise node of one input p (a point): the caller sets its evaluate, tangent and bounds, with handles
+// from the definition this returns.
+inline NodeDef noiseNode(std::string type, std::string title, std::string description, std::vector<ParamDef> params) {
     NodeDef d;
     d.type = std::move(type);
     d.title = std::move(title);
@@ -202,9 +276,6 @@ inline NodeDef noiseNode(std::string type, std::string title, std::string descri
                          "Point to sample (unlinked: the undisplaced object-space position)")};
     d.outputs = {output("out", PinType::Float, "Noise value")};
     d.params = std::move(params);
-    d.evaluate = std::move(eval);
-    d.tangent = std::move(tangent);
-    d.bounds = std::move(bounds);
     return d;
 }
 

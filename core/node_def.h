@@ -106,6 +106,16 @@ using NodeTangentFunction = std::function<void(const NodeTangentContext&, std::s
 // the definition's order, missing ones at their defaults.
 using NodeParamCheck = std::function<void(std::span<const ParamValue> params, std::vector<std::string>& problems)>;
 
+// Rules between a node's parameters whose breach is a warning, not an error: values the CPU's double
+// follows but the GPU's float32 cannot (remap's inMin and inMax one float32 apart). Each broken rule
+// appended as the parameter it is about and a sentence; appendNumericGuardWarnings
+// (core/numeric_guards.h) reports them at the node's /params/<param>. Parameters as for checkParams.
+struct ParamWarning {
+    std::string param;
+    std::string message;
+};
+using NodeParamWarnings = std::function<void(std::span<const ParamValue> params, std::vector<ParamWarning>& warnings)>;
+
 // In the order the editor's add menu lists them; Blender's names where it has them.
 enum class NodeCategory { Input, Noise, Texture, Math, Vector, Color, Image, Output };
 
@@ -125,6 +135,7 @@ struct NodeDef {
     NodeBoundsFunction bounds;  // guaranteed bounds of the outputs (every node type has one)
     NodeTangentFunction tangent;  // derivatives of the outputs from those of the inputs (every node type has one)
     NodeParamCheck checkParams;   // optional
+    NodeParamWarnings paramWarnings;  // optional
     NodeEditorWidget editor = NodeEditorWidget::None;
     int listCount = -1;  // the Int parameter that counts the list entries in use (ParamDef::listSlot)
     bool readsImage = false;         // its "path" parameter names an image file

@@ -9,6 +9,7 @@
 #include "core/nodes/node_groups.h"
 #include "core/noise_bounds.h"
 #include "core/noise_functions.h"
+#include "core/numeric_guards.h"
 
 namespace relevo {
 namespace {
@@ -91,100 +92,121 @@ std::vector<NodeDef> buildLibrary() {
                              [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
                                  o[0] = surfaceInputBounds(PinType::Vec3, c.domain.normal.data(), c.domain.normalRate);
                              }));
-    lib.push_back(sourceNode("constant", "Constant", "A constant number",
-                             output("out", PinType::Float, "The value"),
-                             {floatParam("value", 0.0, -1e6, 1e6, "The constant")},
-                             [](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(num(c, 0)); },
-                             constantTangent,
-                             [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-                                 o[0] = constantBounds(PinType::Float, {num(c, 0), 0, 0});
-                             }));
-    lib.push_back(sourceNode("constant_vec3", "Constant vector", "A constant vector or colour",
-                             output("out", PinType::Vec3, "The value"),
-                             {vec3Param("value", {0, 0, 0}, -1e6, 1e6, "The constant")},
-                             [](const NodeEvalContext& c, std::span<Value> o) {
-                                 const Vec3d v = vec3Of(c.params[0]);
-                                 o[0] = Value::vec3(v[0], v[1], v[2]);
-                             },
-                             constantTangent,
-                             [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-                                 o[0] = constantBounds(PinType::Vec3, vec3Of(c.params[0]));
-                             }));
-    lib.push_back(sourceNode("color", "Colour", "A constant colour, for the base colour",
-                             output("out", PinType::Vec3, "Linear RGB"),
-                             {colorParam("value", {0.8, 0.8, 0.8}, "The colour")},
-                             [](const NodeEvalContext& c, std::span<Value> o) {
-                                 const Vec3d v = vec3Of(c.params[0]);
-                                 o[0] = Value::vec3(v[0], v[1], v[2]);
-                             },
-                             constantTangent,
-                             [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-                                 o[0] = constantBounds(PinType::Vec3, vec3Of(c.params[0]));
-                             }));
-    lib.push_back(sourceNode(
-        "parameter", "Exposed parameter", "A named number exposed to the material's users (a uniform on export)",
-        output("out", PinType::Float, "The parameter's value"),
-        {stringParam("name", "parameter", 64, "Display name (never used as a GLSL identifier)"),
-         floatParam("value", 0.5, -1e6, 1e6, "Current value"),
-         floatParam("min", 0.0, -1e6, 1e6, "Smallest value the user may set"),
-         floatParam("max", 1.0, -1e6, 1e6, "Largest value the user may set")},
-        [](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(num(c, 1)); },
-        constantTangent,
-        // The current value: the bounds are of this material, not of every value a user may set.
-        [](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = constantBounds(PinType::Float, {num(c, 1), 0, 0}); }));
-    lib.back().checkParams = [](std::span<const ParamValue> p, std::vector<std::string>& problems) {
-        const double value = p[1].number[0], min = p[2].number[0], max = p[3].number[0];
-        if (min > max) problems.push_back("parameter's min (" + formatNumber(min) + ") is above its max (" + formatNumber(max) + ")");
-        if (value < min || value > max)
-            problems.push_back("parameter's value " + formatNumber(value) + " is outside [min, max]");
+    {
+        std::vector<ParamDef> params = {floatParam("value", 0.0, -1e6, 1e6, "The constant")};
+        const ParamHandle value = paramHandle(params, "value");
+        lib.push_back(sourceNode("constant", "Constant", "A constant number", output("out", PinType::Float, "The value"),
+                                 std::move(params),
+                                 [value](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(num(c, value)); },
+                                 constantTangent,
+                                 [value](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+                                     o[0] = constantBounds(PinType::Float, {num(c, value), 0, 0});
+                                 }));
+    }
+    // constant_vec3 and color: a vec3 parameter "value" (a colour picker for color).
+    auto constantVector = [](std::string type, std::string title, std::string description, PinDef out, ParamDef param) {
+        std::vector<ParamDef> params = {std::move(param)};
+        const ParamHandle value = paramHandle(params, "value");
+        return sourceNode(std::move(type), std::move(title), std::move(description), std::move(out), std::move(params),
+                          [value](const NodeEvalContext& c, std::span<Value> o) {
+                              const Vec3d v = vec3Of(c, value);
+                              o[0] = Value::vec3(v[0], v[1], v[2]);
+                          },
+                          constantTangent,
+                          [value](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+                              o[0] = constantBounds(PinType::Vec3, vec3Of(c, value));
+                          });
     };
+    lib.push_back(constantVector("constant_vec3", "Constant vector", "A constant vector or colour",
+                                 output("out", PinType::Vec3, "The value"),
+                                 vec3Param("value", {0, 0, 0}, -1e6, 1e6, "The constant")));
+    lib.push_back(constantVector("color", "Colour", "A constant colour, for the base colour",
+                                 output("out", PinType::Vec3, "Linear RGB"), colorParam("value", {0.8, 0.8, 0.8}, "The colour")));
+    {
+        std::vector<ParamDef> params = {stringParam("name", "parameter", 64, "Display name (never used as a GLSL identifier)"),
+                                        floatParam("value", 0.5, -1e6, 1e6, "Current value"),
+                                        floatParam("min", 0.0, -1e6, 1e6, "Smallest value the user may set"),
+                                        floatParam("max", 1.0, -1e6, 1e6, "Largest value the user may set")};
+        const ParamHandle value = paramHandle(params, "value"), min = paramHandle(params, "min"), max = paramHandle(params, "max");
+        lib.push_back(sourceNode(
+            "parameter", "Exposed parameter", "A named number exposed to the material's users (a uniform on export)",
+            output("out", PinType::Float, "The parameter's value"), std::move(params),
+            [value](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(num(c, value)); }, constantTangent,
+            // The current value: the bounds are of this material, not of every value a user may set.
+            [value](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+                o[0] = constantBounds(PinType::Float, {num(c, value), 0, 0});
+            }));
+        lib.back().checkParams = [value, min, max](Params p, std::vector<std::string>& problems) {
+            const double v = num(p, value), lo = num(p, min), hi = num(p, max);
+            if (lo > hi) problems.push_back("parameter's min (" + formatNumber(lo) + ") is above its max (" + formatNumber(hi) + ")");
+            if (v < lo || v > hi) problems.push_back("parameter's value " + formatNumber(v) + " is outside [min, max]");
+        };
+    }
 
     // Noise
-    lib.push_back(noiseNode("noise", "Perlin noise", "Perlin's improved noise: amplitude · noise(frequency · p + offset)",
-                            {floatParam("frequency", 1.0, 0.0, 1000.0, "Scale applied to p"),
-                             floatParam("amplitude", 1.0, -100.0, 100.0, "Scale applied to the result"),
-                             vec3Param("offset", {0, 0, 0}, -1e4, 1e4, "Shift applied after the frequency")},
-                            [](const NodeEvalContext& c, std::span<Value> o) {
-                                o[0] = Value::scalar(noiseAt(vec3Of(in(c, 0)), num(c, 0), num(c, 1), vec3Of(c.params[2])));
-                            },
-                            gradientTangent([](const NodeEvalContext& c) {
-                                return noiseAtGradient(vec3Of(in(c, 0)), num(c, 0), num(c, 1), vec3Of(c.params[2]));
-                            }),
-                            [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-                                o[0] = noiseBounds(in(c, 0), num(c, 0), num(c, 1), vec3Of(c.params[2]));
-                            }));
-    lib.push_back(fractalNode(noiseNode("fbm", "Fractal noise (fBm)", "Sum of noise octaves: Σ amplitude·gainⁱ · noise(frequency·lacunarityⁱ · p)",
-                            fractalParamDefs(1.0, 1.0, 4),
-                            [](const NodeEvalContext& c, std::span<Value> o) {
-                                o[0] = Value::scalar(fbm(vec3Of(in(c, 0)), fractalParams(c)));
-                            },
-                            gradientTangent([](const NodeEvalContext& c) { return fbmGradient(vec3Of(in(c, 0)), fractalParams(c)); }),
-                            [](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = fbmBounds(in(c, 0), fractalParams(c)); })));
-    lib.push_back(fractalNode(noiseNode("turbulence", "Turbulence", "Sum of absolute noise octaves: Σ amplitude·gainⁱ · |noise(frequency·lacunarityⁱ · p)|",
-                            fractalParamDefs(1.0, 1.0, 4),
-                            [](const NodeEvalContext& c, std::span<Value> o) {
-                                o[0] = Value::scalar(turbulence(vec3Of(in(c, 0)), fractalParams(c)));
-                            },
-                            gradientTangent([](const NodeEvalContext& c) {
-                                return turbulenceGradient(vec3Of(in(c, 0)), fractalParams(c));
-                            }),
-                            [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-                                o[0] = turbulenceBounds(in(c, 0), fractalParams(c));
-                            })));
+    {
+        NodeDef d = noiseNode("noise", "Perlin noise", "Perlin's improved noise: amplitude · noise(frequency · p + offset)",
+                              {floatParam("frequency", 1.0, 0.0, 1000.0, "Scale applied to p"),
+                               floatParam("amplitude", 1.0, -100.0, 100.0, "Scale applied to the result"),
+                               vec3Param("offset", {0, 0, 0}, -1e4, 1e4, "Shift applied after the frequency")});
+        const InputHandle p = inputHandle(d, "p");
+        const ParamHandle frequency = paramHandle(d, "frequency"), amplitude = paramHandle(d, "amplitude"),
+                          offset = paramHandle(d, "offset");
+        d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) {
+            o[0] = Value::scalar(noiseAt(vec3Of(in(c, p)), num(c, frequency), num(c, amplitude), vec3Of(c, offset)));
+        };
+        d.tangent = gradientTangent(p, [=](const NodeEvalContext& c) {
+            return noiseAtGradient(vec3Of(in(c, p)), num(c, frequency), num(c, amplitude), vec3Of(c, offset));
+        });
+        d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+            o[0] = noiseBounds(in(c, p), num(c, frequency), num(c, amplitude), vec3Of(c, offset));
+        };
+        lib.push_back(std::move(d));
+    }
+    {
+        NodeDef d = fractalNode(noiseNode("fbm", "Fractal noise (fBm)",
+                                          "Sum of noise octaves: Σ amplitude·gainⁱ · noise(frequency·lacunarityⁱ · p)",
+                                          fractalParamDefs(1.0, 1.0, 4)));
+        const InputHandle p = inputHandle(d, "p");
+        const FractalHandles f(d.params);
+        d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(fbm(vec3Of(in(c, p)), f.read(c))); };
+        d.tangent = gradientTangent(p, [=](const NodeEvalContext& c) { return fbmGradient(vec3Of(in(c, p)), f.read(c)); });
+        d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = fbmBounds(in(c, p), f.read(c)); };
+        lib.push_back(std::move(d));
+    }
+    {
+        NodeDef d = fractalNode(noiseNode("turbulence", "Turbulence",
+                                          "Sum of absolute noise octaves: Σ amplitude·gainⁱ · |noise(frequency·lacunarityⁱ · p)|",
+                                          fractalParamDefs(1.0, 1.0, 4)));
+        const InputHandle p = inputHandle(d, "p");
+        const FractalHandles f(d.params);
+        d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) {
+            o[0] = Value::scalar(turbulence(vec3Of(in(c, p)), f.read(c)));
+        };
+        d.tangent = gradientTangent(p, [=](const NodeEvalContext& c) { return turbulenceGradient(vec3Of(in(c, p)), f.read(c)); });
+        d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = turbulenceBounds(in(c, p), f.read(c)); };
+        lib.push_back(std::move(d));
+    }
     {
         std::vector<ParamDef> params = fractalParamDefs(2.0, 0.5, 8);
         params.push_back(floatParam("offset", 1.0, 0.0, 4.0, "Ridge offset: n = (offset − |noise|)²"));
-        lib.push_back(fractalNode(noiseNode("ridged_multifractal", "Ridged multifractal",
-                                "Musgrave's ridged multifractal as in the thesis's ridgedmf: sharp ridges, each octave weighted by the previous",
-                                std::move(params), [](const NodeEvalContext& c, std::span<Value> o) {
-                                    o[0] = Value::scalar(ridgedMultifractal(vec3Of(in(c, 0)), fractalParams(c), num(c, 5)));
-                                },
-                                gradientTangent([](const NodeEvalContext& c) {
-                                    return ridgedMultifractalGradient(vec3Of(in(c, 0)), fractalParams(c), num(c, 5));
-                                }),
-                                [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-                                    o[0] = ridgedMultifractalBounds(in(c, 0), fractalParams(c), num(c, 5));
-                                })));
+        NodeDef d = fractalNode(noiseNode(
+            "ridged_multifractal", "Ridged multifractal",
+            "Musgrave's ridged multifractal as in the thesis's ridgedmf: sharp ridges, each octave weighted by the previous",
+            std::move(params)));
+        const InputHandle p = inputHandle(d, "p");
+        const FractalHandles f(d.params);
+        const ParamHandle offset = paramHandle(d, "offset");
+        d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) {
+            o[0] = Value::scalar(ridgedMultifractal(vec3Of(in(c, p)), f.read(c), num(c, offset)));
+        };
+        d.tangent = gradientTangent(p, [=](const NodeEvalContext& c) {
+            return ridgedMultifractalGradient(vec3Of(in(c, p)), f.read(c), num(c, offset));
+        });
+        d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+            o[0] = ridgedMultifractalBounds(in(c, p), f.read(c), num(c, offset));
+        };
+        lib.push_back(std::move(d));
     }
     {
         NodeDef d;
@@ -195,12 +217,14 @@ std::vector<NodeDef> buildLibrary() {
         d.inputs = {constantFallback("x", PinType::Float, {0, 0, 0}, "Coordinate across the stripes")};
         d.outputs = {output("out", PinType::Float, "Stripe value in [−½, ½]")};
         d.params = {floatParam("frequency", 1.0, 0.0, 1000.0, "Stripes per unit of x")};
-        d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(stripes(in(c, 0)[0], num(c, 0))); };
-        d.tangent = [](const NodeTangentContext& c, std::span<Value> o) {
-            const double slope = stripesDerivative(in(c.values, 0)[0], num(c.values, 0));
-            for (std::size_t k = 0; k < c.count(); ++k) o[k] = Value::scalar(slope * c.inputTangent(0, k)[0]);
+        const InputHandle x = inputHandle(d, "x");
+        const ParamHandle frequency = paramHandle(d, "frequency");
+        d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(stripes(in(c, x)[0], num(c, frequency))); };
+        d.tangent = [=](const NodeTangentContext& c, std::span<Value> o) {
+            const double slope = stripesDerivative(in(c.values, x)[0], num(c.values, frequency));
+            for (std::size_t k = 0; k < c.count(); ++k) o[k] = Value::scalar(slope * inputTangent(c, x, k)[0]);
         };
-        d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = stripesBounds(in(c, 0), num(c, 0)); };
+        d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = stripesBounds(in(c, x), num(c, frequency)); };
         lib.push_back(std::move(d));
     }
 
@@ -226,53 +250,68 @@ std::vector<NodeDef> buildLibrary() {
         d.description = "Linear blend: a · (1 − t) + b · t";
         d.inputs = {genericIn("a", "Value at t = 0"), genericIn("b", "Value at t = 1", 1.0), genericIn("t", "Blend factor", 0.5)};
         d.outputs = {genericOut()};
-        d.evaluate = componentwise([](const NodeEvalContext& c, int i) {
-            return in(c, 0)[i] * (1.0 - in(c, 2)[i]) + in(c, 1)[i] * in(c, 2)[i];
+        const InputHandle a = inputHandle(d, "a"), b = inputHandle(d, "b"), t = inputHandle(d, "t");
+        d.evaluate = componentwise([=](const NodeEvalContext& c, int i) {
+            return in(c, a)[i] * (1.0 - in(c, t)[i]) + in(c, b)[i] * in(c, t)[i];
         });
-        d.tangent = componentwiseTangent([](const NodeTangentContext& c, int i, std::size_t k) {
-            const double a = in(c.values, 0)[i], b = in(c.values, 1)[i], t = in(c.values, 2)[i];
-            return c.inputTangent(0, k)[i] * (1.0 - t) + c.inputTangent(1, k)[i] * t + (b - a) * c.inputTangent(2, k)[i];
+        d.tangent = componentwiseTangent([=](const NodeTangentContext& c, int i, std::size_t k) {
+            const double av = in(c.values, a)[i], bv = in(c.values, b)[i], tv = in(c.values, t)[i];
+            return inputTangent(c, a, k)[i] * (1.0 - tv) + inputTangent(c, b, k)[i] * tv + (bv - av) * inputTangent(c, t, k)[i];
         });
-        d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = mixBounds(in(c, 0), in(c, 1), in(c, 2)); };
+        d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = mixBounds(in(c, a), in(c, b), in(c, t)); };
         lib.push_back(std::move(d));
     }
-    lib.push_back(unaryMath("clamp", "Clamp", "min(max(x, min), max)",
-                            {floatParam("min", 0.0, -1e6, 1e6, "Lower bound"), floatParam("max", 1.0, -1e6, 1e6, "Upper bound")},
-                            [](double x, const NodeEvalContext& c) { return std::min(std::max(x, num(c, 0)), num(c, 1)); },
-                            // min(max(x, lo), hi) by the min and max rules: x' where x ≥ lo and max(x, lo) ≤ hi.
-                            [](double x, double dx, const NodeEvalContext& c) {
-                                return x >= num(c, 0) && std::max(x, num(c, 0)) <= num(c, 1) ? dx : 0.0;
-                            },
-                            [](const ValueBounds& x, const NodeBoundsContext& c) { return clampBounds(x, num(c, 0), num(c, 1)); }));
-    lib.push_back(unaryMath("abs", "Absolute", "|x|", {}, [](double x, const NodeEvalContext&) { return std::abs(x); },
-                            [](double x, double dx, const NodeEvalContext&) { return signOf(x) * dx; }, [](const ValueBounds& x, const NodeBoundsContext&) { return absBounds(x); }));
-    lib.push_back(unaryMath("pow", "Power", "max(x, 0) ^ exponent (negative bases are clamped to 0, as GLSL leaves them undefined)",
-                            {floatParam("exponent", 2.0, 0.01, 64.0, "The power")},
-                            [](double x, const NodeEvalContext& c) { return std::pow(std::max(x, 0.0), num(c, 0)); },
-                            [](double x, double dx, const NodeEvalContext& c) {
-                                return x > 0.0 ? num(c, 0) * std::pow(x, num(c, 0) - 1.0) * dx : 0.0;
-                            },
-                            [](const ValueBounds& x, const NodeBoundsContext& c) { return powBounds(x, num(c, 0)); }));
-    lib.push_back(unaryMath("sin", "Sine", "sin(x), x in radians", {}, [](double x, const NodeEvalContext&) { return std::sin(x); },
-                            [](double x, double dx, const NodeEvalContext&) { return std::cos(x) * dx; }, [](const ValueBounds& x, const NodeBoundsContext&) { return sinBounds(x); }));
-    lib.push_back(unaryMath("remap", "Remap", "Maps [inMin, inMax] linearly onto [outMin, outMax] (no clamping)",
-                            {floatParam("inMin", 0.0, -1e6, 1e6, "Input value mapped to outMin"),
-                             floatParam("inMax", 1.0, -1e6, 1e6, "Input value mapped to outMax"),
-                             floatParam("outMin", 0.0, -1e6, 1e6, "Output for inMin"),
-                             floatParam("outMax", 1.0, -1e6, 1e6, "Output for inMax")},
-                            [](double x, const NodeEvalContext& c) {
-                                return num(c, 2) + (x - num(c, 0)) * (num(c, 3) - num(c, 2)) / (num(c, 1) - num(c, 0));
-                            },
-                            [](double, double dx, const NodeEvalContext& c) {
-                                return dx * (num(c, 3) - num(c, 2)) / (num(c, 1) - num(c, 0));
-                            },
-                            [](const ValueBounds& x, const NodeBoundsContext& c) {
-                                return remapBounds(x, num(c, 0), num(c, 1), num(c, 2), num(c, 3));
-                            }));
-    lib.back().checkParams = [](std::span<const ParamValue> p, std::vector<std::string>& problems) {
-        if (p[0].number[0] == p[1].number[0])
-            problems.push_back("remap needs inMin ≠ inMax (both are " + formatNumber(p[0].number[0]) + ")");
-    };
+    {
+        std::vector<ParamDef> params = {floatParam("min", 0.0, -1e6, 1e6, "Lower bound"), floatParam("max", 1.0, -1e6, 1e6, "Upper bound")};
+        const ParamHandle min = paramHandle(params, "min"), max = paramHandle(params, "max");
+        lib.push_back(unaryMath("clamp", "Clamp", "min(max(x, min), max)", std::move(params),
+                                [=](double x, Params p) { return std::min(std::max(x, num(p, min)), num(p, max)); },
+                                // min(max(x, lo), hi) by the min and max rules: x' where x ≥ lo and max(x, lo) ≤ hi.
+                                [=](double x, double dx, Params p) {
+                                    return x >= num(p, min) && std::max(x, num(p, min)) <= num(p, max) ? dx : 0.0;
+                                },
+                                [=](const ValueBounds& x, Params p) { return clampBounds(x, num(p, min), num(p, max)); }));
+    }
+    lib.push_back(unaryMath("abs", "Absolute", "|x|", {}, [](double x, Params) { return std::abs(x); },
+                            [](double x, double dx, Params) { return signOf(x) * dx; }, [](const ValueBounds& x, Params) { return absBounds(x); }));
+    {
+        std::vector<ParamDef> params = {floatParam("exponent", 2.0, 0.01, 64.0, "The power")};
+        const ParamHandle exponent = paramHandle(params, "exponent");
+        lib.push_back(unaryMath("pow", "Power", "max(x, 0) ^ exponent (negative bases are clamped to 0, as GLSL leaves them undefined)",
+                                std::move(params), [=](double x, Params p) { return std::pow(std::max(x, 0.0), num(p, exponent)); },
+                                [=](double x, double dx, Params p) {
+                                    return x > 0.0 ? num(p, exponent) * std::pow(x, num(p, exponent) - 1.0) * dx : 0.0;
+                                },
+                                [=](const ValueBounds& x, Params p) { return powBounds(x, num(p, exponent)); }));
+    }
+    lib.push_back(unaryMath("sin", "Sine", "sin(x), x in radians", {}, [](double x, Params) { return std::sin(x); },
+                            [](double x, double dx, Params) { return std::cos(x) * dx; }, [](const ValueBounds& x, Params) { return sinBounds(x); }));
+    {
+        std::vector<ParamDef> params = {floatParam("inMin", 0.0, -1e6, 1e6, "Input value mapped to outMin"),
+                                        floatParam("inMax", 1.0, -1e6, 1e6, "Input value mapped to outMax"),
+                                        floatParam("outMin", 0.0, -1e6, 1e6, "Output for inMin"),
+                                        floatParam("outMax", 1.0, -1e6, 1e6, "Output for inMax")};
+        const ParamHandle inMin = paramHandle(params, "inMin"), inMax = paramHandle(params, "inMax"),
+                          outMin = paramHandle(params, "outMin"), outMax = paramHandle(params, "outMax");
+        lib.push_back(unaryMath("remap", "Remap", "Maps [inMin, inMax] linearly onto [outMin, outMax] (no clamping)", std::move(params),
+                                [=](double x, Params p) {
+                                    return num(p, outMin) + (x - num(p, inMin)) * (num(p, outMax) - num(p, outMin)) / (num(p, inMax) - num(p, inMin));
+                                },
+                                [=](double, double dx, Params p) {
+                                    return dx * (num(p, outMax) - num(p, outMin)) / (num(p, inMax) - num(p, inMin));
+                                },
+                                [=](const ValueBounds& x, Params p) {
+                                    return remapBounds(x, num(p, inMin), num(p, inMax), num(p, outMin), num(p, outMax));
+                                }));
+        lib.back().checkParams = [=](Params p, std::vector<std::string>& problems) {
+            if (num(p, inMin) == num(p, inMax))
+                problems.push_back("remap needs inMin ≠ inMax (both are " + formatNumber(num(p, inMin)) + ")");
+        };
+        // Spans and scales float32 cannot hold (warnings: the CPU's double can).
+        lib.back().paramWarnings = [=](Params p, std::vector<ParamWarning>& warnings) {
+            remapFloat32Warnings(num(p, inMin), num(p, inMax), num(p, outMin), num(p, outMax), warnings);
+        };
+    }
 
     // Vector
     {
@@ -284,15 +323,17 @@ std::vector<NodeDef> buildLibrary() {
         d.inputs = {constantFallback("v", PinType::Vec3, {0, 0, 0}, "Vector to split")};
         d.outputs = {output("x", PinType::Float, "First component"), output("y", PinType::Float, "Second component"),
                      output("z", PinType::Float, "Third component")};
-        d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) {
-            for (int i = 0; i < 3; ++i) o[static_cast<std::size_t>(i)] = Value::scalar(in(c, 0)[i]);
+        const InputHandle v = inputHandle(d, "v");
+        // Output i (x, y, z) is component i.
+        d.evaluate = [v](const NodeEvalContext& c, std::span<Value> o) {
+            for (int i = 0; i < 3; ++i) o[static_cast<std::size_t>(i)] = Value::scalar(in(c, v)[i]);
         };
-        d.tangent = [](const NodeTangentContext& c, std::span<Value> o) {
+        d.tangent = [v](const NodeTangentContext& c, std::span<Value> o) {
             for (std::size_t i = 0; i < 3; ++i)
-                for (std::size_t k = 0; k < c.count(); ++k) o[i * c.count() + k] = Value::scalar(c.inputTangent(0, k)[int(i)]);
+                for (std::size_t k = 0; k < c.count(); ++k) o[i * c.count() + k] = Value::scalar(inputTangent(c, v, k)[int(i)]);
         };
-        d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-            for (int i = 0; i < 3; ++i) o[static_cast<std::size_t>(i)] = splitComponentBounds(in(c, 0), i);
+        d.bounds = [v](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+            for (int i = 0; i < 3; ++i) o[static_cast<std::size_t>(i)] = splitComponentBounds(in(c, v), i);
         };
         lib.push_back(std::move(d));
     }
@@ -306,14 +347,13 @@ std::vector<NodeDef> buildLibrary() {
                     constantFallback("y", PinType::Float, {0, 0, 0}, "Second component"),
                     constantFallback("z", PinType::Float, {0, 0, 0}, "Third component")};
         d.outputs = {output("out", PinType::Vec3, "(x, y, z)")};
-        d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) {
-            o[0] = Value::vec3(in(c, 0)[0], in(c, 1)[0], in(c, 2)[0]);
-        };
-        d.tangent = [](const NodeTangentContext& c, std::span<Value> o) {
+        const InputHandle x = inputHandle(d, "x"), y = inputHandle(d, "y"), z = inputHandle(d, "z");
+        d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::vec3(in(c, x)[0], in(c, y)[0], in(c, z)[0]); };
+        d.tangent = [=](const NodeTangentContext& c, std::span<Value> o) {
             for (std::size_t k = 0; k < c.count(); ++k)
-                o[k] = Value::vec3(c.inputTangent(0, k)[0], c.inputTangent(1, k)[0], c.inputTangent(2, k)[0]);
+                o[k] = Value::vec3(inputTangent(c, x, k)[0], inputTangent(c, y, k)[0], inputTangent(c, z, k)[0]);
         };
-        d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = combineBounds(in(c, 0), in(c, 1), in(c, 2)); };
+        d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) { o[0] = combineBounds(in(c, x), in(c, y), in(c, z)); };
         lib.push_back(std::move(d));
     }
     {
@@ -326,20 +366,22 @@ std::vector<NodeDef> buildLibrary() {
         d.outputs = {output("out", PinType::Vec3, "Transformed point")};
         d.params = {vec3Param("scale", {1, 1, 1}, -1e4, 1e4, "Per-axis scale"),
                     vec3Param("translate", {0, 0, 0}, -1e4, 1e4, "Offset added after scaling")};
-        d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) {
-            const Value& p = in(c, 0);
-            const Vec3d s = vec3Of(c.params[0]), t = vec3Of(c.params[1]);
+        const InputHandle point = inputHandle(d, "p");
+        const ParamHandle scale = paramHandle(d, "scale"), translate = paramHandle(d, "translate");
+        d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) {
+            const Value& p = in(c, point);
+            const Vec3d s = vec3Of(c, scale), t = vec3Of(c, translate);
             o[0] = Value::vec3(p[0] * s[0] + t[0], p[1] * s[1] + t[1], p[2] * s[2] + t[2]);
         };
-        d.tangent = [](const NodeTangentContext& c, std::span<Value> o) {
-            const Vec3d s = vec3Of(c.values.params[0]);
+        d.tangent = [=](const NodeTangentContext& c, std::span<Value> o) {
+            const Vec3d s = vec3Of(c.values, scale);
             for (std::size_t k = 0; k < c.count(); ++k) {
-                const Value& dp = c.inputTangent(0, k);
+                const Value& dp = inputTangent(c, point, k);
                 o[k] = Value::vec3(dp[0] * s[0], dp[1] * s[1], dp[2] * s[2]);
             }
         };
-        d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-            o[0] = transformBounds(in(c, 0), vec3Of(c.params[0]), vec3Of(c.params[1]));
+        d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+            o[0] = transformBounds(in(c, point), vec3Of(c, scale), vec3Of(c, translate));
         };
         lib.push_back(std::move(d));
     }
@@ -357,24 +399,26 @@ std::vector<NodeDef> buildLibrary() {
                     vec2Param("tiling", 1.0, 1.0, -1e4, 1e4, "Repeats of the image across u and v"),
                     enumParam("channel", 0, {"r", "g", "b", "a"}, "Which channel is the height")};
         d.readsImage = true;
-        d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) {
-            const Value& uv = in(c, 0);
-            const auto& tiling = c.params[1].number;
-            o[0] = Value::scalar(c.image ? c.image->sample(uv[0] * tiling[0], uv[1] * tiling[1], c.params[2].asInt()) : 0.0);
+        const InputHandle uvIn = inputHandle(d, "uv");
+        const ParamHandle tilingParam = paramHandle(d, "tiling"), channel = paramHandle(d, "channel");
+        d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) {
+            const Value& uv = in(c, uvIn);
+            const auto& tiling = paramValue(c, tilingParam).number;
+            o[0] = Value::scalar(c.image ? c.image->sample(uv[0] * tiling[0], uv[1] * tiling[1], intOf(c, channel)) : 0.0);
         };
         // The derivative of the bilinear filter sample() uses (core/image.h: which side at texel centres).
-        d.tangent = [](const NodeTangentContext& c, std::span<Value> o) {
+        d.tangent = [=](const NodeTangentContext& c, std::span<Value> o) {
             if (!c.values.image) return;
-            const Value& uv = in(c.values, 0);
-            const auto& tiling = c.values.params[1].number;
-            const auto g = c.values.image->sampleGradient(uv[0] * tiling[0], uv[1] * tiling[1], c.values.params[2].asInt());
+            const Value& uv = in(c.values, uvIn);
+            const auto& tiling = paramValue(c.values, tilingParam).number;
+            const auto g = c.values.image->sampleGradient(uv[0] * tiling[0], uv[1] * tiling[1], intOf(c.values, channel));
             for (std::size_t k = 0; k < c.count(); ++k) {
-                const Value& duv = c.inputTangent(0, k);
+                const Value& duv = inputTangent(c, uvIn, k);
                 o[k] = Value::scalar(g[0] * tiling[0] * duv[0] + g[1] * tiling[1] * duv[1]);
             }
         };
-        d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-            o[0] = imageHeightBounds(in(c, 0), c.params[1].number, c.params[2].asInt(), c.image);
+        d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+            o[0] = imageHeightBounds(in(c, uvIn), paramValue(c, tilingParam).number, intOf(c, channel), c.image);
         };
         lib.push_back(std::move(d));
     }

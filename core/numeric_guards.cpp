@@ -49,33 +49,13 @@ struct Warner {
     }
 };
 
-// remap: out = outMin + (x − inMin) · (outMax − outMin) / (inMax − inMin), in float32 on the GPU.
-void checkRemap(const Graph& graph, const Node& node, std::size_t index, const Warner& warn) {
-    const double inMin = graph.param(node, "inMin").number[0], inMax = graph.param(node, "inMax").number[0];
-    const double outMin = graph.param(node, "outMin").number[0], outMax = graph.param(node, "outMax").number[0];
-    if (inMin == inMax) return;  // an error of validation already (checkNodeParams)
-    // The GPU's span: both ends rounded to float32, subtracted in float32.
-    const float span32f = static_cast<float>(inMax) - static_cast<float>(inMin);
-    const double span32 = asGpuFloat(static_cast<double>(span32f));
-    const std::string ends = "inMin " + number(inMin) + " and inMax " + number(inMax);
-    if (span32 == 0.0) {
-        const bool subnormal = span32f != 0.0f;
-        warn(node, index, "/params/inMax",
-             "remap's " + ends + (subnormal ? " are " + approx(static_cast<double>(span32f)) +
-                                                   " apart in float32, a subnormal that GPUs may flush to 0"
-                                            : " are the same number in float32") +
-                 ": the GPU divides by zero (inf or NaN) where the CPU divides by " + approx(inMax - inMin) +
-                 "; move them at least " + approx(std::max(kFloatMin, std::max(std::abs(inMin), std::abs(inMax)) * 1.2e-7)) +
-                 " apart");
-        return;
-    }
-    const double outSpan32 = static_cast<double>(static_cast<float>(outMax) - static_cast<float>(outMin));
-    const double scale32 = outSpan32 / span32;
-    if (std::abs(scale32) > kFloatMax)
-        warn(node, index, "/params/inMax",
-             "remap's scale (outMax − outMin) / (inMax − inMin) = " + approx(scale32) +
-                 " overflows float32 (largest " + approx(kFloatMax) +
-                 "): the GPU's result is ±inf or NaN where the CPU's is finite; widen [inMin, inMax] or narrow [outMin, outMax]");
+// A node's parameters in the definition's order, missing ones at their defaults (as checkNodeParams
+// passes them).
+std::vector<ParamValue> paramsOf(const Graph& graph, const Node& node, const NodeDef& def) {
+    std::vector<ParamValue> params;
+    params.reserve(def.params.size());
+    for (const ParamDef& p : def.params) params.push_back(graph.param(node, p.name));
+    return params;
 }
 
 // The constant a divide's b input takes when it is a constant (unlinked with a constant default, or
@@ -148,10 +128,44 @@ void appendNumericGuardWarnings(const Graph& graph, Diagnostics& diagnostics) {
     const Warner warn{diagnostics};
     for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
         const Node& node = graph.nodes[i];
-        if (node.type == "remap") checkRemap(graph, node, i, warn);
-        else if (node.type == "divide")
-            if (const NodeDef* def = findNodeDef(node.type)) checkDivide(graph, node, i, *def, warn);
+        const NodeDef* def = findNodeDef(node.type);
+        if (!def) continue;
+        // The definitions' own rules between parameters (remap's span: remapFloat32Warnings).
+        if (def->paramWarnings) {
+            std::vector<ParamWarning> found;
+            def->paramWarnings(paramsOf(graph, node, *def), found);
+            for (ParamWarning& w : found) warn(node, i, "/params/" + w.param, std::move(w.message));
+        }
+        // A rule of the graph around the node (what is linked into b), not of its parameters.
+        if (node.type == "divide") checkDivide(graph, node, i, *def, warn);
     }
+}
+
+// remap: out = outMin + (x − inMin) · (outMax − outMin) / (inMax − inMin), in float32 on the GPU.
+void remapFloat32Warnings(double inMin, double inMax, double outMin, double outMax, std::vector<ParamWarning>& warnings) {
+    if (inMin == inMax) return;  // an error of validation already (remap's checkParams)
+    // The GPU's span: both ends rounded to float32, subtracted in float32.
+    const float span32f = static_cast<float>(inMax) - static_cast<float>(inMin);
+    const double span32 = asGpuFloat(static_cast<double>(span32f));
+    const std::string ends = "inMin " + number(inMin) + " and inMax " + number(inMax);
+    if (span32 == 0.0) {
+        const bool subnormal = span32f != 0.0f;
+        warnings.push_back(
+            {"inMax", "remap's " + ends +
+                          (subnormal ? " are " + approx(static_cast<double>(span32f)) + " apart in float32, a subnormal that GPUs may flush to 0"
+                                     : " are the same number in float32") +
+                          ": the GPU divides by zero (inf or NaN) where the CPU divides by " + approx(inMax - inMin) +
+                          "; move them at least " +
+                          approx(std::max(kFloatMin, std::max(std::abs(inMin), std::abs(inMax)) * 1.2e-7)) + " apart"});
+        return;
+    }
+    const double outSpan32 = static_cast<double>(static_cast<float>(outMax) - static_cast<float>(outMin));
+    const double scale32 = outSpan32 / span32;
+    if (std::abs(scale32) > kFloatMax)
+        warnings.push_back({"inMax", "remap's scale (outMax − outMin) / (inMax − inMin) = " + approx(scale32) +
+                                         " overflows float32 (largest " + approx(kFloatMax) +
+                                         "): the GPU's result is ±inf or NaN where the CPU's is finite; widen [inMin, inMax] or "
+                                         "narrow [outMin, outMax]"});
 }
 
 }  // namespace relevo

@@ -136,28 +136,22 @@ ValueBounds componentBounds(const ValueBounds& x, F f) {
 // Whether an interval crosses a jump of a function that jumps at the integers (floor, fract).
 inline bool crossesInteger(const Interval& x) { return !x.bounded() || std::floor(x.lo) != std::floor(x.hi); }
 
-// A parameter's index in a definition under construction (resolved once, captured by the rules).
-inline int paramAt(const std::vector<ParamDef>& params, std::string_view name) {
-    for (std::size_t i = 0; i < params.size(); ++i)
-        if (params[i].name == name) return static_cast<int>(i);
-    return -1;
-}
-inline double numberAt(std::span<const ParamValue> p, int index) { return p[static_cast<std::size_t>(index)].number[0]; }
-inline int intAt(std::span<const ParamValue> p, int index) { return p[static_cast<std::size_t>(index)].asInt(); }
-
-// A node's parameters, and its vec3 and float inputs as values or as duals along tangent k.
-using Params = std::span<const ParamValue>;
+// A node's vec3 and float inputs as values or as duals along tangent k (handles: core/node_builders.h).
+using node_builders::InputHandle;
+using node_builders::Params;
 template <typename T>
 using V3 = std::array<T, 3>;
-inline V3<double> vin(const NodeEvalContext& c, int i) {
+inline V3<double> vin(const NodeEvalContext& c, InputHandle i) {
     const Value& v = node_builders::in(c, i);
     return {v[0], v[1], v[2]};
 }
-inline V3<Dual> vin(const NodeTangentContext& c, int i, std::size_t k) {
+inline V3<Dual> vin(const NodeTangentContext& c, InputHandle i, std::size_t k) {
     const Value& v = node_builders::in(c.values, i);
-    const Value& d = c.inputTangent(i, k);
+    const Value& d = node_builders::inputTangent(c, i, k);
     return {Dual(v[0], d[0]), Dual(v[1], d[1]), Dual(v[2], d[2])};
 }
-inline Dual fin(const NodeTangentContext& c, int i, std::size_t k) { return {node_builders::in(c.values, i)[0], c.inputTangent(i, k)[0]}; }
+inline Dual fin(const NodeTangentContext& c, InputHandle i, std::size_t k) {
+    return {node_builders::in(c.values, i)[0], node_builders::inputTangent(c, i, k)[0]};
+}
 
 }  // namespace relevo::alu

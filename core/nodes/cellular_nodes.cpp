@@ -34,16 +34,17 @@ NodeDef voronoiDef(bool planar) {
                 enumParam("feature", 0, {"f1", "f2", "f2_minus_f1", "cell_id", "distance_to_edge"},
                           "What the distance output gives (distance_to_edge is always Euclidean)"),
                 enumParam("metric", 0, {"euclidean", "manhattan", "chebyshev"}, "Distance metric")};
-    const int scale = d.paramIndex("scale"), jitter = d.paramIndex("jitter"), feature = d.paramIndex("feature"),
-              metric = d.paramIndex("metric");
+    const InputHandle point = inputHandle(d, planar ? "uv" : "p");
+    const ParamHandle scale = paramHandle(d, "scale"), jitter = paramHandle(d, "jitter"), feature = paramHandle(d, "feature"),
+                      metric = paramHandle(d, "metric");
     const int dims = planar ? 2 : 3;
     // Feature and metric pick code paths: the generated programs get them as constants (only the
     // chosen distance, and the second pass only for distance_to_edge).
-    d.specialisedParams = {feature, metric};
-    auto featureOf = [=](const auto& c) { return static_cast<VoronoiFeature>(c.params[static_cast<std::size_t>(feature)].asInt()); };
-    auto metricOf = [=](const auto& c) { return static_cast<VoronoiMetric>(c.params[static_cast<std::size_t>(metric)].asInt()); };
+    d.specialisedParams = {indexOf(feature), indexOf(metric)};
+    auto featureOf = [=](const auto& c) { return static_cast<VoronoiFeature>(intOf(c, feature)); };
+    auto metricOf = [=](const auto& c) { return static_cast<VoronoiMetric>(intOf(c, metric)); };
     auto at = [=](const NodeEvalContext& c) {
-        const Value& p = in(c, 0);
+        const Value& p = in(c, point);
         const double s = num(c, scale);
         return planar ? voronoi2(p[0] * s, p[1] * s, num(c, jitter), featureOf(c), metricOf(c))
                       : voronoi3(p[0] * s, p[1] * s, p[2] * s, num(c, jitter), featureOf(c), metricOf(c));
@@ -59,14 +60,14 @@ NodeDef voronoiDef(bool planar) {
         const VoronoiSample v = at(c.values);
         const double s = num(c.values, scale);
         for (std::size_t k = 0; k < c.count(); ++k) {
-            const Value& dp = c.inputTangent(0, k);
+            const Value& dp = inputTangent(c, point, k);
             double sum = 0.0;
             for (int i = 0; i < dims; ++i) sum += v.gradient[static_cast<std::size_t>(i)] * dp[i];
             out[k] = Value::scalar(s * sum);
         }
     };
     d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> out) {
-        const ValueBounds& p = in(c, 0);
+        const ValueBounds& p = in(c, point);
         if (!pointBounded(p)) {
             out[0] = unknownBounds();
             out[1] = unknownBounds(PinType::Vec3);

@@ -145,23 +145,24 @@ void addColorNodes(std::vector<NodeDef>& lib) {
                               "How b is blended over a"),
                     enumParam("clamp_factor", 1, {"off", "on"}, "Clamp the factor to [0, 1]"),
                     enumParam("clamp_result", 0, {"off", "on"}, "Clamp the result to [0, 1]")};
-        const int mode = paramAt(d.params, "blend_type"), clampFactor = paramAt(d.params, "clamp_factor"),
-                  clampResult = paramAt(d.params, "clamp_result");
-        auto read = [=](Params p) { return MixParams{intAt(p, mode), intAt(p, clampFactor) != 0, intAt(p, clampResult) != 0}; };
+        const InputHandle facIn = inputHandle(d, "fac"), aIn = inputHandle(d, "a"), bIn = inputHandle(d, "b");
+        const ParamHandle mode = paramHandle(d.params, "blend_type"), clampFactor = paramHandle(d.params, "clamp_factor"),
+                  clampResult = paramHandle(d.params, "clamp_result");
+        auto read = [=](Params p) { return MixParams{intOf(p, mode), intOf(p, clampFactor) != 0, intOf(p, clampResult) != 0}; };
         d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) {
-            const V3<double> r = mixColor(in(c, 0)[0], vin(c, 1), vin(c, 2), read(c.params));
+            const V3<double> r = mixColor(in(c, facIn)[0], vin(c, aIn), vin(c, bIn), read(c.params));
             o[0] = Value::vec3(r[0], r[1], r[2]);
         };
         d.tangent = [=](const NodeTangentContext& c, std::span<Value> o) {
             const MixParams m = read(c.values.params);
             for (std::size_t k = 0; k < c.count(); ++k) {
-                const V3<Dual> r = mixColor(fin(c, 0, k), vin(c, 1, k), vin(c, 2, k), m);
+                const V3<Dual> r = mixColor(fin(c, facIn, k), vin(c, aIn, k), vin(c, bIn, k), m);
                 o[k] = Value::vec3(r[0].d, r[1].d, r[2].d);
             }
         };
         d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) {
             const MixParams m = read(c.params);
-            const ValueBounds &fac = in(c, 0), &a = in(c, 1), &b = in(c, 2);
+            const ValueBounds &fac = in(c, facIn), &a = in(c, aIn), &b = in(c, bIn);
             const Interval t = m.clampFactor ? (fac[0].bounded() ? interval::clamp(fac[0], 0.0, 1.0) : Interval::entire()) : fac[0];
             o[0].type = PinType::Vec3;
             for (int i = 0; i < 3; ++i) {
@@ -187,21 +188,22 @@ void addColorNodes(std::vector<NodeDef>& lib) {
         d.params = {floatParam("hue", 0.5, 0.0, 1.0, "Hue shift: 0.5 keeps the hue, 0 and 1 turn it half around"),
                     floatParam("saturation", 1.0, 0.0, 10.0, "Saturation factor (the result is clamped to [0, 1])"),
                     floatParam("value", 1.0, 0.0, 100.0, "Value (brightness) factor")};
-        const int hue = paramAt(d.params, "hue"), saturation = paramAt(d.params, "saturation"), value = paramAt(d.params, "value");
+        const InputHandle colorIn = inputHandle(d, "color"), facIn = inputHandle(d, "fac");
+        const ParamHandle hue = paramHandle(d.params, "hue"), saturation = paramHandle(d.params, "saturation"), value = paramHandle(d.params, "value");
         d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) {
             const V3<double> r =
-                hsvAdjust(vin(c, 0), in(c, 1)[0], numberAt(c.params, hue), numberAt(c.params, saturation), numberAt(c.params, value));
+                hsvAdjust(vin(c, colorIn), in(c, facIn)[0], num(c.params, hue), num(c.params, saturation), num(c.params, value));
             o[0] = Value::vec3(r[0], r[1], r[2]);
         };
         d.tangent = [=](const NodeTangentContext& c, std::span<Value> o) {
             for (std::size_t k = 0; k < c.count(); ++k) {
-                const V3<Dual> r = hsvAdjust(vin(c, 0, k), fin(c, 1, k), numberAt(c.values.params, hue),
-                                             numberAt(c.values.params, saturation), numberAt(c.values.params, value));
+                const V3<Dual> r = hsvAdjust(vin(c, colorIn, k), fin(c, facIn, k), num(c.values.params, hue),
+                                             num(c.values.params, saturation), num(c.values.params, value));
                 o[k] = Value::vec3(r[0].d, r[1].d, r[2].d);
             }
         };
         d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-            const ValueBounds &rgb = in(c, 0), &fac = in(c, 1);
+            const ValueBounds &rgb = in(c, colorIn), &fac = in(c, facIn);
             o[0].type = PinType::Vec3;
             if (!rgb.bounded() || !fac.bounded()) {
                 for (int i = 0; i < 3; ++i) o[0][i] = Interval::entire();
@@ -210,7 +212,7 @@ void addColorNodes(std::vector<NodeDef>& lib) {
             }
             // Each channel of hsv_to_rgb is v · (a factor in [0, 1]): between 0 and v = cmax · value.
             const Interval cmax = interval::max(rgb[0], interval::max(rgb[1], rgb[2]));
-            const Interval v = cmax * P(numberAt(c.params, value));
+            const Interval v = cmax * P(num(c.params, value));
             const Interval adjusted = interval::hull(P(0.0), v);
             for (int i = 0; i < 3; ++i)
                 o[0][i] = interval::max(fac[0] * adjusted + (P(1.0) - fac[0]) * rgb[i], P(0.0));

@@ -41,11 +41,13 @@ NodeDef basisNode(std::string type, std::string title, std::string description, 
                 floatParam("amplitude", 1.0, -100.0, 100.0, "Scale applied to the result"),
                 planar ? vec2Param("offset", 0.0, 0.0, -1e4, 1e4, "Shift applied after the frequency")
                        : vec3Param("offset", {0, 0, 0}, -1e4, 1e4, "Shift applied after the frequency")};
-    const int frequency = d.paramIndex("frequency"), amplitude = d.paramIndex("amplitude"), offset = d.paramIndex("offset");
+    const InputHandle point = inputHandle(d, planar ? "uv" : "p");
+    const ParamHandle frequency = paramHandle(d, "frequency"), amplitude = paramHandle(d, "amplitude"),
+                      offset = paramHandle(d, "offset");
     const int dims = planar ? 2 : 3;
     auto at = [=](const NodeEvalContext& c) {
-        const Value& p = in(c, 0);
-        const auto& o = c.params[static_cast<std::size_t>(offset)].number;
+        const Value& p = in(c, point);
+        const auto& o = paramValue(c, offset).number;
         const double f = num(c, frequency);
         return sample(p[0] * f + o[0], p[1] * f + o[1], dims == 3 ? p[2] * f + o[2] : 0.0);
     };
@@ -54,14 +56,14 @@ NodeDef basisNode(std::string type, std::string title, std::string description, 
         const NoiseSample s = at(c.values);
         const double scale = num(c.values, amplitude) * num(c.values, frequency);
         for (std::size_t k = 0; k < c.count(); ++k) {
-            const Value& dp = c.inputTangent(0, k);
+            const Value& dp = inputTangent(c, point, k);
             double sum = 0.0;
             for (int i = 0; i < dims; ++i) sum += s.gradient[static_cast<std::size_t>(i)] * dp[i];
             out[k] = Value::scalar(scale * sum);
         }
     };
     d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> out) {
-        out[0] = scaledRange(in(c, 0), -bound, bound, num(c, amplitude), num(c, frequency), gradientBound);
+        out[0] = scaledRange(in(c, point), -bound, bound, num(c, amplitude), num(c, frequency), gradientBound);
     };
     return d;
 }
@@ -77,16 +79,6 @@ NoiseSample fractalBasisSample(FractalBasis basis, double x, double y, double z)
     }
     const VoronoiSample v = voronoi3(x, y, z, 1.0, VoronoiFeature::F1, VoronoiMetric::Euclidean);
     return {v.distance, v.gradient};
-}
-
-struct FractalHandles {
-    int frequency, amplitude, octaves, lacunarity, gain, basis;
-};
-
-template <typename Context>
-FractalParams fractalParamsOf(const Context& c, const FractalHandles& h) {
-    return {num(c, h.frequency), num(c, h.amplitude), c.params[static_cast<std::size_t>(h.octaves)].asInt(), num(c, h.lacunarity),
-            num(c, h.gain)};
 }
 
 // Σ_i amplitude·gainⁱ · basis(frequency·lacunarityⁱ · p), and its gradient Σ_i amplitude·gainⁱ · freqᵢ · ∇basis.
@@ -109,25 +101,27 @@ NodeDef fractalDef() {
                                "Noise summed: simplex, value noise, or Voronoi F1 (Euclidean, jitter 1)"));
     NodeDef d = fractalNode(noiseNode("fractal", "Fractal noise (basis)",
                                       "fBm over a chosen basis: Σ amplitude·gainⁱ · basis(frequency·lacunarityⁱ · p)",
-                                      std::move(params), nullptr, nullptr, nullptr));
-    const FractalHandles h{d.paramIndex("frequency"), d.paramIndex("amplitude"), d.paramIndex("octaves"),
-                           d.paramIndex("lacunarity"), d.paramIndex("gain"),      d.paramIndex("basis")};
-    d.specialisedParams = {h.basis};  // the generated programs compile only the chosen basis
-    auto basisOf = [h](const auto& c) { return static_cast<FractalBasis>(c.params[static_cast<std::size_t>(h.basis)].asInt()); };
+                                      std::move(params)));
+    const InputHandle point = inputHandle(d, "p");
+    const FractalHandles h(d.params);
+    const ParamHandle basisParam = paramHandle(d, "basis");
+    d.specialisedParams = {indexOf(basisParam)};  // the generated programs compile only the chosen basis
+    // Of a context or of the parameters themselves (noiseCost).
+    auto basisOf = [basisParam](const auto& from) { return static_cast<FractalBasis>(intOf(from, basisParam)); };
     d.evaluate = [=](const NodeEvalContext& c, std::span<Value> out) {
-        out[0] = Value::scalar(fractalSum(vec3Of(in(c, 0)), fractalParamsOf(c, h), basisOf(c)).value);
+        out[0] = Value::scalar(fractalSum(vec3Of(in(c, point)), h.read(c), basisOf(c)).value);
     };
-    d.tangent = gradientTangent([=](const NodeEvalContext& c) {
-        const auto g = fractalSum(vec3Of(in(c, 0)), fractalParamsOf(c, h), basisOf(c)).gradient;
+    d.tangent = gradientTangent(point, [=](const NodeEvalContext& c) {
+        const auto g = fractalSum(vec3Of(in(c, point)), h.read(c), basisOf(c)).gradient;
         return Vec3d{g[0], g[1], g[2]};
     });
     d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> out) {
-        const ValueBounds& p = in(c, 0);
+        const ValueBounds& p = in(c, point);
         if (!pointBounded(p)) {
             out[0] = unknownBounds();
             return;
         }
-        const FractalParams f = fractalParamsOf(c, h);
+        const FractalParams f = h.read(c);
         const FractalBasis basis = basisOf(c);
         const double lo = basis == FractalBasis::Simplex ? -kSimplex3Bound : basis == FractalBasis::Value ? -1.0 : 0.0;
         const double hi = basis == FractalBasis::Simplex ? kSimplex3Bound : basis == FractalBasis::Value ? 1.0 : std::sqrt(3.0);
@@ -148,9 +142,7 @@ NodeDef fractalDef() {
     };
     // Per octave (octaveLoop): a simplex or value octave costs about one Perlin sample; a Voronoi
     // octave searches 27 cells (6 permutation lookups each: 162 against Perlin's 14), about 8.
-    d.noiseCost = [h](std::span<const ParamValue> p) {
-        return static_cast<FractalBasis>(p[static_cast<std::size_t>(h.basis)].asInt()) == FractalBasis::VoronoiF1 ? 8 : 1;
-    };
+    d.noiseCost = [basisOf](Params p) { return basisOf(p) == FractalBasis::VoronoiF1 ? 8 : 1; };
     return d;
 }
 
@@ -170,12 +162,12 @@ NodeDef domainWarpDef() {
     d.params = {floatParam("strength", 0.5, -100.0, 100.0, "How far the point moves per unit of noise"),
                 floatParam("frequency", 1.0, 0.0, 1000.0, "Frequency of the warping fBm's first octave"),
                 intParam("octaves", 4, 1, 16, "Octaves of the warping fBm")};
-    const int strength = d.paramIndex("strength"), frequency = d.paramIndex("frequency"), octaves = d.paramIndex("octaves");
-    auto fractal = [=](const auto& c) {
-        return FractalParams{num(c, frequency), 1.0, c.params[static_cast<std::size_t>(octaves)].asInt(), 2.0, 0.5};
-    };
+    const InputHandle point = inputHandle(d, "p");
+    const ParamHandle strength = paramHandle(d, "strength"), frequency = paramHandle(d, "frequency"),
+                      octaves = paramHandle(d, "octaves");
+    auto fractal = [=](const auto& c) { return FractalParams{num(c, frequency), 1.0, intOf(c, octaves), 2.0, 0.5}; };
     d.evaluate = [=](const NodeEvalContext& c, std::span<Value> out) {
-        const Vec3d p = vec3Of(in(c, 0));
+        const Vec3d p = vec3Of(in(c, point));
         const FractalParams f = fractal(c);
         const double s = num(c, strength);
         out[0] = Value::vec3(p[0] + s * fbm(plus(p, kWarpOffsets[0]), f), p[1] + s * fbm(plus(p, kWarpOffsets[1]), f),
@@ -183,13 +175,13 @@ NodeDef domainWarpDef() {
     };
     // The Jacobian: d ↦ d + strength · (∇n₁·d, ∇n₂·d, ∇n₃·d).
     d.tangent = [=](const NodeTangentContext& c, std::span<Value> out) {
-        const Vec3d p = vec3Of(in(c.values, 0));
+        const Vec3d p = vec3Of(in(c.values, point));
         const FractalParams f = fractal(c.values);
         const double s = num(c.values, strength);
         Vec3d g[3];
         for (std::size_t k = 0; k < 3; ++k) g[k] = fbmGradient(plus(p, kWarpOffsets[k]), f);
         for (std::size_t k = 0; k < c.count(); ++k) {
-            const Value& dp = c.inputTangent(0, k);
+            const Value& dp = inputTangent(c, point, k);
             Value o = Value::vec3(0, 0, 0);
             for (std::size_t i = 0; i < 3; ++i)
                 o[int(i)] = dp[int(i)] + s * (g[i][0] * dp[0] + g[i][1] * dp[1] + g[i][2] * dp[2]);
@@ -197,7 +189,7 @@ NodeDef domainWarpDef() {
         }
     };
     d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> out) {
-        const ValueBounds& p = in(c, 0);
+        const ValueBounds& p = in(c, point);
         if (!pointBounded(p)) {
             out[0] = unknownBounds(PinType::Vec3);
             return;
@@ -218,7 +210,7 @@ NodeDef domainWarpDef() {
         v.rate = p.rate + (s == 0.0 ? 0.0 : rateProduct(std::abs(s) * std::sqrt(3.0), noiseRate));
         out[0] = v;
     };
-    d.noiseCost = [octaves](std::span<const ParamValue> p) { return 3 * p[static_cast<std::size_t>(octaves)].asInt(); };
+    d.noiseCost = [octaves](Params p) { return 3 * intOf(p, octaves); };
     d.noiseEvaluations = 3;
     return d;
 }

@@ -17,7 +17,6 @@ namespace {
 
 constexpr double kSqrt3 = 1.7320508075688772;
 
-Vec3d colorAt(Params p, int i) { return vec3Of(p[static_cast<std::size_t>(i)]); }
 ValueBounds scalarBounds(const Interval& x, double rate, double frequency) {
     ValueBounds o;
     o.type = PinType::Float;
@@ -164,23 +163,24 @@ void addPatternNodes(std::vector<NodeDef>& lib) {
         d.outputs = {output("color", PinType::Vec3, "color1 or color2"), output("fac", PinType::Float, "1 in color1's cells, else 0")};
         d.params = {floatParam("scale", 5.0, -1e4, 1e4, "Cells per unit"), colorParam("color1", {0.8, 0.8, 0.8}, "First colour"),
                     colorParam("color2", {0.2, 0.2, 0.2}, "Second colour")};
-        const int scale = paramAt(d.params, "scale"), c1 = paramAt(d.params, "color1"), c2 = paramAt(d.params, "color2");
+        const InputHandle vec = inputHandle(d, "vector");
+        const ParamHandle scale = paramHandle(d.params, "scale"), c1 = paramHandle(d.params, "color1"), c2 = paramHandle(d.params, "color2");
         d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) {
-            const double f = checkerFac(vin(c, 0), numberAt(c.params, scale));
-            const Vec3d a = colorAt(c.params, c1), b = colorAt(c.params, c2);
+            const double f = checkerFac(vin(c, vec), num(c.params, scale));
+            const Vec3d a = vec3Of(c.params, c1), b = vec3Of(c.params, c2);
             o[0] = f == 1.0 ? Value::vec3(a[0], a[1], a[2]) : Value::vec3(b[0], b[1], b[2]);
             o[1] = Value::scalar(f);
         };
         d.tangent = constantTangent;  // piecewise constant: 0 away from the cell faces
         d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-            const ValueBounds& v = in(c, 0);
-            const double s = numberAt(c.params, scale);
+            const ValueBounds& v = in(c, vec);
+            const double s = num(c.params, scale);
             bool oneCell = v.bounded();
             for (int i = 0; i < 3 && oneCell; ++i) {
                 const Interval p = v[i] * Interval::point(s);  // the evaluator's v · scale
                 oneCell = p.bounded() && cellOf(p.lo) == cellOf(p.hi);
             }
-            const Vec3d a = colorAt(c.params, c1), b = colorAt(c.params, c2);
+            const Vec3d a = vec3Of(c.params, c1), b = vec3Of(c.params, c2);
             if (oneCell) {
                 const double f = checkerFac({v[0].lo, v[1].lo, v[2].lo}, s);
                 o[0] = constantBounds(PinType::Vec3, f == 1.0 ? a : b);
@@ -216,31 +216,32 @@ void addPatternNodes(std::vector<NodeDef>& lib) {
                     colorParam("color1", {0.6, 0.22, 0.12}, "First brick colour"),
                     colorParam("color2", {0.45, 0.15, 0.08}, "Second brick colour (each brick mixes the two by a random tint)"),
                     colorParam("mortar", {0.75, 0.72, 0.65}, "Mortar colour")};
-        const int scale = paramAt(d.params, "scale"), mortarSize = paramAt(d.params, "mortar_size"),
-                  mortarSmooth = paramAt(d.params, "mortar_smooth"), width = paramAt(d.params, "brick_width"),
-                  height = paramAt(d.params, "row_height"), offset = paramAt(d.params, "offset"),
-                  frequency = paramAt(d.params, "offset_frequency"), c1 = paramAt(d.params, "color1"),
-                  c2 = paramAt(d.params, "color2"), mortar = paramAt(d.params, "mortar");
+        const InputHandle uvIn = inputHandle(d, "uv");
+        const ParamHandle scale = paramHandle(d.params, "scale"), mortarSize = paramHandle(d.params, "mortar_size"),
+                  mortarSmooth = paramHandle(d.params, "mortar_smooth"), width = paramHandle(d.params, "brick_width"),
+                  height = paramHandle(d.params, "row_height"), offset = paramHandle(d.params, "offset"),
+                  frequency = paramHandle(d.params, "offset_frequency"), c1 = paramHandle(d.params, "color1"),
+                  c2 = paramHandle(d.params, "color2"), mortar = paramHandle(d.params, "mortar");
         auto read = [=](Params p) {
-            return BrickParams{numberAt(p, scale), numberAt(p, mortarSize), numberAt(p, mortarSmooth), numberAt(p, width),
-                               numberAt(p, height), numberAt(p, offset), intAt(p, frequency)};
+            return BrickParams{num(p, scale), num(p, mortarSize), num(p, mortarSmooth), num(p, width),
+                               num(p, height), num(p, offset), intOf(p, frequency)};
         };
         // Colour = mortar · (1 − fac) + brick · fac, brick = color1 · (1 − tint) + color2 · tint.
         auto color = [=](auto fac, double tint, Params p, std::size_t i) {
             using T = decltype(fac);
-            const double brick = lerp(colorAt(p, c1)[i], colorAt(p, c2)[i], tint);
-            return lerp(T(colorAt(p, mortar)[i]), T(brick), fac);
+            const double brick = lerp(vec3Of(p, c1)[i], vec3Of(p, c2)[i], tint);
+            return lerp(T(vec3Of(p, mortar)[i]), T(brick), fac);
         };
         d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) {
             double tint = 0.0;
-            const double f = brickFac(std::array<double, 2>{in(c, 0)[0], in(c, 0)[1]}, read(c.params), tint);
+            const double f = brickFac(std::array<double, 2>{in(c, uvIn)[0], in(c, uvIn)[1]}, read(c.params), tint);
             o[0] = Value::vec3(color(f, tint, c.params, 0), color(f, tint, c.params, 1), color(f, tint, c.params, 2));
             o[1] = Value::scalar(f);
         };
         d.tangent = [=](const NodeTangentContext& c, std::span<Value> o) {
-            const Value& uv = in(c.values, 0);
+            const Value& uv = in(c.values, uvIn);
             for (std::size_t k = 0; k < c.count(); ++k) {
-                const Value& duv = c.inputTangent(0, k);
+                const Value& duv = inputTangent(c, uvIn, k);
                 double tint = 0.0;
                 const Dual f = brickFac(std::array<Dual, 2>{Dual(uv[0], duv[0]), Dual(uv[1], duv[1])}, read(c.values.params), tint);
                 o[k] = Value::vec3(color(f, tint, c.values.params, 0).d, color(f, tint, c.values.params, 1).d,
@@ -249,9 +250,9 @@ void addPatternNodes(std::vector<NodeDef>& lib) {
             }
         };
         d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-            const ValueBounds& uv = in(c, 0);
+            const ValueBounds& uv = in(c, uvIn);
             const BrickParams b = read(c.params);
-            const Vec3d m = colorAt(c.params, mortar), a = colorAt(c.params, c1), bb = colorAt(c.params, c2);
+            const Vec3d m = vec3Of(c.params, mortar), a = vec3Of(c.params, c1), bb = vec3Of(c.params, c2);
             // Every brick colour is a mix of color1 and color2; the output a mix of that and the mortar.
             std::array<Interval, 3> bricks{};
             for (std::size_t i = 0; i < 3; ++i) bricks[i] = interval::mix(Interval::point(a[i]), Interval::point(bb[i]), unitInterval());
@@ -287,29 +288,30 @@ void addPatternNodes(std::vector<NodeDef>& lib) {
         d.params = {floatParam("scale", 5.0, 0.0, 1e4, "Tiles per unit of uv, across the flats"),
                     floatParam("gap", 0.05, 0.0, 1.0, "Width of the gap between tiles"),
                     floatParam("bevel", 0.1, 0.0, 1.0, "Width of the smooth rise from the gap to the tile (0: sharp)")};
-        const int scale = paramAt(d.params, "scale"), gap = paramAt(d.params, "gap"), bevel = paramAt(d.params, "bevel");
+        const InputHandle uvIn = inputHandle(d, "uv");
+        const ParamHandle scale = paramHandle(d.params, "scale"), gap = paramHandle(d.params, "gap"), bevel = paramHandle(d.params, "bevel");
         d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) {
             double id = 0.0;
-            const double e = hexEdgeDistance(std::array<double, 2>{in(c, 0)[0], in(c, 0)[1]}, numberAt(c.params, scale), id);
-            o[0] = Value::scalar(hexFac(e, numberAt(c.params, gap), numberAt(c.params, bevel)));
+            const double e = hexEdgeDistance(std::array<double, 2>{in(c, uvIn)[0], in(c, uvIn)[1]}, num(c.params, scale), id);
+            o[0] = Value::scalar(hexFac(e, num(c.params, gap), num(c.params, bevel)));
             o[1] = Value::scalar(e);
             o[2] = Value::scalar(id);
         };
         d.tangent = [=](const NodeTangentContext& c, std::span<Value> o) {
-            const Value& uv = in(c.values, 0);
+            const Value& uv = in(c.values, uvIn);
             for (std::size_t k = 0; k < c.count(); ++k) {
-                const Value& duv = c.inputTangent(0, k);
+                const Value& duv = inputTangent(c, uvIn, k);
                 double id = 0.0;
                 const Dual e = hexEdgeDistance(std::array<Dual, 2>{Dual(uv[0], duv[0]), Dual(uv[1], duv[1])},
-                                               numberAt(c.values.params, scale), id);
-                o[k] = Value::scalar(hexFac(e, numberAt(c.values.params, gap), numberAt(c.values.params, bevel)).d);
+                                               num(c.values.params, scale), id);
+                o[k] = Value::scalar(hexFac(e, num(c.values.params, gap), num(c.values.params, bevel)).d);
                 o[c.count() + k] = Value::scalar(e.d);
                 // the id (output 2) is constant per tile: 0
             }
         };
         d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-            const ValueBounds& uv = in(c, 0);
-            const double s = numberAt(c.params, scale), b = numberAt(c.params, bevel);
+            const ValueBounds& uv = in(c, uvIn);
+            const double s = num(c.params, scale), b = num(c.params, bevel);
             const double pRate = rateProduct(s, uv.rate), frequency = pRate;
             if (!uv.bounded()) {
                 o[0] = o[1] = o[2] = scalarBounds(Interval::entire(), kInf, frequency);
@@ -337,22 +339,23 @@ void addPatternNodes(std::vector<NodeDef>& lib) {
                     enumParam("wave_profile", 0, {"sine", "saw", "triangle"}, "Profile of one wave"),
                     floatParam("scale", 5.0, -1e4, 1e4, "Scale of the vector"),
                     floatParam("phase_offset", 0.0, -1e4, 1e4, "Added to the wave's argument (2π: one period)")};
-        const int type = paramAt(d.params, "wave_type"), bands = paramAt(d.params, "bands_direction"),
-                  rings = paramAt(d.params, "rings_direction"), profile = paramAt(d.params, "wave_profile"),
-                  scale = paramAt(d.params, "scale"), phase = paramAt(d.params, "phase_offset");
+        const InputHandle vec = inputHandle(d, "vector");
+        const ParamHandle type = paramHandle(d.params, "wave_type"), bands = paramHandle(d.params, "bands_direction"),
+                  rings = paramHandle(d.params, "rings_direction"), profile = paramHandle(d.params, "wave_profile"),
+                  scale = paramHandle(d.params, "scale"), phase = paramHandle(d.params, "phase_offset");
         auto read = [=](Params p) {
-            return WaveParams{intAt(p, type), intAt(p, bands), intAt(p, rings), intAt(p, profile), numberAt(p, scale), numberAt(p, phase)};
+            return WaveParams{intOf(p, type), intOf(p, bands), intOf(p, rings), intOf(p, profile), num(p, scale), num(p, phase)};
         };
         d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) {
             const WaveParams w = read(c.params);
-            o[0] = Value::scalar(waveProfile(waveArgument(vin(c, 0), w), w.profile));
+            o[0] = Value::scalar(waveProfile(waveArgument(vin(c, vec), w), w.profile));
         };
         d.tangent = [=](const NodeTangentContext& c, std::span<Value> o) {
             const WaveParams w = read(c.values.params);
-            for (std::size_t k = 0; k < c.count(); ++k) o[k] = Value::scalar(waveProfile(waveArgument(vin(c, 0, k), w), w.profile).d);
+            for (std::size_t k = 0; k < c.count(); ++k) o[k] = Value::scalar(waveProfile(waveArgument(vin(c, vec, k), w), w.profile).d);
         };
         d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-            const ValueBounds& v = in(c, 0);
+            const ValueBounds& v = in(c, vec);
             const WaveParams w = read(c.params);
             // The argument n, in the evaluator's operation order.
             const Interval s = Interval::point(w.scale);
@@ -409,14 +412,15 @@ void addPatternNodes(std::vector<NodeDef>& lib) {
         d.outputs = {output("fac", PinType::Float, "Gradient value in [0, 1]")};
         d.params = {enumParam("gradient_type", 0, {"linear", "quadratic", "easing", "diagonal", "spherical", "quadratic_sphere", "radial"},
                               "Shape of the ramp: x; max(x, 0)²; 3x² − 2x³; (x + y) / 2; 1 − |v|; (1 − |v|)²; the angle about z")};
-        const int type = paramAt(d.params, "gradient_type");
-        d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(gradient(vin(c, 0), intAt(c.params, type))); };
+        const InputHandle vec = inputHandle(d, "vector");
+        const ParamHandle type = paramHandle(d.params, "gradient_type");
+        d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(gradient(vin(c, vec), intOf(c.params, type))); };
         d.tangent = [=](const NodeTangentContext& c, std::span<Value> o) {
-            for (std::size_t k = 0; k < c.count(); ++k) o[k] = Value::scalar(gradient(vin(c, 0, k), intAt(c.values.params, type)).d);
+            for (std::size_t k = 0; k < c.count(); ++k) o[k] = Value::scalar(gradient(vin(c, vec, k), intOf(c.values.params, type)).d);
         };
         d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-            const ValueBounds& v = in(c, 0);
-            const int t = intAt(c.params, type);
+            const ValueBounds& v = in(c, vec);
+            const int t = intOf(c.params, type);
             Interval f = unitInterval();
             double slope = kInf;
             if (t <= 2) {  // non-decreasing in x alone

@@ -20,37 +20,37 @@ constexpr int kSlots = 8;  // stops of a ramp, points of a curve (RELEVO_RAMP_SL
 
 std::string slotName(const char* base, int i) { return std::string(base) + "_" + std::to_string(i + 1); }
 
-// Parameter indices, resolved once from the definition.
+// Handles of the numbered parameters (core/node_builders.h), found by name once from the definition.
 struct RampHandles {
-    int interpolation = -1, stops = -1;
-    std::array<int, kSlots> position{}, color{};
-    explicit RampHandles(const NodeDef& d) : interpolation(d.paramIndex("interpolation")), stops(d.paramIndex("stops")) {
+    InputHandle fac;
+    ParamHandle interpolation, stops;
+    std::array<ParamHandle, kSlots> position, color;
+    explicit RampHandles(const NodeDef& d)
+        : fac(inputHandle(d, "fac")), interpolation(paramHandle(d, "interpolation")), stops(paramHandle(d, "stops")) {
         for (int i = 0; i < kSlots; ++i) {
-            position[static_cast<std::size_t>(i)] = d.paramIndex(slotName("position", i));
-            color[static_cast<std::size_t>(i)] = d.paramIndex(slotName("color", i));
+            position[static_cast<std::size_t>(i)] = paramHandle(d, slotName("position", i));
+            color[static_cast<std::size_t>(i)] = paramHandle(d, slotName("color", i));
         }
     }
-    std::vector<RampStop> read(std::span<const ParamValue> p) const {
-        std::vector<RampStop> s(static_cast<std::size_t>(std::clamp(p[static_cast<std::size_t>(stops)].asInt(), 2, kSlots)));
-        for (std::size_t i = 0; i < s.size(); ++i)
-            s[i] = {p[static_cast<std::size_t>(position[i])].number[0], p[static_cast<std::size_t>(color[i])].number};
+    std::vector<RampStop> read(Params p) const {
+        std::vector<RampStop> s(static_cast<std::size_t>(std::clamp(intOf(p, stops), 2, kSlots)));
+        for (std::size_t i = 0; i < s.size(); ++i) s[i] = {num(p, position[i]), paramValue(p, color[i]).number};
         return s;
     }
-    RampInterpolation mode(std::span<const ParamValue> p) const {
-        return static_cast<RampInterpolation>(p[static_cast<std::size_t>(interpolation)].asInt());
-    }
+    RampInterpolation mode(Params p) const { return static_cast<RampInterpolation>(intOf(p, interpolation)); }
 };
 
 struct CurveHandles {
-    int points = -1;
-    std::array<int, kSlots> point{};
-    explicit CurveHandles(const NodeDef& d) : points(d.paramIndex("points")) {
-        for (int i = 0; i < kSlots; ++i) point[static_cast<std::size_t>(i)] = d.paramIndex(slotName("point", i));
+    InputHandle value;
+    ParamHandle points;
+    std::array<ParamHandle, kSlots> point;
+    explicit CurveHandles(const NodeDef& d) : value(inputHandle(d, "value")), points(paramHandle(d, "points")) {
+        for (int i = 0; i < kSlots; ++i) point[static_cast<std::size_t>(i)] = paramHandle(d, slotName("point", i));
     }
-    std::vector<CurvePoint> read(std::span<const ParamValue> p) const {
-        std::vector<CurvePoint> s(static_cast<std::size_t>(std::clamp(p[static_cast<std::size_t>(points)].asInt(), 2, kSlots)));
+    std::vector<CurvePoint> read(Params p) const {
+        std::vector<CurvePoint> s(static_cast<std::size_t>(std::clamp(intOf(p, points), 2, kSlots)));
         for (std::size_t i = 0; i < s.size(); ++i) {
-            const auto& v = p[static_cast<std::size_t>(point[i])].number;
+            const auto& v = paramValue(p, point[i]).number;
             s[i] = {v[0], v[1]};
         }
         return s;
@@ -81,18 +81,18 @@ NodeDef colorRamp() {
         d.params.push_back(colorParam(slotName("color", i), {grey, grey, grey}, "Colour of stop " + std::to_string(i + 1)));
         d.params[d.params.size() - 2].listSlot = d.params.back().listSlot = i;
     }
-    d.listCount = d.paramIndex("stops");
     d.editor = NodeEditorWidget::ColorRamp;
     const RampHandles h(d);
+    d.listCount = indexOf(h.stops);
     d.evaluate = [h](const NodeEvalContext& c, std::span<Value> o) {
-        const Rgb v = rampColor(h.read(c.params), h.mode(c.params), in(c, 0)[0]);
+        const Rgb v = rampColor(h.read(c.params), h.mode(c.params), in(c, h.fac)[0]);
         o[0] = Value::vec3(v[0], v[1], v[2]);
     };
     d.tangent = [h](const NodeTangentContext& c, std::span<Value> o) {
         Rgb slope;
-        rampColor(h.read(c.values.params), h.mode(c.values.params), in(c.values, 0)[0], &slope);
+        rampColor(h.read(c.values.params), h.mode(c.values.params), in(c.values, h.fac)[0], &slope);
         for (std::size_t k = 0; k < c.count(); ++k) {
-            const double dt = c.inputTangent(0, k)[0];
+            const double dt = inputTangent(c, h.fac, k)[0];
             o[k] = Value::vec3(slope[0] * dt, slope[1] * dt, slope[2] * dt);
         }
     };
@@ -116,7 +116,7 @@ NodeDef colorRamp() {
                 for (std::size_t k = 0; k < 3; ++k) delta[k] = stops[i + 1].color[k] - stops[i].color[k];
                 slope = std::max(slope, 1.5 * norm(delta) / span);
             }
-        const ValueBounds& fac = in(c, 0);
+        const ValueBounds& fac = in(c, h.fac);
         if (!fac.bounded())  // a NaN factor (0/0 upstream) gives NaN: nothing is known
             for (Interval& i : b.c) i = Interval::entire();
         // Constant interpolation jumps: no Lipschitz bound unless every stop has one colour.
@@ -125,7 +125,7 @@ NodeDef colorRamp() {
         b.frequency = fac.frequency;
         o[0] = b;
     };
-    d.checkParams = [h](std::span<const ParamValue> p, std::vector<std::string>& problems) {
+    d.checkParams = [h](Params p, std::vector<std::string>& problems) {
         const std::vector<RampStop> stops = h.read(p);
         for (std::size_t i = 0; i + 1 < stops.size(); ++i)
             if (stops[i + 1].position < stops[i].position)
@@ -151,14 +151,14 @@ NodeDef floatCurve() {
         d.params.push_back(vec2Param(slotName("point", i), v[0], v[1], -100.0, 100.0, "Point " + std::to_string(i + 1) + " (x, y)"));
         d.params.back().listSlot = i;
     }
-    d.listCount = d.paramIndex("points");
     d.editor = NodeEditorWidget::FloatCurve;
     const CurveHandles h(d);
-    d.evaluate = [h](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(curveValue(h.read(c.params), in(c, 0)[0])); };
+    d.listCount = indexOf(h.points);
+    d.evaluate = [h](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(curveValue(h.read(c.params), in(c, h.value)[0])); };
     d.tangent = [h](const NodeTangentContext& c, std::span<Value> o) {
         double slope = 0.0;
-        curveValue(h.read(c.values.params), in(c.values, 0)[0], &slope);
-        for (std::size_t k = 0; k < c.count(); ++k) o[k] = Value::scalar(slope * c.inputTangent(0, k)[0]);
+        curveValue(h.read(c.values.params), in(c.values, h.value)[0], &slope);
+        for (std::size_t k = 0; k < c.count(); ++k) o[k] = Value::scalar(slope * inputTangent(c, h.value, k)[0]);
     };
     // Monotone segments stay between their points' y (core/ramp_curve.h).
     d.bounds = [h](const NodeBoundsContext& c, std::span<ValueBounds> o) {
@@ -168,12 +168,13 @@ NodeDef floatCurve() {
         const double slope = curveSlopeBound(p);
         ValueBounds b;
         b.type = PinType::Float;
-        b.c[0] = in(c, 0).bounded() ? withRounding(lo, hi) : Interval::entire();  // NaN in, NaN out
-        b.rate = rateProduct(slope, in(c, 0).rate);
-        b.frequency = in(c, 0).frequency;
+        const ValueBounds& x = in(c, h.value);
+        b.c[0] = x.bounded() ? withRounding(lo, hi) : Interval::entire();  // NaN in, NaN out
+        b.rate = rateProduct(slope, x.rate);
+        b.frequency = x.frequency;
         o[0] = b;
     };
-    d.checkParams = [h](std::span<const ParamValue> p, std::vector<std::string>& problems) {
+    d.checkParams = [h](Params p, std::vector<std::string>& problems) {
         const std::vector<CurvePoint> points = h.read(p);
         for (std::size_t i = 0; i + 1 < points.size(); ++i)
             if (!(points[i + 1].x > points[i].x))

@@ -30,15 +30,16 @@ NodeDef shapingNode(std::string type, std::string title, std::string description
     d.title = std::move(title);
     d.category = NodeCategory::Math;
     d.description = std::move(description);
-    d.inputs = {genericIn(std::move(inputName), "Input (componentwise)")};
+    d.inputs = {genericIn(inputName, "Input (componentwise)")};
     d.outputs = {genericOut()};
     d.params = std::move(params);
-    d.evaluate = componentwise([op](const NodeEvalContext& c, int i) { return op(in(c, 0)[i], c.params); });
-    d.tangent = componentwiseTangent([op](const NodeTangentContext& c, int i, std::size_t k) {
-        return op(Dual(in(c.values, 0)[i], c.inputTangent(0, k)[i]), c.values.params).d;
+    const InputHandle input = inputHandle(d, inputName);
+    d.evaluate = componentwise([op, input](const NodeEvalContext& c, int i) { return op(in(c, input)[i], c.params); });
+    d.tangent = componentwiseTangent([op, input](const NodeTangentContext& c, int i, std::size_t k) {
+        return op(Dual(in(c.values, input)[i], inputTangent(c, input, k)[i]), c.values.params).d;
     });
-    d.bounds = [bounds, rate](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-        const ValueBounds& x = in(c, 0);
+    d.bounds = [bounds, rate, input](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+        const ValueBounds& x = in(c, input);
         o[0] = componentBounds(x, [&](const Interval& xi) { return bounds(xi, c.params); });
         o[0].rate = rate(x, c.params);
         o[0].frequency = x.frequency;
@@ -101,8 +102,8 @@ void addShapingNodes(std::vector<NodeDef>& lib) {
     {
         std::vector<ParamDef> params = {floatParam("edge0", 0.0, -1e6, 1e6, "Input where the output starts to leave 0"),
                                         floatParam("edge1", 1.0, -1e6, 1e6, "Input where the output reaches 1")};
-        const int e0 = paramAt(params, "edge0"), e1 = paramAt(params, "edge1");
-        auto op = [e0, e1](auto x, Params p) { return smoothstepOf(numberAt(p, e0), numberAt(p, e1), x); };
+        const ParamHandle e0 = paramHandle(params, "edge0"), e1 = paramHandle(params, "edge1");
+        auto op = [e0, e1](auto x, Params p) { return smoothstepOf(num(p, e0), num(p, e1), x); };
         lib.push_back(shapingNode(
             "smoothstep", "Smooth step",
             "Hermite step t²(3 − 2t), t = clamp((x − edge0) / (edge1 − edge0), 0, 1); edge0 > edge1 gives a falling step", "x",
@@ -113,26 +114,26 @@ void addShapingNodes(std::vector<NodeDef>& lib) {
                 return r.bounded() ? interval::intersect(widen(r, kSmoothSlack, 0), smoothRange()) : r;
             },
             [e0, e1](const ValueBounds& x, Params p) {
-                return rateProduct(1.5 / std::abs(numberAt(p, e1) - numberAt(p, e0)), x.rate);
+                return rateProduct(1.5 / std::abs(num(p, e1) - num(p, e0)), x.rate);
             }));
         lib.back().checkParams = [e0, e1](Params p, std::vector<std::string>& problems) {
-            if (numberAt(p, e0) == numberAt(p, e1))
-                problems.push_back("smoothstep needs edge0 ≠ edge1 (both are " + formatNumber(numberAt(p, e0)) + ")");
+            if (num(p, e0) == num(p, e1))
+                problems.push_back("smoothstep needs edge0 ≠ edge1 (both are " + formatNumber(num(p, e0)) + ")");
         };
     }
     {
         std::vector<ParamDef> params = {floatParam("edge", 0.5, -1e6, 1e6, "Inputs below it give 0, the others 1")};
-        const int edge = paramAt(params, "edge");
+        const ParamHandle edge = paramHandle(params, "edge");
         // GLSL's step(edge, x): 0 for x < edge, 1 from edge on. Derivative 0 (at the edge: the side above).
         auto op = [edge](auto x, Params p) {
             using T = decltype(x);
-            return val(x) < numberAt(p, edge) ? T(0.0) : T(1.0);
+            return val(x) < num(p, edge) ? T(0.0) : T(1.0);
         };
         lib.push_back(shapingNode(
             "step", "Step", "0 where x < edge, else 1 (GLSL step(edge, x))", "x", std::move(params), op,
             [op](const Interval& x, Params p) { return monotoneBounds(x, [&](double v) { return op(v, p); }, 0, unitInterval()); },
             [edge](const ValueBounds& x, Params p) {
-                const double e = numberAt(p, edge);
+                const double e = num(p, edge);
                 return piecewiseConstantRate(x, anyComponent(x, [e](const Interval& i) { return !i.bounded() || (i.lo < e && i.hi >= e); }));
             }));
     }
@@ -159,10 +160,10 @@ void addShapingNodes(std::vector<NodeDef>& lib) {
     }
     {
         std::vector<ParamDef> params = {floatParam("divisor", 1.0, -1e6, 1e6, "The period d (not 0); the result has d's sign")};
-        const int divisor = paramAt(params, "divisor");
-        auto op = [divisor](auto x, Params p) { return flooredMod(x, numberAt(p, divisor)); };
+        const ParamHandle divisor = paramHandle(params, "divisor");
+        auto op = [divisor](auto x, Params p) { return flooredMod(x, num(p, divisor)); };
         auto crosses = [divisor](const Interval& x, Params p) {
-            const double d = numberAt(p, divisor);
+            const double d = num(p, divisor);
             return !x.bounded() || std::floor(x.lo / d) != std::floor(x.hi / d);
         };
         lib.push_back(shapingNode(
@@ -170,7 +171,7 @@ void addShapingNodes(std::vector<NodeDef>& lib) {
             std::move(params), op,
             [op, crosses, divisor](const Interval& x, Params p) {
                 if (!x.bounded()) return Interval::entire();
-                const double d = numberAt(p, divisor);
+                const double d = num(p, divisor);
                 // One period: x − d·n with n fixed, monotone. Across periods: the period, widened by
                 // the rounding of x / d, its floor's product and the difference (a few ulps of |x|).
                 if (!crosses(x, p)) return widen(hullOf(op(x.lo, p), op(x.hi, p)), 0.0, 2);
@@ -181,15 +182,15 @@ void addShapingNodes(std::vector<NodeDef>& lib) {
                 return anyComponent(x, [&](const Interval& i) { return crosses(i, p); }) && x.rate > 0.0 ? kInf : x.rate;
             }));
         lib.back().checkParams = [divisor](Params p, std::vector<std::string>& problems) {
-            if (numberAt(p, divisor) == 0.0) problems.push_back("modulo needs a divisor ≠ 0");
+            if (num(p, divisor) == 0.0) problems.push_back("modulo needs a divisor ≠ 0");
         };
     }
     {
         std::vector<ParamDef> params = {intParam("steps", 4, 1, 1000, "Terraces per unit of x"),
                                         floatParam("smoothness", 0.3, 0.0, 1.0,
                                                    "Part of each terrace that rises smoothly to the next (0: a staircase)")};
-        const int steps = paramAt(params, "steps"), smoothness = paramAt(params, "smoothness");
-        auto op = [steps, smoothness](auto x, Params p) { return terrace(x, double(intAt(p, steps)), numberAt(p, smoothness)); };
+        const ParamHandle steps = paramHandle(params, "steps"), smoothness = paramHandle(params, "smoothness");
+        auto op = [steps, smoothness](auto x, Params p) { return terrace(x, double(intOf(p, steps)), num(p, smoothness)); };
         lib.push_back(shapingNode(
             "terrace", "Terrace",
             "Flat terraces of height 1 / steps joined by smooth (smoothstep) risers over the last `smoothness` of each; "
@@ -201,9 +202,9 @@ void addShapingNodes(std::vector<NodeDef>& lib) {
                 return r.bounded() ? widen(r, kSmoothSlack, 0) : r;
             },
             [steps, smoothness](const ValueBounds& x, Params p) {
-                const double s = numberAt(p, smoothness);
+                const double s = num(p, smoothness);
                 if (s <= 0.0) return piecewiseConstantRate(x, anyComponent(x, [&](const Interval& i) {
-                    return !i.bounded() || std::floor(i.lo * intAt(p, steps)) != std::floor(i.hi * intAt(p, steps));
+                    return !i.bounded() || std::floor(i.lo * intOf(p, steps)) != std::floor(i.hi * intOf(p, steps));
                 }));
                 return rateProduct(1.5 / s, x.rate);
             }));
@@ -218,12 +219,12 @@ void addShapingNodes(std::vector<NodeDef>& lib) {
                       "How the factor (x − from_min) / (from_max − from_min) is shaped"),
             floatParam("steps", 4.0, 0.0, 1000.0, "Stepped: ⌊factor · (steps + 1)⌋ / steps (0: the factor is 0)"),
             enumParam("clamp", 1, {"off", "on"}, "Linear and stepped: clamp the result to the to-range")};
-        const int fromMin = paramAt(params, "from_min"), fromMax = paramAt(params, "from_max"), toMin = paramAt(params, "to_min"),
-                  toMax = paramAt(params, "to_max"), interpolation = paramAt(params, "interpolation_type"),
-                  stepCount = paramAt(params, "steps"), clamp = paramAt(params, "clamp");
+        const ParamHandle fromMin = paramHandle(params, "from_min"), fromMax = paramHandle(params, "from_max"), toMin = paramHandle(params, "to_min"),
+                  toMax = paramHandle(params, "to_max"), interpolation = paramHandle(params, "interpolation_type"),
+                  stepCount = paramHandle(params, "steps"), clamp = paramHandle(params, "clamp");
         auto read = [=](Params p) {
-            return MapRangeParams{numberAt(p, fromMin), numberAt(p, fromMax), numberAt(p, toMin),     numberAt(p, toMax),
-                                  numberAt(p, stepCount), intAt(p, interpolation), intAt(p, clamp) != 0};
+            return MapRangeParams{num(p, fromMin), num(p, fromMax), num(p, toMin), num(p, toMax),
+                                  num(p, stepCount), intOf(p, interpolation), intOf(p, clamp) != 0};
         };
         auto op = [read](auto x, Params p) { return mapRange(x, read(p)); };
         lib.push_back(shapingNode(
@@ -259,8 +260,8 @@ void addShapingNodes(std::vector<NodeDef>& lib) {
                 return rateProduct(shape * slope, x.rate);
             }));
         lib.back().checkParams = [fromMin, fromMax](Params p, std::vector<std::string>& problems) {
-            if (numberAt(p, fromMin) == numberAt(p, fromMax))
-                problems.push_back("map_range needs from_min ≠ from_max (both are " + formatNumber(numberAt(p, fromMin)) + ")");
+            if (num(p, fromMin) == num(p, fromMax))
+                problems.push_back("map_range needs from_min ≠ from_max (both are " + formatNumber(num(p, fromMin)) + ")");
         };
     }
 }

@@ -99,12 +99,13 @@ void addVectorMathNodes(std::vector<NodeDef>& lib) {
         NodeDef d = vectorNode("dot_product", "Dot product", "a · b",
                                {required("a", PinType::Vec3, "First vector"), required("b", PinType::Vec3, "Second vector")},
                                output("value", PinType::Float, "a · b"));
-        d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(dot3(vin(c, 0), vin(c, 1))); };
-        d.tangent = [](const NodeTangentContext& c, std::span<Value> o) {
-            for (std::size_t k = 0; k < c.count(); ++k) o[k] = Value::scalar(dot3(vin(c, 0, k), vin(c, 1, k)).d);
+        const InputHandle aIn = inputHandle(d, "a"), bIn = inputHandle(d, "b");
+        d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(dot3(vin(c, aIn), vin(c, bIn))); };
+        d.tangent = [=](const NodeTangentContext& c, std::span<Value> o) {
+            for (std::size_t k = 0; k < c.count(); ++k) o[k] = Value::scalar(dot3(vin(c, aIn, k), vin(c, bIn, k)).d);
         };
-        d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-            const ValueBounds &a = in(c, 0), &b = in(c, 1);
+        d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+            const ValueBounds &a = in(c, aIn), &b = in(c, bIn);
             o[0] = floatBounds(idot(ivec(a), ivec(b)));
             o[0].rate = rateProduct(a.magnitude() * std::sqrt(3.0), b.rate) + rateProduct(b.magnitude() * std::sqrt(3.0), a.rate);
             o[0].frequency = a.frequency + b.frequency;
@@ -115,12 +116,13 @@ void addVectorMathNodes(std::vector<NodeDef>& lib) {
         NodeDef d = vectorNode("cross_product", "Cross product", "a × b",
                                {required("a", PinType::Vec3, "First vector"), required("b", PinType::Vec3, "Second vector")},
                                output("vector", PinType::Vec3, "a × b"));
-        d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) { o[0] = vecValue(cross3(vin(c, 0), vin(c, 1))); };
-        d.tangent = [](const NodeTangentContext& c, std::span<Value> o) {
-            for (std::size_t k = 0; k < c.count(); ++k) o[k] = vecDerivative(cross3(vin(c, 0, k), vin(c, 1, k)));
+        const InputHandle aIn = inputHandle(d, "a"), bIn = inputHandle(d, "b");
+        d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) { o[0] = vecValue(cross3(vin(c, aIn), vin(c, bIn))); };
+        d.tangent = [=](const NodeTangentContext& c, std::span<Value> o) {
+            for (std::size_t k = 0; k < c.count(); ++k) o[k] = vecDerivative(cross3(vin(c, aIn, k), vin(c, bIn, k)));
         };
-        d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-            const ValueBounds &a = in(c, 0), &b = in(c, 1);
+        d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+            const ValueBounds &a = in(c, aIn), &b = in(c, bIn);
             o[0] = vecBounds(icross(ivec(a), ivec(b)));
             // |(a × b)'| ≤ |a'| |b| + |a| |b'|, with |v| ≤ √3 · the largest component.
             o[0].rate = rateProduct(a.magnitude() * std::sqrt(3.0), b.rate) + rateProduct(b.magnitude() * std::sqrt(3.0), a.rate);
@@ -131,14 +133,15 @@ void addVectorMathNodes(std::vector<NodeDef>& lib) {
     {
         NodeDef d = vectorNode("length", "Length", "|v| = √(v · v); its derivative at v = 0 is taken as 0",
                                {required("v", PinType::Vec3, "Vector")}, output("value", PinType::Float, "|v|"));
-        d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(length3(vin(c, 0))); };
-        d.tangent = [](const NodeTangentContext& c, std::span<Value> o) {
-            for (std::size_t k = 0; k < c.count(); ++k) o[k] = Value::scalar(length3(vin(c, 0, k)).d);
+        const InputHandle vIn = inputHandle(d, "v");
+        d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(length3(vin(c, vIn))); };
+        d.tangent = [=](const NodeTangentContext& c, std::span<Value> o) {
+            for (std::size_t k = 0; k < c.count(); ++k) o[k] = Value::scalar(length3(vin(c, vIn, k)).d);
         };
-        d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-            o[0] = floatBounds(isqrt(isquares(ivec(in(c, 0)))));
-            o[0].rate = in(c, 0).rate;
-            o[0].frequency = in(c, 0).frequency;
+        d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+            o[0] = floatBounds(isqrt(isquares(ivec(in(c, vIn)))));
+            o[0].rate = in(c, vIn).rate;
+            o[0].frequency = in(c, vIn).frequency;
         };
         lib.push_back(std::move(d));
     }
@@ -146,26 +149,28 @@ void addVectorMathNodes(std::vector<NodeDef>& lib) {
         NodeDef d = vectorNode("distance", "Distance", "|a − b|; its derivative where a = b is taken as 0",
                                {required("a", PinType::Vec3, "First point"), required("b", PinType::Vec3, "Second point")},
                                output("value", PinType::Float, "|a − b|"));
-        d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(length3(sub3(vin(c, 0), vin(c, 1)))); };
-        d.tangent = [](const NodeTangentContext& c, std::span<Value> o) {
-            for (std::size_t k = 0; k < c.count(); ++k) o[k] = Value::scalar(length3(sub3(vin(c, 0, k), vin(c, 1, k))).d);
+        const InputHandle aIn = inputHandle(d, "a"), bIn = inputHandle(d, "b");
+        d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(length3(sub3(vin(c, aIn), vin(c, bIn)))); };
+        d.tangent = [=](const NodeTangentContext& c, std::span<Value> o) {
+            for (std::size_t k = 0; k < c.count(); ++k) o[k] = Value::scalar(length3(sub3(vin(c, aIn, k), vin(c, bIn, k))).d);
         };
-        d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-            o[0] = floatBounds(isqrt(isquares(isub(ivec(in(c, 0)), ivec(in(c, 1))))));
-            o[0].rate = in(c, 0).rate + in(c, 1).rate;
-            o[0].frequency = std::max(in(c, 0).frequency, in(c, 1).frequency);
+        d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+            o[0] = floatBounds(isqrt(isquares(isub(ivec(in(c, aIn)), ivec(in(c, bIn))))));
+            o[0].rate = in(c, aIn).rate + in(c, bIn).rate;
+            o[0].frequency = std::max(in(c, aIn).frequency, in(c, bIn).frequency);
         };
         lib.push_back(std::move(d));
     }
     {
         NodeDef d = vectorNode("normalize", "Normalize", "v / |v|; the zero vector gives 0, with derivative 0",
                                {required("v", PinType::Vec3, "Vector")}, output("vector", PinType::Vec3, "Unit vector (or 0)"));
-        d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) { o[0] = vecValue(normalize3(vin(c, 0))); };
-        d.tangent = [](const NodeTangentContext& c, std::span<Value> o) {
-            for (std::size_t k = 0; k < c.count(); ++k) o[k] = vecDerivative(normalize3(vin(c, 0, k)));
+        const InputHandle vIn = inputHandle(d, "v");
+        d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) { o[0] = vecValue(normalize3(vin(c, vIn))); };
+        d.tangent = [=](const NodeTangentContext& c, std::span<Value> o) {
+            for (std::size_t k = 0; k < c.count(); ++k) o[k] = vecDerivative(normalize3(vin(c, vIn, k)));
         };
-        d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-            const ValueBounds& v = in(c, 0);
+        d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+            const ValueBounds& v = in(c, vIn);
             // |v_i| ≤ |v| up to the rounding of √(v · v): a few ulps past 1 at most.
             const double one = 1.0 + 8.0 * std::numeric_limits<double>::epsilon();
             IV r;
@@ -189,19 +194,20 @@ void addVectorMathNodes(std::vector<NodeDef>& lib) {
                                {required("v", PinType::Vec3, "Vector"),
                                 constantFallback("scale", PinType::Float, {1.0, 0.0, 0.0}, "Factor (unlinked: 1)")},
                                output("vector", PinType::Vec3, "v · scale"));
-        d.evaluate = [](const NodeEvalContext& c, std::span<Value> o) {
-            const double s = in(c, 1)[0];
-            o[0] = Value::vec3(in(c, 0)[0] * s, in(c, 0)[1] * s, in(c, 0)[2] * s);
+        const InputHandle vIn = inputHandle(d, "v"), scaleIn = inputHandle(d, "scale");
+        d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) {
+            const double s = in(c, scaleIn)[0];
+            o[0] = Value::vec3(in(c, vIn)[0] * s, in(c, vIn)[1] * s, in(c, vIn)[2] * s);
         };
-        d.tangent = [](const NodeTangentContext& c, std::span<Value> o) {
+        d.tangent = [=](const NodeTangentContext& c, std::span<Value> o) {
             for (std::size_t k = 0; k < c.count(); ++k) {
-                const V3<Dual> v = vin(c, 0, k);
-                const Dual s = fin(c, 1, k);
+                const V3<Dual> v = vin(c, vIn, k);
+                const Dual s = fin(c, scaleIn, k);
                 o[k] = vecDerivative(V3<Dual>{v[0] * s, v[1] * s, v[2] * s});
             }
         };
-        d.bounds = [](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-            const ValueBounds &v = in(c, 0), &s = in(c, 1);
+        d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+            const ValueBounds &v = in(c, vIn), &s = in(c, scaleIn);
             o[0] = vecBounds({v[0] * s[0], v[1] * s[0], v[2] * s[0]});
             o[0].rate = rateProduct(s.magnitude(), v.rate) + rateProduct(v.magnitude() * std::sqrt(3.0), s.rate);
             o[0].frequency = v.frequency + s.frequency;
@@ -216,18 +222,19 @@ void addVectorMathNodes(std::vector<NodeDef>& lib) {
              constantFallback("center", PinType::Vec3, {0.0, 0.0, 0.0}, "A point on the axis (unlinked: the origin)"),
              constantFallback("angle", PinType::Float, {0.0, 0.0, 0.0}, "Angle in radians (unlinked: 0)")},
             output("vector", PinType::Vec3, "Rotated vector"));
+        const InputHandle vectorIn = inputHandle(d, "vector"), centerIn = inputHandle(d, "center"), angleIn = inputHandle(d, "angle");
         d.params = {vec3Param("axis", {0.0, 0.0, 1.0}, -1e4, 1e4, "Rotation axis (normalised; not the zero vector)")};
-        const int axis = paramAt(d.params, "axis");
-        d.evaluate = [axis](const NodeEvalContext& c, std::span<Value> o) {
-            o[0] = vecValue(rotate3(vin(c, 0), vin(c, 1), unitAxis(c.params[static_cast<std::size_t>(axis)]), in(c, 2)[0]));
+        const ParamHandle axis = paramHandle(d.params, "axis");
+        d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) {
+            o[0] = vecValue(rotate3(vin(c, vectorIn), vin(c, centerIn), unitAxis(paramValue(c, axis)), in(c, angleIn)[0]));
         };
-        d.tangent = [axis](const NodeTangentContext& c, std::span<Value> o) {
-            const Vec3d k = unitAxis(c.values.params[static_cast<std::size_t>(axis)]);
-            for (std::size_t t = 0; t < c.count(); ++t) o[t] = vecDerivative(rotate3(vin(c, 0, t), vin(c, 1, t), k, fin(c, 2, t)));
+        d.tangent = [=](const NodeTangentContext& c, std::span<Value> o) {
+            const Vec3d k = unitAxis(paramValue(c.values, axis));
+            for (std::size_t t = 0; t < c.count(); ++t) o[t] = vecDerivative(rotate3(vin(c, vectorIn, t), vin(c, centerIn, t), k, fin(c, angleIn, t)));
         };
-        d.bounds = [axis](const NodeBoundsContext& c, std::span<ValueBounds> o) {
-            const ValueBounds &v = in(c, 0), &centre = in(c, 1), &angle = in(c, 2);
-            const Vec3d k = unitAxis(c.params[static_cast<std::size_t>(axis)]);
+        d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) {
+            const ValueBounds &v = in(c, vectorIn), &centre = in(c, centerIn), &angle = in(c, angleIn);
+            const Vec3d k = unitAxis(paramValue(c, axis));
             const IV p = isub(ivec(v), ivec(centre));
             const IV kk{Interval::point(k[0]), Interval::point(k[1]), Interval::point(k[2])};
             // cos and sin: the evaluator's own values for a constant angle, else [−1, 1] (sin narrowed).
@@ -250,8 +257,8 @@ void addVectorMathNodes(std::vector<NodeDef>& lib) {
             o[0].rate = v.rate + 2.0 * centre.rate + rateProduct(reach, angle.rate);
             o[0].frequency = std::max({v.frequency, centre.frequency, angle.frequency + angle.rate / (2.0 * kPi)});
         };
-        d.checkParams = [axis](std::span<const ParamValue> p, std::vector<std::string>& problems) {
-            const Vec3d a = vec3Of(p[static_cast<std::size_t>(axis)]);
+        d.checkParams = [axis](Params p, std::vector<std::string>& problems) {
+            const Vec3d a = vec3Of(p, axis);
             if (a[0] == 0.0 && a[1] == 0.0 && a[2] == 0.0) problems.push_back("vector_rotate needs an axis ≠ (0, 0, 0)");
         };
         lib.push_back(std::move(d));
