@@ -213,7 +213,9 @@ public:
     }
 
     // The arguments a node's functions take before its outputs: the surface point (where it reads
-    // it), the inputs (withInputs), the parameters' uniforms and the image's sampler.
+    // it), the inputs (withInputs), the parameters' uniforms and the image's sampler. GLSL binds them
+    // by position, so this order is the snippets' contract: tests/core/glsl_signature_test.cpp checks
+    // every shaders/nodes/<type>.glsl against it, argument by argument, by type and by name.
     void appendInputsAndParams(Arguments& args, const NodeEntry& n, Flavour flavour, bool withInputs) const {
         const NodeDef& def = *n.def;
         if (def.readsSurfacePoint) {

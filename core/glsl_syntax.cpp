@@ -91,6 +91,72 @@ std::string padJetToVec3(const std::string& expression, PinType from) {
 }
 
 std::string nodeFunction(std::string_view nodeType) { return "node_" + std::string(nodeType); }
+
+namespace {
+// GLSL 4.60 (§3.6 keywords and words reserved for future use, §8 built-in functions), sorted. The
+// vector, matrix, sampler and image type names are matched by pattern in isReservedWord.
+constexpr std::string_view kReservedWords[] = {
+    "EmitStreamVertex", "EmitVertex", "EndPrimitive", "EndStreamPrimitive", "abs", "acos", "acosh", "active",
+    "all", "allInvocations", "allInvocationsEqual", "any", "anyInvocation", "asin", "asinh", "asm", "atan", "atanh",
+    "atomicAdd", "atomicAnd", "atomicCompSwap", "atomicCounter", "atomicCounterDecrement", "atomicCounterIncrement",
+    "atomicExchange", "atomicMax", "atomicMin", "atomicOr", "atomicXor", "atomic_uint", "attribute", "barrier",
+    "bitCount", "bitfieldExtract", "bitfieldInsert", "bitfieldReverse", "bool", "break", "buffer", "case", "cast",
+    "ceil", "centroid", "clamp", "class", "coherent", "common", "const", "continue", "cos", "cosh", "cross", "dFdx",
+    "dFdxCoarse", "dFdxFine", "dFdy", "dFdyCoarse", "dFdyFine", "default", "degrees", "determinant", "discard",
+    "distance", "do", "dot", "double", "else", "enum", "equal", "exp", "exp2", "extern", "external", "faceforward",
+    "false", "filter", "findLSB", "findMSB", "fixed", "flat", "float", "floatBitsToInt", "floatBitsToUint", "floor",
+    "fma", "for", "fract", "frexp", "ftransform", "fwidth", "fwidthCoarse", "fwidthFine", "goto", "greaterThan",
+    "greaterThanEqual", "groupMemoryBarrier", "half", "highp", "if", "imageAtomicAdd", "imageAtomicAnd",
+    "imageAtomicCompSwap", "imageAtomicExchange", "imageAtomicMax", "imageAtomicMin", "imageAtomicOr",
+    "imageAtomicXor", "imageLoad", "imageSamples", "imageSize", "imageStore", "imulExtended", "in", "inline", "inout",
+    "input", "int", "intBitsToFloat", "interface", "interpolateAtCentroid", "interpolateAtOffset",
+    "interpolateAtSample", "invariant", "inverse", "inversesqrt", "isinf", "isnan", "layout", "ldexp", "length",
+    "lessThan", "lessThanEqual", "log", "log2", "long", "lowp", "matrixCompMult", "max", "mediump", "memoryBarrier",
+    "memoryBarrierAtomicCounter", "memoryBarrierBuffer", "memoryBarrierImage", "memoryBarrierShared", "min", "mix",
+    "mod", "modf", "namespace", "noinline", "noise1", "noise2", "noise3", "noise4", "noperspective", "normalize",
+    "not", "notEqual", "out", "outerProduct", "output", "packDouble2x32", "packHalf2x16", "packSnorm2x16",
+    "packSnorm4x8", "packUnorm2x16", "packUnorm4x8", "partition", "patch", "pow", "precise", "precision", "public",
+    "radians", "readonly", "reflect", "refract", "resource", "restrict", "return", "round", "roundEven", "sample",
+    "shadow1D", "shadow2D", "shared", "short", "sign", "sin", "sinh", "sizeof", "smooth", "smoothstep", "sqrt",
+    "static", "step", "struct", "subpassLoad", "subroutine", "superp", "switch", "tan", "tanh", "template",
+    "texelFetch", "texelFetchOffset", "texture", "texture1D", "texture2D", "texture3D", "textureCube",
+    "textureGather", "textureGatherOffset", "textureGatherOffsets", "textureGrad", "textureGradOffset", "textureLod",
+    "textureLodOffset", "textureOffset", "textureProj", "textureProjGrad", "textureProjGradOffset", "textureProjLod",
+    "textureProjLodOffset", "textureProjOffset", "textureQueryLevels", "textureQueryLod", "textureSamples",
+    "textureSize", "this", "transpose", "true", "trunc", "typedef", "uaddCarry", "uint", "uintBitsToFloat",
+    "umulExtended", "uniform", "union", "unpackDouble2x32", "unpackHalf2x16", "unpackSnorm2x16", "unpackSnorm4x8",
+    "unpackUnorm2x16", "unpackUnorm4x8", "unsigned", "using", "usubBorrow", "varying", "void", "volatile", "while",
+    "writeonly"};
+
+bool startsWith(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
+bool digits234(std::string_view s) { return s.size() == 1 && s[0] >= '2' && s[0] <= '4'; }
+// vec2 … bvec4, ivec, uvec, dvec, hvec, fvec; mat2 … dmat4x4.
+bool vectorOrMatrixType(std::string_view s) {
+    if (!s.empty() && std::string_view("biudhf").find(s[0]) != std::string_view::npos && startsWith(s.substr(1), "vec"))
+        s.remove_prefix(1);
+    if (startsWith(s, "vec")) return digits234(s.substr(3));
+    if (startsWith(s, "dmat")) s.remove_prefix(1);
+    if (!startsWith(s, "mat")) return false;
+    s.remove_prefix(3);
+    return digits234(s.substr(0, 1)) && (s.size() == 1 || (s.size() == 3 && s[1] == 'x' && digits234(s.substr(2))));
+}
+}  // namespace
+
+bool isReservedWord(std::string_view name) {
+    if (std::find(std::begin(kReservedWords), std::end(kReservedWords), name) != std::end(kReservedWords)) return true;
+    if (name.find("__") != std::string_view::npos) return true;
+    for (std::string_view prefix : {"gl_", "relevo_", "RELEVO_", "node_"})
+        if (startsWith(name, prefix)) return true;
+    // Opaque types: sampler2D, isampler2DArray, samplerCubeShadow, samplerBuffer, uimage3D, subpassInputMS ...
+    for (std::string_view prefix : {"sampler", "isampler", "usampler", "image", "iimage", "uimage"}) {
+        if (!startsWith(name, prefix)) continue;
+        const std::string_view rest = name.substr(prefix.size());
+        if ((!rest.empty() && rest[0] >= '1' && rest[0] <= '3') || startsWith(rest, "Cube") || rest == "Buffer") return true;
+    }
+    for (std::string_view prefix : {"subpassInput", "isubpassInput", "usubpassInput"})
+        if (name == prefix || (startsWith(name, prefix) && name.substr(prefix.size()) == "MS")) return true;
+    return vectorOrMatrixType(name);
+}
 std::string includeLine(const std::string& shaderPath) { return "#pragma relevo include \"" + shaderPath + "\""; }
 std::string defineLine(std::string_view macro) {
     const bool identifier = !macro.empty() && !(macro[0] >= '0' && macro[0] <= '9') &&

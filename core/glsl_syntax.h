@@ -29,6 +29,14 @@ std::string jetConvert(const std::string& expression, PinType from, PinType to);
 std::string padJetToVec3(const std::string& expression, PinType from);  // a mat3 jet
 
 std::string nodeFunction(std::string_view nodeType);  // node_<type>
+// Whether a name cannot be a GLSL identifier of ours: a keyword or word reserved for future use
+// (out, input, sample, smooth, vec3, sampler2D ...), a built-in function (min, max, clamp, distance,
+// length ...), or in a reserved name space (gl_, a double underscore) or ours (relevo_, RELEVO_, node_).
+// The arguments of a node's GLSL functions are named as its pins and parameters, with a trailing
+// underscore where the name is one of these (clamp's min_ and max_, the out_ of the math nodes) or an
+// earlier argument of the same function already has it (hsv's colour output color_ after its input
+// color). tests/core/glsl_signature_test.cpp checks every snippet against its definition so.
+bool isReservedWord(std::string_view name);
 std::string includeLine(const std::string& shaderPath);  // #pragma relevo include "path"
 // "#define NAME\n" for one of the generator's own fixed macro names (letters, digits, '_'; never text
 // from a preset: anything else is refused as an empty string).

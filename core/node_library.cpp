@@ -219,7 +219,9 @@ std::vector<NodeDef> buildLibrary() {
         d.params = {floatParam("frequency", 1.0, 0.0, 1000.0, "Stripes per unit of x")};
         const InputHandle x = inputHandle(d, "x");
         const ParamHandle frequency = paramHandle(d, "frequency");
-        d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) { o[0] = Value::scalar(stripes(in(c, x)[0], num(c, frequency))); };
+        d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) {
+            o[0] = Value::scalar(stripes(in(c, x)[0], num(c, frequency)));
+        };
         d.tangent = [=](const NodeTangentContext& c, std::span<Value> o) {
             const double slope = stripesDerivative(in(c.values, x)[0], num(c.values, frequency));
             for (std::size_t k = 0; k < c.count(); ++k) o[k] = Value::scalar(slope * inputTangent(c, x, k)[0]);
@@ -262,7 +264,8 @@ std::vector<NodeDef> buildLibrary() {
         lib.push_back(std::move(d));
     }
     {
-        std::vector<ParamDef> params = {floatParam("min", 0.0, -1e6, 1e6, "Lower bound"), floatParam("max", 1.0, -1e6, 1e6, "Upper bound")};
+        std::vector<ParamDef> params = {floatParam("min", 0.0, -1e6, 1e6, "Lower bound"),
+                                        floatParam("max", 1.0, -1e6, 1e6, "Upper bound")};
         const ParamHandle min = paramHandle(params, "min"), max = paramHandle(params, "max");
         lib.push_back(unaryMath("clamp", "Clamp", "min(max(x, min), max)", std::move(params),
                                 [=](double x, Params p) { return std::min(std::max(x, num(p, min)), num(p, max)); },
@@ -273,7 +276,8 @@ std::vector<NodeDef> buildLibrary() {
                                 [=](const ValueBounds& x, Params p) { return clampBounds(x, num(p, min), num(p, max)); }));
     }
     lib.push_back(unaryMath("abs", "Absolute", "|x|", {}, [](double x, Params) { return std::abs(x); },
-                            [](double x, double dx, Params) { return signOf(x) * dx; }, [](const ValueBounds& x, Params) { return absBounds(x); }));
+                            [](double x, double dx, Params) { return signOf(x) * dx; },
+                            [](const ValueBounds& x, Params) { return absBounds(x); }));
     {
         std::vector<ParamDef> params = {floatParam("exponent", 2.0, 0.01, 64.0, "The power")};
         const ParamHandle exponent = paramHandle(params, "exponent");
@@ -285,7 +289,8 @@ std::vector<NodeDef> buildLibrary() {
                                 [=](const ValueBounds& x, Params p) { return powBounds(x, num(p, exponent)); }));
     }
     lib.push_back(unaryMath("sin", "Sine", "sin(x), x in radians", {}, [](double x, Params) { return std::sin(x); },
-                            [](double x, double dx, Params) { return std::cos(x) * dx; }, [](const ValueBounds& x, Params) { return sinBounds(x); }));
+                            [](double x, double dx, Params) { return std::cos(x) * dx; },
+                            [](const ValueBounds& x, Params) { return sinBounds(x); }));
     {
         std::vector<ParamDef> params = {floatParam("inMin", 0.0, -1e6, 1e6, "Input value mapped to outMin"),
                                         floatParam("inMax", 1.0, -1e6, 1e6, "Input value mapped to outMax"),
@@ -295,7 +300,8 @@ std::vector<NodeDef> buildLibrary() {
                           outMin = paramHandle(params, "outMin"), outMax = paramHandle(params, "outMax");
         lib.push_back(unaryMath("remap", "Remap", "Maps [inMin, inMax] linearly onto [outMin, outMax] (no clamping)", std::move(params),
                                 [=](double x, Params p) {
-                                    return num(p, outMin) + (x - num(p, inMin)) * (num(p, outMax) - num(p, outMin)) / (num(p, inMax) - num(p, inMin));
+                                    return num(p, outMin) +
+                                           (x - num(p, inMin)) * (num(p, outMax) - num(p, outMin)) / (num(p, inMax) - num(p, inMin));
                                 },
                                 [=](double, double dx, Params p) {
                                     return dx * (num(p, outMax) - num(p, outMin)) / (num(p, inMax) - num(p, inMin));

@@ -147,7 +147,7 @@ void addColorNodes(std::vector<NodeDef>& lib) {
                     enumParam("clamp_result", 0, {"off", "on"}, "Clamp the result to [0, 1]")};
         const InputHandle facIn = inputHandle(d, "fac"), aIn = inputHandle(d, "a"), bIn = inputHandle(d, "b");
         const ParamHandle mode = paramHandle(d.params, "blend_type"), clampFactor = paramHandle(d.params, "clamp_factor"),
-                  clampResult = paramHandle(d.params, "clamp_result");
+                          clampResult = paramHandle(d.params, "clamp_result");
         auto read = [=](Params p) { return MixParams{intOf(p, mode), intOf(p, clampFactor) != 0, intOf(p, clampResult) != 0}; };
         d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) {
             const V3<double> r = mixColor(in(c, facIn)[0], vin(c, aIn), vin(c, bIn), read(c.params));
@@ -189,7 +189,8 @@ void addColorNodes(std::vector<NodeDef>& lib) {
                     floatParam("saturation", 1.0, 0.0, 10.0, "Saturation factor (the result is clamped to [0, 1])"),
                     floatParam("value", 1.0, 0.0, 100.0, "Value (brightness) factor")};
         const InputHandle colorIn = inputHandle(d, "color"), facIn = inputHandle(d, "fac");
-        const ParamHandle hue = paramHandle(d.params, "hue"), saturation = paramHandle(d.params, "saturation"), value = paramHandle(d.params, "value");
+        const ParamHandle hue = paramHandle(d.params, "hue"), saturation = paramHandle(d.params, "saturation"),
+                          value = paramHandle(d.params, "value");
         d.evaluate = [=](const NodeEvalContext& c, std::span<Value> o) {
             const V3<double> r =
                 hsvAdjust(vin(c, colorIn), in(c, facIn)[0], num(c.params, hue), num(c.params, saturation), num(c.params, value));

@@ -218,10 +218,10 @@ void addPatternNodes(std::vector<NodeDef>& lib) {
                     colorParam("mortar", {0.75, 0.72, 0.65}, "Mortar colour")};
         const InputHandle uvIn = inputHandle(d, "uv");
         const ParamHandle scale = paramHandle(d.params, "scale"), mortarSize = paramHandle(d.params, "mortar_size"),
-                  mortarSmooth = paramHandle(d.params, "mortar_smooth"), width = paramHandle(d.params, "brick_width"),
-                  height = paramHandle(d.params, "row_height"), offset = paramHandle(d.params, "offset"),
-                  frequency = paramHandle(d.params, "offset_frequency"), c1 = paramHandle(d.params, "color1"),
-                  c2 = paramHandle(d.params, "color2"), mortar = paramHandle(d.params, "mortar");
+                          mortarSmooth = paramHandle(d.params, "mortar_smooth"), width = paramHandle(d.params, "brick_width"),
+                          height = paramHandle(d.params, "row_height"), offset = paramHandle(d.params, "offset"),
+                          frequency = paramHandle(d.params, "offset_frequency"), c1 = paramHandle(d.params, "color1"),
+                          c2 = paramHandle(d.params, "color2"), mortar = paramHandle(d.params, "mortar");
         auto read = [=](Params p) {
             return BrickParams{num(p, scale), num(p, mortarSize), num(p, mortarSmooth), num(p, width),
                                num(p, height), num(p, offset), intOf(p, frequency)};
@@ -341,8 +341,8 @@ void addPatternNodes(std::vector<NodeDef>& lib) {
                     floatParam("phase_offset", 0.0, -1e4, 1e4, "Added to the wave's argument (2π: one period)")};
         const InputHandle vec = inputHandle(d, "vector");
         const ParamHandle type = paramHandle(d.params, "wave_type"), bands = paramHandle(d.params, "bands_direction"),
-                  rings = paramHandle(d.params, "rings_direction"), profile = paramHandle(d.params, "wave_profile"),
-                  scale = paramHandle(d.params, "scale"), phase = paramHandle(d.params, "phase_offset");
+                          rings = paramHandle(d.params, "rings_direction"), profile = paramHandle(d.params, "wave_profile"),
+                          scale = paramHandle(d.params, "scale"), phase = paramHandle(d.params, "phase_offset");
         auto read = [=](Params p) {
             return WaveParams{intOf(p, type), intOf(p, bands), intOf(p, rings), intOf(p, profile), num(p, scale), num(p, phase)};
         };

@@ -219,9 +219,10 @@ void addShapingNodes(std::vector<NodeDef>& lib) {
                       "How the factor (x − from_min) / (from_max − from_min) is shaped"),
             floatParam("steps", 4.0, 0.0, 1000.0, "Stepped: ⌊factor · (steps + 1)⌋ / steps (0: the factor is 0)"),
             enumParam("clamp", 1, {"off", "on"}, "Linear and stepped: clamp the result to the to-range")};
-        const ParamHandle fromMin = paramHandle(params, "from_min"), fromMax = paramHandle(params, "from_max"), toMin = paramHandle(params, "to_min"),
-                  toMax = paramHandle(params, "to_max"), interpolation = paramHandle(params, "interpolation_type"),
-                  stepCount = paramHandle(params, "steps"), clamp = paramHandle(params, "clamp");
+        const ParamHandle fromMin = paramHandle(params, "from_min"), fromMax = paramHandle(params, "from_max"),
+                          toMin = paramHandle(params, "to_min"), toMax = paramHandle(params, "to_max"),
+                          interpolation = paramHandle(params, "interpolation_type"), stepCount = paramHandle(params, "steps"),
+                          clamp = paramHandle(params, "clamp");
         auto read = [=](Params p) {
             return MapRangeParams{num(p, fromMin), num(p, fromMax), num(p, toMin), num(p, toMax),
                                   num(p, stepCount), intOf(p, interpolation), intOf(p, clamp) != 0};

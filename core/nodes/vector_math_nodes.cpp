@@ -230,7 +230,8 @@ void addVectorMathNodes(std::vector<NodeDef>& lib) {
         };
         d.tangent = [=](const NodeTangentContext& c, std::span<Value> o) {
             const Vec3d k = unitAxis(paramValue(c.values, axis));
-            for (std::size_t t = 0; t < c.count(); ++t) o[t] = vecDerivative(rotate3(vin(c, vectorIn, t), vin(c, centerIn, t), k, fin(c, angleIn, t)));
+            for (std::size_t t = 0; t < c.count(); ++t)
+                o[t] = vecDerivative(rotate3(vin(c, vectorIn, t), vin(c, centerIn, t), k, fin(c, angleIn, t)));
         };
         d.bounds = [=](const NodeBoundsContext& c, std::span<ValueBounds> o) {
             const ValueBounds &v = in(c, vectorIn), &centre = in(c, centerIn), &angle = in(c, angleIn);

@@ -1,7 +1,8 @@
 // Node 'constant_vec3': a constant vector
-// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
+// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp;
+// each argument is named as its pin or parameter, with a trailing _ where GLSL reserves the name (tests/core/glsl_signature_test.cpp).
 #pragma relevo include "lib/jet.glsl"
-void node_constant_vec3(vec3 value, out vec3 result) { result = value; }
+void node_constant_vec3(vec3 value, out vec3 out_) { out_ = value; }
 
 // Its jet: the value with its derivatives along two tangents (lib/jet.glsl).
-void node_constant_vec3_jet(vec3 value, out mat3 result) { result = relevo_jetConstant(value); }
+void node_constant_vec3_jet(vec3 value, out mat3 out_) { out_ = relevo_jetConstant(value); }

@@ -1,5 +1,6 @@
 // Node 'fractal': Σ amplitude·gainⁱ · basis(frequency·lacunarityⁱ · p), basis 0 simplex, 1 value, 2 Voronoi F1
-// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
+// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp;
+// each argument is named as its pin or parameter, with a trailing _ where GLSL reserves the name (tests/core/glsl_signature_test.cpp).
 // A fractal node's snippet is its octave protocol (core/glsl_generator.cpp, "octave groups"), as nodes/fbm.glsl.
 #pragma relevo include "lib/fractal.glsl"
 #pragma relevo include "lib/simplex_noise.glsl"
@@ -22,7 +23,7 @@ void node_fractal_octave(int i, vec3 p, float frequency, float amplitude, int oc
     relevo_fbmAdd(relevo_fractalBasis(p * s.freq, basis, octaves, gradient), s);
     relevo_octaveAdvance(s, lacunarity, gain);
 }
-void node_fractal_end(RelevoOctaves s, out float result) { result = s.sum; }
+void node_fractal_end(RelevoOctaves s, out float out_) { out_ = s.sum; }
 
 void node_fractal_begin_jet(float frequency, float amplitude, int octaves, float lacunarity, float gain, int basis, out RelevoOctaveJets s) { s = relevo_octaveJetsBegin(frequency, amplitude); }
 void node_fractal_octave_jet(int i, mat3 p, float frequency, float amplitude, int octaves, float lacunarity, float gain, int basis, inout RelevoOctaveJets s) {
@@ -32,4 +33,4 @@ void node_fractal_octave_jet(int i, mat3 p, float frequency, float amplitude, in
     relevo_fbmAdd(vec3(n, s.freq * dot(gradient, p[1]), s.freq * dot(gradient, p[2])), s);
     relevo_octaveAdvance(s, lacunarity, gain);
 }
-void node_fractal_end_jet(RelevoOctaveJets s, out vec3 result) { result = s.sum; }
+void node_fractal_end_jet(RelevoOctaveJets s, out vec3 out_) { out_ = s.sum; }

@@ -1,5 +1,6 @@
 // Node 'gradient_texture': Blender's Gradient Texture, clamped to [0, 1] (C++ twin: core/nodes/pattern_nodes.cpp).
-// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
+// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp;
+// each argument is named as its pin or parameter, with a trailing _ where GLSL reserves the name (tests/core/glsl_signature_test.cpp).
 // Written once on float jets (lib/alu.glsl); the value functions run them with zero derivatives.
 #pragma relevo include "lib/jet.glsl"
 #pragma relevo include "lib/alu.glsl"

@@ -1,8 +1,9 @@
 // Node 'hsv': Blender's Hue/Saturation/Value after Cycles' svm_node_hsv (C++ twin: core/nodes/color_nodes.cpp, hsvAdjust).
-// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
+// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp;
+// each argument is named as its pin or parameter, with a trailing _ where GLSL reserves the name (tests/core/glsl_signature_test.cpp).
 #pragma relevo include "lib/jet.glsl"
 #pragma relevo include "lib/alu.glsl"
-void node_hsv_jet(mat3 color, vec3 fac, float hue, float saturation, float value, out mat3 result) {
+void node_hsv_jet(mat3 color, vec3 fac, float hue, float saturation, float value, out mat3 color_) {
     vec3 one = vec3(1.0, 0.0, 0.0);
     vec3 r = relevo_jetAt(color, 0), g = relevo_jetAt(color, 1), b = relevo_jetAt(color, 2);
     vec3 cmax = relevo_jetMax(r, relevo_jetMax(g, b)), cmin = relevo_jetMin(r, relevo_jetMin(g, b));
@@ -39,10 +40,10 @@ void node_hsv_jet(mat3 color, vec3 fac, float hue, float saturation, float value
     o0 = relevo_jetMax(relevo_jetMul(fac, o0) + relevo_jetMul(one - fac, r), vec3(0.0));
     o1 = relevo_jetMax(relevo_jetMul(fac, o1) + relevo_jetMul(one - fac, g), vec3(0.0));
     o2 = relevo_jetMax(relevo_jetMul(fac, o2) + relevo_jetMul(one - fac, b), vec3(0.0));
-    result = relevo_jetVec3(o0, o1, o2);
+    color_ = relevo_jetVec3(o0, o1, o2);
 }
 // The values alone (the same branches as the jet).
-void node_hsv(vec3 color, float fac, float hue, float saturation, float value, out vec3 result) {
+void node_hsv(vec3 color, float fac, float hue, float saturation, float value, out vec3 color_) {
     float cmax = max(color.r, max(color.g, color.b)), cmin = min(color.r, min(color.g, color.b));
     float delta = cmax - cmin;
     float h = 0.0, s = 0.0;
@@ -73,5 +74,5 @@ void node_hsv(vec3 color, float fac, float hue, float saturation, float value, o
         else if (sector == 4.0) o = vec3(t, p, v);
         else o = vec3(v, p, q);
     }
-    result = max(fac * o + (1.0 - fac) * color, vec3(0.0));
+    color_ = max(fac * o + (1.0 - fac) * color, vec3(0.0));
 }

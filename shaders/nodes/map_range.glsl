@@ -1,5 +1,6 @@
 // Node 'map_range': Blender's Map Range: linear, stepped, smoothstep or smootherstep, optionally clamped
-// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
+// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp;
+// each argument is named as its pin or parameter, with a trailing _ where GLSL reserves the name (tests/core/glsl_signature_test.cpp).
 // The C++ reference and its derivative rule: core/nodes/shaping_nodes.cpp (the same formula and branches).
 #pragma relevo include "lib/jet.glsl"
 #pragma relevo include "lib/alu.glsl"
@@ -35,15 +36,15 @@ vec3 relevo_map_range1_jet(vec3 x, float from_min, float from_max, float to_min,
     return result;
 }
 
-void node_map_range(float x, float from_min, float from_max, float to_min, float to_max, int interpolation, float steps, int clamp_result, out float result) { result = relevo_map_range1(x, from_min, from_max, to_min, to_max, interpolation, steps, clamp_result); }
-void node_map_range(vec2 x, float from_min, float from_max, float to_min, float to_max, int interpolation, float steps, int clamp_result, out vec2 result) { result = vec2(relevo_map_range1(x.x, from_min, from_max, to_min, to_max, interpolation, steps, clamp_result), relevo_map_range1(x.y, from_min, from_max, to_min, to_max, interpolation, steps, clamp_result)); }
-void node_map_range(vec3 x, float from_min, float from_max, float to_min, float to_max, int interpolation, float steps, int clamp_result, out vec3 result) { result = vec3(relevo_map_range1(x.x, from_min, from_max, to_min, to_max, interpolation, steps, clamp_result), relevo_map_range1(x.y, from_min, from_max, to_min, to_max, interpolation, steps, clamp_result), relevo_map_range1(x.z, from_min, from_max, to_min, to_max, interpolation, steps, clamp_result)); }
+void node_map_range(float value, float from_min, float from_max, float to_min, float to_max, int interpolation_type, float steps, int clamp_, out float out_) { out_ = relevo_map_range1(value, from_min, from_max, to_min, to_max, interpolation_type, steps, clamp_); }
+void node_map_range(vec2 value, float from_min, float from_max, float to_min, float to_max, int interpolation_type, float steps, int clamp_, out vec2 out_) { out_ = vec2(relevo_map_range1(value.x, from_min, from_max, to_min, to_max, interpolation_type, steps, clamp_), relevo_map_range1(value.y, from_min, from_max, to_min, to_max, interpolation_type, steps, clamp_)); }
+void node_map_range(vec3 value, float from_min, float from_max, float to_min, float to_max, int interpolation_type, float steps, int clamp_, out vec3 out_) { out_ = vec3(relevo_map_range1(value.x, from_min, from_max, to_min, to_max, interpolation_type, steps, clamp_), relevo_map_range1(value.y, from_min, from_max, to_min, to_max, interpolation_type, steps, clamp_), relevo_map_range1(value.z, from_min, from_max, to_min, to_max, interpolation_type, steps, clamp_)); }
 
 // Its jet: the value with its derivatives along two tangents (lib/jet.glsl), component by component.
-void node_map_range_jet(vec3 x, float from_min, float from_max, float to_min, float to_max, int interpolation, float steps, int clamp_result, out vec3 result) { result = relevo_map_range1_jet(x, from_min, from_max, to_min, to_max, interpolation, steps, clamp_result); }
-void node_map_range_jet(mat3x2 x, float from_min, float from_max, float to_min, float to_max, int interpolation, float steps, int clamp_result, out mat3x2 result) {
-    result = relevo_jetVec2(relevo_map_range1_jet(relevo_jetAt(x, 0), from_min, from_max, to_min, to_max, interpolation, steps, clamp_result), relevo_map_range1_jet(relevo_jetAt(x, 1), from_min, from_max, to_min, to_max, interpolation, steps, clamp_result));
+void node_map_range_jet(vec3 value, float from_min, float from_max, float to_min, float to_max, int interpolation_type, float steps, int clamp_, out vec3 out_) { out_ = relevo_map_range1_jet(value, from_min, from_max, to_min, to_max, interpolation_type, steps, clamp_); }
+void node_map_range_jet(mat3x2 value, float from_min, float from_max, float to_min, float to_max, int interpolation_type, float steps, int clamp_, out mat3x2 out_) {
+    out_ = relevo_jetVec2(relevo_map_range1_jet(relevo_jetAt(value, 0), from_min, from_max, to_min, to_max, interpolation_type, steps, clamp_), relevo_map_range1_jet(relevo_jetAt(value, 1), from_min, from_max, to_min, to_max, interpolation_type, steps, clamp_));
 }
-void node_map_range_jet(mat3 x, float from_min, float from_max, float to_min, float to_max, int interpolation, float steps, int clamp_result, out mat3 result) {
-    result = relevo_jetVec3(relevo_map_range1_jet(relevo_jetAt(x, 0), from_min, from_max, to_min, to_max, interpolation, steps, clamp_result), relevo_map_range1_jet(relevo_jetAt(x, 1), from_min, from_max, to_min, to_max, interpolation, steps, clamp_result), relevo_map_range1_jet(relevo_jetAt(x, 2), from_min, from_max, to_min, to_max, interpolation, steps, clamp_result));
+void node_map_range_jet(mat3 value, float from_min, float from_max, float to_min, float to_max, int interpolation_type, float steps, int clamp_, out mat3 out_) {
+    out_ = relevo_jetVec3(relevo_map_range1_jet(relevo_jetAt(value, 0), from_min, from_max, to_min, to_max, interpolation_type, steps, clamp_), relevo_map_range1_jet(relevo_jetAt(value, 1), from_min, from_max, to_min, to_max, interpolation_type, steps, clamp_), relevo_map_range1_jet(relevo_jetAt(value, 2), from_min, from_max, to_min, to_max, interpolation_type, steps, clamp_));
 }

@@ -1,12 +1,13 @@
 // Node 'max': max(a, b)
-// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
+// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp;
+// each argument is named as its pin or parameter, with a trailing _ where GLSL reserves the name (tests/core/glsl_signature_test.cpp).
 #pragma relevo include "lib/jet.glsl"
-void node_max(float a, float b, out float result) { result = max(a, b); }
-void node_max(vec2 a, vec2 b, out vec2 result) { result = max(a, b); }
-void node_max(vec3 a, vec3 b, out vec3 result) { result = max(a, b); }
+void node_max(float a, float b, out float out_) { out_ = max(a, b); }
+void node_max(vec2 a, vec2 b, out vec2 out_) { out_ = max(a, b); }
+void node_max(vec3 a, vec3 b, out vec3 out_) { out_ = max(a, b); }
 
 // Its jet: the value with its derivatives along two tangents (lib/jet.glsl).
 // Where a = b the derivative is a's (docs/MATH.md).
-void node_max_jet(vec3 a, vec3 b, out vec3 result) { result = relevo_jetSelect(a.x >= b.x, a, b); }
-void node_max_jet(mat3x2 a, mat3x2 b, out mat3x2 result) { result = relevo_jetSelect(greaterThanEqual(a[0], b[0]), a, b); }
-void node_max_jet(mat3 a, mat3 b, out mat3 result) { result = relevo_jetSelect(greaterThanEqual(a[0], b[0]), a, b); }
+void node_max_jet(vec3 a, vec3 b, out vec3 out_) { out_ = relevo_jetSelect(a.x >= b.x, a, b); }
+void node_max_jet(mat3x2 a, mat3x2 b, out mat3x2 out_) { out_ = relevo_jetSelect(greaterThanEqual(a[0], b[0]), a, b); }
+void node_max_jet(mat3 a, mat3 b, out mat3 out_) { out_ = relevo_jetSelect(greaterThanEqual(a[0], b[0]), a, b); }

@@ -1,5 +1,6 @@
 // Node 'mix_color': Blender's Mix (colour) with Cycles' blend formulas (C++ twin: core/nodes/color_nodes.cpp).
-// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
+// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp;
+// each argument is named as its pin or parameter, with a trailing _ where GLSL reserves the name (tests/core/glsl_signature_test.cpp).
 #pragma relevo include "lib/jet.glsl"
 #pragma relevo include "lib/alu.glsl"
 vec3 relevo_lerpJet(vec3 a, vec3 b, vec3 t) { return relevo_jetMul(a, vec3(1.0, 0.0, 0.0) - t) + relevo_jetMul(b, t); }

@@ -1,15 +1,16 @@
 // Node 'noise': amplitude · noise(frequency · p + offset)
-// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
+// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp;
+// each argument is named as its pin or parameter, with a trailing _ where GLSL reserves the name (tests/core/glsl_signature_test.cpp).
 #pragma relevo include "lib/jet.glsl"
 #pragma relevo include "lib/noise.glsl"
 
-void node_noise(vec3 p, float frequency, float amplitude, vec3 offset, out float result) {
-    result = amplitude * relevo_noise(p * frequency + offset);
+void node_noise(vec3 p, float frequency, float amplitude, vec3 offset, out float out_) {
+    out_ = amplitude * relevo_noise(p * frequency + offset);
 }
 
 // Its jet: the value with its derivatives along two tangents (lib/jet.glsl).
-void node_noise_jet(mat3 p, float frequency, float amplitude, vec3 offset, out vec3 result) {
+void node_noise_jet(mat3 p, float frequency, float amplitude, vec3 offset, out vec3 out_) {
     vec3 gradient;
     float n = relevo_noiseGradient(p[0] * frequency + offset, gradient);
-    result = amplitude * vec3(n, frequency * dot(gradient, p[1]), frequency * dot(gradient, p[2]));
+    out_ = amplitude * vec3(n, frequency * dot(gradient, p[1]), frequency * dot(gradient, p[2]));
 }

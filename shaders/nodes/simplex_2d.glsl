@@ -1,15 +1,16 @@
 // Node 'simplex_2d': amplitude · simplex(frequency · uv + offset)
-// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
+// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp;
+// each argument is named as its pin or parameter, with a trailing _ where GLSL reserves the name (tests/core/glsl_signature_test.cpp).
 #pragma relevo include "lib/jet.glsl"
 #pragma relevo include "lib/simplex_noise.glsl"
 
-void node_simplex_2d(vec2 uv, float frequency, float amplitude, vec2 offset, out float result) {
+void node_simplex_2d(vec2 uv, float frequency, float amplitude, vec2 offset, out float out_) {
     vec3 gradient;
-    result = amplitude * relevo_simplex2(uv * frequency + offset, gradient);
+    out_ = amplitude * relevo_simplex2(uv * frequency + offset, gradient);
 }
 
-void node_simplex_2d_jet(mat3x2 uv, float frequency, float amplitude, vec2 offset, out vec3 result) {
+void node_simplex_2d_jet(mat3x2 uv, float frequency, float amplitude, vec2 offset, out vec3 out_) {
     vec3 gradient;
     float n = relevo_simplex2(uv[0] * frequency + offset, gradient);
-    result = amplitude * vec3(n, frequency * dot(gradient.xy, uv[1]), frequency * dot(gradient.xy, uv[2]));
+    out_ = amplitude * vec3(n, frequency * dot(gradient.xy, uv[1]), frequency * dot(gradient.xy, uv[2]));
 }

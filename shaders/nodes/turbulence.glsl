@@ -1,5 +1,6 @@
 // Node 'turbulence': Σ amplitude·gainⁱ · |noise(frequency·lacunarityⁱ · p)|
-// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
+// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp;
+// each argument is named as its pin or parameter, with a trailing _ where GLSL reserves the name (tests/core/glsl_signature_test.cpp).
 // A fractal node's snippet is its octave protocol (core/glsl_generator.cpp, "octave groups"):
 // _begin sets the state up from the parameters, _octave adds octave i (nothing past the node's own
 // octave count), _end reads the result; each in value and jet form.
@@ -11,7 +12,7 @@ void node_turbulence_octave(int i, vec3 p, float frequency, float amplitude, int
     relevo_turbulenceOctave(p, s);
     relevo_octaveAdvance(s, lacunarity, gain);
 }
-void node_turbulence_end(RelevoOctaves s, out float result) { result = s.sum; }
+void node_turbulence_end(RelevoOctaves s, out float out_) { out_ = s.sum; }
 
 // Its jet: the value with its derivatives along two tangents (lib/jet.glsl).
 void node_turbulence_begin_jet(float frequency, float amplitude, int octaves, float lacunarity, float gain, out RelevoOctaveJets s) { s = relevo_octaveJetsBegin(frequency, amplitude); }
@@ -20,4 +21,4 @@ void node_turbulence_octave_jet(int i, mat3 p, float frequency, float amplitude,
     relevo_turbulenceOctave(p, s);
     relevo_octaveAdvance(s, lacunarity, gain);
 }
-void node_turbulence_end_jet(RelevoOctaveJets s, out vec3 result) { result = s.sum; }
+void node_turbulence_end_jet(RelevoOctaveJets s, out vec3 out_) { out_ = s.sum; }

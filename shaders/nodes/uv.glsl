@@ -1,7 +1,8 @@
 // Node 'uv': the surface parameter (u, v)
-// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
+// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp;
+// each argument is named as its pin or parameter, with a trailing _ where GLSL reserves the name (tests/core/glsl_signature_test.cpp).
 #pragma relevo include "lib/jet.glsl"
-void node_uv(vec3 posObject, vec2 uv, vec3 normalObject, out vec2 result) { result = uv; }
+void node_uv(vec3 posObject, vec2 uv, vec3 normalObject, out vec2 out_) { out_ = uv; }
 
 // Its jet: the value with its derivatives along two tangents (lib/jet.glsl).
-void node_uv_jet(mat3 posObject, mat3x2 uv, mat3 normalObject, out mat3x2 result) { result = uv; }
+void node_uv_jet(mat3 posObject, mat3x2 uv, mat3 normalObject, out mat3x2 out_) { out_ = uv; }

@@ -1,5 +1,6 @@
 // Node 'vector_scale': v · scale (C++ twin: core/nodes/vector_math_nodes.cpp)
-// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
+// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp;
+// each argument is named as its pin or parameter, with a trailing _ where GLSL reserves the name (tests/core/glsl_signature_test.cpp).
 #pragma relevo include "lib/jet.glsl"
 #pragma relevo include "lib/alu.glsl"
 void node_vector_scale(vec3 v, float scale, out vec3 vector) { vector = v * scale; }

@@ -1,5 +1,6 @@
 // Node 'wave': Blender's Wave Texture without distortion (C++ twin: core/nodes/pattern_nodes.cpp).
-// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp.
+// Calling convention: void node_<type>([surface point], inputs, parameters, [image], out outputs) — see core/glsl_generator.cpp;
+// each argument is named as its pin or parameter, with a trailing _ where GLSL reserves the name (tests/core/glsl_signature_test.cpp).
 // Written once on float jets (lib/alu.glsl); the value functions run them with zero derivatives.
 #pragma relevo include "lib/jet.glsl"
 #pragma relevo include "lib/alu.glsl"

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <numbers>
 #include <set>
+#include <stdexcept>
 
 #include "core/graph_builder.h"
+#include "core/node_builders.h"
 #include "core/perlin.h"
 #include "test_support.h"
 
@@ -216,6 +218,16 @@ TEST(Nodes, OutputBaseColour) {
     const MaterialSample s = test::evaluatorFor(g).evaluate(at(0, 0, 0));
     EXPECT_EQ(s.displacement, 0.5);
     EXPECT_EQ(s.baseColor, (std::array<double, 3>{0.1, 0.2, 0.3}));
+}
+
+// Definitions read their parameters and inputs through handles found by name (core/node_builders.h):
+// a name the lists lack is refused while the library is built, never read as some other position.
+TEST(Nodes, HandlesAreFoundByNameOrNotAtAll) {
+    const NodeDef& remap = *findNodeDef("remap");
+    EXPECT_EQ(node_builders::paramHandle(remap, "inMax").index, static_cast<std::size_t>(remap.paramIndex("inMax")));
+    EXPECT_EQ(node_builders::inputHandle(remap, "x").index, static_cast<std::size_t>(remap.inputIndex("x")));
+    EXPECT_THROW(node_builders::paramHandle(remap, "inmax"), std::logic_error);
+    EXPECT_THROW(node_builders::inputHandle(remap, "y"), std::logic_error);
 }
 
 TEST(Nodes, EveryTypeIsCoveredAndWellFormed) {

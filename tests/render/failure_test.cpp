@@ -39,12 +39,12 @@ TEST_F(FailureTest, ABrokenNodeSnippetIsReportedOnItsNodeAndCompiledOnce) {
     std::filesystem::copy(sourceDir() / "shaders", dir, std::filesystem::copy_options::recursive);
     const auto snippet = dir / "nodes" / "stripes.glsl";
     std::string text = relevo::test::readBytes(snippet);
-    const std::string good = "result = t * t - 0.5;";
+    const std::string good = "out_ = t * t - 0.5;";
     const auto at = text.find(good);
     ASSERT_NE(at, std::string::npos) << "nodes/stripes.glsl changed; update the test's breakage";
     // A syntax error: Mesa reports it with the #line source number (SemanticErrorInASnippet below
     // covers the errors it reports with source 0).
-    text.replace(at, good.size(), "result = t * t - relevo_no_such_symbol + ;");
+    text.replace(at, good.size(), "out_ = t * t - relevo_no_such_symbol + ;");
     const int brokenLine = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
     relevo::test::writeBytes(snippet, text);
     ScopedShaderDir scoped(dir);
@@ -97,10 +97,10 @@ TEST_F(FailureTest, ASemanticErrorInASnippetIsReportedOnItsNode) {
     std::filesystem::copy(sourceDir() / "shaders", dir, std::filesystem::copy_options::recursive);
     const auto snippet = dir / "nodes" / "stripes.glsl";
     std::string text = relevo::test::readBytes(snippet);
-    const std::string good = "result = t * t - 0.5;";
+    const std::string good = "out_ = t * t - 0.5;";
     const auto at = text.find(good);
     ASSERT_NE(at, std::string::npos);
-    text.replace(at, good.size(), "result = t * t - relevo_undeclared_symbol;");
+    text.replace(at, good.size(), "out_ = t * t - relevo_undeclared_symbol;");
     const int brokenLine = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
     relevo::test::writeBytes(snippet, text);
     ScopedShaderDir scoped(dir);
