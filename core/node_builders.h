@@ -33,6 +33,12 @@ inline PinDef colorInput(std::string name, std::array<double, 3> value, std::str
 inline PinDef output(std::string name, PinType type, std::string description) {
     return {std::move(name), type, std::move(description), InputDefault::Required, {0, 0, 0}};
 }
+// A Vec3 output that is a linear RGB colour (node previews show it as the colour it is).
+inline PinDef colorOutput(std::string name, std::string description) {
+    PinDef p = output(std::move(name), PinType::Vec3, std::move(description));
+    p.color = true;
+    return p;
+}
 inline ParamDef floatParam(std::string name, double value, double min, double max, std::string description) {
     return {std::move(name), ParamType::Float, ParamValue::makeFloat(value), min, max, std::move(description), {}};
 }

@@ -24,7 +24,7 @@ struct PinDef {
     // InputDefault::Constant: the index of the node's parameter that holds what the unlinked input
     // reads (its inline value, named as the pin); set by nodeLibrary(), -1 otherwise.
     int valueParam = -1;
-    bool color = false;  // a Vec3 that is a linear RGB colour: its inline value is a Color parameter
+    bool color = false;  // a Vec3 that is a linear RGB colour: an input's inline value is a Color parameter, an output's preview shows the colour
 };
 
 struct ParamDef {

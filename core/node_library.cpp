@@ -121,7 +121,7 @@ std::vector<NodeDef> buildLibrary() {
                                  output("out", PinType::Vec3, "The value"),
                                  vec3Param("value", {0, 0, 0}, -1e6, 1e6, "The constant")));
     lib.push_back(constantVector("color", "Colour", "A constant colour, for the base colour",
-                                 output("out", PinType::Vec3, "Linear RGB"), colorParam("value", {0.8, 0.8, 0.8}, "The colour")));
+                                 colorOutput("out", "Linear RGB"), colorParam("value", {0.8, 0.8, 0.8}, "The colour")));
     {
         std::vector<ParamDef> params = {stringParam("name", "parameter", 64, "Display name (never used as a GLSL identifier)"),
                                         floatParam("value", 0.5, -1e6, 1e6, "Current value"),

@@ -28,7 +28,7 @@ NodeDef voronoiDef(bool planar) {
                        : fallback("p", PinType::Vec3, InputDefault::Position,
                                   "Point to sample (unlinked: the undisplaced object-space position)")};
     d.outputs = {output("distance", PinType::Float, "The chosen feature: F1, F2, F2 − F1, the cell's id in [0, 1) or the distance to the nearest edge"),
-                 output("color", PinType::Vec3, "Random colour of the nearest point's cell, each channel in [0, 1]")};
+                 colorOutput("color", "Random colour of the nearest point's cell, each channel in [0, 1]")};
     d.params = {floatParam("scale", 4.0, 0.0, 1000.0, "Scale: cells per unit of the point"),
                 floatParam("jitter", 1.0, 0.0, 1.0, "Randomness: how far the feature points stray from the cell corners"),
                 enumParam("feature", 0, {"f1", "f2", "f2_minus_f1", "cell_id", "distance_to_edge"},

@@ -139,7 +139,7 @@ void addColorNodes(std::vector<NodeDef>& lib) {
         d.inputs = {constantFallback("fac", PinType::Float, {0.5, 0.0, 0.0}, "Factor (unlinked: ½)"),
                     colorInput("a", {0.5, 0.5, 0.5}, "First colour"),
                     colorInput("b", {0.5, 0.5, 0.5}, "Second colour")};
-        d.outputs = {output("result", PinType::Vec3, "The blended colour")};
+        d.outputs = {colorOutput("result", "The blended colour")};
         d.params = {enumParam("blend_type", 0,
                               {"mix", "darken", "multiply", "lighten", "screen", "add", "subtract", "difference", "overlay", "soft_light"},
                               "How b is blended over a"),
@@ -184,7 +184,7 @@ void addColorNodes(std::vector<NodeDef>& lib) {
                               "Blender's Hue/Saturation/Value: shifts the hue, scales saturation and value, mixed with the input by fac");
         d.inputs = {colorInput("color", {0.8, 0.8, 0.8}, "Colour to adjust"),
                     constantFallback("fac", PinType::Float, {1.0, 0.0, 0.0}, "Amount of the adjustment (unlinked: 1)")};
-        d.outputs = {output("color", PinType::Vec3, "The adjusted colour (negatives clamped to 0)")};
+        d.outputs = {colorOutput("color", "The adjusted colour (negatives clamped to 0)")};
         d.params = {floatParam("hue", 0.5, 0.0, 1.0, "Hue shift: 0.5 keeps the hue, 0 and 1 turn it half around"),
                     floatParam("saturation", 1.0, 0.0, 10.0, "Saturation factor (the result is clamped to [0, 1])"),
                     floatParam("value", 1.0, 0.0, 100.0, "Value (brightness) factor")};

@@ -160,7 +160,7 @@ void addPatternNodes(std::vector<NodeDef>& lib) {
         d.category = NodeCategory::Texture;
         d.description = "Blender's Checker Texture: alternating cells of vector · scale, color1 where ⌊x⌋ + ⌊y⌋ + ⌊z⌋ is odd";
         d.inputs = {fallback("vector", PinType::Vec3, InputDefault::Position, "Where to sample (unlinked: the object-space position)")};
-        d.outputs = {output("color", PinType::Vec3, "color1 or color2"), output("fac", PinType::Float, "1 in color1's cells, else 0")};
+        d.outputs = {colorOutput("color", "color1 or color2"), output("fac", PinType::Float, "1 in color1's cells, else 0")};
         d.params = {floatParam("scale", 5.0, -1e4, 1e4, "Cells per unit"), colorParam("color1", {0.8, 0.8, 0.8}, "First colour"),
                     colorParam("color2", {0.2, 0.2, 0.2}, "Second colour")};
         const InputHandle vec = inputHandle(d, "vector");
@@ -204,7 +204,7 @@ void addPatternNodes(std::vector<NodeDef>& lib) {
             "Blender's Brick Texture over uv · scale: rows of bricks (every offset_frequency-th row shifted), fac 1 on a brick and 0 in "
             "the mortar with a smoothstep bevel of width mortar_smooth, and a colour per brick between color1 and color2";
         d.inputs = {fallback("uv", PinType::Vec2, InputDefault::Uv, "Where to sample (unlinked: the surface uv)")};
-        d.outputs = {output("color", PinType::Vec3, "The brick's colour, the mortar colour in the mortar"),
+        d.outputs = {colorOutput("color", "The brick's colour, the mortar colour in the mortar"),
                      output("fac", PinType::Float, "Height: 1 on a brick, 0 in the mortar, smooth across the bevel")};
         d.params = {floatParam("scale", 5.0, 0.0, 1e4, "Scale of uv"),
                     floatParam("mortar_size", 0.02, 0.0, 0.5, "Mortar between bricks: each brick's edge band of this width"),

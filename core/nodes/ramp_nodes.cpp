@@ -72,7 +72,7 @@ NodeDef colorRamp() {
     d.category = NodeCategory::Color;
     d.description = "Maps a factor to a colour through up to 8 stops (Blender's Color Ramp): constant, linear or ease between them";
     d.inputs = {constantFallback("fac", PinType::Float, {0.5, 0, 0}, "Position along the ramp")};
-    d.outputs = {output("color", PinType::Vec3, "The ramp's colour at fac")};
+    d.outputs = {colorOutput("color", "The ramp's colour at fac")};
     d.params = {enumParam("interpolation", 0, {"linear", "constant", "ease"}, "How colours blend between stops"),
                 intParam("stops", 2, 2, kSlots, "Stops in use (the first this many)")};
     for (int i = 0; i < kSlots; ++i) {

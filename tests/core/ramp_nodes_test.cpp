@@ -43,8 +43,9 @@ TEST(FloatCurve, PassesThroughItsPointsAndNeverOvershoots) {
         EXPECT_LE(y, 1.0 + 1e-12) << x;
         EXPECT_LE(std::abs(slope), curveSlopeBound(p) + 1e-9) << x;
         const double h = 1e-6;
-        if (x > h && x < 1 - h && std::abs(x - 0.3) > 2 * h && std::abs(x - 0.5) > 2 * h)
+        if (x > h && x < 1 - h && std::abs(x - 0.3) > 2 * h && std::abs(x - 0.5) > 2 * h) {
             EXPECT_NEAR(slope, (curveValue(p, x + h) - curveValue(p, x - h)) / (2 * h), 1e-5) << x;
+        }
     }
 }
 

@@ -564,6 +564,27 @@ TEST_F(Editor, ALargeGraphShowsAMinimap) {
     ASSERT_EQ(small.exitCode, 0) << small.out;
 }
 
+// #17 item 5: View → UI scale, kept for the next session.
+TEST_F(Editor, TheUiScaleIsAMenuSettingKeptForTheNextSession) {
+    const fs::path config = dir_ / "config";
+    fs::create_directories(config);
+    const std::string env = "XDG_CONFIG_HOME=" + config.string();
+    json s = json::array({act("expect", {{"ui_scale", 1.0}}), act("menu", {{"path", {"View", "UI scale", "150%"}}}),
+                          act("expect", {{"ui_scale", 1.5}}), act("screenshot", {{"path", path("large.png")}})});
+    std::ofstream(path("script.json")) << s.dump(1);
+    CommandRun r = relevoEnv(env, "edit " + marblePath() + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_TRUE(fs::exists(config / "relevo" / "editor-settings.json"));
+    std::ofstream(path("script.json")) << json::array({act("expect", {{"ui_scale", 1.5}})}).dump(1);
+    r = relevoEnv(env, "edit " + marblePath() + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    // A settings file that is not one is ignored, with a line saying so.
+    std::ofstream(config / "relevo" / "editor-settings.json") << "{\"ui_scale\": 40}";
+    std::ofstream(path("script.json")) << json::array({act("expect", {{"ui_scale", 1.0}})}).dump(1);
+    r = relevoEnv(env, "edit " + marblePath() + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+}
+
 TEST_F(Editor, WithoutARenderThreadThePreviewAndNodePreviewsRenderInline) {
     // The fallback for drivers that give no second shared context: same images, drawn in the frame.
     json s = json::array();
