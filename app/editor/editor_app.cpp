@@ -17,6 +17,7 @@
 #include <set>
 
 #include "app/editor/tool_windows.h"
+#include "app/editor/ui_scale.h"
 #include "app/image/oiio_image_loader.h"
 #include "core/shader_library.h"
 
@@ -73,17 +74,19 @@ bool EditorApp::setUp() {
     std::error_code ec;
     if (!iniPath_.empty()) fs::create_directories(fs::path(iniPath_).parent_path(), ec);
     io.IniFilename = iniPath_.empty() || ec ? nullptr : iniPath_.c_str();
-    ImGui::StyleColorsDark();
     float xscale = 1, yscale = 1;
     glfwGetWindowContentScale(window_, &xscale, &yscale);
-    if (xscale > 1.01f) ImGui::GetStyle().ScaleAllSizes(xscale);
-    loadFonts(xscale);
+    monitorScale_ = std::max(xscale, 1.0f);
+    fontAtMonitorScale_ = loadFonts(monitorScale_);
+    std::string ignored;
+    setUiScale(loadUiScale(ignored));
+    if (!ignored.empty()) log_.error(ignored);
     if (!attachGraphics()) return false;
     session_.loadRecentFiles();
     return true;
 }
 
-void EditorApp::loadFonts(float scale) {
+bool EditorApp::loadFonts(float scale) {
     // A font with the symbols node descriptions use (·, Σ, ⁱ, →, …), rasterised at the monitor's scale;
     // Dear ImGui's built-in font (Latin-1 only) is the fallback.
     static const ImWchar ranges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2000, 0x209F, 0x2190, 0x21FF,
@@ -91,9 +94,16 @@ void EditorApp::loadFonts(float scale) {
     ImGuiIO& io = ImGui::GetIO();
     for (const char* font : {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "/usr/share/fonts/TTF/DejaVuSans.ttf"}) {
         std::error_code ec;
-        if (fs::exists(font, ec) && io.Fonts->AddFontFromFileTTF(font, 15.0f * scale, nullptr, ranges)) return;
+        if (fs::exists(font, ec) && io.Fonts->AddFontFromFileTTF(font, 15.0f * scale, nullptr, ranges)) return true;
     }
-    if (scale > 1.01f) io.FontGlobalScale = scale;
+    return false;
+}
+
+void EditorApp::setUiScale(float scale) {
+    uiScale_ = scale;
+    applyUiScale(scale, monitorScale_);
+    // Dear ImGui's own font is not rasterised at the monitor's scale: it is stretched by it too.
+    if (!fontAtMonitorScale_) ImGui::GetIO().FontGlobalScale *= monitorScale_;
 }
 
 bool EditorApp::attachGraphics() {

@@ -48,6 +48,7 @@ public:
     void close() override;
     void showPresetBrowser(bool visible) override { presetBrowser_.visible = visible; }
     int presetThumbnails() const override { return presetBrowser_.thumbnails(); }
+    float uiScale() const override { return uiScale_; }
     void simulateContextLoss() override { gfx_->simulateLoss(); }
     int contextResets() const override { return contextResets_; }
     int framesDuringLastUpdate() const override { return std::max(lastUpdateFrames_, framesWhileUpdating_); }
@@ -64,7 +65,8 @@ private:
 
     // [editor_app.cpp]
     bool setUp();
-    void loadFonts(float scale);
+    bool loadFonts(float scale);  // true when DejaVu Sans was rasterised at scale
+    void setUiScale(float scale);
     bool attachGraphics();  // Dear ImGui's backends, the drop callback and the preview on gfx_
     void makePreview(const std::string& folder);
     bool vsync() const { return !options_.script && options_.screenshotPath.empty(); }
@@ -99,6 +101,8 @@ private:
     ExportDialogs exports_;
     PresetBrowser presetBrowser_;
     bool imguiReady_ = false;
+    float monitorScale_ = 1.0f, uiScale_ = 1.0f;
+    bool fontAtMonitorScale_ = false;
     std::string iniPath_;
     int contextResets_ = 0;
     bool contextLostForGood_ = false;

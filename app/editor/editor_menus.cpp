@@ -4,6 +4,7 @@
 #include <GLFW/glfw3.h>
 
 #include "app/editor/editor_app.h"
+#include "app/editor/ui_scale.h"
 
 namespace relevo::editor {
 
@@ -114,6 +115,17 @@ void EditorApp::drawMenus() {
         if (menuItem("View/Frame all", "Frame all", "Home")) canvas_.frameAll();
         if (menuItem("View/History", "History", nullptr)) showHistory_ = true;
         if (menuItem("View/Reset layout", "Reset layout")) resetLayout_ = true;
+        if (beginMenu("View/UI scale", "UI scale")) {
+            for (float s : kUiScales) {
+                const std::string label = std::to_string(static_cast<int>(s * 100 + 0.5f)) + "%";
+                if (menuItem("View/UI scale/" + label, label.c_str(), nullptr, s != uiScale_)) {
+                    setUiScale(s);
+                    std::string error;
+                    if (!saveUiScale(s, error)) log_.error("UI scale: " + error);
+                }
+            }
+            ImGui::EndMenu();
+        }
         if (thumbnails_) {
             if (menuItem("View/Node previews", thumbnails_->enabled ? "Hide node previews" : "Show node previews")) thumbnails_->enabled = !thumbnails_->enabled;
             if (menuItem("View/Toggle node preview", "Toggle selected nodes' previews", "P", !canvas_.selection().empty())) toggleSelectedPreviews();

@@ -154,6 +154,9 @@ const std::vector<Expectation>& expectations() {
              const bool got = h.canvas().everyNodeVisible();
              return got == v.get<bool>() ? std::string() : std::string("expected ") + (v.get<bool>() ? "every node" : "some node not") + " visible in the canvas";
          }},
+        {"ui_scale", Field::Number, [](ScriptHost& h, const json& v) {
+             return std::abs(h.uiScale() - v.get<double>()) < 1e-6 ? std::string() : "expected UI scale " + v.dump() + ", got " + std::to_string(h.uiScale());
+         }},
         {"minimap", Field::Bool, [](ScriptHost& h, const json& v) {
              const bool shown = h.canvas().minimap().has_value();
              return shown == v.get<bool>() ? std::string() : std::string("expected the minimap ") + (v.get<bool>() ? "shown" : "hidden");

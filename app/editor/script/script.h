@@ -74,6 +74,8 @@ public:
     // As the window's close button (through the unsaved-changes prompt).
     virtual void close() = 0;
     virtual void showPresetBrowser(bool visible) = 0;
+    // View → UI scale.
+    virtual float uiScale() const = 0;
     // Thumbnails the preset browser shows so far.
     virtual int presetThumbnails() const = 0;
     // Makes the next frame see a GPU reset of the OpenGL context.
