@@ -44,36 +44,35 @@ bool isReadOnly(const std::string& path, const struct stat& st) {
 
 }  // namespace
 
-std::string replaceRefusal(const std::string& path, const AtomicWriteOptions& options) {
+Status replaceRefusal(const std::string& path, const AtomicWriteOptions& options) {
     struct stat st {};
-    if (::lstat(path.c_str(), &st) != 0)
-        return errno == ENOENT ? "" : "cannot save '" + path + "': " + describeErrno();
+    if (::lstat(path.c_str(), &st) != 0) {
+        if (errno == ENOENT) return {};
+        return Diagnostic::error(ErrorCode::FileIo, "cannot save '" + path + "': " + describeErrno());
+    }
     const std::string prefix = "cannot save '" + path + "': it is ";
+    const auto refused = [](std::string message) { return Diagnostic::error(ErrorCode::WriteRefused, std::move(message)); };
     // A rename cannot replace a folder, and replacing a device node (/dev/null as root) breaks the system.
     if (S_ISDIR(st.st_mode) || S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) || S_ISSOCK(st.st_mode))
-        return prefix + entryKind(st) + ", not a regular file";
-    if (options.force) return "";
+        return refused(prefix + entryKind(st) + ", not a regular file");
+    if (options.force) return {};
     if (!S_ISREG(st.st_mode))
-        return prefix + entryKind(st) + ", not a regular file; refusing to replace it (--force replaces it with a regular file)";
-    if (isReadOnly(path, st)) return prefix + "read-only; refusing to replace it (--force replaces it)";
-    return "";
+        return refused(prefix + entryKind(st) + ", not a regular file; refusing to replace it (--force replaces it with a regular file)");
+    if (isReadOnly(path, st)) return refused(prefix + "read-only; refusing to replace it (--force replaces it)");
+    return {};
 }
 
-bool writeFileAtomically(const std::string& path, std::string_view contents, std::string& error,
-                         const AtomicWriteHooks& hooks, const AtomicWriteOptions& options) {
-    if (std::string refusal = replaceRefusal(path, options); !refusal.empty()) {
-        error = refusal;
-        return false;
-    }
+Status writeFileAtomically(const std::string& path, std::string_view contents, const AtomicWriteHooks& hooks,
+                           const AtomicWriteOptions& options) {
+    if (Status refusal = replaceRefusal(path, options); !refusal) return refusal;
+    const auto failed = [](std::string message) { return Diagnostic::error(ErrorCode::FileIo, std::move(message)); };
     const std::filesystem::path target(path);
     const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
     TempFile temp;
     std::string pattern = (folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
     temp.fd = ::mkstemp(pattern.data());
-    if (temp.fd < 0) {
-        error = "cannot save '" + path + "': cannot create a temporary file in '" + folder.string() + "': " + describeErrno();
-        return false;
-    }
+    if (temp.fd < 0)
+        return failed("cannot save '" + path + "': cannot create a temporary file in '" + folder.string() + "': " + describeErrno());
     temp.path = pattern;
 
     // Keep the permissions of the regular file being replaced (lstat: never a link's target's);
@@ -87,114 +86,104 @@ bool writeFileAtomically(const std::string& path, std::string_view contents, std
     while (left > 0) {
         const ssize_t n = ::write(temp.fd, data, left);
         if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-            error = "cannot save '" + path + "': write failed: " + (n < 0 ? describeErrno() : "no space written");
-            return false;
-        }
+        if (n <= 0) return failed("cannot save '" + path + "': write failed: " + (n < 0 ? describeErrno() : "no space written"));
         data += n;
         left -= static_cast<std::size_t>(n);
     }
-    if (::fsync(temp.fd) != 0) {
-        error = "cannot save '" + path + "': flush to disk failed: " + describeErrno();
-        return false;
-    }
+    if (::fsync(temp.fd) != 0) return failed("cannot save '" + path + "': flush to disk failed: " + describeErrno());
     if (::close(temp.fd) != 0) {
         temp.fd = -1;
-        error = "cannot save '" + path + "': " + describeErrno();
-        return false;
+        return failed("cannot save '" + path + "': " + describeErrno());
     }
     temp.fd = -1;
 
     if (hooks.beforeRename) hooks.beforeRename();
 
-    if (::rename(temp.path.c_str(), path.c_str()) != 0) {
-        error = "cannot save '" + path + "': rename failed: " + describeErrno();
-        return false;
-    }
+    if (::rename(temp.path.c_str(), path.c_str()) != 0) return failed("cannot save '" + path + "': rename failed: " + describeErrno());
     temp.path.clear();  // it is the target now
     // Make the rename itself durable.
     if (int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY); dir >= 0) {
         ::fsync(dir);
         ::close(dir);
     }
-    return true;
+    return {};
 }
 
 namespace {
 
-// Why the open file fd may not be read as one of this user's own small files ("" when it may).
-std::string ownRegularFileRefusal(int fd, std::size_t maxBytes) {
+// Why the open file fd may not be read as one of this user's own small files (ok when it may).
+Status ownRegularFileRefusal(int fd, std::size_t maxBytes) {
     struct stat st {};
-    if (::fstat(fd, &st) != 0) return "cannot stat: " + describeErrno();
-    if (!S_ISREG(st.st_mode)) return std::string("it is ") + entryKind(st) + ", not a regular file";
+    if (::fstat(fd, &st) != 0) return Diagnostic::error(ErrorCode::FileIo, "cannot stat: " + describeErrno());
+    if (!S_ISREG(st.st_mode))
+        return Diagnostic::error(ErrorCode::NotRegularFile, std::string("it is ") + entryKind(st) + ", not a regular file");
     if (st.st_uid != ::geteuid())
-        return "owned by user " + std::to_string(st.st_uid) + ", not by this user (" + std::to_string(::geteuid()) + ")";
+        return Diagnostic::error(ErrorCode::NotRegularFile, "owned by user " + std::to_string(st.st_uid) + ", not by this user (" +
+                                                                std::to_string(::geteuid()) + ")");
     if (static_cast<std::uintmax_t>(st.st_size) > maxBytes)
-        return "file larger than the limit of " + std::to_string(maxBytes) + " bytes";
-    return "";
+        return Diagnostic::error(ErrorCode::FileTooLarge, "file larger than the limit of " + std::to_string(maxBytes) + " bytes");
+    return {};
 }
 
 // Reads fd to its end, failing once more than maxBytes arrive (the file may grow after fstat).
-bool readAtMost(int fd, std::size_t maxBytes, std::string& contents, std::string& why) {
-    contents.clear();
+Result<std::string> readAtMost(int fd, std::size_t maxBytes) {
+    std::string contents;
     char buffer[65536];
     for (;;) {
         const ssize_t n = ::read(fd, buffer, sizeof buffer);
         if (n < 0 && errno == EINTR) continue;
-        if (n < 0) {
-            why = "read failed: " + describeErrno();
-            return false;
-        }
-        if (n == 0) return true;
+        if (n < 0) return Diagnostic::error(ErrorCode::FileIo, "read failed: " + describeErrno());
+        if (n == 0) return contents;
         contents.append(buffer, static_cast<std::size_t>(n));
-        if (contents.size() > maxBytes) {
-            why = "file larger than the limit of " + std::to_string(maxBytes) + " bytes";
-            return false;
-        }
+        if (contents.size() > maxBytes)
+            return Diagnostic::error(ErrorCode::FileTooLarge, "file larger than the limit of " + std::to_string(maxBytes) + " bytes");
     }
+}
+
+// What a failed open(2) of path means, errno e: FileMissing for ENOENT.
+Diagnostic openFailure(int e, std::string message) {
+    return Diagnostic::error(e == ENOENT ? ErrorCode::FileMissing : ErrorCode::FileIo, std::move(message));
+}
+
+// The contents read from fd (closed here), or the refusal, with path as the error's file.
+Result<std::string> readOpened(int fd, Status refusal, std::size_t maxBytes, const std::string& path) {
+    Result<std::string> read = refusal ? readAtMost(fd, maxBytes) : Result<std::string>(std::move(refusal).error());
+    ::close(fd);
+    if (!read) return std::move(read).error().inFile(path);
+    return read;
 }
 
 }  // namespace
 
-bool readFile(const std::string& path, std::string& contents, std::string& error, std::size_t maxBytes) {
+Result<std::string> readFile(const std::string& path, std::size_t maxBytes) {
     // O_NONBLOCK: opening a FIFO with no writer returns at once (a blocking open waits forever); FIFOs
     // and devices are then refused before any read, like folders.
     const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
     if (fd < 0) {
-        error = path + ": cannot open: " + describeErrno();
-        return false;
+        const int e = errno;
+        return openFailure(e, "cannot open: " + std::string(std::strerror(e))).inFile(path);
     }
     struct stat st {};
-    std::string why;
-    if (::fstat(fd, &st) != 0) why = "cannot stat: " + describeErrno();
-    else if (S_ISDIR(st.st_mode)) why = "is a folder, not a file";
-    else if (!S_ISREG(st.st_mode)) why = std::string("it is ") + entryKind(st) + ", not a regular file";
-    else if (static_cast<std::uintmax_t>(st.st_size) > maxBytes) why = "file larger than the limit of " + std::to_string(maxBytes) + " bytes";
-    const bool ok = why.empty() && readAtMost(fd, maxBytes, contents, why);
-    ::close(fd);
-    if (!ok) error = path + ": " + why;
-    return ok;
+    Status refusal;
+    if (::fstat(fd, &st) != 0) refusal = Diagnostic::error(ErrorCode::FileIo, "cannot stat: " + describeErrno());
+    else if (S_ISDIR(st.st_mode)) refusal = Diagnostic::error(ErrorCode::NotRegularFile, "is a folder, not a file");
+    else if (!S_ISREG(st.st_mode))
+        refusal = Diagnostic::error(ErrorCode::NotRegularFile, std::string("it is ") + entryKind(st) + ", not a regular file");
+    else if (static_cast<std::uintmax_t>(st.st_size) > maxBytes)
+        refusal = Diagnostic::error(ErrorCode::FileTooLarge, "file larger than the limit of " + std::to_string(maxBytes) + " bytes");
+    return readOpened(fd, std::move(refusal), maxBytes, path);
 }
 
-bool readOwnRegularFile(const std::string& path, std::string& contents, std::string& error, std::size_t maxBytes, bool* missing) {
-    if (missing) *missing = false;
+Result<std::string> readOwnRegularFile(const std::string& path, std::size_t maxBytes) {
     // O_NOFOLLOW: a link at the name fails with ELOOP instead of being followed. O_NONBLOCK: opening a
     // FIFO with no writer returns at once (a blocking open would wait forever for one).
     const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
     if (fd < 0) {
         const int e = errno;
-        if (e == ENOENT && missing) *missing = true;
-        error = path + ": " + (e == ELOOP ? std::string("it is a symbolic link; not followed") : "cannot open: " + std::string(std::strerror(e)));
-        return false;
+        if (e == ELOOP) return Diagnostic::error(ErrorCode::NotRegularFile, "it is a symbolic link; not followed").inFile(path);
+        return openFailure(e, "cannot open: " + std::string(std::strerror(e))).inFile(path);
     }
-    std::string why = ownRegularFileRefusal(fd, maxBytes);
-    const bool ok = why.empty() && readAtMost(fd, maxBytes, contents, why);
-    ::close(fd);
-    if (!ok) {
-        contents.clear();
-        error = path + ": " + why;
-    }
-    return ok;
+    return readOpened(fd, ownRegularFileRefusal(fd, maxBytes), maxBytes, path);
 }
 
 }  // namespace relevo

@@ -4,6 +4,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/result.h"
+
 namespace relevo {
 
 struct AtomicWriteHooks {
@@ -22,25 +24,26 @@ struct AtomicWriteOptions {
 // Writes contents to a temporary file in the target's folder (created with mkstemp: an unpredictable
 // name, opened O_EXCL, so nothing planted there can redirect the write), flushes it to disk, then
 // renames it over path (an atomic replace on POSIX file systems). On any failure (a short write,
-// ENOSPC, EFBIG, a refused target) the temporary file is removed, the target is untouched, false is
-// returned and error names the file and the cause.
-bool writeFileAtomically(const std::string& path, std::string_view contents, std::string& error,
-                         const AtomicWriteHooks& hooks = {}, const AtomicWriteOptions& options = {});
+// ENOSPC, EFBIG, a refused target) the temporary file is removed, the target is untouched and the
+// error (FileIo, WriteRefused) names the file and the cause.
+Status writeFileAtomically(const std::string& path, std::string_view contents, const AtomicWriteHooks& hooks = {},
+                           const AtomicWriteOptions& options = {});
 
-// Why path may not be replaced by a regular file under options ("" when it may, or does not exist).
-// writeFileAtomically checks this itself; writers that must know before doing expensive work call it.
-std::string replaceRefusal(const std::string& path, const AtomicWriteOptions& options = {});
+// Why path may not be replaced by a regular file under options (WriteRefused, or FileIo when it cannot
+// be examined); ok when it may, or does not exist. writeFileAtomically checks this itself; writers
+// that must know before doing expensive work call it.
+Status replaceRefusal(const std::string& path, const AtomicWriteOptions& options = {});
 
-// Reads a whole file, refusing files larger than maxBytes and anything but a regular file (folders,
-// FIFOs, devices: never opened blocking, never read). Returns false with error naming the file.
-bool readFile(const std::string& path, std::string& contents, std::string& error, std::size_t maxBytes);
+// Reads a whole file, refusing files larger than maxBytes (FileTooLarge) and anything but a regular
+// file (NotRegularFile: folders, FIFOs, devices, never opened blocking, never read). The error's file
+// is path; a file that does not exist is FileMissing.
+Result<std::string> readFile(const std::string& path, std::size_t maxBytes);
 
 // Reads a whole file the editor keeps for itself (recovery files, the recent-files list), which a
 // planted file must not be able to stand in for: only a regular file owned by this user (st_uid ==
 // geteuid()), never through a symbolic link (O_NOFOLLOW), at most maxBytes. It is opened O_NONBLOCK
-// and checked with fstat before any read, so a FIFO or device never blocks. Returns false with error
-// naming the file and the reason; a missing file sets missing (callers ignore it without a log line).
-bool readOwnRegularFile(const std::string& path, std::string& contents, std::string& error, std::size_t maxBytes,
-                        bool* missing = nullptr);
+// and checked with fstat before any read, so a FIFO or device never blocks. The error's file is path,
+// its message the reason; a missing file is FileMissing (callers ignore it without a log line).
+Result<std::string> readOwnRegularFile(const std::string& path, std::size_t maxBytes);
 
 }  // namespace relevo

@@ -68,61 +68,48 @@ bool isUntitledName(const std::string& name) {
     return std::all_of(id.begin(), id.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)) || (c >= 'a' && c <= 'f'); });
 }
 
-// The header line: format, version and the recorded document, each of the right type. The parser is
-// nlohmann's (iterative: no recursion however deep the text nests) on at most kRecoveryHeaderBytes,
-// and only these three scalar fields are read, so no shape of header can throw or recurse.
-bool readHeader(std::string_view line, std::string& document, std::string& why) {
+// The header line: format, version and the recorded document (returned), each of the right type. The
+// parser is nlohmann's (iterative: no recursion however deep the text nests) on at most
+// kRecoveryHeaderBytes, and only these three scalar fields are read, so no shape of header can throw
+// or recurse.
+Result<std::string> readHeader(std::string_view line) {
+    const auto notRecovery = [](std::string why) { return Diagnostic::error(ErrorCode::Schema, std::move(why)); };
     const nlohmann::json j = nlohmann::json::parse(line.begin(), line.end(), nullptr, false);
-    if (j.is_discarded() || !j.is_object()) {
-        why = "not a recovery file: line 1 is not a JSON object";
-        return false;
-    }
+    if (j.is_discarded() || !j.is_object()) return notRecovery("not a recovery file: line 1 is not a JSON object");
     const auto format = j.find("format"), version = j.find("version"), doc = j.find("document");
-    if (format == j.end() || !format->is_string() || format->get_ref<const std::string&>() != kRecoveryFormat) {
-        why = "not a recovery file: expected \"format\": \"" + std::string(kRecoveryFormat) + "\" on line 1";
-        return false;
-    }
-    if (version == j.end() || !version->is_number_integer() || version->get<std::int64_t>() != kRecoveryVersion) {
-        why = "a recovery file of another version (this one reads version " + std::to_string(kRecoveryVersion) + ")";
-        return false;
-    }
-    if (doc == j.end() || !doc->is_string()) {
-        why = "not a recovery file: line 1 has no \"document\" string";
-        return false;
-    }
-    document = doc->get<std::string>();
-    return true;
+    if (format == j.end() || !format->is_string() || format->get_ref<const std::string&>() != kRecoveryFormat)
+        return notRecovery("not a recovery file: expected \"format\": \"" + std::string(kRecoveryFormat) + "\" on line 1");
+    if (version == j.end() || !version->is_number_integer() || version->get<std::int64_t>() != kRecoveryVersion)
+        return notRecovery("a recovery file of another version (this one reads version " + std::to_string(kRecoveryVersion) + ")");
+    if (doc == j.end() || !doc->is_string()) return notRecovery("not a recovery file: line 1 has no \"document\" string");
+    return doc->get<std::string>();
 }
 
 // The preset part: parsePreset, with every limit of a preset file; the first error is the reason.
-std::optional<Preset> readPresetPart(std::string_view text, const std::string& file, std::string& why) {
+Result<Preset> readPresetPart(std::string_view text, const std::string& file) {
     PresetLoad load = parsePreset(text, file);
     if (load.preset) return std::move(*load.preset);
-    why = "the preset in it does not load";
     for (const Diagnostic& d : load.diagnostics)
-        if (d.severity == Severity::Error) {
-            why += ": " + (d.pointer.empty() ? std::string() : d.pointer + ": ") + d.message;
-            break;
-        }
-    return std::nullopt;
+        if (d.severity == Severity::Error)
+            return Diagnostic::error(d.code, "the preset in it does not load: " + (d.pointer.empty() ? std::string() : d.pointer + ": ") +
+                                                 d.message);
+    return Diagnostic::error(ErrorCode::Internal, "the preset in it does not load");
 }
 
-// The checks of a recovery file's text, in order: the header line, the document it records, then
-// the preset. nullopt with why when one fails.
-std::optional<Preset> checkRecoveryText(std::string_view text, const std::string& file, const std::string& expectedDocument,
-                                        std::string& document, std::string& why) {
+// The checks of a recovery file's text, in order: the header line, the document it records (which
+// must be expectedDocument), then the preset.
+Result<Preset> checkRecoveryText(std::string_view text, const std::string& file, const std::string& expectedDocument) {
     const std::size_t newline = text.find('\n');
-    if (newline == std::string_view::npos || newline >= kRecoveryHeaderBytes) {
-        why = "not a recovery file: no header line within the first " + std::to_string(kRecoveryHeaderBytes) + " bytes";
-        return std::nullopt;
-    }
-    if (!readHeader(text.substr(0, newline), document, why)) return std::nullopt;
+    if (newline == std::string_view::npos || newline >= kRecoveryHeaderBytes)
+        return Diagnostic::error(ErrorCode::Schema,
+                                 "not a recovery file: no header line within the first " + std::to_string(kRecoveryHeaderBytes) + " bytes");
+    Result<std::string> document = readHeader(text.substr(0, newline));
+    if (!document) return std::move(document).error();
     // The name was derived from expectedDocument; a file recording another path is not this document's.
-    if (document != expectedDocument) {
-        why = "it records the document '" + document + "', not '" + expectedDocument + "' its name is for";
-        return std::nullopt;
-    }
-    return readPresetPart(text.substr(newline + 1), file, why);
+    if (*document != expectedDocument)
+        return Diagnostic::error(ErrorCode::Schema,
+                                 "it records the document '" + *document + "', not '" + expectedDocument + "' its name is for");
+    return readPresetPart(text.substr(newline + 1), file);
 }
 
 }  // namespace
@@ -159,9 +146,9 @@ std::string Autosave::recoveryPath(const std::string& documentPath) const {
     return (fs::path(dir_) / (safeStem(canonical) + "-" + hex16(fnv1a(canonical)) + std::string(kSuffix))).string();
 }
 
-bool Autosave::write(const Preset& preset, const std::string& documentPath, std::string& error) const {
+Status Autosave::write(const Preset& preset, const std::string& documentPath) const {
     const std::string path = recoveryPath(documentPath);
-    if (path.empty()) return true;
+    if (path.empty()) return {};
     nlohmann::ordered_json header;
     header["format"] = kRecoveryFormat;
     header["version"] = kRecoveryVersion;
@@ -171,18 +158,17 @@ bool Autosave::write(const Preset& preset, const std::string& documentPath, std:
         line = header.dump();
     } catch (const nlohmann::json::exception&) {
         // JSON strings are UTF-8; a path that is not has no exact JSON form to compare when reading.
-        error = path + ": not autosaved: the document's path is not UTF-8";
-        return false;
+        return Diagnostic::error(ErrorCode::FileIo, "not autosaved: the document's path is not UTF-8").inFile(path);
     }
     const std::string text = serializePreset(preset);
     // What would be refused when reading is not written.
-    if (line.size() >= kRecoveryHeaderBytes || text.size() > limits::kPresetFileBytes) {
-        error = path + ": not autosaved: the material is larger than the preset limit of " + std::to_string(limits::kPresetFileBytes) + " bytes";
-        return false;
-    }
+    if (line.size() >= kRecoveryHeaderBytes || text.size() > limits::kPresetFileBytes)
+        return Diagnostic::error(ErrorCode::Limit, "not autosaved: the material is larger than the preset limit of " +
+                                                       std::to_string(limits::kPresetFileBytes) + " bytes")
+            .inFile(path);
     std::error_code ec;
     fs::create_directories(dir_, ec);
-    return writeFileAtomically(path, line + "\n" + text, error);
+    return writeFileAtomically(path, line + "\n" + text);
 }
 
 bool Autosave::discard(const std::string& documentPath) const {
@@ -193,27 +179,20 @@ bool Autosave::discard(const std::string& documentPath) const {
     return !fs::exists(fs::symlink_status(path, ec));
 }
 
-std::optional<Autosave::Recovery> Autosave::readRecovery(const std::string& file, const std::string& expectedDocument,
-                                                         std::string& error, bool* missing) {
-    std::string text;
-    if (!readOwnRegularFile(file, text, error, kRecoveryHeaderBytes + limits::kPresetFileBytes, missing)) return std::nullopt;
-    std::string why, document;
-    std::optional<Preset> preset = checkRecoveryText(text, file, expectedDocument, document, why);
-    if (!preset) {
-        error = file + ": " + why;
-        return std::nullopt;
-    }
-    return Recovery{file, document, std::move(*preset)};
+Result<Autosave::Recovery> Autosave::readRecovery(const std::string& file, const std::string& expectedDocument) {
+    Result<std::string> text = readOwnRegularFile(file, kRecoveryHeaderBytes + limits::kPresetFileBytes);
+    if (!text) return std::move(text).error();
+    Result<Preset> preset = checkRecoveryText(*text, file, expectedDocument);
+    if (!preset) return std::move(preset).error().inFile(file);
+    return Recovery{file, expectedDocument, std::move(*preset)};
 }
 
 std::vector<Autosave::Recovery> Autosave::pending(const std::string& documentPath, std::vector<std::string>* ignored) const {
     if (dir_.empty()) return {};
     if (documentPath.empty()) return pendingUntitled(ignored);
-    std::string error;
-    bool missing = false;
-    std::optional<Recovery> r = readRecovery(recoveryPath(documentPath), canonicalDocument(documentPath), error, &missing);
+    Result<Recovery> r = readRecovery(recoveryPath(documentPath), canonicalDocument(documentPath));
     if (r) return {std::move(*r)};
-    if (!missing && ignored) ignored->push_back(error);
+    if (r.error().code != ErrorCode::FileMissing && ignored) ignored->push_back(locatedMessage(r.error()));
     return {};
 }
 
@@ -230,10 +209,9 @@ std::vector<Autosave::Recovery> Autosave::pendingUntitled(std::vector<std::strin
             ++skipped;
             continue;
         }
-        std::string error;
-        std::optional<Recovery> r = readRecovery(it->path().string(), "", error);
+        Result<Recovery> r = readRecovery(it->path().string(), "");
         if (!r) {
-            if (ignored) ignored->push_back(error);
+            if (ignored) ignored->push_back(locatedMessage(r.error()));
             continue;
         }
         std::error_code timeError;  // only orders the offers: a failure sorts the file last

@@ -40,7 +40,13 @@ public:
     std::string recoveryPath(const std::string& documentPath) const;
 
     // Writes the preset, with the document's canonical path recorded, atomically.
-    bool write(const Preset& preset, const std::string& documentPath, std::string& error) const;
+    Status write(const Preset& preset, const std::string& documentPath) const;
+    // Editor form, for app/editor/editor_app.cpp until it takes the Status form (issue #16 item 5).
+    bool write(const Preset& preset, const std::string& documentPath, std::string& error) const {
+        Status written = write(preset, documentPath);
+        if (!written) error = locatedMessage(written.error());
+        return written.ok();
+    }
     // Removes the document's recovery file (clean exit, save); true when none is left.
     bool discard(const std::string& documentPath) const;
 
@@ -57,9 +63,10 @@ public:
     std::vector<Recovery> pending(const std::string& documentPath, std::vector<std::string>* ignored = nullptr) const;
 
     // Reads and checks one recovery file, which must record expectedDocument (canonical, "" for
-    // unsaved work). nullopt with error naming the file; missing set when there is no such file.
-    static std::optional<Recovery> readRecovery(const std::string& file, const std::string& expectedDocument, std::string& error,
-                                                bool* missing = nullptr);
+    // unsaved work). Else the error, its file the recovery file (FileMissing when there is none; a
+    // refused file's atomic_file.h code; Schema for what is not a recovery of this document; the
+    // preset's own first error).
+    static Result<Recovery> readRecovery(const std::string& file, const std::string& expectedDocument);
 
 private:
     std::vector<Recovery> pendingUntitled(std::vector<std::string>* ignored) const;

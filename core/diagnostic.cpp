@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <ostream>
 
 namespace relevo {
 namespace {
@@ -63,17 +64,130 @@ std::string escapeControlCharacters(std::string_view text) {
     return out;
 }
 
-std::string formatDiagnostic(const Diagnostic& d) {
+namespace {
+
+// "file:line:column:/pointer: " (each part only when set), or "".
+std::string locationPrefix(const Diagnostic& d) {
     std::string out;
     if (!d.file.empty()) out += escapeControlCharacters(d.file);
     if (d.line > 0) out += ":" + std::to_string(d.line) + (d.column > 0 ? ":" + std::to_string(d.column) : "");
     if (!d.pointer.empty()) out += (out.empty() ? "" : ":") + escapeControlCharacters(d.pointer);
     if (!out.empty()) out += ": ";
+    return out;
+}
+
+}  // namespace
+
+std::string formatDiagnostic(const Diagnostic& d) {
+    std::string out = locationPrefix(d);
     out += d.severity == Severity::Error ? "error: " : "warning: ";
     out += escapeControlCharacters(d.message);
+    // Presentation only: the node is not named twice when the message names it already.
     if (d.nodeId >= 0 && d.message.find("node " + std::to_string(d.nodeId)) == std::string::npos)
         out += " (node " + std::to_string(d.nodeId) + ")";
     return out;
+}
+
+std::string locatedMessage(const Diagnostic& d) { return locationPrefix(d) + escapeControlCharacters(d.message); }
+
+Diagnostic Diagnostic::error(ErrorCode code, std::string message) {
+    Diagnostic d;
+    d.severity = Severity::Error;
+    d.code = code;
+    d.message = std::move(message);
+    return d;
+}
+
+Diagnostic Diagnostic::warning(ErrorCode code, std::string message) {
+    Diagnostic d = error(code, std::move(message));
+    d.severity = Severity::Warning;
+    return d;
+}
+
+Diagnostic Diagnostic::at(std::string jsonPointer, int node) && {
+    pointer = std::move(jsonPointer);
+    nodeId = node;
+    return std::move(*this);
+}
+
+Diagnostic Diagnostic::onNode(int node) && {
+    nodeId = node;
+    return std::move(*this);
+}
+
+Diagnostic Diagnostic::inFile(std::string fileName) && {
+    file = std::move(fileName);
+    return std::move(*this);
+}
+
+Diagnostic Diagnostic::atLine(int lineNumber, int columnNumber) && {
+    line = lineNumber;
+    column = columnNumber;
+    return std::move(*this);
+}
+
+std::string_view errorCodeName(ErrorCode code) {
+    switch (code) {
+        case ErrorCode::FileMissing: return "FileMissing";
+        case ErrorCode::FileIo: return "FileIo";
+        case ErrorCode::FileTooLarge: return "FileTooLarge";
+        case ErrorCode::NotRegularFile: return "NotRegularFile";
+        case ErrorCode::WriteRefused: return "WriteRefused";
+        case ErrorCode::Syntax: return "Syntax";
+        case ErrorCode::Schema: return "Schema";
+        case ErrorCode::Limit: return "Limit";
+        case ErrorCode::UnknownNodeType: return "UnknownNodeType";
+        case ErrorCode::UnknownParam: return "UnknownParam";
+        case ErrorCode::ParamRange: return "ParamRange";
+        case ErrorCode::ParamRule: return "ParamRule";
+        case ErrorCode::Link: return "Link";
+        case ErrorCode::MissingInput: return "MissingInput";
+        case ErrorCode::TypeMismatch: return "TypeMismatch";
+        case ErrorCode::Cycle: return "Cycle";
+        case ErrorCode::Output: return "Output";
+        case ErrorCode::GraphCost: return "GraphCost";
+        case ErrorCode::Precision: return "Precision";
+        case ErrorCode::Edit: return "Edit";
+        case ErrorCode::Image: return "Image";
+        case ErrorCode::Shader: return "Shader";
+        case ErrorCode::Gpu: return "Gpu";
+        case ErrorCode::NonFinite: return "NonFinite";
+        case ErrorCode::Internal: return "Internal";
+    }
+    return "?";
+}
+
+std::ostream& operator<<(std::ostream& out, ErrorCode code) { return out << errorCodeName(code); }
+
+bool isGraphProblem(ErrorCode code) {
+    switch (code) {
+        case ErrorCode::Schema:
+        case ErrorCode::Limit:
+        case ErrorCode::UnknownNodeType:
+        case ErrorCode::UnknownParam:
+        case ErrorCode::ParamRange:
+        case ErrorCode::ParamRule:
+        case ErrorCode::Link:
+        case ErrorCode::MissingInput:
+        case ErrorCode::TypeMismatch:
+        case ErrorCode::Cycle:
+        case ErrorCode::Output:
+        case ErrorCode::GraphCost:
+        case ErrorCode::Precision: return true;
+        case ErrorCode::FileMissing:
+        case ErrorCode::FileIo:
+        case ErrorCode::FileTooLarge:
+        case ErrorCode::NotRegularFile:
+        case ErrorCode::WriteRefused:
+        case ErrorCode::Syntax:
+        case ErrorCode::Edit:
+        case ErrorCode::Image:
+        case ErrorCode::Shader:
+        case ErrorCode::Gpu:
+        case ErrorCode::NonFinite:
+        case ErrorCode::Internal: return false;
+    }
+    return false;
 }
 
 bool hasErrors(const Diagnostics& diagnostics) {

@@ -14,25 +14,22 @@
 namespace relevo {
 
 // [SECTION] CommandStack
-bool CommandStack::execute(Preset& preset, std::unique_ptr<EditCommand> command, std::string& error) {
-    if (!command) {
-        error = "no command";
-        return false;
-    }
-    if (!command->apply(preset, error)) return false;
+Status CommandStack::execute(Preset& preset, std::unique_ptr<EditCommand> command) {
+    if (!command) return Diagnostic::error(ErrorCode::Internal, "no command");
+    if (Status applied = command->apply(preset); !applied) return applied;
     const std::string key = command->mergeKey();
     if (mergeOpen_ && !key.empty() && position_ == steps_.size() && position_ > 0 &&
         steps_.back()->mergeKey() == key) {
         steps_.back()->mergeFrom(*command);
         if (clean_ == static_cast<long>(position_)) clean_ = -1;  // the saved state changed under the step
-        return true;
+        return {};
     }
     steps_.resize(position_);
     if (clean_ > static_cast<long>(position_)) clean_ = -1;
     steps_.push_back(std::move(command));
     ++position_;
     mergeOpen_ = !key.empty();
-    return true;
+    return {};
 }
 
 bool CommandStack::undo(Preset& preset) {
@@ -45,9 +42,8 @@ bool CommandStack::undo(Preset& preset) {
 bool CommandStack::redo(Preset& preset) {
     mergeOpen_ = false;
     if (!canRedo()) return false;
-    std::string error;
     // A redo re-applies a command to the state it was made on, so it cannot fail.
-    steps_[position_++]->apply(preset, error);
+    (void)steps_[position_++]->apply(preset);
     return true;
 }
 
@@ -94,38 +90,45 @@ bool reachesDownstream(const Graph& graph, NodeId start, NodeId target) {
     return false;
 }
 
+// The messages of the type mismatches validation reports (to tell which ones a link adds).
 std::set<std::string> typeErrors(const Graph& graph) {
     std::set<std::string> out;
     for (const Diagnostic& d : validate(graph).diagnostics)
-        if (d.severity == Severity::Error && d.message.find("type mismatch") != std::string::npos) out.insert(d.message);
+        if (d.severity == Severity::Error && d.code == ErrorCode::TypeMismatch) out.insert(d.message);
     return out;
+}
+
+Diagnostic prefixed(std::string prefix, Diagnostic d) {
+    d.message = std::move(prefix) + d.message;
+    return d;
 }
 
 }  // namespace
 
-std::optional<std::string> checkLink(const Graph& graph, const PinRef& from, const PinRef& to) {
+Status linkRefusal(const Graph& graph, const PinRef& from, const PinRef& to) {
+    const auto refused = [](ErrorCode code, std::string message) { return Diagnostic::error(code, std::move(message)); };
     const Node* fromNode = graph.findNode(from.node);
     const Node* toNode = graph.findNode(to.node);
-    if (!fromNode || !toNode) return "no node " + std::to_string(fromNode ? to.node : from.node);
+    if (!fromNode || !toNode) return refused(ErrorCode::Link, "no node " + std::to_string(fromNode ? to.node : from.node));
     const NodeDef* fromDef = findNodeDef(fromNode->type);
     const NodeDef* toDef = findNodeDef(toNode->type);
-    if (!fromDef || !toDef) return "unknown node type";
+    if (!fromDef || !toDef) return refused(ErrorCode::UnknownNodeType, "unknown node type");
     const int out = fromDef->outputIndex(from.pin);
     const int in = toDef->inputIndex(to.pin);
-    if (out < 0) return fromDef->title + " has no output '" + from.pin + "'";
-    if (in < 0) return toDef->title + " has no input '" + to.pin + "'";
-    if (from.node == to.node) return "a node cannot feed itself (cycle)";
+    if (out < 0) return refused(ErrorCode::Link, fromDef->title + " has no output '" + from.pin + "'");
+    if (in < 0) return refused(ErrorCode::Link, toDef->title + " has no input '" + to.pin + "'");
+    if (from.node == to.node) return refused(ErrorCode::Cycle, "a node cannot feed itself (cycle)");
     if (reachesDownstream(graph, to.node, from.node))
-        return "cycle: " + pinLabel(graph, from) + " already depends on " + toDef->title + " " + std::to_string(to.node);
+        return refused(ErrorCode::Cycle, "cycle: " + pinLabel(graph, from) + " already depends on " + toDef->title + " " + std::to_string(to.node));
 
     const PinType fromType = fromDef->outputs[static_cast<std::size_t>(out)].type;
     const PinType toType = toDef->inputs[static_cast<std::size_t>(in)].type;
     if (fromType != PinType::Generic && toType != PinType::Generic) {
         if (!conversionBetween(fromType, toType))
-            return "type mismatch: " + pinLabel(graph, from) + " is " + std::string(pinTypeName(fromType)) + " but " +
-                   pinLabel(graph, to) + " takes " + std::string(pinTypeName(toType)) +
-                   (dimension(fromType) > dimension(toType) ? " (use a 'split' node to pick a component)" : "");
-        return std::nullopt;
+            return refused(ErrorCode::TypeMismatch, "type mismatch: " + pinLabel(graph, from) + " is " + std::string(pinTypeName(fromType)) +
+                                                        " but " + pinLabel(graph, to) + " takes " + std::string(pinTypeName(toType)) +
+                                                        (dimension(fromType) > dimension(toType) ? " (use a 'split' node to pick a component)" : ""));
+        return {};
     }
     // Generic pins: ask the validator, which resolves generic types, whether the link adds a mismatch.
     Graph without = graph;
@@ -134,8 +137,14 @@ std::optional<std::string> checkLink(const Graph& graph, const PinRef& from, con
     with.links.push_back({from, to});
     const std::set<std::string> before = typeErrors(without);
     for (const std::string& e : typeErrors(with))
-        if (!before.count(e)) return e;
-    return std::nullopt;
+        if (!before.count(e)) return Diagnostic::error(ErrorCode::TypeMismatch, e);
+    return {};
+}
+
+std::optional<std::string> checkLink(const Graph& graph, const PinRef& from, const PinRef& to) {
+    Status legal = linkRefusal(graph, from, to);
+    if (legal) return std::nullopt;
+    return legal.error().message;
 }
 
 // [SECTION] Commands
@@ -194,24 +203,16 @@ public:
 class AddNode final : public EditCommand, public CreatesNodes {
 public:
     AddNode(std::string type, CanvasPoint at) : type_(std::move(type)), at_(at) {}
-    bool apply(Preset& p, std::string& error) override {
-        if (!findNodeDef(type_)) {
-            error = "unknown node type '" + type_ + "'";
-            return false;
-        }
+    Status apply(Preset& p) override {
+        if (!findNodeDef(type_)) return Diagnostic::error(ErrorCode::UnknownNodeType, "unknown node type '" + type_ + "'");
         if (type_ == kOutputNodeType)
             for (const Node& n : p.graph.nodes)
-                if (n.type == kOutputNodeType) {
-                    error = "the graph already has an output node (" + std::to_string(n.id) + ")";
-                    return false;
-                }
-        if (auto full = p.graph.roomFor(1)) {
-            error = "cannot add a node: " + *full;
-            return false;
-        }
+                if (n.type == kOutputNodeType)
+                    return Diagnostic::error(ErrorCode::Output, "the graph already has an output node (" + std::to_string(n.id) + ")");
+        if (Status room = p.graph.roomFor(1); !room) return prefixed("cannot add a node: ", std::move(room).error());
         id_ = p.graph.addNode(type_);
         p.editor.nodePositions[id_] = at_;
-        return true;
+        return {};
     }
     void revert(Preset& p) override {
         std::erase_if(p.graph.nodes, [&](const Node& n) { return n.id == id_; });
@@ -229,16 +230,13 @@ private:
 class RemoveNodes final : public EditCommand {
 public:
     explicit RemoveNodes(std::set<NodeId> ids) : ids_(std::move(ids)) {}
-    bool apply(Preset& p, std::string& error) override {
+    Status apply(Preset& p) override {
         std::set<NodeId> present;
         for (NodeId id : ids_)
             if (p.graph.findNode(id)) present.insert(id);
-        if (present.empty()) {
-            error = "nothing to delete";
-            return false;
-        }
+        if (present.empty()) return Diagnostic::error(ErrorCode::Edit, "nothing to delete");
         removal_.take(p, present);
-        return true;
+        return {};
     }
     void revert(Preset& p) override { removal_.restore(p); }
     std::string description() const override { return "Delete " + countNodes(ids_.size()); }
@@ -251,12 +249,9 @@ private:
 class MoveNodes final : public EditCommand {
 public:
     explicit MoveNodes(std::map<NodeId, CanvasPoint> to) : to_(std::move(to)) {}
-    bool apply(Preset& p, std::string& error) override {
+    Status apply(Preset& p) override {
         for (const auto& [id, pos] : to_)
-            if (!p.graph.findNode(id)) {
-                error = "no node " + std::to_string(id);
-                return false;
-            }
+            if (!p.graph.findNode(id)) return Diagnostic::error(ErrorCode::Edit, "no node " + std::to_string(id));
         if (!recorded_) {
             for (const auto& [id, pos] : to_) {
                 auto it = p.editor.nodePositions.find(id);
@@ -265,7 +260,7 @@ public:
             recorded_ = true;
         }
         for (const auto& [id, pos] : to_) p.editor.nodePositions[id] = pos;
-        return true;
+        return {};
     }
     void revert(Preset& p) override {
         for (const auto& [id, pos] : from_) {
@@ -290,31 +285,23 @@ private:
 class Connect final : public EditCommand {
 public:
     explicit Connect(Link link) : link_(std::move(link)) {}
-    bool apply(Preset& p, std::string& error) override {
-        if (auto why = checkLink(p.graph, link_.from, link_.to)) {
-            error = *why;
-            return false;
-        }
+    Status apply(Preset& p) override {
+        if (Status legal = linkRefusal(p.graph, link_.from, link_.to); !legal) return legal;
         auto& links = p.graph.links;
         auto it = std::find_if(links.begin(), links.end(), [&](const Link& l) { return l.to == link_.to; });
         if (it != links.end()) {
-            if (*it == link_) {
-                error = "already linked";
-                return false;
-            }
+            if (*it == link_) return Diagnostic::error(ErrorCode::Edit, "already linked");
             replaced_ = *it;
             index_ = static_cast<std::size_t>(it - links.begin());
             *it = link_;  // the new link takes the old one's place, so the order stays stable
         } else {
-            if (links.size() >= limits::kLinks) {
-                error = "cannot link: the graph has " + std::to_string(links.size()) + " links, the limit";
-                return false;
-            }
+            if (links.size() >= limits::kLinks)
+                return Diagnostic::error(ErrorCode::Limit, "cannot link: the graph has " + std::to_string(links.size()) + " links, the limit");
             replaced_.reset();
             index_ = links.size();
             links.push_back(link_);
         }
-        return true;
+        return {};
     }
     void revert(Preset& p) override {
         if (replaced_) p.graph.links[index_] = *replaced_;
@@ -334,17 +321,15 @@ private:
 class Disconnect final : public EditCommand {
 public:
     explicit Disconnect(PinRef input) : input_(std::move(input)) {}
-    bool apply(Preset& p, std::string& error) override {
+    Status apply(Preset& p) override {
         auto& links = p.graph.links;
         auto it = std::find_if(links.begin(), links.end(), [&](const Link& l) { return l.to == input_; });
-        if (it == links.end()) {
-            error = "input " + std::to_string(input_.node) + "." + input_.pin + " is not linked";
-            return false;
-        }
+        if (it == links.end())
+            return Diagnostic::error(ErrorCode::Edit, "input " + std::to_string(input_.node) + "." + input_.pin + " is not linked");
         removed_ = *it;
         index_ = static_cast<std::size_t>(it - links.begin());
         links.erase(it);
-        return true;
+        return {};
     }
     void revert(Preset& p) override { p.graph.links.insert(p.graph.links.begin() + static_cast<long>(index_), removed_); }
     std::string description() const override {
@@ -360,18 +345,12 @@ private:
 class SetParam final : public EditCommand {
 public:
     SetParam(NodeId node, std::string param, ParamValue value) : node_(node), param_(std::move(param)), to_(std::move(value)) {}
-    bool apply(Preset& p, std::string& error) override {
+    Status apply(Preset& p) override {
         Node* n = p.graph.findNode(node_);
-        if (!n) {
-            error = "no node " + std::to_string(node_);
-            return false;
-        }
+        if (!n) return Diagnostic::error(ErrorCode::Edit, "no node " + std::to_string(node_));
         const NodeDef* def = findNodeDef(n->type);
         const int index = def ? def->paramIndex(param_) : -1;
-        if (index < 0) {
-            error = titleOf(n->type) + " has no parameter '" + param_ + "'";
-            return false;
-        }
+        if (index < 0) return Diagnostic::error(ErrorCode::UnknownParam, titleOf(n->type) + " has no parameter '" + param_ + "'");
         const ParamDef& pd = def->params[static_cast<std::size_t>(index)];
         if (to_.type != pd.type && componentCount(to_.type) == componentCount(pd.type) && pd.type != ParamType::String)
             to_.type = pd.type;  // e.g. a number given for an int, or a vec3 for a colour
@@ -379,10 +358,7 @@ public:
         // so the edited graph equals the one its saved file loads.
         for (std::size_t c = static_cast<std::size_t>(componentCount(to_.type)); c < to_.number.size(); ++c) to_.number[c] = 0.0;
         if (to_.type != ParamType::String) to_.text.clear();
-        if (auto why = checkParamValue(pd, to_)) {
-            error = titleOf(n->type) + "." + param_ + ": " + *why;
-            return false;
-        }
+        if (Status valid = checkParamValue(pd, to_); !valid) return prefixed(titleOf(n->type) + "." + param_ + ": ", std::move(valid).error());
         if (!recorded_) {
             auto it = n->params.find(param_);
             from_ = it == n->params.end() ? std::nullopt : std::optional<ParamValue>(it->second);
@@ -390,7 +366,7 @@ public:
             type_ = n->type;
         }
         n->params[param_] = to_;
-        return true;
+        return {};
     }
     void revert(Preset& p) override {
         Node* n = p.graph.findNode(node_);
@@ -423,21 +399,18 @@ public:
             label_ = mergeKey_ = what_;
         }
     }
-    bool apply(Preset& p, std::string& error) override {
+    Status apply(Preset& p) override {
         // The loader's limits (core/settings_table.h), so an edit never makes a file it refuses:
         // out-of-range values are clamped as a widget would, impossible ones refused.
         MaterialSettings to = to_;
-        if (auto why = conformSettings(to)) {
-            error = "cannot set " + label_ + ": " + *why;
-            return false;
-        }
+        if (Status conformed = conformSettings(to); !conformed) return prefixed("cannot set " + label_ + ": ", std::move(conformed).error());
         to_ = to;
         if (!recorded_) {
             from_ = p.graph.settings;
             recorded_ = true;
         }
         p.graph.settings = to_;
-        return true;
+        return {};
     }
     void revert(Preset& p) override { p.graph.settings = from_; }
     std::string description() const override { return "Set " + label_; }
@@ -454,9 +427,9 @@ class Paste final : public EditCommand, public CreatesNodes {
 public:
     Paste(std::string text, CanvasPoint at, std::string description)
         : text_(std::move(text)), at_(at), description_(std::move(description)) {}
-    bool apply(Preset& p, std::string& error) override {
-        auto clip = parseClipboard(text_, error);
-        if (!clip) return false;
+    Status apply(Preset& p) override {
+        Result<Preset> clip = parseClipboard(text_);
+        if (!clip) return std::move(clip).error();
         bool hasOutput = false;
         for (const Node& n : p.graph.nodes) hasOutput |= n.type == kOutputNodeType;
         CanvasPoint minPos{1e300, 1e300};
@@ -474,24 +447,18 @@ public:
             hasOutput |= n.type == kOutputNodeType;
             pasted.push_back(&n);
         }
-        if (pasted.empty()) {
-            error = "nothing to paste";
-            return false;
-        }
-        if (auto full = p.graph.roomFor(pasted.size())) {
-            error = "cannot paste " + countNodes(pasted.size()) + ": " + *full;
-            return false;
-        }
+        if (pasted.empty()) return Diagnostic::error(ErrorCode::Edit, "nothing to paste");
+        if (Status room = p.graph.roomFor(pasted.size()); !room)
+            return prefixed("cannot paste " + countNodes(pasted.size()) + ": ", std::move(room).error());
         const std::vector<NodeId> ids = p.graph.newIds(pasted.size());
         std::map<NodeId, NodeId> remap;
         for (std::size_t i = 0; i < pasted.size(); ++i) remap[pasted[i]->id] = ids[i];
         std::size_t newLinks = 0;
         for (const Link& l : clip->graph.links) newLinks += remap.count(l.from.node) && remap.count(l.to.node);
-        if (p.graph.links.size() + newLinks > limits::kLinks) {
-            error = "cannot paste: " + std::to_string(p.graph.links.size()) + " links and " + std::to_string(newLinks) +
-                    " more would pass the limit of " + std::to_string(limits::kLinks) + " links";
-            return false;
-        }
+        if (p.graph.links.size() + newLinks > limits::kLinks)
+            return Diagnostic::error(ErrorCode::Limit, "cannot paste: " + std::to_string(p.graph.links.size()) + " links and " +
+                                                           std::to_string(newLinks) + " more would pass the limit of " +
+                                                           std::to_string(limits::kLinks) + " links");
         created_.clear();
         for (const Node* source : pasted) {
             Node n = *source;
@@ -509,7 +476,7 @@ public:
             p.graph.links.push_back({{remap[l.from.node], l.from.pin}, {remap[l.to.node], l.to.pin}});
             ++linkCount_;
         }
-        return true;
+        return {};
     }
     void revert(Preset& p) override {
         p.graph.links.resize(p.graph.links.size() - linkCount_);
@@ -531,13 +498,14 @@ class Group final : public EditCommand, public CreatesNodes {
 public:
     Group(std::vector<std::unique_ptr<EditCommand>> commands, std::string description)
         : commands_(std::move(commands)), description_(std::move(description)) {}
-    bool apply(Preset& p, std::string& error) override {
+    Status apply(Preset& p) override {
         for (std::size_t i = 0; i < commands_.size(); ++i) {
-            if (commands_[i]->apply(p, error)) continue;
+            Status applied = commands_[i]->apply(p);
+            if (applied) continue;
             while (i > 0) commands_[--i]->revert(p);
-            return false;
+            return applied;
         }
-        return true;
+        return {};
     }
     void revert(Preset& p) override {
         for (auto it = commands_.rbegin(); it != commands_.rend(); ++it) (*it)->revert(p);
@@ -604,18 +572,14 @@ std::string copyNodes(const Preset& preset, const std::set<NodeId>& nodes) {
     return serializePreset(clip);
 }
 
-std::optional<Preset> parseClipboard(const std::string& text, std::string& error) {
+Result<Preset> parseClipboard(const std::string& text) {
     PresetLoad load = parsePreset(text, "clipboard");
-    if (!load.preset) {
-        error = "the clipboard does not hold Relevo nodes";
-        for (const Diagnostic& d : load.diagnostics)
-            if (d.severity == Severity::Error) {
-                error += ": " + formatDiagnostic(d);
-                break;
-            }
-        return std::nullopt;
-    }
-    return load.preset;
+    if (load.preset) return std::move(*load.preset);
+    // The first error's code, its formatted line quoted.
+    for (const Diagnostic& d : load.diagnostics)
+        if (d.severity == Severity::Error)
+            return Diagnostic::error(d.code, "the clipboard does not hold Relevo nodes: " + formatDiagnostic(d));
+    return Diagnostic::error(ErrorCode::Internal, "the clipboard does not hold Relevo nodes");
 }
 
 }  // namespace relevo

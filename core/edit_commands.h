@@ -19,8 +19,8 @@ using CanvasPoint = std::array<double, 2>;
 class EditCommand {
 public:
     virtual ~EditCommand() = default;
-    // Applies the edit; false (with error set, and the preset unchanged) when it cannot apply.
-    virtual bool apply(Preset& preset, std::string& error) = 0;
+    // Applies the edit; the error (the preset unchanged) when it cannot apply.
+    virtual Status apply(Preset& preset) = 0;
     // Undoes a successful apply exactly: the preset serializes to the same bytes as before it.
     virtual void revert(Preset& preset) = 0;
     virtual std::string description() const = 0;  // for Edit → History, e.g. "Set noise.frequency"
@@ -33,8 +33,8 @@ public:
 class CommandStack {
 public:
     // Applies command; on success it becomes the newest step (dropping redo steps), or merges into
-    // the newest one when mergeKey matches and the merge is still open. Returns false with error.
-    bool execute(Preset& preset, std::unique_ptr<EditCommand> command, std::string& error);
+    // the newest one when mergeKey matches and the merge is still open. Else the command's error.
+    Status execute(Preset& preset, std::unique_ptr<EditCommand> command);
     bool undo(Preset& preset);
     bool redo(Preset& preset);
     // Ends the current merge (a drag was released): the next command starts a new step.
@@ -62,9 +62,12 @@ private:
 };
 
 // [SECTION] Link legality
-// Why linking from (an output) to (an input) is refused — unknown pins, a type mismatch by the
-// validator's own conversion rules, or a cycle — or nothing when it is legal. An existing link into
-// `to` does not count: the new link replaces it.
+// Why linking from (an output) to (an input) is refused — unknown pins (Link), a type mismatch by the
+// validator's own conversion rules (TypeMismatch), or a cycle (Cycle) — or ok when it is legal. An
+// existing link into `to` does not count: the new link replaces it.
+Status linkRefusal(const Graph& graph, const PinRef& from, const PinRef& to);
+// Editor form, for app/editor/node_canvas.cpp until it takes linkRefusal (issue #16 item 5): the
+// refusal's message, or nothing when the link is legal.
 std::optional<std::string> checkLink(const Graph& graph, const PinRef& from, const PinRef& to);
 
 // [SECTION] Commands
@@ -88,7 +91,8 @@ std::vector<NodeId> createdNodes(const EditCommand& command);
 // [SECTION] Clipboard
 // The nodes (and the links among them, and their positions) as preset JSON, so it pastes between files.
 std::string copyNodes(const Preset& preset, const std::set<NodeId>& nodes);
-// Parses clipboard text; nullopt with error when it is not a Relevo node selection.
-std::optional<Preset> parseClipboard(const std::string& text, std::string& error);
+// Parses clipboard text; the loader's first error (its code, its line quoted) when it is not a Relevo
+// node selection.
+Result<Preset> parseClipboard(const std::string& text);
 
 }  // namespace relevo

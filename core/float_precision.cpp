@@ -261,7 +261,7 @@ Diagnostics float32PrecisionWarnings(const Graph& graph, const ValidatedGraph& v
         if (!input || !input->bounded()) continue;
         check.inputMagnitude = input->magnitude();
         if (auto message = precisionWarning(check))
-            warnings.push_back({Severity::Warning, *message, {}, {}, id, 0, 0});
+            warnings.push_back(Diagnostic::warning(ErrorCode::Precision, *message).onNode(id));
     }
     return warnings;
 }

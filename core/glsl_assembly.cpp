@@ -340,8 +340,7 @@ ProgramTemplates templatesFor(ProgramKind kind) {
 
 }  // namespace
 
-std::optional<ShaderProgramSource> assembleProgram(ProgramKind kind, const MaterialGlsl& material, const ProgramVariant& variant,
-                                                   std::string& error) {
+Result<ShaderProgramSource> assembleProgram(ProgramKind kind, const MaterialGlsl& material, const ProgramVariant& variant) {
     ShaderProgramSource program;
     Assembler assembler(material, variant, program.origins);
     const ProgramTemplates t = templatesFor(kind);
@@ -350,8 +349,9 @@ std::optional<ShaderProgramSource> assembleProgram(ProgramKind kind, const Mater
                                                            {t.tessEvaluation, &program.stages.tessEvaluation},
                                                            {t.fragment, &program.stages.fragment},
                                                            {t.compute, &program.stages.compute}};
+    std::string error;
     for (const auto& [path, out] : stages)
-        if (path && !assembler.stage(path, *out, error)) return std::nullopt;
+        if (path && !assembler.stage(path, *out, error)) return Diagnostic::error(ErrorCode::Internal, error);
     return program;
 }
 
@@ -365,14 +365,14 @@ bool usesNoiseTable(const MaterialGlsl& material, NoiseLookup noise) {
     return assembler.unshipped(material.code, false, out, error) && assembler.included("lib/noise.glsl");
 }
 
-std::optional<std::string> assembleStageText(const std::string& text, NoiseLookup noise, std::string& error) {
+Result<std::string> assembleStageText(const std::string& text, NoiseLookup noise) {
     const MaterialGlsl none;
     std::map<int, SourceOrigin> origins;
     ProgramVariant variant;
     variant.noise = noise;
     Assembler assembler(none, variant, origins);
-    std::string out;
-    if (!assembler.unshipped(text, true, out, error)) return std::nullopt;
+    std::string out, error;
+    if (!assembler.unshipped(text, true, out, error)) return Diagnostic::error(ErrorCode::Internal, error);
     return out;
 }
 

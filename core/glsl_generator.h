@@ -117,10 +117,9 @@ enum class ProgramKind {
 };
 std::string_view programName(ProgramKind k);
 
-// Splices the material into the program's templates. Fails (returns nullopt and sets error) only if a
-// shader file is missing, which is a build problem, not a user one.
-std::optional<ShaderProgramSource> assembleProgram(ProgramKind kind, const MaterialGlsl& material, const ProgramVariant& variant,
-                                                   std::string& error);
+// Splices the material into the program's templates. Fails (ErrorCode::Internal) only if a shader
+// file is missing, which is a build problem, not a user one.
+Result<ShaderProgramSource> assembleProgram(ProgramKind kind, const MaterialGlsl& material, const ProgramVariant& variant);
 
 // Whether the material's code reaches the noise library with a lookup that samples a table texture
 // (one more sampler per stage beside the material's images).
@@ -128,7 +127,8 @@ bool usesNoiseTable(const MaterialGlsl& material, NoiseLookup noise);
 
 // Expands the relevo pragmas of a stage text that is not a shipped template (its first line is
 // #version), e.g. a test's compute shader including "lib/noise.glsl". No material, equal spacing.
-std::optional<std::string> assembleStageText(const std::string& text, NoiseLookup noise, std::string& error);
+// Internal when an included file is missing.
+Result<std::string> assembleStageText(const std::string& text, NoiseLookup noise);
 
 // A compile/link log line mapped back through the #line markers.
 struct MappedShaderError {

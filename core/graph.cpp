@@ -23,14 +23,14 @@ NodeId Graph::nextFreeId() const {
     return id + 1;
 }
 
-std::optional<std::string> Graph::roomFor(std::size_t count) const {
-    if (count <= limits::kNodes && nodes.size() <= limits::kNodes - count) return std::nullopt;
-    return std::to_string(nodes.size()) + " nodes and " + std::to_string(count) + " more would pass the limit of " +
-           std::to_string(limits::kNodes) + " nodes";
+Status Graph::roomFor(std::size_t count) const {
+    if (count <= limits::kNodes && nodes.size() <= limits::kNodes - count) return {};
+    return Diagnostic::error(ErrorCode::Limit, std::to_string(nodes.size()) + " nodes and " + std::to_string(count) +
+                                                   " more would pass the limit of " + std::to_string(limits::kNodes) + " nodes");
 }
 
 std::vector<NodeId> Graph::newIds(std::size_t count) const {
-    if (roomFor(count)) return {};
+    if (!roomFor(count)) return {};
     std::vector<NodeId> out;
     for (NodeId id = nextFreeId(); out.size() < count && id <= limits::kMaxNodeId; ++id) out.push_back(id);
     if (out.size() == count) return out;

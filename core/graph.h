@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/result.h"
 #include "core/types.h"
 
 namespace relevo {
@@ -66,8 +67,8 @@ public:
     // up from nextFreeId(), or the lowest unused ones when that would pass the limit. Empty when
     // `count` more nodes would exceed limits::kNodes (roomFor says why).
     std::vector<NodeId> newIds(std::size_t count) const;
-    // Why `count` more nodes do not fit within limits::kNodes, or nothing.
-    std::optional<std::string> roomFor(std::size_t count) const;
+    // Ok when `count` more nodes fit within limits::kNodes; else Limit, saying why.
+    Status roomFor(std::size_t count) const;
     // With default parameters and an id from newIds; returns its id, or 0 (nothing added) when the
     // graph already holds limits::kNodes nodes.
     NodeId addNode(std::string type);

@@ -305,27 +305,18 @@ void lowerOutputs(Lowering& lowering, const Node& out) {
     lowering.finishEntry(InterpreterEntry::BaseColor, lowering.input(out, pin("base_color")), 3);
 }
 
-std::optional<GraphProgram> checked(GraphProgram program, const Lowering& lowering, std::string& whyNot) {
-    if (program.images.size() > static_cast<std::size_t>(kInterpreterImages)) {
-        whyNot = std::to_string(program.images.size()) + " image nodes; the interpreter samples at most " +
-                 std::to_string(kInterpreterImages);
-        return std::nullopt;
-    }
-    if (lowering.overflow()) {
-        whyNot = "more values live at once than the interpreter's " + std::to_string(kInterpreterRegisters) + " registers";
-        return std::nullopt;
-    }
-    if (lowering.tooLong()) {
-        whyNot = "more than " + std::to_string(kInterpreterInstructions) + " instructions in one function";
-        return std::nullopt;
-    }
+Result<GraphProgram> checked(GraphProgram program, const Lowering& lowering) {
+    const auto over = [](std::string why) { return Diagnostic::error(ErrorCode::Limit, std::move(why)); };
+    if (program.images.size() > static_cast<std::size_t>(kInterpreterImages))
+        return over(std::to_string(program.images.size()) + " image nodes; the interpreter samples at most " + std::to_string(kInterpreterImages));
+    if (lowering.overflow()) return over("more values live at once than the interpreter's " + std::to_string(kInterpreterRegisters) + " registers");
+    if (lowering.tooLong()) return over("more than " + std::to_string(kInterpreterInstructions) + " instructions in one function");
     return program;
 }
 
 }  // namespace
 
-std::optional<GraphProgram> lowerGraph(const Graph& graph, const ValidatedGraph& validated, const GenerateOptions& options,
-                                       std::string& whyNot) {
+Result<GraphProgram> lowerGraph(const Graph& graph, const ValidatedGraph& validated, const GenerateOptions& options) {
     GraphProgram program;
     program.code.assign(4 * kInterpreterEntries, 0);
     Lowering lowering(graph, validated, program);
@@ -354,10 +345,10 @@ std::optional<GraphProgram> lowerGraph(const Graph& graph, const ValidatedGraph&
         probeDimension = 3;
     }
     lowering.finishEntry(InterpreterEntry::Probe, probe, probeDimension);
-    return checked(std::move(program), lowering, whyNot);
+    return checked(std::move(program), lowering);
 }
 
-std::optional<GraphProgram> lowerGraphForTrace(const Graph& graph, const ValidatedGraph& validated, std::string& whyNot) {
+Result<GraphProgram> lowerGraphForTrace(const Graph& graph, const ValidatedGraph& validated) {
     GraphProgram program;
     program.code.assign(4 * kInterpreterEntries, 0);
     Lowering lowering(graph, validated, program);
@@ -372,7 +363,7 @@ std::optional<GraphProgram> lowerGraphForTrace(const Graph& graph, const Validat
         program.traced.push_back(id);
     }
     lowering.finishEntry(InterpreterEntry::Probe, last < 0 ? lowering.constant({0.0, 0.0, 0.0}) : last, 3);
-    return checked(std::move(program), lowering, whyNot);
+    return checked(std::move(program), lowering);
 }
 
 MaterialGlsl interpreterMaterial(const GraphProgram& program, bool traced) {

@@ -70,15 +70,14 @@ struct GraphProgram {
 };
 
 // Lowers the displacement, base colour and probe (options.probe; else the displacement) of a
-// validated graph. Fails with a reason when the graph needs more registers, image nodes or
-// instructions than the interpreter has: such a graph draws only through its generated programs.
-std::optional<GraphProgram> lowerGraph(const Graph& graph, const ValidatedGraph& validated, const GenerateOptions& options,
-                                       std::string& whyNot);
+// validated graph. Fails (ErrorCode::Limit, saying why) when the graph needs more registers, image
+// nodes or instructions than the interpreter has: such a graph draws only through its generated programs.
+Result<GraphProgram> lowerGraph(const Graph& graph, const ValidatedGraph& validated, const GenerateOptions& options);
 
 // The same, with a probe entry that evaluates every node but the output and the surface-point nodes,
 // recording each one's first output in a trace slot (GraphProgram::traced): what node previews need,
 // in one pass over the graph instead of one pass per node.
-std::optional<GraphProgram> lowerGraphForTrace(const Graph& graph, const ValidatedGraph& validated, std::string& whyNot);
+Result<GraphProgram> lowerGraphForTrace(const Graph& graph, const ValidatedGraph& validated);
 
 // The interpreter as a material for assembleProgram: the same templates, any graph. Its samplers
 // are the program's images; it declares no per-node uniforms. traced: the eval program also writes

@@ -50,10 +50,10 @@ std::array<double, 2> ImageSampler::sampleGradient(double u, double v, int chann
     return {dfx * pixels_.width, dfy * pixels_.height};
 }
 
-std::optional<ImageHeader> ImageLoader::inspect(const std::string& path, std::string& error) {
-    const std::shared_ptr<const ImageSampler> image = load(path, error);
-    if (!image) return std::nullopt;
-    const ImagePixels& p = image->pixels();
+Result<ImageHeader> ImageLoader::inspect(const std::string& path) {
+    Result<std::shared_ptr<const ImageSampler>> image = load(path);
+    if (!image) return std::move(image).error();
+    const ImagePixels& p = (*image)->pixels();
     return ImageHeader{path, p.width, p.height, p.channels};
 }
 

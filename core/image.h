@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/result.h"
+
 namespace relevo {
 
 struct ImagePixels {
@@ -57,13 +59,13 @@ struct ImageHeader {
 class ImageLoader {
 public:
     virtual ~ImageLoader() = default;
-    // Returns null and sets error (naming the file) when the image cannot be read. Paths of one file
-    // (ImageHeader::identity) give the same sampler, decoded once.
-    virtual std::shared_ptr<const ImageSampler> load(const std::string& path, std::string& error) = 0;
-    // The file's header, every per-image check done, no pixel decoded; nullopt and error (naming the
-    // file) when it would be refused. This default, for loaders whose images are in memory already,
-    // describes load()'s result, its identity the path.
-    virtual std::optional<ImageHeader> inspect(const std::string& path, std::string& error);
+    // The image (never null), or why it cannot be read (ErrorCode::Image, the message naming the
+    // file). Paths of one file (ImageHeader::identity) give the same sampler, decoded once.
+    virtual Result<std::shared_ptr<const ImageSampler>> load(const std::string& path) = 0;
+    // The file's header, every per-image check done, no pixel decoded; or why it would be refused, as
+    // load() says. This default, for loaders whose images are in memory already, describes load()'s
+    // result, its identity the path.
+    virtual Result<ImageHeader> inspect(const std::string& path);
 };
 
 }  // namespace relevo

@@ -25,18 +25,19 @@ struct Request {
 bool inspectAll(std::vector<Request>& requests, ImageLoader* loader, Diagnostics& diagnostics, const MaterialImageLimits& limits) {
     bool ok = true;
     for (Request& r : requests) {
-        std::string error;
-        if (r.path.empty()) error = "no image file chosen";
-        else if (!loader) error = "cannot read image '" + r.path + "': no image loader available";
-        else r.header = loader->inspect(r.path, error);
+        Status status;
+        if (r.path.empty()) status = Diagnostic::error(ErrorCode::Image, "no image file chosen");
+        else if (!loader) status = Diagnostic::error(ErrorCode::Image, "cannot read image '" + r.path + "': no image loader available");
+        else if (Result<ImageHeader> header = loader->inspect(r.path)) r.header = std::move(*header);
+        else status = std::move(header).error();
         // A texture larger than the driver allows would sample as 0 on the GPU, silently: refused here.
         if (r.header && limits.maxSide > 0 && (r.header->width > limits.maxSide || r.header->height > limits.maxSide)) {
-            error = "image '" + r.path + "' is " + sizeText(*r.header) + "; the limit is " + std::to_string(limits.maxSide) +
-                    " on a side (" + limits.sideLimit + ")";
+            status = Diagnostic::error(ErrorCode::Image, "image '" + r.path + "' is " + sizeText(*r.header) + "; the limit is " +
+                                                             std::to_string(limits.maxSide) + " on a side (" + limits.sideLimit + ")");
             r.header.reset();
         }
-        if (!r.header) {
-            diagnostics.push_back({Severity::Error, error, {}, r.pointer, r.node, 0, 0});
+        if (!status) {
+            diagnostics.push_back(std::move(status).error().at(r.pointer, r.node));
             ok = false;
         }
     }
@@ -57,13 +58,13 @@ bool withinBudget(const std::vector<Request>& requests, Diagnostics& diagnostics
     }
     total = all;
     if (!first) return true;
-    diagnostics.push_back({Severity::Error,
-                           "the images of this material decode to " + mib(all) + " in all (" + std::to_string(bytesOf.size()) +
-                               " distinct files); the limit is " + mib(limits.totalBytes) + "; image '" + first->path + "' (" +
-                               sizeText(*first->header) + ", " + std::to_string(first->header->channels) +
-                               (first->header->channels == 1 ? " channel, " : " channels, ") +
-                               mib(first->header->decodedBytes()) + ") takes it past the limit",
-                           {}, first->pointer, first->node, 0, 0});
+    diagnostics.push_back(Diagnostic::error(ErrorCode::Image, "the images of this material decode to " + mib(all) + " in all (" +
+                                                              std::to_string(bytesOf.size()) + " distinct files); the limit is " +
+                                                              mib(limits.totalBytes) + "; image '" + first->path + "' (" +
+                                                              sizeText(*first->header) + ", " + std::to_string(first->header->channels) +
+                                                              (first->header->channels == 1 ? " channel, " : " channels, ") +
+                                                              mib(first->header->decodedBytes()) + ") takes it past the limit")
+                              .at(first->pointer, first->node));
     return false;
 }
 
@@ -100,7 +101,7 @@ MaterialImages loadMaterialImages(const Graph& graph, const std::vector<NodeId>&
     // One decode per distinct file; a file that fails gives its message at every node that names it.
     struct Loaded {
         std::shared_ptr<const ImageSampler> image;
-        std::string error;
+        Status error;      // why image is null
         std::string path;  // the one it was loaded through
     };
     std::map<std::string, Loaded> byIdentity;
@@ -109,19 +110,21 @@ MaterialImages loadMaterialImages(const Graph& graph, const std::vector<NodeId>&
         Loaded& loaded = it->second;
         if (fresh) {
             loaded.path = r.path;
-            loaded.image = loader->load(r.path, loaded.error);
+            if (auto image = loader->load(r.path)) loaded.image = std::move(*image);
+            else loaded.error = std::move(image).error();
             // The budget held for the headers seen; a file swapped in between is refused, not counted twice.
             if (const auto& image = loaded.image;
                 image && (image->pixels().width != r.header->width || image->pixels().height != r.header->height ||
                           image->pixels().channels != r.header->channels)) {
-                loaded.error = "image '" + r.path + "' changed while it was being read";
+                loaded.error = Diagnostic::error(ErrorCode::Image, "image '" + r.path + "' changed while it was being read");
                 loaded.image.reset();
             }
         }
         if (!loaded.image) {
-            const std::string error =
-                r.path == loaded.path ? loaded.error : "image '" + r.path + "' is the same file as '" + loaded.path + "': " + loaded.error;
-            diagnostics.push_back({Severity::Error, error, {}, r.pointer, r.node, 0, 0});
+            Diagnostic error = loaded.error ? Diagnostic::error(ErrorCode::Internal, "image '" + loaded.path + "': the loader gave no image")
+                                            : loaded.error.error();
+            if (r.path != loaded.path) error.message = "image '" + r.path + "' is the same file as '" + loaded.path + "': " + error.message;
+            diagnostics.push_back(std::move(error).at(r.pointer, r.node));
             result.ok = false;
             continue;
         }

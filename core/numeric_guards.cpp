@@ -45,7 +45,7 @@ double asGpuFloat(double x) {
 struct Warner {
     Diagnostics& out;
     void operator()(const Node& node, std::size_t index, const std::string& where, std::string message) const {
-        out.push_back({Severity::Warning, std::move(message), {}, "/nodes/" + std::to_string(index) + where, node.id, 0, 0});
+        out.push_back(Diagnostic::warning(ErrorCode::Precision, std::move(message)).at("/nodes/" + std::to_string(index) + where, node.id));
     }
 };
 

@@ -157,12 +157,13 @@ class Reader {
 public:
     Reader(std::string file, Diagnostics& d) : file_(std::move(file)), diagnostics_(d) {}
 
-    void error(const std::string& pointer, std::string message, int node = -1) {
-        diagnostics_.push_back({Severity::Error, std::move(message), file_, pointer, node, 0, 0});
+    void error(ErrorCode code, const std::string& pointer, std::string message, int node = -1) {
+        diagnostics_.push_back(Diagnostic::error(code, std::move(message)).inFile(file_).at(pointer, node));
     }
-    void warning(const std::string& pointer, std::string message, int node = -1) {
-        diagnostics_.push_back({Severity::Warning, std::move(message), file_, pointer, node, 0, 0});
+    void warning(ErrorCode code, const std::string& pointer, std::string message, int node = -1) {
+        diagnostics_.push_back(Diagnostic::warning(code, std::move(message)).inFile(file_).at(pointer, node));
     }
+    void add(Diagnostic d) { diagnostics_.push_back(std::move(d).inFile(file_)); }
 
     // Reports every key of an object that is not in the allowed list.
     void unknownKeys(const json& object, const std::string& pointer, std::initializer_list<std::string_view> allowed,
@@ -172,45 +173,47 @@ public:
             for (std::string_view a : allowed) known = known || key == a;
             if (known) continue;
             const std::string message = "unknown key '" + key + "'";
-            if (asWarning) warning(pointer + "/" + escapeKey(key), message + " (ignored; it will not be saved)");
-            else error(pointer + "/" + escapeKey(key), message);
+            if (asWarning) warning(ErrorCode::Schema, pointer + "/" + escapeKey(key), message + " (ignored; it will not be saved)");
+            else error(ErrorCode::Schema, pointer + "/" + escapeKey(key), message);
         }
     }
 
     bool string(const json& j, const std::string& pointer, std::string& out, std::size_t maxBytes = limits::kStringBytes) {
-        if (!j.is_string()) return fail(pointer, "expected string, got " + describe(j));
+        if (!j.is_string()) return fail(ErrorCode::Schema, pointer, "expected string, got " + describe(j));
         const auto& s = j.get_ref<const std::string&>();
-        if (s.size() > maxBytes) return fail(pointer, "string longer than " + std::to_string(maxBytes) + " bytes");
+        if (s.size() > maxBytes) return fail(ErrorCode::Limit, pointer, "string longer than " + std::to_string(maxBytes) + " bytes");
         out = s;
         return true;
     }
 
-    bool integer(const json& j, const std::string& pointer, int min, int max, int& out) {
+    // outside: the code of a value of the right type outside [min, max] (ParamRange, or Schema for ids).
+    bool integer(const json& j, const std::string& pointer, int min, int max, int& out, ErrorCode outside = ErrorCode::ParamRange) {
         const std::string range = "integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
-        if (!(j.is_number_integer() || j.is_number_unsigned())) return fail(pointer, "expected " + range + ", got " + describe(j));
+        if (!(j.is_number_integer() || j.is_number_unsigned()))
+            return fail(ErrorCode::Schema, pointer, "expected " + range + ", got " + describe(j));
         const bool inRange = j.is_number_unsigned()
                                  ? j.get<std::uint64_t>() <= static_cast<std::uint64_t>(max) &&
                                        static_cast<std::int64_t>(j.get<std::uint64_t>()) >= min
                                  : j.get<std::int64_t>() >= min && j.get<std::int64_t>() <= max;
-        if (!inRange)
-            return fail(pointer, "expected " + range + ", got " + j.dump());
+        if (!inRange) return fail(outside, pointer, "expected " + range + ", got " + j.dump());
         out = j.get<int>();
         return true;
     }
 
     bool number(const json& j, const std::string& pointer, double min, double max, double& out) {
-        if (!j.is_number()) return fail(pointer, "expected number, got " + describe(j));
+        if (!j.is_number()) return fail(ErrorCode::Schema, pointer, "expected number, got " + describe(j));
         const double x = j.get<double>();
-        if (!std::isfinite(x)) return fail(pointer, "expected a finite number, got " + j.dump());
+        if (!std::isfinite(x)) return fail(ErrorCode::ParamRange, pointer, "expected a finite number, got " + j.dump());
         if (x < min || x > max)
-            return fail(pointer, "expected number in [" + json(min).dump() + ", " + json(max).dump() + "], got " + j.dump());
+            return fail(ErrorCode::ParamRange, pointer,
+                        "expected number in [" + json(min).dump() + ", " + json(max).dump() + "], got " + j.dump());
         out = x;
         return true;
     }
 
     bool numbers(const json& j, const std::string& pointer, int count, double min, double max, double* out) {
         if (!j.is_array() || j.size() != static_cast<std::size_t>(count))
-            return fail(pointer, "expected an array of " + std::to_string(count) + " numbers, got " + describe(j));
+            return fail(ErrorCode::Schema, pointer, "expected an array of " + std::to_string(count) + " numbers, got " + describe(j));
         bool ok = true;
         for (int i = 0; i < count; ++i)
             ok = number(j[static_cast<std::size_t>(i)], pointer + "/" + std::to_string(i), min, max, out[i]) && ok;
@@ -218,7 +221,7 @@ public:
     }
 
     bool boolean(const json& j, const std::string& pointer, bool& out) {
-        if (!j.is_boolean()) return fail(pointer, "expected true or false, got " + describe(j));
+        if (!j.is_boolean()) return fail(ErrorCode::Schema, pointer, "expected true or false, got " + describe(j));
         out = j.get<bool>();
         return true;
     }
@@ -226,8 +229,8 @@ public:
     const std::string& file() const { return file_; }
 
 private:
-    bool fail(const std::string& pointer, std::string message) {
-        error(pointer, std::move(message));
+    bool fail(ErrorCode code, const std::string& pointer, std::string message) {
+        error(code, pointer, std::move(message));
         return false;
     }
     std::string file_;
@@ -250,7 +253,7 @@ bool readParam(Reader& r, const ParamDef& def, const json& j, const std::string&
             if (!j.is_string()) {
                 std::string choices;
                 for (const auto& n : def.enumNames) choices += (choices.empty() ? "" : ", ") + ("\"" + n + "\"");
-                r.error(pointer, "expected one of " + choices + ", got " + describe(j));
+                r.error(ErrorCode::Schema, pointer, "expected one of " + choices + ", got " + describe(j));
                 return false;
             }
             name = j.get<std::string>();
@@ -261,7 +264,7 @@ bool readParam(Reader& r, const ParamDef& def, const json& j, const std::string&
                 }
             std::string choices;
             for (const auto& n : def.enumNames) choices += (choices.empty() ? "" : ", ") + ("\"" + n + "\"");
-            r.error(pointer, "expected one of " + choices + ", got \"" + name + "\"");
+            r.error(ErrorCode::ParamRange, pointer, "expected one of " + choices + ", got \"" + name + "\"");
             return false;
         }
         case ParamType::Vec2:
@@ -275,8 +278,8 @@ bool readParam(Reader& r, const ParamDef& def, const json& j, const std::string&
             return r.numbers(j, pointer, componentCount(def.type), def.min, def.max, out.number.data());
         case ParamType::String: {
             if (!r.string(j, pointer, out.text, static_cast<std::size_t>(def.max))) return false;
-            if (auto problem = checkParamValue(def, out)) {
-                r.error(pointer, *problem);
+            if (Status valid = checkParamValue(def, out); !valid) {
+                r.add(std::move(valid).error().at(pointer));
                 return false;
             }
             return true;
@@ -287,32 +290,32 @@ bool readParam(Reader& r, const ParamDef& def, const json& j, const std::string&
 
 bool readNode(Reader& r, const json& j, const std::string& pointer, Node& node) {
     if (!j.is_object()) {
-        r.error(pointer, "expected a node object, got " + describe(j));
+        r.error(ErrorCode::Schema, pointer, "expected a node object, got " + describe(j));
         return false;
     }
     r.unknownKeys(j, pointer, {"id", "type", "params"});
     bool ok = true;
-    if (!j.contains("id")) ok = (r.error(pointer, "node has no 'id'"), false);
-    else ok = r.integer(j["id"], pointer + "/id", 1, limits::kMaxNodeId, node.id) && ok;
-    if (!j.contains("type")) return (r.error(pointer, "node has no 'type'", node.id), false);
+    if (!j.contains("id")) ok = (r.error(ErrorCode::Schema, pointer, "node has no 'id'"), false);
+    else ok = r.integer(j["id"], pointer + "/id", 1, limits::kMaxNodeId, node.id, ErrorCode::Schema) && ok;
+    if (!j.contains("type")) return (r.error(ErrorCode::Schema, pointer, "node has no 'type'", node.id), false);
     if (!r.string(j["type"], pointer + "/type", node.type, 64)) return false;
     const NodeDef* def = findNodeDef(node.type);
     if (!def) {
-        r.error(pointer + "/type", "unknown node type '" + node.type + "'", node.id);
+        r.error(ErrorCode::UnknownNodeType, pointer + "/type", "unknown node type '" + node.type + "'", node.id);
         return false;
     }
     for (const ParamDef& p : def->params) node.params[p.name] = p.defaultValue;
     if (!j.contains("params")) return ok;
     const json& params = j["params"];
     if (!params.is_object()) {
-        r.error(pointer + "/params", "expected an object of parameters, got " + describe(params), node.id);
+        r.error(ErrorCode::Schema, pointer + "/params", "expected an object of parameters, got " + describe(params), node.id);
         return false;
     }
     for (const auto& [name, value] : params.items()) {
         const std::string at = pointer + "/params/" + escapeKey(name);
         const int index = def->paramIndex(name);
         if (index < 0) {
-            r.error(at, "node type '" + node.type + "' has no parameter '" + name + "'", node.id);
+            r.error(ErrorCode::UnknownParam, at, "node type '" + node.type + "' has no parameter '" + name + "'", node.id);
             ok = false;
             continue;
         }
@@ -323,14 +326,14 @@ bool readNode(Reader& r, const json& j, const std::string& pointer, Node& node) 
 
 bool readPinRef(Reader& r, const json& j, const std::string& pointer, PinRef& out) {
     if (!j.is_object()) {
-        r.error(pointer, "expected {\"node\": id, \"pin\": name}, got " + describe(j));
+        r.error(ErrorCode::Schema, pointer, "expected {\"node\": id, \"pin\": name}, got " + describe(j));
         return false;
     }
     r.unknownKeys(j, pointer, {"node", "pin"});
     bool ok = true;
-    if (!j.contains("node")) ok = (r.error(pointer, "missing 'node'"), false);
-    else ok = r.integer(j["node"], pointer + "/node", 1, limits::kMaxNodeId, out.node) && ok;
-    if (!j.contains("pin")) ok = (r.error(pointer, "missing 'pin'"), false);
+    if (!j.contains("node")) ok = (r.error(ErrorCode::Schema, pointer, "missing 'node'"), false);
+    else ok = r.integer(j["node"], pointer + "/node", 1, limits::kMaxNodeId, out.node, ErrorCode::Schema) && ok;
+    if (!j.contains("pin")) ok = (r.error(ErrorCode::Schema, pointer, "missing 'pin'"), false);
     else ok = r.string(j["pin"], pointer + "/pin", out.pin, 64) && ok;
     return ok;
 }
@@ -358,7 +361,7 @@ bool readSetting(Reader& r, const SettingDef& d, const json& j, const std::strin
             if (!r.string(j, pointer, name, 32)) return false;
             const SettingChoice* c = d.choice(name);
             if (!c) {
-                r.error(pointer, d.expectedChoices() + ", got \"" + name + "\"");
+                r.error(ErrorCode::ParamRange, pointer, d.expectedChoices() + ", got \"" + name + "\"");
                 return false;
             }
             v[0] = c->value;
@@ -368,7 +371,7 @@ bool readSetting(Reader& r, const SettingDef& d, const json& j, const std::strin
             if (!r.numbers(j, pointer, d.components, d.min, d.max, v.data())) return false;
             for (int c = 0; c < d.components; ++c)
                 if (v[static_cast<std::size_t>(c)] != std::floor(v[static_cast<std::size_t>(c)])) {
-                    r.error(pointer, "expected two whole numbers [U, V]");
+                    r.error(ErrorCode::ParamRange, pointer, "expected two whole numbers [U, V]");
                     return false;
                 }
             break;
@@ -384,17 +387,18 @@ bool readSetting(Reader& r, const SettingDef& d, const json& j, const std::strin
 bool readSettings(Reader& r, const json& j, MaterialSettings& s) {
     const std::string at = "/settings";
     if (!j.is_object()) {
-        r.error(at, "expected an object, got " + describe(j));
+        r.error(ErrorCode::Schema, at, "expected an object, got " + describe(j));
         return false;
     }
     for (const auto& [key, value] : j.items())
-        if (const SettingDef* d = findSetting(key); !d || d->key != key) r.error(at + "/" + escapeKey(key), "unknown key '" + key + "'");
+        if (const SettingDef* d = findSetting(key); !d || d->key != key)
+            r.error(ErrorCode::UnknownParam, at + "/" + escapeKey(key), "unknown key '" + key + "'");
     bool ok = true;
     for (const SettingDef& d : settingDefs())
         if (const std::string key(d.key); j.contains(key)) ok = readSetting(r, d, j[key], at + "/" + key, s) && ok;
     if (!ok) return false;
     for (const SettingProblem& p : settingsConflicts(s)) {
-        r.error(at + "/" + p.key, p.message);
+        r.error(ErrorCode::ParamRule, at + "/" + p.key, p.message);
         ok = false;
     }
     return ok;
@@ -404,13 +408,13 @@ bool readSettings(Reader& r, const json& j, MaterialSettings& s) {
 void readEditor(Reader& r, const json& j, const Graph& graph, EditorState& e) {
     const std::string at = "/editor";
     if (!j.is_object()) {
-        r.warning(at, "expected an object, got " + describe(j) + "; editor state ignored");
+        r.warning(ErrorCode::Schema, at, "expected an object, got " + describe(j) + "; editor state ignored");
         return;
     }
     r.unknownKeys(j, at, {"nodes", "view"}, true);
     if (j.contains("nodes")) {
         const json& nodes = j["nodes"];
-        if (!nodes.is_object()) r.warning(at + "/nodes", "expected an object of node positions; ignored");
+        if (!nodes.is_object()) r.warning(ErrorCode::Schema, at + "/nodes", "expected an object of node positions; ignored");
         else
             for (const auto& [key, value] : nodes.items()) {
                 const std::string p = at + "/nodes/" + escapeKey(key);
@@ -423,9 +427,9 @@ void readEditor(Reader& r, const json& j, const Graph& graph, EditorState& e) {
                 Diagnostics scratch;
                 Reader quiet(r.file(), scratch);
                 if (!digits || id > limits::kMaxNodeId || !graph.findNode(static_cast<NodeId>(id))) {
-                    r.warning(p, "position for a node that does not exist; ignored");
+                    r.warning(ErrorCode::Schema, p, "position for a node that does not exist; ignored");
                 } else if (!quiet.numbers(value, p, 2, -1e7, 1e7, pos.data())) {
-                    r.warning(p, "expected [x, y]; position ignored");
+                    r.warning(ErrorCode::Schema, p, "expected [x, y]; position ignored");
                 } else {
                     e.nodePositions[static_cast<NodeId>(id)] = pos;
                 }
@@ -434,7 +438,7 @@ void readEditor(Reader& r, const json& j, const Graph& graph, EditorState& e) {
     if (j.contains("view")) {
         const json& view = j["view"];
         if (!view.is_object()) {
-            r.warning(at + "/view", "expected an object; ignored");
+            r.warning(ErrorCode::Schema, at + "/view", "expected an object; ignored");
             return;
         }
         r.unknownKeys(view, at + "/view", {"pan", "zoom"}, true);
@@ -443,12 +447,12 @@ void readEditor(Reader& r, const json& j, const Graph& graph, EditorState& e) {
         std::array<double, 2> pan{};
         if (view.contains("pan")) {
             if (quiet.numbers(view["pan"], at + "/view/pan", 2, -1e7, 1e7, pan.data())) e.pan = pan;
-            else r.warning(at + "/view/pan", "expected [x, y]; ignored");
+            else r.warning(ErrorCode::Schema, at + "/view/pan", "expected [x, y]; ignored");
         }
         double zoom = 1;
         if (view.contains("zoom")) {
             if (quiet.number(view["zoom"], at + "/view/zoom", 0.05, 20.0, zoom)) e.zoom = zoom;
-            else r.warning(at + "/view/zoom", "expected a number in [0.05, 20]; ignored");
+            else r.warning(ErrorCode::Schema, at + "/view/zoom", "expected a number in [0.05, 20]; ignored");
         }
     }
 }
@@ -483,15 +487,15 @@ PresetLoad parsePreset(std::string_view text, const std::string& fileName) {
     PresetLoad result;
     Reader r(fileName, result.diagnostics);
     if (text.size() > limits::kPresetFileBytes) {
-        r.error("", "file larger than the limit of " + std::to_string(limits::kPresetFileBytes) + " bytes");
+        r.error(ErrorCode::FileTooLarge, "", "file larger than the limit of " + std::to_string(limits::kPresetFileBytes) + " bytes");
         return result;
     }
     if (const int depth = nestingDepth(text); depth > limits::kJsonDepth) {
-        r.error("", "JSON nested " + std::to_string(depth) + " levels deep; the limit is " + std::to_string(limits::kJsonDepth));
+        r.error(ErrorCode::Limit, "", "JSON nested " + std::to_string(depth) + " levels deep; the limit is " + std::to_string(limits::kJsonDepth));
         return result;
     }
     if (const std::size_t bad = invalidUtf8(text); bad != std::string_view::npos) {
-        Diagnostic d{Severity::Error, "not UTF-8 text: invalid byte sequence", fileName, "", -1, 0, 0};
+        Diagnostic d = Diagnostic::error(ErrorCode::Syntax, "not UTF-8 text: invalid byte sequence").inFile(fileName);
         lineColumn(text, bad, d.line, d.column);
         result.diagnostics.push_back(std::move(d));
         return result;
@@ -500,15 +504,17 @@ PresetLoad parsePreset(std::string_view text, const std::string& fileName) {
     try {
         root = json::parse(text.begin(), text.end());
     } catch (const json::parse_error& e) {
-        Diagnostic d{Severity::Error, "", fileName, "", -1, 0, 0};
+        Diagnostic d = Diagnostic::error(ErrorCode::Syntax, "").inFile(fileName);
         const std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
         lineColumn(text, at, d.line, d.column);
         // nlohmann's message starts with "[json.exception.parse_error.101] parse error at line..": keep the reason.
         std::string what = e.what();
         const std::size_t colon = what.find(": ", what.find("parse error"));
         const std::string reason = colon == std::string::npos ? what : what.substr(colon + 2);
-        // A complete document followed by more (a second document, garbage): say where it ends.
-        if (reason.find("expected end of input") != std::string::npos)
+        // A complete document followed by more (a second document, garbage): say where it ends. Told by
+        // parsing again without the end-of-input check (only here, on the error path), not by the text.
+        DuplicateKeys firstDocument;
+        if (json::sax_parse(text.begin(), text.end(), &firstDocument, json::input_format_t::json, false))
             d.message = "invalid JSON: bytes after the JSON document, from byte offset " + std::to_string(at) + " (" + reason + ")";
         else
             d.message = "invalid JSON: " + reason;
@@ -518,14 +524,14 @@ PresetLoad parsePreset(std::string_view text, const std::string& fileName) {
         // e.g. out_of_range 406 for 1e999; these carry no position.
         std::string what = e.what();
         const std::size_t bracket = what.find("] ");
-        r.error("", "invalid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)));
+        r.error(ErrorCode::Syntax, "", "invalid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)));
         return result;
     }
     // nlohmann's lexer takes a NUL byte outside a string for the end of the input and ignores what
     // follows; a raw NUL inside a string is a syntax error, so after a successful parse the first NUL
     // is where the ignored bytes begin.
     if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
-        Diagnostic d{Severity::Error, "", fileName, "", -1, 0, 0};
+        Diagnostic d = Diagnostic::error(ErrorCode::Syntax, "").inFile(fileName);
         lineColumn(text, nul, d.line, d.column);
         d.message = "invalid JSON: bytes after the JSON document, from byte offset " + std::to_string(nul) + " (a NUL byte, then " +
                     std::to_string(text.size() - nul - 1) + " more bytes)";
@@ -538,28 +544,28 @@ PresetLoad parsePreset(std::string_view text, const std::string& fileName) {
         // Editor state is cosmetic (a warning, as every problem there); anywhere else the file would
         // mean different things to readers that keep the first and those that keep the last.
         const bool editor = f.pointer == "/editor" || f.pointer.rfind("/editor/", 0) == 0;
-        if (editor) r.warning(f.pointer, "duplicate key '" + f.key + "'; the last one is used");
-        else r.error(f.pointer, "duplicate key '" + f.key + "'");
+        if (editor) r.warning(ErrorCode::Schema, f.pointer, "duplicate key '" + f.key + "'; the last one is used");
+        else r.error(ErrorCode::Schema, f.pointer, "duplicate key '" + f.key + "'");
     }
     if (!root.is_object()) {
-        r.error("", "expected a JSON object at the top level, got " + describe(root));
+        r.error(ErrorCode::Schema, "", "expected a JSON object at the top level, got " + describe(root));
         return result;
     }
     r.unknownKeys(root, "", {"format", "version", "description", "nodes", "links", "settings", "editor"});
     Preset preset;
     if (!root.contains("format") || root["format"] != kPresetFormat)
-        r.error("/format", "not a Relevo material: expected \"format\": \"" + std::string(kPresetFormat) + "\"");
+        r.error(ErrorCode::Schema, "/format", "not a Relevo material: expected \"format\": \"" + std::string(kPresetFormat) + "\"");
     int version = 0;
-    if (!root.contains("version")) r.error("/version", "missing 'version'");
-    else if (r.integer(root["version"], "/version", 1, 1'000'000, version) && version > kPresetVersion)
-        r.error("/version", "made by a newer Relevo (format version " + std::to_string(version) + "; this one reads up to " +
+    if (!root.contains("version")) r.error(ErrorCode::Schema, "/version", "missing 'version'");
+    else if (r.integer(root["version"], "/version", 1, 1'000'000, version, ErrorCode::Schema) && version > kPresetVersion)
+        r.error(ErrorCode::Schema, "/version", "made by a newer Relevo (format version " + std::to_string(version) + "; this one reads up to " +
                                 std::to_string(kPresetVersion) + ")");
     if (root.contains("description")) r.string(root["description"], "/description", preset.description, 4096);
 
-    if (!root.contains("nodes")) r.error("/nodes", "missing 'nodes'");
-    else if (!root["nodes"].is_array()) r.error("/nodes", "expected an array of nodes, got " + describe(root["nodes"]));
+    if (!root.contains("nodes")) r.error(ErrorCode::Schema, "/nodes", "missing 'nodes'");
+    else if (!root["nodes"].is_array()) r.error(ErrorCode::Schema, "/nodes", "expected an array of nodes, got " + describe(root["nodes"]));
     else if (root["nodes"].size() > limits::kNodes)
-        r.error("/nodes", std::to_string(root["nodes"].size()) + " nodes; the limit is " + std::to_string(limits::kNodes));
+        r.error(ErrorCode::Limit, "/nodes", std::to_string(root["nodes"].size()) + " nodes; the limit is " + std::to_string(limits::kNodes));
     else
         for (std::size_t i = 0; i < root["nodes"].size(); ++i) {
             Node node;
@@ -568,21 +574,21 @@ PresetLoad parsePreset(std::string_view text, const std::string& fileName) {
 
     if (root.contains("links")) {
         const json& links = root["links"];
-        if (!links.is_array()) r.error("/links", "expected an array of links, got " + describe(links));
+        if (!links.is_array()) r.error(ErrorCode::Schema, "/links", "expected an array of links, got " + describe(links));
         else if (links.size() > limits::kLinks)
-            r.error("/links", std::to_string(links.size()) + " links; the limit is " + std::to_string(limits::kLinks));
+            r.error(ErrorCode::Limit, "/links", std::to_string(links.size()) + " links; the limit is " + std::to_string(limits::kLinks));
         else
             for (std::size_t i = 0; i < links.size(); ++i) {
                 const std::string at = "/links/" + std::to_string(i);
                 const json& l = links[i];
                 if (!l.is_object()) {
-                    r.error(at, "expected a link object, got " + describe(l));
+                    r.error(ErrorCode::Schema, at, "expected a link object, got " + describe(l));
                     continue;
                 }
                 r.unknownKeys(l, at, {"from", "to"});
                 Link link;
-                bool ok = l.contains("from") ? readPinRef(r, l["from"], at + "/from", link.from) : (r.error(at, "missing 'from'"), false);
-                ok = (l.contains("to") ? readPinRef(r, l["to"], at + "/to", link.to) : (r.error(at, "missing 'to'"), false)) && ok;
+                bool ok = l.contains("from") ? readPinRef(r, l["from"], at + "/from", link.from) : (r.error(ErrorCode::Schema, at, "missing 'from'"), false);
+                ok = (l.contains("to") ? readPinRef(r, l["to"], at + "/to", link.to) : (r.error(ErrorCode::Schema, at, "missing 'to'"), false)) && ok;
                 if (ok) preset.graph.links.push_back(std::move(link));
             }
     }
@@ -593,13 +599,13 @@ PresetLoad parsePreset(std::string_view text, const std::string& fileName) {
 }
 
 PresetLoad loadPresetFile(const std::string& path) {
-    PresetLoad result;
-    std::string text, error;
-    if (!readFile(path, text, error, limits::kPresetFileBytes)) {
-        result.diagnostics.push_back({Severity::Error, error.substr(error.find(": ") + 2), path, "", -1, 0, 0});
+    Result<std::string> text = readFile(path, limits::kPresetFileBytes);
+    if (!text) {
+        PresetLoad result;
+        result.diagnostics.push_back(std::move(text).error());  // its file is path
         return result;
     }
-    return parsePreset(text, path);
+    return parsePreset(*text, path);
 }
 
 std::string serializePreset(const Preset& preset) {
@@ -667,8 +673,8 @@ std::string serializePreset(const Preset& preset) {
     return root.dump(2) + "\n";
 }
 
-bool savePresetFile(const Preset& preset, const std::string& path, std::string& error, const AtomicWriteHooks& hooks) {
-    return writeFileAtomically(path, serializePreset(preset), error, hooks);
+Status savePresetFile(const Preset& preset, const std::string& path, const AtomicWriteHooks& hooks) {
+    return writeFileAtomically(path, serializePreset(preset), hooks);
 }
 
 }  // namespace relevo

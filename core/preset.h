@@ -42,6 +42,6 @@ PresetLoad parsePreset(std::string_view text, const std::string& fileName);
 PresetLoad loadPresetFile(const std::string& path);
 
 std::string serializePreset(const Preset& preset);  // canonical: fixed key order, every parameter written
-bool savePresetFile(const Preset& preset, const std::string& path, std::string& error, const AtomicWriteHooks& hooks = {});
+Status savePresetFile(const Preset& preset, const std::string& path, const AtomicWriteHooks& hooks = {});
 
 }  // namespace relevo

@@ -40,12 +40,11 @@ bool usableRecentPath(const std::string& p) {
 std::string RecentFiles::load() {
     entries_.clear();
     if (path_.empty()) return {};
-    std::string text, error;
-    bool missing = false;
-    if (!readOwnRegularFile(path_, text, error, kMaxFileBytes, &missing)) return missing ? std::string() : error + "; ignored";
+    const Result<std::string> text = readOwnRegularFile(path_, kMaxFileBytes);
+    if (!text) return text.error().code == ErrorCode::FileMissing ? std::string() : locatedMessage(text.error()) + "; ignored";
     // nlohmann's parser is iterative (no recursion however deep the text nests) and no value is used
     // before its type is checked.
-    const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+    const nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
     if (j.is_discarded() || !j.is_array()) return path_ + ": not a JSON array of paths; ignored";
     std::size_t dropped = 0;
     for (const auto& e : j) {
@@ -58,26 +57,26 @@ std::string RecentFiles::load() {
     return dropped == 0 ? std::string() : path_ + ": " + std::to_string(dropped) + " entries that are not absolute paths dropped";
 }
 
-bool RecentFiles::save(std::string& error) const {
-    if (path_.empty()) return true;
+Status RecentFiles::save() const {
+    if (path_.empty()) return {};
     std::error_code ec;
     fs::create_directories(fs::path(path_).parent_path(), ec);
-    return writeFileAtomically(path_, nlohmann::json(entries_).dump(2) + "\n", error);
+    return writeFileAtomically(path_, nlohmann::json(entries_).dump(2) + "\n");
 }
 
-bool RecentFiles::add(const std::string& path, std::string& error) {
+Status RecentFiles::add(const std::string& path) {
     std::error_code ec;
     fs::path absolute = fs::absolute(path, ec);
     const std::string p = (ec ? fs::path(path) : absolute.lexically_normal()).string();
     entries_.erase(std::remove(entries_.begin(), entries_.end(), p), entries_.end());
     entries_.insert(entries_.begin(), p);
     if (entries_.size() > kMaxEntries) entries_.resize(kMaxEntries);
-    return save(error);
+    return save();
 }
 
-bool RecentFiles::remove(const std::string& path, std::string& error) {
+Status RecentFiles::remove(const std::string& path) {
     entries_.erase(std::remove(entries_.begin(), entries_.end(), path), entries_.end());
-    return save(error);
+    return save();
 }
 
 }  // namespace relevo

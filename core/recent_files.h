@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "core/result.h"
+
 namespace relevo {
 
 // $XDG_CONFIG_HOME/relevo, else $HOME/.config/relevo; empty when neither variable is set.
@@ -26,9 +28,15 @@ public:
     // line naming the file), "" when nothing was.
     std::string load();
     // Moves path (made absolute) to the front, trims to kMaxEntries and writes the file atomically.
-    bool add(const std::string& path, std::string& error);
-    bool remove(const std::string& path, std::string& error);
-    bool save(std::string& error) const;
+    Status add(const std::string& path);
+    Status remove(const std::string& path);
+    Status save() const;
+    // Editor form, for app/editor/editor_app.cpp until it takes the Status form (issue #16 item 5).
+    bool add(const std::string& path, std::string& error) {
+        Status added = add(path);
+        if (!added) error = locatedMessage(added.error());
+        return added.ok();
+    }
 
 private:
     std::string path_;

@@ -139,20 +139,21 @@ std::vector<SettingProblem> settingsConflicts(const MaterialSettings& s) {
     return out;
 }
 
-std::optional<std::string> conformSettings(MaterialSettings& s) {
+Status conformSettings(MaterialSettings& s) {
+    const auto refused = [](std::string message) { return Diagnostic::error(ErrorCode::ParamRange, std::move(message)); };
     for (const SettingDef& d : settingDefs()) {
         SettingValue v = d.get(s);
         const std::string name(d.key);
         switch (d.type) {
             case SettingType::Bool: continue;
             case SettingType::Choice:
-                if (!d.choiceOf(toInt(v[0]))) return name + ": not one of its choices";
+                if (!d.choiceOf(toInt(v[0]))) return refused(name + ": not one of its choices");
                 continue;
             case SettingType::Patches:
                 if (v[0] == 0 && v[1] == 0) continue;  // the surface's default grid
                 if (v[0] < d.min || v[1] < d.min)
-                    return name + ": each side must be " + number(d.min) + ".." + number(d.max) +
-                           " (or both 0 for the surface's default grid)";
+                    return refused(name + ": each side must be " + number(d.min) + ".." + number(d.max) +
+                                   " (or both 0 for the surface's default grid)");
                 break;
             case SettingType::Number:
             case SettingType::Integer:
@@ -160,19 +161,19 @@ std::optional<std::string> conformSettings(MaterialSettings& s) {
         }
         for (int c = 0; c < d.components; ++c) {
             double& x = v[static_cast<std::size_t>(c)];
-            if (!std::isfinite(x)) return name + ": expected a finite number";
+            if (!std::isfinite(x)) return refused(name + ": expected a finite number");
             x = std::clamp(x, d.min, d.max);
         }
         d.set(s, v);
     }
-    if (const auto problems = settingsConflicts(s); !problems.empty()) return problems.front().message;
-    return std::nullopt;
+    if (const auto problems = settingsConflicts(s); !problems.empty()) return Diagnostic::error(ErrorCode::ParamRule, problems.front().message);
+    return {};
 }
 
-std::optional<SettingValue> settingValueFromJson(const SettingDef& d, const nlohmann::json& j, std::string& error) {
-    const auto bad = [&](const std::string& what) -> std::optional<SettingValue> {
-        error = "setting '" + std::string(d.scriptName) + "' takes " + what + ", got " + j.dump();
-        return std::nullopt;
+Result<SettingValue> settingValueFromJson(const SettingDef& d, const nlohmann::json& j) {
+    // Schema: a value of another JSON type; ParamRange: a name that is not one of the choices.
+    const auto bad = [&](const std::string& what, ErrorCode code = ErrorCode::Schema) {
+        return Diagnostic::error(code, "setting '" + std::string(d.scriptName) + "' takes " + what + ", got " + j.dump());
     };
     SettingValue v{0, 0, 0};
     switch (d.type) {
@@ -190,7 +191,7 @@ std::optional<SettingValue> settingValueFromJson(const SettingDef& d, const nloh
             return v;
         case SettingType::Choice: {
             const SettingChoice* c = j.is_string() ? d.choice(j.get<std::string>()) : nullptr;
-            if (!c) return bad(d.expectedChoices().substr(9));  // drop "expected "
+            if (!c) return bad(d.expectedChoices().substr(9), j.is_string() ? ErrorCode::ParamRange : ErrorCode::Schema);  // drop "expected "
             v[0] = c->value;
             return v;
         }

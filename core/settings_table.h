@@ -13,6 +13,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "core/graph.h"
+#include "core/result.h"
 
 namespace relevo {
 
@@ -72,13 +73,19 @@ std::vector<SettingProblem> settingsConflicts(const MaterialSettings& settings);
 
 // What an edit may set, exactly the loader's limits: each value outside its range is clamped into it
 // (a widget's edit, a script's number); a value that no clamp makes valid — NaN or infinity, an unknown
-// choice, patches with one side 0 or below 1 — and any conflict between settings is refused, naming
-// why, and `settings` may then be partly clamped (callers work on a copy).
-std::optional<std::string> conformSettings(MaterialSettings& settings);
+// choice, patches with one side 0 or below 1 (ParamRange) — and any conflict between settings
+// (ParamRule) is refused, naming why, and `settings` may then be partly clamped (callers work on a copy).
+Status conformSettings(MaterialSettings& settings);
 
 // [SECTION] Values given as JSON (the script's set_setting): a number, an integer, true/false, a
-// choice's name, [U, V] or [x, y, z]. The type must fit; the range is conformSettings's job.
-std::optional<SettingValue> settingValueFromJson(const SettingDef& def, const nlohmann::json& value, std::string& error);
+// choice's name, [U, V] or [x, y, z]. The type must fit (else Schema); the range is conformSettings's job.
+Result<SettingValue> settingValueFromJson(const SettingDef& def, const nlohmann::json& value);
+// Editor form, for app/editor/script.cpp until it takes the Result form (issue #16 item 5).
+inline std::optional<SettingValue> settingValueFromJson(const SettingDef& def, const nlohmann::json& value, std::string& error) {
+    Result<SettingValue> v = settingValueFromJson(def, value);
+    if (!v) error = v.error().message;
+    return std::move(v).toOptional();
+}
 
 // [SECTION] Docs: the settings table of docs/PRESETS.md (between its "settings table" markers).
 std::string settingsMarkdown();

@@ -38,11 +38,8 @@ public:
     }
 
 private:
-    void error(std::string message, NodeId node, std::string pointer) {
-        result_.diagnostics.push_back({Severity::Error, std::move(message), {}, std::move(pointer), node, 0, 0});
-    }
-    void warning(std::string message, NodeId node, std::string pointer) {
-        result_.diagnostics.push_back({Severity::Warning, std::move(message), {}, std::move(pointer), node, 0, 0});
+    void error(ErrorCode code, std::string message, NodeId node, std::string pointer) {
+        result_.diagnostics.push_back(Diagnostic::error(code, std::move(message)).at(std::move(pointer), node));
     }
 
     // [SECTION] The node index. Each id's first node in file order, sorted by id, so that a link end
@@ -92,11 +89,11 @@ private:
     void checkCost() {
         const GraphCost cost = graphCost(graph_, result_);
         if (cost.nodes > limits::kNodesPerSample)
-            error("the graph is too costly to draw: the output depends on " + std::to_string(cost.nodes) +
+            error(ErrorCode::GraphCost, "the graph is too costly to draw: the output depends on " + std::to_string(cost.nodes) +
                       " nodes (limit " + std::to_string(limits::kNodesPerSample) + ")",
                   -1, "/nodes");
         if (cost.noiseEvaluations > limits::kNoiseEvaluationsPerSample)
-            error("the graph is too costly to draw: " + std::to_string(cost.noiseEvaluations) +
+            error(ErrorCode::GraphCost, "the graph is too costly to draw: " + std::to_string(cost.noiseEvaluations) +
                       " noise evaluations per sample (limit " + std::to_string(limits::kNoiseEvaluationsPerSample) +
                       "; a fractal node counts each octave): use fewer noise nodes or octaves",
                   -1, "/nodes");
@@ -106,22 +103,25 @@ private:
     // Where the GPU's float32 will not follow the reference (core/float_precision.h): warnings only,
     // since the material is valid and the CPU evaluates it fine.
     void checkFloatPrecision() {
-        for (Diagnostic& d : float32PrecisionWarnings(graph_, result_)) warning(std::move(d.message), d.nodeId, nodePointer(d.nodeId));
+        for (Diagnostic& d : float32PrecisionWarnings(graph_, result_)) {
+            d.pointer = nodePointer(d.nodeId);
+            result_.diagnostics.push_back(std::move(d));
+        }
     }
 
     void checkNodes() {
         for (std::size_t i = 0; i < graph_.nodes.size(); ++i) {
             const Node& n = graph_.nodes[i];
             auto ptr = [i] { return "/nodes/" + std::to_string(i); };  // made only for an error
-            if (n.id < 1) error("node id " + std::to_string(n.id) + " must be a positive integer", n.id, ptr() + "/id");
+            if (n.id < 1) error(ErrorCode::Schema, "node id " + std::to_string(n.id) + " must be a positive integer", n.id, ptr() + "/id");
             NodeSlot& slot = slots_[slotIndex(n.id)];
             if (slot.position != i) {
-                error("duplicate node id " + std::to_string(n.id), n.id, ptr() + "/id");
+                error(ErrorCode::Schema, "duplicate node id " + std::to_string(n.id), n.id, ptr() + "/id");
                 continue;
             }
             const NodeDef* def = findNodeDef(n.type);
             if (!def) {
-                error("unknown node type '" + n.type + "'", n.id, ptr() + "/type");
+                error(ErrorCode::UnknownNodeType, "unknown node type '" + n.type + "'", n.id, ptr() + "/type");
                 continue;
             }
             slot.def = def;
@@ -129,13 +129,13 @@ private:
             for (const auto& [name, value] : n.params) {
                 const int pi = def->paramIndex(name);
                 if (pi < 0) {
-                    error("node type '" + n.type + "' has no parameter '" + name + "'", n.id, ptr() + "/params/" + name);
+                    error(ErrorCode::UnknownParam, "node type '" + n.type + "' has no parameter '" + name + "'", n.id, ptr() + "/params/" + name);
                     continue;
                 }
-                if (auto problem = checkParamValue(def->params[static_cast<std::size_t>(pi)], value))
-                    error(*problem, n.id, ptr() + "/params/" + name);
+                if (Status valid = checkParamValue(def->params[static_cast<std::size_t>(pi)], value); !valid)
+                    result_.diagnostics.push_back(std::move(valid).error().at(ptr() + "/params/" + name, n.id));
             }
-            for (const std::string& problem : checkNodeParams(*def, n, graph_)) error(problem, n.id, ptr() + "/params");
+            for (const std::string& problem : checkNodeParams(*def, n, graph_)) error(ErrorCode::ParamRule, problem, n.id, ptr() + "/params");
         }
     }
 
@@ -150,19 +150,19 @@ private:
             const int output = fromDef ? fromDef->outputIndex(l.from.pin) : -1;
             const int input = toDef ? toDef->inputIndex(l.to.pin) : -1;
             if (from == slots_.size()) {
-                error("dangling link: source node " + std::to_string(l.from.node) + " does not exist", l.to.node, ptr() + "/from");
+                error(ErrorCode::Link, "dangling link: source node " + std::to_string(l.from.node) + " does not exist", l.to.node, ptr() + "/from");
                 ok = false;
             } else if (fromDef && output < 0) {
-                error("dangling link: node " + std::to_string(l.from.node) + " (" + fromDef->type + ") has no output '" +
+                error(ErrorCode::Link, "dangling link: node " + std::to_string(l.from.node) + " (" + fromDef->type + ") has no output '" +
                           l.from.pin + "'",
                       l.from.node, ptr() + "/from");
                 ok = false;
             }
             if (to == slots_.size()) {
-                error("dangling link: target node " + std::to_string(l.to.node) + " does not exist", l.from.node, ptr() + "/to");
+                error(ErrorCode::Link, "dangling link: target node " + std::to_string(l.to.node) + " does not exist", l.from.node, ptr() + "/to");
                 ok = false;
             } else if (toDef && input < 0) {
-                error("dangling link: node " + std::to_string(l.to.node) + " (" + toDef->type + ") has no input '" +
+                error(ErrorCode::Link, "dangling link: node " + std::to_string(l.to.node) + " (" + toDef->type + ") has no input '" +
                           l.to.pin + "'",
                       l.to.node, ptr() + "/to");
                 ok = false;
@@ -170,7 +170,7 @@ private:
             if (!ok || !fromDef || !toDef) continue;
             const bool linked = result_.sourceOf.emplace(l.to, l.from).second;
             resolvedLinks_.push_back({i, from, to, output, input, linked});
-            if (!linked) error("input " + pinName(l.to) + " takes at most one link; it has several", l.to.node, ptr() + "/to");
+            if (!linked) error(ErrorCode::Link, "input " + pinName(l.to) + " takes at most one link; it has several", l.to.node, ptr() + "/to");
         }
     }
 
@@ -198,7 +198,7 @@ private:
             if (!def) continue;
             for (std::size_t p = 0; p < def->inputs.size(); ++p)
                 if (const PinDef& pin = def->inputs[p]; pin.fallback == InputDefault::Required && !linkInto(slot, p))
-                    error("missing required input '" + pin.name + "' of node " + std::to_string(n.id) + " (" + def->type + ")",
+                    error(ErrorCode::MissingInput, "missing required input '" + pin.name + "' of node " + std::to_string(n.id) + " (" + def->type + ")",
                           n.id, nodePointer(n.id));
         }
     }
@@ -207,9 +207,9 @@ private:
         std::vector<NodeId> outputs;
         for (const Node& n : graph_.nodes)
             if (n.type == kOutputNodeType) outputs.push_back(n.id);
-        if (outputs.empty()) error("no material output: add an 'output' node", -1, "/nodes");
+        if (outputs.empty()) error(ErrorCode::Output, "no material output: add an 'output' node", -1, "/nodes");
         for (std::size_t i = 1; i < outputs.size(); ++i)
-            error("more than one material output (nodes " + std::to_string(outputs[0]) + " and " +
+            error(ErrorCode::Output, "more than one material output (nodes " + std::to_string(outputs[0]) + " and " +
                       std::to_string(outputs[i]) + ")",
                   outputs[i], nodePointer(outputs[i]));
         if (!outputs.empty()) result_.outputNode = outputs[0];
@@ -306,7 +306,7 @@ private:
                 reported.insert(n);
             }
             names += std::to_string(cycle.front());
-            error("cycle through nodes " + names, cycle.front(), nodePointer(cycle.front()));
+            error(ErrorCode::Cycle, "cycle through nodes " + names, cycle.front(), nodePointer(cycle.front()));
         }
     }
 
@@ -331,7 +331,7 @@ private:
                 if (!src) continue;
                 const int d = dimension(outputType(src->from, src->output));
                 if (d > 1 && width > 1 && d != width) {
-                    error("type mismatch at node " + std::to_string(id) + " (" + def->type + "): input '" + pin.name +
+                    error(ErrorCode::TypeMismatch, "type mismatch at node " + std::to_string(id) + " (" + def->type + "): input '" + pin.name +
                               "' is " + std::string(pinTypeName(vectorType(d))) + " but " + widthFrom + " is " +
                               std::string(pinTypeName(vectorType(width))),
                           id, nodePointer(id));
@@ -352,7 +352,7 @@ private:
             const PinDef& toPin = slots_[r.to].def->inputs[static_cast<std::size_t>(r.input)];
             const PinType toType = toPin.type == PinType::Generic ? slots_[r.to].genericType : toPin.type;
             if (!conversionBetween(fromType, toType))
-                error("type mismatch: " + pinName(l.from) + " is " + std::string(pinTypeName(fromType)) + " but " +
+                error(ErrorCode::TypeMismatch, "type mismatch: " + pinName(l.from) + " is " + std::string(pinTypeName(fromType)) + " but " +
                           pinName(l.to) + " takes " + std::string(pinTypeName(toType)) +
                           (dimension(fromType) > dimension(toType) ? " (use a 'split' node to pick a component)" : ""),
                       l.to.node, "/links/" + std::to_string(r.index));
@@ -379,29 +379,33 @@ PinType ValidatedGraph::pinType(const Node& node, const PinDef& pin) const {
 
 ValidatedGraph validate(const Graph& graph) { return Validator(graph).run(); }
 
-std::optional<std::string> checkParamValue(const ParamDef& def, const ParamValue& value) {
+Status checkParamValue(const ParamDef& def, const ParamValue& value) {
+    const auto refused = [](ErrorCode code, std::string message) { return Diagnostic::error(code, std::move(message)); };
     if (value.type != def.type)
-        return "expected " + std::string(paramTypeName(def.type)) + ", got " + std::string(paramTypeName(value.type));
+        return refused(ErrorCode::Schema, "expected " + std::string(paramTypeName(def.type)) + ", got " + std::string(paramTypeName(value.type)));
     if (def.type == ParamType::String) {
         if (value.text.size() > static_cast<std::size_t>(def.max))
-            return "string longer than " + formatNumber(def.max) + " bytes";
+            return refused(ErrorCode::Limit, "string longer than " + formatNumber(def.max) + " bytes");
         for (unsigned char ch : value.text)
-            if (ch < 0x20 || ch == 0x7f) return "string contains a control character";
-        return std::nullopt;
+            if (ch < 0x20 || ch == 0x7f) return refused(ErrorCode::ParamRange, "string contains a control character");
+        return {};
     }
     const int n = componentCount(def.type);
     for (int i = 0; i < n; ++i) {
         const double x = value.number[static_cast<std::size_t>(i)];
-        if (!std::isfinite(x)) return "expected a finite number";
+        if (!std::isfinite(x)) return refused(ErrorCode::ParamRange, "expected a finite number");
         const bool integral = def.type == ParamType::Int || def.type == ParamType::Enum;
-        if (integral && x != std::floor(x)) return "expected integer in [" + formatNumber(def.min) + ", " + formatNumber(def.max) + "], got " + formatNumber(x);
+        if (integral && x != std::floor(x))
+            return refused(ErrorCode::ParamRange,
+                           "expected integer in [" + formatNumber(def.min) + ", " + formatNumber(def.max) + "], got " + formatNumber(x));
         if (x < def.min || x > def.max) {
             const std::string kind = integral ? "integer" : "number";
-            if (def.type == ParamType::Enum) return "expected one of the enum's values, got index " + formatNumber(x);
-            return "expected " + kind + " in [" + formatNumber(def.min) + ", " + formatNumber(def.max) + "], got " + formatNumber(x);
+            if (def.type == ParamType::Enum) return refused(ErrorCode::ParamRange, "expected one of the enum's values, got index " + formatNumber(x));
+            return refused(ErrorCode::ParamRange,
+                           "expected " + kind + " in [" + formatNumber(def.min) + ", " + formatNumber(def.max) + "], got " + formatNumber(x));
         }
     }
-    return std::nullopt;
+    return {};
 }
 
 std::vector<std::string> checkNodeParams(const NodeDef& def, const Node& node, const Graph& graph) {

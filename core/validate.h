@@ -9,6 +9,7 @@
 #include "core/diagnostic.h"
 #include "core/graph.h"
 #include "core/node_def.h"
+#include "core/result.h"
 
 namespace relevo {
 
@@ -26,9 +27,10 @@ struct ValidatedGraph {
 
 ValidatedGraph validate(const Graph& graph);
 
-// Checks one parameter value against its definition; returns the problem, or nothing when valid.
-// Shared by the preset loader (which adds the JSON pointer) and validation of edited graphs.
-std::optional<std::string> checkParamValue(const ParamDef& def, const ParamValue& value);
+// Checks one parameter value against its definition: ok, or the problem (ParamRange; Limit for a
+// string too long, Schema for a value of another type) with no location. Shared by the preset loader
+// (which adds the JSON pointer) and validation of edited graphs.
+Status checkParamValue(const ParamDef& def, const ParamValue& value);
 
 // Checks that concern several parameters of one node (e.g. remap's inMin ≠ inMax).
 std::vector<std::string> checkNodeParams(const NodeDef& def, const Node& node, const Graph& graph);

@@ -64,9 +64,9 @@ public:
     Runner(const BenchOptions& o, std::ostream& log) : o_(o), log_(log) {}
 
     int run() {
-        std::string error;
-        context_ = gl::HeadlessContext::create(error);
-        if (!context_) return fail("cannot create an OpenGL 4.5 context: " + error);
+        auto context = gl::HeadlessContext::create();
+        if (!context) return fail("cannot create an OpenGL 4.5 context: " + context.error().message);
+        context_ = std::move(*context);
         env_.vendor = context_->vendor();
         env_.renderer = context_->renderer();
         env_.version = context_->version();
@@ -84,8 +84,9 @@ public:
         log_ << "relevo bench: " << env_.renderer << " | " << env_.version << " | EGL " << env_.platform
              << " | pipeline statistics " << (env_.statistics ? "yes" : "no") << "\n";
 
-        auto target = gl::RenderTarget::create({o_.width, o_.height, {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24}, &error);
-        if (!target) return fail("cannot create a " + std::to_string(o_.width) + "x" + std::to_string(o_.height) + " target: " + error);
+        auto target = gl::RenderTarget::create({o_.width, o_.height, {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24});
+        if (!target)
+            return fail("cannot create a " + std::to_string(o_.width) + "x" + std::to_string(o_.height) + " target: " + target.error().message);
         target_ = std::make_unique<gl::RenderTarget>(std::move(*target));
         // Bound once for the whole run: a framebuffer change would start a new llvmpipe scene.
         target_->bind();
@@ -540,8 +541,7 @@ private:
 
     bool write(const std::string& name, const std::string& contents) {
         const std::string path = (std::filesystem::path(o_.outDir) / name).string();
-        std::string error;
-        if (!writeFileAtomically(path, contents, error)) return failed(error);
+        if (Status written = writeFileAtomically(path, contents); !written) return failed(written.error().message);
         log_ << "wrote " << path << "\n";
         return true;
     }
@@ -586,15 +586,13 @@ int runMerge(const BenchOptions& o, std::ostream& log) {
         std::ifstream in(path, std::ios::binary);
         std::stringstream text;
         text << in.rdbuf();
-        std::string error;
         std::array<int, 2> size{};
-        auto results = in ? parseResultsCsv(text.str(), size, error) : std::nullopt;
-        if (results && env.width && std::array<int, 2>{env.width, env.height} != size) {
-            error = "a frame size unlike the other files'";
-            results.reset();
-        }
+        Result<std::vector<CaseResult>> results =
+            in ? parseResultsCsv(text.str(), size) : Result<std::vector<CaseResult>>(Diagnostic::error(ErrorCode::FileIo, "cannot read the file"));
+        if (results && env.width && std::array<int, 2>{env.width, env.height} != size)
+            results = Diagnostic::error(ErrorCode::Schema, "a frame size unlike the other files'");
         if (!results) {
-            log << "relevo bench: " << path << ": " << (in ? error : "cannot read the file") << "\n";
+            log << "relevo bench: " << path << ": " << results.error().message << "\n";
             return 1;
         }
         env.width = size[0];
@@ -613,9 +611,8 @@ int runMerge(const BenchOptions& o, std::ostream& log) {
                                   std::pair{"figure20.svg", svgFigure20(merged)}}) {
         if (contents.empty()) continue;
         const std::string path = (std::filesystem::path(o.outDir) / name).string();
-        std::string error;
-        if (!writeFileAtomically(path, contents, error)) {
-            log << "relevo bench: " << error << "\n";
+        if (Status written = writeFileAtomically(path, contents); !written) {
+            log << "relevo bench: " << written.error().message << "\n";
             return 1;
         }
         log << "wrote " << path << "\n";

@@ -105,9 +105,9 @@ std::string csvHeader();
 std::string csvRow(const CaseResult& r, const BenchEnvironment& env);
 std::string markdownReport(const std::vector<CaseResult>& results, const BenchEnvironment& env);
 // Reads a results.csv (csvHeader's columns, in any order; draws_per_frame may be absent, as in
-// older runs: one draw); nullopt with error naming the line and column when the file does not hold
-// such a table or its rows differ in frame size. size receives the rows' width and height.
-std::optional<std::vector<CaseResult>> parseResultsCsv(const std::string& text, std::array<int, 2>& size, std::string& error);
+// older runs: one draw); a Schema error naming the line and column when the file does not hold such
+// a table or its rows differ in frame size. size receives the rows' width and height.
+Result<std::vector<CaseResult>> parseResultsCsv(const std::string& text, std::array<int, 2>& size);
 // Results of several runs, one per case: a later run's case replaces an earlier run's.
 std::vector<CaseResult> mergeResults(const std::vector<std::vector<CaseResult>>& runs);
 // Figures like the thesis's 18 (fps per map and surface), 19 (mean fps per map) and 20 (mean fps per

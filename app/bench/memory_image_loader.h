@@ -15,11 +15,10 @@ public:
     void put(const std::string& path, ImagePixels pixels) {
         images_[path] = std::make_shared<const ImageSampler>(std::move(pixels));
     }
-    std::shared_ptr<const ImageSampler> load(const std::string& path, std::string& error) override {
+    Result<std::shared_ptr<const ImageSampler>> load(const std::string& path) override {
         auto it = images_.find(path);
         if (it != images_.end()) return it->second;
-        error = "no in-memory image '" + path + "'";
-        return nullptr;
+        return Diagnostic::error(ErrorCode::Image, "no in-memory image '" + path + "'");
     }
 
 private:

@@ -369,7 +369,8 @@ std::string svgFigure20(const std::vector<CaseResult>& results) {
                     groups);
 }
 
-std::optional<std::vector<CaseResult>> parseResultsCsv(const std::string& text, std::array<int, 2>& size, std::string& error) {
+Result<std::vector<CaseResult>> parseResultsCsv(const std::string& text, std::array<int, 2>& size) {
+    const auto broken = [](std::string why) { return Diagnostic::error(ErrorCode::Schema, std::move(why)); };
     size = {0, 0};
     std::istringstream in(text);
     std::string line;
@@ -382,8 +383,7 @@ std::optional<std::vector<CaseResult>> parseResultsCsv(const std::string& text, 
         return cells;
     };
     if (!std::getline(in, line)) {
-        error = "empty file";
-        return std::nullopt;
+        return broken("empty file");
     }
     const std::vector<std::string> header = split(line);
     std::map<std::string, std::size_t> column;
@@ -392,8 +392,7 @@ std::optional<std::vector<CaseResult>> parseResultsCsv(const std::string& text, 
         // Older runs lack these: one draw, the thesis's mode, no fidelity measures.
         if (!column.count(name) && name != "draws_per_frame" && name != "mode" && name != "psnr_db" && name != "normal_error_median_deg" &&
             name != "normals" && name != "normal_error_p95_deg" && name != "normal_error_max_deg") {
-            error = "line 1: no column " + name + " (not a relevo bench results.csv)";
-            return std::nullopt;
+            return broken("line 1: no column " + name + " (not a relevo bench results.csv)");
         }
     std::vector<CaseResult> results;
     for (int number = 2; std::getline(in, line); ++number) {
@@ -449,8 +448,7 @@ std::optional<std::vector<CaseResult>> parseResultsCsv(const std::string& text, 
         else if (rowSize != size && bad.empty()) bad = "width/height (all rows must share one frame size)";
         if (cells.size() != header.size()) bad = std::to_string(cells.size()) + " cells for " + std::to_string(header.size()) + " columns";
         if (!bad.empty() || r.name.empty() || r.surface.empty() || r.variant.empty()) {
-            error = "line " + std::to_string(number) + ": bad " + (bad.empty() ? std::string("name, surface or variant") : bad);
-            return std::nullopt;
+            return broken("line " + std::to_string(number) + ": bad " + (bad.empty() ? std::string("name, surface or variant") : bad));
         }
         results.push_back(r);
     }

@@ -90,12 +90,12 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
     ::setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
     ::setenv("MESA_GLSL_CACHE_DISABLE", "true", 0);
     ::setenv("RELEVO_PROGRAM_CACHE", "off", 0);
-    std::string error;
-    auto context = gl::HeadlessContext::create(error);
-    if (!context) {
-        log << "relevo bench: cannot create an OpenGL 4.5 context: " << error << "\n";
+    auto created = gl::HeadlessContext::create();
+    if (!created) {
+        log << "relevo bench: cannot create an OpenGL 4.5 context: " << created.error().message << "\n";
         return 1;
     }
+    const std::unique_ptr<gl::HeadlessContext> context = std::move(*created);
     auto loadGraph = [&](const char* name) -> std::optional<Graph> {
         PresetLoad load = loadPresetFile((std::filesystem::path(o.presetsDir) / name).string());
         if (!load.preset) {
@@ -108,9 +108,9 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
     };
     const std::optional<Graph> marble = loadGraph("marble.json");
     if (!marble) return 1;
-    auto target = gl::RenderTarget::create({o.width, o.height, {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24}, &error);
+    auto target = gl::RenderTarget::create({o.width, o.height, {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24});
     if (!target) {
-        log << "relevo bench: " << error << "\n";
+        log << "relevo bench: " << target.error().message << "\n";
         return 1;
     }
     MemoryImageLoader images;
@@ -212,8 +212,7 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
             return 1;
         }
         const MaterialGlsl m = generateMaterial(g, v);
-        std::string e;
-        for (ProgramKind k : {ProgramKind::Tessellated, ProgramKind::Pom, ProgramKind::Bake}) assembleProgram(k, m, TessSpacing::Equal, e);
+        for (ProgramKind k : {ProgramKind::Tessellated, ProgramKind::Pom, ProgramKind::Bake}) (void)assembleProgram(k, m, TessSpacing::Equal);
         codegen.push_back(msSince(t0));
     }
     row("codegen_200", "codegen, 200-node graph (validate + generate + assemble 3 programs)", codegen);
@@ -291,8 +290,8 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
     std::error_code ec;
     std::filesystem::create_directories(o.outDir, ec);
     const std::string path = (std::filesystem::path(o.outDir) / "editor.csv").string();
-    if (!writeFileAtomically(path, csv, error)) {
-        log << "relevo bench: " << error << "\n";
+    if (Status written = writeFileAtomically(path, csv); !written) {
+        log << "relevo bench: " << written.error().message << "\n";
         return 1;
     }
     log << "wrote " << path << "\n";

@@ -30,20 +30,19 @@ int runBake(const std::vector<std::string>& argv) {
     auto session = GpuSession::open(*preset, path, evaluationPathFrom(args));
     if (!session) return kBadInput;
     Diagnostics diagnostics;
-    std::string error;
     const std::string normal = args.value("--normal").value_or("");
     const AtomicWriteOptions writeOptions{.force = args.has("--force")};
     for (const std::string& target : {*out, normal})
-        if (std::string refusal = target.empty() ? "" : replaceRefusal(target, writeOptions); !refusal.empty()) {
-            std::cerr << refusal << "\n";  // before the bake, and before the height map is written
+        if (Status refusal = target.empty() ? Status() : replaceRefusal(target, writeOptions); !refusal) {
+            std::cerr << locatedMessage(refusal.error()) << "\n";  // before the bake, and before the height map is written
             return kBadInput;
         }
     auto maps = exportBakedMaps(*session->renderer, size, settings, *out, normal,
-                                [&](const std::string& p, const ImagePixels& pixels, std::string& e) { return writeImage(p, pixels, 16, e, writeOptions); },
-                                diagnostics, error);
+                                [&](const std::string& p, const ImagePixels& pixels) { return writeImage(p, pixels, 16, writeOptions); },
+                                diagnostics);
     printDiagnostics(diagnostics, path);  // a successful bake's warnings too (non-finite texels repaired)
     if (!maps) {
-        if (!hasErrors(diagnostics)) std::cerr << error << "\n";
+        if (!hasErrors(diagnostics)) std::cerr << locatedMessage(maps.error()) << "\n";
         return kBadInput;
     }
     std::cout << *out << "\n";

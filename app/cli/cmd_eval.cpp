@@ -86,12 +86,12 @@ std::optional<std::vector<double>> lineNumbers(std::string_view line) {
 // The points file: at most limits::kPointsFileBytes, at most limits::kEvalPoints points (checked as
 // they are read, so memory stays proportional to the limit, not to the file).
 bool readPoints(const std::string& path, std::vector<EvalPoint>& points) {
-    std::string text, error;
-    if (!readFile(path, text, error, limits::kPointsFileBytes)) {
-        std::cerr << error << "\n";
+    const Result<std::string> text = readFile(path, limits::kPointsFileBytes);
+    if (!text) {
+        std::cerr << locatedMessage(text.error()) << "\n";
         return false;
     }
-    const std::string_view all(text);
+    const std::string_view all(*text);
     int number = 0;
     for (std::size_t begin = 0; begin < all.size();) {
         const std::size_t newline = std::min(all.find('\n', begin), all.size());

@@ -49,11 +49,10 @@ int runExport(const std::vector<std::string>& argv) {
     applyDisplacementBounds(settings, displacementBoundsOf(bounds));
     // Every uniform with the value Relevo draws with; matrices for the default framed camera.
     const OrbitCamera camera = cameraFrom(args, settings);
-    std::string error;
-    bool writeFailed = false;
     if (args.has("--force") && !replaceSymlinkedFolder(*dir)) return kBadInput;
-    if (!exportShaderSet(preset->graph, std::filesystem::path(path).filename().string(), settings, camera, *dir, error, &writeFailed)) {
-        std::cerr << (writeFailed ? "" : "relevo export: ") << error << "\n";
+    if (Status exported = exportShaderSet(preset->graph, std::filesystem::path(path).filename().string(), settings, camera, *dir); !exported) {
+        // A file or folder it could not write is named by the message itself.
+        std::cerr << (isWriteProblem(exported.error().code) ? "" : "relevo export: ") << locatedMessage(exported.error()) << "\n";
         return kBadInput;
     }
     std::cout << *dir << "\n";

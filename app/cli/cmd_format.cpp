@@ -17,10 +17,9 @@ int runFormat(const std::vector<std::string>& argv) {
     PresetLoad load = loadPresetFile(path);
     printDiagnostics(load.diagnostics, path);
     if (!load.preset) return kBadInput;
-    std::string error;
     // savePresetFile's writer, with --force passed on.
-    if (!writeFileAtomically(out, serializePreset(*load.preset), error, {}, {.force = args.has("--force")})) {
-        std::cerr << error << "\n";
+    if (Status saved = writeFileAtomically(out, serializePreset(*load.preset), {}, {.force = args.has("--force")}); !saved) {
+        std::cerr << locatedMessage(saved.error()) << "\n";
         return kBadInput;
     }
     std::cout << out << "\n";

@@ -46,8 +46,8 @@ int runRender(const std::vector<std::string>& argv) {
     const auto normalMap = args.value("--normal-map");
     const AtomicWriteOptions writeOptions{.force = args.has("--force")};
     // A target that would be refused is refused before minutes of GPU work.
-    if (std::string refusal = replaceRefusal(*out, writeOptions); !refusal.empty()) {
-        std::cerr << refusal << "\n";
+    if (Status refusal = replaceRefusal(*out, writeOptions); !refusal) {
+        std::cerr << locatedMessage(refusal.error()) << "\n";
         return kBadInput;
     }
 
@@ -68,21 +68,19 @@ int runRender(const std::vector<std::string>& argv) {
     settings.heightRange = {baked->hmin, baked->hmax};
     applyDisplacementBounds(settings, renderer.displacementBounds(settings.surface, settings.shape));  // for the framing
     if (normalMap) {
-        std::string error;
-        auto normals = session->images->load(std::filesystem::absolute(*normalMap).string(), error);
+        auto normals = session->images->load(std::filesystem::absolute(*normalMap).string());
         if (!normals) {
-            std::cerr << error << "\n";
+            std::cerr << locatedMessage(normals.error()) << "\n";
             return kBadInput;
         }
-        renderer.setMaps(baked->heightPixels(), normals->pixels());
+        renderer.setMaps(baked->heightPixels(), (*normals)->pixels());
         if (!args.value("--normals")) settings.normalSource = NormalSource::NormalMap;
     }
     const OrbitCamera camera = cameraFrom(args, settings);
 
-    std::string error;
-    auto target = gl::RenderTarget::create({size[0], size[1], {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24}, &error);
+    auto target = gl::RenderTarget::create({size[0], size[1], {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24});
     if (!target) {
-        std::cerr << "relevo render: " << error << "\n";
+        std::cerr << "relevo render: " << locatedMessage(target.error()) << "\n";
         return kBadInput;
     }
     target->bind();
@@ -112,8 +110,8 @@ int runRender(const std::vector<std::string>& argv) {
     const std::vector<std::uint8_t> rgba = target->readPixelsRGBA8();
     image.data.reserve(rgba.size());
     for (std::uint8_t v : rgba) image.data.push_back(v / 255.0f);
-    if (!writeImage(*out, image, 8, error, writeOptions)) {
-        std::cerr << error << "\n";
+    if (Status written = writeImage(*out, image, 8, writeOptions); !written) {
+        std::cerr << locatedMessage(written.error()) << "\n";
         return kBadInput;
     }
     std::cout << *out << "\n";

@@ -16,12 +16,12 @@ EvaluationPath evaluationPathFrom(const Args& args) {
 std::optional<GpuSession> GpuSession::open(const Preset& preset, const std::string& presetPath, EvaluationPath path,
                                            bool fromFile) {
     GpuSession s;
-    std::string error;
-    s.context = gl::HeadlessContext::create(error);
-    if (!s.context) {
-        std::cerr << "relevo: cannot create an OpenGL 4.5 context: " << error << "\n";
+    auto context = gl::HeadlessContext::create();
+    if (!context) {
+        std::cerr << "relevo: cannot create an OpenGL 4.5 context: " << context.error().message << "\n";  // several lines
         return std::nullopt;
     }
+    s.context = std::move(*context);
     s.images = std::make_unique<OiioImageLoader>();
     s.renderer = std::make_unique<MaterialRenderer>(s.images.get(), std::filesystem::path(presetPath).parent_path().string(),
                                                     s.context->maxTessGenLevel());

@@ -5,7 +5,7 @@ namespace relevo::editor {
 
 bool Document::execute(std::unique_ptr<EditCommand> command, std::string& error) {
     EditCommand* raw = command.get();
-    if (!stack_.execute(preset_, std::move(command), error)) return false;
+    if (Status done = stack_.execute(preset_, std::move(command)); !done) return (error = done.error().message, false);
     // After a merge the command was folded into the previous step and destroyed; nothing new was created.
     lastCreated_ = stack_.current() == raw ? createdNodes(*raw) : std::vector<NodeId>{};
     changed();
@@ -13,7 +13,7 @@ bool Document::execute(std::unique_ptr<EditCommand> command, std::string& error)
 }
 
 bool Document::save(const std::string& path, std::string& error) {
-    if (!savePresetFile(preset_, path, error)) return false;
+    if (Status saved = savePresetFile(preset_, path); !saved) return (error = saved.error().message, false);
     path_ = path;
     stack_.markClean();
     modified_ = false;

@@ -1027,7 +1027,7 @@ void EditorApp::drawPresetBrowser() {
             OiioImageLoader images;
             MaterialRenderer renderer(&images, fs::path(p.path).parent_path().string(), 64);
             Diagnostics d;
-            p.image = gl::RenderTarget::create({112, 84, {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24});
+            p.image = gl::RenderTarget::create({112, 84, {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24}).toOptional();
             if (!p.image || !renderer.setGraph(load.preset->graph, d)) continue;
             GLint previous = 0, viewport[4];
             glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);

@@ -11,7 +11,7 @@ namespace {
 constexpr int kBakeSize = 256;  // the POM variant's height map
 const ProgramKind kKinds[] = {ProgramKind::Tessellated, ProgramKind::Bake, ProgramKind::Pom};
 
-Diagnostic previewError(std::string message) { return {Severity::Error, std::move(message), {}, {}, -1, 0, 0}; }
+Diagnostic previewError(std::string message) { return Diagnostic::error(ErrorCode::Gpu, std::move(message)); }
 }  // namespace
 
 PreviewRenderer::PreviewRenderer(std::string baseDir, int width, int height, EvaluationPath path)

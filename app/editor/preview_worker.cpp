@@ -159,7 +159,7 @@ void PreviewWorker::run(std::string baseDir, int width, int height) {
     if (!bindContext_(true)) {
         PreviewFrame frame;
         frame.failed = true;
-        frame.diagnostics.push_back({Severity::Error, "preview: the render thread's OpenGL context could not be made current", {}, {}, -1, 0, 0});
+        frame.diagnostics.push_back(Diagnostic::error(ErrorCode::Gpu, "preview: the render thread's OpenGL context could not be made current"));
         std::lock_guard lock(mutex_);
         finished_ = std::move(frame);
         return;

@@ -8,5 +8,5 @@ add_library(relevo_gl STATIC
 target_include_directories(relevo_gl PUBLIC ${PROJECT_SOURCE_DIR})
 # glm is header-only (uniform helpers take glm types); dl is used to probe for libEGL before epoxy would abort;
 # relevo_core for its atomic file writer (the program binary cache).
-target_link_libraries(relevo_gl PUBLIC PkgConfig::EPOXY glm::glm PRIVATE relevo_core ${CMAKE_DL_LIBS})
+target_link_libraries(relevo_gl PUBLIC PkgConfig::EPOXY glm::glm relevo_core PRIVATE ${CMAKE_DL_LIBS})
 target_compile_options(relevo_gl PRIVATE ${RELEVO_WARNINGS})

@@ -326,18 +326,12 @@ struct ContextBuilder {
     }
 };
 
-std::unique_ptr<HeadlessContext> HeadlessContext::create(std::string& error) { return create(Options{}, error); }
+Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create() { return create(Options{}); }
 
-std::unique_ptr<HeadlessContext> HeadlessContext::create(const Options& options, std::string& error) {
-    error.clear();
-    if (!libraryLoadable("libEGL.so.1")) {
-        error = "cannot load libEGL.so.1 (is an EGL driver installed?)";
-        return nullptr;
-    }
-    if (!libraryLoadable("libOpenGL.so.0") && !libraryLoadable("libGL.so.1")) {
-        error = "cannot load libOpenGL.so.0 or libGL.so.1";
-        return nullptr;
-    }
+Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create(const Options& options) {
+    const auto failed = [](std::string why) { return Diagnostic::error(ErrorCode::Gpu, std::move(why)); };
+    if (!libraryLoadable("libEGL.so.1")) return failed("cannot load libEGL.so.1 (is an EGL driver installed?)");
+    if (!libraryLoadable("libOpenGL.so.0") && !libraryLoadable("libGL.so.1")) return failed("cannot load libOpenGL.so.0 or libGL.so.1");
 
     EglPlatform platform = options.platform;
     if (platform == EglPlatform::Auto) {
@@ -348,8 +342,7 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(const Options& options,
             } else if (value == "surfaceless") {
                 platform = EglPlatform::Surfaceless;
             } else {
-                error = "RELEVO_EGL_PLATFORM='" + std::string(value) + "' is not one of device, surfaceless";
-                return nullptr;
+                return failed("RELEVO_EGL_PLATFORM='" + std::string(value) + "' is not one of device, surfaceless");
             }
         }
     }
@@ -370,7 +363,7 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(const Options& options,
             if (!ctx) ctx = builder.tryDevices(false);
             break;
     }
-    if (!ctx) error = "no OpenGL 4.5 core context could be created:\n" + builder.failures;
+    if (!ctx) return failed("no OpenGL 4.5 core context could be created:\n" + builder.failures);
     return ctx;
 }
 

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/result.h"
+
 namespace relevo::gl {
 
 enum class EglPlatform {
@@ -36,10 +38,10 @@ public:
         bool robust = true;
     };
 
-    // Never throws or aborts: returns null and fills error when no GL 4.5 core context can be made.
-    // On success the context is current on the calling thread.
-    static std::unique_ptr<HeadlessContext> create(std::string& error);
-    static std::unique_ptr<HeadlessContext> create(const Options& options, std::string& error);
+    // Never throws or aborts: the context (never null), current on the calling thread; or, when no GL
+    // 4.5 core context can be made, a Gpu error whose message says why (several lines: each device tried).
+    static Result<std::unique_ptr<HeadlessContext>> create(const Options& options);
+    static Result<std::unique_ptr<HeadlessContext>> create();  // default Options
 
     ~HeadlessContext();
     HeadlessContext(const HeadlessContext&) = delete;

@@ -83,6 +83,12 @@ std::string ProgramError::describe() const {
     return (stage ? std::string(stageName(*stage)) + " shader: " : std::string("link: ")) + log;
 }
 
+Diagnostics ProgramResult::diagnostics() const {
+    Diagnostics out;
+    for (const ProgramError& e : errors) out.push_back(Diagnostic::error(ErrorCode::Shader, e.describe()));
+    return out;
+}
+
 std::string ProgramResult::errorText() const {
     std::string text;
     for (const auto& e : errors) {

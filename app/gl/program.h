@@ -3,6 +3,7 @@
 #pragma once
 
 #include "app/gl/objects.h"
+#include "core/diagnostic.h"
 
 #include <glm/glm.hpp>
 
@@ -102,6 +103,9 @@ struct ProgramResult {
     bool ok() const { return program != nullptr; }
     // All errors, one describe() per line.
     std::string errorText() const;
+    // Each error as an ErrorCode::Shader diagnostic, its message describe() (no file or line: mapping
+    // the log to nodes and files is the caller's, e.g. MaterialRenderer through the #line markers).
+    Diagnostics diagnostics() const;
 };
 
 struct CompileOptions {

@@ -212,19 +212,14 @@ std::string encodeProgramBinaryFile(const ProgramBinaryFile& file) {
     return out;
 }
 
-std::optional<ProgramBinaryFile> decodeProgramBinaryFile(std::string_view bytes, std::string& why) {
-    if (bytes.size() < kFixedHeaderBytes) {
-        why = "truncated header (" + std::to_string(bytes.size()) + " bytes)";
-        return std::nullopt;
-    }
-    if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
-        why = "not a program binary cache file (bad magic)";
-        return std::nullopt;
-    }
-    if (const std::uint64_t version = getLE(bytes, 8, 4); version != kProgramBinaryFileVersion) {
-        why = "file version " + std::to_string(version) + ", expected " + std::to_string(kProgramBinaryFileVersion);
-        return std::nullopt;
-    }
+Result<ProgramBinaryFile> decodeProgramBinaryFile(std::string_view bytes) {
+    const auto broken = [](std::string why) { return Diagnostic::error(ErrorCode::Schema, std::move(why)); };
+    if (bytes.size() < kFixedHeaderBytes)
+        return broken("truncated header (" + std::to_string(bytes.size()) + " bytes)");
+    if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+        return broken("not a program binary cache file (bad magic)");
+    if (const std::uint64_t version = getLE(bytes, 8, 4); version != kProgramBinaryFileVersion)
+        return broken("file version " + std::to_string(version) + ", expected " + std::to_string(kProgramBinaryFileVersion));
     ProgramBinaryFile file;
     file.format = static_cast<std::uint32_t>(getLE(bytes, 12, 4));
     const std::uint64_t payloadLength = getLE(bytes, 16, 8);
@@ -233,31 +228,21 @@ std::optional<ProgramBinaryFile> decodeProgramBinaryFile(std::string_view bytes,
     Sha256Digest payloadHash{};
     std::memcpy(payloadHash.data(), bytes.data() + 64, payloadHash.size());
     const std::uint64_t driverLength = getLE(bytes, 96, 4);
-    if (driverLength > kMaxDriverBytes) {
-        why = "driver text of " + std::to_string(driverLength) + " bytes";
-        return std::nullopt;
-    }
+    if (driverLength > kMaxDriverBytes)
+        return broken("driver text of " + std::to_string(driverLength) + " bytes");
     const std::uint64_t rest = bytes.size() - kFixedHeaderBytes;
-    if (driverLength > rest || payloadLength != rest - driverLength) {
-        why = "length mismatch: " + std::to_string(bytes.size()) + " bytes for a payload of " +
-              std::to_string(payloadLength);
-        return std::nullopt;
-    }
+    if (driverLength > rest || payloadLength != rest - driverLength)
+        return broken("length mismatch: " + std::to_string(bytes.size()) + " bytes for a payload of " + std::to_string(payloadLength));
     file.driver.assign(bytes.substr(kFixedHeaderBytes, driverLength));
     file.payload.assign(bytes.substr(kFixedHeaderBytes + driverLength));
-    if (sha256(file.payload) != payloadHash) {
-        why = "payload checksum mismatch";
-        return std::nullopt;
-    }
+    if (sha256(file.payload) != payloadHash)
+        return broken("payload checksum mismatch");
     return file;
 }
 
 // [SECTION] The cache
-std::shared_ptr<ProgramBinaryCache> ProgramBinaryCache::open(ProgramBinaryCacheOptions options, std::string* why) {
-    auto fail = [&](std::string text) -> std::shared_ptr<ProgramBinaryCache> {
-        if (why) *why = std::move(text);
-        return nullptr;
-    };
+Result<std::shared_ptr<ProgramBinaryCache>> ProgramBinaryCache::open(ProgramBinaryCacheOptions options) {
+    auto fail = [](std::string text) { return Diagnostic::error(ErrorCode::FileIo, std::move(text)); };
     if (options.directory.empty()) return fail("no program cache folder");
     std::error_code ec;
     std::filesystem::create_directories(options.directory, ec);
@@ -280,7 +265,7 @@ std::shared_ptr<ProgramBinaryCache> ProgramBinaryCache::fromEnvironment() {
     ProgramBinaryCacheOptions options;
     options.directory = directoryFromEnvironment();
     if (options.directory.empty()) return nullptr;
-    return open(std::move(options));
+    return open(std::move(options)).toOptional().value_or(nullptr);
 }
 
 bool ProgramBinaryCache::supported() {
@@ -336,14 +321,14 @@ std::shared_ptr<LinkedProgram> ProgramBinaryCache::load(const ProgramSources& so
         reject(path + ": larger than " + std::to_string(options_.maxFileBytes) + " bytes");
         return nullptr;
     }
-    std::string bytes, error;
-    if (!readFile(path, bytes, error, static_cast<std::size_t>(options_.maxFileBytes))) {
-        reject(error);
+    const Result<std::string> bytes = readFile(path, static_cast<std::size_t>(options_.maxFileBytes));
+    if (!bytes) {
+        reject(locatedMessage(bytes.error()));
         return nullptr;
     }
-    std::optional<ProgramBinaryFile> file = decodeProgramBinaryFile(bytes, error);
+    Result<ProgramBinaryFile> file = decodeProgramBinaryFile(*bytes);
     if (!file) {
-        reject(path + ": " + error);
+        reject(path + ": " + file.error().message);
         return nullptr;
     }
     if (file->driver != driverText) {
@@ -405,8 +390,7 @@ bool ProgramBinaryCache::store(const ProgramSources& sources, const LinkedProgra
     if (bytes.size() > options_.maxFileBytes) return false;
     std::error_code ec;
     std::filesystem::create_directories(options_.directory, ec);  // it may have been removed since open()
-    std::string error;
-    if (!writeFileAtomically(pathFor(sources, file.driver), bytes, error)) return false;
+    if (!writeFileAtomically(pathFor(sources, file.driver), bytes)) return false;
     ++stores_;
     trim();
     return true;

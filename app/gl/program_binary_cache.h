@@ -3,6 +3,7 @@
 #pragma once
 
 #include "app/gl/program.h"
+#include "core/result.h"
 
 #include <array>
 #include <atomic>
@@ -52,9 +53,9 @@ struct ProgramBinaryFile {
 inline constexpr std::uint32_t kProgramBinaryFileVersion = 1;
 
 std::string encodeProgramBinaryFile(const ProgramBinaryFile& file);
-// Null with why set when bytes are not a complete, intact file of this version (bad magic, version,
+// A Schema error when bytes are not a complete, intact file of this version (bad magic, version,
 // lengths, trailing bytes, payload checksum).
-std::optional<ProgramBinaryFile> decodeProgramBinaryFile(std::string_view bytes, std::string& why);
+Result<ProgramBinaryFile> decodeProgramBinaryFile(std::string_view bytes);
 
 struct ProgramBinaryCacheOptions {
     // The folder of the cache files (made when missing).
@@ -75,8 +76,8 @@ struct ProgramBinaryCacheOptions {
 // renames, a file removed under a reader is just a miss).
 class ProgramBinaryCache {
 public:
-    // Null (why says why) when the folder cannot be made.
-    static std::shared_ptr<ProgramBinaryCache> open(ProgramBinaryCacheOptions options, std::string* why = nullptr);
+    // The cache (never null), or a FileIo error when the folder cannot be made.
+    static Result<std::shared_ptr<ProgramBinaryCache>> open(ProgramBinaryCacheOptions options);
 
     // The folder the environment names: RELEVO_PROGRAM_CACHE (a folder, or "off" to disable), else
     // $XDG_CACHE_HOME/relevo/programs (an absolute XDG_CACHE_HOME), else $HOME/.cache/relevo/programs;

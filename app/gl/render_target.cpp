@@ -49,11 +49,8 @@ void preparePack() {
 
 int channelCount(ColorFormat format) { return format == ColorFormat::R32F ? 1 : 4; }
 
-std::optional<RenderTarget> RenderTarget::create(const RenderTargetDesc& desc, std::string* error) {
-    auto fail = [error](std::string message) -> std::optional<RenderTarget> {
-        if (error) *error = std::move(message);
-        return std::nullopt;
-    };
+Result<RenderTarget> RenderTarget::create(const RenderTargetDesc& desc) {
+    auto fail = [](std::string message) { return Diagnostic::error(ErrorCode::Gpu, std::move(message)); };
     GLint maxSize = 0, maxAttachments = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
     glGetIntegerv(GL_MAX_COLOR_ATTACHMENTS, &maxAttachments);

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "core/result.h"
+
 namespace relevo::gl {
 
 enum class ColorFormat { RGBA8, RGBA32F, R32F };
@@ -32,8 +34,14 @@ std::vector<std::uint8_t> readTextureRGBA8(GLuint texture, int width, int height
 
 class RenderTarget {
 public:
-    // Needs a current context. Empty (with error set) for bad sizes or an incomplete framebuffer.
-    static std::optional<RenderTarget> create(const RenderTargetDesc& desc, std::string* error = nullptr);
+    // Needs a current context. A Gpu error for bad sizes or an incomplete framebuffer.
+    static Result<RenderTarget> create(const RenderTargetDesc& desc);
+    // Editor form, for app/editor/preview_renderer.cpp until it takes the Result form (issue #16 item 5).
+    static std::optional<RenderTarget> create(const RenderTargetDesc& desc, std::string* error) {
+        Result<RenderTarget> target = create(desc);
+        if (!target && error) *error = target.error().message;
+        return std::move(target).toOptional();
+    }
 
     RenderTarget(RenderTarget&&) noexcept = default;
     RenderTarget& operator=(RenderTarget&&) noexcept = default;

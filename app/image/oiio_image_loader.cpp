@@ -132,37 +132,24 @@ std::optional<std::string> specRefusal(const std::string& path, const OIIO::Imag
     return std::nullopt;
 }
 
-// The file opened by the one reader its extension names, its header within the per-image limits; null
-// with error (naming the path) otherwise. No pixel is decoded.
-std::unique_ptr<OIIO::ImageInput> openChecked(const std::string& path, std::string& error) {
+// The file opened by the one reader its extension names, its header within the per-image limits; else
+// an Image error naming the path. No pixel is decoded.
+Result<std::unique_ptr<OIIO::ImageInput>> openChecked(const std::string& path) {
+    const auto refused = [&](const std::string& why) { return Diagnostic::error(ErrorCode::Image, "cannot read image '" + path + "': " + why); };
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) {
-        error = "cannot read image '" + path + "': " + (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
-        return nullptr;
-    }
+    if (!std::filesystem::is_regular_file(path, ec)) return refused(std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
     const ImageFormat* format = nullptr;
     std::optional<std::string> problem = formatRefusal(path, format);
     if (!problem && format == &kPng) problem = truncatedPng(path);
-    if (problem) {
-        error = "cannot read image '" + path + "': " + *problem;
-        return nullptr;
-    }
+    if (problem) return refused(*problem);
     // create() given a bare format name makes that reader without opening anything (a file name would
     // let it pick by extension and, if that reader fails, try every other plugin on the file).
     std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::create(format->oiioName);
     OIIO::ImageSpec spec;
-    if (!input || !input->open(path, spec)) {
-        error = "cannot read image '" + path + "': " + oneLine(input ? input->geterror() : OIIO::geterror());
-        return nullptr;
-    }
-    if (input->format_name() != std::string_view(format->oiioName)) {  // never expected: create() took the name
-        error = "cannot read image '" + path + "': read as '" + input->format_name() + "', not " + format->label;
-        return nullptr;
-    }
-    if (auto refusal = specRefusal(path, input->spec())) {
-        error = *refusal;
-        return nullptr;
-    }
+    if (!input || !input->open(path, spec)) return refused(oneLine(input ? input->geterror() : OIIO::geterror()));
+    if (input->format_name() != std::string_view(format->oiioName))  // never expected: create() took the name
+        return refused("read as '" + std::string(input->format_name()) + "', not " + format->label);
+    if (auto refusal = specRefusal(path, input->spec())) return Diagnostic::error(ErrorCode::Image, *refusal);
     return input;
 }
 
@@ -176,23 +163,24 @@ OiioImageLoader::OiioImageLoader() {
     OIIO::attribute("try_all_readers", 0);
 }
 
-std::optional<ImageHeader> OiioImageLoader::inspect(const std::string& path, std::string& error) {
+Result<ImageHeader> OiioImageLoader::inspect(const std::string& path) {
     const std::string identity = fileIdentity(path);
     if (auto it = cache_.find(identity); !identity.empty() && it != cache_.end()) {
         const ImagePixels& p = it->second->pixels();
         return ImageHeader{identity, p.width, p.height, p.channels};
     }
-    std::unique_ptr<OIIO::ImageInput> input = openChecked(path, error);
-    if (!input) return std::nullopt;
-    const OIIO::ImageSpec& spec = input->spec();
+    Result<std::unique_ptr<OIIO::ImageInput>> input = openChecked(path);
+    if (!input) return std::move(input).error();
+    const OIIO::ImageSpec& spec = (*input)->spec();
     return ImageHeader{identity.empty() ? path : identity, spec.width, spec.height, spec.nchannels};
 }
 
-std::shared_ptr<const ImageSampler> OiioImageLoader::load(const std::string& path, std::string& error) {
+Result<std::shared_ptr<const ImageSampler>> OiioImageLoader::load(const std::string& path) {
     const std::string identity = fileIdentity(path);
     if (auto it = cache_.find(identity); !identity.empty() && it != cache_.end()) return it->second;
-    std::unique_ptr<OIIO::ImageInput> input = openChecked(path, error);
-    if (!input) return nullptr;
+    Result<std::unique_ptr<OIIO::ImageInput>> opened = openChecked(path);
+    if (!opened) return std::move(opened).error();
+    const std::unique_ptr<OIIO::ImageInput>& input = *opened;
     const OIIO::ImageSpec& spec = input->spec();
     ImagePixels pixels;
     pixels.width = spec.width;
@@ -210,10 +198,8 @@ std::shared_ptr<const ImageSampler> OiioImageLoader::load(const std::string& pat
         const bool read = input->read_scanlines(0, 0, spec.y + y, spec.y + end, spec.z, 0, pixels.channels,
                                                 OIIO::TypeDesc::FLOAT, band.data());
         const std::string readError = input->geterror();
-        if (!read || !readError.empty()) {
-            error = "cannot read the pixels of image '" + path + "': " + oneLine(readError);
-            return nullptr;
-        }
+        if (!read || !readError.empty())
+            return Diagnostic::error(ErrorCode::Image, "cannot read the pixels of image '" + path + "': " + oneLine(readError));
         pixels.data.insert(pixels.data.end(), band.begin(), band.end());
     }
     // Every format is read through the float conversion above, so this covers them all: EXR and float
@@ -227,71 +213,60 @@ std::shared_ptr<const ImageSampler> OiioImageLoader::load(const std::string& pat
 
 namespace {
 
+// "cannot write image 'path': why", an Image error.
+Diagnostic writeFailure(const std::string& path, const std::string& why) {
+    return Diagnostic::error(ErrorCode::Image, "cannot write image '" + path + "': " + why);
+}
+
 // The encoded file's bytes, through an in-memory IOProxy: OIIO never opens a file by name.
-bool encodeInMemory(OIIO::ImageOutput& output, const std::string& path, const OIIO::ImageSpec& spec,
-                    const ImagePixels& pixels, std::vector<unsigned char>& bytes, std::string& error) {
+Status encodeInMemory(OIIO::ImageOutput& output, const std::string& path, const OIIO::ImageSpec& spec, const ImagePixels& pixels,
+                      std::vector<unsigned char>& bytes) {
     OIIO::Filesystem::IOVecOutput memory(bytes);
-    if (!output.set_ioproxy(&memory) || !output.open(path, spec)) {
-        error = "cannot write image '" + path + "': " + oneLine(output.geterror());
-        return false;
-    }
+    if (!output.set_ioproxy(&memory) || !output.open(path, spec)) return writeFailure(path, oneLine(output.geterror()));
     const bool written = output.write_image(OIIO::TypeDesc::FLOAT, pixels.data.data());
     const bool closed = output.close();
-    if (!written || !closed) {
-        error = "cannot write image '" + path + "': " + oneLine(output.geterror());
-        return false;
-    }
-    return true;
+    if (!written || !closed) return writeFailure(path, oneLine(output.geterror()));
+    return {};
 }
 
 // For a format whose writer cannot use an IOProxy: encoded into a private folder (mkdtemp, mode 0700,
 // so nobody can plant anything at the predictable name inside), then read back.
-bool encodeThroughPrivateFolder(OIIO::ImageOutput& output, const std::string& path, const OIIO::ImageSpec& spec,
-                                const ImagePixels& pixels, std::vector<unsigned char>& bytes, std::string& error) {
+Status encodeThroughPrivateFolder(OIIO::ImageOutput& output, const std::string& path, const OIIO::ImageSpec& spec,
+                                  const ImagePixels& pixels, std::vector<unsigned char>& bytes) {
     const std::filesystem::path target(path);
     const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
     std::string pattern = (folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
-    if (!::mkdtemp(pattern.data())) {
-        error = "cannot write image '" + path + "': cannot create a temporary folder in '" + folder.string() + "': " +
-                std::strerror(errno);
-        return false;
-    }
+    if (!::mkdtemp(pattern.data()))
+        return Diagnostic::error(ErrorCode::FileIo, "cannot write image '" + path + "': cannot create a temporary folder in '" +
+                                                        folder.string() + "': " + std::strerror(errno));
     const std::filesystem::path privateFolder(pattern);
     const std::string encoded = (privateFolder / ("image" + target.extension().string())).string();
     bool ok = output.open(encoded, spec) && output.write_image(OIIO::TypeDesc::FLOAT, pixels.data.data());
     ok = output.close() && ok;
-    std::string contents;
-    if (!ok) error = "cannot write image '" + path + "': " + oneLine(output.geterror());
-    else if (!readFile(encoded, contents, error, std::numeric_limits<std::size_t>::max())) ok = false;
-    else bytes.assign(contents.begin(), contents.end());
+    Status status;
+    if (!ok) status = writeFailure(path, oneLine(output.geterror()));
+    else if (Result<std::string> contents = readFile(encoded, std::numeric_limits<std::size_t>::max())) bytes.assign(contents->begin(), contents->end());
+    else status = std::move(contents).error();
     std::error_code ignored;
     std::filesystem::remove_all(privateFolder, ignored);
-    return ok;
+    return status;
 }
 
 }  // namespace
 
-bool writeImage(const std::string& path, const ImagePixels& pixels, int bitsPerChannel, std::string& error,
-                const AtomicWriteOptions& options) {
+Status writeImage(const std::string& path, const ImagePixels& pixels, int bitsPerChannel, const AtomicWriteOptions& options) {
     // Refused targets are refused before the (possibly long) encoding.
-    if (std::string refusal = replaceRefusal(path, options); !refusal.empty()) {
-        error = refusal;
-        return false;
-    }
+    if (Status refusal = replaceRefusal(path, options); !refusal) return refusal;
     auto output = OIIO::ImageOutput::create(path);
-    if (!output) {
-        error = "cannot write image '" + path + "': " + oneLine(OIIO::geterror());
-        return false;
-    }
+    if (!output) return writeFailure(path, oneLine(OIIO::geterror()));
     const OIIO::ImageSpec spec(pixels.width, pixels.height, pixels.channels,
                                bitsPerChannel > 8 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
     std::vector<unsigned char> bytes;
-    const bool encoded = output->supports("ioproxy") ? encodeInMemory(*output, path, spec, pixels, bytes, error)
-                                                     : encodeThroughPrivateFolder(*output, path, spec, pixels, bytes, error);
-    if (!encoded) return false;
+    Status encoded = output->supports("ioproxy") ? encodeInMemory(*output, path, spec, pixels, bytes)
+                                                 : encodeThroughPrivateFolder(*output, path, spec, pixels, bytes);
+    if (!encoded) return encoded;
     // One writer for every file: mkstemp, write, fsync, rename; the old image survives any failure.
-    return writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), error, {},
-                               options);
+    return writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), {}, options);
 }
 
 }  // namespace relevo

@@ -117,83 +117,78 @@ bool isEarlierExport(const fs::path& folder, const std::vector<ExportFile>& file
 }
 
 // Why the export may not replace what is at folder ("" when it may, or nothing is there).
-std::string exportRefusal(const fs::path& folder, const std::string& dir, const std::vector<ExportFile>& files) {
+// "cannot export to 'dir': why".
+Diagnostic exportFailure(ErrorCode code, const std::string& dir, const std::string& why) {
+    return Diagnostic::error(code, "cannot export to '" + dir + "': " + why);
+}
+
+Status exportRefusal(const fs::path& folder, const std::string& dir, const std::vector<ExportFile>& files) {
     std::error_code ec;
     const fs::file_status status = fs::symlink_status(folder, ec);
-    if (status.type() == fs::file_type::not_found) return "";
-    if (ec) return "cannot export to '" + dir + "': " + ec.message();
+    if (status.type() == fs::file_type::not_found) return {};
+    if (ec) return exportFailure(ErrorCode::FileIo, dir, ec.message());
     if (fs::is_symlink(status))
-        return "cannot export to '" + dir + "': it is a symbolic link; refusing to replace it (--force replaces the link)";
-    if (!fs::is_directory(status)) return "cannot export to '" + dir + "': it exists and is not a folder";
+        return exportFailure(ErrorCode::WriteRefused, dir, "it is a symbolic link; refusing to replace it (--force replaces the link)");
+    if (!fs::is_directory(status)) return exportFailure(ErrorCode::WriteRefused, dir, "it exists and is not a folder");
     if (!isEarlierExport(folder, files))
-        return "cannot export to '" + dir + "': the folder holds files that are not a Relevo export's; refusing to replace it";
-    return "";
+        return exportFailure(ErrorCode::WriteRefused, dir, "the folder holds files that are not a Relevo export's; refusing to replace it");
+    return {};
 }
 
 // Every file of the export into staging, each through the one atomic writer.
-bool writeExportFiles(const fs::path& staging, const std::vector<ExportFile>& files, const std::string& uniforms,
-                      std::string& error) {
+Status writeExportFiles(const fs::path& staging, const std::vector<ExportFile>& files, const std::string& uniforms) {
     for (const ExportFile& f : files)
-        if (!writeFileAtomically((staging / f.name).string(), *f.text, error)) return false;
-    return writeFileAtomically((staging / "uniforms.json").string(), uniforms, error);
+        if (Status written = writeFileAtomically((staging / f.name).string(), *f.text); !written) return written;
+    return writeFileAtomically((staging / "uniforms.json").string(), uniforms);
 }
 
 // Puts the complete staging folder at folder; an earlier export there is moved aside first and
 // removed only once the new one is in place (restored if that fails).
-bool moveExportIntoPlace(const fs::path& staging, const fs::path& folder, const std::string& dir, std::string& error) {
-    if (::rename(staging.c_str(), folder.c_str()) == 0) return true;  // nothing there, or an empty folder
-    if (errno != ENOTEMPTY && errno != EEXIST) {
-        error = "cannot export to '" + dir + "': " + std::strerror(errno);
-        return false;
-    }
+Status moveExportIntoPlace(const fs::path& staging, const fs::path& folder, const std::string& dir) {
+    if (::rename(staging.c_str(), folder.c_str()) == 0) return {};  // nothing there, or an empty folder
+    if (errno != ENOTEMPTY && errno != EEXIST) return exportFailure(ErrorCode::FileIo, dir, std::strerror(errno));
     std::string aside = (folder.parent_path() / ("." + folder.filename().string() + ".old-XXXXXX")).string();
-    if (!::mkdtemp(aside.data())) {
-        error = "cannot export to '" + dir + "': cannot create a folder to move the earlier export to: " + std::strerror(errno);
-        return false;
-    }
+    if (!::mkdtemp(aside.data()))
+        return exportFailure(ErrorCode::FileIo, dir, std::string("cannot create a folder to move the earlier export to: ") + std::strerror(errno));
     if (::rename(folder.c_str(), aside.c_str()) != 0) {  // onto the empty folder mkdtemp made
-        error = "cannot export to '" + dir + "': cannot move the earlier export aside: " + std::strerror(errno);
+        Diagnostic failed = exportFailure(ErrorCode::FileIo, dir, std::string("cannot move the earlier export aside: ") + std::strerror(errno));
         ::rmdir(aside.c_str());
-        return false;
+        return failed;
     }
     if (::rename(staging.c_str(), folder.c_str()) != 0) {
-        error = "cannot export to '" + dir + "': " + std::strerror(errno);
+        Diagnostic failed = exportFailure(ErrorCode::FileIo, dir, std::strerror(errno));
         ::rename(aside.c_str(), folder.c_str());
-        return false;
+        return failed;
     }
     std::error_code ignored;
     fs::remove_all(aside, ignored);
-    return true;
+    return {};
 }
 
 // All or nothing: the files go to a fresh folder beside dir (mkdtemp), which is renamed into place
 // only when complete; on any failure it is removed and dir keeps the earlier export (or stays absent).
-bool writeExportAllOrNothing(const std::string& dir, const std::vector<ExportFile>& files, const std::string& uniforms,
-                             std::string& error) {
+Status writeExportAllOrNothing(const std::string& dir, const std::vector<ExportFile>& files, const std::string& uniforms) {
     const fs::path folder = exportFolder(dir);
-    if (error = exportRefusal(folder, dir, files); !error.empty()) return false;
+    if (Status refusal = exportRefusal(folder, dir, files); !refusal) return refusal;
     std::error_code ec;
     fs::create_directories(folder.parent_path(), ec);
-    if (ec) {
-        error = "cannot create '" + folder.parent_path().string() + "': " + ec.message();
-        return false;
-    }
+    if (ec) return Diagnostic::error(ErrorCode::FileIo, "cannot create '" + folder.parent_path().string() + "': " + ec.message());
     std::string pattern = (folder.parent_path() / ("." + folder.filename().string() + ".new-XXXXXX")).string();
-    if (!::mkdtemp(pattern.data())) {
-        error = "cannot export to '" + dir + "': cannot create a temporary folder in '" + folder.parent_path().string() +
-                "': " + std::strerror(errno);
-        return false;
-    }
+    if (!::mkdtemp(pattern.data()))
+        return exportFailure(ErrorCode::FileIo, dir,
+                             "cannot create a temporary folder in '" + folder.parent_path().string() + "': " + std::strerror(errno));
     const fs::path staging(pattern);
-    const bool ok = writeExportFiles(staging, files, uniforms, error) &&
-                    ::chmod(staging.c_str(), 0755) == 0 &&  // mkdtemp's 0700 would hide the export from others
-                    moveExportIntoPlace(staging, folder, dir, error);
-    if (!ok) {
-        if (error.empty()) error = "cannot export to '" + dir + "': " + std::strerror(errno);
-        error = replaced(error, staging.string(), withoutTrailingSlash(dir));
+    Status status = writeExportFiles(staging, files, uniforms);
+    if (status && ::chmod(staging.c_str(), 0755) != 0)  // mkdtemp's 0700 would hide the export from others
+        status = exportFailure(ErrorCode::FileIo, dir, std::strerror(errno));
+    if (status) status = moveExportIntoPlace(staging, folder, dir);
+    if (!status) {
+        Diagnostic error = std::move(status).error();
+        error.message = replaced(error.message, staging.string(), withoutTrailingSlash(dir));
         fs::remove_all(staging, ec);
+        return error;
     }
-    return ok;
+    return {};
 }
 
 }  // namespace
@@ -206,19 +201,26 @@ OrbitCamera defaultExportCamera(const RenderSettings& settings) {
     return camera;
 }
 
-bool exportShaderSet(const Graph& graph, const std::string& sourceName, const RenderSettings& settings,
-                     const OrbitCamera& camera, const std::string& dir, std::string& error, bool* writeFailed) {
-    if (writeFailed) *writeFailed = false;
+Status exportShaderSet(const Graph& graph, const std::string& sourceName, const RenderSettings& settings, const OrbitCamera& camera,
+                       const std::string& dir) {
     const ValidatedGraph validated = validate(graph);
     if (!validated.ok) {
-        error = "the graph is not valid";
-        return false;
+        // The first error's code: what is wrong with the graph (the caller printed validation already).
+        ErrorCode code = ErrorCode::Internal;
+        for (const Diagnostic& d : validated.diagnostics)
+            if (d.severity == Severity::Error) {
+                code = d.code;
+                break;
+            }
+        return Diagnostic::error(code, "the graph is not valid");
     }
     const MaterialGlsl material = generateMaterial(graph, validated);
-    auto tess = assembleProgram(ProgramKind::Tessellated, material, programVariant(settings), error);
-    auto pom = tess ? assembleProgram(ProgramKind::Pom, material, programVariant(settings), error) : std::nullopt;
-    auto bake = pom ? assembleProgram(ProgramKind::Bake, material, programVariant(settings), error) : std::nullopt;
-    if (!bake) return false;
+    auto tess = assembleProgram(ProgramKind::Tessellated, material, programVariant(settings));
+    if (!tess) return std::move(tess).error();
+    auto pom = assembleProgram(ProgramKind::Pom, material, programVariant(settings));
+    if (!pom) return std::move(pom).error();
+    auto bake = assembleProgram(ProgramKind::Bake, material, programVariant(settings));
+    if (!bake) return std::move(bake).error();
     const std::vector<ExportFile> files{
         {"tessellated.vert", &tess->stages.vertex},        {"tessellated.tesc", &tess->stages.tessControl},
         {"tessellated.tese", &tess->stages.tessEvaluation}, {"tessellated.frag", &tess->stages.fragment},
@@ -262,22 +264,44 @@ bool exportShaderSet(const Graph& graph, const std::string& sourceName, const Re
     if (usesNoiseTable(material, kDefaultNoiseLookup)) doc["noiseTables"] = noiseTableJson();
     const std::string uniforms = doc.dump(2) + "\n";
 
-    const bool written = writeExportAllOrNothing(dir, files, uniforms, error);
-    if (!written && writeFailed) *writeFailed = true;  // the error names a file or folder
-    return written;
+    return writeExportAllOrNothing(dir, files, uniforms);  // its error names a file or folder
 }
 
-std::optional<BakedMaps> exportBakedMaps(MaterialRenderer& renderer, int size, const RenderSettings& settings,
-                                         const std::string& heightPath, const std::string& normalPath,
-                                         const ImageWriter& write, Diagnostics& diagnostics, std::string& error) {
-    auto maps = renderer.bake(size, settings, diagnostics);
+bool exportShaderSet(const Graph& graph, const std::string& sourceName, const RenderSettings& settings, const OrbitCamera& camera,
+                     const std::string& dir, std::string& error, bool* writeFailed) {
+    Status exported = exportShaderSet(graph, sourceName, settings, camera, dir);
+    if (writeFailed) *writeFailed = !exported && isWriteProblem(exported.error().code);
+    if (!exported) error = locatedMessage(exported.error());
+    return exported.ok();
+}
+
+Result<BakedMaps> exportBakedMaps(MaterialRenderer& renderer, int size, const RenderSettings& settings, const std::string& heightPath,
+                                  const std::string& normalPath, const ImageWriter& write, Diagnostics& diagnostics) {
+    std::optional<BakedMaps> maps = renderer.bake(size, settings, diagnostics);
     if (!maps) {
-        error = "cannot bake the material";
-        return std::nullopt;
+        // The bake's own error is in diagnostics; this one carries its code.
+        ErrorCode code = ErrorCode::Internal;
+        for (const Diagnostic& d : diagnostics)
+            if (d.severity == Severity::Error) code = d.code;  // the last: the bake's own
+        return Diagnostic::error(code, "cannot bake the material");
     }
-    if (!write(heightPath, maps->heightPixels(), error)) return std::nullopt;
-    if (!normalPath.empty() && !write(normalPath, maps->normalPixels(), error)) return std::nullopt;
-    return maps;
+    if (Status written = write(heightPath, maps->heightPixels()); !written) return std::move(written).error();
+    if (!normalPath.empty())
+        if (Status written = write(normalPath, maps->normalPixels()); !written) return std::move(written).error();
+    return std::move(*maps);
+}
+
+std::optional<BakedMaps> exportBakedMaps(MaterialRenderer& renderer, int size, const RenderSettings& settings, const std::string& heightPath,
+                                         const std::string& normalPath, const EditorImageWriter& write, Diagnostics& diagnostics,
+                                         std::string& error) {
+    const ImageWriter writer = [&write](const std::string& path, const ImagePixels& pixels) -> Status {
+        std::string why;
+        if (write(path, pixels, why)) return {};
+        return Diagnostic::error(ErrorCode::Image, why);
+    };
+    Result<BakedMaps> maps = exportBakedMaps(renderer, size, settings, heightPath, normalPath, writer, diagnostics);
+    if (!maps) error = locatedMessage(maps.error());
+    return std::move(maps).toOptional();
 }
 
 }  // namespace relevo

@@ -14,10 +14,16 @@ namespace relevo {
 
 // The standalone shader set (tessellated/pom/bake stages) and uniforms.json into dir (created).
 // sourceName is the preset's file name recorded in uniforms.json. camera gives the "frame" matrices.
-// False with error on failure; *writeFailed tells a file-writing failure (error names the file) from a
-// code-generation one. The graph must be valid.
+// The graph must be valid. A file-writing failure (isWriteProblem: FileIo, WriteRefused; the message
+// names the file or folder) is told from a code-generation one by its code.
+Status exportShaderSet(const Graph& graph, const std::string& sourceName, const RenderSettings& settings, const OrbitCamera& camera,
+                       const std::string& dir);
+// Editor form, for app/editor/editor_app.cpp until it takes the Status form (issue #16 item 5).
 bool exportShaderSet(const Graph& graph, const std::string& sourceName, const RenderSettings& settings,
                      const OrbitCamera& camera, const std::string& dir, std::string& error, bool* writeFailed = nullptr);
+
+// The codes of a failure to write a file or folder, whose message names it.
+inline bool isWriteProblem(ErrorCode code) { return code == ErrorCode::FileIo || code == ErrorCode::WriteRefused; }
 
 // The camera relevo export/render use without --camera: framing the surface with its relief's
 // guaranteed bounds (settings.heightBounds).
@@ -25,12 +31,17 @@ OrbitCamera defaultExportCamera(const RenderSettings& settings);
 
 // Writes one image file (the image library's writeImage at 16 bits, supplied by the caller so this
 // library needs no image library).
-using ImageWriter = std::function<bool(const std::string& path, const ImagePixels& pixels, std::string& error)>;
+using ImageWriter = std::function<Status(const std::string& path, const ImagePixels& pixels)>;
 
 // relevo bake: bakes at size² and writes the 16-bit height map (and the normal map when normalPath is
-// set). The renderer must hold the graph (setGraph). Returns the maps, or nullopt with diagnostics/error.
-std::optional<BakedMaps> exportBakedMaps(MaterialRenderer& renderer, int size, const RenderSettings& settings,
-                                         const std::string& heightPath, const std::string& normalPath,
-                                         const ImageWriter& write, Diagnostics& diagnostics, std::string& error);
+// set). The renderer must hold the graph (setGraph). Returns the maps; or, when the bake fails, an
+// error with the bake's code (its diagnostics are in diagnostics), or the writer's error.
+Result<BakedMaps> exportBakedMaps(MaterialRenderer& renderer, int size, const RenderSettings& settings, const std::string& heightPath,
+                                  const std::string& normalPath, const ImageWriter& write, Diagnostics& diagnostics);
+// Editor form, for app/editor/editor_app.cpp until it takes the Result form (issue #16 item 5).
+using EditorImageWriter = std::function<bool(const std::string& path, const ImagePixels& pixels, std::string& error)>;
+std::optional<BakedMaps> exportBakedMaps(MaterialRenderer& renderer, int size, const RenderSettings& settings, const std::string& heightPath,
+                                         const std::string& normalPath, const EditorImageWriter& write, Diagnostics& diagnostics,
+                                         std::string& error);
 
 }  // namespace relevo

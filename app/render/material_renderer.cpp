@@ -72,16 +72,14 @@ std::string glErrorText(GLenum e) {
 
 }  // namespace
 
-std::optional<gl::Texture> uploadImageTexture(const ImagePixels& pixels, std::string& error) {
+Result<gl::Texture> uploadImageTexture(const ImagePixels& pixels) {
     static constexpr GLenum kInternal[4] = {GL_R32F, GL_RG32F, GL_RGB32F, GL_RGBA32F};
     static constexpr GLenum kFormat[4] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
     static constexpr GLint kChannel[4] = {GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA};
     const int w = pixels.width, h = pixels.height, n = std::clamp(pixels.channels, 1, 4);
     const std::size_t rowFloats = static_cast<std::size_t>(w) * static_cast<std::size_t>(n);
-    if (w <= 0 || h <= 0 || pixels.data.size() != rowFloats * static_cast<std::size_t>(h)) {
-        error = "image of " + std::to_string(w) + "×" + std::to_string(h) + " has no pixels to upload";
-        return std::nullopt;
-    }
+    if (w <= 0 || h <= 0 || pixels.data.size() != rowFloats * static_cast<std::size_t>(h))
+        return Diagnostic::error(ErrorCode::Image, "image of " + std::to_string(w) + "×" + std::to_string(h) + " has no pixels to upload");
     clearGlErrors();
     gl::Texture t = gl::Texture::create(GL_TEXTURE_2D);
     glTextureStorage2D(t.id(), 1, kInternal[n - 1], w, h);
@@ -97,10 +95,10 @@ std::optional<gl::Texture> uploadImageTexture(const ImagePixels& pixels, std::st
     glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
     if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
         const ImageHeader size{{}, w, h, n};
-        error = "the GPU refused a " + std::to_string(w) + "×" + std::to_string(h) + " texture of " + std::to_string(n) +
-                " float channels (" + std::to_string(size.decodedBytes() >> 20) + " MiB): " + glErrorText(e);
         clearGlErrors();
-        return std::nullopt;
+        return Diagnostic::error(ErrorCode::Image, "the GPU refused a " + std::to_string(w) + "×" + std::to_string(h) + " texture of " +
+                                                       std::to_string(n) + " float channels (" + std::to_string(size.decodedBytes() >> 20) +
+                                                       " MiB): " + glErrorText(e));
     }
     return t;
 }
@@ -145,13 +143,14 @@ bool MaterialRenderer::checkTextureUnits(const MaterialGlsl& material, Diagnosti
     const int maxImageNodes = maxImageNodes_ - (usesNoiseTable(material, noiseLookup_) ? 1 : 0);
     if (material.samplers.size() <= static_cast<std::size_t>(maxImageNodes)) return true;
     const SamplerBinding& first = material.samplers[static_cast<std::size_t>(maxImageNodes)];
-    diagnostics.push_back({Severity::Error,
-                           std::to_string(material.samplers.size()) + " image nodes reach the output, but this GPU samples at most " +
-                               std::to_string(maxImageNodes_ + kFirstImageUnit) + " textures per shader stage, " +
-                               std::to_string(kFirstImageUnit) + " of them the height and normal maps" +
-                               (maxImageNodes < maxImageNodes_ ? ", one the noise table" : "") + ": at most " +
-                               std::to_string(maxImageNodes) + " image nodes (this one is number " + std::to_string(maxImageNodes + 1) + ")",
-                           {}, {}, first.node, 0, 0});
+    diagnostics.push_back(Diagnostic::error(ErrorCode::Gpu, std::to_string(material.samplers.size()) +
+                                                                " image nodes reach the output, but this GPU samples at most " +
+                                                                std::to_string(maxImageNodes_ + kFirstImageUnit) + " textures per shader stage, " +
+                                                                std::to_string(kFirstImageUnit) + " of them the height and normal maps" +
+                                                                (maxImageNodes < maxImageNodes_ ? ", one the noise table" : "") + ": at most " +
+                                                                std::to_string(maxImageNodes) + " image nodes (this one is number " +
+                                                                std::to_string(maxImageNodes + 1) + ")")
+                              .onNode(first.node));
     return false;
 }
 
@@ -189,19 +188,23 @@ bool MaterialRenderer::setGraph(const Graph& graph, Diagnostics& diagnostics) {
     bounds_.clear();  // bounds depend on parameter values too
     validated_ = std::move(validated);
     material_ = generateMaterial(graph_, validated_);
-    interpreted_ = lowerGraph(graph_, validated_, {}, notInterpretable_);
-    if (interpreted_) {
+    Result<GraphProgram> lowered = lowerGraph(graph_, validated_, {});
+    interpreted_.reset();
+    if (lowered) {
+        interpreted_ = std::move(*lowered);
         notInterpretable_.clear();
         interpreterMaterial_ = interpreterMaterial(*interpreted_);
         interpreterBuffers_.upload(*interpreted_);
+    } else {
+        notInterpretable_ = lowered.error().message;
     }
     notSpecialisable_ = uniformOverflow(material_, uniformComponentLimit_);
     if (!notSpecialisable_.empty()) {
         if (!interpreted_) {
-            diagnostics.push_back({Severity::Error, notSpecialisable_ + ", and the graph interpreter cannot run it: " + notInterpretable_, {}, {}, -1, 0, 0});
+            diagnostics.push_back(Diagnostic::error(ErrorCode::Gpu, notSpecialisable_ + ", and the graph interpreter cannot run it: " + notInterpretable_));
             return false;
         }
-        diagnostics.push_back({Severity::Warning, notSpecialisable_ + ": drawn through the graph interpreter", {}, {}, -1, 0, 0});
+        diagnostics.push_back(Diagnostic::warning(ErrorCode::Gpu, notSpecialisable_ + ": drawn through the graph interpreter"));
     }
     nodeImages_.clear();
     const bool ok = checkTextureUnits(material_, diagnostics) && loadImages(material_, diagnostics);
@@ -232,19 +235,19 @@ bool MaterialRenderer::loadImages(const MaterialGlsl& material, Diagnostics& dia
     limits.sideLimit = "GL_MAX_TEXTURE_SIZE of this GPU";
     const MaterialImages loaded = loadMaterialImages(graph_, nodes, images_, baseDir_, diagnostics, limits);
     bool ok = loaded.ok;
-    std::map<const ImageSampler*, std::string> refused;  // by the GPU: reported at each node, tried once
+    std::map<const ImageSampler*, Diagnostic> refused;  // by the GPU: reported at each node, tried once
     for (const auto& [node, image] : loaded.byNode) {
         if (!imageTextures_.count(image.get()) && !refused.count(image.get())) {
-            std::string error;
-            if (std::optional<gl::Texture> texture = uploadImageTexture(image->pixels(), error))
+            if (Result<gl::Texture> texture = uploadImageTexture(image->pixels()))
                 imageTextures_.emplace(image.get(), ImageTexture{image, std::move(*texture)});
             else
-                refused[image.get()] = error;
+                refused.emplace(image.get(), std::move(texture).error());
         }
         if (auto it = refused.find(image.get()); it != refused.end()) {
             const Node* n = graph_.findNode(node);
             const std::string path = n ? resolvePath(baseDir_, graph_.param(*n, "path").text) : std::string();
-            diagnostics.push_back({Severity::Error, "cannot use image '" + path + "': " + it->second, {}, imagePathPointer(graph_, node), node, 0, 0});
+            diagnostics.push_back(Diagnostic::error(it->second.code, "cannot use image '" + path + "': " + it->second.message)
+                                      .at(imagePathPointer(graph_, node), node));
             ok = false;
             continue;
         }
@@ -264,16 +267,14 @@ const MaterialGlsl& MaterialRenderer::materialFor(EvaluationPath path) const {
     return path == EvaluationPath::Interpreted && interpreted_ ? interpreterMaterial_ : material_;
 }
 
-std::optional<ShaderProgramSource> MaterialRenderer::source(ProgramKind kind, const ProgramVariant& variant, std::string& error,
-                                                            EvaluationPath path) const {
+Result<ShaderProgramSource> MaterialRenderer::source(ProgramKind kind, const ProgramVariant& variant, EvaluationPath path) const {
     ProgramVariant v = variant;
     v.noise = noiseLookup_;  // the renderer's choice (the bench compares them)
-    return assembleProgram(kind, materialFor(path), v, error);
+    return assembleProgram(kind, materialFor(path), v);
 }
 
 bool MaterialRenderer::programCached(ProgramKind kind, const ProgramVariant& variant, EvaluationPath path) const {
-    std::string error;
-    auto src = source(kind, variant, error, path);
+    auto src = source(kind, variant, path);
     return !src || cache_.find(toGl(src->stages)) != nullptr;
 }
 
@@ -305,19 +306,19 @@ gl::LinkedProgram* MaterialRenderer::compile(const ShaderProgramSource& source, 
     };
     for (const gl::ProgramError& e : result.errors)
         for (const MappedShaderError& m : mapShaderLog(e.log, source.origins)) {
-            Diagnostic d{Severity::Error, std::string(e.stage ? gl::stageName(*e.stage) : "link") + " shader: " + m.message,
-                         m.origin.kind == SourceOrigin::Kind::Node ? std::string() : m.origin.file, {}, nodeOf(m.origin), m.line, 0};
-            diagnostics.push_back(std::move(d));
+            diagnostics.push_back(Diagnostic::error(ErrorCode::Shader, std::string(e.stage ? gl::stageName(*e.stage) : "link") + " shader: " + m.message)
+                                      .inFile(m.origin.kind == SourceOrigin::Kind::Node ? std::string() : m.origin.file)
+                                      .onNode(nodeOf(m.origin))
+                                      .atLine(m.line));
         }
     return nullptr;
 }
 
 gl::LinkedProgram* MaterialRenderer::program(ProgramKind kind, const ProgramVariant& variant, Diagnostics& diagnostics,
                                              EvaluationPath path) {
-    std::string error;
-    auto src = source(kind, variant, error, path);
+    auto src = source(kind, variant, path);
     if (!src) {
-        diagnostics.push_back({Severity::Error, error, {}, {}, -1, 0, 0});
+        diagnostics.push_back(std::move(src).error());
         return nullptr;
     }
     return compile(*src, diagnostics);
@@ -359,10 +360,9 @@ void MaterialRenderer::setMaps(const ImagePixels& height, const ImagePixels& nor
 std::optional<BakedMaps> MaterialRenderer::bake(int size, const RenderSettings& settings, Diagnostics& diagnostics) {
     gl::LinkedProgram* p = program(ProgramKind::Bake, programVariant(settings), diagnostics, drawnPath());
     if (!p) return std::nullopt;
-    std::string error;
-    auto target = gl::RenderTarget::create({size, size, {gl::ColorFormat::RGBA32F}, gl::DepthFormat::None}, &error);
+    auto target = gl::RenderTarget::create({size, size, {gl::ColorFormat::RGBA32F}, gl::DepthFormat::None});
     if (!target) {
-        diagnostics.push_back({Severity::Error, "cannot bake at " + std::to_string(size) + "²: " + error, {}, {}, -1, 0, 0});
+        diagnostics.push_back(Diagnostic::error(ErrorCode::Gpu, "cannot bake at " + std::to_string(size) + "²: " + target.error().message));
         return std::nullopt;
     }
     GLint previous = 0, viewport[4] = {0, 0, 0, 0};
@@ -439,13 +439,12 @@ bool repairNonFiniteTexels(BakedMaps& maps, Diagnostics& diagnostics) {
                                " texels, the first at " + texelUv(first, maps.size) +
                                "; a divide whose divisor reaches 0 is the usual cause";
     if (!anyFinite) {
-        diagnostics.push_back({Severity::Error, "the bake has no finite height: " + counts, {}, {}, -1, 0, 0});
+        diagnostics.push_back(Diagnostic::error(ErrorCode::NonFinite, "the bake has no finite height: " + counts));
         return false;
     }
-    diagnostics.push_back({Severity::Warning,
-                           "the bake has " + counts + ". The height range is that of the finite heights: ±inf became its " +
-                               "ends, NaN 0 clamped into it, and those texels' normals flat",
-                           {}, {}, -1, 0, 0});
+    diagnostics.push_back(Diagnostic::warning(ErrorCode::NonFinite, "the bake has " + counts +
+                                                                        ". The height range is that of the finite heights: ±inf became its " +
+                                                                        "ends, NaN 0 clamped into it, and those texels' normals flat"));
     return true;
 }
 
@@ -519,8 +518,7 @@ std::optional<std::vector<MaterialRenderer::GpuJet>> MaterialRenderer::evaluateJ
 
 std::optional<MaterialRenderer::NodeValues> MaterialRenderer::evaluateNodes(const std::vector<SurfacePoint>& points,
                                                                           Diagnostics& diagnostics) {
-    std::string whyNot;
-    const std::optional<GraphProgram> traced = lowerGraphForTrace(graph_, validated_, whyNot);
+    const Result<GraphProgram> traced = lowerGraphForTrace(graph_, validated_);
     if (!traced) return std::nullopt;
     std::vector<float> values;
     if (!runEval(points, nullptr, std::nullopt, diagnostics, &*traced, &values)) return std::nullopt;
@@ -556,17 +554,15 @@ std::optional<std::vector<MaterialRenderer::GpuJet>> MaterialRenderer::runEval(
     // The interpreter runs the probe from buffers of its own; the generated code is generated for it.
     InterpreterBuffers probeBuffers;
     std::optional<GraphProgram> lowered;
-    std::string whyNot;
     if (traced) lowered = *traced;
-    else if (drawnPath() == EvaluationPath::Interpreted) lowered = lowerGraph(graph_, validated_, options, whyNot);
+    else if (drawnPath() == EvaluationPath::Interpreted) lowered = lowerGraph(graph_, validated_, options).toOptional();
     if (lowered) probeBuffers.upload(*lowered);
     const MaterialGlsl probed = lowered ? interpreterMaterial(*lowered, traced != nullptr) : generateMaterial(graph_, validated_, options);
-    std::string error;
     ProgramVariant evalVariant;
     evalVariant.noise = noiseLookup_;
-    auto src = assembleProgram(ProgramKind::Eval, probed, evalVariant, error);
+    auto src = assembleProgram(ProgramKind::Eval, probed, evalVariant);
     if (!src) {
-        diagnostics.push_back({Severity::Error, error, {}, {}, -1, 0, 0});
+        diagnostics.push_back(std::move(src).error());
         return std::nullopt;
     }
     gl::LinkedProgram* p = compile(*src, diagnostics);

@@ -89,9 +89,8 @@ public:
     // assembled afterwards use it. For measurement and tests; the default is kDefaultNoiseLookup.
     void setNoiseLookup(NoiseLookup noise) { noiseLookup_ = noise; }
     NoiseLookup noiseLookup() const { return noiseLookup_; }
-    // The assembled source of a kind (for export and tests).
-    std::optional<ShaderProgramSource> source(ProgramKind kind, const ProgramVariant& variant, std::string& error,
-                                              EvaluationPath path = EvaluationPath::Specialised) const;
+    // The assembled source of a kind (for export and tests); assembleProgram's error.
+    Result<ShaderProgramSource> source(ProgramKind kind, const ProgramVariant& variant, EvaluationPath path = EvaluationPath::Specialised) const;
 
     // Bakes the current graph at size × size on the GPU, uploads the result as the POM height texture
     // and the normal map, and returns it.
@@ -194,8 +193,8 @@ private:
 gl::Texture uploadTexture(const ImagePixels& pixels, bool precise);
 // An image node's texture: float32 with the image's own channel count (GL_R32F … GL_RGBA32F, so it
 // takes what the decoded image takes), the channels past it swizzled to repeat the last one, rows
-// flipped; linear filtering, repeat. nullopt with error when the driver refuses it (GL_OUT_OF_MEMORY),
-// which would otherwise leave a texture that samples as 0.
-std::optional<gl::Texture> uploadImageTexture(const ImagePixels& pixels, std::string& error);
+// flipped; linear filtering, repeat. An Image error when the driver refuses it (GL_OUT_OF_MEMORY),
+// which would otherwise leave a texture that samples as 0, or there are no pixels.
+Result<gl::Texture> uploadImageTexture(const ImagePixels& pixels);
 
 }  // namespace relevo

@@ -268,9 +268,8 @@ TEST(BenchMerge, ResultsCsvRoundTripsAndALaterRunReplacesACase) {
     relevo::bench::CaseResult b = a;
     b.surface = "sphere";
     std::array<int, 2> size{};
-    std::string error;
-    const auto parsed = relevo::bench::parseResultsCsv(relevo::bench::csvHeader() + csvRow(a, env) + csvRow(b, env), size, error);
-    ASSERT_TRUE(parsed) << error;
+    const auto parsed = relevo::bench::parseResultsCsv(relevo::bench::csvHeader() + csvRow(a, env) + csvRow(b, env), size);
+    ASSERT_TRUE(parsed) << parsed.error().message;
     ASSERT_EQ(parsed->size(), 2u);
     EXPECT_EQ(size, (std::array<int, 2>{800, 600}));
     EXPECT_EQ(csvRow((*parsed)[0], env), csvRow(a, env));  // every column survives
@@ -295,15 +294,18 @@ TEST(BenchMerge, ABadResultsCsvNamesTheLineAndColumn) {
     a.variant = "pom";
     std::string row = csvRow(a, env);
     std::array<int, 2> size{};
-    std::string error;
-    EXPECT_FALSE(relevo::bench::parseResultsCsv("table,name\n1,x\n", size, error));
-    EXPECT_NE(error.find("line 1: no column"), std::string::npos) << error;
+    const auto noColumn = relevo::bench::parseResultsCsv("table,name\n1,x\n", size);
+    ASSERT_FALSE(noColumn);
+    EXPECT_NE(noColumn.error().message.find("line 1: no column"), std::string::npos) << noColumn.error().message;
     const std::string bad = row.replace(row.find(",800,"), 5, ",wide,");
-    EXPECT_FALSE(relevo::bench::parseResultsCsv(relevo::bench::csvHeader() + csvRow(a, env) + bad, size, error));
-    EXPECT_EQ(error, "line 3: bad width") << error;
+    const auto badWidth = relevo::bench::parseResultsCsv(relevo::bench::csvHeader() + csvRow(a, env) + bad, size);
+    ASSERT_FALSE(badWidth);
+    EXPECT_EQ(badWidth.error().message, "line 3: bad width");
     env.width = 640;
-    EXPECT_FALSE(relevo::bench::parseResultsCsv(relevo::bench::csvHeader() + csvRow(a, env) + row.replace(row.find(",wide,"), 6, ",800,"), size, error));
-    EXPECT_NE(error.find("frame size"), std::string::npos) << error;
+    const auto otherSize =
+        relevo::bench::parseResultsCsv(relevo::bench::csvHeader() + csvRow(a, env) + row.replace(row.find(",wide,"), 6, ",800,"), size);
+    ASSERT_FALSE(otherSize);
+    EXPECT_NE(otherSize.error().message.find("frame size"), std::string::npos) << otherSize.error().message;
 }
 
 // Issue #13 item 7: the editor table writes editor.csv with the measures the issue names (a quick,

@@ -16,6 +16,7 @@
 #include "core/limits.h"
 #include "core/recent_files.h"
 #include "tests/support/files.h"
+#include "tests/support/status.h"
 
 namespace relevo {
 namespace {
@@ -36,8 +37,7 @@ Preset workPreset(const std::string& description) {
 class Recovery : public ::testing::Test {
 protected:
     void SetUp() override {
-        std::string error;
-        ASSERT_TRUE(savePresetFile(workPreset("on disk"), doc(), error)) << error;
+        ASSERT_TRUE(test::succeeded(savePresetFile(workPreset("on disk"), doc())));
     }
     std::string recoveryDir() const { return (tmp_.path() / "recovery").string(); }
     std::string doc() const { return (tmp_.path() / "marble.json").string(); }
@@ -67,8 +67,7 @@ void expectIgnoredWith(const std::vector<std::string>& ignored, const std::strin
 
 TEST_F(Recovery, AGoodRecoveryRoundTripsForItsDocumentUnderAnyNameOfIt) {
     const Preset work = workPreset("unsaved work");
-    std::string error;
-    ASSERT_TRUE(autosave_.write(work, doc(), error)) << error;
+    ASSERT_TRUE(test::succeeded(autosave_.write(work, doc())));
     const std::string file = autosave_.recoveryPath(doc());
     EXPECT_EQ(fs::path(file).parent_path(), fs::path(recoveryDir()));
     EXPECT_EQ(fs::path(file).filename().string().rfind("marble-", 0), 0u) << file;
@@ -90,8 +89,7 @@ TEST_F(Recovery, AGoodRecoveryRoundTripsForItsDocumentUnderAnyNameOfIt) {
 }
 
 TEST_F(Recovery, AnotherDocumentsRecoveryIsNotOfferedNorOpened) {
-    std::string error;
-    ASSERT_TRUE(autosave_.write(workPreset("victim's"), other(), error)) << error;
+    ASSERT_TRUE(test::succeeded(autosave_.write(workPreset("victim's"), other())));
     std::vector<std::string> ignored;
     EXPECT_TRUE(autosave_.pending(doc(), &ignored).empty());
     EXPECT_TRUE(Autosave(recoveryDir()).pending("", &ignored).empty());  // a document's file is not unsaved work
@@ -101,13 +99,13 @@ TEST_F(Recovery, AnotherDocumentsRecoveryIsNotOfferedNorOpened) {
 
 TEST_F(Recovery, ARecordedPathOtherThanTheOneItsNameDerivesFromIsRefused) {
     // The victim's recovery copied to the name of marble.json's: Recover + Save would have written victim.json.
-    std::string error;
-    ASSERT_TRUE(autosave_.write(workPreset("victim's"), other(), error)) << error;
+    ASSERT_TRUE(test::succeeded(autosave_.write(workPreset("victim's"), other())));
     fs::create_directories(recoveryDir());
     fs::copy_file(autosave_.recoveryPath(other()), autosave_.recoveryPath(doc()));
     std::vector<std::string> ignored;
     EXPECT_TRUE(autosave_.pending(doc(), &ignored).empty());
     expectIgnoredWith(ignored, autosave_.recoveryPath(doc()), "records the document '" + Autosave::canonicalDocument(other()) + "'");
+    EXPECT_TRUE(test::failedWith(Autosave::readRecovery(autosave_.recoveryPath(doc()), Autosave::canonicalDocument(doc())), ErrorCode::Schema));
     // Unsaved work's name with a document recorded inside is refused the same way.
     Autosave later(recoveryDir());
     const std::string untitled = (fs::path(recoveryDir()) / "untitled-0123456789abcdef.autosave").string();
@@ -119,14 +117,15 @@ TEST_F(Recovery, ARecordedPathOtherThanTheOneItsNameDerivesFromIsRefused) {
 
 TEST_F(Recovery, ASymbolicLinkIsNotFollowed) {
     // A valid recovery of this very document elsewhere, linked in: the link is refused all the same.
-    std::string error;
     Autosave elsewhere((tmp_.path() / "elsewhere").string());
-    ASSERT_TRUE(elsewhere.write(workPreset("linked"), doc(), error)) << error;
+    ASSERT_TRUE(test::succeeded(elsewhere.write(workPreset("linked"), doc())));
     fs::create_directories(recoveryDir());
     fs::create_symlink(elsewhere.recoveryPath(doc()), autosave_.recoveryPath(doc()));
     std::vector<std::string> ignored;
     EXPECT_TRUE(autosave_.pending(doc(), &ignored).empty());
     expectIgnoredWith(ignored, autosave_.recoveryPath(doc()), "symbolic link");
+    EXPECT_TRUE(
+        test::failedWith(Autosave::readRecovery(autosave_.recoveryPath(doc()), Autosave::canonicalDocument(doc())), ErrorCode::NotRegularFile));
 }
 
 TEST_F(Recovery, AFifoIsRefusedWithoutBlocking) {
@@ -144,8 +143,7 @@ TEST_F(Recovery, AFifoIsRefusedWithoutBlocking) {
 
 TEST_F(Recovery, AFileOfAnotherUserIsRefused) {
     if (::geteuid() != 0) GTEST_SKIP() << "changing a file's owner needs root";
-    std::string error;
-    ASSERT_TRUE(autosave_.write(workPreset("planted"), doc(), error)) << error;
+    ASSERT_TRUE(test::succeeded(autosave_.write(workPreset("planted"), doc())));
     ASSERT_EQ(::chown(autosave_.recoveryPath(doc()).c_str(), 65534, 65534), 0);
     std::vector<std::string> ignored;
     EXPECT_TRUE(autosave_.pending(doc(), &ignored).empty());
@@ -153,8 +151,7 @@ TEST_F(Recovery, AFileOfAnotherUserIsRefused) {
 }
 
 TEST_F(Recovery, HostileContentsAreRefusedWithALineNamingTheFile) {
-    std::string error;
-    ASSERT_TRUE(autosave_.write(workPreset("good"), doc(), error)) << error;
+    ASSERT_TRUE(test::succeeded(autosave_.write(workPreset("good"), doc())));
     const std::string file = autosave_.recoveryPath(doc()), good = readBytes(file);
     const std::string header = good.substr(0, good.find('\n') + 1);
     const std::string headerNoDocument = "{\"format\":\"relevo-recovery\",\"version\":2}\n";
@@ -207,9 +204,8 @@ TEST_F(Recovery, AnOversizedFileIsRefusedBeforeItIsRead) {
 
 TEST_F(Recovery, UnsavedWorkIsKeyedPerSessionAndOfferedOnlyWithoutADocument) {
     Autosave crashed(recoveryDir()), running(recoveryDir());
-    std::string error;
-    ASSERT_TRUE(crashed.write(workPreset("crashed session"), "", error)) << error;
-    ASSERT_TRUE(running.write(workPreset("this session"), "", error)) << error;
+    ASSERT_TRUE(test::succeeded(crashed.write(workPreset("crashed session"), "")));
+    ASSERT_TRUE(test::succeeded(running.write(workPreset("this session"), "")));
     EXPECT_NE(crashed.recoveryPath(""), running.recoveryPath(""));
     const auto found = running.pending("");
     ASSERT_EQ(found.size(), 1u);  // not its own live file
@@ -221,15 +217,15 @@ TEST_F(Recovery, UnsavedWorkIsKeyedPerSessionAndOfferedOnlyWithoutADocument) {
 }
 
 TEST(OwnRegularFile, DevicesAndFoldersAreRefused) {
-    std::string text, error;
-    EXPECT_FALSE(readOwnRegularFile("/dev/zero", text, error, 1024));
-    EXPECT_NE(error.find("/dev/zero: it is a character device"), std::string::npos) << error;
+    const Result<std::string> device = readOwnRegularFile("/dev/zero", 1024);
+    ASSERT_TRUE(test::failedWith(device, ErrorCode::NotRegularFile));
+    EXPECT_EQ(device.error().file, "/dev/zero");
+    EXPECT_NE(locatedMessage(device.error()).find("/dev/zero: it is a character device"), std::string::npos) << locatedMessage(device.error());
     TempDir tmp;
-    EXPECT_FALSE(readOwnRegularFile(tmp.path().string(), text, error, 1024));
-    EXPECT_NE(error.find("a folder"), std::string::npos) << error;
-    bool missing = false;
-    EXPECT_FALSE(readOwnRegularFile((tmp.path() / "none").string(), text, error, 1024, &missing));
-    EXPECT_TRUE(missing);
+    const Result<std::string> folder = readOwnRegularFile(tmp.path().string(), 1024);
+    ASSERT_TRUE(test::failedWith(folder, ErrorCode::NotRegularFile));
+    EXPECT_NE(folder.error().message.find("a folder"), std::string::npos) << folder.error().message;
+    EXPECT_TRUE(test::failedWith(readOwnRegularFile((tmp.path() / "none").string(), 1024), ErrorCode::FileMissing));
 }
 
 class Recent : public ::testing::Test {

@@ -111,11 +111,10 @@ public:
     void add(const std::string& path, ImagePixels pixels) {
         images_[path] = std::make_shared<const ImageSampler>(std::move(pixels));
     }
-    std::shared_ptr<const ImageSampler> load(const std::string& path, std::string& error) override {
+    Result<std::shared_ptr<const ImageSampler>> load(const std::string& path) override {
         auto it = images_.find(path);
         if (it != images_.end()) return it->second;
-        error = "cannot read image '" + path + "': no such file";
-        return nullptr;
+        return Diagnostic::error(ErrorCode::Image, "cannot read image '" + path + "': no such file");
     }
 
 private:

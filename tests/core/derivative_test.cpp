@@ -39,12 +39,12 @@ using Vec3 = std::array<double, 3>;
 // without an image library.
 class SyntheticImages : public ImageLoader {
 public:
-    std::shared_ptr<const ImageSampler> load(const std::string&, std::string&) override {
+    Result<std::shared_ptr<const ImageSampler>> load(const std::string&) override {
         ImagePixels pixels{7, 5, 3, {}};
         std::mt19937 rng(99);
         std::uniform_real_distribution<float> unit(0.0f, 1.0f);
         for (int i = 0; i < pixels.width * pixels.height * pixels.channels; ++i) pixels.data.push_back(unit(rng));
-        return std::make_shared<ImageSampler>(std::move(pixels));
+        return std::make_shared<const ImageSampler>(std::move(pixels));
     }
 };
 
@@ -284,8 +284,7 @@ TEST(Derivatives, KinksTakeTheDocumentedSide) {
 
 TEST(Derivatives, ImageDerivativeTakesTheCellAboveATexelCentre) {
     SyntheticImages images;
-    std::string error;
-    const auto image = images.load("", error);
+    const std::shared_ptr<const ImageSampler> image = *images.load("");
     const int w = image->pixels().width;
     // At a texel centre u = (i + ½)/w the blend's cell is [i, i + 1]: the slope is (texel i+1 − texel i)·w.
     const double u = (2 + 0.5) / w, v = (1 + 0.25) / image->pixels().height;

@@ -6,6 +6,7 @@
 
 #include "core/glsl_generator.h"
 #include "core/shader_library.h"
+#include "tests/support/status.h"
 
 namespace relevo {
 namespace {
@@ -18,10 +19,9 @@ std::string libraryText(const char* path) {
 }
 
 std::string assembledText(const std::string& text, NoiseLookup noise = kDefaultNoiseLookup) {
-    std::string error;
-    const std::optional<std::string> out = assembleStageText(text, noise, error);
-    EXPECT_TRUE(out.has_value()) << error;
-    return out.value_or("");
+    const Result<std::string> out = assembleStageText(text, noise);
+    EXPECT_TRUE(test::succeeded(out));
+    return out ? *out : std::string();
 }
 
 TEST(GlslAssembly, PragmasMayHaveBlanksAroundTheirWords) {
@@ -70,9 +70,9 @@ TEST(GlslAssembly, TheFirstLineIsCopiedEvenWhenItIsAPragma) {
 }
 
 TEST(GlslAssembly, AMissingFileIsAnError) {
-    std::string error;
-    EXPECT_FALSE(assembleStageText("#version 450\n#pragma relevo include \"lib/missing.glsl\"\n", kDefaultNoiseLookup, error));
-    EXPECT_EQ(error, "missing shader file shaders/lib/missing.glsl");
+    const Result<std::string> out = assembleStageText("#version 450\n#pragma relevo include \"lib/missing.glsl\"\n", kDefaultNoiseLookup);
+    ASSERT_TRUE(test::failedWith(out, ErrorCode::Internal));
+    EXPECT_EQ(out.error().message, "missing shader file shaders/lib/missing.glsl");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "core/graph_builder.h"
 #include "core/preset.h"
 #include "test_support.h"
+#include "tests/support/status.h"
 
 namespace relevo {
 namespace {
@@ -17,9 +18,8 @@ MaterialGlsl generate(const Graph& g, const GenerateOptions& o = {}) {
 }
 
 std::string assembled(ProgramKind kind, const Graph& g) {
-    std::string error;
-    auto p = assembleProgram(kind, generate(g), TessSpacing::Equal, error);
-    EXPECT_TRUE(p.has_value()) << error;
+    auto p = assembleProgram(kind, generate(g), TessSpacing::Equal);
+    EXPECT_TRUE(test::succeeded(p));
     const StageSources& s = p->stages;
     return s.vertex + s.tessControl + s.tessEvaluation + s.fragment + s.compute;
 }
@@ -87,9 +87,8 @@ TEST(GlslGenerator, NoPresetStringReachesTheSource) {
 
 TEST(GlslGenerator, LineMarkersMapErrorsBackToNodes) {
     const Graph g = thesisMarble();
-    std::string error;
-    auto p = assembleProgram(ProgramKind::Tessellated, generate(g), TessSpacing::Equal, error);
-    ASSERT_TRUE(p.has_value());
+    auto p = assembleProgram(ProgramKind::Tessellated, generate(g), TessSpacing::Equal);
+    ASSERT_TRUE(test::succeeded(p));
     // Node 9 (stripes) is called under #line 1 <kNodeSourceBase + 9>.
     EXPECT_NE(p->stages.tessEvaluation.find("#line " + std::to_string((kNodeSourceBase + 9) * 1000 + 1) + " " +
                                              std::to_string(kNodeSourceBase + 9) + "\n"),
@@ -122,9 +121,8 @@ TEST(GlslGenerator, LineMarkersMapErrorsBackToNodes) {
 }
 
 TEST(GlslGenerator, LibraryFilesAreIncludedOnceAndMapped) {
-    std::string error;
-    auto p = assembleProgram(ProgramKind::Pom, generate(thesisRidge()), TessSpacing::FractionalOdd, error);
-    ASSERT_TRUE(p.has_value());
+    auto p = assembleProgram(ProgramKind::Pom, generate(thesisRidge()), TessSpacing::FractionalOdd);
+    ASSERT_TRUE(test::succeeded(p));
     const std::string& frag = p->stages.fragment;
     std::size_t count = 0;
     for (std::size_t at = frag.find("float relevo_noise("); at != std::string::npos; at = frag.find("float relevo_noise(", at + 1)) ++count;

@@ -175,12 +175,9 @@ TEST(Nodes, ImageHeightSamplesLikeGlLinearRepeat) {
 // An ImageLoader serving one in-memory image, to test the node without files.
 class FakeImages : public ImageLoader {
 public:
-    std::shared_ptr<const ImageSampler> load(const std::string& path, std::string& error) override {
-        if (path != "/images/h.png") {
-            error = "cannot read image '" + path + "'";
-            return nullptr;
-        }
-        return std::make_shared<ImageSampler>(ImagePixels{2, 1, 2, {0.0f, 0.2f, 1.0f, 0.6f}});
+    Result<std::shared_ptr<const ImageSampler>> load(const std::string& path) override {
+        if (path != "/images/h.png") return Diagnostic::error(ErrorCode::Image, "cannot read image '" + path + "'");
+        return std::make_shared<const ImageSampler>(ImagePixels{2, 1, 2, {0.0f, 0.2f, 1.0f, 0.6f}});
     }
 };
 

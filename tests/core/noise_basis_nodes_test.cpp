@@ -17,6 +17,7 @@
 #include "core/value_noise.h"
 #include "core/voronoi.h"
 #include "test_support.h"
+#include "tests/support/status.h"
 
 namespace relevo {
 namespace {
@@ -240,9 +241,8 @@ TEST(NoiseBasisNodes, OnlyGraphsUsingAFamilyEnableItsInterpreterCases) {
     auto material = [](const std::string& type, const std::vector<std::pair<std::string, ParamValue>>& params) {
         OneNode t = oneNode(type, params);
         const ValidatedGraph v = validate(t.graph);
-        std::string whyNot;
-        const std::optional<GraphProgram> program = lowerGraph(t.graph, v, {}, whyNot);
-        EXPECT_TRUE(program) << whyNot;
+        const Result<GraphProgram> program = lowerGraph(t.graph, v, {});
+        EXPECT_TRUE(test::succeeded(program));
         return program ? interpreterMaterial(*program).code : std::string();
     };
     const std::string cellular = "#define RELEVO_INTERP_CELLULAR\n", gradient = "#define RELEVO_INTERP_GRADIENT_NOISE\n";
@@ -260,9 +260,8 @@ TEST(NoiseBasisNodes, OnlyGraphsUsingAFamilyEnableItsInterpreterCases) {
     auto program = [](const std::string& materialCode) {
         MaterialGlsl m;
         m.code = materialCode;
-        std::string error;
-        const auto source = assembleProgram(ProgramKind::Eval, m, ProgramVariant{}, error);
-        EXPECT_TRUE(source) << error;
+        const auto source = assembleProgram(ProgramKind::Eval, m, ProgramVariant{});
+        EXPECT_TRUE(test::succeeded(source));
         return source ? source->stages.compute : std::string();
     };
     const std::string perlinProgram = program(material("fbm", {})), voronoiProgram = program(voronoi);

@@ -11,6 +11,7 @@
 #include "core/preset.h"
 #include "test_support.h"
 #include "tests/support/files.h"
+#include "tests/support/status.h"
 
 namespace relevo {
 namespace {
@@ -101,6 +102,7 @@ TEST(Preset, MissingFileNamesIt) {
     PresetLoad load = loadPresetFile("/nonexistent/folder/x.json");
     ASSERT_EQ(load.diagnostics.size(), 1u);
     EXPECT_EQ(load.diagnostics[0].file, "/nonexistent/folder/x.json");
+    EXPECT_EQ(load.diagnostics[0].code, ErrorCode::FileMissing);
     EXPECT_NE(load.diagnostics[0].message.find("cannot open"), std::string::npos);
 }
 
@@ -110,6 +112,7 @@ TEST(Preset, OversizedFileIsRefusedBeforeParsing) {
     std::ofstream(f) << std::string(5 * 1024 * 1024, ' ');
     PresetLoad load = loadPresetFile(f.string());
     ASSERT_FALSE(load.preset.has_value());
+    EXPECT_TRUE(test::hasErrorCode(load.diagnostics, ErrorCode::FileTooLarge));
     EXPECT_TRUE(test::hasErrorContaining(load.diagnostics, "larger than the limit"));
 }
 
@@ -124,9 +127,8 @@ Preset sample(double frequency) {
 TEST(AtomicSave, WritesAndReplaces) {
     TempDir dir;
     const std::string target = (dir.path() / "m.json").string();
-    std::string error;
-    ASSERT_TRUE(savePresetFile(sample(2), target, error)) << error;
-    ASSERT_TRUE(savePresetFile(sample(3), target, error)) << error;
+    ASSERT_TRUE(test::succeeded(savePresetFile(sample(2), target)));
+    ASSERT_TRUE(test::succeeded(savePresetFile(sample(3), target)));
     EXPECT_EQ(relevo::test::readBytes(target), serializePreset(sample(3)));
     EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1) << "no temporary left";
 }
@@ -134,12 +136,11 @@ TEST(AtomicSave, WritesAndReplaces) {
 TEST(AtomicSave, FailureBeforeRenameLeavesOldFileIntact) {
     TempDir dir;
     const std::string target = (dir.path() / "m.json").string();
-    std::string error;
-    ASSERT_TRUE(savePresetFile(sample(2), target, error));
+    ASSERT_TRUE(test::succeeded(savePresetFile(sample(2), target)));
     const std::string before = relevo::test::readBytes(target);
     AtomicWriteHooks crash;
     crash.beforeRename = [] { throw std::runtime_error("simulated crash"); };
-    EXPECT_THROW(savePresetFile(sample(3), target, error, crash), std::runtime_error);
+    EXPECT_THROW((void)savePresetFile(sample(3), target, crash), std::runtime_error);
     EXPECT_EQ(relevo::test::readBytes(target), before);
     EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1) << "temporary removed";
 }
@@ -147,16 +148,14 @@ TEST(AtomicSave, FailureBeforeRenameLeavesOldFileIntact) {
 TEST(AtomicSave, ProcessKilledBeforeRenameLeavesOldFileIntact) {
     TempDir dir;
     const std::string target = (dir.path() / "m.json").string();
-    std::string error;
-    ASSERT_TRUE(savePresetFile(sample(2), target, error));
+    ASSERT_TRUE(test::succeeded(savePresetFile(sample(2), target)));
     const std::string before = relevo::test::readBytes(target);
     const pid_t child = ::fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
         AtomicWriteHooks die;
         die.beforeRename = [] { ::_exit(9); };  // the process vanishes with the new file written but not renamed
-        std::string e;
-        savePresetFile(sample(3), target, e, die);
+        (void)savePresetFile(sample(3), target, die);
         ::_exit(0);
     }
     int status = 0;
@@ -167,18 +166,17 @@ TEST(AtomicSave, ProcessKilledBeforeRenameLeavesOldFileIntact) {
 }
 
 TEST(AtomicSave, UnwritableFolderReportsAndChangesNothing) {
-    std::string error;
-    EXPECT_FALSE(savePresetFile(sample(2), "/nonexistent/folder/m.json", error));
-    EXPECT_NE(error.find("/nonexistent/folder/m.json"), std::string::npos);
+    const Status saved = savePresetFile(sample(2), "/nonexistent/folder/m.json");
+    ASSERT_TRUE(test::failedWith(saved, ErrorCode::FileIo));
+    EXPECT_NE(saved.error().message.find("/nonexistent/folder/m.json"), std::string::npos);
 }
 
 TEST(AtomicSave, KeepsPermissionsOfTheReplacedFile) {
     TempDir dir;
     const std::string target = (dir.path() / "m.json").string();
-    std::string error;
-    ASSERT_TRUE(savePresetFile(sample(2), target, error));
+    ASSERT_TRUE(test::succeeded(savePresetFile(sample(2), target)));
     fs::permissions(target, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
-    ASSERT_TRUE(savePresetFile(sample(3), target, error));
+    ASSERT_TRUE(test::succeeded(savePresetFile(sample(3), target)));
     EXPECT_EQ(fs::status(target).permissions() & fs::perms::all,
               fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
 }

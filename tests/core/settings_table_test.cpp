@@ -9,6 +9,7 @@
 
 #include "core/preset.h"
 #include "core/settings_table.h"
+#include "tests/support/status.h"
 
 namespace relevo {
 namespace {
@@ -45,7 +46,7 @@ TEST(SettingsTable, EveryRowRoundTripsAtBothEndsOfItsRange) {
             if (d.type == SettingType::Integer && d.key == "pomMinSamples") s.pomMaxSamples = int(d.max);
             EXPECT_EQ(reloaded(s), s) << d.key << " = " << v[0];
             MaterialSettings conformed = s;
-            EXPECT_FALSE(conformSettings(conformed)) << d.key;
+            EXPECT_TRUE(test::succeeded(conformSettings(conformed))) << d.key;
             EXPECT_EQ(conformed, s) << d.key;
         }
     }
@@ -58,12 +59,12 @@ TEST(SettingsTable, TheEditsClampLandsInsideTheLoadersRange) {
             MaterialSettings s;
             d.set(s, {past, past, past});
             if (d.type == SettingType::Patches && past < d.min) {
-                EXPECT_TRUE(conformSettings(s)) << d.key << ": a side below 1 is refused";
+                EXPECT_TRUE(test::failedWith(conformSettings(s), ErrorCode::ParamRange)) << d.key << ": a side below 1 is refused";
                 continue;
             }
             if (d.key == "pomMinSamples" && past > d.max) s.pomMaxSamples = int(d.max);
             if (d.key == "pomMaxSamples" && past < d.min) s.pomMinSamples = 1;
-            ASSERT_FALSE(conformSettings(s)) << d.key << " = " << past;
+            ASSERT_TRUE(test::succeeded(conformSettings(s))) << d.key << " = " << past;
             const SettingValue v = d.get(s);
             for (int c = 0; c < d.components; ++c) EXPECT_EQ(v[std::size_t(c)], past < d.min ? d.min : d.max) << d.key;
             EXPECT_EQ(reloaded(s), s) << d.key;
@@ -71,10 +72,10 @@ TEST(SettingsTable, TheEditsClampLandsInsideTheLoadersRange) {
     }
     MaterialSettings nan;
     nan.heightScale = std::nan("");
-    EXPECT_TRUE(conformSettings(nan));
+    EXPECT_TRUE(test::failedWith(conformSettings(nan), ErrorCode::ParamRange));
     MaterialSettings unknown;
     unknown.surface = static_cast<SurfaceKind>(9);
-    EXPECT_TRUE(conformSettings(unknown));
+    EXPECT_TRUE(test::failedWith(conformSettings(unknown), ErrorCode::ParamRange));
 }
 
 TEST(SettingsTable, TheLoaderAndTheEditShareTheRulesBetweenSettings) {
@@ -87,12 +88,15 @@ TEST(SettingsTable, TheLoaderAndTheEditShareTheRulesBetweenSettings) {
     EXPECT_EQ(problems[0].key, "pomMinSamples");
     EXPECT_EQ(problems[1].key, "lightDirection");
     MaterialSettings edited = s;
-    EXPECT_EQ(conformSettings(edited), problems[0].message);
+    const Status conformed = conformSettings(edited);
+    ASSERT_TRUE(test::failedWith(conformed, ErrorCode::ParamRule));
+    EXPECT_EQ(conformed.error().message, problems[0].message);
     const PresetLoad load = parsePreset(serializePreset(withSettings(s)), "rules.json");
     EXPECT_FALSE(load.preset);
     ASSERT_EQ(load.diagnostics.size(), 2u);
     EXPECT_EQ(load.diagnostics[0].pointer, "/settings/pomMinSamples");
     EXPECT_EQ(load.diagnostics[0].message, problems[0].message);
+    EXPECT_EQ(load.diagnostics[0].code, ErrorCode::ParamRule);
     EXPECT_EQ(load.diagnostics[1].pointer, "/settings/lightDirection");
 }
 

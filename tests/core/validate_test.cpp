@@ -5,13 +5,23 @@
 #include "core/graph_builder.h"
 #include "core/validate.h"
 #include "test_support.h"
+#include "tests/support/status.h"
 
 namespace relevo {
 namespace {
 
+using test::hasErrorCode;
 using test::hasErrorContaining;
 
-const Diagnostic* find(const Diagnostics& ds, const std::string& text) {
+// The first diagnostic of this kind.
+const Diagnostic* find(const Diagnostics& ds, ErrorCode code) {
+    for (const auto& d : ds)
+        if (d.code == code) return &d;
+    return nullptr;
+}
+
+// The diagnostic whose message names this (a pin, a value), to check where it is located.
+const Diagnostic* naming(const Diagnostics& ds, const std::string& text) {
     for (const auto& d : ds)
         if (d.message.find(text) != std::string::npos) return &d;
     return nullptr;
@@ -37,7 +47,7 @@ TEST(Validate, CycleNamesItsNodes) {
     b.link(b.constant(1), "out", a, "b").link(b.constant(2), "out", m, "b").link(s, "out", out, "displacement");
     const ValidatedGraph v = validate(g);
     EXPECT_FALSE(v.ok);
-    const Diagnostic* d = find(v.diagnostics, "cycle");
+    const Diagnostic* d = find(v.diagnostics, ErrorCode::Cycle);
     ASSERT_NE(d, nullptr);
     EXPECT_EQ(d->message, "cycle through nodes 1 → 2 → 3 → 1");
     EXPECT_EQ(d->nodeId, 1);
@@ -50,6 +60,7 @@ TEST(Validate, SelfLoopIsACycle) {
     const NodeId a = b.add("abs");
     const NodeId out = b.add("output");
     b.link(a, "out", a, "x").link(a, "out", out, "displacement");
+    EXPECT_TRUE(hasErrorCode(validate(g).diagnostics, ErrorCode::Cycle));
     EXPECT_TRUE(hasErrorContaining(validate(g).diagnostics, "cycle through nodes 1 → 1"));
 }
 
@@ -64,6 +75,7 @@ TEST(Validate, CycleIsFoundPastADeadEndSuccessor) {
     b.link(sin, "out", sin, "x").link(sin, "out", abs, "x").link(sin, "out", out, "displacement");
     const ValidatedGraph v = validate(g);
     EXPECT_FALSE(v.ok);
+    EXPECT_TRUE(hasErrorCode(v.diagnostics, ErrorCode::Cycle));
     EXPECT_TRUE(hasErrorContaining(v.diagnostics, "cycle through nodes 2 → 2"));
 }
 
@@ -73,8 +85,9 @@ TEST(Validate, UnknownNodeType) {
     GraphBuilder b(g);
     b.link(b.constant(0), "out", b.add("output"), "displacement");
     const ValidatedGraph v = validate(g);
-    const Diagnostic* d = find(v.diagnostics, "unknown node type 'wobble'");
+    const Diagnostic* d = find(v.diagnostics, ErrorCode::UnknownNodeType);
     ASSERT_NE(d, nullptr);
+    EXPECT_EQ(d->message, "unknown node type 'wobble'");
     EXPECT_EQ(d->nodeId, 1);
     EXPECT_EQ(d->pointer, "/nodes/0/type");
 }
@@ -87,10 +100,14 @@ TEST(Validate, DanglingLinks) {
     b.link(b.constant(1), "result", out, "base_color");   // constant has no output 'result'
     b.link(b.constant(1), "out", out, "roughness");       // output has no input 'roughness'
     const ValidatedGraph v = validate(g);
+    int links = 0;
+    for (const Diagnostic& d : v.diagnostics) links += d.code == ErrorCode::Link;
+    EXPECT_EQ(links, 3);
     EXPECT_TRUE(hasErrorContaining(v.diagnostics, "dangling link: source node 7 does not exist"));
     EXPECT_TRUE(hasErrorContaining(v.diagnostics, "has no output 'result'"));
     EXPECT_TRUE(hasErrorContaining(v.diagnostics, "has no input 'roughness'"));
-    EXPECT_EQ(find(v.diagnostics, "roughness")->pointer, "/links/2/to");
+    ASSERT_NE(naming(v.diagnostics, "roughness"), nullptr);
+    EXPECT_EQ(naming(v.diagnostics, "roughness")->pointer, "/links/2/to");
 }
 
 TEST(Validate, TypeMismatch) {
@@ -100,7 +117,7 @@ TEST(Validate, TypeMismatch) {
     const NodeId out = b.add("output");
     b.link(pos, "out", out, "displacement");  // vec3 into float
     const ValidatedGraph v = validate(g);
-    const Diagnostic* d = find(v.diagnostics, "type mismatch");
+    const Diagnostic* d = find(v.diagnostics, ErrorCode::TypeMismatch);
     ASSERT_NE(d, nullptr);
     EXPECT_EQ(d->message, "type mismatch: 1.out is vec3 but 2.displacement takes float (use a 'split' node to pick a component)");
     EXPECT_EQ(d->nodeId, out);
@@ -115,6 +132,7 @@ TEST(Validate, GenericVec2WithVec3IsAMismatch) {
     b.link(add, "out", split, "v");
     const NodeId out = b.add("output");
     b.link(split, "x", out, "displacement");
+    EXPECT_TRUE(hasErrorCode(validate(g).diagnostics, ErrorCode::TypeMismatch));
     EXPECT_TRUE(hasErrorContaining(validate(g).diagnostics, "input 'b' is vec3 but 'a' is vec2"));
 }
 
@@ -137,8 +155,9 @@ TEST(Validate, MissingRequiredInput) {
     GraphBuilder b(g);
     const NodeId out = b.add("output");
     const ValidatedGraph v = validate(g);
-    const Diagnostic* d = find(v.diagnostics, "missing required input 'displacement'");
+    const Diagnostic* d = find(v.diagnostics, ErrorCode::MissingInput);
     ASSERT_NE(d, nullptr);
+    EXPECT_NE(d->message.find("missing required input 'displacement'"), std::string::npos) << d->message;
     EXPECT_EQ(d->nodeId, out);
 }
 
@@ -163,16 +182,19 @@ TEST(Validate, UnlinkedInputsReadTheirInlineValues) {
     b.set(mix, "t", ParamValue::makeVec3(7.0, 7.0, 7.0));  // out of nothing's range: 1e6 is the limit
     EXPECT_TRUE(validate(g).ok);
     b.set(mix, "t", ParamValue::makeVec3(2e6, 0, 0));
+    EXPECT_TRUE(hasErrorCode(validate(g).diagnostics, ErrorCode::ParamRange));
     EXPECT_TRUE(hasErrorContaining(validate(g).diagnostics, "expected number in"));
 }
 
 TEST(Validate, NoOutputAndTwoOutputs) {
     Graph none;
     none.addNode("noise");
+    EXPECT_TRUE(hasErrorCode(validate(none).diagnostics, ErrorCode::Output));
     EXPECT_TRUE(hasErrorContaining(validate(none).diagnostics, "no material output"));
     Graph two = thesisLumpy();
     GraphBuilder b(two);
     b.link(b.constant(0), "out", b.add("output"), "displacement");
+    EXPECT_TRUE(hasErrorCode(validate(two).diagnostics, ErrorCode::Output));
     EXPECT_TRUE(hasErrorContaining(validate(two).diagnostics, "more than one material output"));
 }
 
@@ -180,6 +202,7 @@ TEST(Validate, InputTakesAtMostOneLink) {
     Graph g = thesisLumpy();
     GraphBuilder b(g);
     b.link(b.constant(0), "out", 2, "displacement");
+    EXPECT_TRUE(hasErrorCode(validate(g).diagnostics, ErrorCode::Link));
     EXPECT_TRUE(hasErrorContaining(validate(g).diagnostics, "takes at most one link"));
 }
 
@@ -189,6 +212,9 @@ TEST(Validate, DuplicateIdsAndParameters) {
     g.findNode(1)->params["octaves"] = ParamValue::makeInt(3);  // noise has no octaves
     g.nodes[0].params["frequency"] = ParamValue::makeFloat(5000);
     const ValidatedGraph v = validate(g);
+    EXPECT_TRUE(hasErrorCode(v.diagnostics, ErrorCode::Schema));
+    EXPECT_TRUE(hasErrorCode(v.diagnostics, ErrorCode::UnknownParam));
+    EXPECT_TRUE(hasErrorCode(v.diagnostics, ErrorCode::ParamRange));
     EXPECT_TRUE(hasErrorContaining(v.diagnostics, "duplicate node id 1"));
     EXPECT_TRUE(hasErrorContaining(v.diagnostics, "has no parameter 'octaves'"));
     EXPECT_TRUE(hasErrorContaining(v.diagnostics, "expected number in [0, 1000], got 5000"));
@@ -200,6 +226,7 @@ TEST(Validate, NodeLevelParameterRules) {
     const NodeId remap = b.add("remap");
     b.set(remap, "inMax", ParamValue::makeFloat(0));
     b.link(b.constant(1), "out", remap, "x").link(remap, "out", b.add("output"), "displacement");
+    EXPECT_TRUE(hasErrorCode(validate(g).diagnostics, ErrorCode::ParamRule));
     EXPECT_TRUE(hasErrorContaining(validate(g).diagnostics, "remap needs inMin ≠ inMax"));
 }
 
@@ -211,10 +238,10 @@ TEST(Validate, ReportsEveryProblemNotJustTheFirst) {
     b.link(9, "out", add, "a");
     b.set(add, "octaves", ParamValue::makeInt(3));
     const ValidatedGraph v = validate(g);
-    EXPECT_TRUE(hasErrorContaining(v.diagnostics, "unknown node type"));
-    EXPECT_TRUE(hasErrorContaining(v.diagnostics, "dangling link"));
-    EXPECT_TRUE(hasErrorContaining(v.diagnostics, "has no parameter 'octaves'"));
-    EXPECT_TRUE(hasErrorContaining(v.diagnostics, "no material output"));
+    EXPECT_TRUE(hasErrorCode(v.diagnostics, ErrorCode::UnknownNodeType));
+    EXPECT_TRUE(hasErrorCode(v.diagnostics, ErrorCode::Link));
+    EXPECT_TRUE(hasErrorCode(v.diagnostics, ErrorCode::UnknownParam));
+    EXPECT_TRUE(hasErrorCode(v.diagnostics, ErrorCode::Output));
 }
 
 TEST(Validate, OrderIsTopologicalAndIndependentOfFileOrder) {

@@ -15,6 +15,7 @@
 #include "core/graph_builder.h"
 #include "core/node_def.h"
 #include "core/preset.h"
+#include "tests/support/status.h"
 
 namespace relevo {
 namespace {
@@ -36,8 +37,7 @@ NodeId idOf(const Graph& g, const std::string& type, int nth = 0) {
 // Executes, checks the command changed something, undoes to the original bytes and redoes to the edited ones.
 void roundTrip(Preset& p, CommandStack& stack, std::unique_ptr<EditCommand> command) {
     const std::string before = serializePreset(p);
-    std::string error;
-    ASSERT_TRUE(stack.execute(p, std::move(command), error)) << error;
+    ASSERT_TRUE(test::succeeded(stack.execute(p, std::move(command))));
     const std::string after = serializePreset(p);
     EXPECT_NE(before, after);
     ASSERT_TRUE(stack.undo(p));
@@ -69,15 +69,14 @@ TEST(EditCommands, EveryCommandRevertsToIdenticalBytes) {
 TEST(EditCommands, ConnectReplacesTheLinkIntoAnInput) {
     Preset p = marblePreset();
     CommandStack stack;
-    std::string error;
     const NodeId stripes = idOf(p.graph, "stripes"), split = idOf(p.graph, "split");
     const std::size_t links = p.graph.links.size();
-    ASSERT_TRUE(stack.execute(p, makeConnect({{split, "z"}, {stripes, "x"}}), error)) << error;
+    ASSERT_TRUE(test::succeeded(stack.execute(p, makeConnect({{split, "z"}, {stripes, "x"}}))));
     EXPECT_EQ(p.graph.links.size(), links);
     int into = 0;
     for (const Link& l : p.graph.links) into += l.to == PinRef{stripes, "x"};
     EXPECT_EQ(into, 1);
-    EXPECT_FALSE(stack.execute(p, makeConnect({{split, "z"}, {stripes, "x"}}), error));  // already there
+    EXPECT_FALSE(stack.execute(p, makeConnect({{split, "z"}, {stripes, "x"}})));  // already there
 }
 
 TEST(EditCommands, CheckLinkGivesReasons) {
@@ -85,38 +84,37 @@ TEST(EditCommands, CheckLinkGivesReasons) {
     const Graph& g = p.graph;
     const NodeId position = idOf(g, "position"), stripes = idOf(g, "stripes"), split = idOf(g, "split");
     const NodeId centred = idOf(g, "add", 0), x = idOf(g, "add", 1);
-    auto mismatch = checkLink(g, {position, "out"}, {stripes, "x"});  // vec3 into float
-    ASSERT_TRUE(mismatch);
-    EXPECT_NE(mismatch->find("type mismatch"), std::string::npos) << *mismatch;
-    EXPECT_NE(mismatch->find("split"), std::string::npos) << *mismatch;
-    auto cycle = checkLink(g, {x, "out"}, {centred, "a"});
-    ASSERT_TRUE(cycle);
-    EXPECT_NE(cycle->find("cycle"), std::string::npos) << *cycle;
-    EXPECT_TRUE(checkLink(g, {stripes, "out"}, {stripes, "x"}));
-    EXPECT_TRUE(checkLink(g, {split, "nope"}, {stripes, "x"}));
-    EXPECT_FALSE(checkLink(g, {split, "y"}, {stripes, "x"}));  // replacing an existing link is legal
+    const Status mismatch = linkRefusal(g, {position, "out"}, {stripes, "x"});  // vec3 into float
+    ASSERT_TRUE(test::failedWith(mismatch, ErrorCode::TypeMismatch));
+    EXPECT_NE(mismatch.error().message.find("split"), std::string::npos) << mismatch.error().message;  // the hint the user reads
+    EXPECT_TRUE(test::failedWith(linkRefusal(g, {x, "out"}, {centred, "a"}), ErrorCode::Cycle));
+    EXPECT_TRUE(test::failedWith(linkRefusal(g, {stripes, "out"}, {stripes, "x"}), ErrorCode::Cycle));
+    EXPECT_TRUE(test::failedWith(linkRefusal(g, {split, "nope"}, {stripes, "x"}), ErrorCode::Link));
+    EXPECT_TRUE(test::succeeded(linkRefusal(g, {split, "y"}, {stripes, "x"})));  // replacing an existing link is legal
+    // The editor's form says the same by message.
+    EXPECT_EQ(checkLink(g, {position, "out"}, {stripes, "x"}), mismatch.error().message);
+    EXPECT_FALSE(checkLink(g, {split, "y"}, {stripes, "x"}));
     // A generic node fed vec3 on one input cannot take a vec2 on the other: the validator's rule.
     Graph h;
     GraphBuilder b(h);
     const NodeId pos = b.add("position"), uv = b.add("uv"), sum = b.add("add");
     b.link(pos, "out", sum, "a");
-    auto generic = checkLink(h, {uv, "out"}, {sum, "b"});
-    ASSERT_TRUE(generic);
-    EXPECT_NE(generic->find("type mismatch"), std::string::npos) << *generic;
-    EXPECT_FALSE(checkLink(h, {pos, "out"}, {sum, "b"}));
+    EXPECT_TRUE(test::failedWith(linkRefusal(h, {uv, "out"}, {sum, "b"}), ErrorCode::TypeMismatch));
+    EXPECT_TRUE(test::succeeded(linkRefusal(h, {pos, "out"}, {sum, "b"})));
 }
 
 TEST(EditCommands, RefusedCommandsLeaveNoStep) {
     Preset p = marblePreset();
     CommandStack stack;
-    std::string error;
     const std::string before = serializePreset(p);
-    EXPECT_FALSE(stack.execute(p, makeConnect({{idOf(p.graph, "position"), "out"}, {idOf(p.graph, "stripes"), "x"}}), error));
-    EXPECT_FALSE(stack.execute(p, makeSetParam(idOf(p.graph, "stripes"), "frequency", ParamValue::makeFloat(-1)), error));
-    EXPECT_NE(error.find("frequency"), std::string::npos) << error;
-    EXPECT_FALSE(stack.execute(p, makeAddNode("output", {0, 0}), error));  // one output per graph
-    EXPECT_FALSE(stack.execute(p, makeAddNode("no_such_type", {0, 0}), error));
-    EXPECT_FALSE(stack.execute(p, makeDisconnect({idOf(p.graph, "turbulence"), "p"}), error));
+    EXPECT_TRUE(test::failedWith(stack.execute(p, makeConnect({{idOf(p.graph, "position"), "out"}, {idOf(p.graph, "stripes"), "x"}})),
+                                 ErrorCode::TypeMismatch));
+    const Status negative = stack.execute(p, makeSetParam(idOf(p.graph, "stripes"), "frequency", ParamValue::makeFloat(-1)));
+    ASSERT_TRUE(test::failedWith(negative, ErrorCode::ParamRange));
+    EXPECT_NE(negative.error().message.find("frequency"), std::string::npos) << negative.error().message;  // names the parameter
+    EXPECT_TRUE(test::failedWith(stack.execute(p, makeAddNode("output", {0, 0})), ErrorCode::Output));  // one output per graph
+    EXPECT_TRUE(test::failedWith(stack.execute(p, makeAddNode("no_such_type", {0, 0})), ErrorCode::UnknownNodeType));
+    EXPECT_TRUE(test::failedWith(stack.execute(p, makeDisconnect({idOf(p.graph, "turbulence"), "p"})), ErrorCode::Edit));
     EXPECT_EQ(stack.size(), 0u);
     EXPECT_EQ(serializePreset(p), before);
 }
@@ -127,29 +125,28 @@ TEST(EditCommands, RefusedCommandsLeaveNoStep) {
 TEST(EditCommands, TessellationSettingsStayInsideTheLoadersLimits) {
     Preset p = marblePreset();
     CommandStack stack;
-    std::string error;
     const std::string before = serializePreset(p);
     for (std::array<int, 2> grid : {std::array<int, 2>{0, 4}, {4, 0}, {4, -1}}) {
         MaterialSettings s = p.graph.settings;
         s.patches = grid;
-        EXPECT_FALSE(stack.execute(p, makeSetSettings(s, "patches"), error)) << grid[0] << "x" << grid[1];
+        EXPECT_FALSE(stack.execute(p, makeSetSettings(s, "patches"))) << grid[0] << "x" << grid[1];
     }
     for (double pixels : {std::nan(""), HUGE_VAL}) {
         MaterialSettings s = p.graph.settings;
         s.pixelsPerEdge = pixels;
-        EXPECT_FALSE(stack.execute(p, makeSetSettings(s, "pixelsPerEdge"), error)) << pixels;
+        EXPECT_FALSE(stack.execute(p, makeSetSettings(s, "pixelsPerEdge"))) << pixels;
     }
     EXPECT_EQ(stack.size(), 0u);
     EXPECT_EQ(serializePreset(p), before);
     for (const auto& [pixels, clamped] : {std::pair{0.25, 0.5}, std::pair{300.0, 256.0}}) {
         MaterialSettings s = p.graph.settings;
         s.pixelsPerEdge = pixels;
-        ASSERT_TRUE(stack.execute(p, makeSetSettings(s, "pixelsPerEdge"), error)) << error;
+        ASSERT_TRUE(test::succeeded(stack.execute(p, makeSetSettings(s, "pixelsPerEdge"))));
         EXPECT_EQ(p.graph.settings.pixelsPerEdge, clamped);
     }
     MaterialSettings wide = p.graph.settings;
     wide.patches = {129, 4};
-    ASSERT_TRUE(stack.execute(p, makeSetSettings(wide, "patches"), error)) << error;
+    ASSERT_TRUE(test::succeeded(stack.execute(p, makeSetSettings(wide, "patches"))));
     EXPECT_EQ(p.graph.settings.patches, (std::array<int, 2>{128, 4}));
     stack.jumpTo(p, 0);
     EXPECT_EQ(serializePreset(p), before);
@@ -157,7 +154,7 @@ TEST(EditCommands, TessellationSettingsStayInsideTheLoadersLimits) {
     s.tessellation = TessMode::Uniform;
     s.patches = {128, 1};
     s.pixelsPerEdge = 0.5;
-    ASSERT_TRUE(stack.execute(p, makeSetSettings(s, "tessellation"), error)) << error;
+    ASSERT_TRUE(test::succeeded(stack.execute(p, makeSetSettings(s, "tessellation"))));
     const PresetLoad reopened = parsePreset(serializePreset(p), "edited.json");
     ASSERT_TRUE(reopened.preset);
     EXPECT_EQ(reopened.preset->graph.settings, s);
@@ -166,14 +163,13 @@ TEST(EditCommands, TessellationSettingsStayInsideTheLoadersLimits) {
 TEST(EditCommands, ASliderDragIsOneStep) {
     Preset p = marblePreset();
     CommandStack stack;
-    std::string error;
     const NodeId stripes = idOf(p.graph, "stripes");
     const std::string before = serializePreset(p);
-    for (double f : {2.0, 2.5, 3.0}) ASSERT_TRUE(stack.execute(p, makeSetParam(stripes, "frequency", ParamValue::makeFloat(f)), error));
+    for (double f : {2.0, 2.5, 3.0}) ASSERT_TRUE(stack.execute(p, makeSetParam(stripes, "frequency", ParamValue::makeFloat(f))));
     EXPECT_EQ(stack.size(), 1u);
     EXPECT_EQ(p.graph.param(*p.graph.findNode(stripes), "frequency").number[0], 3.0);
     stack.closeMerge();
-    ASSERT_TRUE(stack.execute(p, makeSetParam(stripes, "frequency", ParamValue::makeFloat(4.0)), error));
+    ASSERT_TRUE(stack.execute(p, makeSetParam(stripes, "frequency", ParamValue::makeFloat(4.0))));
     EXPECT_EQ(stack.size(), 2u);
     stack.undo(p);
     EXPECT_EQ(p.graph.param(*p.graph.findNode(stripes), "frequency").number[0], 3.0);
@@ -185,9 +181,8 @@ TEST(EditCommands, ASliderDragIsOneStep) {
 TEST(EditCommands, CleanMarkerFollowsSaves) {
     Preset p = marblePreset();
     CommandStack stack;
-    std::string error;
     EXPECT_TRUE(stack.isClean());
-    stack.execute(p, makeAddNode("noise", {0, 0}), error);
+    (void)stack.execute(p, makeAddNode("noise", {0, 0}));
     EXPECT_FALSE(stack.isClean());
     stack.markClean();
     EXPECT_TRUE(stack.isClean());
@@ -196,7 +191,7 @@ TEST(EditCommands, CleanMarkerFollowsSaves) {
     stack.redo(p);
     EXPECT_TRUE(stack.isClean());
     stack.undo(p);
-    stack.execute(p, makeAddNode("fbm", {0, 0}), error);  // the saved state is no longer reachable
+    (void)stack.execute(p, makeAddNode("fbm", {0, 0}));  // the saved state is no longer reachable
     EXPECT_FALSE(stack.isClean());
     stack.undo(p);
     EXPECT_FALSE(stack.isClean());
@@ -205,12 +200,11 @@ TEST(EditCommands, CleanMarkerFollowsSaves) {
 TEST(EditCommands, NewEditAfterUndoDropsRedo) {
     Preset p = marblePreset();
     CommandStack stack;
-    std::string error;
-    stack.execute(p, makeAddNode("noise", {0, 0}), error);
-    stack.execute(p, makeAddNode("fbm", {0, 0}), error);
+    (void)stack.execute(p, makeAddNode("noise", {0, 0}));
+    (void)stack.execute(p, makeAddNode("fbm", {0, 0}));
     stack.undo(p);
     EXPECT_TRUE(stack.canRedo());
-    stack.execute(p, makeAddNode("sin", {0, 0}), error);
+    (void)stack.execute(p, makeAddNode("sin", {0, 0}));
     EXPECT_FALSE(stack.canRedo());
     EXPECT_EQ(stack.history(), (std::vector<std::string>{"Add " + findNodeDef("noise")->title, "Add " + findNodeDef("sin")->title}));
 }
@@ -218,14 +212,13 @@ TEST(EditCommands, NewEditAfterUndoDropsRedo) {
 TEST(EditCommands, PasteRemapsIdsKeepsInnerLinksAndSkipsASecondOutput) {
     Preset p = marblePreset();
     CommandStack stack;
-    std::string error;
     std::set<NodeId> all;
     for (const Node& n : p.graph.nodes) all.insert(n.id);
     const std::string clip = copyNodes(p, all);
     const std::size_t nodes = p.graph.nodes.size(), links = p.graph.links.size();
     auto paste = makePaste(clip, {1000, 1000});
     EditCommand* raw = paste.get();
-    ASSERT_TRUE(stack.execute(p, std::move(paste), error)) << error;
+    ASSERT_TRUE(test::succeeded(stack.execute(p, std::move(paste))));
     EXPECT_EQ(p.graph.nodes.size(), 2 * nodes - 1);  // not the output
     const auto created = createdNodes(*raw);
     EXPECT_EQ(created.size(), nodes - 1);
@@ -244,23 +237,23 @@ TEST(EditCommands, PasteRemapsIdsKeepsInnerLinksAndSkipsASecondOutput) {
     // Into another document (between files), with an output there this time.
     Preset empty;
     CommandStack other;
-    ASSERT_TRUE(other.execute(empty, makePaste(clip, {0, 0}), error)) << error;
+    ASSERT_TRUE(test::succeeded(other.execute(empty, makePaste(clip, {0, 0}))));
     EXPECT_EQ(empty.graph.nodes.size(), nodes);
     EXPECT_EQ(empty.graph.links.size(), links);
-    EXPECT_FALSE(other.execute(empty, makePaste("not json", {0, 0}), error));
-    EXPECT_NE(error.find("clipboard"), std::string::npos);
+    const Status notJson = other.execute(empty, makePaste("not json", {0, 0}));
+    EXPECT_TRUE(test::failedWith(notJson, ErrorCode::Syntax));
+    EXPECT_NE(notJson.error().message.find("clipboard"), std::string::npos);
 }
 
 TEST(EditCommands, AGroupIsOneStepAndFailsWhole) {
     Preset p;
     p.graph.addNode("output");
     CommandStack stack;
-    std::string error;
     const std::string before = serializePreset(p);
     std::vector<std::unique_ptr<EditCommand>> ok;
     ok.push_back(makeAddNode("noise", {0, 0}));
     ok.push_back(makeConnect({{2, "out"}, {1, "displacement"}}));
-    ASSERT_TRUE(stack.execute(p, makeGroup(std::move(ok), "Add Noise (linked)"), error)) << error;
+    ASSERT_TRUE(test::succeeded(stack.execute(p, makeGroup(std::move(ok), "Add Noise (linked)"))));
     EXPECT_EQ(stack.size(), 1u);
     EXPECT_EQ(p.graph.links.size(), 1u);
     stack.undo(p);
@@ -268,7 +261,7 @@ TEST(EditCommands, AGroupIsOneStepAndFailsWhole) {
     std::vector<std::unique_ptr<EditCommand>> bad;
     bad.push_back(makeAddNode("position", {0, 0}));
     bad.push_back(makeConnect({{2, "out"}, {1, "displacement"}}));  // vec3 into the float displacement
-    EXPECT_FALSE(stack.execute(p, makeGroup(std::move(bad), "bad"), error));
+    EXPECT_TRUE(test::failedWith(stack.execute(p, makeGroup(std::move(bad), "bad")), ErrorCode::TypeMismatch));  // the failing step's
     EXPECT_EQ(serializePreset(p), before);
 }
 
@@ -290,9 +283,8 @@ fs::path scratch(const std::string& name) {
 TEST(RecentFiles, NewestFirstWithoutDuplicatesCappedAndPersisted) {
     const fs::path dir = scratch("recent");
     relevo::RecentFiles r((dir / "recent.json").string());
-    std::string error;
-    for (int i = 0; i < 12; ++i) ASSERT_TRUE(r.add((dir / ("m" + std::to_string(i) + ".json")).string(), error)) << error;
-    ASSERT_TRUE(r.add((dir / "m5.json").string(), error));
+    for (int i = 0; i < 12; ++i) ASSERT_TRUE(relevo::test::succeeded(r.add((dir / ("m" + std::to_string(i) + ".json")).string())));
+    ASSERT_TRUE(relevo::test::succeeded(r.add((dir / "m5.json").string())));
     relevo::RecentFiles again((dir / "recent.json").string());
     again.load();
     ASSERT_EQ(again.entries().size(), relevo::RecentFiles::kMaxEntries);
@@ -312,9 +304,8 @@ TEST(Autosave, WritesFindsAndDiscardsRecoveryFiles) {
     relevo::Preset p;
     p.description = "work";
     p.graph.addNode("output");
-    std::string error;
-    ASSERT_TRUE(earlier.write(p, "", error)) << error;
-    ASSERT_TRUE(a.write(p, (dir / "marble.json").string(), error)) << error;
+    ASSERT_TRUE(relevo::test::succeeded(earlier.write(p, "")));
+    ASSERT_TRUE(relevo::test::succeeded(a.write(p, (dir / "marble.json").string())));
     EXPECT_NE(a.recoveryPath((dir / "marble.json").string()), a.recoveryPath((dir / "other" / "marble.json").string()));
     auto pending = a.pending("");
     ASSERT_EQ(pending.size(), 1u);

@@ -24,6 +24,7 @@
 #include "core/graph_builder.h"
 #include "core/preset.h"
 #include "tests/support/process.h"
+#include "tests/support/status.h"
 
 namespace {
 
@@ -58,8 +59,7 @@ protected:
         empty.description = "empty";
         const NodeId out = empty.graph.addNode("output");
         empty.editor.nodePositions[out] = {820, 300};
-        std::string error;
-        ASSERT_TRUE(savePresetFile(empty, path("empty.json"), error)) << error;
+        ASSERT_TRUE(relevo::test::succeeded(savePresetFile(empty, path("empty.json"))));
     }
     void TearDown() override {
         if (!HasFailure() && !std::getenv("RELEVO_KEEP_TEST_FILES")) fs::remove_all(dir_);
@@ -95,10 +95,9 @@ std::size_t contentPixels(const ImagePixels& img, int x0, int y0, int x1, int y1
 
 ImagePixels loadPng(const std::string& file) {
     OiioImageLoader loader;
-    std::string error;
-    auto image = loader.load(file, error);
-    EXPECT_TRUE(image) << error;
-    return image ? image->pixels() : ImagePixels{};
+    auto image = loader.load(file);
+    EXPECT_TRUE(relevo::test::succeeded(image));
+    return image ? (*image)->pixels() : ImagePixels{};
 }
 
 TEST_F(Editor, BuildsTheThesisMarbleFromAnEmptyGraphThroughTheUiAndUndoesAndRedoesIt) {
@@ -607,9 +606,8 @@ TEST_F(Editor, RecoverAndSaveWriteOnlyTheOpenDocument) {
     work.graph.findNode(10)->params["value"] = ParamValue::makeFloat(0.25);
     planted.description = "planted";
     Autosave earlier(recovery.string());
-    std::string error;
-    ASSERT_TRUE(earlier.write(work, path("a.json"), error)) << error;
-    ASSERT_TRUE(earlier.write(planted, path("victim.json"), error)) << error;
+    ASSERT_TRUE(relevo::test::succeeded(earlier.write(work, path("a.json"))));
+    ASSERT_TRUE(relevo::test::succeeded(earlier.write(planted, path("victim.json"))));
     fs::copy_file(earlier.recoveryPath(path("victim.json")), recovery / "untitled-00000000000000aa.autosave");
     ASSERT_EQ(::mkfifo((recovery / "zz-00000000000000ff.autosave").c_str(), 0600), 0);
     ASSERT_EQ(::mkfifo((config / "relevo" / "recent.json").c_str(), 0600), 0);
@@ -654,8 +652,7 @@ TEST_F(Editor, RefusedRecoveryFilesAreLoggedAndNotOffered) {
     fs::copy_file(path("empty.json"), path("victim.json"));
     const std::string victimBytes = readFile(path("victim.json"));
     Autosave earlier(recovery.string());
-    std::string error;
-    ASSERT_TRUE(earlier.write(*loadPresetFile(path("empty.json")).preset, path("victim.json"), error)) << error;
+    ASSERT_TRUE(relevo::test::succeeded(earlier.write(*loadPresetFile(path("empty.json")).preset, path("victim.json"))));
     fs::rename(earlier.recoveryPath(path("victim.json")), earlier.recoveryPath(path("a.json")));
     json s = json::array();
     s.push_back(act("frames", {{"count", 3}}));
@@ -675,7 +672,7 @@ TEST_F(Editor, RefusedRecoveryFilesAreLoggedAndNotOffered) {
     Preset unsaved = *loadPresetFile(path("empty.json")).preset;
     unsaved.description = "unsaved work";
     unsaved.editor.nodePositions[unsaved.graph.addNode("constant")] = {100, 100};
-    ASSERT_TRUE(Autosave(recovery.string()).write(unsaved, "", error)) << error;
+    ASSERT_TRUE(relevo::test::succeeded(Autosave(recovery.string()).write(unsaved, "")));
     const std::string marbleBytes = readFile(marblePath());
     json t = json::array();
     t.push_back(act("expect", {{"prompt", "recovery"}}));
@@ -708,8 +705,7 @@ TEST_F(Editor, NodePreviewsOfA200NodeGraphStayWithinTheirPerFrameBudget) {
     }
     big.graph.links.push_back({{prev, "out"}, {out, "displacement"}});
     ASSERT_EQ(big.graph.nodes.size(), 200u);
-    std::string error;
-    ASSERT_TRUE(savePresetFile(big, path("big.json"), error)) << error;
+    ASSERT_TRUE(relevo::test::succeeded(savePresetFile(big, path("big.json"))));
     json s = json::array();
     s.push_back(act("thumbnails", {{"budget", 3}}));
     // Not waiting for all 200 (each probe program is compiled once, ~0.1 s on llvmpipe, on the

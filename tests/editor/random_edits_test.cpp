@@ -22,6 +22,7 @@
 #include "core/node_def.h"
 #include "core/preset.h"
 #include "core/settings_table.h"
+#include "tests/support/status.h"
 
 namespace relevo {
 namespace {
@@ -55,7 +56,7 @@ public:
     // One random edit; whether it applied does not matter, only that a refused one changed nothing.
     void step(Preset& p, CommandStack& stack, std::string& what) {
         const int kind = pick(0, 99);
-        std::string error;
+        Status status;
         const std::string before = refusalCheck_ ? serializePreset(p) : std::string();
         bool tried = true, applied = false;
         if (kind < 18) {
@@ -63,39 +64,39 @@ public:
             MaterialSettings s = p.graph.settings;
             d.set(s, settingValue(d));
             what = "set " + std::string(d.key);
-            applied = stack.execute(p, makeSetSettings(s, std::string(d.key)), error);
+            applied = (status = stack.execute(p, makeSetSettings(s, std::string(d.key)))).ok();
         } else if (kind < 32) {
             const auto& library = nodeLibrary();
             const std::string type = library[static_cast<std::size_t>(pick(0, int(library.size()) - 1))].type;
             what = "add " + type;
-            applied = stack.execute(p, makeAddNode(type, point()), error);
+            applied = (status = stack.execute(p, makeAddNode(type, point()))).ok();
         } else if (kind < 40) {
             std::set<NodeId> chosen = someNodes(p, chance(0.15) ? p.graph.nodes.size() : std::size_t(pick(1, 6)));
             what = "paste " + std::to_string(chosen.size());
-            applied = stack.execute(p, makePaste(copyNodes(p, chosen), point()), error);
+            applied = (status = stack.execute(p, makePaste(copyNodes(p, chosen), point()))).ok();
         } else if (kind < 54) {
             const Link link = randomLink(p);
             what = "link " + std::to_string(link.from.node) + "." + link.from.pin + " -> " + std::to_string(link.to.node) + "." + link.to.pin;
-            applied = stack.execute(p, makeConnect(link), error);
+            applied = (status = stack.execute(p, makeConnect(link))).ok();
         } else if (kind < 58) {
             PinRef input = p.graph.links.empty() || chance(0.2) ? randomLink(p).to
                                                                 : p.graph.links[index(p.graph.links.size())].to;
             what = "unlink";
-            applied = stack.execute(p, makeDisconnect(input), error);
+            applied = (status = stack.execute(p, makeDisconnect(input))).ok();
         } else if (kind < 66) {
             // Mostly a few nodes, sometimes half the graph, so it keeps growing and shrinking.
             const std::size_t count = chance(0.15) ? p.graph.nodes.size() / 2 : std::size_t(pick(1, 3));
             std::set<NodeId> chosen = someNodes(p, count);
             if (chance(0.1)) chosen.insert(pick(1, limits::kMaxNodeId + 10));  // maybe no such node
             what = "delete " + std::to_string(chosen.size());
-            applied = stack.execute(p, makeRemoveNodes(chosen), error);
+            applied = (status = stack.execute(p, makeRemoveNodes(chosen))).ok();
         } else if (kind < 80) {
-            tried = setParam(p, stack, what, applied, error);
+            tried = setParam(p, stack, what, applied, status);
         } else if (kind < 84) {
             std::map<NodeId, CanvasPoint> moves;
             for (NodeId id : someNodes(p, std::size_t(pick(1, 4)))) moves[id] = point();
             what = "move";
-            applied = stack.execute(p, makeMoveNodes(moves), error);
+            applied = (status = stack.execute(p, makeMoveNodes(moves))).ok();
         } else if (kind < 94) {
             what = "undo";
             tried = false;
@@ -111,9 +112,9 @@ public:
         }
         if (chance(0.3)) stack.closeMerge();  // a widget released
         if (tried) (applied ? applied_ : refused_)++;
-        if (tried && !applied && error.find("limit of") != std::string::npos) ++atLimit_;
+        if (tried && !applied && status.error().code == ErrorCode::Limit) ++atLimit_;
         if (tried && !applied && refusalCheck_) {
-            EXPECT_EQ(serializePreset(p), before) << what << " was refused (" << error << ") but changed the preset";
+            EXPECT_EQ(serializePreset(p), before) << what << " was refused (" << status.error().message << ") but changed the preset";
         }
     }
 
@@ -188,7 +189,7 @@ private:
         return l;
     }
 
-    bool setParam(Preset& p, CommandStack& stack, std::string& what, bool& applied, std::string& error) {
+    bool setParam(Preset& p, CommandStack& stack, std::string& what, bool& applied, Status& status) {
         what = "set param";
         if (p.graph.nodes.empty()) return false;
         const Node& n = p.graph.nodes[index(p.graph.nodes.size())];
@@ -210,7 +211,7 @@ private:
             }
         }
         what = "set " + n.type + "." + pd.name;
-        applied = stack.execute(p, makeSetParam(n.id, pd.name, v), error);
+        applied = (status = stack.execute(p, makeSetParam(n.id, pd.name, v))).ok();
         return true;
     }
 
@@ -277,15 +278,16 @@ TEST(RandomEdits, TenThousandEditsAlwaysSaveAFileThatReloads) {
 TEST(SettingsEdits, TheLightCannotBeDraggedToZero) {
     Preset p = startingPreset();
     CommandStack stack;
-    std::string error;
     // The preview's light drag: each frame an edit, merged into one step.
     MaterialSettings s = p.graph.settings;
     for (const auto& light : {std::array<double, 3>{0.2, 0.1, 0.3}, {0.0, 0.1, 0.0}, {0.0, 0.0, 0.0}}) {
         s.lightDirection = light;
         const bool zero = light == std::array<double, 3>{0.0, 0.0, 0.0};
-        EXPECT_EQ(stack.execute(p, makeSetSettings(s, "lightDirection"), error), !zero);
+        const Status set = stack.execute(p, makeSetSettings(s, "lightDirection"));
+        EXPECT_EQ(set.ok(), !zero);
         if (zero) {
-            EXPECT_NE(error.find("(0, 0, 0)"), std::string::npos) << error;
+            ASSERT_TRUE(test::failedWith(set, ErrorCode::ParamRule));
+            EXPECT_NE(set.error().message.find("(0, 0, 0)"), std::string::npos) << set.error().message;
         }
     }
     EXPECT_EQ(p.graph.settings.lightDirection, (std::array<double, 3>{0.0, 0.1, 0.0}));  // the last accepted
@@ -295,47 +297,48 @@ TEST(SettingsEdits, TheLightCannotBeDraggedToZero) {
 
 // What the script's set_setting does (app/editor/script.cpp): the value from JSON through the table,
 // then the inspector's edit.
-bool scriptSetSetting(Preset& p, CommandStack& stack, const std::string& name, const nlohmann::json& value, std::string& error) {
+Status scriptSetSetting(Preset& p, CommandStack& stack, const std::string& name, const nlohmann::json& value) {
     const SettingDef* d = findSetting(name);
-    if (!d) return false;
-    const auto v = settingValueFromJson(*d, value, error);
-    if (!v) return false;
+    if (!d) return Diagnostic::error(ErrorCode::UnknownParam, "no setting '" + name + "'");
+    const Result<SettingValue> v = settingValueFromJson(*d, value);
+    if (!v) return v.error();
     MaterialSettings s = p.graph.settings;
     d->set(s, *v);
-    return stack.execute(p, makeSetSettings(s, std::string(d->key)), error);
+    return stack.execute(p, makeSetSettings(s, std::string(d->key)));
 }
 
 TEST(SettingsEdits, TheScriptsOutOfRangeHeightsAndLevelsAreClampedAsTheInspectorWould) {
     Preset p = startingPreset();
     CommandStack stack;
-    std::string error;
-    ASSERT_TRUE(scriptSetSetting(p, stack, "height_scale", 1e6, error)) << error;
+    ASSERT_TRUE(test::succeeded(scriptSetSetting(p, stack, "height_scale", 1e6)));
     EXPECT_EQ(p.graph.settings.heightScale, limits::kHeightScale);
-    ASSERT_TRUE(scriptSetSetting(p, stack, "height_scale", -3, error)) << error;
+    ASSERT_TRUE(test::succeeded(scriptSetSetting(p, stack, "height_scale", -3)));
     EXPECT_EQ(p.graph.settings.heightScale, 0.0);
-    ASSERT_TRUE(scriptSetSetting(p, stack, "tess_inner", 1000, error)) << error;
+    ASSERT_TRUE(test::succeeded(scriptSetSetting(p, stack, "tess_inner", 1000)));
     EXPECT_EQ(p.graph.settings.tessInner, limits::kTessLevel);
-    ASSERT_TRUE(scriptSetSetting(p, stack, "tess_outer", -5, error)) << error;
+    ASSERT_TRUE(test::succeeded(scriptSetSetting(p, stack, "tess_outer", -5)));
     EXPECT_EQ(p.graph.settings.tessOuter, 1);
-    ASSERT_TRUE(scriptSetSetting(p, stack, "tess_outer", 1'000'000'000'000LL, error)) << error;  // no int overflow on the way
+    ASSERT_TRUE(test::succeeded(scriptSetSetting(p, stack, "tess_outer", 1'000'000'000'000LL)));  // no int overflow on the way
     EXPECT_EQ(p.graph.settings.tessOuter, limits::kTessLevel);
-    ASSERT_TRUE(scriptSetSetting(p, stack, "pom_max_samples", 100000, error)) << error;
+    ASSERT_TRUE(test::succeeded(scriptSetSetting(p, stack, "pom_max_samples", 100000)));
     EXPECT_EQ(p.graph.settings.pomMaxSamples, limits::kPomSamples);
-    ASSERT_TRUE(scriptSetSetting(p, stack, "light_direction", {1e30, 0, 0}, error)) << error;
+    ASSERT_TRUE(test::succeeded(scriptSetSetting(p, stack, "light_direction", {1e30, 0, 0})));
     EXPECT_EQ(p.graph.settings.lightDirection[0], limits::kLightDirection);
     expectReloads(p, "after the clamped edits");
     // What no clamp fixes is refused with the loader's reason, and nothing changes.
-    ASSERT_TRUE(scriptSetSetting(p, stack, "pom_max_samples", 10, error)) << error;
+    ASSERT_TRUE(test::succeeded(scriptSetSetting(p, stack, "pom_max_samples", 10)));
     const std::string before = serializePreset(p);
     const std::size_t steps = stack.size();
-    EXPECT_FALSE(scriptSetSetting(p, stack, "pom_min_samples", 300, error));  // clamped to 256, still above 10
-    EXPECT_NE(error.find("pomMinSamples (256) is above pomMaxSamples (10)"), std::string::npos) << error;
-    EXPECT_FALSE(scriptSetSetting(p, stack, "light_direction", {0, 0, 0}, error));
-    EXPECT_FALSE(scriptSetSetting(p, stack, "patches", {0, 7}, error));
-    EXPECT_FALSE(scriptSetSetting(p, stack, "surface", "teapot", error));
-    EXPECT_NE(error.find("\"sphere\", \"cylinder\", \"torus\", \"plane\""), std::string::npos) << error;
-    EXPECT_FALSE(scriptSetSetting(p, stack, "tess_inner", 2.5, error));  // not an integer
-    EXPECT_FALSE(scriptSetSetting(p, stack, "height_scale", "high", error));
+    const Status above = scriptSetSetting(p, stack, "pom_min_samples", 300);  // clamped to 256, still above 10
+    ASSERT_TRUE(test::failedWith(above, ErrorCode::ParamRule));
+    EXPECT_NE(above.error().message.find("pomMinSamples (256) is above pomMaxSamples (10)"), std::string::npos) << above.error().message;
+    EXPECT_TRUE(test::failedWith(scriptSetSetting(p, stack, "light_direction", {0, 0, 0}), ErrorCode::ParamRule));
+    EXPECT_TRUE(test::failedWith(scriptSetSetting(p, stack, "patches", {0, 7}), ErrorCode::ParamRange));
+    const Status teapot = scriptSetSetting(p, stack, "surface", "teapot");
+    ASSERT_TRUE(test::failedWith(teapot, ErrorCode::ParamRange));
+    EXPECT_NE(teapot.error().message.find("\"sphere\", \"cylinder\", \"torus\", \"plane\""), std::string::npos) << teapot.error().message;
+    EXPECT_TRUE(test::failedWith(scriptSetSetting(p, stack, "tess_inner", 2.5), ErrorCode::Schema));  // not an integer
+    EXPECT_TRUE(test::failedWith(scriptSetSetting(p, stack, "height_scale", "high"), ErrorCode::Schema));
     EXPECT_EQ(serializePreset(p), before);
     EXPECT_EQ(stack.size(), steps);
     stack.undo(p);
@@ -357,22 +360,23 @@ TEST(GraphLimits, The2049thNodeIsRefusedByAddAndPaste) {
     EXPECT_EQ(p.graph.addNode("constant"), 0);  // Graph itself refuses
     ASSERT_EQ(p.graph.nodes.size(), limits::kNodes);
     CommandStack stack;
-    std::string error;
     const std::string before = serializePreset(p);
-    EXPECT_FALSE(stack.execute(p, makeAddNode("noise", {0, 0}), error));
-    EXPECT_NE(error.find("2048"), std::string::npos) << error;
-    EXPECT_FALSE(stack.execute(p, makePaste(copyNodes(p, {2, 3}), {10, 10}), error));
-    EXPECT_NE(error.find("limit of 2048 nodes"), std::string::npos) << error;
+    const Status add = stack.execute(p, makeAddNode("noise", {0, 0}));
+    ASSERT_TRUE(test::failedWith(add, ErrorCode::Limit));
+    EXPECT_NE(add.error().message.find("2048"), std::string::npos) << add.error().message;
+    const Status paste = stack.execute(p, makePaste(copyNodes(p, {2, 3}), {10, 10}));
+    ASSERT_TRUE(test::failedWith(paste, ErrorCode::Limit));
+    EXPECT_NE(paste.error().message.find("limit of 2048 nodes"), std::string::npos) << paste.error().message;
     EXPECT_EQ(stack.size(), 0u);
     EXPECT_EQ(serializePreset(p), before);
     // One deleted, one fits again, and the file reloads.
-    ASSERT_TRUE(stack.execute(p, makeRemoveNodes({5}), error)) << error;
-    ASSERT_TRUE(stack.execute(p, makePaste(copyNodes(p, {6}), {10, 10}), error)) << error;
+    ASSERT_TRUE(test::succeeded(stack.execute(p, makeRemoveNodes({5}))));
+    ASSERT_TRUE(test::succeeded(stack.execute(p, makePaste(copyNodes(p, {6}), {10, 10}))));
     EXPECT_EQ(p.graph.nodes.size(), limits::kNodes);
     expectReloads(p, "full graph");
     // A paste that would pass the limit adds none of its nodes.
-    ASSERT_TRUE(stack.execute(p, makeRemoveNodes({7, 8}), error)) << error;
-    EXPECT_FALSE(stack.execute(p, makePaste(copyNodes(p, {9, 10, 11}), {0, 0}), error));
+    ASSERT_TRUE(test::succeeded(stack.execute(p, makeRemoveNodes({7, 8}))));
+    EXPECT_TRUE(test::failedWith(stack.execute(p, makePaste(copyNodes(p, {9, 10, 11}), {0, 0})), ErrorCode::Limit));
     EXPECT_EQ(p.graph.nodes.size(), limits::kNodes - 2);
 }
 
@@ -383,13 +387,12 @@ TEST(GraphLimits, PastingPastTheLargestIdTakesFreeIdsInRange) {
     p.graph.nodes.push_back(high);
     p.graph.links.push_back({{high.id, "out"}, {out, "displacement"}});
     CommandStack stack;
-    std::string error;
     const std::string before = serializePreset(p);
     // Three constants: 999 999 is followed by 1 000 000, then the lowest free ids (2 and 3).
     const std::string clip = copyNodes(p, {high.id});
-    ASSERT_TRUE(stack.execute(p, makePaste(clip, {0, 0}), error)) << error;
-    ASSERT_TRUE(stack.execute(p, makePaste(clip, {0, 0}), error)) << error;
-    ASSERT_TRUE(stack.execute(p, makeAddNode("noise", {0, 0}), error)) << error;
+    ASSERT_TRUE(test::succeeded(stack.execute(p, makePaste(clip, {0, 0}))));
+    ASSERT_TRUE(test::succeeded(stack.execute(p, makePaste(clip, {0, 0}))));
+    ASSERT_TRUE(test::succeeded(stack.execute(p, makeAddNode("noise", {0, 0}))));
     std::vector<NodeId> ids;
     for (const Node& n : p.graph.nodes) ids.push_back(n.id);
     EXPECT_EQ(ids, (std::vector<NodeId>{1, limits::kMaxNodeId - 1, limits::kMaxNodeId, 2, 3}));
@@ -406,12 +409,12 @@ TEST(GraphLimits, ALinkPastTheLimitIsRefused) {
     // Filler links (the command counts them; which pins they name does not matter here).
     while (p.graph.links.size() < limits::kLinks) p.graph.links.push_back({{constant, "out"}, {constant, "nowhere"}});
     CommandStack stack;
-    std::string error;
-    EXPECT_FALSE(stack.execute(p, makeConnect({{constant, "out"}, {out, "displacement"}}), error));
-    EXPECT_NE(error.find("8192"), std::string::npos) << error;
+    const Status link = stack.execute(p, makeConnect({{constant, "out"}, {out, "displacement"}}));
+    ASSERT_TRUE(test::failedWith(link, ErrorCode::Limit));
+    EXPECT_NE(link.error().message.find("8192"), std::string::npos) << link.error().message;
     EXPECT_EQ(p.graph.links.size(), limits::kLinks);
     p.graph.links.pop_back();
-    EXPECT_TRUE(stack.execute(p, makeConnect({{constant, "out"}, {out, "displacement"}}), error)) << error;
+    EXPECT_TRUE(test::succeeded(stack.execute(p, makeConnect({{constant, "out"}, {out, "displacement"}}))));
     EXPECT_EQ(p.graph.links.size(), limits::kLinks);
 }
 

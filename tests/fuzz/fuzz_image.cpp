@@ -31,11 +31,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         std::abort();
     }
     relevo::OiioImageLoader loader;  // a fresh one: no cache between inputs
-    std::string error;
-    auto image = loader.load(path, error);
-    if (!image) {
-        if (error.empty()) std::abort();  // a refusal must say why
+    auto loaded = loader.load(path);
+    if (!loaded) {
+        if (loaded.error().message.empty() || loaded.error().code != relevo::ErrorCode::Image) std::abort();  // a refusal must say why
     } else {
+        const std::shared_ptr<const relevo::ImageSampler>& image = *loaded;
         const relevo::ImagePixels& p = image->pixels();
         if (p.width <= 0 || p.height <= 0 || p.channels <= 0 || p.channels > relevo::kMaxImageChannels ||
             p.data.size() != static_cast<std::size_t>(p.width) * p.height * p.channels)

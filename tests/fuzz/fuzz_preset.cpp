@@ -88,9 +88,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!validated.ok) return 0;
     const MaterialGlsl material = generateMaterial(graph, validated);
     for (ProgramKind kind : {ProgramKind::Tessellated, ProgramKind::Pom, ProgramKind::Bake, ProgramKind::Eval}) {
-        std::string error;
-        const auto program = assembleProgram(kind, material, TessSpacing::FractionalOdd, error);
-        if (!program) fail("assembleProgram failed", error);
+        const auto program = assembleProgram(kind, material, TessSpacing::FractionalOdd);
+        if (!program) fail("assembleProgram failed", program.error().message);
 #ifndef RELEVO_FUZZ_NO_GLSLANG
         static std::unordered_set<std::uint64_t> checked;
         if (checked.insert(fnv1a(program->stages)).second)
@@ -99,12 +98,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     // The interpreter's lowering: a graph it cannot run says why; one it can run has a program
     // whose material assembles.
-    std::string notInterpretable;
-    if (auto lowered = lowerGraph(graph, validated, {}, notInterpretable)) {
-        std::string error;
-        if (!assembleProgram(ProgramKind::Tessellated, interpreterMaterial(*lowered), TessSpacing::FractionalOdd, error))
-            fail("the interpreter's program does not assemble", error);
-    } else if (notInterpretable.empty()) {
+    if (auto lowered = lowerGraph(graph, validated, {})) {
+        if (const auto program = assembleProgram(ProgramKind::Tessellated, interpreterMaterial(*lowered), TessSpacing::FractionalOdd); !program)
+            fail("the interpreter's program does not assemble", program.error().message);
+    } else if (lowered.error().message.empty()) {
         fail("a graph the interpreter refuses has no reason");
     }
     // The CPU evaluator (without images) at a few points.

@@ -25,10 +25,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!f) std::abort();
     if (size) std::fwrite(data, 1, size, f);
     std::fclose(f);
-    std::string error;
-    const auto recovery = relevo::Autosave::readRecovery(path, expected, error);
+    const auto recovery = relevo::Autosave::readRecovery(path, expected);
     if (!recovery) {
-        if (error.empty()) std::abort();  // a refusal must say why
+        if (recovery.error().message.empty()) std::abort();  // a refusal must say why
     } else {
         if (recovery->documentPath != expected) std::abort();  // never another document's path
         const std::string saved = relevo::serializePreset(recovery->preset);

@@ -47,8 +47,8 @@ TEST(FuzzRegressions, PresetsLoadOrAreRefusedCleanly) {
         if (!validated.ok) continue;
         const MaterialGlsl material = generateMaterial(load.preset->graph, validated);
         for (ProgramKind kind : {ProgramKind::Tessellated, ProgramKind::Pom, ProgramKind::Bake, ProgramKind::Eval}) {
-            std::string error;
-            EXPECT_TRUE(assembleProgram(kind, material, TessSpacing::Equal, error).has_value()) << error;
+            const auto program = assembleProgram(kind, material, TessSpacing::Equal);
+            EXPECT_TRUE(program) << program.error().message;
         }
         Diagnostics diagnostics;
         if (auto evaluator = Evaluator::create(load.preset->graph, diagnostics)) {
@@ -82,10 +82,9 @@ TEST(FuzzRegressions, ImagesDecodeOrAreRefusedCleanly) {
         const fs::path copy = folder / ("input" + file.extension().string());
         fs::copy_file(file, copy, fs::copy_options::overwrite_existing);
         OiioImageLoader loader;
-        std::string error;
-        auto image = loader.load(copy.string(), error);
-        if (!image) EXPECT_FALSE(error.empty());
-        else EXPECT_LE(image->pixels().channels, kMaxImageChannels);
+        auto image = loader.load(copy.string());
+        if (!image) EXPECT_FALSE(image.error().message.empty());
+        else EXPECT_LE((*image)->pixels().channels, kMaxImageChannels);
     }
     fs::remove_all(folder);
 }

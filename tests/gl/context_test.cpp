@@ -26,9 +26,9 @@ TEST_F(ContextTest, ReportsGl45CoreWithTessellation) {
 }
 
 TEST_F(ContextTest, DefaultOptionsMakeASecondContextThatIsNotLost) {
-    std::string error;
-    auto second = HeadlessContext::create(error);
-    ASSERT_NE(second, nullptr) << error;
+    auto created = HeadlessContext::create();
+    ASSERT_TRUE(created) << created.error().message;
+    std::unique_ptr<HeadlessContext> second = std::move(*created);
     EXPECT_TRUE(second->isCurrent());
     EXPECT_FALSE(second->debugEnabled());
     EXPECT_FALSE(second->contextLost());
@@ -43,27 +43,26 @@ TEST_F(ContextTest, DefaultOptionsMakeASecondContextThatIsNotLost) {
 
 TEST_F(ContextTest, InvalidPlatformVariableGivesAnErrorNotACrash) {
     ASSERT_EQ(setenv("RELEVO_EGL_PLATFORM", "bogus", 1), 0);
-    std::string error;
-    auto none = HeadlessContext::create(error);
+    auto none = HeadlessContext::create();
     unsetenv("RELEVO_EGL_PLATFORM");
-    EXPECT_EQ(none, nullptr);
-    EXPECT_NE(error.find("RELEVO_EGL_PLATFORM"), std::string::npos) << error;
+    ASSERT_FALSE(none);
+    EXPECT_EQ(none.error().code, ErrorCode::Gpu);
+    EXPECT_NE(none.error().message.find("RELEVO_EGL_PLATFORM"), std::string::npos) << none.error().message;
 }
 
 TEST_F(ContextTest, ForcedPlatformsEitherWorkOrExplainWhy) {
     for (EglPlatform platform : {EglPlatform::Device, EglPlatform::Surfaceless}) {
         HeadlessContext::Options options;
         options.platform = platform;
-        std::string error;
-        auto forced = HeadlessContext::create(options, error);
+        auto forced = HeadlessContext::create(options);
         if (forced) {
-            EXPECT_EQ(forced->platformName(), platform == EglPlatform::Device ? "device" : "surfaceless");
-            EXPECT_GE(forced->maxTessGenLevel(), 64);
+            EXPECT_EQ((*forced)->platformName(), platform == EglPlatform::Device ? "device" : "surfaceless");
+            EXPECT_GE((*forced)->maxTessGenLevel(), 64);
         } else {
-            EXPECT_FALSE(error.empty());
+            EXPECT_FALSE(forced.error().message.empty());
         }
         std::cout << (platform == EglPlatform::Device ? "device" : "surfaceless") << ": "
-                  << (forced ? forced->renderer() + " " + forced->deviceDescription() : "failed: " + error) << "\n";
+                  << (forced ? (*forced)->renderer() + " " + (*forced)->deviceDescription() : "failed: " + forced.error().message) << "\n";
     }
     ASSERT_TRUE(ctx->makeCurrent());
 }

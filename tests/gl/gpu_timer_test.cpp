@@ -44,7 +44,7 @@ protected:
 
 TEST_F(GpuTimerTest, MeasureIsNonNegative) {
     auto rt = RenderTarget::create({128, 128});
-    ASSERT_TRUE(rt.has_value());
+    ASSERT_TRUE(rt) << rt.error().message;
     rt->bind();
     work(*rt);
     glFinish();
@@ -56,7 +56,7 @@ TEST_F(GpuTimerTest, MeasureIsNonNegative) {
 
 TEST_F(GpuTimerTest, RingTimerYieldsAResultWithoutStalling) {
     auto rt = RenderTarget::create({128, 128});
-    ASSERT_TRUE(rt.has_value());
+    ASSERT_TRUE(rt) << rt.error().message;
     rt->bind();
     GpuTimer timer(3);
     EXPECT_FALSE(timer.latestMilliseconds().has_value());

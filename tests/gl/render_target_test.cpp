@@ -17,9 +17,8 @@ protected:
 };
 
 TEST_F(RenderTargetTest, Rgba8ReadbackIsTopRowFirst) {
-    std::string error;
-    auto rt = RenderTarget::create({8, 4}, &error);
-    ASSERT_TRUE(rt.has_value()) << error;
+    auto rt = RenderTarget::create({8, 4});
+    ASSERT_TRUE(rt) << rt.error().message;
     rt->clear(glm::vec4(0.0f, 0.0f, 1.0f, 1.0f));
     // GL's row 0 is the bottom: paint the bottom row red and the left column green.
     glEnable(GL_SCISSOR_TEST);
@@ -46,9 +45,8 @@ TEST_F(RenderTargetTest, FloatAttachmentsReadBackTopRowFirst) {
     desc.height = 3;
     desc.colors = {ColorFormat::RGBA8, ColorFormat::R32F, ColorFormat::RGBA32F};
     desc.depth = DepthFormat::Depth32F;
-    std::string error;
-    auto rt = RenderTarget::create(desc, &error);
-    ASSERT_TRUE(rt.has_value()) << error;
+    auto rt = RenderTarget::create(desc);
+    ASSERT_TRUE(rt) << rt.error().message;
     EXPECT_EQ(rt->colorCount(), 3u);
     EXPECT_NE(rt->depthTexture(), 0u);
     rt->clear(glm::vec4(0.25f, 0.5f, 0.75f, 1.0f));
@@ -77,17 +75,22 @@ TEST_F(RenderTargetTest, FloatAttachmentsReadBackTopRowFirst) {
 }
 
 TEST_F(RenderTargetTest, BadRequestsFailWithAMessage) {
-    std::string error;
-    EXPECT_FALSE(RenderTarget::create({0, 16}, &error).has_value());
-    EXPECT_FALSE(error.empty());
-    error.clear();
+    const auto empty = RenderTarget::create({0, 16});
+    ASSERT_FALSE(empty);
+    EXPECT_EQ(empty.error().code, ErrorCode::Gpu);
+    EXPECT_FALSE(empty.error().message.empty());
     RenderTargetDesc none;
     none.width = 4;
     none.height = 4;
     none.colors.clear();
     none.depth = DepthFormat::None;
+    const auto nothing = RenderTarget::create(none);
+    ASSERT_FALSE(nothing);
+    EXPECT_FALSE(nothing.error().message.empty());
+    // The editor's form says the same through its string.
+    std::string error;
     EXPECT_FALSE(RenderTarget::create(none, &error).has_value());
-    EXPECT_FALSE(error.empty());
+    EXPECT_EQ(error, nothing.error().message);
 }
 
 TEST_F(RenderTargetTest, DepthOnlyTargetIsComplete) {
@@ -95,9 +98,8 @@ TEST_F(RenderTargetTest, DepthOnlyTargetIsComplete) {
     desc.width = 16;
     desc.height = 16;
     desc.colors.clear();
-    std::string error;
-    auto rt = RenderTarget::create(desc, &error);
-    ASSERT_TRUE(rt.has_value()) << error;
+    auto rt = RenderTarget::create(desc);
+    ASSERT_TRUE(rt) << rt.error().message;
     EXPECT_TRUE(rt->readPixelsRGBA8().empty());
 }
 

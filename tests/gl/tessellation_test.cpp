@@ -17,9 +17,8 @@ protected:
     void SetUp() override {
         GlTest::SetUp();
         if (HasFatalFailure()) return;
-        std::string error;
-        auto rt = RenderTarget::create({kSize, kSize}, &error);
-        ASSERT_TRUE(rt.has_value()) << error;
+        auto rt = RenderTarget::create({kSize, kSize});
+        ASSERT_TRUE(rt) << rt.error().message;
         target.emplace(std::move(*rt));
         vao = VertexArray::create();
     }

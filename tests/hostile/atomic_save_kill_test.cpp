@@ -21,6 +21,7 @@
 #include "core/limits.h"
 #include "core/preset.h"
 #include "tests/support/files.h"
+#include "tests/support/status.h"
 
 namespace relevo {
 namespace {
@@ -75,22 +76,17 @@ TEST(CrashSafeSave, SigkillDuringSavePresetFileLeavesOldOrNew) {
     ASSERT_NE(oldText, newText);
     // Kills spread over about three saves' time (a sanitizer build saves several times slower).
     const auto start = std::chrono::steady_clock::now();
-    std::string timingError;
-    ASSERT_TRUE(savePresetFile(b, (dir / "timing.json").string(), timingError)) << timingError;
+    ASSERT_TRUE(relevo::test::succeeded(savePresetFile(b, (dir / "timing.json").string())));
     const auto saveTime = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - start);
     const int range = std::max(2'000, static_cast<int>(saveTime.count() * 3));
     std::mt19937 random(20240613);
     int sawOld = 0, sawNew = 0;
     for (int i = 0; i < 30; ++i) {
-        std::string error;
-        ASSERT_TRUE(savePresetFile(a, target.string(), error)) << error;
+        ASSERT_TRUE(relevo::test::succeeded(savePresetFile(a, target.string())));
         const pid_t child = ::fork();
         ASSERT_GE(child, 0);
         if (child == 0) {
-            for (;;) {
-                std::string e;
-                savePresetFile(b, target.string(), e);
-            }
+            for (;;) (void)savePresetFile(b, target.string());
         }
         killAt(child, std::chrono::microseconds(std::uniform_int_distribution<int>(0, range)(random)));
         const std::string now = relevo::test::readBytes(target);
@@ -168,15 +164,14 @@ TEST(CrashSafeSave, FullDiskLeavesOldFileAndReportsError) {
     relevo::test::writeBytes(target, oldText);
     const fs::path errorFile = dir / "error.txt";
     const int code = inChildWithFileSizeLimit(64 * 1024, [&] {
-        std::string error;
-        const bool saved = savePresetFile(b, target.string(), error);
+        const Status saved = savePresetFile(b, target.string());
         if (saved) return 3;
         FILE* f = std::fopen(errorFile.c_str(), "w");  // a few bytes: under the limit
-        std::fputs(error.c_str(), f);
+        std::fputs(saved.error().message.c_str(), f);
         std::fclose(f);
-        return 0;
+        return saved.error().code == ErrorCode::FileIo ? 0 : 4;
     });
-    ASSERT_EQ(code, 0) << "the save must fail";
+    ASSERT_EQ(code, 0) << "the save must fail, with ErrorCode::FileIo";
     const std::string error = relevo::test::readBytes(errorFile);
     EXPECT_NE(error.find(target.string()), std::string::npos) << error;
     EXPECT_NE(error.find("File too large"), std::string::npos) << error;

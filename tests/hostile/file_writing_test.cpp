@@ -214,9 +214,10 @@ TEST(FileWriting, FileSizeLimitLeavesTheOldFileAndNoTemporary) {
 
 TEST(FileWriting, WriterRefusesFolderTargetWithoutTouchingIt) {
     relevo::test::TempDir dir;
-    std::string error;
-    EXPECT_FALSE(writeFileAtomically(dir.path().string(), "x", error, {}, {.force = true}));
-    EXPECT_NE(error.find("it is a folder"), std::string::npos) << error;
+    const Status written = writeFileAtomically(dir.path().string(), "x", {}, {.force = true});
+    ASSERT_FALSE(written);
+    EXPECT_EQ(written.error().code, ErrorCode::WriteRefused);
+    EXPECT_NE(written.error().message.find("it is a folder"), std::string::npos) << written.error().message;
     EXPECT_TRUE(fs::is_directory(dir.path()));
 }
 

@@ -46,9 +46,8 @@ TEST(GlslangValidator, GeneratedProgramsCompileAndLink) {
             for (TessSpacing spacing : {TessSpacing::Equal, TessSpacing::FractionalOdd}) {
                 if (spacing != TessSpacing::Equal && (!first || kind == ProgramKind::Bake || kind == ProgramKind::Eval)) continue;
                 SCOPED_TRACE(std::string(programName(kind)) + " " + std::string(spacingName(spacing)));
-                std::string error;
-                auto program = assembleProgram(kind, material, spacing, error);
-                ASSERT_TRUE(program.has_value()) << error;
+                auto program = assembleProgram(kind, material, spacing);
+                ASSERT_TRUE(program) << program.error().message;
                 std::string args;
                 for (const auto& [ext, text] : {std::pair{".vert", &program->stages.vertex}, {".tesc", &program->stages.tessControl},
                                                 {".tese", &program->stages.tessEvaluation}, {".frag", &program->stages.fragment},

@@ -198,7 +198,8 @@ TEST(TextHardening, EscapingKeepsUtf8AndEscapesControls) {
     EXPECT_EQ(escapeControlCharacters("\xc2\x9b\xc2\x85\xc2\xa0"), "\\u009b\\u0085\xc2\xa0");  // C1 escaped, NBSP kept
     EXPECT_EQ(escapeControlCharacters("\xff" "a" "\xc3"), "\\xffa\\xc3");  // not UTF-8 (file names): bytes
     EXPECT_EQ(escapeControlCharacters("\xc0\xaf"), "\\xc0\\xaf");            // an overlong '/'
-    relevo::Diagnostic d{relevo::Severity::Error, "unknown key 'a\nb'", "f\n.json", "/a\nb", 3, 0, 0};
+    const relevo::Diagnostic d =
+        relevo::Diagnostic::error(relevo::ErrorCode::Schema, "unknown key 'a\nb'").inFile("f\n.json").at("/a\nb", 3);
     EXPECT_EQ(relevo::formatDiagnostic(d), "f\\n.json:/a\\nb: error: unknown key 'a\\nb' (node 3)");
 }
 

@@ -10,6 +10,7 @@
 #include "core/shader_library.h"
 #include "render_test_support.h"
 #include "tests/support/files.h"
+#include "tests/support/status.h"
 
 namespace relevo::render_test {
 namespace {
@@ -65,6 +66,7 @@ TEST_F(FailureTest, ABrokenNodeSnippetIsReportedOnItsNodeAndCompiledOnce) {
     bool onStripes = false, pointsAtTheLine = false;
     for (const Diagnostic& d : diagnostics) {
         EXPECT_EQ(d.severity, Severity::Error);
+        EXPECT_EQ(d.code, ErrorCode::Shader) << formatDiagnostic(d);
         onStripes = onStripes || d.nodeId == stripes;
         pointsAtTheLine = pointsAtTheLine || (d.file == "nodes/stripes.glsl" && d.line == brokenLine);
     }
@@ -158,6 +160,7 @@ TEST_F(FailureTest, MoreImageNodesThanTextureUnitsFailOnTheFirstNodeWithoutOne) 
     EXPECT_FALSE(renderer.setGraph(graphWith(allowed + 1, tooMany), d));
     ASSERT_EQ(d.size(), 1u);
     EXPECT_EQ(d[0].severity, Severity::Error);
+    EXPECT_EQ(d[0].code, ErrorCode::Gpu);
     // Emission order is the graph's evaluation order: the last image node is the one left over.
     EXPECT_EQ(d[0].nodeId, tooMany.back());
     EXPECT_NE(d[0].message.find("at most " + std::to_string(allowed) + " image nodes"), std::string::npos) << d[0].message;
@@ -171,8 +174,7 @@ std::filesystem::path imagePreset(const std::filesystem::path& dir, const std::s
     b.set(node, "path", ParamValue::makeString(image));
     b.link(node, "out", b.add("output"), "displacement");
     const auto path = dir / "image_preset.json";
-    std::string error;
-    EXPECT_TRUE(savePresetFile(preset, path.string(), error)) << error;
+    EXPECT_TRUE(relevo::test::succeeded(savePresetFile(preset, path.string())));
     return path;
 }
 

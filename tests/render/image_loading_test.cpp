@@ -12,6 +12,7 @@
 #include "core/material_images.h"
 #include "render_test_support.h"
 #include "tests/support/files.h"
+#include "tests/support/status.h"
 
 namespace relevo::render_test {
 namespace {
@@ -21,11 +22,11 @@ namespace fs = std::filesystem;
 // An OiioImageLoader that counts what it decodes.
 class CountingLoader : public ImageLoader {
 public:
-    std::shared_ptr<const ImageSampler> load(const std::string& path, std::string& error) override {
+    Result<std::shared_ptr<const ImageSampler>> load(const std::string& path) override {
         ++loads;
-        return inner.load(path, error);
+        return inner.load(path);
     }
-    std::optional<ImageHeader> inspect(const std::string& path, std::string& error) override { return inner.inspect(path, error); }
+    Result<ImageHeader> inspect(const std::string& path) override { return inner.inspect(path); }
     OiioImageLoader inner;
     int loads = 0;
 };
@@ -61,14 +62,13 @@ TEST(ImageFormats, DocumentedExtensionsInAnyCaseAreRead) {
         // Written under a lower-case name (the writer picks by extension), read under the given one.
         std::string lower = name;
         for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        std::string error;
-        ASSERT_TRUE(writeImage((dir.path() / ("w-" + lower)).string(), pixels, 8, error)) << error;
+        ASSERT_TRUE(relevo::test::succeeded(writeImage((dir.path() / ("w-" + lower)).string(), pixels, 8)));
         fs::rename(dir.path() / ("w-" + lower), dir.path() / name);
         OiioImageLoader loader;
-        auto image = loader.load((dir.path() / name).string(), error);
-        ASSERT_TRUE(image) << error;
-        EXPECT_EQ(image->pixels().width, 4);
-        EXPECT_EQ(image->pixels().height, 3);
+        auto image = loader.load((dir.path() / name).string());
+        ASSERT_TRUE(relevo::test::succeeded(image));
+        EXPECT_EQ((*image)->pixels().width, 4);
+        EXPECT_EQ((*image)->pixels().height, 3);
     }
 }
 
@@ -87,10 +87,9 @@ TEST(ImageFormats, NonFinitePixelsBecomeZeroInEveryFloatFormat) {
         ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
         ASSERT_TRUE(out->close());
         OiioImageLoader loader;
-        std::string error;
-        auto image = loader.load(path, error);
-        ASSERT_TRUE(image) << error;
-        EXPECT_EQ(image->pixels().data, (std::vector<float>{0.25f, 0.0f, 0.0f, 0.0f}));
+        auto image = loader.load(path);
+        ASSERT_TRUE(relevo::test::succeeded(image));
+        EXPECT_EQ((*image)->pixels().data, (std::vector<float>{0.25f, 0.0f, 0.0f, 0.0f}));
     }
 }
 
@@ -101,7 +100,7 @@ class MaterialImagesTest : public RenderTest {};
 TEST_F(MaterialImagesTest, HardLinksDecodeOnceAndShareOneTexture) {
     relevo::test::TempDir dir;
     std::string error;
-    ASSERT_TRUE(writeImage((dir.path() / "a.png").string(), testImage(8, 8, 1, 3), 8, error)) << error;
+    ASSERT_TRUE(relevo::test::succeeded(writeImage((dir.path() / "a.png").string(), testImage(8, 8, 1, 3), 8)));
     fs::create_hard_link(dir.path() / "a.png", dir.path() / "b.png");
     fs::create_hard_link(dir.path() / "a.png", dir.path() / "c.png");
     fs::create_symlink("a.png", dir.path() / "d.png");
@@ -147,8 +146,8 @@ TEST_F(MaterialImagesTest, HardLinksDecodeOnceAndShareOneTexture) {
 TEST_F(MaterialImagesTest, TexturesLargerThanTheGpuAllowsAreRefused) {
     relevo::test::TempDir dir;
     std::string error;
-    ASSERT_TRUE(writeImage((dir.path() / "wide.png").string(), testImage(64, 32, 1, 4), 8, error)) << error;
-    ASSERT_TRUE(writeImage((dir.path() / "fits.png").string(), testImage(32, 32, 1, 5), 8, error)) << error;
+    ASSERT_TRUE(relevo::test::succeeded(writeImage((dir.path() / "wide.png").string(), testImage(64, 32, 1, 4), 8)));
+    ASSERT_TRUE(relevo::test::succeeded(writeImage((dir.path() / "fits.png").string(), testImage(32, 32, 1, 5), 8)));
     CountingLoader loader;
     MaterialRenderer renderer(&loader, dir.path().string(), maxTessLevel());
     EXPECT_GE(renderer.maxTextureSize(), 16384);  // GL 4.5's minimum

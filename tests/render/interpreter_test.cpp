@@ -190,11 +190,12 @@ TEST_F(InterpreterTest, GraphsTheInterpreterCannotHoldFallBackToTheirPrograms) {
     b.link(sum, "out", total, "a");
     b.link(product, "out", total, "b");
     b.link(total, "out", b.add("output"), "displacement");
-    std::string whyNot;
     const ValidatedGraph v = validate(wide);
     ASSERT_TRUE(v.ok);
-    EXPECT_FALSE(lowerGraph(wide, v, {}, whyNot));
-    EXPECT_NE(whyNot.find("registers"), std::string::npos) << whyNot;
+    const Result<GraphProgram> tooWide = lowerGraph(wide, v, {});
+    ASSERT_FALSE(tooWide);
+    EXPECT_EQ(tooWide.error().code, ErrorCode::Limit);
+    EXPECT_NE(tooWide.error().message.find("registers"), std::string::npos) << tooWide.error().message;  // says which limit
 
     MaterialRenderer renderer(nullptr, {}, maxTessLevel());
     renderer.setEvaluationPath(EvaluationPath::Interpreted);
@@ -219,8 +220,10 @@ TEST_F(InterpreterTest, GraphsTheInterpreterCannotHoldFallBackToTheirPrograms) {
     ib.link(acc, "out", ib.add("output"), "displacement");
     const ValidatedGraph vi = validate(images);
     ASSERT_TRUE(vi.ok);
-    EXPECT_FALSE(lowerGraph(images, vi, {}, whyNot));
-    EXPECT_NE(whyNot.find("image nodes"), std::string::npos) << whyNot;
+    const Result<GraphProgram> refused = lowerGraph(images, vi, {});
+    ASSERT_FALSE(refused);
+    EXPECT_EQ(refused.error().code, ErrorCode::Limit);
+    EXPECT_NE(refused.error().message.find("image nodes"), std::string::npos) << refused.error().message;  // says which limit
 }
 
 // A graph whose generated programs would take more uniform components than the driver allows is
@@ -292,9 +295,8 @@ TEST(InterpreterLowering, ARightLeaningChainNeedsFewRegisters) {
     b.link(chain, "out", b.add("output"), "displacement");
     const ValidatedGraph v = validate(g);
     ASSERT_TRUE(v.ok);
-    std::string whyNot;
-    auto program = lowerGraph(g, v, {}, whyNot);
-    ASSERT_TRUE(program) << whyNot;
+    auto program = lowerGraph(g, v, {});
+    ASSERT_TRUE(program) << program.error().message;
     EXPECT_LE(program->registers, kInterpreterSurfaceRegisters + 3);
     // Displacement and the default probe: each node once per entry, the base colour a constant.
     EXPECT_EQ(program->instructions, 2 * 401 + 1);

@@ -50,10 +50,10 @@ class NoiseLookupTest : public RenderTest {
 protected:
     // xyzw per point: x the value, yzw the gradient (zero when gradient is false).
     std::vector<float> run(NoiseLookup lookup, bool gradient, const std::vector<std::array<float, 3>>& points, bool bindTables = true) {
-        std::string text = relevo::test::readBytes(testDir() / "shaders" / "noise_probe.comp"), error;
+        std::string text = relevo::test::readBytes(testDir() / "shaders" / "noise_probe.comp");
         if (gradient) text.insert(text.find('\n') + 1, "#define RELEVO_PROBE_GRADIENT\n");
-        const auto source = assembleStageText(text, lookup, error);
-        EXPECT_TRUE(source) << error;
+        const auto source = assembleStageText(text, lookup);
+        EXPECT_TRUE(source) << source.error().message;
         if (!source) return {};
         gl::ProgramSources sources;
         sources.compute = *source;

@@ -11,6 +11,7 @@
 
 #include "app/gl/program_binary_cache.h"
 #include "render_test_support.h"
+#include "tests/support/status.h"
 
 namespace relevo::render_test {
 namespace {
@@ -88,10 +89,9 @@ void writeAll(const std::string& path, const std::string& bytes) {
 
 std::shared_ptr<ProgramBinaryCache> openCache(const std::filesystem::path& dir, ProgramBinaryCacheOptions options = {}) {
     options.directory = dir.string();
-    std::string why;
-    auto cache = ProgramBinaryCache::open(options, &why);
-    EXPECT_NE(cache, nullptr) << why;
-    return cache;
+    auto cache = ProgramBinaryCache::open(options);
+    EXPECT_TRUE(cache) << cache.error().message;
+    return std::move(cache).toOptional().value_or(nullptr);
 }
 
 // [SECTION] The in-memory LRU
@@ -249,9 +249,8 @@ TEST_F(ProgramCacheTest, DamagedFilesAreIgnoredAndRewritten) {
         good = readAll(path);
         ASSERT_GT(good.size(), 100u);
     }
-    std::string why;
-    const std::optional<gl::ProgramBinaryFile> decoded = gl::decodeProgramBinaryFile(good, why);
-    ASSERT_TRUE(decoded) << why;
+    const Result<gl::ProgramBinaryFile> decoded = gl::decodeProgramBinaryFile(good);
+    ASSERT_TRUE(decoded) << decoded.error().message;
 
     // Another program's file under this program's name (a key collision, or a file moved).
     std::string otherFile;
@@ -477,9 +476,8 @@ TEST_F(ProgramCacheTest, MaterialRendererProgramsComeFromDisk) {
     const Image a = draw(compiled);
     ASSERT_EQ(a.width, 64);
 
-    std::string error;
-    const auto source = compiled.source(ProgramKind::Tessellated, programVariant(settings), error);
-    ASSERT_TRUE(source) << error;
+    const auto source = compiled.source(ProgramKind::Tessellated, programVariant(settings));
+    ASSERT_TRUE(source) << source.error().message;
     ProgramSources sources;
     sources.vertex = source->stages.vertex;
     sources.tessControl = source->stages.tessControl;
@@ -525,9 +523,8 @@ TEST(ProgramBinaryFile, RoundTripsAndRejectsDamage) {
     file.payload = std::string("\0binary\xff", 8);
     const std::string bytes = gl::encodeProgramBinaryFile(file);
     EXPECT_EQ(bytes.size(), 100u + file.driver.size() + file.payload.size());
-    std::string why;
-    const auto back = gl::decodeProgramBinaryFile(bytes, why);
-    ASSERT_TRUE(back) << why;
+    const auto back = gl::decodeProgramBinaryFile(bytes);
+    ASSERT_TRUE(back) << back.error().message;
     EXPECT_EQ(back->format, file.format);
     EXPECT_EQ(back->driver, file.driver);
     EXPECT_EQ(back->sourceHash, file.sourceHash);
@@ -539,14 +536,14 @@ TEST(ProgramBinaryFile, RoundTripsAndRejectsDamage) {
     badVersion[8] = 2;
     hugeDriver[99] = 1;  // a driver text of 16 MiB
     for (const std::string& broken : {badMagic, badVersion, hugeDriver, bytes.substr(0, bytes.size() - 1)})
-        EXPECT_FALSE(gl::decodeProgramBinaryFile(broken, why));
+        EXPECT_TRUE(relevo::test::failedWith(gl::decodeProgramBinaryFile(broken), ErrorCode::Schema));
     // A flipped bit in the payload, its checksum, its length or the driver's length is detected here; the
     // key fields (format, source length and hash, driver text) are compared with the expected key by load().
     for (std::size_t i = 16; i < bytes.size(); ++i) {
         if ((i >= 24 && i < 64) || (i >= 100 && i < 100 + file.driver.size())) continue;
         std::string flipped = bytes;
         flipped[i] = static_cast<char>(flipped[i] ^ 0x10);
-        EXPECT_FALSE(gl::decodeProgramBinaryFile(flipped, why)) << "byte " << i;
+        EXPECT_FALSE(gl::decodeProgramBinaryFile(flipped)) << "byte " << i;
     }
 }
 

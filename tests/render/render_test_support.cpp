@@ -47,12 +47,9 @@ void FakeImageLoader::add(const std::string& path, ImagePixels pixels) {
     images_[path] = std::make_shared<const ImageSampler>(std::move(pixels));
 }
 
-std::shared_ptr<const ImageSampler> FakeImageLoader::load(const std::string& path, std::string& error) {
+Result<std::shared_ptr<const ImageSampler>> FakeImageLoader::load(const std::string& path) {
     auto it = images_.find(path);
-    if (it == images_.end()) {
-        error = "cannot read image '" + path + "': no such file";
-        return nullptr;
-    }
+    if (it == images_.end()) return Diagnostic::error(ErrorCode::Image, "cannot read image '" + path + "': no such file");
     return it->second;
 }
 
@@ -293,10 +290,9 @@ std::vector<SurfacePoint> randomPoints(int count, double maxRadius, unsigned see
 // [SECTION] Drawing and comparing
 Image drawVariant(MaterialRenderer& renderer, ProgramKind variant, const RenderSettings& settings, const OrbitCamera& camera,
                   int width, int height, const std::array<float, 4>& clearColor) {
-    std::string error;
-    auto target = gl::RenderTarget::create({width, height, {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24}, &error);
+    auto target = gl::RenderTarget::create({width, height, {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24});
     if (!target) {
-        ADD_FAILURE() << "no render target: " << error;
+        ADD_FAILURE() << "no render target: " << target.error().message;
         return {};
     }
     target->bind();
@@ -356,14 +352,19 @@ bool writePng(const std::filesystem::path& path, const Image& image, std::string
     ImagePixels pixels{image.width, image.height, 4, {}};
     pixels.data.reserve(image.rgba.size());
     for (std::uint8_t v : image.rgba) pixels.data.push_back(v / 255.0f);
-    return writeImage(path.string(), pixels, 8, error);
+    Status written = writeImage(path.string(), pixels, 8);
+    if (!written) error = written.error().message;
+    return written.ok();
 }
 
 std::optional<Image> readPng(const std::filesystem::path& path, std::string& error) {
     OiioImageLoader loader;
-    auto sampler = loader.load(path.string(), error);
-    if (!sampler) return std::nullopt;
-    const ImagePixels& p = sampler->pixels();
+    auto sampler = loader.load(path.string());
+    if (!sampler) {
+        error = sampler.error().message;
+        return std::nullopt;
+    }
+    const ImagePixels& p = (*sampler)->pixels();
     Image image{p.width, p.height, std::vector<std::uint8_t>(static_cast<std::size_t>(p.width) * p.height * 4, 255)};
     for (std::size_t i = 0; i < static_cast<std::size_t>(p.width) * p.height; ++i)
         for (int c = 0; c < std::min(p.channels, 4); ++c)

@@ -42,7 +42,7 @@ Graph loadPresetGraph(const std::filesystem::path& path);
 class FakeImageLoader : public ImageLoader {
 public:
     void add(const std::string& path, ImagePixels pixels);
-    std::shared_ptr<const ImageSampler> load(const std::string& path, std::string& error) override;
+    Result<std::shared_ptr<const ImageSampler>> load(const std::string& path) override;
 
 private:
     std::map<std::string, std::shared_ptr<const ImageSampler>> images_;

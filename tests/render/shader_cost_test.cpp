@@ -7,6 +7,7 @@
 #include "core/graph_builder.h"
 #include "core/preset.h"
 #include "render_test_support.h"
+#include "tests/support/status.h"
 
 namespace relevo::render_test {
 namespace {
@@ -31,9 +32,8 @@ std::size_t stageBytes(const Graph& graph, ProgramKind kind) {
     MaterialRenderer renderer(nullptr, {}, 64);
     Diagnostics diagnostics;
     EXPECT_TRUE(renderer.setGraph(graph, diagnostics));
-    std::string error;
-    const auto source = renderer.source(kind, ProgramVariant{}, error);
-    EXPECT_TRUE(source) << error;
+    const auto source = renderer.source(kind, ProgramVariant{});
+    EXPECT_TRUE(source) << source.error().message;
     if (!source) return 0;
     const StageSources& s = source->stages;
     return s.vertex.size() + s.tessControl.size() + s.tessEvaluation.size() + s.fragment.size() + s.compute.size();
@@ -65,9 +65,8 @@ TEST_F(ShaderCostTest, FractalNodesShareOneLoop) {
     MaterialRenderer renderer(nullptr, {}, maxTessLevel());
     Diagnostics diagnostics;
     ASSERT_TRUE(renderer.setGraph(summedNoise(64), diagnostics));
-    std::string error;
-    const auto source = renderer.source(ProgramKind::Tessellated, ProgramVariant{}, error);
-    ASSERT_TRUE(source) << error;
+    const auto source = renderer.source(ProgramKind::Tessellated, ProgramVariant{});
+    ASSERT_TRUE(source) << source.error().message;
     // The material's value and jet functions (the probes only call them): one octave loop each for
     // the 48 fractal nodes, where each node had a loop of its own before.
     EXPECT_EQ(loopsIn(renderer.material().code), 2);
@@ -80,8 +79,7 @@ TEST_F(ShaderCostTest, SixtyFourNoiseNodesCompileAndDrawInBoundedTime) {
     Preset preset;
     preset.graph = summedNoise(64);
     preset.graph.settings.heightScale = 0.05;
-    std::string error;
-    ASSERT_TRUE(savePresetFile(preset, (dir / "noise64.json").string(), error)) << error;
+    ASSERT_TRUE(relevo::test::succeeded(savePresetFile(preset, (dir / "noise64.json").string())));
     const auto start = std::chrono::steady_clock::now();
     std::string output;
     const int status = runCommand("MESA_SHADER_CACHE_DISABLE=true RELEVO_PROGRAM_CACHE=off " + shellQuote(RELEVO_BINARY) + " render " +

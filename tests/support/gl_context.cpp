@@ -28,10 +28,13 @@ gl::HeadlessContext* sharedGlContext(std::string& error) {
     static const bool ownCache = (useOwnProgramCache(), true);
     static_cast<void>(ownCache);
     static std::string creationError;
-    static std::unique_ptr<gl::HeadlessContext> context = [] {
+    static std::unique_ptr<gl::HeadlessContext> context = []() -> std::unique_ptr<gl::HeadlessContext> {
         gl::HeadlessContext::Options options;
         options.debug = true;
-        return gl::HeadlessContext::create(options, creationError);
+        auto created = gl::HeadlessContext::create(options);
+        if (created) return std::move(*created);
+        creationError = created.error().message;
+        return nullptr;
     }();
     error = creationError;
     return context.get();
