@@ -24,7 +24,7 @@ std::optional<Link> NodeCanvas::pendingLink(const std::string& type) const {
     const NodeDef* def = findNodeDef(type);
     for (const PinDef& pd : addPending_->input ? def->outputs : def->inputs) {
         const Link candidate = addPending_->input ? Link{{id, pd.name}, addPending_->pin} : Link{addPending_->pin, {id, pd.name}};
-        if (!checkLink(preview, candidate.from, candidate.to)) return candidate;
+        if (linkRefusal(preview, candidate.from, candidate.to)) return candidate;
     }
     return std::nullopt;
 }

@@ -97,7 +97,10 @@ void NodeCanvas::handleMouse() {
             else {
                 const PinRef from = linkFrom_.input ? target->pin : linkFrom_.pin;
                 const PinRef to = linkFrom_.input ? linkFrom_.pin : target->pin;
-                if (!(detaching_ && *detaching_ == to)) linkProblem_ = checkLink(doc_.graph(), from, to);
+                if (!(detaching_ && *detaching_ == to)) {
+                    const Status legal = linkRefusal(doc_.graph(), from, to);
+                    linkProblem_ = legal ? std::nullopt : std::optional<std::string>(legal.error().message);
+                }
             }
         }
         if (!ImGui::IsMouseDown(0)) {

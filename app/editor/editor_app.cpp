@@ -426,9 +426,8 @@ bool EditorApp::takeScreenshot(const std::string& path) {
         for (std::size_t x = 0; x < row; ++x)
             image.data[static_cast<std::size_t>(y) * row + x] = rgba[static_cast<std::size_t>(h - 1 - y) * row + x] / 255.0f;
     for (std::size_t i = 3; i < image.data.size(); i += 4) image.data[i] = 1.0f;
-    std::string error;
-    if (!writeImage(path, image, 8, error)) {
-        std::cerr << "relevo edit: " << error << "\n";
+    if (Status written = writeImage(path, image, 8); !written) {
+        std::cerr << "relevo edit: " << locatedMessage(written.error()) << "\n";
         return false;
     }
     log_.info("screenshot " + path);

@@ -37,7 +37,8 @@ bool exportDocumentGlsl(const Document& doc, const std::string& dir, EditorLog& 
     applyDisplacementBounds(settings, displacementBoundsOf(graphBounds(doc.graph(), validate(doc.graph()),
                                                                        surfaceDomain(settings.surface, settings.shape), &images, folderOf(doc))));
     const std::string source = doc.path().empty() ? std::string("untitled.json") : fs::path(doc.path()).filename().string();
-    if (!exportShaderSet(doc.graph(), source, settings, defaultExportCamera(settings), dir, error)) {
+    if (Status exported = exportShaderSet(doc.graph(), source, settings, defaultExportCamera(settings), dir); !exported) {
+        error = locatedMessage(exported.error());
         log.error("export GLSL: " + error);
         return false;
     }
@@ -55,12 +56,15 @@ bool bakeMaps(const Graph& graph, const std::string& folder, const std::string& 
     glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &maxLevel);
     MaterialRenderer renderer(&images, folder, maxLevel);
     Diagnostics diagnostics;
-    const bool ok = renderer.setGraph(graph, diagnostics) &&
-                    exportBakedMaps(renderer, size, renderSettingsFor(graph.settings), heightPath, normalPath,
-                                    [](const std::string& p, const ImagePixels& pixels, std::string& e) { return writeImage(p, pixels, 16, e); },
-                                    diagnostics, error);
-    if (!ok && error.empty()) error = diagnostics.empty() ? std::string("the bake failed") : formatDiagnostic(diagnostics.front());
-    return ok;
+    if (!renderer.setGraph(graph, diagnostics)) {
+        error = diagnostics.empty() ? std::string("the graph cannot be drawn") : formatDiagnostic(diagnostics.front());
+        return false;
+    }
+    const Result<BakedMaps> maps = exportBakedMaps(renderer, size, renderSettingsFor(graph.settings), heightPath, normalPath,
+                                                   [](const std::string& p, const ImagePixels& pixels) { return writeImage(p, pixels, 16); },
+                                                   diagnostics);
+    if (!maps) error = locatedMessage(maps.error());
+    return maps.ok();
 }
 
 }  // namespace

@@ -27,7 +27,7 @@ std::vector<std::uint8_t> PresetBrowser::renderThumbnail(const std::string& pres
     OiioImageLoader images;
     MaterialRenderer renderer(&images, fs::path(presetPath).parent_path().string(), 64);
     Diagnostics d;
-    std::optional<gl::RenderTarget> target = gl::RenderTarget::create({kWidth, kHeight, {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24});
+    Result<gl::RenderTarget> target = gl::RenderTarget::create({kWidth, kHeight, {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24});
     if (!target || !renderer.setGraph(load.preset->graph, d)) return {};
     target->bind();
     target->clear(glm::vec4(0.09f, 0.09f, 0.11f, 1.0f));

@@ -121,7 +121,7 @@ void PreviewPanel::update(const Graph& graph) {
     diagnostics_ = shown_ ? shown_->diagnostics : Diagnostics{};
     for (const PreviewWorker* w : {worker_.get(), compiler_.get()})
         if (w)
-            if (auto why = w->failure()) diagnostics_.push_back({Severity::Error, *why, {}, {}, -1, 0, 0});
+            if (auto why = w->failure()) diagnostics_.push_back(Diagnostic::error(ErrorCode::Gpu, *why));
 }
 
 void PreviewPanel::offer(PreviewFrame frame) {

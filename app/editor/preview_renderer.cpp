@@ -11,7 +11,7 @@ namespace {
 constexpr int kBakeSize = 256;  // the POM variant's height map
 const ProgramKind kKinds[] = {ProgramKind::Tessellated, ProgramKind::Bake, ProgramKind::Pom};
 
-Diagnostic previewError(std::string message) { return {Severity::Error, std::move(message), {}, {}, -1, 0, 0}; }
+Diagnostic previewError(std::string message) { return Diagnostic::error(ErrorCode::Gpu, std::move(message)); }
 }  // namespace
 
 PreviewRenderer::PreviewRenderer(std::string baseDir, int width, int height, EvaluationPath path)
@@ -33,13 +33,13 @@ bool PreviewRenderer::sizeTargets(int set, std::array<int, 2> size) {
     size = {std::clamp(size[0], 16, 4096), std::clamp(size[1], 16, 4096)};
     auto& targets = targets_[static_cast<std::size_t>(set)];
     if (setSize_[static_cast<std::size_t>(set)] == size && targets[0] && targets[1] && targets[2]) return true;
-    std::string error;
     for (auto& t : targets) {
-        t = gl::RenderTarget::create({size[0], size[1], {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24}, &error);
-        if (!t) {
-            setupErrors_.push_back(previewError("preview: " + error));
+        Result<gl::RenderTarget> made = gl::RenderTarget::create({size[0], size[1], {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24});
+        if (!made) {
+            setupErrors_.push_back(previewError("preview: " + made.error().message));
             return false;
         }
+        t = std::move(*made);
     }
     setSize_[static_cast<std::size_t>(set)] = size;
     return true;

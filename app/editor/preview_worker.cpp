@@ -182,7 +182,7 @@ void PreviewWorker::run(std::string baseDir, int width, int height) {
         const std::string why = "preview: the render thread's OpenGL context could not be made current";
         PreviewFrame frame;
         frame.failed = true;
-        frame.diagnostics.push_back({Severity::Error, why, {}, {}, -1, 0, 0});
+        frame.diagnostics.push_back(Diagnostic::error(ErrorCode::Gpu, why));
         std::deque<Job> dropped;
         {
             std::lock_guard lock(mutex_);

@@ -23,13 +23,12 @@ std::string settingsPath() {
 float loadUiScale(std::string& ignored) {
     const std::string path = settingsPath();
     if (path.empty()) return 1.0f;
-    std::string text, error;
-    bool missing = false;
-    if (!readOwnRegularFile(path, text, error, 4096, &missing)) {
-        if (!missing) ignored = error;
+    const Result<std::string> text = readOwnRegularFile(path, 4096);
+    if (!text) {
+        if (text.error().code != ErrorCode::FileMissing) ignored = locatedMessage(text.error());
         return 1.0f;
     }
-    const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+    const nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
     if (j.is_object() && j.contains("ui_scale") && j["ui_scale"].is_number())
         for (float s : kUiScales)
             if (std::abs(j["ui_scale"].get<double>() - s) < 1e-6) return s;
@@ -45,7 +44,11 @@ bool saveUiScale(float scale, std::string& error) {
     }
     std::error_code ec;
     std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
-    return writeFileAtomically(path, nlohmann::json{{"ui_scale", scale}}.dump(2) + "\n", error);
+    if (Status written = writeFileAtomically(path, nlohmann::json{{"ui_scale", scale}}.dump(2) + "\n"); !written) {
+        error = locatedMessage(written.error());
+        return false;
+    }
+    return true;
 }
 
 void applyUiScale(float scale, float monitorScale) {

@@ -37,8 +37,7 @@ void WorkSession::logIgnored(const std::string& line) {
 }
 
 void WorkSession::remember(const std::string& path) {
-    std::string error;
-    if (!recent_.add(path, error)) log_.error(error);
+    if (Status added = recent_.add(path); !added) log_.error(locatedMessage(added.error()));
 }
 
 void WorkSession::replace(Document doc) {
@@ -147,11 +146,10 @@ void WorkSession::autosaveTick(double now) {
 }
 
 void WorkSession::autosaveNow() {
-    std::string error;
-    if (autosave_.write(doc_.preset(), doc_.path(), error)) {
+    if (Status written = autosave_.write(doc_.preset(), doc_.path())) {
         autosavedRevision_ = doc_.revision();
         autosavedPath_ = doc_.path();
-    } else log_.error("autosave: " + error);
+    } else log_.error("autosave: " + locatedMessage(written.error()));
 }
 
 void WorkSession::offerRecoveries(bool includeUnsavedWork) {

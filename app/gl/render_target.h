@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "core/result.h"
+
 namespace relevo::gl {
 
 enum class ColorFormat { RGBA8, RGBA32F, R32F };
@@ -32,8 +34,8 @@ std::vector<std::uint8_t> readTextureRGBA8(GLuint texture, int width, int height
 
 class RenderTarget {
 public:
-    // Needs a current context. Empty (with error set) for bad sizes or an incomplete framebuffer.
-    static std::optional<RenderTarget> create(const RenderTargetDesc& desc, std::string* error = nullptr);
+    // Needs a current context. A Gpu error for bad sizes or an incomplete framebuffer.
+    static Result<RenderTarget> create(const RenderTargetDesc& desc);
 
     RenderTarget(RenderTarget&&) noexcept = default;
     RenderTarget& operator=(RenderTarget&&) noexcept = default;

@@ -19,17 +19,17 @@ public:
     // Decodes the whole image to float, checking every step (format, open, spec limits, pixel read).
     // Only PNG, JPEG, TIFF, OpenEXR and Radiance HDR, chosen by the extension and confirmed by the
     // file's signature, each through its own OpenImageIO reader and no other (docs/LIMITS.md, "Images").
-    std::shared_ptr<const ImageSampler> load(const std::string& path, std::string& error) override;
+    Result<std::shared_ptr<const ImageSampler>> load(const std::string& path) override;
     // The same checks on the header alone; the identity is the file's version (ImageCache::fileKey).
-    std::optional<ImageHeader> inspect(const std::string& path, std::string& error) override;
+    Result<ImageHeader> inspect(const std::string& path) override;
 
 private:
     ImageCache& cache_;  // by file version: one decode per file, again when it changes
 };
 
 // Writes pixels (values in [0, 1], top row first) as an image whose format follows the extension, with
-// 8 or 16 bits per channel. Encoded in memory, then saved by writeFileAtomically (options.force as there).
-bool writeImage(const std::string& path, const ImagePixels& pixels, int bitsPerChannel, std::string& error,
-                const AtomicWriteOptions& options = {});
+// 8 or 16 bits per channel. Encoded in memory, then saved by writeFileAtomically (options.force as
+// there). An Image error when it cannot be encoded; writeFileAtomically's when it cannot be saved.
+Status writeImage(const std::string& path, const ImagePixels& pixels, int bitsPerChannel, const AtomicWriteOptions& options = {});
 
 }  // namespace relevo

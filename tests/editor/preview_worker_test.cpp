@@ -9,6 +9,7 @@
 #include "app/editor/preview_worker.h"
 #include "core/graph_builder.h"
 #include "tests/support/gl_context.h"
+#include "tests/support/status.h"
 
 namespace relevo::editor {
 namespace {
@@ -55,9 +56,9 @@ TEST_F(PreviewWorkerTest, AFailingRenderContextIsReportedAndNothingWaitsForIt) {
 }
 
 TEST_F(PreviewWorkerTest, JobsRunOnTheRenderThreadWithItsContextCurrent) {
-    std::string error;
-    std::unique_ptr<gl::HeadlessContext> second = gl::HeadlessContext::create(error);
-    ASSERT_TRUE(second) << error;
+    Result<std::unique_ptr<gl::HeadlessContext>> made = gl::HeadlessContext::create();
+    ASSERT_TRUE(test::succeeded(made));
+    std::unique_ptr<gl::HeadlessContext> second = std::move(*made);
     ASSERT_TRUE(ctx->makeCurrent());  // creating one may have made it current here
     {
         PreviewWorker worker(

@@ -8,6 +8,7 @@
 #include "app/image/image_cache.h"
 #include "app/image/oiio_image_loader.h"
 #include "tests/support/files.h"
+#include "tests/support/status.h"
 
 namespace relevo {
 namespace {
@@ -22,8 +23,7 @@ ImagePixels flat(int w, int h, float value) {
 }
 
 std::string writePng(const fs::path& path, const ImagePixels& pixels) {
-    std::string error;
-    EXPECT_TRUE(writeImage(path.string(), pixels, 8, error)) << error;
+    EXPECT_TRUE(test::succeeded(writeImage(path.string(), pixels, 8)));
     return path.string();
 }
 
@@ -32,11 +32,11 @@ TEST(ImageCache, LoadersSharingACacheDecodeAFileOnce) {
     const std::string path = writePng(dir.path() / "a.png", flat(8, 8, 0.5f));
     ImageCache cache(1 << 20);
     OiioImageLoader first(cache), second(cache);
-    std::string error;
-    const auto a = first.load(path, error);
-    ASSERT_TRUE(a) << error;
-    const auto b = second.load(path, error);
-    EXPECT_EQ(a.get(), b.get());  // the same decoded image, not a second decode
+    const auto a = first.load(path);
+    ASSERT_TRUE(test::succeeded(a));
+    const auto b = second.load(path);
+    ASSERT_TRUE(test::succeeded(b));
+    EXPECT_EQ(a->get(), b->get());  // the same decoded image, not a second decode
     EXPECT_EQ(cache.size(), 1u);
     EXPECT_EQ(cache.bytes(), 8u * 8u * sizeof(float));
 }
@@ -47,22 +47,20 @@ TEST(ImageCache, AFileChangedOnDiskIsDecodedAgain) {
     writePng(path, flat(4, 4, 0.0f));
     ImageCache cache(1 << 20);
     OiioImageLoader loader(cache);
-    std::string error;
-    const auto before = loader.load(path.string(), error);
-    ASSERT_TRUE(before) << error;
-    EXPECT_NEAR(before->pixels().data[0], 0.0f, 1e-6);
+    const auto before = loader.load(path.string());
+    ASSERT_TRUE(test::succeeded(before));
+    EXPECT_NEAR((*before)->pixels().data[0], 0.0f, 1e-6);
     const std::string keyBefore = ImageCache::fileKey(path.string());
     // A new version: other pixels and size, and a later modification time for certain.
     writePng(path, flat(6, 6, 1.0f));
     fs::last_write_time(path, fs::last_write_time(path) + std::chrono::seconds(2));
     EXPECT_NE(ImageCache::fileKey(path.string()), keyBefore);
-    const auto after = loader.load(path.string(), error);
-    ASSERT_TRUE(after) << error;
-    EXPECT_EQ(after->pixels().width, 6);
-    EXPECT_NEAR(after->pixels().data[0], 1.0f, 1e-6);
-    std::string headerError;
-    const auto header = loader.inspect(path.string(), headerError);
-    ASSERT_TRUE(header) << headerError;
+    const auto after = loader.load(path.string());
+    ASSERT_TRUE(test::succeeded(after));
+    EXPECT_EQ((*after)->pixels().width, 6);
+    EXPECT_NEAR((*after)->pixels().data[0], 1.0f, 1e-6);
+    const auto header = loader.inspect(path.string());
+    ASSERT_TRUE(test::succeeded(header));
     EXPECT_EQ(header->width, 6);
 }
 

@@ -19,8 +19,11 @@ bool applySetting(MaterialSettings& s, const std::string& name, const json& j, s
         error = "no setting '" + name + "'";
         return false;
     }
-    const auto v = settingValueFromJson(*d, j, error);
-    if (!v) return false;
+    const Result<SettingValue> v = settingValueFromJson(*d, j);
+    if (!v) {
+        error = v.error().message;
+        return false;
+    }
     d->set(s, *v);
     return true;
 }

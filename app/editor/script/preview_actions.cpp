@@ -40,7 +40,7 @@ void savePreview(Steps& s, const json& j) {
         const int index = v == "pom" ? 1 : v == "difference" ? 2 : v == "tess" ? 0 : -1;
         if (index < 0) error = "viewport: tess, pom or difference";
         else if (auto pixels = h.preview().pixels(index); !pixels) error = "no preview image";
-        else if (!writeImage(j["path"].get<std::string>(), *pixels, 8, error) && error.empty()) error = "the image was not written";
+        else if (Status written = writeImage(j["path"].get<std::string>(), *pixels, 8); !written) error = locatedMessage(written.error());
         return error.empty() ? Poll::Done : Poll::Failed;
     });
 }
