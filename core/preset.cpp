@@ -1,4 +1,5 @@
-// Preset loading (schema checks with JSON pointers) and canonical, atomic saving.
+// Preset loading: the text checks (core/json_text.h), then the schema, every problem at its JSON
+// pointer. Writing is core/preset_writer.cpp.
 #include "core/preset.h"
 
 #include <algorithm>
@@ -6,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "core/json_text.h"
 #include "core/limits.h"
 #include "core/node_def.h"
 #include "core/settings_table.h"
@@ -15,143 +17,6 @@ namespace relevo {
 namespace {
 
 using nlohmann::json;
-using ordered = nlohmann::ordered_json;
-
-// [SECTION] Reading helpers
-std::string jsonTypeName(const json& j) {
-    if (j.is_number_integer() || j.is_number_unsigned()) return "integer";
-    if (j.is_number_float()) return "number";
-    return j.type_name();
-}
-
-std::string describe(const json& j) {
-    std::string text = j.dump();
-    if (text.size() > 40) text = text.substr(0, 37) + "...";
-    return jsonTypeName(j) + " " + text;
-}
-
-// JSON pointer escaping (RFC 6901) for keys that appear in pointers.
-std::string escapeKey(std::string_view key) {
-    std::string out;
-    for (char c : key) out += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
-    return out;
-}
-
-// Deepest nesting of arrays/objects, found by scanning the text before any parse or copy happens.
-int nestingDepth(std::string_view text) {
-    int depth = 0, deepest = 0;
-    bool inString = false, escaped = false;
-    for (char c : text) {
-        if (inString) {
-            if (escaped) escaped = false;
-            else if (c == '\\') escaped = true;
-            else if (c == '"') inString = false;
-            continue;
-        }
-        if (c == '"') inString = true;
-        else if (c == '[' || c == '{') deepest = std::max(deepest, ++depth);
-        else if (c == ']' || c == '}') --depth;
-    }
-    return deepest;
-}
-
-// The byte offset of the first invalid UTF-8 sequence, or npos (overlongs, surrogates, > U+10FFFF refused).
-std::size_t invalidUtf8(std::string_view text) {
-    std::size_t i = 0;
-    while (i < text.size()) {
-        const auto c = static_cast<unsigned char>(text[i]);
-        std::size_t n = 0;
-        std::uint32_t cp = 0;
-        if (c < 0x80) n = 1, cp = c;
-        else if ((c & 0xE0) == 0xC0) n = 2, cp = c & 0x1F;
-        else if ((c & 0xF0) == 0xE0) n = 3, cp = c & 0x0F;
-        else if ((c & 0xF8) == 0xF0) n = 4, cp = c & 0x07;
-        else return i;
-        if (i + n > text.size()) return i;
-        for (std::size_t k = 1; k < n; ++k) {
-            const auto cc = static_cast<unsigned char>(text[i + k]);
-            if ((cc & 0xC0) != 0x80) return i;
-            cp = (cp << 6) | (cc & 0x3F);
-        }
-        const std::uint32_t smallest[] = {0, 0, 0x80, 0x800, 0x10000};
-        if (cp < smallest[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return i;
-        i += n;
-    }
-    return std::string_view::npos;
-}
-
-// Duplicate object keys (nlohmann's DOM keeps the last silently): the JSON pointer of every second
-// (third, ...) occurrence, found by a SAX pass over text that json::parse accepted. A stack of the
-// open containers gives the pointer; an array's frame counts the elements read so far. (nlohmann's
-// parser callback would do it in the DOM pass, but its DOM builder then rescans the enclosing
-// container after every object, quadratic in a long array of objects.)
-class DuplicateKeys final : public nlohmann::json_sax<json> {
-public:
-    struct Found {
-        std::string pointer;
-        std::string key;
-    };
-    const std::vector<Found>& found() const { return found_; }
-
-    bool null() override { return element(); }
-    bool boolean(bool) override { return element(); }
-    bool number_integer(number_integer_t) override { return element(); }
-    bool number_unsigned(number_unsigned_t) override { return element(); }
-    bool number_float(number_float_t, const string_t&) override { return element(); }
-    bool string(string_t&) override { return element(); }
-    bool binary(binary_t&) override { return element(); }
-    bool start_object(std::size_t) override { return open(false); }
-    bool start_array(std::size_t) override { return open(true); }
-    bool end_object() override { return close(); }
-    bool end_array() override { return close(); }
-    bool key(string_t& name) override {
-        if (frames_.empty() || frames_.back().array) return false;
-        Frame& f = frames_.back();
-        f.key = name;
-        if (!f.keys.insert(name).second) {
-            std::string pointer;
-            for (const Frame& frame : frames_) pointer += "/" + (frame.array ? std::to_string(frame.index) : escapeKey(frame.key));
-            found_.push_back({std::move(pointer), name});
-        }
-        return true;
-    }
-    bool parse_error(std::size_t, const std::string&, const nlohmann::json::exception&) override { return false; }
-
-private:
-    struct Frame {
-        bool array = false;
-        std::size_t index = 0;  // array: elements read so far
-        std::string key;        // object: the key being read
-        std::set<std::string> keys;
-    };
-    bool element() {
-        if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
-        return true;
-    }
-    bool open(bool array) {
-        frames_.push_back({array, 0, {}, {}});
-        return true;
-    }
-    bool close() {
-        if (!frames_.empty()) frames_.pop_back();
-        return element();
-    }
-    std::vector<Frame> frames_;
-    std::vector<Found> found_;
-};
-
-void lineColumn(std::string_view text, std::size_t byte, int& line, int& column) {
-    line = 1;
-    column = 1;
-    for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
-        if (text[i] == '\n') {
-            ++line;
-            column = 1;
-        } else {
-            ++column;
-        }
-    }
-}
 
 class Reader {
 public:
@@ -173,13 +38,13 @@ public:
             for (std::string_view a : allowed) known = known || key == a;
             if (known) continue;
             const std::string message = "unknown key '" + key + "'";
-            if (asWarning) warning(ErrorCode::Schema, pointer + "/" + escapeKey(key), message + " (ignored; it will not be saved)");
-            else error(ErrorCode::Schema, pointer + "/" + escapeKey(key), message);
+            if (asWarning) warning(ErrorCode::Schema, pointer + "/" + escapePointerKey(key), message + " (ignored; it will not be saved)");
+            else error(ErrorCode::Schema, pointer + "/" + escapePointerKey(key), message);
         }
     }
 
     bool string(const json& j, const std::string& pointer, std::string& out, std::size_t maxBytes = limits::kStringBytes) {
-        if (!j.is_string()) return fail(ErrorCode::Schema, pointer, "expected string, got " + describe(j));
+        if (!j.is_string()) return fail(ErrorCode::Schema, pointer, "expected string, got " + describeJson(j));
         const auto& s = j.get_ref<const std::string&>();
         if (s.size() > maxBytes) return fail(ErrorCode::Limit, pointer, "string longer than " + std::to_string(maxBytes) + " bytes");
         out = s;
@@ -190,7 +55,7 @@ public:
     bool integer(const json& j, const std::string& pointer, int min, int max, int& out, ErrorCode outside = ErrorCode::ParamRange) {
         const std::string range = "integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
         if (!(j.is_number_integer() || j.is_number_unsigned()))
-            return fail(ErrorCode::Schema, pointer, "expected " + range + ", got " + describe(j));
+            return fail(ErrorCode::Schema, pointer, "expected " + range + ", got " + describeJson(j));
         const bool inRange = j.is_number_unsigned()
                                  ? j.get<std::uint64_t>() <= static_cast<std::uint64_t>(max) &&
                                        static_cast<std::int64_t>(j.get<std::uint64_t>()) >= min
@@ -201,7 +66,7 @@ public:
     }
 
     bool number(const json& j, const std::string& pointer, double min, double max, double& out) {
-        if (!j.is_number()) return fail(ErrorCode::Schema, pointer, "expected number, got " + describe(j));
+        if (!j.is_number()) return fail(ErrorCode::Schema, pointer, "expected number, got " + describeJson(j));
         const double x = j.get<double>();
         if (!std::isfinite(x)) return fail(ErrorCode::ParamRange, pointer, "expected a finite number, got " + j.dump());
         if (x < min || x > max)
@@ -213,7 +78,7 @@ public:
 
     bool numbers(const json& j, const std::string& pointer, int count, double min, double max, double* out) {
         if (!j.is_array() || j.size() != static_cast<std::size_t>(count))
-            return fail(ErrorCode::Schema, pointer, "expected an array of " + std::to_string(count) + " numbers, got " + describe(j));
+            return fail(ErrorCode::Schema, pointer, "expected an array of " + std::to_string(count) + " numbers, got " + describeJson(j));
         bool ok = true;
         for (int i = 0; i < count; ++i)
             ok = number(j[static_cast<std::size_t>(i)], pointer + "/" + std::to_string(i), min, max, out[i]) && ok;
@@ -221,7 +86,7 @@ public:
     }
 
     bool boolean(const json& j, const std::string& pointer, bool& out) {
-        if (!j.is_boolean()) return fail(ErrorCode::Schema, pointer, "expected true or false, got " + describe(j));
+        if (!j.is_boolean()) return fail(ErrorCode::Schema, pointer, "expected true or false, got " + describeJson(j));
         out = j.get<bool>();
         return true;
     }
@@ -253,7 +118,7 @@ bool readParam(Reader& r, const ParamDef& def, const json& j, const std::string&
             if (!j.is_string()) {
                 std::string choices;
                 for (const auto& n : def.enumNames) choices += (choices.empty() ? "" : ", ") + ("\"" + n + "\"");
-                r.error(ErrorCode::Schema, pointer, "expected one of " + choices + ", got " + describe(j));
+                r.error(ErrorCode::Schema, pointer, "expected one of " + choices + ", got " + describeJson(j));
                 return false;
             }
             name = j.get<std::string>();
@@ -290,7 +155,7 @@ bool readParam(Reader& r, const ParamDef& def, const json& j, const std::string&
 
 bool readNode(Reader& r, const json& j, const std::string& pointer, Node& node) {
     if (!j.is_object()) {
-        r.error(ErrorCode::Schema, pointer, "expected a node object, got " + describe(j));
+        r.error(ErrorCode::Schema, pointer, "expected a node object, got " + describeJson(j));
         return false;
     }
     r.unknownKeys(j, pointer, {"id", "type", "params"});
@@ -308,11 +173,11 @@ bool readNode(Reader& r, const json& j, const std::string& pointer, Node& node) 
     if (!j.contains("params")) return ok;
     const json& params = j["params"];
     if (!params.is_object()) {
-        r.error(ErrorCode::Schema, pointer + "/params", "expected an object of parameters, got " + describe(params), node.id);
+        r.error(ErrorCode::Schema, pointer + "/params", "expected an object of parameters, got " + describeJson(params), node.id);
         return false;
     }
     for (const auto& [name, value] : params.items()) {
-        const std::string at = pointer + "/params/" + escapeKey(name);
+        const std::string at = pointer + "/params/" + escapePointerKey(name);
         const int index = def->paramIndex(name);
         if (index < 0) {
             r.error(ErrorCode::UnknownParam, at, "node type '" + node.type + "' has no parameter '" + name + "'", node.id);
@@ -326,7 +191,7 @@ bool readNode(Reader& r, const json& j, const std::string& pointer, Node& node) 
 
 bool readPinRef(Reader& r, const json& j, const std::string& pointer, PinRef& out) {
     if (!j.is_object()) {
-        r.error(ErrorCode::Schema, pointer, "expected {\"node\": id, \"pin\": name}, got " + describe(j));
+        r.error(ErrorCode::Schema, pointer, "expected {\"node\": id, \"pin\": name}, got " + describeJson(j));
         return false;
     }
     r.unknownKeys(j, pointer, {"node", "pin"});
@@ -387,12 +252,12 @@ bool readSetting(Reader& r, const SettingDef& d, const json& j, const std::strin
 bool readSettings(Reader& r, const json& j, MaterialSettings& s) {
     const std::string at = "/settings";
     if (!j.is_object()) {
-        r.error(ErrorCode::Schema, at, "expected an object, got " + describe(j));
+        r.error(ErrorCode::Schema, at, "expected an object, got " + describeJson(j));
         return false;
     }
     for (const auto& [key, value] : j.items())
         if (const SettingDef* d = findSetting(key); !d || d->key != key)
-            r.error(ErrorCode::UnknownParam, at + "/" + escapeKey(key), "unknown key '" + key + "'");
+            r.error(ErrorCode::UnknownParam, at + "/" + escapePointerKey(key), "unknown key '" + key + "'");
     bool ok = true;
     for (const SettingDef& d : settingDefs())
         if (const std::string key(d.key); j.contains(key)) ok = readSetting(r, d, j[key], at + "/" + key, s) && ok;
@@ -408,7 +273,7 @@ bool readSettings(Reader& r, const json& j, MaterialSettings& s) {
 void readEditor(Reader& r, const json& j, const Graph& graph, EditorState& e) {
     const std::string at = "/editor";
     if (!j.is_object()) {
-        r.warning(ErrorCode::Schema, at, "expected an object, got " + describe(j) + "; editor state ignored");
+        r.warning(ErrorCode::Schema, at, "expected an object, got " + describeJson(j) + "; editor state ignored");
         return;
     }
     r.unknownKeys(j, at, {"nodes", "view"}, true);
@@ -417,7 +282,7 @@ void readEditor(Reader& r, const json& j, const Graph& graph, EditorState& e) {
         if (!nodes.is_object()) r.warning(ErrorCode::Schema, at + "/nodes", "expected an object of node positions; ignored");
         else
             for (const auto& [key, value] : nodes.items()) {
-                const std::string p = at + "/nodes/" + escapeKey(key);
+                const std::string p = at + "/nodes/" + escapePointerKey(key);
                 // Decimal digits only, at most kMaxNodeId: strtol alone would take " +7" and wrap
                 // "4294967297" onto node 1.
                 const bool digits = !key.empty() && key.size() <= 7 &&
@@ -457,30 +322,6 @@ void readEditor(Reader& r, const json& j, const Graph& graph, EditorState& e) {
     }
 }
 
-// [SECTION] Writing
-ordered writeParam(const ParamDef& def, const ParamValue& v) {
-    switch (def.type) {
-        case ParamType::Float: return v.number[0];
-        case ParamType::Int: return v.asInt();
-        case ParamType::Enum: return def.enumNames.at(static_cast<std::size_t>(v.asInt()));
-        case ParamType::Vec2: return ordered::array({v.number[0], v.number[1]});
-        case ParamType::Vec3:
-            // A generic input's value with equal components reads back from one number.
-            if (def.inputValue && v.number[0] == v.number[1] && v.number[1] == v.number[2]) return v.number[0];
-            return ordered::array({v.number[0], v.number[1], v.number[2]});
-        case ParamType::Color: return ordered::array({v.number[0], v.number[1], v.number[2]});
-        case ParamType::String: return v.text;
-    }
-    return nullptr;
-}
-
-ordered pinRef(const PinRef& p) {
-    ordered j;
-    j["node"] = p.node;
-    j["pin"] = p.pin;
-    return j;
-}
-
 }  // namespace
 
 PresetLoad parsePreset(std::string_view text, const std::string& fileName) {
@@ -490,11 +331,11 @@ PresetLoad parsePreset(std::string_view text, const std::string& fileName) {
         r.error(ErrorCode::FileTooLarge, "", "file larger than the limit of " + std::to_string(limits::kPresetFileBytes) + " bytes");
         return result;
     }
-    if (const int depth = nestingDepth(text); depth > limits::kJsonDepth) {
+    if (const int depth = jsonNestingDepth(text); depth > limits::kJsonDepth) {
         r.error(ErrorCode::Limit, "", "JSON nested " + std::to_string(depth) + " levels deep; the limit is " + std::to_string(limits::kJsonDepth));
         return result;
     }
-    if (const std::size_t bad = invalidUtf8(text); bad != std::string_view::npos) {
+    if (const std::size_t bad = firstInvalidUtf8(text); bad != std::string_view::npos) {
         Diagnostic d = Diagnostic::error(ErrorCode::Syntax, "not UTF-8 text: invalid byte sequence").inFile(fileName);
         lineColumn(text, bad, d.line, d.column);
         result.diagnostics.push_back(std::move(d));
@@ -513,8 +354,7 @@ PresetLoad parsePreset(std::string_view text, const std::string& fileName) {
         const std::string reason = colon == std::string::npos ? what : what.substr(colon + 2);
         // A complete document followed by more (a second document, garbage): say where it ends. Told by
         // parsing again without the end-of-input check (only here, on the error path), not by the text.
-        DuplicateKeys firstDocument;
-        if (json::sax_parse(text.begin(), text.end(), &firstDocument, json::input_format_t::json, false))
+        if (documentThenMore(text))
             d.message = "invalid JSON: bytes after the JSON document, from byte offset " + std::to_string(at) + " (" + reason + ")";
         else
             d.message = "invalid JSON: " + reason;
@@ -538,9 +378,7 @@ PresetLoad parsePreset(std::string_view text, const std::string& fileName) {
         result.diagnostics.push_back(std::move(d));
         return result;
     }
-    DuplicateKeys duplicates;
-    json::sax_parse(text.begin(), text.end(), &duplicates);  // the same text parsed above: no error
-    for (const DuplicateKeys::Found& f : duplicates.found()) {
+    for (const DuplicateKey& f : duplicateKeys(text)) {  // the same text parsed above: no error
         // Editor state is cosmetic (a warning, as every problem there); anywhere else the file would
         // mean different things to readers that keep the first and those that keep the last.
         const bool editor = f.pointer == "/editor" || f.pointer.rfind("/editor/", 0) == 0;
@@ -548,7 +386,7 @@ PresetLoad parsePreset(std::string_view text, const std::string& fileName) {
         else r.error(ErrorCode::Schema, f.pointer, "duplicate key '" + f.key + "'");
     }
     if (!root.is_object()) {
-        r.error(ErrorCode::Schema, "", "expected a JSON object at the top level, got " + describe(root));
+        r.error(ErrorCode::Schema, "", "expected a JSON object at the top level, got " + describeJson(root));
         return result;
     }
     r.unknownKeys(root, "", {"format", "version", "description", "nodes", "links", "settings", "editor"});
@@ -563,7 +401,7 @@ PresetLoad parsePreset(std::string_view text, const std::string& fileName) {
     if (root.contains("description")) r.string(root["description"], "/description", preset.description, 4096);
 
     if (!root.contains("nodes")) r.error(ErrorCode::Schema, "/nodes", "missing 'nodes'");
-    else if (!root["nodes"].is_array()) r.error(ErrorCode::Schema, "/nodes", "expected an array of nodes, got " + describe(root["nodes"]));
+    else if (!root["nodes"].is_array()) r.error(ErrorCode::Schema, "/nodes", "expected an array of nodes, got " + describeJson(root["nodes"]));
     else if (root["nodes"].size() > limits::kNodes)
         r.error(ErrorCode::Limit, "/nodes", std::to_string(root["nodes"].size()) + " nodes; the limit is " + std::to_string(limits::kNodes));
     else
@@ -574,7 +412,7 @@ PresetLoad parsePreset(std::string_view text, const std::string& fileName) {
 
     if (root.contains("links")) {
         const json& links = root["links"];
-        if (!links.is_array()) r.error(ErrorCode::Schema, "/links", "expected an array of links, got " + describe(links));
+        if (!links.is_array()) r.error(ErrorCode::Schema, "/links", "expected an array of links, got " + describeJson(links));
         else if (links.size() > limits::kLinks)
             r.error(ErrorCode::Limit, "/links", std::to_string(links.size()) + " links; the limit is " + std::to_string(limits::kLinks));
         else
@@ -582,7 +420,7 @@ PresetLoad parsePreset(std::string_view text, const std::string& fileName) {
                 const std::string at = "/links/" + std::to_string(i);
                 const json& l = links[i];
                 if (!l.is_object()) {
-                    r.error(ErrorCode::Schema, at, "expected a link object, got " + describe(l));
+                    r.error(ErrorCode::Schema, at, "expected a link object, got " + describeJson(l));
                     continue;
                 }
                 r.unknownKeys(l, at, {"from", "to"});
@@ -606,75 +444,6 @@ PresetLoad loadPresetFile(const std::string& path) {
         return result;
     }
     return parsePreset(*text, path);
-}
-
-std::string serializePreset(const Preset& preset) {
-    ordered root;
-    root["format"] = kPresetFormat;
-    root["version"] = kPresetVersion;
-    if (!preset.description.empty()) root["description"] = preset.description;
-    ordered nodes = ordered::array();
-    for (const Node& n : preset.graph.nodes) {
-        ordered node;
-        node["id"] = n.id;
-        node["type"] = n.type;
-        ordered params = ordered::object();
-        if (const NodeDef* def = findNodeDef(n.type))
-            for (const ParamDef& p : def->params) {
-                const ParamValue value = preset.graph.param(n, p.name);
-                // Inline values only where set: a file stays as it was until the user types one.
-                if (p.inputValue && value.number == p.defaultValue.number) continue;
-                params[p.name] = writeParam(p, value);
-            }
-        node["params"] = params;
-        nodes.push_back(node);
-    }
-    root["nodes"] = nodes;
-    ordered links = ordered::array();
-    for (const Link& l : preset.graph.links) {
-        ordered link;
-        link["from"] = pinRef(l.from);
-        link["to"] = pinRef(l.to);
-        links.push_back(link);
-    }
-    root["links"] = links;
-    ordered settings;
-    for (const SettingDef& d : settingDefs()) {
-        const SettingValue v = d.get(preset.graph.settings);
-        const std::string key(d.key);
-        switch (d.type) {
-            case SettingType::Number: settings[key] = v[0]; break;
-            case SettingType::Integer: settings[key] = static_cast<int>(v[0]); break;
-            case SettingType::Bool: settings[key] = v[0] != 0; break;
-            case SettingType::Choice: {
-                const SettingChoice* c = d.choiceOf(static_cast<int>(v[0]));
-                settings[key] = std::string(c ? c->name : d.choices.front().name);
-                break;
-            }
-            case SettingType::Patches:  // absent: the surface's default grid
-                if (v[0] > 0) settings[key] = ordered::array({static_cast<int>(v[0]), static_cast<int>(v[1])});
-                break;
-            case SettingType::Direction: settings[key] = ordered::array({v[0], v[1], v[2]}); break;
-        }
-    }
-    root["settings"] = settings;
-    ordered editor;
-    ordered positions = ordered::object();
-    // Appended to the object's vector as they come: the ids are unique and in order already, and
-    // ordered_json's operator[] would search every key so far (quadratic in the nodes).
-    auto& entries = static_cast<ordered::object_t::Container&>(positions.get_ref<ordered::object_t&>());
-    for (const auto& [id, pos] : preset.editor.nodePositions) entries.emplace_back(std::to_string(id), ordered::array({pos[0], pos[1]}));
-    editor["nodes"] = positions;
-    ordered view;
-    view["pan"] = ordered::array({preset.editor.pan[0], preset.editor.pan[1]});
-    view["zoom"] = preset.editor.zoom;
-    editor["view"] = view;
-    root["editor"] = editor;
-    return root.dump(2) + "\n";
-}
-
-Status savePresetFile(const Preset& preset, const std::string& path, const AtomicWriteHooks& hooks) {
-    return writeFileAtomically(path, serializePreset(preset), hooks);
 }
 
 }  // namespace relevo

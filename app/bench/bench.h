@@ -116,6 +116,8 @@ std::string svgFigure18(const std::vector<CaseResult>& results);
 std::string svgFigure19(const std::vector<CaseResult>& results);
 std::string svgFigure20(const std::vector<CaseResult>& results);
 
+// --merge: the results of several runs' results.csv files in one report (bench_merge.cpp).
+int runMerge(const BenchOptions& options, std::ostream& log);
 // Runs the benchmark; progress goes to log. Returns 0, or 1 (with a message on log) on failure.
 int runBenchmark(const BenchOptions& options, std::ostream& log);
 

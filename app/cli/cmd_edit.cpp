@@ -23,12 +23,12 @@ int runEdit(const std::vector<std::string>& argv) {
     if (args.has("--frames") && options.screenshotPath.empty() && !args.has("--script"))
         throw UsageError{"--frames needs --screenshot"};
     if (auto script = args.value("--script")) {
-        std::string error;
-        options.script = editor::loadScript(*script, error);
-        if (!options.script) {
-            std::cerr << error << "\n";
+        Result<editor::Script> loaded = editor::loadScript(*script);
+        if (!loaded) {
+            std::cerr << formatDiagnostic(loaded.error()) << "\n";
             return kBadInput;
         }
+        options.script = std::move(*loaded);
     }
     return editor::runEditor(options);
 }

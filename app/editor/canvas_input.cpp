@@ -185,13 +185,12 @@ void NodeCanvas::refuse(const std::string& why) {
 }
 
 bool NodeCanvas::run(std::unique_ptr<EditCommand> command) {
-    std::string error;
-    if (doc_.execute(std::move(command), error)) {
-        refusal_.clear();
-        return true;
+    if (Status done = doc_.execute(std::move(command)); !done) {
+        refuse(done.error().message);
+        return false;
     }
-    refuse(error);
-    return false;
+    refusal_.clear();
+    return true;
 }
 
 

@@ -3,21 +3,21 @@
 
 namespace relevo::editor {
 
-bool Document::execute(std::unique_ptr<EditCommand> command, std::string& error) {
+Status Document::execute(std::unique_ptr<EditCommand> command) {
     EditCommand* raw = command.get();
-    if (Status done = stack_.execute(preset_, std::move(command)); !done) return (error = done.error().message, false);
+    if (Status done = stack_.execute(preset_, std::move(command)); !done) return done;
     // After a merge the command was folded into the previous step and destroyed; nothing new was created.
     lastCreated_ = stack_.current() == raw ? createdNodes(*raw) : std::vector<NodeId>{};
     changed();
-    return true;
+    return {};
 }
 
-bool Document::save(const std::string& path, std::string& error) {
-    if (Status saved = savePresetFile(preset_, path); !saved) return (error = saved.error().message, false);
+Status Document::save(const std::string& path) {
+    if (Status saved = savePresetFile(preset_, path); !saved) return saved;
     path_ = path;
     stack_.markClean();
     modified_ = false;
-    return true;
+    return {};
 }
 
 const ValidatedGraph& Document::validated() {

@@ -19,8 +19,8 @@ public:
     const Graph& graph() const { return preset_.graph; }
     const std::string& path() const { return path_; }
 
-    // Applies a command as one undo step; false with error when refused (the preset is unchanged).
-    bool execute(std::unique_ptr<EditCommand> command, std::string& error);
+    // Applies a command as one undo step; the refusal when refused (the preset is unchanged).
+    Status execute(std::unique_ptr<EditCommand> command);
     const std::vector<NodeId>& lastCreated() const { return lastCreated_; }
     void closeMerge() { stack_.closeMerge(); }
     bool undo() { return stack_.undo(preset_) && changed(); }
@@ -42,7 +42,7 @@ public:
         preset_.editor.pan = pan;
         preset_.editor.zoom = zoom;
     }
-    bool save(const std::string& path, std::string& error);
+    Status save(const std::string& path);
 
     // Validation of the current graph, recomputed when the graph changes.
     const ValidatedGraph& validated();

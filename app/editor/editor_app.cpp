@@ -57,12 +57,12 @@ bool EditorApp::setUp() {
             width = std::min(width, mode->width);
             height = std::min(height, mode->height);
         }
-    std::string error;
-    gfx_ = EditorWindow::create(width, height, vsync(), error);
-    if (!gfx_) {
-        std::cerr << "relevo edit: " << error << "\n";
+    Result<std::unique_ptr<EditorWindow>> window = EditorWindow::create(width, height, vsync());
+    if (!window) {
+        std::cerr << "relevo edit: " << window.error().message << "\n";
         return false;
     }
+    gfx_ = std::move(*window);
     window_ = gfx_->window();
 
     IMGUI_CHECKVERSION();
@@ -133,8 +133,7 @@ void EditorApp::makePreview(const std::string& folder) {
     }
     preview_ = std::make_unique<PreviewPanel>(folder, 320, 240, gfx_->renderContextBinder(), gfx_->compileContextBinder());
     preview_->editSettings = [this](const MaterialSettings& s, const std::string& what) {
-        std::string error;
-        if (!inspector_.editSettings(s, what, error)) log_.error(error);
+        if (Status done = inspector_.editSettings(s, what); !done) log_.error(done.error().message);
     };
     thumbnails_ = std::make_unique<NodeThumbnails>(preview_->worker());
     canvas_.thumbnail = [this](NodeId id) { return thumbnails_ ? thumbnails_->forCanvas(id) : std::nullopt; };
@@ -244,11 +243,11 @@ int EditorApp::run() {
         glfwSwapBuffers(window_);
         ++frame_;
         if (last) {
-            std::string error;
-            if (!options_.saveTo.empty() && !session_.save(options_.saveTo, error)) {
-                std::cerr << "relevo edit: " << error << "\n";
-                return 1;
-            }
+            if (!options_.saveTo.empty())
+                if (Status saved = session_.save(options_.saveTo); !saved) {
+                    std::cerr << "relevo edit: " << locatedMessage(saved.error()) << "\n";
+                    return 1;
+                }
             break;
         }
     }
@@ -398,14 +397,14 @@ void EditorApp::drop(const std::vector<std::string>& paths) {
         // An image becomes an image_height node reading it, at the view's centre.
         const ImVec2 a = canvas_.regionMin(), b = canvas_.regionMax();
         const CanvasPoint at = canvas_.toCanvas({(a.x + b.x) * 0.5f, (a.y + b.y) * 0.5f});
-        std::string error;
-        if (!doc.execute(makeAddNode("image_height", at), error) || doc.lastCreated().empty()) {
-            log_.error(error);
+        if (Status added = doc.execute(makeAddNode("image_height", at)); !added || doc.lastCreated().empty()) {
+            if (!added) log_.error(added.error().message);
             continue;
         }
         const NodeId id = doc.lastCreated().front();
         doc.closeMerge();
-        if (!doc.execute(makeSetParam(id, "path", ParamValue::makeString(imagePathFor(p, doc.path()))), error)) log_.error(error);
+        if (Status set = doc.execute(makeSetParam(id, "path", ParamValue::makeString(imagePathFor(p, doc.path())))); !set)
+            log_.error(set.error().message);
         doc.closeMerge();
         canvas_.setSelection({id});
         log_.info("added image " + p);

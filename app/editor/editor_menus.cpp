@@ -32,8 +32,7 @@ void EditorApp::chooseFile(const FileBrowser::Choice& choice) {
         session_.requestOpen(choice.path);
         return;
     }
-    std::string error;  // a failed save is in the log; the browser stays open
-    if (session_.save(choice.path, error)) {
+    if (session_.save(choice.path)) {  // a failed save is in the log; the browser stays open
         fileBrowser_.close();
         session_.savedAs();  // "Save" in the unsaved-changes prompt of a material without a file
     }
@@ -120,8 +119,7 @@ void EditorApp::drawMenus() {
                 const std::string label = std::to_string(static_cast<int>(s * 100 + 0.5f)) + "%";
                 if (menuItem("View/UI scale/" + label, label.c_str(), nullptr, s != uiScale_)) {
                     setUiScale(s);
-                    std::string error;
-                    if (!saveUiScale(s, error)) log_.error("UI scale: " + error);
+                    if (Status saved = saveUiScale(s); !saved) log_.error("UI scale: " + locatedMessage(saved.error()));
                 }
             }
             ImGui::EndMenu();

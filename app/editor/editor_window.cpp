@@ -21,16 +21,13 @@ void contextHints() {
 }
 }  // namespace
 
-std::unique_ptr<EditorWindow> EditorWindow::create(int width, int height, bool vsync, std::string& error) {
+Result<std::unique_ptr<EditorWindow>> EditorWindow::create(int width, int height, bool vsync) {
     std::unique_ptr<EditorWindow> w(new EditorWindow());
     glfwDefaultWindowHints();
     contextHints();
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // DPI-aware window size
     w->window_ = glfwCreateWindow(width, height, "Relevo", nullptr, nullptr);
-    if (!w->window_) {
-        error = "cannot create a window with an OpenGL 4.5 core context";
-        return nullptr;
-    }
+    if (!w->window_) return Diagnostic::error(ErrorCode::Gpu, "cannot create a window with an OpenGL 4.5 core context");
     // RELEVO_PREVIEW_INLINE=1 skips the render window: the fallback, kept working by its test.
     const char* inlineOnly = std::getenv("RELEVO_PREVIEW_INLINE");
     if (!(inlineOnly && std::string(inlineOnly) == "1")) {

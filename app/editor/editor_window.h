@@ -5,6 +5,7 @@
 // shows up as lost() instead of undefined behaviour; the editor then saves the work and makes a new
 // EditorWindow (the old contexts cannot be used again).
 #pragma once
+#include "core/result.h"
 #include <functional>
 #include <memory>
 #include <string>
@@ -17,7 +18,7 @@ class EditorWindow {
 public:
     // glfwInit must have run. Null with error when no OpenGL 4.5 core window can be made; a missing
     // render window only leaves renderContextBinder() empty (the preview then renders inline).
-    static std::unique_ptr<EditorWindow> create(int width, int height, bool vsync, std::string& error);
+    static Result<std::unique_ptr<EditorWindow>> create(int width, int height, bool vsync);
     ~EditorWindow();
     EditorWindow(const EditorWindow&) = delete;
     EditorWindow& operator=(const EditorWindow&) = delete;

@@ -30,20 +30,17 @@ fs::path dirOf(const std::string& documentPath) { return documentPath.empty() ? 
 
 }  // namespace
 
-bool exportDocumentGlsl(const Document& doc, const std::string& dir, EditorLog& log, std::string& error) {
+Status exportDocumentGlsl(const Document& doc, const std::string& dir, EditorLog& log) {
     RenderSettings settings = renderSettingsFor(doc.graph().settings);
     // The guaranteed bounds size and cull patches and frame the camera in uniforms.json, as relevo export.
     OiioImageLoader images;
     applyDisplacementBounds(settings, displacementBoundsOf(graphBounds(doc.graph(), validate(doc.graph()),
                                                                        surfaceDomain(settings.surface, settings.shape), &images, folderOf(doc))));
     const std::string source = doc.path().empty() ? std::string("untitled.json") : fs::path(doc.path()).filename().string();
-    if (Status exported = exportShaderSet(doc.graph(), source, settings, defaultExportCamera(settings), dir); !exported) {
-        error = locatedMessage(exported.error());
-        log.error("export GLSL: " + error);
-        return false;
-    }
-    log.info("exported GLSL to " + dir);
-    return true;
+    Status exported = exportShaderSet(doc.graph(), source, settings, defaultExportCamera(settings), dir);
+    if (exported) log.info("exported GLSL to " + dir);
+    else log.error("export GLSL: " + locatedMessage(exported.error()));
+    return exported;
 }
 
 namespace {
@@ -105,8 +102,8 @@ void ExportDialogs::draw(const Document& doc, EditorLog& log, PreviewWorker& wor
         ImGui::TextDisabled("The shader set and uniforms.json, as relevo export writes them.");
         ImGui::SetNextItemWidth(520);
         ImGui::InputText("folder", dir_, sizeof dir_);
-        std::string error;  // a failure is in the log; the dialog stays open to try again
-        if (ImGui::Button("Export") && exportDocumentGlsl(doc, dir_, log, error)) ImGui::CloseCurrentPopup();
+        // A failure is in the log; the dialog stays open to try again.
+        if (ImGui::Button("Export") && exportDocumentGlsl(doc, dir_, log)) ImGui::CloseCurrentPopup();
         ImGui::SameLine();
         if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
         ImGui::EndPopup();

@@ -12,7 +12,7 @@
 namespace relevo::editor {
 
 // The shader set and uniforms.json of the document's graph into dir. Logged either way.
-bool exportDocumentGlsl(const Document& doc, const std::string& dir, EditorLog& log, std::string& error);
+Status exportDocumentGlsl(const Document& doc, const std::string& dir, EditorLog& log);
 // A bake of 16-bit height and normal maps (normalPath may be empty) of size² texels, run on the
 // render thread: started by startMapExport, finished when done.
 class MapExport {

@@ -29,12 +29,14 @@ void EditorApp::recoverFromContextLoss() {
     }
     gfx_.reset();
     window_ = nullptr;
-    std::string error;
-    gfx_ = EditorWindow::create(width, height, vsync(), error);
-    if (gfx_) window_ = gfx_->window();
+    Result<std::unique_ptr<EditorWindow>> window = EditorWindow::create(width, height, vsync());
+    if (window) {
+        gfx_ = std::move(*window);
+        window_ = gfx_->window();
+    }
     if (!gfx_ || !attachGraphics()) {
         std::cerr << "relevo edit: the GPU reset the OpenGL context and a new one could not be made"
-                  << (gfx_ ? std::string() : ": " + error) << "; the work is in the recovery file\n";
+                  << (window ? std::string() : ": " + window.error().message) << "; the work is in the recovery file\n";
         contextLostForGood_ = true;
         quit_ = true;
         return;

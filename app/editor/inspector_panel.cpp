@@ -29,12 +29,12 @@ bool InspectorPanel::isLinked(NodeId node, const std::string& input) const {
                        [&](const Link& l) { return l.to == PinRef{node, input}; });
 }
 
-bool InspectorPanel::editParam(NodeId node, const std::string& param, ParamValue value, std::string& error) {
-    return doc_.execute(makeSetParam(node, param, std::move(value)), error);
+Status InspectorPanel::editParam(NodeId node, const std::string& param, ParamValue value) {
+    return doc_.execute(makeSetParam(node, param, std::move(value)));
 }
 
-bool InspectorPanel::editSettings(const MaterialSettings& settings, const std::string& what, std::string& error) {
-    return doc_.execute(makeSetSettings(settings, what), error);
+Status InspectorPanel::editSettings(const MaterialSettings& settings, const std::string& what) {
+    return doc_.execute(makeSetSettings(settings, what));
 }
 
 void InspectorPanel::after(bool edited, bool released) {
@@ -111,8 +111,7 @@ void InspectorPanel::drawNode(const Node& node) {
         if (ImGui::IsItemHovered() && !pd.description.empty()) ImGui::SetTooltip("%s", pd.description.c_str());
         const bool released = ImGui::IsItemDeactivated() || pd.type == ParamType::Enum || pd.type == ParamType::String;
         if (changed) {
-            std::string error;
-            if (!editParam(node.id, pd.name, v, error)) log_.error(error);
+            if (Status done = editParam(node.id, pd.name, v); !done) log_.error(done.error().message);
         }
         if (released) endEdit();
         ImGui::PopID();
@@ -164,8 +163,7 @@ void InspectorPanel::drawSettings() {
     ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * (1 - kLabelWidth));
     auto commit = [&](bool changed, const char* what) {
         if (changed) {
-            std::string error;
-            if (!editSettings(s, what, error)) log_.error(error);
+            if (Status done = editSettings(s, what); !done) log_.error(done.error().message);
         }
         if (ImGui::IsItemDeactivated()) endEdit();
     };

@@ -17,8 +17,8 @@ public:
 
     // The code path of every widget (and of scripts): while an edit is open, edits of the same
     // parameter merge into one step; endEdit() closes it (the widget was released).
-    bool editParam(NodeId node, const std::string& param, ParamValue value, std::string& error);
-    bool editSettings(const MaterialSettings& settings, const std::string& what, std::string& error);
+    Status editParam(NodeId node, const std::string& param, ParamValue value);
+    Status editSettings(const MaterialSettings& settings, const std::string& what);
     void endEdit() { doc_.closeMerge(); }
 
 private:

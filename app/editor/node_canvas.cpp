@@ -403,8 +403,7 @@ void NodeCanvas::drawInlineValue(const Node& node, const PinDef& pin, ImVec2 cen
     const bool changed = numericParamWidget("##value", pd, v, dimension(shownType(node, pin)), true);
     inlineHovered_ = inlineHovered_ || ImGui::IsItemHovered() || ImGui::IsItemActive();
     if (changed) {
-        std::string error;
-        if (!doc_.execute(makeSetParam(node.id, pd.name, v), error)) refuse(error);
+        if (Status done = doc_.execute(makeSetParam(node.id, pd.name, v)); !done) refuse(done.error().message);
     }
     if (ImGui::IsItemDeactivated()) doc_.closeMerge();
     ImGui::SetWindowFontScale(1.0f);

@@ -22,16 +22,15 @@ ImU32 toColor(const Rgb& c) {
 }  // namespace
 
 void RampWidgets::edit(NodeId node, std::vector<std::pair<std::string, ParamValue>> values, const std::string& what) {
-    std::string error;
-    bool ok = true;
+    Status done;
     if (values.size() == 1) {  // a drag: consecutive edits of one parameter merge into one undo step
-        ok = doc_.execute(makeSetParam(node, values[0].first, std::move(values[0].second)), error);
+        done = doc_.execute(makeSetParam(node, values[0].first, std::move(values[0].second)));
     } else {
         std::vector<std::unique_ptr<EditCommand>> commands;
         for (auto& [name, value] : values) commands.push_back(makeSetParam(node, name, std::move(value)));
-        ok = doc_.execute(makeGroup(std::move(commands), what), error);
+        done = doc_.execute(makeGroup(std::move(commands), what));
     }
-    if (!ok) log_.error(error);
+    if (!done) log_.error(done.error().message);
 }
 
 void RampWidgets::draw(const Node& node) {

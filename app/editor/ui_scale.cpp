@@ -36,19 +36,12 @@ float loadUiScale(std::string& ignored) {
     return 1.0f;
 }
 
-bool saveUiScale(float scale, std::string& error) {
+Status saveUiScale(float scale) {
     const std::string path = settingsPath();
-    if (path.empty()) {
-        error = "no config folder (neither XDG_CONFIG_HOME nor HOME is set)";
-        return false;
-    }
+    if (path.empty()) return Diagnostic::error(ErrorCode::FileIo, "no config folder (neither XDG_CONFIG_HOME nor HOME is set)");
     std::error_code ec;
     std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
-    if (Status written = writeFileAtomically(path, nlohmann::json{{"ui_scale", scale}}.dump(2) + "\n"); !written) {
-        error = locatedMessage(written.error());
-        return false;
-    }
-    return true;
+    return writeFileAtomically(path, nlohmann::json{{"ui_scale", scale}}.dump(2) + "\n");
 }
 
 void applyUiScale(float scale, float monitorScale) {

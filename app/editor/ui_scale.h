@@ -3,6 +3,8 @@
 #pragma once
 #include <string>
 
+#include "core/result.h"
+
 namespace relevo::editor {
 
 inline constexpr float kUiScales[] = {0.75f, 1.0f, 1.25f, 1.5f, 2.0f};
@@ -10,8 +12,8 @@ inline constexpr float kUiScales[] = {0.75f, 1.0f, 1.25f, 1.5f, 2.0f};
 // The saved scale, or 1 when there is none or the file is not this user's small regular file with
 // {"ui_scale": one of kUiScales}; a file that was refused gives its reason in ignored.
 float loadUiScale(std::string& ignored);
-// Saves it (atomically); false with error.
-bool saveUiScale(float scale, std::string& error);
+// Saves it (atomically).
+Status saveUiScale(float scale);
 // Applies scale × the monitor's content scale to Dear ImGui's style and fonts (from the dark style,
 // so scales never compound).
 void applyUiScale(float scale, float monitorScale);

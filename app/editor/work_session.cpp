@@ -68,26 +68,25 @@ void WorkSession::openNew() {
     log_.info("new material");
 }
 
-bool WorkSession::save(const std::string& path, std::string& error) {
+Status WorkSession::save(const std::string& path) {
     if (beforeSave) beforeSave();
     const std::string before = doc_.path();
-    if (!doc_.save(path, error)) {
-        log_.error(error);
-        return false;
+    if (Status saved = doc_.save(path); !saved) {
+        log_.error(locatedMessage(saved.error()));
+        return saved;
     }
     // Saved work needs no recovery file (the old name's neither, after Save as).
     autosave_.discard(before);
     autosave_.discard(path);
     log_.info("saved " + path);
     remember(path);
-    return true;
+    return {};
 }
 
 void WorkSession::saveOrAsk() {
-    std::string error;
     if (doc_.path().empty()) {
         if (askSavePath) askSavePath();
-    } else save(doc_.path(), error);  // a failure is in the log
+    } else static_cast<void>(save(doc_.path()));  // a failure is in the log
 }
 
 void WorkSession::guarded(const std::string& what, std::function<void()> action) {
@@ -121,8 +120,7 @@ void WorkSession::resolvePrompt(const std::string& choice) {
             if (askSavePath) askSavePath();
             return;
         }
-        std::string error;
-        if (!save(doc_.path(), error)) {
+        if (!save(doc_.path())) {
             afterPrompt_ = {};
             return;
         }

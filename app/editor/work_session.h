@@ -37,7 +37,8 @@ public:
     bool open(const std::string& path);
     // Starts with an unsaved new material.
     void openNew();
-    bool save(const std::string& path, std::string& error);
+    // The failure is in the log too.
+    Status save(const std::string& path);
     // Ctrl+S: to the document's file, or through askSavePath when it has none.
     void saveOrAsk();
 

@@ -57,8 +57,7 @@ void editParam(Steps& s, const json& value, bool once) {
         if (pi < 0) return s.fail(n ? "node " + std::to_string(node) + " has no parameter '" + param + "'" : "no node " + std::to_string(node));
         const auto v = paramFromJson(def->params[static_cast<std::size_t>(pi)], value);
         if (!v) return s.fail("value does not fit parameter '" + param + "'");
-        std::string error;
-        if (!h.inspector().editParam(node, param, *v, error)) return s.fail(error);
+        if (Status done = h.inspector().editParam(node, param, *v); !done) return s.fail(done.error().message);
         if (once) h.inspector().endEdit();
     });
 }
@@ -98,7 +97,8 @@ std::vector<ScriptActionDef> editActions() {
                  MaterialSettings settings = h.document().graph().settings;
                  std::string error;
                  if (!applySetting(settings, name, value, error)) return s.fail(error);
-                 if (!h.inspector().editSettings(settings, std::string(findSetting(name)->key), error)) return s.fail(error);
+                 if (Status done = h.inspector().editSettings(settings, std::string(findSetting(name)->key)); !done)
+                     return s.fail(done.error().message);
                  h.inspector().endEdit();
              });
          }},
@@ -106,10 +106,9 @@ std::vector<ScriptActionDef> editActions() {
          [](Steps& s, const json& j) {
              const std::string path = j.value("path", std::string());
              s.then([&s, path](ScriptHost& h) {
-                 std::string error;
                  const std::string target = path.empty() ? h.document().path() : path;
                  if (target.empty()) return s.fail("the preset has no file; give \"path\"");
-                 if (!h.session().save(target, error)) s.fail(error);
+                 if (Status saved = h.session().save(target); !saved) s.fail(locatedMessage(saved.error()));
              });
          }},
     };

@@ -14,6 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/result.h"
+
 #include "app/editor/node_canvas.h"
 
 namespace relevo::editor {
@@ -37,10 +39,11 @@ struct Script {
     std::vector<ScriptAction> actions;
 };
 
-// Parses and checks a script: every action known, its fields present and typed. On failure error is
-// "FILE:/POINTER: error: message".
-std::optional<Script> parseScript(const std::string& text, const std::string& file, std::string& error);
-std::optional<Script> loadScript(const std::string& path, std::string& error);
+// Parses and checks a script: every action known, its fields present and typed. A failure is located
+// at the file and the action's JSON pointer (formatDiagnostic prints "FILE:/POINTER: error: message").
+Result<Script> parseScript(const std::string& text, const std::string& file);
+// The script file read as a regular file of at most 16 MiB, then parsed.
+Result<Script> loadScript(const std::string& path);
 // The action names and one line each, for --help.
 std::string scriptActionSummary();
 

@@ -1,8 +1,7 @@
 // Parsing and checking a script against the action table; the table's help text.
-#include <fstream>
-#include <sstream>
 
 #include "app/editor/script/script_actions.h"
+#include "core/atomic_file.h"
 
 namespace relevo::editor {
 namespace {
@@ -89,26 +88,21 @@ std::string scriptActionSummary() {
     return out;
 }
 
-std::optional<Script> parseScript(const std::string& text, const std::string& file, std::string& error) {
+Result<Script> parseScript(const std::string& text, const std::string& file) {
     json root;
     try {
         root = json::parse(text);
     } catch (const json::parse_error& e) {
-        error = file + ": error: not valid JSON: " + e.what();
-        return std::nullopt;
+        return Diagnostic::error(ErrorCode::Syntax, std::string("not valid JSON: ") + e.what()).inFile(file);
     }
     if (root.is_object() && root.contains("actions")) root = root["actions"];
-    if (!root.is_array()) {
-        error = file + ": error: expected a JSON array of actions (or {\"actions\": [...]})";
-        return std::nullopt;
-    }
+    if (!root.is_array()) return Diagnostic::error(ErrorCode::Schema, "expected a JSON array of actions (or {\"actions\": [...]})").inFile(file);
     Script script{file, {}};
     for (std::size_t i = 0; i < root.size(); ++i) {
         const std::string at = "/" + std::to_string(i);
         const json& a = root[i];
-        auto fail = [&](const std::string& pointer, const std::string& message) {
-            error = file + ":" + pointer + ": error: " + message;
-            return std::nullopt;
+        auto fail = [&](const std::string& pointer, const std::string& message) -> Result<Script> {
+            return Diagnostic::error(ErrorCode::Schema, message).at(pointer).inFile(file);
         };
         if (!a.is_object()) return fail(at, "expected an action object");
         if (!a.contains("action") || !a["action"].is_string()) return fail(at + "/action", "missing \"action\" (a string)");
@@ -132,15 +126,10 @@ std::optional<Script> parseScript(const std::string& text, const std::string& fi
     return script;
 }
 
-std::optional<Script> loadScript(const std::string& path, std::string& error) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        error = path + ": error: cannot read the script";
-        return std::nullopt;
-    }
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return parseScript(ss.str(), path, error);
+Result<Script> loadScript(const std::string& path) {
+    Result<std::string> text = readFile(path, std::size_t(16) << 20);
+    if (!text) return std::move(text).error();
+    return parseScript(*text, path);
 }
 
 }  // namespace relevo::editor

@@ -72,9 +72,8 @@ std::vector<ScriptActionDef> sessionActions() {
         {"export_glsl", {{"dir", Field::String, true}}, "File > Export GLSL into dir (what relevo export writes)",
          [](Steps& s, const json& j) {
              once(s, [dir = j["dir"].get<std::string>()](ScriptHost& h) {
-                 std::string error;
-                 exportDocumentGlsl(h.document(), dir, h.log(), error);
-                 return error;
+                 const Status exported = exportDocumentGlsl(h.document(), dir, h.log());
+                 return exported ? std::string() : locatedMessage(exported.error());
              });
          }},
         {"export_maps", {{"path", Field::String, true}, {"normal", Field::String, false}, {"size", Field::Int, false}},
