@@ -13,19 +13,13 @@ using Steps = ScriptSteps;
 
 // The inspector's edit of one setting (core/settings_table.h, by its script name or JSON key): the
 // value's type must fit; out of its range it is clamped by the edit as a widget's would be.
-bool applySetting(MaterialSettings& s, const std::string& name, const json& j, std::string& error) {
+Status applySetting(MaterialSettings& s, const std::string& name, const json& j) {
     const SettingDef* d = findSetting(name);
-    if (!d) {
-        error = "no setting '" + name + "'";
-        return false;
-    }
+    if (!d) return Diagnostic::error(ErrorCode::UnknownParam, "no setting '" + name + "'");
     const Result<SettingValue> v = settingValueFromJson(*d, j);
-    if (!v) {
-        error = v.error().message;
-        return false;
-    }
+    if (!v) return v.error();
     d->set(s, *v);
-    return true;
+    return {};
 }
 
 std::string setSettingHelp() {
@@ -95,8 +89,7 @@ std::vector<ScriptActionDef> editActions() {
              const json value = j["value"];
              s.then([&s, name, value](ScriptHost& h) {
                  MaterialSettings settings = h.document().graph().settings;
-                 std::string error;
-                 if (!applySetting(settings, name, value, error)) return s.fail(error);
+                 if (Status applied = applySetting(settings, name, value); !applied) return s.fail(applied.error().message);
                  if (Status done = h.inspector().editSettings(settings, std::string(findSetting(name)->key)); !done)
                      return s.fail(done.error().message);
                  h.inspector().endEdit();
