@@ -55,6 +55,7 @@ std::string_view programName(ProgramKind k) {
         case ProgramKind::Pom: return "pom";
         case ProgramKind::Bake: return "bake";
         case ProgramKind::Eval: return "eval";
+        case ProgramKind::Mesh: return "mesh";
     }
     return "?";
 }
@@ -73,7 +74,7 @@ struct Pragma {
 bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r'; }
 
 // Reads a line as `#pragma relevo include "file"` (file of [A-Za-z0-9_./]), `#pragma relevo material`
-// or `#pragma relevo spacing|noise_lookup|lattice_hash|normals|pom_height`, with blanks around and between the
+// or `#pragma relevo spacing|triangle_spacing|noise_lookup|lattice_hash|normals|pom_height`, with blanks around and between the
 // words; any other line is kind None and stays as it is.
 Pragma parsePragma(std::string_view line) {
     std::size_t i = 0;
@@ -107,7 +108,7 @@ Pragma parsePragma(std::string_view line) {
     skipBlanks();
     if (i != line.size()) return {};
     if (name == "material") return {PragmaKind::Material, {}};
-    if (name == "spacing" || name == "noise_lookup" || name == "lattice_hash" || name == "normals" || name == "pom_height")
+    if (name == "spacing" || name == "triangle_spacing" || name == "noise_lookup" || name == "lattice_hash" || name == "normals" || name == "pom_height")
         return {PragmaKind::Choice, name};
     return {};
 }
@@ -298,6 +299,7 @@ private:
     // The file a variant pragma stands for.
     std::string choiceFile(std::string_view pragma) const {
         if (pragma == "spacing") return "spacing/" + std::string(spacingName(variant_.spacing)) + ".glsl";
+        if (pragma == "triangle_spacing") return "spacing/triangles_" + std::string(spacingName(variant_.spacing)) + ".glsl";
         if (pragma == "noise_lookup") return "lib/noise_lookup_" + std::string(noiseLookupName(variant_.noise)) + ".glsl";
         // The lattice hashes' single-entry permutation lookup where the noise lookup has none (lib/lattice_hash.glsl).
         if (pragma == "lattice_hash") return "lib/lattice_hash_" + std::string(noiseLookupName(variant_.noise)) + ".glsl";
@@ -334,6 +336,8 @@ ProgramTemplates templatesFor(ProgramKind kind) {
             return {"programs/surface.vert", "programs/surface.tesc", "programs/pom.tese", "programs/pom.frag", nullptr};
         case ProgramKind::Bake: return {"programs/fullscreen.vert", nullptr, nullptr, "programs/bake.frag", nullptr};
         case ProgramKind::Eval: return {nullptr, nullptr, nullptr, nullptr, "programs/eval.comp"};
+        case ProgramKind::Mesh:
+            return {"programs/mesh.vert", "programs/mesh.tesc", "programs/mesh.tese", "programs/mesh.frag", nullptr};
     }
     return {};
 }

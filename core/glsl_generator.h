@@ -114,6 +114,7 @@ enum class ProgramKind {
     Pom,          // base surface at the top of the relief, parallax occlusion mapping
     Bake,         // displacement over the uv domain into a float target
     Eval,         // compute: displacement (or the probe) at points from a buffer
+    Mesh,         // a user's triangle mesh (core/mesh.h) as triangle patches, displaced, per-pixel normals
 };
 std::string_view programName(ProgramKind k);
 

@@ -61,14 +61,15 @@ std::vector<UniformValue> templateUniforms(ProgramKind kind, const RenderSetting
         {"u_surfaceShape", "vec4", {shape[0], shape[1], shape[2], shape[3]}},
         f("u_heightScale", s.heightScale),
     };
-    const bool surfaceProgram = kind == ProgramKind::Tessellated || kind == ProgramKind::Pom;
+    const bool mesh = kind == ProgramKind::Mesh;  // one draw of the mesh's triangles: no patch grid, no instances
+    const bool surfaceProgram = kind == ProgramKind::Tessellated || kind == ProgramKind::Pom || mesh;
     if (surfaceProgram) {
         const int level = kind == ProgramKind::Pom ? s.pomTessLevel : 0;
         u.push_back(f("u_tessInner", level ? level : s.tessInner));
         u.push_back(f("u_tessOuter", level ? level : s.tessOuter));
         u.push_back(f("u_maxTessLevel", s.maxTessLevel));
         u.push_back(i("u_tessMode", static_cast<int>(s.tessMode)));
-        u.push_back(iv2("u_patchCount", requestedPatchGrid(s)));  // per draw: drawPatchGrid
+        if (!mesh) u.push_back(iv2("u_patchCount", requestedPatchGrid(s)));  // per draw: drawPatchGrid
         u.push_back(f("u_pixelsPerEdge", s.pixelsPerEdge));
         u.push_back(v2("u_viewportSize", {800.0, 600.0}));  // per draw (the viewport); MaterialRenderer::draw sets it
         u.push_back(i("u_cullPatches", s.cullPatches ? 1 : 0));
@@ -79,16 +80,18 @@ std::vector<UniformValue> templateUniforms(ProgramKind kind, const RenderSetting
         u.push_back(v2("u_heightBounds", shell));
         u.push_back(f("u_detailFrequency", pom ? 0.0 : s.detailFrequency));
         u.push_back(f("u_heightRate", pom ? 0.0 : s.heightRate));
-        u.push_back(i("u_instanceCount", s.instanceCount));
-        u.push_back(i("u_instanceBase", 0));  // per draw; MaterialRenderer::draw sets it
-        u.push_back(f("u_instanceSpacing", s.instanceSpacing));
+        if (!mesh) {
+            u.push_back(i("u_instanceCount", s.instanceCount));
+            u.push_back(i("u_instanceBase", 0));  // per draw; MaterialRenderer::draw sets it
+            u.push_back(f("u_instanceSpacing", s.instanceSpacing));
+        }
         u.push_back(v3("u_lightDirection", normalised(s.lightDirection)));
         u.push_back(f("u_ambient", s.ambient));
         u.push_back(f("u_specular", s.specular));
         u.push_back(f("u_shininess", s.shininess));
         u.push_back(f("u_normalEpsilon", s.normalEpsilon));
         if (kind == ProgramKind::Tessellated) u.push_back(i("u_refineSteps", s.refineSteps));
-        u.push_back(sampler("u_normalMap", kNormalMapUnit));
+        if (!mesh) u.push_back(sampler("u_normalMap", kNormalMapUnit));
         u.push_back(i("u_shading", static_cast<int>(s.shading)));
     }
     if (kind == ProgramKind::Pom) {

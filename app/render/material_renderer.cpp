@@ -12,6 +12,7 @@
 #include "core/bounds.h"
 #include "core/eval.h"
 #include "core/material_images.h"
+#include "core/mesh_domain.h"
 #include "core/patch_grid.h"
 
 namespace relevo {
@@ -46,9 +47,13 @@ MaterialRenderer::MaterialRenderer(ImageLoader* images, std::string baseDir, int
     maxImageNodes_ = std::clamp(units - kFirstImageUnit, 0, kNoisePermutationUnit - kFirstImageUnit);  // below the noise tables' units
     // Mesa 22's llvmpipe rasterises only the first ~65 536 tessellated vertices of a draw and
     // silently drops the rest (seen with 16 × 16 patches at level 32); 15 patches at level 64 stay
-    // under that, so there a draw covers at most 15 patches.
+    // under that, so there a draw covers at most 15 patches; a triangle patch at level 64 has about
+    // 3 200 vertices, so a mesh draw covers at most 20 triangles.
     const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    if (renderer && std::string_view(renderer).find("llvmpipe") != std::string_view::npos) maxPatchesPerDraw_ = 15;
+    if (renderer && std::string_view(renderer).find("llvmpipe") != std::string_view::npos) {
+        maxPatchesPerDraw_ = 15;
+        maxTrianglesPerDraw_ = 20;
+    }
 }
 
 bool MaterialRenderer::checkTextureUnits(const MaterialGlsl& material, Diagnostics& diagnostics) const {
@@ -73,6 +78,7 @@ void MaterialRenderer::setBaseDir(std::string baseDir) {
     nodeImages_.clear();
     imageTextures_.clear();
     bounds_.clear();
+    meshBounds_.reset();
 }
 
 namespace {
@@ -99,6 +105,7 @@ bool MaterialRenderer::setGraph(const Graph& graph, Diagnostics& diagnostics) {
     if (!validated.ok) return false;
     graph_ = graph;
     bounds_.clear();  // bounds depend on parameter values too
+    meshBounds_.reset();
     validated_ = std::move(validated);
     material_ = generateMaterial(graph_, validated_);
     Result<GraphProgram> lowered = lowerGraph(graph_, validated_, {});
@@ -299,26 +306,36 @@ std::optional<BakedMaps> MaterialRenderer::bake(int size, const RenderSettings& 
 }
 
 // [SECTION] Draw
-bool MaterialRenderer::draw(ProgramKind variant, const RenderSettings& settings, const OrbitCamera& camera, double aspect,
-                            Diagnostics& diagnostics) {
-    gl::LinkedProgram* p = program(variant, programVariant(settings), diagnostics, drawnPath());
-    if (!p) return false;
-    RenderSettings s = settings;
+gl::LinkedProgram* MaterialRenderer::prepareDraw(ProgramKind kind, RenderSettings& s, const DisplacementBounds& bounds,
+                                                 const OrbitCamera& camera, double aspect, Diagnostics& diagnostics) {
+    gl::LinkedProgram* p = program(kind, programVariant(s), diagnostics, drawnPath());
+    if (!p) return nullptr;
     s.maxTessLevel = maxTessLevel_;
-    applyDisplacementBounds(s, displacementBounds(s.surface, s.shape));
-    applyUniforms(*p, variant, s, materialFor(drawnPath()));
+    applyDisplacementBounds(s, bounds);
+    applyUniforms(*p, kind, s, materialFor(drawnPath()));
     GLint viewport[4] = {0, 0, 0, 0};
     glGetIntegerv(GL_VIEWPORT, viewport);
     p->set("u_viewportSize", glm::vec2(viewport[2], viewport[3]));
-    const std::array<int, 2> grid =
-        drawPatchGrid(s, {camera.eye(), 0.5 * viewport[3] * camera.projection(aspect)[1][1], maxTessLevel_});
-    p->set("u_patchCount", glm::ivec2(grid[0], grid[1]));
     const glm::mat4 identity(1.0f);
     p->set("u_model", identity);
     p->set("u_modelInverse", identity);
     p->set("u_normalMatrix", glm::mat3(1.0f));
     p->set("u_viewProjection", camera.viewProjection(aspect));
     p->set("u_cameraWorld", camera.eye());
+    return p;
+}
+
+bool MaterialRenderer::draw(ProgramKind variant, const RenderSettings& settings, const OrbitCamera& camera, double aspect,
+                            Diagnostics& diagnostics) {
+    if (variant == ProgramKind::Mesh) return drawMesh(settings, camera, aspect, diagnostics);
+    RenderSettings s = settings;
+    gl::LinkedProgram* p = prepareDraw(variant, s, displacementBounds(s.surface, s.shape), camera, aspect, diagnostics);
+    if (!p) return false;
+    GLint viewport[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    const std::array<int, 2> grid =
+        drawPatchGrid(s, {camera.eye(), 0.5 * viewport[3] * camera.projection(aspect)[1][1], maxTessLevel_});
+    p->set("u_patchCount", glm::ivec2(grid[0], grid[1]));
     p->use();
     glEnable(GL_DEPTH_TEST);
     glBindVertexArray(emptyVao_.id());
@@ -335,6 +352,45 @@ bool MaterialRenderer::draw(ProgramKind variant, const RenderSettings& settings,
                                   std::min(perDraw, instances - base));
         if (base + perDraw < instances) glFlush();  // each chunk its own submission
     }
+    return true;
+}
+
+// [SECTION] Mesh
+Status MaterialRenderer::setMesh(std::shared_ptr<const TriangleMesh> mesh) {
+    meshBounds_.reset();
+    meshBuffers_.reset();
+    mesh_ = std::move(mesh);
+    if (!mesh_) return {};
+    Result<MeshBuffers> uploaded = MeshBuffers::upload(*mesh_);
+    if (!uploaded) {
+        mesh_.reset();
+        return std::move(uploaded).error();
+    }
+    meshBuffers_ = std::move(*uploaded);
+    return {};
+}
+
+const DisplacementBounds& MaterialRenderer::meshDisplacementBounds() {
+    if (!meshBounds_) {
+        const BoundsDomain domain = mesh_ ? meshDomain(*mesh_) : BoundsDomain{};
+        meshBounds_ = displacementBoundsOf(relevo::graphBounds(graph_, validated_, domain, images_, baseDir_));
+    }
+    return *meshBounds_;
+}
+
+bool MaterialRenderer::drawMesh(const RenderSettings& settings, const OrbitCamera& camera, double aspect, Diagnostics& diagnostics) {
+    if (!meshBuffers_) {
+        diagnostics.push_back(Diagnostic::error(ErrorCode::Internal, "no mesh to draw"));
+        return false;
+    }
+    RenderSettings s = settings;
+    // The baked normal map is over a parametric surface's uvs, not the mesh's: exact normals instead.
+    if (s.normalSource == NormalSource::NormalMap) s.normalSource = NormalSource::Analytic;
+    gl::LinkedProgram* p = prepareDraw(ProgramKind::Mesh, s, meshDisplacementBounds(), camera, aspect, diagnostics);
+    if (!p) return false;
+    p->use();
+    glEnable(GL_DEPTH_TEST);
+    meshBuffers_->drawPatches(maxTrianglesPerDraw_);
     return true;
 }
 

@@ -15,12 +15,14 @@
 #include "app/gl/program.h"
 #include "app/render/camera.h"
 #include "app/render/interpreter_buffers.h"
+#include "app/render/mesh_buffers.h"
 #include "app/render/noise_tables.h"
 #include "core/diagnostic.h"
 #include "core/eval.h"
 #include "core/glsl_generator.h"
 #include "core/graph_program.h"
 #include "core/image.h"
+#include "core/mesh.h"
 #include "core/render_settings.h"
 
 namespace relevo {
@@ -98,9 +100,21 @@ public:
     // Uses these maps (e.g. loaded from files) as the POM height texture and the normal map instead.
     void setMaps(const ImagePixels& height, const ImagePixels& normal);
 
-    // Draws one variant into the bound framebuffer's current viewport.
+    // Draws one variant into the bound framebuffer's current viewport (ProgramKind::Mesh: drawMesh).
     bool draw(ProgramKind variant, const RenderSettings& settings, const OrbitCamera& camera, double aspect,
               Diagnostics& diagnostics);
+
+    // The user's mesh that ProgramKind::Mesh draws (null: none), uploaded now; a Gpu error when the
+    // driver cannot hold it (then there is no mesh). Kept across setGraph.
+    Status setMesh(std::shared_ptr<const TriangleMesh> mesh);
+    const TriangleMesh* mesh() const { return mesh_.get(); }
+    // Draws the mesh displaced by the graph into the bound framebuffer's viewport: triangle patches
+    // at the settings' levels, exact normals (or the thesis's differences; never the parametric
+    // surface's baked normal map), one instance. An error when there is no mesh.
+    bool drawMesh(const RenderSettings& settings, const OrbitCamera& camera, double aspect, Diagnostics& diagnostics);
+    // The guaranteed bounds of the displacement over the mesh (core/mesh_domain.h), cached until
+    // the graph or the mesh changes.
+    const DisplacementBounds& meshDisplacementBounds();
 
     // The largest image side this renderer makes a texture of: the context's GL_MAX_TEXTURE_SIZE, or
     // less when set (tests fake a small limit instead of a huge image). Takes effect at the next setGraph.
@@ -136,6 +150,9 @@ public:
 private:
     // The material a path's programs are assembled from.
     const MaterialGlsl& materialFor(EvaluationPath path) const;
+    // The program of a draw with its uniforms, the bounds applied to s, and the camera's matrices set.
+    gl::LinkedProgram* prepareDraw(ProgramKind kind, RenderSettings& s, const DisplacementBounds& bounds, const OrbitCamera& camera,
+                                   double aspect, Diagnostics& diagnostics);
     void applyUniforms(gl::LinkedProgram& program, ProgramKind kind, const RenderSettings& settings,
                        const MaterialGlsl& generated) const;
     // The images material samples, through loadMaterialImages (headers, budget and texture size before
@@ -160,6 +177,7 @@ private:
     int maxTessLevel_;
     int maxImageNodes_ = 14;  // texture units per stage beyond the height and normal maps
     int maxPatchesPerDraw_ = 0;  // 0: a draw covers the whole patch grid
+    int maxTrianglesPerDraw_ = 0;  // 0: a draw covers the whole mesh
     Graph graph_;
     ValidatedGraph validated_;
     MaterialGlsl material_;
@@ -185,6 +203,9 @@ private:
     };
     std::map<const ImageSampler*, ImageTexture> imageTextures_;
     std::map<std::pair<int, std::array<float, 4>>, DisplacementBounds> bounds_;  // by surface and shape
+    std::shared_ptr<const TriangleMesh> mesh_;
+    std::optional<MeshBuffers> meshBuffers_;
+    std::optional<DisplacementBounds> meshBounds_;
 };
 
 // Uploads pixels as a GL_RGBA32F texture (precise: image nodes, compared against the CPU evaluator)

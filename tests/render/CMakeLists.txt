@@ -16,7 +16,9 @@ add_executable(relevo_render_tests
   adaptive_test.cpp
   failure_test.cpp
   program_cache_test.cpp
-  cli_test.cpp)
+  cli_test.cpp
+  test_meshes.cpp
+  mesh_render_test.cpp)
 target_link_libraries(relevo_render_tests PRIVATE relevo_render relevo_core relevo_image relevo_test_support relevo_test_gl_support GTest::gtest_main)
 target_compile_options(relevo_render_tests PRIVATE ${RELEVO_WARNINGS})
 

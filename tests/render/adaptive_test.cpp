@@ -1,8 +1,6 @@
 // Adaptive tessellation on llvmpipe: no cracks between patches at extreme level differences, patch
 // culling changes no pixel (and culls), and adaptive levels at 1 pixel per edge agree with a
 // uniform tessellation that is already finer than a pixel.
-#include <deque>
-
 #include "app/gl/gpu_timer.h"
 #include "core/graph_builder.h"
 #include "core/patch_grid.h"
@@ -12,32 +10,6 @@ namespace relevo::render_test {
 namespace {
 
 constexpr std::array<float, 4> kWhite{1.0f, 1.0f, 1.0f, 0.0f};
-
-// Pixels the surface does not cover that no path of uncovered pixels joins to the image's border:
-// background seen through the surface, i.e. a crack. (A displaced sphere or plane seen from
-// outside encloses no background of its own.)
-int enclosedBackgroundPixels(const Image& image) {
-    const std::vector<bool> covered = coverageMask(image);
-    const int w = image.width, h = image.height;
-    std::vector<bool> reached(covered.size(), false);
-    std::deque<int> queue;
-    auto visit = [&](int x, int y) {
-        const int i = y * w + x;
-        if (x < 0 || y < 0 || x >= w || y >= h || covered[static_cast<std::size_t>(i)] || reached[static_cast<std::size_t>(i)]) return;
-        reached[static_cast<std::size_t>(i)] = true;
-        queue.push_back(i);
-    };
-    for (int x = 0; x < w; ++x) visit(x, 0), visit(x, h - 1);
-    for (int y = 0; y < h; ++y) visit(0, y), visit(w - 1, y);
-    while (!queue.empty()) {
-        const int i = queue.front();
-        queue.pop_front();
-        visit(i % w + 1, i / w), visit(i % w - 1, i / w), visit(i % w, i / w + 1), visit(i % w, i / w - 1);
-    }
-    int enclosed = 0;
-    for (std::size_t i = 0; i < covered.size(); ++i) enclosed += !covered[i] && !reached[i];
-    return enclosed;
-}
 
 std::unique_ptr<MaterialRenderer> rendererFor(const Graph& graph, int maxTessLevel) {
     auto renderer = std::make_unique<MaterialRenderer>(nullptr, std::string(), maxTessLevel);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <random>
 #include <set>
 
@@ -390,6 +391,29 @@ std::string shellQuote(const std::string& s) {
     std::string out = "'";
     for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
     return out + "'";
+}
+
+int enclosedBackgroundPixels(const Image& image) {
+    const std::vector<bool> covered = coverageMask(image);
+    const int w = image.width, h = image.height;
+    std::vector<bool> reached(covered.size(), false);
+    std::deque<int> queue;
+    auto visit = [&](int x, int y) {
+        const int i = y * w + x;
+        if (x < 0 || y < 0 || x >= w || y >= h || covered[static_cast<std::size_t>(i)] || reached[static_cast<std::size_t>(i)]) return;
+        reached[static_cast<std::size_t>(i)] = true;
+        queue.push_back(i);
+    };
+    for (int x = 0; x < w; ++x) visit(x, 0), visit(x, h - 1);
+    for (int y = 0; y < h; ++y) visit(0, y), visit(w - 1, y);
+    while (!queue.empty()) {
+        const int i = queue.front();
+        queue.pop_front();
+        visit(i % w + 1, i / w), visit(i % w - 1, i / w), visit(i % w, i / w + 1), visit(i % w, i / w - 1);
+    }
+    int enclosed = 0;
+    for (std::size_t i = 0; i < covered.size(); ++i) enclosed += !covered[i] && !reached[i];
+    return enclosed;
 }
 
 }  // namespace relevo::render_test

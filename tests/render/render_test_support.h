@@ -89,6 +89,10 @@ Image drawVariant(MaterialRenderer& renderer, ProgramKind variant, const RenderS
 // Per-pixel coverage: alpha > 0 (the surface programs write alpha 1 over a clear alpha of 0).
 std::vector<bool> coverageMask(const Image& image);
 int countDifferent(const std::vector<bool>& a, const std::vector<bool>& b);
+// Pixels the surface does not cover that no path of uncovered pixels joins to the image's border:
+// background seen through the surface, i.e. a crack. (A displaced closed surface seen from
+// outside encloses no background of its own.)
+int enclosedBackgroundPixels(const Image& image);
 
 struct ImageDifference {
     double meanAbs = 0.0;         // mean |a − b| over the compared pixels and RGB channels, in 1/255 units
