@@ -87,7 +87,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const ValidatedGraph validated = validate(graph);
     if (!validated.ok) return 0;
     const MaterialGlsl material = generateMaterial(graph, validated);
-    for (ProgramKind kind : {ProgramKind::Tessellated, ProgramKind::Pom, ProgramKind::Bake, ProgramKind::Eval}) {
+    for (ProgramKind kind : {ProgramKind::Tessellated, ProgramKind::Pom, ProgramKind::Bake, ProgramKind::Eval, ProgramKind::Mesh}) {
         const auto program = assembleProgram(kind, material, TessSpacing::FractionalOdd);
         if (!program) fail("assembleProgram failed", program.error().message);
 #ifndef RELEVO_FUZZ_NO_GLSLANG

@@ -46,7 +46,7 @@ TEST(FuzzRegressions, PresetsLoadOrAreRefusedCleanly) {
         const ValidatedGraph validated = validate(load.preset->graph);
         if (!validated.ok) continue;
         const MaterialGlsl material = generateMaterial(load.preset->graph, validated);
-        for (ProgramKind kind : {ProgramKind::Tessellated, ProgramKind::Pom, ProgramKind::Bake, ProgramKind::Eval}) {
+        for (ProgramKind kind : {ProgramKind::Tessellated, ProgramKind::Pom, ProgramKind::Bake, ProgramKind::Eval, ProgramKind::Mesh}) {
             const auto program = assembleProgram(kind, material, TessSpacing::Equal);
             EXPECT_TRUE(program) << program.error().message;
         }

@@ -1,5 +1,5 @@
 // Issue test 1: every shipped preset and every node type compiles and links for every program kind
-// (Tessellated, Pom, Bake, Eval), with every tessellation spacing for the two surface programs; the
+// (Tessellated, Pom, Bake, Eval, Mesh), with every tessellation spacing for the two surface programs; the
 // presets also with every normals choice and POM height source (ProgramVariant).
 #include <set>
 
@@ -41,7 +41,7 @@ std::vector<ProgramVariant> variantsOf(ProgramKind kind, bool everyChoice) {
 // Compiles every kind and variant of the renderer's current graph; returns how many programs linked.
 int compileEveryProgram(MaterialRenderer& renderer, const std::string& what, bool everyChoice = false) {
     int linked = 0;
-    for (ProgramKind kind : {ProgramKind::Tessellated, ProgramKind::Pom, ProgramKind::Bake, ProgramKind::Eval}) {
+    for (ProgramKind kind : {ProgramKind::Tessellated, ProgramKind::Pom, ProgramKind::Bake, ProgramKind::Eval, ProgramKind::Mesh}) {
         for (const ProgramVariant& variant : variantsOf(kind, everyChoice)) {
             Diagnostics diagnostics;
             gl::LinkedProgram* program = renderer.program(kind, variant, diagnostics);
@@ -71,7 +71,7 @@ TEST_F(CompileTest, EveryShippedPresetCompilesForEveryProgramAndSpacing) {
         Diagnostics diagnostics;
         ASSERT_TRUE(renderer.setGraph(graph, diagnostics)) << path << ":\n" << describe(diagnostics);
         // tess 3 spacings + 2 normals, POM 3 + 2 + graph heights, bake 1 + 2, eval 1.
-        EXPECT_EQ(compileEveryProgram(renderer, path.filename().string(), true), 15) << path;
+        EXPECT_EQ(compileEveryProgram(renderer, path.filename().string(), true), 18) << path;
     }
 }
 
@@ -90,7 +90,7 @@ TEST_F(CompileTest, EveryNodeTypeCompilesForEveryProgramAndSpacing) {
             const auto& emitted = renderer.material().emittedNodes;
             EXPECT_NE(std::find(emitted.begin(), emitted.end(), id), emitted.end()) << def.type << " node " << id << " was pruned";
         }
-        if (compileEveryProgram(renderer, def.type) == 8) covered.insert(def.type);
+        if (compileEveryProgram(renderer, def.type) == 9) covered.insert(def.type);
     }
     EXPECT_EQ(covered.size(), nodeLibrary().size());
 }
