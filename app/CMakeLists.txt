@@ -39,3 +39,9 @@ if(NOT RELEVO_RENDER_ONLY)
   target_compile_options(relevo_editor PRIVATE ${RELEVO_WARNINGS})
   target_link_libraries(relevo PRIVATE relevo_editor)
 endif()
+
+# relevo_export: relevo export's engine targets (glslang, SPIRV-Cross), linked into relevo only.
+if(NOT RELEVO_RENDER_ONLY)
+  add_subdirectory(export)
+  target_link_libraries(relevo PRIVATE relevo_export)
+endif()

@@ -6,6 +6,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/preset_io.h"
 #include "app/cli/render_options.h"
+#include "app/export/export_targets.h"
 #include "app/render/camera.h"
 #include "app/render/material_export.h"
 #include "core/glsl_generator.h"
@@ -32,6 +33,7 @@ bool replaceSymlinkedFolder(const std::string& dir) {
 int runExport(const std::vector<std::string>& argv) {
     auto flags = renderValueFlags();
     flags.insert("-o");
+    flags.insert("--target");
     auto switches = renderSwitches();
     switches.insert("--force");
     Args args(argv, flags, switches);
@@ -39,6 +41,8 @@ int runExport(const std::vector<std::string>& argv) {
     args.expectPositionals(1);
     const auto dir = args.value("-o");
     if (!dir) throw UsageError{"missing -o DIR"};
+    const auto targets = parseExportTargets(args.value("--target").value_or("gl"));
+    if (!targets) throw UsageError{std::string("--target must be ") + kExportTargetNames};
     auto preset = loadValidPreset(path);
     if (!preset) return kBadInput;
     RenderSettings settings = renderSettingsFrom(args, preset->graph.settings);
@@ -50,7 +54,9 @@ int runExport(const std::vector<std::string>& argv) {
     // Every uniform with the value Relevo draws with; matrices for the default framed camera.
     const OrbitCamera camera = cameraFrom(args, settings);
     if (args.has("--force") && !replaceSymlinkedFolder(*dir)) return kBadInput;
-    if (Status exported = exportShaderSet(preset->graph, std::filesystem::path(path).filename().string(), settings, camera, *dir); !exported) {
+    if (Status exported = exportShaderSet(preset->graph, std::filesystem::path(path).filename().string(), settings, camera, *dir,
+                                            exportTargetHook(*targets));
+        !exported) {
         // A file or folder it could not write is named by the message itself.
         std::cerr << (isWriteProblem(exported.error().code) ? "" : "relevo export: ") << locatedMessage(exported.error()) << "\n";
         return kBadInput;

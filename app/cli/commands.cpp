@@ -62,9 +62,13 @@ const std::vector<Command>& commands() {
          "without it they are refused (exit 1). Folders and devices are always refused.\n",
          runBake, true},
         {"export", "write the standalone GLSL shader set and its uniforms",
-         "usage: relevo export PRESET -o DIR [--force] [drawing options]\n"
+         "usage: relevo export PRESET -o DIR [--target gl|vulkan|hlsl|msl|all] [--force] [drawing options]\n"
          "Writes the tessellated program (tessellated.vert/.tesc/.tese/.frag), the POM program\n"
-         "(pom.*), the bake program and uniforms.json: every uniform with its type and value.\n"
+         "(pom.*), the bake program and uniforms.json: every uniform with its type and value. The GLSL\n"
+         "declares every location and binding (it passes glslangValidator -G). --target adds, beside it:\n"
+         "vulkan: vulkan/*.{vert,tesc,tese,frag} (Vulkan GLSL), *.spv and layout.json (the uniform block's\n"
+         "std140 offsets); hlsl: hlsl/*.hlsl (shader model 5.0; vertex and fragment stages); msl: msl/*.metal\n"
+         "(MSL 2.1); all: every one. The default, gl, writes the GLSL alone.\n"
          "All or nothing: written to a new folder beside DIR, renamed into place when complete. An existing\n"
          "DIR is replaced only when it holds nothing but an earlier export's files. --force: a DIR that is\n"
          "a symbolic link is replaced by the export (the link's target is untouched).\n",

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "app/render/export_programs.h"
 #include "app/render/noise_tables.h"
 #include "core/atomic_file.h"
 #include "core/glsl_generator.h"
@@ -105,11 +106,16 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 
 // Only a folder holding nothing but files an export writes may be replaced: an export never deletes
 // anything else (relevo export -o ~ must not empty the home folder).
-bool isEarlierExport(const fs::path& folder, const std::vector<ExportFile>& files) {
+// (A target's subfolder, e.g. vulkan/, only files such a target writes: app/render/export_programs.h.)
+bool isEarlierExport(const fs::path& folder, const std::vector<ExportFile>& files, const std::string& prefix = "") {
     std::error_code ec;
     for (const auto& entry : fs::directory_iterator(folder, ec)) {
-        const std::string name = entry.path().filename().string();
-        const bool known = name == "uniforms.json" ||
+        const std::string name = prefix + entry.path().filename().string();
+        if (prefix.empty() && isExportTargetFolder(name) && entry.is_directory(ec) && !entry.is_symlink(ec)) {
+            if (!isEarlierExport(entry.path(), files, name + "/")) return false;
+            continue;
+        }
+        const bool known = name == "uniforms.json" || isExportTargetFile(name) ||
                            std::any_of(files.begin(), files.end(), [&](const ExportFile& f) { return f.name == name; });
         if (!known || !entry.is_regular_file(ec) || entry.is_symlink(ec)) return false;
     }
@@ -137,8 +143,12 @@ Status exportRefusal(const fs::path& folder, const std::string& dir, const std::
 
 // Every file of the export into staging, each through the one atomic writer.
 Status writeExportFiles(const fs::path& staging, const std::vector<ExportFile>& files, const std::string& uniforms) {
-    for (const ExportFile& f : files)
+    for (const ExportFile& f : files) {
+        std::error_code ec;  // a target's subfolder
+        if (fs::path(f.name).has_parent_path() && (fs::create_directories((staging / f.name).parent_path(), ec), ec))
+            return exportFailure(ErrorCode::FileIo, (staging / f.name).parent_path().string(), ec.message());
         if (Status written = writeFileAtomically((staging / f.name).string(), *f.text); !written) return written;
+    }
     return writeFileAtomically((staging / "uniforms.json").string(), uniforms);
 }
 
@@ -202,7 +212,7 @@ OrbitCamera defaultExportCamera(const RenderSettings& settings) {
 }
 
 Status exportShaderSet(const Graph& graph, const std::string& sourceName, const RenderSettings& settings, const OrbitCamera& camera,
-                       const std::string& dir) {
+                       const std::string& dir, const ExportTargetHook& targets) {
     const ValidatedGraph validated = validate(graph);
     if (!validated.ok) {
         // The first error's code: what is wrong with the graph (the caller printed validation already).
@@ -221,13 +231,12 @@ Status exportShaderSet(const Graph& graph, const std::string& sourceName, const 
     if (!pom) return std::move(pom).error();
     auto bake = assembleProgram(ProgramKind::Bake, material, programVariant(settings));
     if (!bake) return std::move(bake).error();
-    const std::vector<ExportFile> files{
-        {"tessellated.vert", &tess->stages.vertex},        {"tessellated.tesc", &tess->stages.tessControl},
-        {"tessellated.tese", &tess->stages.tessEvaluation}, {"tessellated.frag", &tess->stages.fragment},
-        {"pom.vert", &pom->stages.vertex},                 {"pom.tesc", &pom->stages.tessControl},
-        {"pom.tese", &pom->stages.tessEvaluation},         {"pom.frag", &pom->stages.fragment},
-        {"bake.vert", &bake->stages.vertex},               {"bake.frag", &bake->stages.fragment},
-    };
+    // The stages with explicit layouts (OpenGL), then the further targets' files (app/render/export_programs.h).
+    auto shaders = exportShaderFiles({{"tessellated", tess->stages}, {"pom", pom->stages}, {"bake", bake->stages}}, exportSamplerUnits(material),
+                                     targets);
+    if (!shaders) return std::move(shaders).error();
+    std::vector<ExportFile> files;
+    for (const ExportedFile& f : *shaders) files.push_back({f.path, &f.bytes});
 
     // Every uniform with the value Relevo draws with; matrices for the given camera.
     const glm::mat4 identity(1.0f);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/render/camera.h"
+#include "app/render/export_programs.h"
 #include "app/render/material_renderer.h"
 #include "core/preset.h"
 #include "core/render_settings.h"
@@ -15,9 +16,10 @@ namespace relevo {
 // The standalone shader set (tessellated/pom/bake stages) and uniforms.json into dir (created).
 // sourceName is the preset's file name recorded in uniforms.json. camera gives the "frame" matrices.
 // The graph must be valid. A file-writing failure (isWriteProblem: FileIo, WriteRefused; the message
-// names the file or folder) is told from a code-generation one by its code.
+// names the file or folder) is told from a code-generation one by its code. The stages get explicit
+// OpenGL layouts; targets adds the files of further targets (app/export/export_targets.h).
 Status exportShaderSet(const Graph& graph, const std::string& sourceName, const RenderSettings& settings, const OrbitCamera& camera,
-                       const std::string& dir);
+                       const std::string& dir, const ExportTargetHook& targets = {});
 
 // The codes of a failure to write a file or folder, whose message names it.
 inline bool isWriteProblem(ErrorCode code) { return code == ErrorCode::FileIo || code == ErrorCode::WriteRefused; }

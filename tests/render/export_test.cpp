@@ -1,6 +1,7 @@
 // Issue test 3: every shipped preset's exported shader set (the built `relevo export`) passes
-// glslangValidator as linked programs, and uniforms.json lists every active uniform of the GL
-// program built from exactly those files, with its GLSL type (samplers included).
+// glslangValidator -G (SPIR-V for OpenGL: explicit layouts everywhere) as linked programs, and
+// uniforms.json lists every active uniform of the GL program built from exactly those files, with
+// its GLSL type (samplers included).
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -120,8 +121,9 @@ TEST_F(ExportTest, EveryPresetExportPassesGlslangAndListsEveryActiveUniform) {
         for (const ExportedProgram& program : kPrograms) {
             std::string files;
             for (const char* f : program.files) files += " " + shellQuote((dir / f).string());
-            EXPECT_EQ(runCommand(shellQuote(validator) + " -l" + files, output), 0)
-                << what << ": glslangValidator rejects the linked " << program.name << " program:\n" << output;
+            // -G: SPIR-V for OpenGL, which needs explicit locations and bindings everywhere (linked: -G implies -l).
+            EXPECT_EQ(runCommand(shellQuote(validator) + " -G -o /dev/null" + files, output), 0)
+                << what << ": glslangValidator -G rejects the linked " << program.name << " program:\n" << output;
 
             gl::ProgramSources sources;
             for (const char* f : program.files) {
