@@ -51,6 +51,9 @@ struct MaterialSettings {
     int pomMaxSamples = 50;
     bool pomSoftShadows = false;
     std::array<double, 3> lightDirection{0.4, 0.5, 0.77};  // towards the light, world space
+    // A triangle mesh (.obj, .gltf, .glb) drawn instead of the surface, relative to the preset's
+    // folder; "" draws the surface. A path, not a number: outside the settings table.
+    std::string mesh;
     bool operator==(const MaterialSettings&) const = default;
 };
 

@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -29,5 +30,11 @@ struct TriangleMesh {
     std::size_t vertexCount() const { return positions.size(); }
     std::size_t triangleCount() const { return indices.size() / 3; }
 };
+
+// Whether a path names a mesh file Relevo reads: .obj, .gltf or .glb (any case).
+bool isMeshPath(std::string_view path);
+// What a preset's "mesh" setting may hold: a mesh path of printable characters, at most
+// limits::kStringBytes (it is shown and resolved, never reaches GLSL).
+bool isMeshSettingValue(std::string_view path);
 
 }  // namespace relevo

@@ -10,6 +10,7 @@
 #include "core/json_text.h"
 #include "core/limits.h"
 #include "core/node_def.h"
+#include "core/mesh.h"
 #include "core/settings_table.h"
 #include "core/validate.h"
 
@@ -248,7 +249,19 @@ bool readSetting(Reader& r, const SettingDef& d, const json& j, const std::strin
     return true;
 }
 
-// Every key of core/settings_table.h, then the rules between settings once each one read.
+// "mesh": the path of a mesh file (isMeshSettingValue).
+bool readMeshSetting(Reader& r, const json& j, const std::string& pointer, std::string& out) {
+    std::string path;
+    if (!r.string(j, pointer, path)) return false;
+    if (!isMeshSettingValue(path)) {
+        r.error(ErrorCode::ParamRange, pointer, "expected the path of a .obj, .gltf or .glb file");
+        return false;
+    }
+    out = std::move(path);
+    return true;
+}
+
+// Every key of core/settings_table.h and "mesh", then the rules between settings once each one read.
 bool readSettings(Reader& r, const json& j, MaterialSettings& s) {
     const std::string at = "/settings";
     if (!j.is_object()) {
@@ -256,11 +269,12 @@ bool readSettings(Reader& r, const json& j, MaterialSettings& s) {
         return false;
     }
     for (const auto& [key, value] : j.items())
-        if (const SettingDef* d = findSetting(key); !d || d->key != key)
+        if (const SettingDef* d = findSetting(key); key != "mesh" && (!d || d->key != key))
             r.error(ErrorCode::UnknownParam, at + "/" + escapePointerKey(key), "unknown key '" + key + "'");
     bool ok = true;
     for (const SettingDef& d : settingDefs())
         if (const std::string key(d.key); j.contains(key)) ok = readSetting(r, d, j[key], at + "/" + key, s) && ok;
+    if (j.contains("mesh")) ok = readMeshSetting(r, j["mesh"], at + "/mesh", s.mesh) && ok;
     if (!ok) return false;
     for (const SettingProblem& p : settingsConflicts(s)) {
         r.error(ErrorCode::ParamRule, at + "/" + p.key, p.message);

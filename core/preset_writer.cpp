@@ -84,6 +84,7 @@ std::string serializePreset(const Preset& preset) {
             case SettingType::Direction: settings[key] = ordered::array({v[0], v[1], v[2]}); break;
         }
     }
+    if (!preset.graph.settings.mesh.empty()) settings["mesh"] = preset.graph.settings.mesh;
     root["settings"] = settings;
     ordered editor;
     ordered positions = ordered::object();

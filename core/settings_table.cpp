@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/limits.h"
+#include "core/mesh.h"
 
 namespace relevo {
 namespace {
@@ -166,6 +167,7 @@ Status conformSettings(MaterialSettings& s) {
         }
         d.set(s, v);
     }
+    if (!s.mesh.empty() && !isMeshSettingValue(s.mesh)) return refused("mesh: expected the path of a .obj, .gltf or .glb file");
     if (const auto problems = settingsConflicts(s); !problems.empty()) return Diagnostic::error(ErrorCode::ParamRule, problems.front().message);
     return {};
 }

@@ -5,6 +5,7 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "app/cli/gpu_session.h"
+#include "app/cli/mesh_option.h"
 #include "app/cli/preset_io.h"
 #include "app/cli/render_options.h"
 #include "app/gl/gpu_timer.h"
@@ -27,57 +28,11 @@ void useHeightMap(Preset& preset, const std::string& heightMap) {
     preset.graph = std::move(g);
 }
 
-}  // namespace
-
-int runRender(const std::vector<std::string>& argv) {
-    auto flags = renderValueFlags();
-    flags.insert({"-o", "--variant", "--size", "--bake-size", "--height-map", "--normal-map", kPathFlag});
-    auto switches = renderSwitches();
-    switches.insert("--force");
-    Args args(argv, flags, switches);
-    const std::string path = args.positional(0, "PRESET");
-    args.expectPositionals(1);
-    const auto out = args.value("-o");
-    if (!out) throw UsageError{"missing -o out.png"};
-    const std::string variant = args.choice("--variant", {"tess", "pom", "both"}, "both");
-    const auto size = args.size("--size", 16, 8192).value_or(std::array<int, 2>{variant == "both" ? 1600 : 800, 600});
-    const int bakeSize = args.integer("--bake-size", 16, limits::kBakeSize).value_or(1024);
-    const auto heightMap = args.value("--height-map");
-    const auto normalMap = args.value("--normal-map");
-    const AtomicWriteOptions writeOptions{.force = args.has("--force")};
-    // A target that would be refused is refused before minutes of GPU work.
-    if (Status refusal = replaceRefusal(*out, writeOptions); !refusal) {
-        std::cerr << locatedMessage(refusal.error()) << "\n";
-        return kBadInput;
-    }
-
-    auto preset = loadValidPreset(path);
-    if (!preset) return kBadInput;
-    if (heightMap) useHeightMap(*preset, std::filesystem::absolute(*heightMap).string());
-    RenderSettings settings = renderSettingsFrom(args, preset->graph.settings);
-    // A --height-map graph is made here, not read from PRESET: its diagnostics have no pointer into it.
-    auto session = GpuSession::open(*preset, path, evaluationPathFrom(args), !heightMap);
-    if (!session) return kBadInput;
-    MaterialRenderer& renderer = *session->renderer;
-
+// Draws the variants side by side into one image and writes it; prints each one's GPU time.
+int drawAndWrite(MaterialRenderer& renderer, const std::vector<ProgramKind>& variants, const RenderSettings& settings,
+                 const OrbitCamera& camera, const std::array<int, 2>& size, const std::string& path, const std::string& out,
+                 const AtomicWriteOptions& writeOptions) {
     Diagnostics diagnostics;
-    auto baked = renderer.bake(bakeSize, settings, diagnostics);
-    printDiagnostics(diagnostics, path);  // a successful bake's warnings too (non-finite texels repaired)
-    if (!baked) return kBadInput;
-    diagnostics.clear();
-    settings.heightRange = {baked->hmin, baked->hmax};
-    applyDisplacementBounds(settings, renderer.displacementBounds(settings.surface, settings.shape));  // for the framing
-    if (normalMap) {
-        auto normals = session->images->load(std::filesystem::absolute(*normalMap).string());
-        if (!normals) {
-            std::cerr << locatedMessage(normals.error()) << "\n";
-            return kBadInput;
-        }
-        renderer.setMaps(baked->heightPixels(), (*normals)->pixels());
-        if (!args.value("--normals")) settings.normalSource = NormalSource::NormalMap;
-    }
-    const OrbitCamera camera = cameraFrom(args, settings);
-
     auto target = gl::RenderTarget::create({size[0], size[1], {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24});
     if (!target) {
         std::cerr << "relevo render: " << locatedMessage(target.error()) << "\n";
@@ -85,9 +40,6 @@ int runRender(const std::vector<std::string>& argv) {
     }
     target->bind();
     target->clear(glm::vec4(0.09f, 0.09f, 0.11f, 1.0f));
-    std::vector<ProgramKind> variants;
-    if (variant != "pom") variants.push_back(ProgramKind::Tessellated);
-    if (variant != "tess") variants.push_back(ProgramKind::Pom);
     const int width = size[0] / static_cast<int>(variants.size());
     for (std::size_t i = 0; i < variants.size(); ++i) {
         glViewport(static_cast<GLint>(i) * width, 0, width, size[1]);
@@ -110,12 +62,84 @@ int runRender(const std::vector<std::string>& argv) {
     const std::vector<std::uint8_t> rgba = target->readPixelsRGBA8();
     image.data.reserve(rgba.size());
     for (std::uint8_t v : rgba) image.data.push_back(v / 255.0f);
-    if (Status written = writeImage(*out, image, 8, writeOptions); !written) {
+    if (Status written = writeImage(out, image, 8, writeOptions); !written) {
         std::cerr << locatedMessage(written.error()) << "\n";
         return kBadInput;
     }
-    std::cout << *out << "\n";
+    std::cout << out << "\n";
     return kOk;
+}
+
+}  // namespace
+
+int runRender(const std::vector<std::string>& argv) {
+    auto flags = renderValueFlags();
+    flags.insert({"-o", "--variant", "--size", "--bake-size", "--height-map", "--normal-map", "--mesh", kPathFlag});
+    auto switches = renderSwitches();
+    switches.insert("--force");
+    Args args(argv, flags, switches);
+    const std::string path = args.positional(0, "PRESET");
+    args.expectPositionals(1);
+    const auto out = args.value("-o");
+    if (!out) throw UsageError{"missing -o out.png"};
+    std::string variant = args.choice("--variant", {"tess", "pom", "both"}, "both");
+    const int bakeSize = args.integer("--bake-size", 16, limits::kBakeSize).value_or(1024);
+    const auto heightMap = args.value("--height-map");
+    const auto normalMap = args.value("--normal-map");
+    const AtomicWriteOptions writeOptions{.force = args.has("--force")};
+    // A target that would be refused is refused before minutes of GPU work.
+    if (Status refusal = replaceRefusal(*out, writeOptions); !refusal) {
+        std::cerr << locatedMessage(refusal.error()) << "\n";
+        return kBadInput;
+    }
+
+    auto preset = loadValidPreset(path);
+    if (!preset) return kBadInput;
+    auto mesh = meshFrom(args, *preset, path);
+    if (!mesh) {
+        std::cerr << locatedMessage(mesh.error()) << "\n";
+        return kBadInput;
+    }
+    if (*mesh) {
+        if (variant == "pom") throw UsageError{"POM draws the parametric surfaces only; with a mesh use --variant tess"};
+        variant = "tess";
+    }
+    const auto size = args.size("--size", 16, 8192).value_or(std::array<int, 2>{variant == "both" ? 1600 : 800, 600});
+    if (heightMap) useHeightMap(*preset, std::filesystem::absolute(*heightMap).string());
+    RenderSettings settings = renderSettingsFrom(args, preset->graph.settings);
+    // A --height-map graph is made here, not read from PRESET: its diagnostics have no pointer into it.
+    auto session = GpuSession::open(*preset, path, evaluationPathFrom(args), !heightMap);
+    if (!session) return kBadInput;
+    MaterialRenderer& renderer = *session->renderer;
+
+    Diagnostics diagnostics;
+    if (*mesh) {
+        if (Status uploaded = renderer.setMesh(*mesh); !uploaded) {
+            std::cerr << locatedMessage(uploaded.error()) << "\n";
+            return kBadInput;
+        }
+        applyDisplacementBounds(settings, renderer.meshDisplacementBounds());  // for the framing
+        return drawAndWrite(renderer, {ProgramKind::Mesh}, settings, cameraFrom(args, settings, true), size, path, *out, writeOptions);
+    }
+    auto baked = renderer.bake(bakeSize, settings, diagnostics);
+    printDiagnostics(diagnostics, path);  // a successful bake's warnings too (non-finite texels repaired)
+    if (!baked) return kBadInput;
+    diagnostics.clear();
+    settings.heightRange = {baked->hmin, baked->hmax};
+    applyDisplacementBounds(settings, renderer.displacementBounds(settings.surface, settings.shape));  // for the framing
+    if (normalMap) {
+        auto normals = session->images->load(std::filesystem::absolute(*normalMap).string());
+        if (!normals) {
+            std::cerr << locatedMessage(normals.error()) << "\n";
+            return kBadInput;
+        }
+        renderer.setMaps(baked->heightPixels(), (*normals)->pixels());
+        if (!args.value("--normals")) settings.normalSource = NormalSource::NormalMap;
+    }
+    std::vector<ProgramKind> variants;
+    if (variant != "pom") variants.push_back(ProgramKind::Tessellated);
+    if (variant != "tess") variants.push_back(ProgramKind::Pom);
+    return drawAndWrite(renderer, variants, settings, cameraFrom(args, settings), size, path, *out, writeOptions);
 }
 
 }  // namespace relevo::cli

@@ -44,8 +44,11 @@ const std::vector<Command>& commands() {
          runNodes},
         {"render", "draw the tessellated and POM variants headless to an image",
          "usage: relevo render PRESET -o out.png [--variant tess|pom|both] [--size WxH] [--bake-size N]\n"
-         "                     [--height-map FILE [--normal-map FILE]] [--path P] [--force] [drawing options]\n"
+         "                     [--height-map FILE [--normal-map FILE]] [--mesh FILE] [--path P] [--force] [drawing options]\n"
          "Renders through EGL without a window. both: the two variants side by side, one camera.\n"
+         "--mesh FILE: a triangle mesh (.obj, .gltf, .glb; centred and fitted to the unit sphere) displaced\n"
+         "instead of the surface (default: the preset's \"mesh\" setting, relative to its folder); POM draws\n"
+         "only the parametric surfaces, so with a mesh the variant is tess.\n"
          "The POM height comes from a GPU bake of the graph over the uv domain (--bake-size, default 1024).\n"
          "--height-map: the thesis's precomputed-map mode; the image is the displacement, --normal-map its\n"
          "tangent-space normals. Prints the GPU time of each variant on stderr.\n"

@@ -87,7 +87,7 @@ RenderSettings renderSettingsFrom(const Args& args, const MaterialSettings& mate
     return s;
 }
 
-OrbitCamera cameraFrom(const Args& args, const RenderSettings& settings) {
+OrbitCamera cameraFrom(const Args& args, const RenderSettings& settings, bool mesh) {
     OrbitCamera camera;
     if (auto c = args.numbers("--camera", 3)) {
         if ((*c)[2] <= 0 || (*c)[2] > 1e4) throw UsageError{"--camera distance must be in (0, 10000]"};
@@ -96,7 +96,7 @@ OrbitCamera cameraFrom(const Args& args, const RenderSettings& settings) {
         camera.distance = (*c)[2];
         return camera;
     }
-    return defaultExportCamera(settings);
+    return defaultExportCamera(settings, mesh);
 }
 
 }  // namespace relevo::cli

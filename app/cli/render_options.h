@@ -18,7 +18,8 @@ extern const char* kRenderOptionsHelp;
 // --pom-samples, --soft-shadows, --pom-source, --normals, --light, --shading.
 RenderSettings renderSettingsFrom(const Args& args, const MaterialSettings& material);
 
-// --camera az,el,dist, or a camera that frames the surface (with its relief) at the default angle.
-OrbitCamera cameraFrom(const Args& args, const RenderSettings& settings);
+// --camera az,el,dist, or a camera that frames the surface (or, with mesh, a mesh fitted to the
+// unit sphere) with its relief at the default angle.
+OrbitCamera cameraFrom(const Args& args, const RenderSettings& settings, bool mesh = false);
 
 }  // namespace relevo::cli

@@ -19,6 +19,7 @@
 #include "app/editor/tool_windows.h"
 #include "app/editor/ui_scale.h"
 #include "app/image/oiio_image_loader.h"
+#include "core/mesh.h"
 #include "core/shader_library.h"
 
 namespace relevo::editor {
@@ -31,7 +32,17 @@ std::string layoutFilePath() {
 
 namespace {
 EditorApp* g_app = nullptr;  // for GLFW's drop callback
+
+// How a preset names a file it reads (a dropped image, a mesh): relative to the preset's folder (the
+// file and what it reads move together), absolute for a material not saved yet.
+std::string presetPathFor(const std::string& file, const std::string& documentPath) {
+    std::error_code ec;
+    const fs::path absolute = fs::absolute(file, ec).lexically_normal();
+    if (documentPath.empty()) return absolute.string();
+    const fs::path relative = absolute.lexically_relative(fs::absolute(documentPath, ec).parent_path().lexically_normal());
+    return relative.empty() ? absolute.string() : relative.generic_string();
 }
+}  // namespace
 
 EditorApp::EditorApp(const EditorOptions& options)
     : options_(options), session_(log_), canvas_(session_.document(), log_), inspector_(session_.document(), log_),
@@ -132,6 +143,12 @@ void EditorApp::makePreview(const std::string& folder) {
         return;
     }
     preview_ = std::make_unique<PreviewPanel>(folder, 320, 240, gfx_->renderContextBinder(), gfx_->compileContextBinder());
+    // The shipped meshes for the surface menu's "Mesh…"; a chosen file is named relative to the preset.
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(fs::path(options_.materialsDir) / "meshes", ec))
+        if (isMeshPath(entry.path().string())) preview_->shippedMeshes.push_back(entry.path().string());
+    std::sort(preview_->shippedMeshes.begin(), preview_->shippedMeshes.end());
+    preview_->presetPathFor = [this](const std::string& file) { return presetPathFor(file, session_.document().path()); };
     preview_->editSettings = [this](const MaterialSettings& s, const std::string& what) {
         if (Status done = inspector_.editSettings(s, what); !done) log_.error(done.error().message);
     };
@@ -368,18 +385,6 @@ void EditorApp::queueDrop(std::vector<std::string> paths) {
 
 void EditorApp::close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 
-namespace {
-// How a preset names a dropped image: relative to the preset's folder (the file and its images move
-// together), absolute for a material not saved yet.
-std::string imagePathFor(const std::string& image, const std::string& documentPath) {
-    std::error_code ec;
-    const fs::path absolute = fs::absolute(image, ec).lexically_normal();
-    if (documentPath.empty()) return absolute.string();
-    const fs::path relative = absolute.lexically_relative(fs::absolute(documentPath, ec).parent_path().lexically_normal());
-    return relative.empty() ? absolute.string() : relative.generic_string();
-}
-}  // namespace
-
 void EditorApp::drop(const std::vector<std::string>& paths) {
     Document& doc = session_.document();
     for (const std::string& p : paths) {
@@ -389,9 +394,17 @@ void EditorApp::drop(const std::vector<std::string>& paths) {
             session_.requestOpen(p);
             return;  // one document at a time
         }
+        if (isMeshPath(p)) {  // a mesh is drawn instead of the surface
+            MaterialSettings s = doc.graph().settings;
+            s.mesh = presetPathFor(p, doc.path());
+            if (Status set = doc.execute(makeSetSettings(s, "mesh")); !set) log_.error(set.error().message);
+            doc.closeMerge();
+            log_.info("drawing the mesh " + p);
+            continue;
+        }
         static const std::set<std::string> images{".png", ".jpg", ".jpeg", ".exr", ".tif", ".tiff", ".hdr"};
         if (!images.count(ext)) {
-            log_.error("dropped file not used (neither a preset nor a PNG, JPEG, TIFF, EXR or HDR image): " + p);
+            log_.error("dropped file not used (neither a preset, a mesh nor a PNG, JPEG, TIFF, EXR or HDR image): " + p);
             continue;
         }
         // An image becomes an image_height node reading it, at the view's centre.
@@ -403,7 +416,7 @@ void EditorApp::drop(const std::vector<std::string>& paths) {
         }
         const NodeId id = doc.lastCreated().front();
         doc.closeMerge();
-        if (Status set = doc.execute(makeSetParam(id, "path", ParamValue::makeString(imagePathFor(p, doc.path())))); !set)
+        if (Status set = doc.execute(makeSetParam(id, "path", ParamValue::makeString(presetPathFor(p, doc.path())))); !set)
             log_.error(set.error().message);
         doc.closeMerge();
         canvas_.setSelection({id});

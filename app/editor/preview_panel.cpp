@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 #include <glm/gtc/matrix_transform.hpp>
@@ -191,27 +192,56 @@ void PreviewPanel::drawViewport(int index, const char* label, float w, float h) 
     ImGui::EndGroup();
 }
 
+void PreviewPanel::drawSurfaceChooser(MaterialSettings s) {
+    // The parametric surfaces, then "Mesh…": a mesh (the shipped ones, or a path) drawn instead.
+    const SettingDef& surfaceDef = settingDef("surface");
+    std::vector<std::string> names;
+    int surface = -1;
+    for (const SettingChoice& c : surfaceDef.choices) {
+        if (s.mesh.empty() && c.value == static_cast<int>(s.surface)) surface = static_cast<int>(names.size());
+        names.emplace_back(c.label);
+    }
+    if (!s.mesh.empty()) surface = static_cast<int>(names.size());
+    names.emplace_back(s.mesh.empty() ? "Mesh…" : "Mesh: " + std::filesystem::path(s.mesh).filename().string());
+    std::vector<const char*> items;
+    for (const std::string& n : names) items.push_back(n.c_str());
+    ImGui::SetNextItemWidth(130);
+    if (ImGui::Combo(std::string(surfaceDef.label).c_str(), &surface, items.data(), static_cast<int>(items.size())) && editSettings) {
+        if (surface + 1 == static_cast<int>(items.size())) {
+            ImGui::OpenPopup("Mesh");
+        } else {
+            s.surface = static_cast<SurfaceKind>(surfaceDef.choices[static_cast<std::size_t>(surface)].value);
+            s.mesh.clear();
+            editSettings(s, "surface");
+        }
+    }
+    if (ImGui::BeginPopup("Mesh")) {
+        ImGui::TextUnformatted("Draw a triangle mesh (.obj, .gltf, .glb) instead of the surface;");
+        ImGui::TextUnformatted("or drop a mesh file onto the window.");
+        for (const std::string& mesh : shippedMeshes)
+            if (ImGui::Selectable(std::filesystem::path(mesh).filename().string().c_str()) && editSettings) {
+                s.mesh = presetPathFor ? presetPathFor(mesh) : mesh;
+                editSettings(s, "mesh");
+            }
+        ImGui::SetNextItemWidth(320);
+        const bool entered = ImGui::InputTextWithHint("##meshpath", "path of a mesh file", meshPath_, sizeof meshPath_, ImGuiInputTextFlags_EnterReturnsTrue);
+        ImGui::SameLine();
+        if ((ImGui::Button("Use") || entered) && editSettings && meshPath_[0]) {
+            s.mesh = presetPathFor ? presetPathFor(meshPath_) : std::string(meshPath_);
+            editSettings(s, "mesh");
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+}
+
 void PreviewPanel::draw(const Graph& graph) {
     update(graph);
 
     // Controls: surface, height scale, light, wireframe, difference, reset.
     // Ranges, labels and surface names from core/settings_table.h; `what` is the setting's key.
     MaterialSettings s = graph.settings;
-    const SettingDef& surfaceDef = settingDef("surface");
-    std::vector<std::string> surfaceNames;
-    std::vector<const char*> surfaceItems;
-    int surface = -1;
-    for (const SettingChoice& c : surfaceDef.choices) {
-        if (c.value == static_cast<int>(s.surface)) surface = static_cast<int>(surfaceNames.size());
-        surfaceNames.emplace_back(c.label);
-    }
-    for (const std::string& n : surfaceNames) surfaceItems.push_back(n.c_str());
-    ImGui::SetNextItemWidth(110);
-    if (ImGui::Combo(std::string(surfaceDef.label).c_str(), &surface, surfaceItems.data(), static_cast<int>(surfaceItems.size())) &&
-        editSettings) {
-        s.surface = static_cast<SurfaceKind>(surfaceDef.choices[static_cast<std::size_t>(surface)].value);
-        editSettings(s, "surface");
-    }
+    drawSurfaceChooser(s);
     ImGui::SameLine();
     const SettingDef& heightDef = settingDef("heightScale");
     float height = static_cast<float>(s.heightScale);

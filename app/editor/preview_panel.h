@@ -60,6 +60,12 @@ public:
     bool compiling() const;
     // What drew the shown images.
     std::optional<EvaluationPath> shownPath() const { return shown_ ? std::optional(shown_->path) : std::nullopt; }
+    // Whether the shown tessellated image is the settings' mesh (not the parametric surface).
+    bool showingMesh() const { return shown_ && shown_->hasImage && shown_->mesh; }
+    // The meshes the surface menu's "Mesh…" offers (the shipped ones), and how a chosen file is named
+    // in the preset (relative to its folder).
+    std::vector<std::string> shippedMeshes;
+    std::function<std::string(const std::string&)> presetPathFor;
     bool threaded() const { return worker_->threaded(); }
     // The render thread, which node previews share.
     PreviewWorker& worker() { return *worker_; }
@@ -92,6 +98,9 @@ public:
     const ViewportStats& stats(int viewport) const { return stats_[viewport]; }
 
 private:
+    // The surface combo: a parametric surface, or "Mesh…" (a popup of meshes and a path field).
+    void drawSurfaceChooser(MaterialSettings s);
+    char meshPath_[512] = {};
     PreviewView view() const { return {camera_, wireframe, difference, layout, viewportSize_}; }
     // The graph's image file versions, looked at again when the graph changes or half a second passed.
     std::vector<std::string> imageFiles(const Graph& graph);

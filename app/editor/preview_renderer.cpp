@@ -2,6 +2,9 @@
 #include "app/editor/preview_renderer.h"
 
 #include <algorithm>
+#include <filesystem>
+
+#include "app/mesh/mesh_loader.h"
 
 #include "core/render_settings.h"
 #include "core/shader_library.h"
@@ -15,7 +18,7 @@ Diagnostic previewError(std::string message) { return Diagnostic::error(ErrorCod
 }  // namespace
 
 PreviewRenderer::PreviewRenderer(std::string baseDir, int width, int height, EvaluationPath path)
-    : vao_(gl::VertexArray::create()) {
+    : vao_(gl::VertexArray::create()), baseDir_(baseDir) {
     GLint maxLevel = 64;
     glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &maxLevel);
     renderer_ = std::make_unique<MaterialRenderer>(&images_, std::move(baseDir), maxLevel);
@@ -46,6 +49,10 @@ bool PreviewRenderer::sizeTargets(int set, std::array<int, 2> size) {
 }
 
 void PreviewRenderer::setBaseDir(std::string baseDir) {
+    baseDir_ = baseDir;
+    meshSetting_.clear();  // a relative mesh path may now be another file
+    meshError_.reset();
+    (void)renderer_->setMesh(nullptr);
     renderer_->setBaseDir(std::move(baseDir));
     rendererGraph_.reset();  // its images may now be other files
     lastGood_.reset();
@@ -80,9 +87,11 @@ PreviewFrame PreviewRenderer::renderFrame(const PreviewRequest& request, int set
         rendererGraph_ = graph;
         rendererImageFiles_ = request.imageFiles;
     }
+    syncMesh(graph.settings.mesh, frame.diagnostics);
     const RenderSettings settings = renderSettingsFor(graph.settings);
     frame.path = renderer_->drawnPath();
     for (ProgramKind kind : kKinds) {
+        if (kind == ProgramKind::Tessellated && renderer_->mesh()) kind = ProgramKind::Mesh;
         frame.compiles += !renderer_->programCached(kind, programVariant(settings), frame.path);
         if (!renderer_->program(kind, programVariant(settings), frame.diagnostics, frame.path)) {
             keepLastGood(request, set, frame);
@@ -114,6 +123,22 @@ void PreviewRenderer::keepLastGood(const PreviewRequest& request, int set, Previ
     }
 }
 
+void PreviewRenderer::syncMesh(const std::string& mesh, Diagnostics& diagnostics) {
+    if (mesh != meshSetting_) {
+        meshSetting_ = mesh;
+        meshError_.reset();
+        Status set = renderer_->setMesh(nullptr);
+        if (!mesh.empty()) {
+            const std::string path = (std::filesystem::path(baseDir_) / mesh).lexically_normal().string();
+            Result<TriangleMesh> loaded = loadMesh(path);
+            if (loaded) set = renderer_->setMesh(std::make_shared<const TriangleMesh>(std::move(*loaded)));
+            else set = std::move(loaded).error();
+        }
+        if (!set) meshError_ = std::move(set).error();
+    }
+    if (meshError_) diagnostics.push_back(*meshError_);
+}
+
 bool PreviewRenderer::draw(const Graph& graph, const PreviewView& view, int set, PreviewFrame& frame) {
     GLint previousFramebuffer = 0;
     GLint viewport[4];
@@ -125,7 +150,9 @@ bool PreviewRenderer::draw(const Graph& graph, const PreviewView& view, int set,
     if (auto maps = renderer_->bake(kBakeSize, settings, diagnostics)) settings.heightRange = {maps->hmin, maps->hmax};
     else ok = false;
     const double aspect = double(frame.width) / frame.height;
-    const ProgramKind variants[2] = {ProgramKind::Tessellated, ProgramKind::Pom};
+    // With a mesh the tessellated view draws it; POM draws only the parametric surfaces.
+    const ProgramKind variants[2] = {renderer_->mesh() ? ProgramKind::Mesh : ProgramKind::Tessellated, ProgramKind::Pom};
+    frame.mesh = renderer_->mesh() != nullptr;
     // A variant not shown is not drawn (the difference view needs both).
     const bool drawn[2] = {view.difference || view.layout != PreviewLayout::Pom, view.difference || view.layout != PreviewLayout::Tessellated};
     gl::GpuTimer timers[2];

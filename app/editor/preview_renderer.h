@@ -58,6 +58,7 @@ struct PreviewFrame {
     int width = 0, height = 0;
     int compiles = 0;                    // programs compiled for this frame
     EvaluationPath path = EvaluationPath::Specialised;  // what drew the images
+    bool mesh = false;                   // the tessellated image shows the settings' mesh, not the surface
     bool contextLost = false;            // the render context reported a GPU reset
 };
 
@@ -79,6 +80,10 @@ private:
     bool draw(const Graph& graph, const PreviewView& view, int set, PreviewFrame& frame);
     void keepLastGood(const PreviewRequest& request, int set, PreviewFrame& frame);
 
+    // Loads the settings' mesh (relative to the preset's folder) when it changed; a mesh that cannot
+    // be read is an error in diagnostics (every frame, until the setting changes) and the surface
+    // is drawn instead.
+    void syncMesh(const std::string& mesh, Diagnostics& diagnostics);
     // Makes set's images size[0] × size[1] (a resized panel); false when they cannot be made.
     bool sizeTargets(int set, std::array<int, 2> size);
 
@@ -92,6 +97,9 @@ private:
     std::optional<Graph> rendererGraph_;  // what renderer_ holds
     std::vector<std::string> rendererImageFiles_;  // the versions of its images
     std::optional<Graph> lastGood_;
+    std::string baseDir_;
+    std::string meshSetting_;                // the setting the renderer's mesh (or meshError_) is for
+    std::optional<Diagnostic> meshError_;
 };
 
 }  // namespace relevo::editor

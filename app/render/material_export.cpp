@@ -203,11 +203,12 @@ Status writeExportAllOrNothing(const std::string& dir, const std::vector<ExportF
 
 }  // namespace
 
-OrbitCamera defaultExportCamera(const RenderSettings& settings) {
+OrbitCamera defaultExportCamera(const RenderSettings& settings, bool mesh) {
     OrbitCamera camera;
     // The guaranteed bounds (applyDisplacementBounds), so no relief can leave the view.
     const double relief = settings.heightScale * std::max(std::abs(settings.heightBounds[0]), std::abs(settings.heightBounds[1]));
-    camera.distance = framingDistance(surfaceMaxExtent(settings.surface, settings.shape) + relief, camera.fovYDegrees, 0.85);
+    const double extent = mesh ? 1.0 : surfaceMaxExtent(settings.surface, settings.shape);
+    camera.distance = framingDistance(extent + relief, camera.fovYDegrees, 0.85);
     return camera;
 }
 

@@ -25,8 +25,8 @@ Status exportShaderSet(const Graph& graph, const std::string& sourceName, const 
 inline bool isWriteProblem(ErrorCode code) { return code == ErrorCode::FileIo || code == ErrorCode::WriteRefused; }
 
 // The camera relevo export/render use without --camera: framing the surface with its relief's
-// guaranteed bounds (settings.heightBounds).
-OrbitCamera defaultExportCamera(const RenderSettings& settings);
+// guaranteed bounds (settings.heightBounds); with mesh, a mesh fitted to the unit sphere instead.
+OrbitCamera defaultExportCamera(const RenderSettings& settings, bool mesh = false);
 
 // Writes one image file (the image library's writeImage at 16 bits, supplied by the caller so this
 // library needs no image library).

@@ -214,3 +214,23 @@ TEST(Preset, InlineValuesRoundTripAndOnlySetOnesAreWritten) {
 
 }  // namespace
 }  // namespace relevo
+
+TEST(Preset, TheMeshSettingRoundTripsAndOnlyMeshPathsAreTaken) {
+    Preset p;
+    p.graph = thesisLumpy();
+    EXPECT_EQ(serializePreset(p).find("\"mesh\""), std::string::npos);  // no mesh: not written
+    p.graph.settings.mesh = "meshes/rock.glb";
+    const std::string text = serializePreset(p);
+    PresetLoad load = parsePreset(text, "m.json");
+    ASSERT_TRUE(load.preset.has_value());
+    EXPECT_EQ(load.preset->graph.settings.mesh, "meshes/rock.glb");
+    EXPECT_EQ(serializePreset(*load.preset), text);
+    for (const std::string bad : {"5", "\"rock.png\"", "\"\"", "\"a\\nb.obj\"", "\"meshes.obj/x\""}) {
+        std::string broken = text;
+        broken.replace(broken.find("\"meshes/rock.glb\""), 17, bad);
+        PresetLoad refused = parsePreset(broken, "m.json");
+        EXPECT_FALSE(refused.preset.has_value()) << bad;
+        ASSERT_FALSE(refused.diagnostics.empty()) << bad;
+        EXPECT_EQ(refused.diagnostics.back().pointer, "/settings/mesh") << bad;
+    }
+}
