@@ -149,6 +149,7 @@ std::string_view errorCodeName(ErrorCode code) {
         case ErrorCode::Precision: return "Precision";
         case ErrorCode::Edit: return "Edit";
         case ErrorCode::Image: return "Image";
+        case ErrorCode::Mesh: return "Mesh";
         case ErrorCode::Shader: return "Shader";
         case ErrorCode::Gpu: return "Gpu";
         case ErrorCode::NonFinite: return "NonFinite";
@@ -182,6 +183,7 @@ bool isGraphProblem(ErrorCode code) {
         case ErrorCode::Syntax:
         case ErrorCode::Edit:
         case ErrorCode::Image:
+        case ErrorCode::Mesh:
         case ErrorCode::Shader:
         case ErrorCode::Gpu:
         case ErrorCode::NonFinite:

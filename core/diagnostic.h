@@ -39,6 +39,7 @@ enum class ErrorCode {
     Edit,             // an edit that does not apply to the graph as it is: a node or link it names is not there, nothing to delete or paste, already linked
     // Drawing
     Image,            // an image file that cannot be used: missing, refused format, corrupt, over a limit or budget, refused by the GPU
+    Mesh,             // a mesh file (OBJ, glTF) that cannot be used: malformed, non-finite values, indices out of range, no uvs, an unsupported primitive or extension
     Shader,           // GLSL that did not compile or link (the driver's log, mapped to nodes and files through #line)
     Gpu,              // the GPU or its context refused: no context, a render target, too many textures or uniforms for its limits
     NonFinite,        // a bake gave NaN or infinite heights (an error when none is finite, a warning when repaired)

@@ -37,5 +37,15 @@ inline constexpr int kBakeSize = 4096;
 // the compile and frame time of any valid graph (docs/LIMITS.md, "Graph cost", has the measured times).
 inline constexpr int kNodesPerSample = 1024;          // nodes the output depends on
 inline constexpr int kNoiseEvaluationsPerSample = 512;  // Perlin evaluations, fractal octaves counted
+// Meshes (app/mesh/, core/mesh_geometry.cpp; docs/LIMITS.md, "Meshes"): the file (an OBJ, a .gltf
+// with its external buffers each, a .glb), the vertices and triangles of the loaded mesh, all checked
+// before the arrays are allocated. A loaded vertex takes 60 bytes (TriangleMesh's five arrays), a
+// triangle 12, so the caps bound a mesh at about 0.8 GB; the renderer's buffers are smaller.
+inline constexpr std::size_t kMeshFileBytes = std::size_t(256) << 20;
+inline constexpr std::size_t kMeshVertices = 12'000'000;
+inline constexpr std::size_t kMeshTriangles = 4'000'000;
+inline constexpr std::size_t kObjPolygonVertices = 256;  // corners of one OBJ face before triangulation
+inline constexpr int kMeshJsonDepth = 64;                // nesting of a glTF's JSON, checked before the parse
+inline constexpr int kGltfNodeDepth = 64;                // depth of a glTF scene's node hierarchy
 
 }  // namespace relevo::limits
