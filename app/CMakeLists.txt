@@ -7,9 +7,18 @@ if(NOT RELEVO_RENDER_ONLY)
   target_link_libraries(relevo_image PUBLIC relevo_core PkgConfig::OIIO)
   target_compile_options(relevo_image PRIVATE ${RELEVO_WARNINGS})
 
+  # relevo_mesh (app/mesh): OBJ and glTF loading, Debian's tinyobjloader and tinygltf (both found by their
+  # CMake packages; their headers are in /usr/include, a system directory, so their warnings stay theirs).
+  find_package(tinyobjloader REQUIRED CONFIG)
+  find_package(TinyGLTF REQUIRED CONFIG)
+  add_library(relevo_mesh STATIC mesh/mesh_loader.cpp mesh/obj_reader.cpp mesh/gltf_reader.cpp)
+  target_include_directories(relevo_mesh PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(relevo_mesh PUBLIC relevo_core PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF)
+  target_compile_options(relevo_mesh PRIVATE ${RELEVO_WARNINGS})
+
   file(GLOB RELEVO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
   add_executable(relevo ${RELEVO_CLI_SOURCES})
-  target_link_libraries(relevo PRIVATE relevo_core relevo_image relevo_render)
+  target_link_libraries(relevo PRIVATE relevo_core relevo_image relevo_mesh relevo_render)
   target_compile_definitions(relevo PRIVATE RELEVO_MATERIALS_DIR="${PROJECT_SOURCE_DIR}/materials")
   target_compile_options(relevo PRIVATE ${RELEVO_WARNINGS})
   # Put the executable at the top of the build folder: build/relevo.
