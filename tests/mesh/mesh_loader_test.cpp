@@ -261,6 +261,31 @@ TEST(MeshLoader, NodeTransformsAreApplied) {
     }
 }
 
+// The fuzzer's seeds (tests/fuzz/seeds/mesh/) are valid meshes; its finds (tests/fuzz/regressions/mesh-*)
+// load or are refused, never with an internal error, by the same sniffing as tests/fuzz/fuzz_mesh.cpp.
+TEST(MeshLoader, FuzzSeedsLoadAndRegressionsReplay) {
+    const std::filesystem::path fuzz = std::filesystem::path(RELEVO_SOURCE_DIR) / "tests/fuzz";
+    std::size_t seeds = 0;
+    for (const auto& e : std::filesystem::directory_iterator(fuzz / "seeds/mesh")) {
+        const Result<TriangleMesh> m = loadMesh(e.path().string());
+        EXPECT_TRUE(m.ok()) << (m.ok() ? "" : formatDiagnostic(m.error()));
+        ++seeds;
+    }
+    EXPECT_GE(seeds, 4u);
+    for (const auto& e : std::filesystem::directory_iterator(fuzz / "regressions")) {
+        if (e.path().filename().string().rfind("mesh-", 0) != 0) continue;
+        const std::string bytes = test::readBytes(e.path());
+        const std::size_t first = bytes.find_first_not_of(" \t\r\n");
+        const MeshFormat format = bytes.rfind("glTF", 0) == 0                            ? MeshFormat::Glb
+                                  : first != std::string::npos && bytes[first] == '{' ? MeshFormat::Gltf
+                                                                                      : MeshFormat::Obj;
+        const Result<LoadedMesh> m = loadMeshFromMemory(bytes, e.path().string(), format);
+        if (!m.ok()) {
+            EXPECT_NE(m.error().code, ErrorCode::Internal) << formatDiagnostic(m.error());
+        }
+    }
+}
+
 TEST(MeshLoader, FormatByExtension) {
     EXPECT_EQ(meshFormatOfPath("a/b.OBJ"), MeshFormat::Obj);
     EXPECT_EQ(meshFormatOfPath("x.gltf"), MeshFormat::Gltf);
