@@ -6,9 +6,12 @@
 // accessor against its bufferView and buffer sizes, and the counts against the limits, all before an
 // array is allocated or a byte read. Meshes of the first scene (the default one) are merged with their
 // nodes' transforms; a file without scenes gives its meshes untransformed.
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <unordered_set>
 
 #include <nlohmann/json.hpp>

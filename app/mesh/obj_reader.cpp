@@ -5,6 +5,7 @@
 // and names the line; tinyobjloader then parses a file known to be well formed. Material libraries
 // (mtllib, .mtl) are not read: Relevo's material is the preset. Lines (l) and points (p) are skipped.
 #include <charconv>
+#include <cstdlib>
 #include <cmath>
 #include <cstdint>
 #include <limits>

@@ -114,7 +114,9 @@ TEST(MeshGeometry, DisplaceDirectionsAreSharedAcrossSeams) {
     computeDisplaceDirections(m);
     for (std::size_t i = 0; i < m.positions.size(); ++i)
         for (std::size_t j = 0; j < m.positions.size(); ++j) {
-            if (m.positions[i] == m.positions[j]) EXPECT_EQ(m.displaceDirections[i], m.displaceDirections[j]);
+            if (m.positions[i] == m.positions[j]) {
+                EXPECT_EQ(m.displaceDirections[i], m.displaceDirections[j]);
+            }
         }
     for (std::size_t i = 0; i < m.positions.size(); ++i) expectNear(m.displaceDirections[i], glm::normalize(m.positions[i]));
 }
