@@ -376,6 +376,18 @@ Result<std::string> assembleStageText(const std::string& text, NoiseLookup noise
     return out;
 }
 
+Result<std::string> assembleMaterialLibrary(const MaterialGlsl& material, NoiseLookup noise) {
+    const std::optional<std::string> text = shaderFile("programs/material_library.glsl");
+    if (!text) return Diagnostic::error(ErrorCode::Internal, "missing shader file shaders/programs/material_library.glsl");
+    std::map<int, SourceOrigin> origins;
+    ProgramVariant variant;
+    variant.noise = noise;
+    Assembler assembler(material, variant, origins);
+    std::string out, error;
+    if (!assembler.unshipped(*text, false, out, error)) return Diagnostic::error(ErrorCode::Internal, error);
+    return out;
+}
+
 // [SECTION] Mapping driver logs back to nodes
 std::vector<MappedShaderError> mapShaderLog(const std::string& log, const std::map<int, SourceOrigin>& origins) {
     // Mesa: "0:12(3): error: ...", glslang: "ERROR: 0:12: ...", NVIDIA: "0(12) : error C1008: ...".

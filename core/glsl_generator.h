@@ -130,6 +130,12 @@ bool usesNoiseTable(const MaterialGlsl& material, NoiseLookup noise);
 // Internal when an included file is missing.
 Result<std::string> assembleStageText(const std::string& text, NoiseLookup noise);
 
+// The material's functions alone (relevo_displacement, relevo_displacementJet, relevo_baseColor, the
+// probes) with the library files they include, from the template shaders/programs/material_library.glsl:
+// no #version, no main, no surface code, for an export's material.glsl. #line markers as in a program.
+// Internal when a shader file is missing.
+Result<std::string> assembleMaterialLibrary(const MaterialGlsl& material, NoiseLookup noise);
+
 // A compile/link log line mapped back through the #line markers.
 struct MappedShaderError {
     SourceOrigin origin;

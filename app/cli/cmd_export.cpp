@@ -1,14 +1,17 @@
-// relevo export PRESET -o DIR: the standalone shader set and a JSON list of its uniforms, for other engines.
+// relevo export PRESET -o DIR: the standalone shader set, material.glsl, the baked maps, the images,
+// uniforms.json and README.md, for other engines (docs/EXPORT.md).
 #include <filesystem>
 #include <iostream>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "app/cli/gpu_session.h"
 #include "app/cli/preset_io.h"
 #include "app/cli/render_options.h"
 #include "app/render/camera.h"
 #include "app/render/material_export.h"
 #include "core/glsl_generator.h"
+#include "core/limits.h"
 #include "core/render_settings.h"
 
 namespace relevo::cli {
@@ -31,26 +34,47 @@ bool replaceSymlinkedFolder(const std::string& dir) {
 
 int runExport(const std::vector<std::string>& argv) {
     auto flags = renderValueFlags();
-    flags.insert("-o");
+    flags.insert({"-o", "--size", "--bake-size", kPathFlag});
     auto switches = renderSwitches();
-    switches.insert("--force");
+    switches.insert({"--force", "--line-directives"});
     Args args(argv, flags, switches);
     const std::string path = args.positional(0, "PRESET");
     args.expectPositionals(1);
     const auto dir = args.value("-o");
     if (!dir) throw UsageError{"missing -o DIR"};
+    const std::array<int, 2> size = args.size("--size", 16, 8192).value_or(kDefaultExportSize);
+    const int bakeSize = args.integer("--bake-size", 16, limits::kBakeSize).value_or(1024);
     auto preset = loadValidPreset(path);
     if (!preset) return kBadInput;
     RenderSettings settings = renderSettingsFrom(args, preset->graph.settings);
-    // The bounds size and cull patches and frame the camera, as relevo render draws. An image that
-    // cannot be read leaves them unbounded (no culling): the export itself reads no image.
-    const GraphBounds bounds = presetBounds(*preset, path, settings.surface, settings.shape);
-    if (!bounds.diagnostics.empty()) std::cerr << "relevo export: warning: no height bounds, patch culling off in uniforms.json\n";
-    applyDisplacementBounds(settings, displacementBoundsOf(bounds));
-    // Every uniform with the value Relevo draws with; matrices for the default framed camera.
+    // The maps are baked as relevo render bakes them, and the bounds, the framing and the height
+    // range follow from them as there, so the export draws what relevo render draws.
+    auto session = GpuSession::open(*preset, path, evaluationPathFrom(args));
+    if (!session) {
+        std::cerr << "relevo export: nothing written: the export bakes the height and normal maps on the GPU\n";
+        return kBadInput;
+    }
+    Diagnostics diagnostics;
+    auto baked = bakeForExport(*session->renderer, bakeSize, settings, diagnostics);
+    printDiagnostics(diagnostics, path);  // a successful bake's warnings too
+    if (!baked) return kBadInput;
+    settings.heightRange = {baked->hmin, baked->hmax};
+    applyDisplacementBounds(settings, session->renderer->displacementBounds(settings.surface, settings.shape));
     const OrbitCamera camera = cameraFrom(args, settings);
     if (args.has("--force") && !replaceSymlinkedFolder(*dir)) return kBadInput;
-    if (Status exported = exportShaderSet(preset->graph, std::filesystem::path(path).filename().string(), settings, camera, *dir); !exported) {
+
+    ExportInputs inputs;
+    inputs.sourceName = std::filesystem::path(path).filename().string();
+    inputs.baseDir = std::filesystem::absolute(path).parent_path().string();
+    inputs.settings = settings;
+    inputs.camera = camera;
+    inputs.size = size;
+    inputs.maxTessLevel = session->context->maxTessGenLevel();
+    inputs.lineDirectives = args.has("--line-directives");
+    inputs.maps = &*baked;
+    inputs.writeMap = [](const std::string& p, const ImagePixels& pixels, int bits) { return writeImage(p, pixels, bits); };
+    inputs.images = session->images.get();
+    if (Status exported = exportShaderSet(preset->graph, inputs, *dir); !exported) {
         // A file or folder it could not write is named by the message itself.
         std::cerr << (isWriteProblem(exported.error().code) ? "" : "relevo export: ") << locatedMessage(exported.error()) << "\n";
         return kBadInput;

@@ -61,10 +61,17 @@ const std::vector<Command>& commands() {
          "--force: replace an output that is a symbolic link (the link itself), a FIFO or a read-only file;\n"
          "without it they are refused (exit 1). Folders and devices are always refused.\n",
          runBake, true},
-        {"export", "write the standalone GLSL shader set and its uniforms",
-         "usage: relevo export PRESET -o DIR [--force] [drawing options]\n"
-         "Writes the tessellated program (tessellated.vert/.tesc/.tese/.frag), the POM program\n"
-         "(pom.*), the bake program and uniforms.json: every uniform with its type and value.\n"
+        {"export", "write the standalone GLSL shader set, baked maps and uniforms for other engines",
+         "usage: relevo export PRESET -o DIR [--size WxH] [--bake-size N] [--line-directives] [--force]\n"
+         "                     [--path specialised|interpreted] [drawing options]\n"
+         "Writes the tessellated program (tessellated.vert/.tesc/.tese/.frag), the POM program (pom.*), the\n"
+         "bake program (bake.*), material.glsl (the material's functions alone), the maps baked on the GPU\n"
+         "(height.exr/.png, normal.exr/.png, N² texels, default 1024), copies of the images the graph reads\n"
+         "(images/), uniforms.json (every uniform with its type and value, the parameters, the host's\n"
+         "uniforms, the textures) and README.md (the draw recipe). --size WxH: the viewport the host\n"
+         "matrices are for (default 800x600, relevo render's for one program); the framing is relevo\n"
+         "render's. --line-directives: keep #line markers (driver errors then name Relevo's sources).\n"
+         "Needs an OpenGL 4.5 context (it bakes); without one nothing is written (exit 1).\n"
          "All or nothing: written to a new folder beside DIR, renamed into place when complete. An existing\n"
          "DIR is replaced only when it holds nothing but an earlier export's files. --force: a DIR that is\n"
          "a symbolic link is replaced by the export (the link's target is untouched).\n",

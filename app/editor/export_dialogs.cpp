@@ -36,9 +36,17 @@ Status exportDocumentGlsl(const Document& doc, const std::string& dir, EditorLog
     OiioImageLoader images;
     applyDisplacementBounds(settings, displacementBoundsOf(graphBounds(doc.graph(), validate(doc.graph()),
                                                                        surfaceDomain(settings.surface, settings.shape), &images, folderOf(doc))));
-    const std::string source = doc.path().empty() ? std::string("untitled.json") : fs::path(doc.path()).filename().string();
-    Status exported = exportShaderSet(doc.graph(), source, settings, defaultExportCamera(settings), dir);
-    if (exported) log.info("exported GLSL to " + dir);
+    ExportInputs inputs;
+    inputs.sourceName = doc.path().empty() ? std::string("untitled.json") : fs::path(doc.path()).filename().string();
+    inputs.baseDir = folderOf(doc);
+    inputs.settings = settings;
+    inputs.camera = defaultExportCamera(settings);
+    inputs.size = kDefaultExportSize;
+    inputs.images = &images;
+    // No GL context on this (the UI) thread, so no bake: the folder has everything but the maps, and
+    // uniforms.json and README.md say so (relevo export bakes them; docs/LIMITS.md).
+    Status exported = exportShaderSet(doc.graph(), inputs, dir);
+    if (exported) log.info("exported GLSL to " + dir + " without baked maps (the POM program needs them; relevo export bakes them)");
     else log.error("export GLSL: " + locatedMessage(exported.error()));
     return exported;
 }

@@ -253,8 +253,13 @@ Status writeImage(const std::string& path, const ImagePixels& pixels, int bitsPe
     if (Status refusal = replaceRefusal(path, options); !refusal) return refusal;
     auto output = OIIO::ImageOutput::create(path);
     if (!output) return writeFailure(path, oneLine(OIIO::geterror()));
-    const OIIO::ImageSpec spec(pixels.width, pixels.height, pixels.channels,
-                               bitsPerChannel > 8 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
+    OIIO::ImageSpec spec(pixels.width, pixels.height, pixels.channels,
+                               bitsPerChannel > 16  ? OIIO::TypeDesc::FLOAT
+                               : bitsPerChannel > 8 ? OIIO::TypeDesc::UINT16
+                                                    : OIIO::TypeDesc::UINT8);
+    // A fixed date: OpenEXR's writer otherwise stamps the current time, and the same pixels should
+    // give the same bytes (an export written twice is identical).
+    spec.attribute("DateTime", "1970:01:01 00:00:00");
     std::vector<unsigned char> bytes;
     Status encoded = output->supports("ioproxy") ? encodeInMemory(*output, path, spec, pixels, bytes)
                                                  : encodeThroughPrivateFolder(*output, path, spec, pixels, bytes);

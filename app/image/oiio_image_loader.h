@@ -28,7 +28,7 @@ private:
 };
 
 // Writes pixels (values in [0, 1], top row first) as an image whose format follows the extension, with
-// 8 or 16 bits per channel. Encoded in memory, then saved by writeFileAtomically (options.force as
+// 8 or 16 bits per channel, or 32 (float: for OpenEXR). Encoded in memory, then saved by writeFileAtomically (options.force as
 // there). An Image error when it cannot be encoded; writeFileAtomically's when it cannot be saved.
 Status writeImage(const std::string& path, const ImagePixels& pixels, int bitsPerChannel, const AtomicWriteOptions& options = {});
 

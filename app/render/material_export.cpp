@@ -1,194 +1,91 @@
 // The shader-set export and the baked-map export shared by relevo export / relevo bake and the editor.
 #include "app/render/material_export.h"
 
-#include <stdlib.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <nlohmann/json.hpp>
+#include <set>
 
-#include "app/render/noise_tables.h"
+#include "app/render/export_parts.h"
 #include "core/atomic_file.h"
 #include "core/glsl_generator.h"
-#include "core/patch_grid.h"
+#include "core/limits.h"
 #include "core/surface.h"
 #include "core/validate.h"
 
 namespace relevo {
 namespace {
 
-struct ExportFile {
-    std::string name;
-    const std::string* text;
-};
-
-nlohmann::ordered_json uniformsJson(const std::vector<UniformValue>& values) {
-    nlohmann::ordered_json list = nlohmann::ordered_json::array();
-    for (const UniformValue& u : values) {
-        nlohmann::ordered_json entry;
-        entry["name"] = u.name;
-        entry["type"] = u.glslType;
-        entry["value"] = u.value.size() == 1 ? nlohmann::ordered_json(u.value[0]) : nlohmann::ordered_json(u.value);
-        list.push_back(entry);
-    }
-    return list;
-}
-
-std::string base64(const std::vector<std::uint8_t>& bytes) {
-    static const char* const digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    out.reserve((bytes.size() + 2) / 3 * 4);
-    for (std::size_t i = 0; i < bytes.size(); i += 3) {
-        const std::uint32_t n = std::uint32_t(bytes[i]) << 16 | (i + 1 < bytes.size() ? std::uint32_t(bytes[i + 1]) << 8 : 0u) |
-                                (i + 2 < bytes.size() ? std::uint32_t(bytes[i + 2]) : 0u);
-        out += digits[n >> 18 & 63];
-        out += digits[n >> 12 & 63];
-        out += i + 1 < bytes.size() ? digits[n >> 6 & 63] : '=';
-        out += i + 2 < bytes.size() ? digits[n & 63] : '=';
-    }
-    return out;
-}
-
-// The exported programs read noise through kDefaultNoiseLookup; where that samples a table, the host
-// uploads these texels (in uniforms.json, so the export keeps its file list) and binds them on the
-// unit the GLSL declares (no uniform to set).
-nlohmann::ordered_json noiseTableJson() {
-    static_assert(kDefaultNoiseLookup == NoiseLookup::Texture2D, "export the table the default noise lookup reads");
-    return nlohmann::ordered_json::array(
-        {{{"name", "relevo_noiseTable"},
-          {"type", "usampler2D"},
-          {"unit", kNoiseTableUnit},
-          {"target", "GL_TEXTURE_2D"},
-          {"internalFormat", "GL_RGBA8UI"},
-          {"size", {kNoiseTableWidth, kNoiseTableHeight}},
-          {"upload", "glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 256, 257, GL_RGBA_INTEGER, GL_UNSIGNED_BYTE, the bytes of data)"},
-          {"note", "Perlin's permutation tables for lib/noise.glsl: data is base64 of 256 x 257 RGBA8 texels, row 0 first "
-                   "(rows 0-255 at (X, Y): P[P[X]+Y], P[P[X]+Y+1], P[P[X+1]+Y], P[P[X+1]+Y+1]; row 256 at i: P[i], P[i+1], 0, 0; "
-                   "indices mod 256). Nearest filtering, one level. The programs declare layout(binding = unit): bind the "
-                   "texture to that texture unit before drawing; no uniform needs setting."},
-          {"data", base64(noiseTableTexels())}}});
-}
-
-std::vector<double> matrixValues(const glm::mat4& m) {
-    std::vector<double> v;
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) v.push_back(m[c][r]);
-    return v;
-}
-
+using namespace export_detail;
 namespace fs = std::filesystem;
 
-// The folder an export replaces, absolute and without a trailing slash (so that it has a parent).
-fs::path exportFolder(const std::string& dir) {
-    fs::path folder = fs::absolute(dir).lexically_normal();
-    if (!folder.has_filename()) folder = folder.parent_path();
-    return folder;
+// The header comment of an exported stage or of material.glsl.
+std::string stageHeader(const std::string& sourceName, const std::string& what) {
+    return "// " + what + " of the material " + sourceName + ", exported by Relevo.\n"
+           "// Uniforms, textures and the draw: uniforms.json and README.md beside this file.\n";
 }
 
-std::string withoutTrailingSlash(std::string dir) {
-    while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
-    return dir;
+std::string libraryHeader(const std::string& sourceName, const MaterialGlsl& material, const Graph& graph) {
+    std::string h = "// material.glsl: the functions of the material " + sourceName + ", exported by Relevo, for your own\n"
+                    "// vertex, tessellation or fragment shaders. Put it after your #version 450 line; it has no main.\n"
+                    "//\n"
+                    "//   float relevo_displacement(vec3 posObject, vec2 uv, vec3 normalObject)\n"
+                    "//       h, the displacement along the normal: a point moves to posObject + H * h * normalObject\n"
+                    "//       (H = u_heightScale of the programs, a setting in uniforms.json).\n"
+                    "//   vec3 relevo_displacementJet(mat3 posObject, mat3x2 uv, mat3 normalObject)\n"
+                    "//       h with its derivatives along two tangents: each argument is a jet, column 0 the value,\n"
+                    "//       columns 1 and 2 its derivatives along tangent 1 and 2 (e.g. d/du and d/dv); the result is\n"
+                    "//       (h, dh/dt1, dh/dt2). For the gradient along the surface pass the surface's derivatives.\n"
+                    "//   vec3 relevo_baseColor(vec3 posObject, vec2 uv, vec3 normalObject)\n"
+                    "//       the base colour, linear RGB.\n"
+                    "//   (relevo_probe / relevo_probeJet: the displacement padded to vec3; for tests.)\n"
+                    "// Inputs: posObject the undisplaced object-space surface point, uv its surface coordinates in [0, 1]^2,\n"
+                    "// normalObject its unit object-space normal.\n"
+                    "//\n"
+                    "// Uniforms it declares (values: uniforms.json, materialLibrary.uniforms):\n";
+    const std::vector<UniformValue> uniforms = materialUniforms(graph, material);
+    if (uniforms.empty()) h += "//   none\n";
+    for (const UniformValue& u : uniforms) h += "//   " + u.glslType + " " + u.name + "\n";
+    h += "// Noise: a const-array permutation table, so it needs no texture binding (the programs beside it\n"
+         "// read the same values from the noise table texture, which is faster).\n";
+    return h;
 }
 
-// Replaces every occurrence of from in text by to: messages name the folder the user asked for, not
-// the temporary one that no longer exists.
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-    for (std::size_t at = 0; (at = text.find(from, at)) != std::string::npos; at += to.size()) text.replace(at, from.size(), to);
-    return text;
-}
-
-// Only a folder holding nothing but files an export writes may be replaced: an export never deletes
-// anything else (relevo export -o ~ must not empty the home folder).
-bool isEarlierExport(const fs::path& folder, const std::vector<ExportFile>& files) {
-    std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(folder, ec)) {
-        const std::string name = entry.path().filename().string();
-        const bool known = name == "uniforms.json" ||
-                           std::any_of(files.begin(), files.end(), [&](const ExportFile& f) { return f.name == name; });
-        if (!known || !entry.is_regular_file(ec) || entry.is_symlink(ec)) return false;
+// The image nodes' files, each copied once as images/<file name> (with the node id in front where two
+// different files share a name).
+Result<std::vector<ExportedImage>> exportedImages(const Graph& graph, const MaterialGlsl& material, const ExportInputs& in,
+                                                  std::vector<ExportFile>& files) {
+    std::vector<ExportedImage> images;
+    std::map<std::string, std::string> fileOfPath;  // resolved path → file in the export
+    std::set<std::string> taken;
+    for (const SamplerBinding& s : material.samplers) {
+        const fs::path resolved = fs::path(s.path).is_absolute() ? fs::path(s.path) : fs::path(in.baseDir) / s.path;
+        ExportedImage image{&s, {}, {}, 0, {1.0, 1.0}};
+        if (const Node* node = graph.findNode(s.node)) {
+            image.channel = graph.param(*node, "channel").asInt();
+            const ParamValue tiling = graph.param(*node, "tiling");
+            image.tiling = {tiling.number[0], tiling.number[1]};
+        }
+        if (in.images) {
+            auto header = in.images->inspect(resolved.string());
+            if (!header) return std::move(header).error();
+            image.header = *header;
+        }
+        auto known = fileOfPath.find(resolved.string());
+        if (known != fileOfPath.end()) {
+            image.file = known->second;
+        } else {
+            Result<std::string> bytes = readFile(resolved.string(), limits::kMaterialImageBytes);
+            if (!bytes) return std::move(bytes).error();
+            std::string name = resolved.filename().string();
+            if (!taken.insert(name).second) taken.insert(name = "n" + std::to_string(s.node) + "_" + name);
+            image.file = "images/" + name;
+            fileOfPath[resolved.string()] = image.file;
+            files.push_back({image.file, std::move(*bytes), {}});
+        }
+        images.push_back(std::move(image));
     }
-    return !ec;
-}
-
-// Why the export may not replace what is at folder ("" when it may, or nothing is there).
-// "cannot export to 'dir': why".
-Diagnostic exportFailure(ErrorCode code, const std::string& dir, const std::string& why) {
-    return Diagnostic::error(code, "cannot export to '" + dir + "': " + why);
-}
-
-Status exportRefusal(const fs::path& folder, const std::string& dir, const std::vector<ExportFile>& files) {
-    std::error_code ec;
-    const fs::file_status status = fs::symlink_status(folder, ec);
-    if (status.type() == fs::file_type::not_found) return {};
-    if (ec) return exportFailure(ErrorCode::FileIo, dir, ec.message());
-    if (fs::is_symlink(status))
-        return exportFailure(ErrorCode::WriteRefused, dir, "it is a symbolic link; refusing to replace it (--force replaces the link)");
-    if (!fs::is_directory(status)) return exportFailure(ErrorCode::WriteRefused, dir, "it exists and is not a folder");
-    if (!isEarlierExport(folder, files))
-        return exportFailure(ErrorCode::WriteRefused, dir, "the folder holds files that are not a Relevo export's; refusing to replace it");
-    return {};
-}
-
-// Every file of the export into staging, each through the one atomic writer.
-Status writeExportFiles(const fs::path& staging, const std::vector<ExportFile>& files, const std::string& uniforms) {
-    for (const ExportFile& f : files)
-        if (Status written = writeFileAtomically((staging / f.name).string(), *f.text); !written) return written;
-    return writeFileAtomically((staging / "uniforms.json").string(), uniforms);
-}
-
-// Puts the complete staging folder at folder; an earlier export there is moved aside first and
-// removed only once the new one is in place (restored if that fails).
-Status moveExportIntoPlace(const fs::path& staging, const fs::path& folder, const std::string& dir) {
-    if (::rename(staging.c_str(), folder.c_str()) == 0) return {};  // nothing there, or an empty folder
-    if (errno != ENOTEMPTY && errno != EEXIST) return exportFailure(ErrorCode::FileIo, dir, std::strerror(errno));
-    std::string aside = (folder.parent_path() / ("." + folder.filename().string() + ".old-XXXXXX")).string();
-    if (!::mkdtemp(aside.data()))
-        return exportFailure(ErrorCode::FileIo, dir, std::string("cannot create a folder to move the earlier export to: ") + std::strerror(errno));
-    if (::rename(folder.c_str(), aside.c_str()) != 0) {  // onto the empty folder mkdtemp made
-        Diagnostic failed = exportFailure(ErrorCode::FileIo, dir, std::string("cannot move the earlier export aside: ") + std::strerror(errno));
-        ::rmdir(aside.c_str());
-        return failed;
-    }
-    if (::rename(staging.c_str(), folder.c_str()) != 0) {
-        Diagnostic failed = exportFailure(ErrorCode::FileIo, dir, std::strerror(errno));
-        ::rename(aside.c_str(), folder.c_str());
-        return failed;
-    }
-    std::error_code ignored;
-    fs::remove_all(aside, ignored);
-    return {};
-}
-
-// All or nothing: the files go to a fresh folder beside dir (mkdtemp), which is renamed into place
-// only when complete; on any failure it is removed and dir keeps the earlier export (or stays absent).
-Status writeExportAllOrNothing(const std::string& dir, const std::vector<ExportFile>& files, const std::string& uniforms) {
-    const fs::path folder = exportFolder(dir);
-    if (Status refusal = exportRefusal(folder, dir, files); !refusal) return refusal;
-    std::error_code ec;
-    fs::create_directories(folder.parent_path(), ec);
-    if (ec) return Diagnostic::error(ErrorCode::FileIo, "cannot create '" + folder.parent_path().string() + "': " + ec.message());
-    std::string pattern = (folder.parent_path() / ("." + folder.filename().string() + ".new-XXXXXX")).string();
-    if (!::mkdtemp(pattern.data()))
-        return exportFailure(ErrorCode::FileIo, dir,
-                             "cannot create a temporary folder in '" + folder.parent_path().string() + "': " + std::strerror(errno));
-    const fs::path staging(pattern);
-    Status status = writeExportFiles(staging, files, uniforms);
-    if (status && ::chmod(staging.c_str(), 0755) != 0)  // mkdtemp's 0700 would hide the export from others
-        status = exportFailure(ErrorCode::FileIo, dir, std::strerror(errno));
-    if (status) status = moveExportIntoPlace(staging, folder, dir);
-    if (!status) {
-        Diagnostic error = std::move(status).error();
-        error.message = replaced(error.message, staging.string(), withoutTrailingSlash(dir));
-        fs::remove_all(staging, ec);
-        return error;
-    }
-    return {};
+    return images;
 }
 
 }  // namespace
@@ -201,8 +98,7 @@ OrbitCamera defaultExportCamera(const RenderSettings& settings) {
     return camera;
 }
 
-Status exportShaderSet(const Graph& graph, const std::string& sourceName, const RenderSettings& settings, const OrbitCamera& camera,
-                       const std::string& dir) {
+Status exportShaderSet(const Graph& graph, const ExportInputs& inputs, const std::string& dir) {
     const ValidatedGraph validated = validate(graph);
     if (!validated.ok) {
         // The first error's code: what is wrong with the graph (the caller printed validation already).
@@ -215,60 +111,45 @@ Status exportShaderSet(const Graph& graph, const std::string& sourceName, const 
         return Diagnostic::error(code, "the graph is not valid");
     }
     const MaterialGlsl material = generateMaterial(graph, validated);
-    auto tess = assembleProgram(ProgramKind::Tessellated, material, programVariant(settings));
-    if (!tess) return std::move(tess).error();
-    auto pom = assembleProgram(ProgramKind::Pom, material, programVariant(settings));
-    if (!pom) return std::move(pom).error();
-    auto bake = assembleProgram(ProgramKind::Bake, material, programVariant(settings));
-    if (!bake) return std::move(bake).error();
-    const std::vector<ExportFile> files{
-        {"tessellated.vert", &tess->stages.vertex},        {"tessellated.tesc", &tess->stages.tessControl},
-        {"tessellated.tese", &tess->stages.tessEvaluation}, {"tessellated.frag", &tess->stages.fragment},
-        {"pom.vert", &pom->stages.vertex},                 {"pom.tesc", &pom->stages.tessControl},
-        {"pom.tese", &pom->stages.tessEvaluation},         {"pom.frag", &pom->stages.fragment},
-        {"bake.vert", &bake->stages.vertex},               {"bake.frag", &bake->stages.fragment},
-    };
+    std::vector<ExportFile> files;
+    std::vector<std::pair<std::string, std::vector<std::string>>> programFiles;
+    for (const ExportedProgram& program : kExportedPrograms) {
+        auto assembled = assembleProgram(program.kind, material, programVariant(inputs.settings));
+        if (!assembled) return std::move(assembled).error();
+        std::vector<std::string> names;
+        for (const ExportedStage& stage : stagesOf(assembled->stages)) {
+            const std::string name = std::string(program.name) + stage.extension;
+            const std::string header = stageHeader(inputs.sourceName, std::string("The ") + stage.glName + " of the " + program.name + " program");
+            files.push_back({name, exportedStageText(*stage.text, header, inputs.lineDirectives), {}});
+            names.push_back(name);
+        }
+        programFiles.emplace_back(program.name, std::move(names));
+    }
+    auto library = assembleMaterialLibrary(material, NoiseLookup::ConstArray);
+    if (!library) return std::move(library).error();
+    files.push_back({"material.glsl", libraryHeader(inputs.sourceName, material, graph) + exportedStageText(*library, "", inputs.lineDirectives), {}});
 
-    // Every uniform with the value Relevo draws with; matrices for the given camera.
-    const glm::mat4 identity(1.0f);
-    const std::vector<UniformValue> frame{
-        {"u_model", "mat4", matrixValues(identity)},
-        {"u_modelInverse", "mat4", matrixValues(identity)},
-        {"u_normalMatrix", "mat3", {1, 0, 0, 0, 1, 0, 0, 0, 1}},
-        {"u_viewProjection", "mat4", matrixValues(camera.viewProjection(4.0 / 3.0))},
-        {"u_cameraWorld", "vec3", {camera.eye().x, camera.eye().y, camera.eye().z}},
-    };
-    nlohmann::ordered_json doc;
-    doc["format"] = "relevo-shader-export";
-    doc["version"] = 1;
-    doc["source"] = sourceName;
-    doc["programs"] = {{"tessellated", {"tessellated.vert", "tessellated.tesc", "tessellated.tese", "tessellated.frag"}},
-                       {"pom", {"pom.vert", "pom.tesc", "pom.tese", "pom.frag"}},
-                       {"bake", {"bake.vert", "bake.frag"}}};
-    // The whole patch grid (u_patchCount) in one draw; vertex k is corner k % 4 of patch k / 4.
-    const std::array<int, 2> grid = requestedPatchGrid(settings);
-    doc["draw"] = {{"primitive", "GL_PATCHES"}, {"patchVertices", 4}, {"vertices", 4 * grid[0] * grid[1]},
-                   {"patches", {grid[0], grid[1]}}, {"instances", settings.instanceCount}};
-    doc["material"] = uniformsJson(materialUniforms(graph, material));
-    nlohmann::ordered_json samplers = nlohmann::ordered_json::array();
-    for (const SamplerBinding& s : material.samplers)
-        samplers.push_back({{"name", s.name}, {"node", s.node}, {"image", s.path}, {"unit", kFirstImageUnit + s.unit}});
-    doc["images"] = samplers;
-    doc["tessellated"] = uniformsJson(templateUniforms(ProgramKind::Tessellated, settings));
-    doc["pom"] = uniformsJson(templateUniforms(ProgramKind::Pom, settings));
-    // The bake program's own: the surface, the height scale and the target size (relevo bake's default).
-    std::vector<UniformValue> bakeUniforms = templateUniforms(ProgramKind::Bake, settings);
-    bakeUniforms.push_back({"u_bakeSize", "vec2", {1024, 1024}});
-    doc["bake"] = uniformsJson(bakeUniforms);
-    doc["frame"] = uniformsJson(frame);
-    if (usesNoiseTable(material, kDefaultNoiseLookup)) doc["noiseTables"] = noiseTableJson();
-    const std::string uniforms = doc.dump(2) + "\n";
+    if (inputs.maps && inputs.writeMap) {
+        const BakedMaps* maps = inputs.maps;
+        const MapWriter& write = inputs.writeMap;
+        files.push_back({"height.exr", {}, [maps, &write](const std::string& p) { return write(p, maps->heightPixels(), 32); }});
+        files.push_back({"height.png", {}, [maps, &write](const std::string& p) { return write(p, maps->heightPixels(), 16); }});
+        files.push_back({"normal.exr", {}, [maps, &write](const std::string& p) { return write(p, maps->normalPixels(), 32); }});
+        files.push_back({"normal.png", {}, [maps, &write](const std::string& p) { return write(p, maps->normalPixels(), 16); }});
+    }
+    auto images = exportedImages(graph, material, inputs, files);
+    if (!images) return std::move(images).error();
 
-    return writeExportAllOrNothing(dir, files, uniforms);  // its error names a file or folder
+    ExportInputs withMaps = inputs;
+    if (!inputs.writeMap) withMaps.maps = nullptr;
+    const ManifestInputs manifestInputs{graph, material, withMaps, *images, programFiles, {}};
+    const nlohmann::ordered_json manifest = exportManifest(manifestInputs);
+    files.push_back({"uniforms.json", manifest.dump(2) + "\n", {}});
+    files.push_back({"README.md", exportReadme(manifest), {}});
+    return writeExportAllOrNothing(dir, files);  // its error names a file or folder
 }
 
-Result<BakedMaps> exportBakedMaps(MaterialRenderer& renderer, int size, const RenderSettings& settings, const std::string& heightPath,
-                                  const std::string& normalPath, const ImageWriter& write, Diagnostics& diagnostics) {
+Result<BakedMaps> bakeForExport(MaterialRenderer& renderer, int size, const RenderSettings& settings, Diagnostics& diagnostics) {
     std::optional<BakedMaps> maps = renderer.bake(size, settings, diagnostics);
     if (!maps) {
         // The bake's own error is in diagnostics; this one carries its code.
@@ -277,10 +158,17 @@ Result<BakedMaps> exportBakedMaps(MaterialRenderer& renderer, int size, const Re
             if (d.severity == Severity::Error) code = d.code;  // the last: the bake's own
         return Diagnostic::error(code, "cannot bake the material");
     }
+    return std::move(*maps);
+}
+
+Result<BakedMaps> exportBakedMaps(MaterialRenderer& renderer, int size, const RenderSettings& settings, const std::string& heightPath,
+                                  const std::string& normalPath, const ImageWriter& write, Diagnostics& diagnostics) {
+    Result<BakedMaps> maps = bakeForExport(renderer, size, settings, diagnostics);
+    if (!maps) return maps;
     if (Status written = write(heightPath, maps->heightPixels()); !written) return std::move(written).error();
     if (!normalPath.empty())
         if (Status written = write(normalPath, maps->normalPixels()); !written) return std::move(written).error();
-    return std::move(*maps);
+    return maps;
 }
 
 }  // namespace relevo

@@ -1,23 +1,43 @@
 // What `relevo export` and `relevo bake` write, as functions the editor's File > Export menu calls too,
-// so the command line and the editor produce identical files.
+// so the command line and the editor produce identical folders (docs/EXPORT.md describes the folder).
 #pragma once
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/render/camera.h"
 #include "app/render/material_renderer.h"
+#include "core/image.h"
 #include "core/preset.h"
 #include "core/render_settings.h"
 
 namespace relevo {
 
-// The standalone shader set (tessellated/pom/bake stages) and uniforms.json into dir (created).
-// sourceName is the preset's file name recorded in uniforms.json. camera gives the "frame" matrices.
+// Writes one image file at bitsPerChannel 16 (PNG) or 32 (float, EXR); supplied by the caller so this
+// library needs no image library (the CLI and editor pass the image library's writeImage).
+using MapWriter = std::function<Status(const std::string& path, const ImagePixels& pixels, int bitsPerChannel)>;
+
+// Everything an export is made from besides the graph.
+struct ExportInputs {
+    std::string sourceName;          // the preset's file name, recorded in uniforms.json
+    std::string baseDir;             // where the graph's relative image paths resolve
+    RenderSettings settings;         // with the displacement bounds applied, and heightRange from maps
+    OrbitCamera camera;              // the host uniforms' camera
+    std::array<int, 2> size{800, 600};  // --size: u_viewProjection's aspect and u_viewportSize
+    int maxTessLevel = 64;           // GL_MAX_TESS_GEN_LEVEL the patch grid was sized with
+    bool lineDirectives = false;     // keep the #line markers (they map driver errors to nodes)
+    const BakedMaps* maps = nullptr; // null: no baked maps in the export (uniforms.json and README say so)
+    MapWriter writeMap;              // needed when maps is set
+    ImageLoader* images = nullptr;   // for the headers of the images the graph reads (may be null without images)
+};
+
+// The standalone export into dir (created): the programs (one entry each in kExportedPrograms),
+// material.glsl, the baked maps, copies of the images, uniforms.json and README.md. All or nothing.
 // The graph must be valid. A file-writing failure (isWriteProblem: FileIo, WriteRefused; the message
 // names the file or folder) is told from a code-generation one by its code.
-Status exportShaderSet(const Graph& graph, const std::string& sourceName, const RenderSettings& settings, const OrbitCamera& camera,
-                       const std::string& dir);
+Status exportShaderSet(const Graph& graph, const ExportInputs& inputs, const std::string& dir);
 
 // The codes of a failure to write a file or folder, whose message names it.
 inline bool isWriteProblem(ErrorCode code) { return code == ErrorCode::FileIo || code == ErrorCode::WriteRefused; }
@@ -25,6 +45,9 @@ inline bool isWriteProblem(ErrorCode code) { return code == ErrorCode::FileIo ||
 // The camera relevo export/render use without --camera: framing the surface with its relief's
 // guaranteed bounds (settings.heightBounds).
 OrbitCamera defaultExportCamera(const RenderSettings& settings);
+
+// relevo render's default --size for one program: the aspect export's matrices use without --size.
+inline constexpr std::array<int, 2> kDefaultExportSize{800, 600};
 
 // Writes one image file (the image library's writeImage at 16 bits, supplied by the caller so this
 // library needs no image library).
@@ -35,5 +58,8 @@ using ImageWriter = std::function<Status(const std::string& path, const ImagePix
 // error with the bake's code (its diagnostics are in diagnostics), or the writer's error.
 Result<BakedMaps> exportBakedMaps(MaterialRenderer& renderer, int size, const RenderSettings& settings, const std::string& heightPath,
                                   const std::string& normalPath, const ImageWriter& write, Diagnostics& diagnostics);
+
+// The bake alone (relevo export bakes before it frames): the maps, or an error with the bake's code.
+Result<BakedMaps> bakeForExport(MaterialRenderer& renderer, int size, const RenderSettings& settings, Diagnostics& diagnostics);
 
 }  // namespace relevo

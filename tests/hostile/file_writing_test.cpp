@@ -228,13 +228,14 @@ std::map<std::string, std::string> exportFiles(const fs::path& dir) {
     return files;
 }
 
-std::vector<std::string> exportArgs(const fs::path& dir) { return {"export", kMaterial, "-o", dir.string()}; }
+std::vector<std::string> exportArgs(const fs::path& dir) { return {"export", kMaterial, "--bake-size", "16", "-o", dir.string()}; }
 
 // A file size limit under which the export fails at its third file or later (write order: the
 // tessellated program's four stages first), after writing at least two.
 rlim_t limitFailingAfterTwoFiles(const std::map<std::string, std::string>& files) {
     const std::vector<std::string> order{"tessellated.vert", "tessellated.tesc", "tessellated.tese", "tessellated.frag",
-                                         "pom.vert", "pom.tesc", "pom.tese", "pom.frag", "bake.vert", "bake.frag", "uniforms.json"};
+                                         "pom.vert", "pom.tesc", "pom.tese", "pom.frag", "bake.vert", "bake.frag", "material.glsl",
+                                         "height.exr", "height.png", "normal.exr", "normal.png", "uniforms.json", "README.md"};
     std::size_t largestSoFar = std::max(files.at(order[0]).size(), files.at(order[1]).size());
     for (std::size_t i = 2; i < order.size(); ++i)
         if (files.at(order[i]).size() > largestSoFar) return static_cast<rlim_t>(largestSoFar);
@@ -248,7 +249,7 @@ TEST(FileWriting, ExportIsAllOrNothing) {
     const RelevoRun first = relevo(exportArgs(out));
     ASSERT_EQ(first.exitCode, 0) << first.out;
     const auto earlier = exportFiles(out);
-    ASSERT_EQ(earlier.size(), 11u);
+    ASSERT_EQ(earlier.size(), 17u);  // 10 stages, material.glsl, 4 maps, uniforms.json, README.md
     const rlim_t limit = limitFailingAfterTwoFiles(earlier);
 
     // Replacing an earlier export works and leaves nothing beside it.
@@ -297,7 +298,7 @@ TEST(FileWriting, ExportToASymlinkedFolderIsRefusedAndReplacedOnlyWithForce) {
     const RelevoRun forced = relevo(withForce(exportArgs(link)));
     EXPECT_EQ(forced.exitCode, 0) << forced.out;
     EXPECT_TRUE(fs::is_directory(fs::symlink_status(link))) << "--force replaces the link with the export";
-    EXPECT_EQ(exportFiles(link).size(), 11u);
+    EXPECT_EQ(exportFiles(link).size(), 17u);
     EXPECT_TRUE(entries(target).empty()) << "nothing was written through the link";
 }
 

@@ -62,18 +62,14 @@ std::map<std::string, std::string> activeUniforms(GLuint program) {
     return out;
 }
 
-// The uniforms a program's user finds in uniforms.json: the material's, the frame's and the program's own.
+// The uniforms a program's user finds in uniforms.json: the program's own list (settings, parameters,
+// host uniforms, samplers), and the textures bound by layout(binding) (the noise table).
 std::map<std::string, std::string> listedUniforms(const nlohmann::json& doc, const std::string& program) {
     std::map<std::string, std::string> out;
-    for (const char* section : {"material", "frame"})
-        if (doc.contains(section))
-            for (const auto& u : doc[section]) out[u.at("name").get<std::string>()] = u.at("type").get<std::string>();
-    if (doc.contains(program))
-        for (const auto& u : doc[program]) out[u.at("name").get<std::string>()] = u.at("type").get<std::string>();
-    if (doc.contains("images"))
-        for (const auto& s : doc["images"]) out.emplace(s.at("name").get<std::string>(), "sampler2D");
-    if (doc.contains("noiseTables"))
-        for (const auto& t : doc["noiseTables"]) out.emplace(t.at("name").get<std::string>(), t.at("type").get<std::string>());
+    for (const auto& p : doc.at("programs"))
+        if (p.at("name") == program)
+            for (const auto& u : p.at("uniforms")) out[u.at("name").get<std::string>()] = u.at("type").get<std::string>();
+    for (const auto& t : doc.at("textures")) out.emplace(t.at("name").get<std::string>(), t.at("type").get<std::string>());
     return out;
 }
 
@@ -99,7 +95,7 @@ TEST_F(ExportTest, EveryPresetExportPassesGlslangAndListsEveryActiveUniform) {
         const std::string what = preset.filename().string();
         const auto dir = freshTempDir("export_" + preset.stem().string());
         std::string output;
-        ASSERT_EQ(runCommand(shellQuote(RELEVO_BINARY) + " export " + shellQuote(preset.string()) + " -o " + shellQuote(dir.string()), output), 0)
+        ASSERT_EQ(runCommand(shellQuote(RELEVO_BINARY) + " export " + shellQuote(preset.string()) + " --bake-size 64 -o " + shellQuote(dir.string()), output), 0)
             << what << ":\n" << output;
 
         nlohmann::json doc;
@@ -110,11 +106,10 @@ TEST_F(ExportTest, EveryPresetExportPassesGlslangAndListsEveryActiveUniform) {
         }
         EXPECT_EQ(doc.value("format", ""), "relevo-shader-export") << what;
         // Programs that read noise come with the table they sample (kDefaultNoiseLookup's), as data.
-        if (doc.contains("noiseTables")) {
-            for (const auto& t : doc["noiseTables"]) {
-                EXPECT_EQ(t.at("unit").get<int>(), kNoiseTableUnit) << what;
-                EXPECT_TRUE(decodeBase64(t.at("data").get<std::string>()) == noiseTableTexels()) << what;
-            }
+        if (doc.contains("noiseTable")) {
+            const auto& t = doc["noiseTable"];
+            EXPECT_EQ(t.at("unit").get<int>(), kNoiseTableUnit) << what;
+            EXPECT_TRUE(decodeBase64(t.at("data").get<std::string>()) == noiseTableTexels()) << what;
         }
 
         for (const ExportedProgram& program : kPrograms) {
