@@ -28,27 +28,62 @@ std::string stemOf(const std::string& documentPath) {
 }
 fs::path dirOf(const std::string& documentPath) { return documentPath.empty() ? fs::path(".") : fs::absolute(documentPath).parent_path(); }
 
-}  // namespace
-
-Status exportDocumentGlsl(const Document& doc, const std::string& dir, EditorLog& log) {
-    RenderSettings settings = renderSettingsFor(doc.graph().settings);
-    // The guaranteed bounds size and cull patches and frame the camera in uniforms.json, as relevo export.
-    OiioImageLoader images;
-    applyDisplacementBounds(settings, displacementBoundsOf(graphBounds(doc.graph(), validate(doc.graph()),
-                                                                       surfaceDomain(settings.surface, settings.shape), &images, folderOf(doc))));
+// The export's inputs for the document, as relevo export's defaults give them.
+ExportInputs exportInputs(const std::string& documentPath, const std::string& folder, const RenderSettings& settings,
+                          ImageLoader* images) {
     ExportInputs inputs;
-    inputs.sourceName = doc.path().empty() ? std::string("untitled.json") : fs::path(doc.path()).filename().string();
-    inputs.baseDir = folderOf(doc);
+    inputs.sourceName = documentPath.empty() ? std::string("untitled.json") : fs::path(documentPath).filename().string();
+    inputs.baseDir = folder;
     inputs.settings = settings;
     inputs.camera = defaultExportCamera(settings);
     inputs.size = kDefaultExportSize;
-    inputs.images = &images;
-    // No GL context on this (the UI) thread, so no bake: the folder has everything but the maps, and
-    // uniforms.json and README.md say so (relevo export bakes them; docs/LIMITS.md).
-    Status exported = exportShaderSet(doc.graph(), inputs, dir);
-    if (exported) log.info("exported GLSL to " + dir + " without baked maps (the POM program needs them; relevo export bakes them)");
-    else log.error("export GLSL: " + locatedMessage(exported.error()));
-    return exported;
+    inputs.images = images;
+    return inputs;
+}
+
+// Without a GL context: everything but the maps, with the guaranteed bounds sizing and framing.
+Status exportWithoutMaps(const Graph& graph, const std::string& documentPath, const std::string& folder, const std::string& dir) {
+    RenderSettings settings = renderSettingsFor(graph.settings);
+    OiioImageLoader images;
+    applyDisplacementBounds(settings, displacementBoundsOf(graphBounds(graph, validate(graph), surfaceDomain(settings.surface, settings.shape),
+                                                                       &images, folder)));
+    return exportShaderSet(graph, exportInputs(documentPath, folder, settings, &images), dir);
+}
+
+// Where a GL context is current (the render thread's): bake as relevo export does, then export.
+Status exportWithMaps(const Graph& graph, const std::string& documentPath, const std::string& folder, const std::string& dir) {
+    OiioImageLoader images;
+    GLint maxLevel = 64;
+    glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &maxLevel);
+    MaterialRenderer renderer(&images, folder, maxLevel);
+    Diagnostics diagnostics;
+    if (!renderer.setGraph(graph, diagnostics))
+        return diagnostics.empty() ? Diagnostic::error(ErrorCode::Internal, "the graph cannot be drawn") : diagnostics.front();
+    RenderSettings settings = renderSettingsFor(graph.settings);
+    auto baked = bakeForExport(renderer, 1024, settings, diagnostics);
+    if (!baked) return std::move(baked).error();
+    settings.heightRange = {baked->hmin, baked->hmax};
+    applyDisplacementBounds(settings, renderer.displacementBounds(settings.surface, settings.shape));
+    ExportInputs inputs = exportInputs(documentPath, folder, settings, &images);
+    inputs.maxTessLevel = maxLevel;
+    inputs.maps = &*baked;
+    inputs.writeMap = [](const std::string& p, const ImagePixels& pixels, int bits) { return writeImage(p, pixels, bits); };
+    return exportShaderSet(graph, inputs, dir);
+}
+
+}  // namespace
+
+std::shared_ptr<GpuExport> startGlslExport(PreviewWorker& worker, const Document& doc, const std::string& dir) {
+    auto job = std::make_shared<GpuExport>();
+    job->what_ = "GLSL to " + dir;
+    worker.submitJob([job, graph = doc.graph(), path = doc.path(), folder = folderOf(doc), dir](bool run) {
+        const Status exported = run ? exportWithMaps(graph, path, folder, dir) : exportWithoutMaps(graph, path, folder, dir);
+        job->ok_ = exported.ok();
+        if (!exported) job->error_ = locatedMessage(exported.error());
+        else if (!run) job->what_ += " without baked maps (the render thread cannot draw: its OpenGL context failed)";
+        job->done_.store(true);
+    });
+    return job;
 }
 
 namespace {
@@ -74,10 +109,10 @@ bool bakeMaps(const Graph& graph, const std::string& folder, const std::string& 
 
 }  // namespace
 
-std::shared_ptr<MapExport> startMapExport(PreviewWorker& worker, const Document& doc, const std::string& heightPath,
+std::shared_ptr<GpuExport> startMapExport(PreviewWorker& worker, const Document& doc, const std::string& heightPath,
                                           const std::string& normalPath, int size) {
-    auto job = std::make_shared<MapExport>();
-    job->heightPath_ = heightPath;
+    auto job = std::make_shared<GpuExport>();
+    job->what_ = "baked maps to " + heightPath;
     worker.submitJob([job, graph = doc.graph(), folder = folderOf(doc), heightPath, normalPath, size](bool run) {
         if (run) job->ok_ = bakeMaps(graph, folder, heightPath, normalPath, size, job->error_);
         else job->error_ = "the render thread cannot draw (its OpenGL context failed)";
@@ -86,10 +121,10 @@ std::shared_ptr<MapExport> startMapExport(PreviewWorker& worker, const Document&
     return job;
 }
 
-void MapExport::report(EditorLog& log) {
+void GpuExport::report(EditorLog& log) {
     if (!done() || std::exchange(reported_, true)) return;
-    if (ok_) log.info("exported baked maps to " + heightPath_);
-    else log.error("export baked maps: " + error_);
+    if (ok_) log.info("exported " + what_);
+    else log.error("export " + what_ + ": " + error_);
 }
 
 void ExportDialogs::showGlsl(const std::string& documentPath) {
@@ -107,11 +142,17 @@ void ExportDialogs::draw(const Document& doc, EditorLog& log, PreviewWorker& wor
     if (std::exchange(openGlsl_, false)) ImGui::OpenPopup("Export GLSL");
     if (std::exchange(openMaps_, false)) ImGui::OpenPopup("Export baked maps");
     if (ImGui::BeginPopupModal("Export GLSL", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::TextDisabled("The shader set and uniforms.json, as relevo export writes them.");
+        ImGui::TextDisabled("The shader set, material.glsl, baked maps, uniforms.json and README.md, as relevo export writes them.");
         ImGui::SetNextItemWidth(520);
         ImGui::InputText("folder", dir_, sizeof dir_);
-        // A failure is in the log; the dialog stays open to try again.
-        if (ImGui::Button("Export") && exportDocumentGlsl(doc, dir_, log)) ImGui::CloseCurrentPopup();
+        if (runningGlsl_ && runningGlsl_->done()) {
+            runningGlsl_->report(log);
+            if (runningGlsl_->ok()) ImGui::CloseCurrentPopup();  // a failure is in the log; the dialog stays to try again
+            runningGlsl_.reset();
+        }
+        ImGui::BeginDisabled(runningGlsl_ != nullptr);
+        if (ImGui::Button(runningGlsl_ ? "Exporting…" : "Export")) runningGlsl_ = startGlslExport(worker, doc, dir_);
+        ImGui::EndDisabled();
         ImGui::SameLine();
         if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
         ImGui::EndPopup();
@@ -139,6 +180,10 @@ void ExportDialogs::draw(const Document& doc, EditorLog& log, PreviewWorker& wor
     } else if (running_ && running_->done()) {
         running_->report(log);
         running_.reset();
+    }
+    if (runningGlsl_ && runningGlsl_->done() && !ImGui::IsPopupOpen("Export GLSL")) {
+        runningGlsl_->report(log);
+        runningGlsl_.reset();
     }
 }
 

@@ -11,11 +11,9 @@
 
 namespace relevo::editor {
 
-// The shader set and uniforms.json of the document's graph into dir. Logged either way.
-Status exportDocumentGlsl(const Document& doc, const std::string& dir, EditorLog& log);
-// A bake of 16-bit height and normal maps (normalPath may be empty) of size² texels, run on the
-// render thread: started by startMapExport, finished when done.
-class MapExport {
+// An export run on the render thread (it bakes, so it needs the render context): started by
+// startGlslExport or startMapExport, finished when done.
+class GpuExport {
 public:
     bool done() const { return done_.load(); }
     // Once done: whether it worked, and why not.
@@ -25,12 +23,18 @@ public:
     void report(EditorLog& log);
 
 private:
-    friend std::shared_ptr<MapExport> startMapExport(PreviewWorker&, const Document&, const std::string&, const std::string&, int);
+    friend std::shared_ptr<GpuExport> startMapExport(PreviewWorker&, const Document&, const std::string&, const std::string&, int);
+    friend std::shared_ptr<GpuExport> startGlslExport(PreviewWorker&, const Document&, const std::string&);
     std::atomic<bool> done_{false};
     bool ok_ = false, reported_ = false;
-    std::string error_, heightPath_;
+    std::string error_, what_;  // what_: "baked maps to PATH", "GLSL to DIR"
 };
-std::shared_ptr<MapExport> startMapExport(PreviewWorker& worker, const Document& doc, const std::string& heightPath,
+// File > Export GLSL: the folder relevo export writes with its defaults (programs, material.glsl, the
+// maps baked at 1024², image copies, uniforms.json, README.md). When the render thread cannot draw, the
+// folder without the maps (uniforms.json and README.md say so), and the log says why.
+std::shared_ptr<GpuExport> startGlslExport(PreviewWorker& worker, const Document& doc, const std::string& dir);
+// A bake of 16-bit height and normal maps (normalPath may be empty) of size² texels.
+std::shared_ptr<GpuExport> startMapExport(PreviewWorker& worker, const Document& doc, const std::string& heightPath,
                                           const std::string& normalPath, int size);
 
 class ExportDialogs {
@@ -41,7 +45,7 @@ public:
     void draw(const Document& doc, EditorLog& log, PreviewWorker& worker);
 
 private:
-    std::shared_ptr<MapExport> running_;  // the dialog's bake in flight
+    std::shared_ptr<GpuExport> running_, runningGlsl_;  // the dialogs' exports in flight
     bool openGlsl_ = false, openMaps_ = false;
     char dir_[1024] = {}, height_[1024] = {}, normal_[1024] = {};
     int size_ = 1024;

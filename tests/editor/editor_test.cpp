@@ -655,7 +655,7 @@ TEST_F(Editor, MarbleOnTheTorusBesideItsPomVersionSavedReopenedAndExported) {
         ++files;
         EXPECT_EQ(readFile(e.path()), readFile(dir_ / "glsl-editor" / e.path().filename())) << e.path();
     }
-    EXPECT_EQ(files, 11u);
+    EXPECT_EQ(files, 17u);  // 10 stages, material.glsl, 4 maps, uniforms.json, README.md
     r = relevo("bake " + path("marble.json") + " -o " + path("h-cli.png") + " --normal " + path("n-cli.png") + " --size 128");
     ASSERT_EQ(r.exitCode, 0) << r.out;
     EXPECT_EQ(readFile(path("h-cli.png")), readFile(path("h-editor.png")));

@@ -69,18 +69,23 @@ std::vector<ScriptActionDef> sessionActions() {
          }},
         {"close", {}, "close the window (as its close button; prompts when there are unsaved changes)",
          [](Steps& s, const json&) { once(s, [](ScriptHost& h) { return h.close(), std::string(); }); }},
-        {"export_glsl", {{"dir", Field::String, true}}, "File > Export GLSL into dir (what relevo export writes)",
+        {"export_glsl", {{"dir", Field::String, true}}, "File > Export GLSL into dir (what relevo export writes; waits for it)",
          [](Steps& s, const json& j) {
-             once(s, [dir = j["dir"].get<std::string>()](ScriptHost& h) {
-                 const Status exported = exportDocumentGlsl(h.document(), dir, h.log());
-                 return exported ? std::string() : locatedMessage(exported.error());
+             // On the render thread, as the dialog's: it bakes.
+             auto job = std::make_shared<std::shared_ptr<GpuExport>>();
+             s.poll([job, dir = j["dir"].get<std::string>()](ScriptHost& h, int, double, std::string& error) {
+                 if (!*job) *job = startGlslExport(h.preview().worker(), h.document(), dir);
+                 if (!(*job)->done()) return Poll::Wait;
+                 (*job)->report(h.log());
+                 error = (*job)->error();
+                 return (*job)->ok() ? Poll::Done : Poll::Failed;
              });
          }},
         {"export_maps", {{"path", Field::String, true}, {"normal", Field::String, false}, {"size", Field::Int, false}},
          "File > Export baked maps (what relevo bake writes; size default 1024)",
          [](Steps& s, const json& j) {
              // On the render thread, as the dialog's: the script waits for it.
-             auto job = std::make_shared<std::shared_ptr<MapExport>>();
+             auto job = std::make_shared<std::shared_ptr<GpuExport>>();
              s.poll([job, height = j["path"].get<std::string>(), normal = j.value("normal", std::string()), size = j.value("size", 1024)](
                         ScriptHost& h, int, double, std::string& error) {
                  if (!*job) *job = startMapExport(h.preview().worker(), h.document(), height, normal, size);
