@@ -175,7 +175,15 @@ TEST(Hostile, StringFieldsNeverReachGeneratedGlsl) {
         const std::string text = relevo::test::readBytes(file);
         ASSERT_NE(text.find("RELEVO_INJECTED"), std::string::npos) << "each strings/ preset carries the marker";
         const fs::path out = scratchDir("export-" + file.stem().string());
-        const CommandRun r = relevo(dir, "export " + quote(name) + " -o " + quote(out.string()));
+        // The export copies the images the graph reads (and bakes with them): the image preset's
+        // hostile file name is given a real image, in a scratch copy of the folder.
+        const fs::path source = scratchDir("source-" + file.stem().string());
+        fs::copy_file(file, source / name);
+        if (name == "image_path_glsl.json") {
+            fs::create_directories(source / "*");  // the name's "*/" is a folder
+            fs::copy_file(fs::path(RELEVO_SOURCE_DIR) / "tests/fuzz/seeds/image/gray8.png", source / "*/ } #define RELEVO_INJECTED 1.png");
+        }
+        const CommandRun r = relevo(source, "export " + quote(name) + " --bake-size 16 -o " + quote(out.string()));
         ASSERT_EQ(r.exitCode, 0) << r.out;
         int stages = 0;
         for (const auto& e : fs::directory_iterator(out)) {
@@ -188,6 +196,7 @@ TEST(Hostile, StringFieldsNeverReachGeneratedGlsl) {
         }
         EXPECT_GE(stages, 10);
         fs::remove_all(out);
+        fs::remove_all(source);
         ++checked;
     }
     EXPECT_GE(checked, 5);
