@@ -3,7 +3,8 @@
 // per README.md and uniforms.json, and must match `relevo render` with the same flags at the same size:
 // the tessellated program exactly, POM within 1/255 on 99.9 % of the pixels (from the 16-bit PNG
 // maps, which quantise as the renderer's GL_RGBA16 textures do, and from the float EXR maps).
-// All 16 presets take ~165 s on llvmpipe (2 shared cores), so by default a subset runs that covers
+// All 16 presets take 163 s on llvmpipe (2 shared cores) with a cold program cache, as CI has (71 s
+// warm), so by default a subset runs that covers
 // every surface kind (cylinder, plane, torus, sphere) and the preset with the largest POM difference
 // (ridge); RELEVO_EXPORT_HOST_ALL=1 runs every preset.
 #include <gtest/gtest.h>
