@@ -99,11 +99,18 @@ Json parametersJson(const Graph& graph, const MaterialGlsl& material) {
         std::vector<double> fallback(param.defaultValue.number.begin(), param.defaultValue.number.begin() + n);
         double lo = param.min, hi = param.max;
         std::string label = def->title + ": " + param.name;
-        // An exposed parameter node: its own name and range are what the user set.
-        if (node->type == "parameter" && b.param == "value") {
-            label = graph.param(*node, "name").text;
-            lo = graph.param(*node, "min").number[0];
-            hi = graph.param(*node, "max").number[0];
+        // An exposed parameter node: its own name and range are what the author set, and its value in
+        // the preset is its default (the node type's default may lie outside that range).
+        if (node->type == "parameter") {
+            const std::string name = graph.param(*node, "name").text;
+            if (b.param == "value") {
+                label = name;
+                lo = graph.param(*node, "min").number[0];
+                hi = graph.param(*node, "max").number[0];
+                fallback = current;
+            } else {
+                label = name + " (" + b.param + ")";
+            }
         }
         Json entry;
         entry["uniform"] = b.name;

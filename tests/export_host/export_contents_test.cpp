@@ -77,7 +77,7 @@ TEST(ExportContents, UniformValuesHaveTheirTypesAndParametersTheirNodes) {
             EXPECT_DOUBLE_EQ(p.at("value").get<double>(), 0.02);
             EXPECT_DOUBLE_EQ(p.at("min").get<double>(), 0.0);
             EXPECT_DOUBLE_EQ(p.at("max").get<double>(), 0.1);
-            EXPECT_TRUE(p.at("default").is_number());
+            EXPECT_DOUBLE_EQ(p.at("default").get<double>(), 0.02) << "an exposed parameter's default is the preset's value";
             EXPECT_TRUE(uniformNamed(tess, p.at("uniform").get<std::string>())) << "the parameter's uniform is in the program's list";
         }
     EXPECT_TRUE(found) << doc.at("parameters");
