@@ -44,7 +44,7 @@ if(NOT RELEVO_RENDER_ONLY)
   add_library(relevo_editor STATIC ${RELEVO_EDITOR_SOURCES})
   target_include_directories(relevo_editor PUBLIC ${PROJECT_SOURCE_DIR})
   find_package(Threads REQUIRED)  # the preview renders on a thread of its own
-  target_link_libraries(relevo_editor PUBLIC relevo_render relevo_image relevo_core PkgConfig::IMGUI PkgConfig::GLFW Threads::Threads)
+  target_link_libraries(relevo_editor PUBLIC relevo_render relevo_image relevo_mesh relevo_core PkgConfig::IMGUI PkgConfig::GLFW Threads::Threads)
   target_compile_options(relevo_editor PRIVATE ${RELEVO_WARNINGS})
   target_link_libraries(relevo PRIVATE relevo_editor)
 endif()

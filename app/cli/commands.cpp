@@ -64,14 +64,21 @@ const std::vector<Command>& commands() {
          "--force: replace an output that is a symbolic link (the link itself), a FIFO or a read-only file;\n"
          "without it they are refused (exit 1). Folders and devices are always refused.\n",
          runBake, true},
-        {"export", "write the standalone GLSL shader set and its uniforms",
-         "usage: relevo export PRESET -o DIR [--target gl|vulkan|hlsl|msl|all] [--force] [drawing options]\n"
-         "Writes the tessellated program (tessellated.vert/.tesc/.tese/.frag), the POM program\n"
-         "(pom.*), the bake program and uniforms.json: every uniform with its type and value. The GLSL\n"
-         "declares every location and binding (it passes glslangValidator -G). --target adds, beside it:\n"
-         "vulkan: vulkan/*.{vert,tesc,tese,frag} (Vulkan GLSL), *.spv and layout.json (the uniform block's\n"
-         "std140 offsets); hlsl: hlsl/*.hlsl (shader model 5.0; vertex and fragment stages); msl: msl/*.metal\n"
-         "(MSL 2.1); all: every one. The default, gl, writes the GLSL alone.\n"
+        {"export", "write the standalone shader set, baked maps and uniforms for other engines",
+         "usage: relevo export PRESET -o DIR [--size WxH] [--bake-size N] [--target gl|vulkan|hlsl|msl|all]\n"
+         "                     [--line-directives] [--force] [--path specialised|interpreted] [drawing options]\n"
+         "Writes the tessellated program (tessellated.vert/.tesc/.tese/.frag), the POM program (pom.*), the\n"
+         "bake program (bake.*), material.glsl (the material's functions alone), the maps baked on the GPU\n"
+         "(height.exr/.png, normal.exr/.png, N² texels, default 1024), copies of the images the graph reads\n"
+         "(images/), uniforms.json (every uniform with its type and value, the parameters, the host's\n"
+         "uniforms, the textures) and README.md (the draw recipe). The GLSL declares every location and\n"
+         "binding (it passes glslangValidator -G). --size WxH: the viewport the host matrices are for\n"
+         "(default 800x600, relevo render's for one program); the framing is relevo render's.\n"
+         "--target adds, beside the GLSL: vulkan: vulkan/*.{vert,tesc,tese,frag} (Vulkan GLSL), *.spv and\n"
+         "layout.json (the uniform block's std140 offsets); hlsl: hlsl/*.hlsl (shader model 5.0; vertex and\n"
+         "fragment stages); msl: msl/*.metal (MSL 2.1); all: every one. The default, gl, writes the GLSL alone.\n"
+         "--line-directives: keep #line markers (driver errors then name Relevo's sources).\n"
+         "Needs an OpenGL 4.5 context (it bakes); without one nothing is written (exit 1).\n"
          "All or nothing: written to a new folder beside DIR, renamed into place when complete. An existing\n"
          "DIR is replaced only when it holds nothing but an earlier export's files. --force: a DIR that is\n"
          "a symbolic link is replaced by the export (the link's target is untouched).\n",

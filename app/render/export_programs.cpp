@@ -1,7 +1,6 @@
 // The OpenGL-layout shader files of an export and the further targets' files.
 #include "app/render/export_programs.h"
 
-#include "core/export_layout.h"
 #include "core/render_settings.h"
 
 namespace relevo {
@@ -22,25 +21,6 @@ std::map<std::string, int> exportSamplerUnits(const MaterialGlsl& material) {
     std::map<std::string, int> units{{"u_heightTexture", kHeightTextureUnit}, {"u_normalMap", kNormalMapUnit}};
     for (const SamplerBinding& s : material.samplers) units[s.name] = kFirstImageUnit + s.unit;
     return units;
-}
-
-Result<std::vector<ExportedFile>> exportShaderFiles(const std::vector<ExportProgram>& programs, const std::map<std::string, int>& samplerUnits,
-                                                    const ExportTargetHook& targets) {
-    std::vector<ExportedFile> files;
-    for (const ExportProgram& program : programs) {
-        auto laidOut = layOutProgram(program.stages, LayoutFlavour::OpenGl, samplerUnits);
-        if (!laidOut) return std::move(laidOut).error();
-        const StageSources& s = laidOut->stages;
-        for (const auto& [extension, text] : {std::pair{".vert", &s.vertex}, std::pair{".tesc", &s.tessControl},
-                                              std::pair{".tese", &s.tessEvaluation}, std::pair{".frag", &s.fragment}})
-            if (!text->empty()) files.push_back({program.name + extension, *text});
-    }
-    if (targets) {
-        auto more = targets(programs, samplerUnits);
-        if (!more) return std::move(more).error();
-        for (ExportedFile& f : *more) files.push_back(std::move(f));
-    }
-    return files;
 }
 
 }  // namespace relevo

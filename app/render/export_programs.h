@@ -39,8 +39,4 @@ bool isExportTargetFile(const std::string& relativePath);
 // and the material's images (kFirstImageUnit + their unit).
 std::map<std::string, int> exportSamplerUnits(const MaterialGlsl& material);
 
-// "<program>.vert|tesc|tese|frag" for every present stage, OpenGL layouts applied, then the hook's files.
-Result<std::vector<ExportedFile>> exportShaderFiles(const std::vector<ExportProgram>& programs, const std::map<std::string, int>& samplerUnits,
-                                                    const ExportTargetHook& targets);
-
 }  // namespace relevo

@@ -212,9 +212,6 @@ TEST(Preset, InlineValuesRoundTripAndOnlySetOnesAreWritten) {
     EXPECT_EQ(refused.diagnostics[0].pointer, "/nodes/3/params/base_color/0");
 }
 
-}  // namespace
-}  // namespace relevo
-
 TEST(Preset, TheMeshSettingRoundTripsAndOnlyMeshPathsAreTaken) {
     Preset p;
     p.graph = thesisLumpy();
@@ -234,3 +231,6 @@ TEST(Preset, TheMeshSettingRoundTripsAndOnlyMeshPathsAreTaken) {
         EXPECT_EQ(refused.diagnostics.back().pointer, "/settings/mesh") << bad;
     }
 }
+
+}  // namespace
+}  // namespace relevo
