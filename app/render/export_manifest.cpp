@@ -164,6 +164,32 @@ Json drawRecipe(ProgramKind kind, const ExportInputs& in, const std::array<int, 
                     {"blend", false},
                     {"output", "R: the displacement h; G, B, A: the tangent-space unit normal. Texel (x, y) of the target is "
                                "uv ((x + 0.5) / size, (y + 0.5) / size): use it as a texture without flipping"}};
+        case ProgramKind::Mesh:
+            return {{"vertexInput",
+                     {{"attributes",
+                       Json::array({{{"location", 0}, {"name", "a_position"}, {"type", "vec3"}, {"meaning", "object-space position"}},
+                                    {{"location", 1}, {"name", "a_normal"}, {"type", "vec3"}, {"meaning", "unit shading normal"}},
+                                    {{"location", 2}, {"name", "a_uv"}, {"type", "vec2"}, {"meaning", "texture coordinates, v up"}},
+                                    {{"location", 3}, {"name", "a_tangent"}, {"type", "vec4"},
+                                     {"meaning", "unit tangent along +u, w = ±1: bitangent = w · cross(normal, tangent.xyz) (glTF's convention)"}},
+                                    {{"location", 4}, {"name", "a_displaceDirection"}, {"type", "vec3"},
+                                     {"meaning", "unit direction to displace along, the same for every vertex at one position (e.g. the "
+                                                 "normalised sum of the face normals there), so seams and hard edges do not crack"}}})},
+                      {"indices", "GL_UNSIGNED_INT, three per triangle, counter-clockwise seen from outside"}}},
+                    {"primitive", "GL_PATCHES"},
+                    {"patchVertices", 3},
+                    {"call", "glDrawElements(GL_PATCHES, 3 * triangles, GL_UNSIGNED_INT, 0)"},
+                    {"instances", 1},
+                    {"target", "RGBA8 colour with a 24-bit depth buffer, viewport size[0] x size[1]"},
+                    {"clearColor", {0.09, 0.09, 0.11, 1.0}},
+                    {"clearDepth", 1.0},
+                    {"depthTest", "GL_LESS"},
+                    {"depthWrite", true},
+                    {"cullFace", false},
+                    {"blend", false},
+                    {"note", "u_heightBounds here are the bounds over the parametric surface; for a mesh of about radius 1 about the "
+                             "origin they hold as long as the graph reads positions inside the same box; relevo render --mesh "
+                             "uses the bounds over the mesh itself"}};
         case ProgramKind::Eval: break;
     }
     return Json::object();

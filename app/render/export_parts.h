@@ -11,8 +11,8 @@
 
 namespace relevo::export_detail {
 
-// The programs an export holds: adding one (a mesh program) is one entry here and its draw recipe
-// in drawRecipe (export_manifest.cpp).
+// The programs an export holds: adding one is one entry here and its draw recipe in drawRecipe
+// (export_manifest.cpp).
 struct ExportedProgram {
     ProgramKind kind;
     const char* name;  // the files' stem: name.vert, name.tesc, …
@@ -21,6 +21,7 @@ inline constexpr ExportedProgram kExportedPrograms[] = {
     {ProgramKind::Tessellated, "tessellated"},
     {ProgramKind::Pom, "pom"},
     {ProgramKind::Bake, "bake"},
+    {ProgramKind::Mesh, "mesh"},
 };
 
 // One file of the export, by its path inside the folder ("images/x.png" makes the folder): its

@@ -69,10 +69,21 @@ std::string exportReadme(const Json& m) {
         out << "\n5. State: depth test " << text(d["depthTest"]);
         if (d.contains("depthWrite")) out << " with depth writes";
         out << ", face culling off, blending off.\n"
-            << "6. Vertex input: " << text(d["vertexInput"]) << ".";
+            << "6. Vertex input: ";
+        if (d["vertexInput"].is_object()) {  // the mesh program's attributes
+            out << "one vertex array object with these attributes (GL_FLOAT) and an element buffer of "
+                << text(d["vertexInput"]["indices"]) << ":\n";
+            for (const Json& a : d["vertexInput"]["attributes"])
+                out << "   - location " << text(a["location"]) << ": `" << text(a["type"]) << " " << text(a["name"]) << "`, "
+                    << text(a["meaning"]) << "\n";
+            out << "  ";
+        } else {
+            out << text(d["vertexInput"]) << ".";
+        }
         if (d.contains("patchVertices")) out << " `glPatchParameteri(GL_PATCH_VERTICES, " << text(d["patchVertices"]) << ")`.";
         out << "\n7. Draw: `" << text(d["call"]) << "`.\n";
         if (d.contains("output")) out << "8. Output: " << text(d["output"]) << ".\n";
+        if (d.contains("note")) out << "\nNote: " << text(d["note"]) << ".\n";
         out << "\n";
     }
 

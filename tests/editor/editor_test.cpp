@@ -628,6 +628,18 @@ TEST_F(Editor, MarbleOnTheTorusBesideItsPomVersionSavedReopenedAndExported) {
     // A dropped image adds an image node reading it, named relative to the preset (#17 item 3).
     s.push_back(act("drop", {{"paths", {path("h-editor.png")}}}));
     s.push_back(act("expect", {{"nodes", 13}, {"param", {13, "path", "h-editor.png"}}}));
+    // A dropped mesh is drawn instead of the surface, named relative to the preset (#14 item 1); the
+    // surface menu takes the surface back.
+    s.push_back(act("copy_file", {{"from", std::string(RELEVO_SOURCE_DIR) + "/materials/meshes/rock.glb"}, {"to", path("rock.glb")}}));
+    s.push_back(act("drop", {{"paths", {path("rock.glb")}}}));
+    s.push_back(act("expect", {{"mesh", "rock.glb"}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("expect", {{"preview_mesh", true}}));
+    s.push_back(act("screenshot", {{"path", path("mesh.png")}}));
+    s.push_back(act("undo"));
+    s.push_back(act("expect", {{"mesh", ""}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("expect", {{"preview_mesh", false}}));
     std::ofstream(path("script.json")) << s.dump(1);
     CommandRun r = relevo("edit " + marblePath() + " --script " + path("script.json"));
     ASSERT_EQ(r.exitCode, 0) << r.out;
@@ -655,7 +667,7 @@ TEST_F(Editor, MarbleOnTheTorusBesideItsPomVersionSavedReopenedAndExported) {
         ++files;
         EXPECT_EQ(readFile(e.path()), readFile(dir_ / "glsl-editor" / e.path().filename())) << e.path();
     }
-    EXPECT_EQ(files, 17u);  // 10 stages, material.glsl, 4 maps, uniforms.json, README.md
+    EXPECT_EQ(files, 21u);  // 14 stages (tessellated, POM, bake, mesh), material.glsl, 4 maps, uniforms.json, README.md
     r = relevo("bake " + path("marble.json") + " -o " + path("h-cli.png") + " --normal " + path("n-cli.png") + " --size 128");
     ASSERT_EQ(r.exitCode, 0) << r.out;
     EXPECT_EQ(readFile(path("h-cli.png")), readFile(path("h-editor.png")));

@@ -234,7 +234,8 @@ std::vector<std::string> exportArgs(const fs::path& dir) { return {"export", kMa
 // tessellated program's four stages first), after writing at least two.
 rlim_t limitFailingAfterTwoFiles(const std::map<std::string, std::string>& files) {
     const std::vector<std::string> order{"tessellated.vert", "tessellated.tesc", "tessellated.tese", "tessellated.frag",
-                                         "pom.vert", "pom.tesc", "pom.tese", "pom.frag", "bake.vert", "bake.frag", "material.glsl",
+                                         "pom.vert", "pom.tesc", "pom.tese", "pom.frag", "bake.vert", "bake.frag",
+                                         "mesh.vert", "mesh.tesc", "mesh.tese", "mesh.frag", "material.glsl",
                                          "height.exr", "height.png", "normal.exr", "normal.png", "uniforms.json", "README.md"};
     std::size_t largestSoFar = std::max(files.at(order[0]).size(), files.at(order[1]).size());
     for (std::size_t i = 2; i < order.size(); ++i)

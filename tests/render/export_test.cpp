@@ -83,6 +83,7 @@ const ExportedProgram kPrograms[] = {
     {"tessellated", {"tessellated.vert", "tessellated.tesc", "tessellated.tese", "tessellated.frag"}},
     {"pom", {"pom.vert", "pom.tesc", "pom.tese", "pom.frag"}},
     {"bake", {"bake.vert", "bake.frag"}},
+    {"mesh", {"mesh.vert", "mesh.tesc", "mesh.tese", "mesh.frag"}},
 };
 
 class ExportTest : public RenderTest {};

@@ -86,6 +86,14 @@ const std::vector<Expectation>& expectations() {
              return h.contextResets() == v.get<int>() ? std::string()
                                                      : "expected " + v.dump() + " context resets, got " + std::to_string(h.contextResets());
          }},
+        {"preview_mesh", Field::Bool, [](ScriptHost& h, const json& v) {
+             if (h.preview().showingMesh() == v.get<bool>()) return std::string();
+             return std::string("expected the tessellated view to show ") + (v.get<bool>() ? "the settings' mesh" : "the surface");
+         }},
+        {"mesh", Field::String, [](ScriptHost& h, const json& v) {
+             const std::string& got = h.document().graph().settings.mesh;
+             return got == v.get<std::string>() ? std::string() : mismatch("mesh setting", v, "\"" + got + "\"");
+         }},
         {"preview_path", Field::String, [](ScriptHost& h, const json& v) {
              const std::string got = shownPathName(h.preview());
              return got == v.get<std::string>() ? std::string() : "expected the preview drawn " + v.get<std::string>() + ", got " + got;
