@@ -131,26 +131,31 @@ Json parametersJson(const Graph& graph, const MaterialGlsl& material) {
     return list;
 }
 
+// A draw with the target and fixed-function state the surface and mesh programs draw with (relevo render's).
+Json withSurfaceDrawState(Json draw) {
+    draw.update(Json{{"target", "RGBA8 colour with a 24-bit depth buffer, viewport size[0] x size[1]"},
+            {"clearColor", {0.09, 0.09, 0.11, 1.0}},
+            {"clearDepth", 1.0},
+            {"depthTest", "GL_LESS"},
+            {"depthWrite", true},
+            {"cullFace", false},
+            {"blend", false}});
+    return draw;
+}
+
 // One program's draw, as README.md spells it out.
 Json drawRecipe(ProgramKind kind, const ExportInputs& in, const std::array<int, 2>& grid) {
     switch (kind) {
         case ProgramKind::Tessellated:
         case ProgramKind::Pom:
-            return {{"vertexInput", "none: bind an empty vertex array object; positions come from gl_VertexID"},
+            return withSurfaceDrawState({{"vertexInput", "none: bind an empty vertex array object; positions come from gl_VertexID"},
                     {"primitive", "GL_PATCHES"},
                     {"patchVertices", 4},
                     {"call", "glDrawArraysInstanced(GL_PATCHES, 0, " + std::to_string(4 * grid[0] * grid[1]) + ", " +
                                  std::to_string(std::max(in.settings.instanceCount, 1)) + ")"},
                     {"first", 0},
                     {"count", 4 * grid[0] * grid[1]},
-                    {"instances", std::max(in.settings.instanceCount, 1)},
-                    {"target", "RGBA8 colour with a 24-bit depth buffer, viewport size[0] x size[1]"},
-                    {"clearColor", {0.09, 0.09, 0.11, 1.0}},
-                    {"clearDepth", 1.0},
-                    {"depthTest", "GL_LESS"},
-                    {"depthWrite", true},
-                    {"cullFace", false},
-                    {"blend", false}};
+                    {"instances", std::max(in.settings.instanceCount, 1)}});
         case ProgramKind::Bake:
             return {{"vertexInput", "none: bind an empty vertex array object; one triangle from gl_VertexID covers the viewport"},
                     {"primitive", "GL_TRIANGLES"},
@@ -165,7 +170,7 @@ Json drawRecipe(ProgramKind kind, const ExportInputs& in, const std::array<int, 
                     {"output", "R: the displacement h; G, B, A: the tangent-space unit normal. Texel (x, y) of the target is "
                                "uv ((x + 0.5) / size, (y + 0.5) / size): use it as a texture without flipping"}};
         case ProgramKind::Mesh:
-            return {{"vertexInput",
+            return withSurfaceDrawState({{"vertexInput",
                      {{"attributes",
                        Json::array({{{"location", 0}, {"name", "a_position"}, {"type", "vec3"}, {"meaning", "object-space position"}},
                                     {{"location", 1}, {"name", "a_normal"}, {"type", "vec3"}, {"meaning", "unit shading normal"}},
@@ -180,16 +185,9 @@ Json drawRecipe(ProgramKind kind, const ExportInputs& in, const std::array<int, 
                     {"patchVertices", 3},
                     {"call", "glDrawElements(GL_PATCHES, 3 * triangles, GL_UNSIGNED_INT, 0)"},
                     {"instances", 1},
-                    {"target", "RGBA8 colour with a 24-bit depth buffer, viewport size[0] x size[1]"},
-                    {"clearColor", {0.09, 0.09, 0.11, 1.0}},
-                    {"clearDepth", 1.0},
-                    {"depthTest", "GL_LESS"},
-                    {"depthWrite", true},
-                    {"cullFace", false},
-                    {"blend", false},
                     {"note", "u_heightBounds here are the bounds over the parametric surface; for a mesh of about radius 1 about the "
                              "origin they hold as long as the graph reads positions inside the same box; relevo render --mesh "
-                             "uses the bounds over the mesh itself"}};
+                             "uses the bounds over the mesh itself"}});
         case ProgramKind::Eval: break;
     }
     return Json::object();

@@ -172,16 +172,18 @@ TEST(ExportTargets, TheCommandWritesEachTargetAndReplacesAnEarlierExportWithThem
                           "msl/tessellated.tesc.metal"})
         EXPECT_TRUE(written.count(f)) << f;
     EXPECT_FALSE(written.count("hlsl/pom.tesc.hlsl"));
-    EXPECT_EQ(written.size(), 11u + 21u + 6u + 10u);  // GL + uniforms.json, vulkan (GLSL, SPIR-V, layout.json), hlsl, msl
+    // GL (14 stages of tessellated, POM, bake and mesh, material.glsl, 4 maps, uniforms.json, README.md),
+    // vulkan (GLSL, SPIR-V, layout.json), hlsl (vertex and fragment stages), msl
+    EXPECT_EQ(written.size(), 21u + 29u + 8u + 14u);
 
     // An earlier export with target folders is replaced; gl alone leaves no target folder.
     relevo::test::CommandResult gl = runShell(exportTo);
     ASSERT_EQ(gl.exitCode, 0) << gl.out;
-    EXPECT_EQ(filesUnder(dir).size(), 11u);
+    EXPECT_EQ(filesUnder(dir).size(), 21u);
     EXPECT_FALSE(fs::exists(dir / "vulkan"));
     relevo::test::CommandResult msl = runShell(exportTo + " --target msl");
     ASSERT_EQ(msl.exitCode, 0) << msl.out;
-    EXPECT_EQ(filesUnder(dir).size(), 21u);
+    EXPECT_EQ(filesUnder(dir).size(), 35u);
 
     // A file of another kind in a target folder: not an export's, so the folder is kept.
     relevo::test::writeBytes(dir / "msl" / "notes.txt", "mine");

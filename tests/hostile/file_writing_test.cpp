@@ -250,7 +250,7 @@ TEST(FileWriting, ExportIsAllOrNothing) {
     const RelevoRun first = relevo(exportArgs(out));
     ASSERT_EQ(first.exitCode, 0) << first.out;
     const auto earlier = exportFiles(out);
-    ASSERT_EQ(earlier.size(), 17u);  // 10 stages, material.glsl, 4 maps, uniforms.json, README.md
+    ASSERT_EQ(earlier.size(), 21u);  // 14 stages, material.glsl, 4 maps, uniforms.json, README.md
     const rlim_t limit = limitFailingAfterTwoFiles(earlier);
 
     // Replacing an earlier export works and leaves nothing beside it.
@@ -299,7 +299,7 @@ TEST(FileWriting, ExportToASymlinkedFolderIsRefusedAndReplacedOnlyWithForce) {
     const RelevoRun forced = relevo(withForce(exportArgs(link)));
     EXPECT_EQ(forced.exitCode, 0) << forced.out;
     EXPECT_TRUE(fs::is_directory(fs::symlink_status(link))) << "--force replaces the link with the export";
-    EXPECT_EQ(exportFiles(link).size(), 17u);
+    EXPECT_EQ(exportFiles(link).size(), 21u);
     EXPECT_TRUE(entries(target).empty()) << "nothing was written through the link";
 }
 

@@ -28,14 +28,6 @@ RenderSettings adaptiveSettings(const Graph& graph, SurfaceKind surface, double 
     return s;
 }
 
-OrbitCamera cameraAt(double azimuth, double elevation, double distance) {
-    OrbitCamera c;
-    c.azimuthDegrees = azimuth;
-    c.elevationDegrees = elevation;
-    c.distance = distance;
-    return c;
-}
-
 std::uint64_t trianglesOf(MaterialRenderer& renderer, const RenderSettings& s, const OrbitCamera& camera, int width, int height) {
     std::uint64_t triangles = 0;
     auto counts = gl::PipelineStatistics::measure([&] { drawVariant(renderer, ProgramKind::Tessellated, s, camera, width, height); });

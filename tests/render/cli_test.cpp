@@ -2,7 +2,10 @@
 // maps of the requested size. Read back with OpenImageIO, which reports the stored format.
 #include <OpenImageIO/imageio.h>
 
+#include <fstream>
+
 #include "render_test_support.h"
+#include "tests/support/files.h"
 
 namespace relevo::render_test {
 namespace {
@@ -54,6 +57,41 @@ TEST(CliRenderTest, RenderWritesAPngOfTheRequestedSize) {
         ASSERT_TRUE(image) << error;
         EXPECT_GT(litPixels(*image), 96 * 40 / 20) << variant;
     }
+}
+
+// --mesh draws a triangle mesh instead of the surface; a preset's "mesh" setting does the same; a bad
+// mesh is refused naming the file and the line, and POM with a mesh is a usage error.
+TEST(CliRenderTest, RenderDrawsAMeshFromTheFlagOrThePresetsSetting) {
+    const auto dir = freshTempDir("cli_mesh");
+    const std::string box = shellQuote((sourceDir() / "materials" / "meshes" / "rounded_box.obj").string());
+    std::string output;
+    ASSERT_EQ(relevo("render " + lumpy() + " --mesh " + box + " --size 96x72 --tess 4 -o " + shellQuote((dir / "flag.png").string()), output), 0)
+        << output;
+    EXPECT_NE(output.find("mesh: "), std::string::npos) << output;  // the mesh program drew
+    std::string error;
+    auto image = readPng(dir / "flag.png", error);
+    ASSERT_TRUE(image) << error;
+    EXPECT_GT(litPixels(*image), 96 * 72 / 20);
+
+    // The same mesh named by the preset's setting, relative to the preset's folder.
+    std::filesystem::create_directories(dir / "meshes");
+    std::filesystem::copy_file(sourceDir() / "materials" / "meshes" / "rounded_box.obj", dir / "meshes" / "box.obj");
+    std::string preset = test::readBytes(sourceDir() / "materials" / "lumpy.json");
+    preset.replace(preset.find("\"settings\": {"), 13, "\"settings\": {\"mesh\": \"meshes/box.obj\", ");
+    std::ofstream(dir / "lumpy.json") << preset;
+    ASSERT_EQ(relevo("render " + shellQuote((dir / "lumpy.json").string()) + " --size 96x72 --tess 4 -o " + shellQuote((dir / "setting.png").string()),
+                     output),
+              0)
+        << output;
+    auto fromSetting = readPng(dir / "setting.png", error);
+    ASSERT_TRUE(fromSetting) << error;
+    EXPECT_EQ(fromSetting->rgba, image->rgba);
+
+    const std::string bad = (sourceDir() / "tests" / "hostile" / "meshes" / "index_out_of_range.obj").string();
+    EXPECT_EQ(relevo("render " + lumpy() + " --mesh " + shellQuote(bad) + " -o " + shellQuote((dir / "bad.png").string()), output), 1);
+    EXPECT_NE(output.find("index_out_of_range.obj:"), std::string::npos) << output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "bad.png"));
+    EXPECT_EQ(relevo("render " + lumpy() + " --mesh " + box + " --variant pom -o " + shellQuote((dir / "pom.png").string()), output), 2) << output;
 }
 
 TEST(CliRenderTest, BakeWrites16BitHeightAndNormalMapsOfTheRequestedSize) {

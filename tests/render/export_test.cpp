@@ -146,7 +146,7 @@ TEST_F(ExportTest, EveryPresetExportPassesGlslangAndListsEveryActiveUniform) {
             ++checkedPrograms;
         }
     }
-    EXPECT_EQ(checkedPrograms, 3 * static_cast<int>(shippedPresets().size()));
+    EXPECT_EQ(checkedPrograms, static_cast<int>(std::size(kPrograms) * shippedPresets().size()));
     EXPECT_GT(checkedUniforms, 100);
 }
 

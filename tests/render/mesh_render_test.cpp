@@ -51,14 +51,6 @@ RenderSettings meshSettings(const Graph& graph, TessMode mode) {
     return s;
 }
 
-OrbitCamera cameraAt(double azimuth, double elevation, double distance) {
-    OrbitCamera c;
-    c.azimuthDegrees = azimuth;
-    c.elevationDegrees = elevation;
-    c.distance = distance;
-    return c;
-}
-
 TEST_F(MeshRenderTest, ASphereMeshDrawsWhatTheParametricSphereDraws) {
     const Graph graph = bumpyGraph(4.0, 0.6, true);
     auto renderer = rendererFor(graph, maxTessLevel(), uvSphereMesh(96, 192));

@@ -393,6 +393,14 @@ std::string shellQuote(const std::string& s) {
     return out + "'";
 }
 
+OrbitCamera cameraAt(double azimuth, double elevation, double distance) {
+    OrbitCamera c;
+    c.azimuthDegrees = azimuth;
+    c.elevationDegrees = elevation;
+    c.distance = distance;
+    return c;
+}
+
 int enclosedBackgroundPixels(const Image& image) {
     const std::vector<bool> covered = coverageMask(image);
     const int w = image.width, h = image.height;

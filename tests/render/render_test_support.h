@@ -80,6 +80,9 @@ struct Image {
     std::uint8_t at(int x, int y, int c) const { return rgba[(static_cast<std::size_t>(y) * width + x) * 4 + c]; }
 };
 
+// An orbit camera at these angles (degrees) and distance about the origin.
+OrbitCamera cameraAt(double azimuth, double elevation, double distance);
+
 // Draws one variant into a fresh width × height target cleared to clearColor; adds a failure (and
 // returns an empty image) when drawing fails.
 Image drawVariant(MaterialRenderer& renderer, ProgramKind variant, const RenderSettings& settings,
