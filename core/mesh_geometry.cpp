@@ -187,13 +187,23 @@ void computeDisplaceDirections(TriangleMesh& mesh) {
     // A sum this much shorter than the angles that made it is cancellation, not a direction.
     std::vector<double> angleSums(groups, 0.0);
     forEachCorner(mesh, [&](std::uint32_t v, const glm::dvec3&, double angle) { angleSums[group[v]] += angle; });
-    mesh.displaceDirections.resize(mesh.positions.size());
+    // Where the face normals cancel, the vertex normals at the position stand in, summed, and where
+    // those cancel too the first vertex's: always one direction per position, so nothing cracks.
+    std::vector<glm::dvec3> normalSums(groups, glm::dvec3(0.0));
+    std::vector<std::size_t> firstVertex(groups, mesh.positions.size());
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-        const glm::dvec3& s = sums[group[i]];
-        glm::dvec3 d;
-        if (glm::length(s) > 1e-6 * angleSums[group[i]] && normalized(s, d)) mesh.displaceDirections[i] = glm::vec3(d);
-        else mesh.displaceDirections[i] = mesh.normals[i];
+        normalSums[group[i]] += toD(mesh.normals[i]);
+        firstVertex[group[i]] = std::min(firstVertex[group[i]], i);
     }
+    std::vector<glm::vec3> direction(groups);
+    for (std::size_t g = 0; g < groups; ++g) {
+        glm::dvec3 d;
+        if (glm::length(sums[g]) > 1e-6 * angleSums[g] && normalized(sums[g], d)) direction[g] = glm::vec3(d);
+        else if (normalized(normalSums[g], d)) direction[g] = glm::vec3(d);
+        else direction[g] = mesh.normals[firstVertex[g]];
+    }
+    mesh.displaceDirections.resize(mesh.positions.size());
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) mesh.displaceDirections[i] = direction[group[i]];
 }
 
 Result<MeshFit> fitToUnitSphere(TriangleMesh& mesh) {

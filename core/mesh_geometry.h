@@ -46,8 +46,9 @@ void normalizeNormals(TriangleMesh& mesh, NormalSharing sharing);
 
 // Sets mesh.displaceDirections: per distinct position (bit-identical, +0 and -0 alike), the normalised
 // angle-weighted sum of the face normals of every triangle touching it, so every vertex at a position
-// moves the same way and a uv seam or a hard edge does not crack; the vertex normal where that sum
-// vanishes (a sheet folded onto itself).
+// moves the same way and a uv seam or a hard edge does not crack. Where that sum vanishes (a sheet
+// folded onto itself) the normalised sum of the vertex normals at the position, and where that
+// vanishes too the normal of its first vertex: still one direction per position.
 void computeDisplaceDirections(TriangleMesh& mesh);
 
 // What fitToUnitSphere did: fitted = (original - center) * scale.

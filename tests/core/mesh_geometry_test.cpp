@@ -140,6 +140,22 @@ TEST(MeshGeometry, FoldedSheetFallsBackToTheVertexNormal) {
     for (const glm::vec3& d : m.displaceDirections) expectNear(d, {0, 0, 1});
 }
 
+TEST(MeshGeometry, CancellingFacesStillShareOneDirectionPerPosition) {
+    // The folded sheet with split vertices of opposite normals at each corner (found by the fuzzer:
+    // falling back to each vertex's own normal opened a crack).
+    TriangleMesh m = quad();
+    for (std::size_t i = 0; i < 4; ++i) {
+        m.positions.push_back(m.positions[i]);
+        m.uvs.push_back(m.uvs[i]);
+    }
+    m.indices = {0, 1, 2, 0, 2, 3, 4, 6, 5, 4, 7, 6};
+    m.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, -1}, {0, 0, -1}, {0, 0, -1}, {1, 0, -1}};
+    computeDisplaceDirections(m);
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(m.displaceDirections[i], m.displaceDirections[i + 4]) << i;
+    expectNear(m.displaceDirections[0], {0, 0, 1});  // the normals cancel too: vertex 0's
+    expectNear(m.displaceDirections[3], glm::normalize(glm::vec3(1, 0, 0)));  // (0,0,1) + (1,0,-1)
+}
+
 TEST(MeshGeometry, DegenerateTrianglesGiveNoNaN) {
     TriangleMesh m;
     m.positions = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1, 1, 1}};  // a zero-area triangle; vertex 3 only in one
