@@ -12,6 +12,7 @@
 #include "core/export_layout.h"
 #include "core/glsl_generator.h"
 #include "core/limits.h"
+#include "core/shader_library.h"
 #include "core/surface.h"
 #include "core/validate.h"
 
@@ -28,23 +29,9 @@ std::string stageHeader(const std::string& sourceName, const std::string& what) 
 }
 
 std::string libraryHeader(const std::string& sourceName, const MaterialGlsl& material, const Graph& graph) {
-    std::string h = "// material.glsl: the functions of the material " + sourceName + ", exported by Relevo, for your own\n"
-                    "// vertex, tessellation or fragment shaders. Put it after your #version 450 line; it has no main.\n"
-                    "//\n"
-                    "//   float relevo_displacement(vec3 posObject, vec2 uv, vec3 normalObject)\n"
-                    "//       h, the displacement along the normal: a point moves to posObject + H * h * normalObject\n"
-                    "//       (H = u_heightScale of the programs, a setting in uniforms.json).\n"
-                    "//   vec3 relevo_displacementJet(mat3 posObject, mat3x2 uv, mat3 normalObject)\n"
-                    "//       h with its derivatives along two tangents: each argument is a jet, column 0 the value,\n"
-                    "//       columns 1 and 2 its derivatives along tangent 1 and 2 (e.g. d/du and d/dv); the result is\n"
-                    "//       (h, dh/dt1, dh/dt2). For the gradient along the surface pass the surface's derivatives.\n"
-                    "//   vec3 relevo_baseColor(vec3 posObject, vec2 uv, vec3 normalObject)\n"
-                    "//       the base colour, linear RGB.\n"
-                    "//   (relevo_probe / relevo_probeJet: the displacement padded to vec3; for tests.)\n"
-                    "// Inputs: posObject the undisplaced object-space surface point, uv its surface coordinates in [0, 1]^2,\n"
-                    "// normalObject its unit object-space normal.\n"
-                    "//\n"
-                    "// Uniforms it declares (values: uniforms.json, materialLibrary.uniforms):\n";
+    // The signatures and what they mean: a comment-only text in shaders/export/, beside the GLSL it describes.
+    std::string h = "// material.glsl: the functions of the material " + sourceName + ", exported by Relevo, for your own\n" +
+                    shaderFile("export/material_library_header.glsl").value_or("");
     const std::vector<UniformValue> uniforms = materialUniforms(graph, material);
     if (uniforms.empty()) h += "//   none\n";
     for (const UniformValue& u : uniforms) h += "//   " + u.glslType + " " + u.name + "\n";
