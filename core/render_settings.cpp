@@ -119,6 +119,12 @@ std::vector<UniformValue> materialUniforms(const Graph& graph, const MaterialGls
     return out;
 }
 
+RenderSettings meshDrawSettings(const RenderSettings& settings) {
+    RenderSettings s = settings;
+    if (s.normalSource == NormalSource::NormalMap) s.normalSource = NormalSource::Analytic;
+    return s;
+}
+
 ProgramVariant programVariant(const RenderSettings& s, NoiseLookup noise) {
     ProgramVariant v(s.spacing);
     v.noise = noise;

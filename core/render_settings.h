@@ -69,6 +69,10 @@ RenderSettings renderSettingsFor(const MaterialSettings& material);
 // kDefaultRefineSteps Newton steps per pixel; uniform (the thesis's) equal spacing and none.
 void useTessMode(RenderSettings& settings, TessMode mode);
 
+// The settings the mesh program draws a mesh with: these, with its own exact normals where they ask
+// for the baked normal map (that map is over a parametric surface's uvs, not the mesh's).
+RenderSettings meshDrawSettings(const RenderSettings& settings);
+
 // The program variant (core/glsl_generator.h) these settings draw with.
 ProgramVariant programVariant(const RenderSettings& settings, NoiseLookup noise = kDefaultNoiseLookup);
 

@@ -6,6 +6,7 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "app/cli/gpu_session.h"
+#include "app/cli/mesh_option.h"
 #include "app/cli/preset_io.h"
 #include "app/cli/render_options.h"
 #include "app/export/export_targets.h"
@@ -35,7 +36,7 @@ bool replaceSymlinkedFolder(const std::string& dir) {
 
 int runExport(const std::vector<std::string>& argv) {
     auto flags = renderValueFlags();
-    flags.insert({"-o", "--size", "--bake-size", "--target", kPathFlag});
+    flags.insert({"-o", "--size", "--bake-size", "--target", "--mesh", kPathFlag});
     auto switches = renderSwitches();
     switches.insert({"--force", "--line-directives"});
     Args args(argv, flags, switches);
@@ -49,6 +50,11 @@ int runExport(const std::vector<std::string>& argv) {
     const int bakeSize = args.integer("--bake-size", 16, limits::kBakeSize).value_or(1024);
     auto preset = loadValidPreset(path);
     if (!preset) return kBadInput;
+    auto mesh = meshFrom(args, *preset, path);
+    if (!mesh) {
+        std::cerr << locatedMessage(mesh.error()) << "\n";
+        return kBadInput;
+    }
     RenderSettings settings = renderSettingsFrom(args, preset->graph.settings);
     // The maps are baked as relevo render bakes them, and the bounds, the framing and the height
     // range follow from them as there, so the export draws what relevo render draws.
@@ -64,6 +70,15 @@ int runExport(const std::vector<std::string>& argv) {
     settings.heightRange = {baked->hmin, baked->hmax};
     applyDisplacementBounds(settings, session->renderer->displacementBounds(settings.surface, settings.shape));
     const OrbitCamera camera = cameraFrom(args, settings);
+    ExportMesh exportMesh;
+    if (*mesh) {  // the mesh program's values are relevo render --mesh's
+        if (Status uploaded = session->renderer->setMesh(*mesh); !uploaded) {
+            std::cerr << locatedMessage(uploaded.error()) << "\n";
+            return kBadInput;
+        }
+        exportMesh = exportMeshOf(**mesh, settings, session->renderer->meshDisplacementBounds());
+        if (args.value("--camera")) exportMesh.camera = cameraFrom(args, settings, true);
+    }
     if (args.has("--force") && !replaceSymlinkedFolder(*dir)) return kBadInput;
 
     ExportInputs inputs;
@@ -78,6 +93,7 @@ int runExport(const std::vector<std::string>& argv) {
     inputs.writeMap = [](const std::string& p, const ImagePixels& pixels, int bits) { return writeImage(p, pixels, bits); };
     inputs.images = session->images.get();
     inputs.targets = exportTargetHook(*targets);
+    inputs.mesh = exportMesh;
     if (Status exported = exportShaderSet(preset->graph, inputs, *dir); !exported) {
         // A file or folder it could not write is named by the message itself.
         std::cerr << (isWriteProblem(exported.error().code) ? "" : "relevo export: ") << locatedMessage(exported.error()) << "\n";

@@ -66,9 +66,9 @@ const std::vector<Command>& commands() {
          runBake, true},
         {"export", "write the standalone shader set, baked maps and uniforms for other engines",
          "usage: relevo export PRESET -o DIR [--size WxH] [--bake-size N] [--target gl|vulkan|hlsl|msl|all]\n"
-         "                     [--line-directives] [--force] [--path specialised|interpreted] [drawing options]\n"
+         "                     [--mesh FILE] [--line-directives] [--force] [--path specialised|interpreted] [drawing options]\n"
          "Writes the tessellated program (tessellated.vert/.tesc/.tese/.frag), the POM program (pom.*), the\n"
-         "bake program (bake.*), material.glsl (the material's functions alone), the maps baked on the GPU\n"
+         "bake program (bake.*), the mesh program (mesh.*), material.glsl (the material's functions alone), the maps baked on the GPU\n"
          "(height.exr/.png, normal.exr/.png, N² texels, default 1024), copies of the images the graph reads\n"
          "(images/), uniforms.json (every uniform with its type and value, the parameters, the host's\n"
          "uniforms, the textures) and README.md (the draw recipe). The GLSL declares every location and\n"
@@ -77,6 +77,8 @@ const std::vector<Command>& commands() {
          "--target adds, beside the GLSL: vulkan: vulkan/*.{vert,tesc,tese,frag} (Vulkan GLSL), *.spv and\n"
          "layout.json (the uniform block's std140 offsets); hlsl: hlsl/*.hlsl (shader model 5.0; vertex and\n"
          "fragment stages); msl: msl/*.metal (MSL 2.1); all: every one. The default, gl, writes the GLSL alone.\n"
+         "--mesh FILE (default: the preset's \"mesh\" setting): also write mesh.bin, the mesh as relevo render\n"
+         "--mesh draws it (interleaved vertices, then indices), with the mesh program's bounds and framing for it.\n"
          "--line-directives: keep #line markers (driver errors then name Relevo's sources).\n"
          "Needs an OpenGL 4.5 context (it bakes); without one nothing is written (exit 1).\n"
          "All or nothing: written to a new folder beside DIR, renamed into place when complete. An existing\n"

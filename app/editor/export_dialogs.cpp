@@ -10,9 +10,11 @@
 #include <utility>
 
 #include "app/image/oiio_image_loader.h"
+#include "app/mesh/mesh_loader.h"
 #include "app/render/material_export.h"
 #include "core/bounds.h"
 #include "core/limits.h"
+#include "core/mesh_domain.h"
 #include "core/render_settings.h"
 #include "core/surface.h"
 
@@ -41,13 +43,28 @@ ExportInputs exportInputs(const std::string& documentPath, const std::string& fo
     return inputs;
 }
 
+// The document's "mesh" setting (relative to its folder), loaded as relevo export loads it; null when
+// there is none.
+Result<std::shared_ptr<const TriangleMesh>> documentMesh(const Graph& graph, const std::string& folder) {
+    if (graph.settings.mesh.empty()) return std::shared_ptr<const TriangleMesh>();
+    Result<TriangleMesh> mesh = loadMesh((fs::path(folder) / graph.settings.mesh).lexically_normal().string());
+    if (!mesh) return std::move(mesh).error();
+    return std::make_shared<const TriangleMesh>(std::move(*mesh));
+}
+
 // Without a GL context: everything but the maps, with the guaranteed bounds sizing and framing.
 Status exportWithoutMaps(const Graph& graph, const std::string& documentPath, const std::string& folder, const std::string& dir) {
     RenderSettings settings = renderSettingsFor(graph.settings);
     OiioImageLoader images;
-    applyDisplacementBounds(settings, displacementBoundsOf(graphBounds(graph, validate(graph), surfaceDomain(settings.surface, settings.shape),
+    const ValidatedGraph validated = validate(graph);
+    applyDisplacementBounds(settings, displacementBoundsOf(graphBounds(graph, validated, surfaceDomain(settings.surface, settings.shape),
                                                                        &images, folder)));
-    return exportShaderSet(graph, exportInputs(documentPath, folder, settings, &images), dir);
+    auto mesh = documentMesh(graph, folder);
+    if (!mesh) return std::move(mesh).error();
+    ExportInputs inputs = exportInputs(documentPath, folder, settings, &images);
+    if (*mesh)
+        inputs.mesh = exportMeshOf(**mesh, settings, displacementBoundsOf(graphBounds(graph, validated, meshDomain(**mesh), &images, folder)));
+    return exportShaderSet(graph, inputs, dir);
 }
 
 // Where a GL context is current (the render thread's): bake as relevo export does, then export.
@@ -65,6 +82,12 @@ Status exportWithMaps(const Graph& graph, const std::string& documentPath, const
     settings.heightRange = {baked->hmin, baked->hmax};
     applyDisplacementBounds(settings, renderer.displacementBounds(settings.surface, settings.shape));
     ExportInputs inputs = exportInputs(documentPath, folder, settings, &images);
+    auto mesh = documentMesh(graph, folder);
+    if (!mesh) return std::move(mesh).error();
+    if (*mesh) {
+        if (Status uploaded = renderer.setMesh(*mesh); !uploaded) return uploaded;
+        inputs.mesh = exportMeshOf(**mesh, settings, renderer.meshDisplacementBounds());
+    }
     inputs.maxTessLevel = maxLevel;
     inputs.maps = &*baked;
     inputs.writeMap = [](const std::string& p, const ImagePixels& pixels, int bits) { return writeImage(p, pixels, bits); };

@@ -47,10 +47,10 @@ bool isExportName(const std::string& name, const std::vector<ExportFile>& files,
 }
 
 // A name an earlier export (of any material) may have written: uniforms.json, README.md,
-// material.glsl, the programs' stages, the maps, and the images folder.
+// material.glsl, mesh.bin, the programs' stages, the maps, and the images folder.
 bool isEarlierExportName(const std::string& name, bool isFolder) {
     if (isFolder) return name == "images" || isExportTargetFolder(name);
-    static const char* const kFixed[] = {"uniforms.json", "README.md", "material.glsl", "height.png", "height.exr", "normal.png", "normal.exr"};
+    static const char* const kFixed[] = {"uniforms.json", "README.md", "material.glsl", "mesh.bin", "height.png", "height.exr", "normal.png", "normal.exr"};
     if (std::find(std::begin(kFixed), std::end(kFixed), name) != std::end(kFixed)) return true;
     const std::string ext = fs::path(name).extension().string();
     const bool stage = ext == ".vert" || ext == ".tesc" || ext == ".tese" || ext == ".frag" || ext == ".comp";

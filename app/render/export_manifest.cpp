@@ -5,6 +5,7 @@
 
 #include "app/render/export_parts.h"
 #include "app/render/noise_tables.h"
+#include "core/mesh_vertex.h"
 #include "core/node_def.h"
 #include "core/patch_grid.h"
 
@@ -58,14 +59,14 @@ struct HostUniform {
     const char* meaning;
 };
 
-std::vector<HostUniform> hostUniforms(const ExportInputs& in, const std::array<int, 2>& grid) {
+std::vector<HostUniform> hostUniforms(const ExportInputs& in, const OrbitCamera& camera, const std::array<int, 2>& grid) {
     const double aspect = double(in.size[0]) / double(in.size[1]);
-    const glm::vec3 eye = in.camera.eye();
+    const glm::vec3 eye = camera.eye();
     return {
         {{"u_model", "mat4", matrixValues(glm::mat4(1.0f))}, "object space to world space (identity: the surface at the origin)"},
         {{"u_modelInverse", "mat4", matrixValues(glm::mat4(1.0f))}, "the inverse of u_model: world to object space (POM marches in object space)"},
         {{"u_normalMatrix", "mat3", {1, 0, 0, 0, 1, 0, 0, 0, 1}}, "the inverse transpose of u_model's upper 3x3"},
-        {{"u_viewProjection", "mat4", matrixValues(in.camera.viewProjection(aspect))},
+        {{"u_viewProjection", "mat4", matrixValues(camera.viewProjection(aspect))},
          "projection * view: world space to GL clip space (z in [-w, w]); perspective with the aspect size[0] / size[1]"},
         {{"u_cameraWorld", "vec3", {eye.x, eye.y, eye.z}}, "the eye position in world space"},
         {{"u_viewportSize", "vec2", {double(in.size[0]), double(in.size[1])}}, "the viewport in pixels (glViewport's width and height)"},
@@ -143,6 +144,55 @@ Json withSurfaceDrawState(Json draw) {
     return draw;
 }
 
+// The mesh program's draw: its attributes (core/mesh_vertex.h) and, with an exported mesh, mesh.bin's.
+Json meshDrawRecipe(const ExportMesh& mesh) {
+    Json attributes = Json::array();
+    for (const MeshAttributeLayout& a : kMeshAttributes)
+        attributes.push_back({{"location", a.location}, {"name", a.name}, {"type", a.glslType}, {"meaning", a.meaning}});
+    const std::string triangles = mesh.mesh ? std::to_string(mesh.mesh->triangleCount()) : "triangles";
+    Json draw = {{"vertexInput", {{"attributes", attributes}, {"indices", "GL_UNSIGNED_INT, three per triangle, counter-clockwise seen from outside"}}},
+                 {"primitive", "GL_PATCHES"},
+                 {"patchVertices", 3},
+                 {"call", "glDrawElements(GL_PATCHES, 3 * " + triangles + ", GL_UNSIGNED_INT, 0)"},
+                 {"instances", 1}};
+    if (mesh.mesh) {
+        draw["count"] = 3 * mesh.mesh->triangleCount();
+        draw["vertexInput"]["buffer"] = "mesh.bin (see mesh in uniforms.json)";
+        draw["note"] = "the uniforms are for mesh.bin's mesh: u_heightBounds are the displacement's bounds over it and the host "
+                       "values frame it as relevo render --mesh does. Mesa's llvmpipe (22.3) drops tessellated vertices past about "
+                       "65 536 in one draw: there Relevo splits the draw into calls of at most 20 triangles (60 indices) each";
+    } else {
+        draw["note"] = "u_heightBounds here are the bounds over the parametric surface; for a mesh of about radius 1 about the "
+                       "origin they hold as long as the graph reads positions inside the same box; relevo export --mesh FILE "
+                       "writes the mesh and the bounds over it";
+    }
+    return withSurfaceDrawState(draw);
+}
+
+// The exported mesh (mesh.bin): the interleaved vertices, then the indices.
+Json meshJson(const ExportMesh& mesh) {
+    Json attributes = Json::array();
+    for (const MeshAttributeLayout& a : kMeshAttributes)
+        attributes.push_back({{"location", a.location}, {"name", a.name}, {"components", a.components}, {"type", "GL_FLOAT"},
+                              {"offset", a.offset}});
+    const std::size_t vertices = mesh.mesh->vertexCount();
+    return {{"file", "mesh.bin"},
+            {"source", mesh.sourceName},
+            {"vertexCount", vertices},
+            {"triangleCount", mesh.mesh->triangleCount()},
+            {"byteOrder", "little-endian"},
+            {"vertexOffset", 0},
+            {"vertexStride", sizeof(PackedMeshVertex)},
+            {"attributes", attributes},
+            {"indexOffset", vertices * sizeof(PackedMeshVertex)},
+            {"indexType", "GL_UNSIGNED_INT"},
+            {"indexCount", mesh.mesh->indices.size()},
+            {"positions", "as Relevo draws the file: centred and fitted to the unit sphere, with computed normals, tangents and "
+                          "displacement directions where the file has none"},
+            {"camera", {{"azimuthDegrees", mesh.camera.azimuthDegrees}, {"elevationDegrees", mesh.camera.elevationDegrees},
+                        {"distance", mesh.camera.distance}, {"note", "the mesh program's host values use this camera"}}}};
+}
+
 // One program's draw, as README.md spells it out.
 Json drawRecipe(ProgramKind kind, const ExportInputs& in, const std::array<int, 2>& grid) {
     switch (kind) {
@@ -169,25 +219,7 @@ Json drawRecipe(ProgramKind kind, const ExportInputs& in, const std::array<int, 
                     {"blend", false},
                     {"output", "R: the displacement h; G, B, A: the tangent-space unit normal. Texel (x, y) of the target is "
                                "uv ((x + 0.5) / size, (y + 0.5) / size): use it as a texture without flipping"}};
-        case ProgramKind::Mesh:
-            return withSurfaceDrawState({{"vertexInput",
-                     {{"attributes",
-                       Json::array({{{"location", 0}, {"name", "a_position"}, {"type", "vec3"}, {"meaning", "object-space position"}},
-                                    {{"location", 1}, {"name", "a_normal"}, {"type", "vec3"}, {"meaning", "unit shading normal"}},
-                                    {{"location", 2}, {"name", "a_uv"}, {"type", "vec2"}, {"meaning", "texture coordinates, v up"}},
-                                    {{"location", 3}, {"name", "a_tangent"}, {"type", "vec4"},
-                                     {"meaning", "unit tangent along +u, w = ±1: bitangent = w · cross(normal, tangent.xyz) (glTF's convention)"}},
-                                    {{"location", 4}, {"name", "a_displaceDirection"}, {"type", "vec3"},
-                                     {"meaning", "unit direction to displace along, the same for every vertex at one position (e.g. the "
-                                                 "normalised sum of the face normals there), so seams and hard edges do not crack"}}})},
-                      {"indices", "GL_UNSIGNED_INT, three per triangle, counter-clockwise seen from outside"}}},
-                    {"primitive", "GL_PATCHES"},
-                    {"patchVertices", 3},
-                    {"call", "glDrawElements(GL_PATCHES, 3 * triangles, GL_UNSIGNED_INT, 0)"},
-                    {"instances", 1},
-                    {"note", "u_heightBounds here are the bounds over the parametric surface; for a mesh of about radius 1 about the "
-                             "origin they hold as long as the graph reads positions inside the same box; relevo render --mesh "
-                             "uses the bounds over the mesh itself"}});
+        case ProgramKind::Mesh: return meshDrawRecipe(in.mesh);
         case ProgramKind::Eval: break;
     }
     return Json::object();
@@ -282,7 +314,11 @@ Json exportManifest(const ManifestInputs& in) {
     const double aspect = double(x.size[0]) / double(x.size[1]);
     const std::array<int, 2> grid =
         drawPatchGrid(s, {x.camera.eye(), 0.5 * x.size[1] * x.camera.projection(aspect)[1][1], x.maxTessLevel});
-    const std::vector<HostUniform> host = hostUniforms(x, grid);
+    const std::vector<HostUniform> host = hostUniforms(x, x.camera, grid);
+    // The mesh program's own: the bounds over the exported mesh and a camera that frames it.
+    RenderSettings meshSettings = meshDrawSettings(s);
+    if (x.mesh.mesh) applyDisplacementBounds(meshSettings, x.mesh.bounds);
+    const std::vector<HostUniform> meshHost = x.mesh.mesh ? hostUniforms(x, x.mesh.camera, grid) : host;
     const std::vector<UniformValue> material = materialUniforms(in.graph, in.material);
 
     Json doc;
@@ -312,7 +348,9 @@ Json exportManifest(const ManifestInputs& in) {
         for (const ExportedProgram& p : kExportedPrograms)
             if (name == p.name) program = &p;
         if (!program) continue;
-        std::vector<UniformValue> own = templateUniforms(program->kind, s);
+        const bool meshProgram = program->kind == ProgramKind::Mesh;
+        const std::vector<HostUniform>& programHost = meshProgram ? meshHost : host;
+        std::vector<UniformValue> own = templateUniforms(program->kind, meshProgram ? meshSettings : s);
         if (program->kind == ProgramKind::Bake) own.push_back({"u_bakeSize", "vec2", {double(x.maps ? x.maps->size : 1024), double(x.maps ? x.maps->size : 1024)}});
         Json uniforms = Json::array();
         auto add = [&](const UniformValue& u, const char* role) {
@@ -320,12 +358,12 @@ Json exportManifest(const ManifestInputs& in) {
         };
         const bool surfaceProgram = program->kind != ProgramKind::Bake;
         for (const UniformValue& u : own) {
-            if (isHostUniform(u.name, host)) continue;  // listed below with the host's value
+            if (isHostUniform(u.name, programHost)) continue;  // listed below with the host's value
             add(u, u.glslType.find("sampler") != std::string::npos ? "sampler" : "setting");
         }
         for (const UniformValue& u : material) add(u, u.glslType.find("sampler") != std::string::npos ? "sampler" : "parameter");
         if (surfaceProgram)
-            for (const HostUniform& h : host) add(h.value, "host");
+            for (const HostUniform& h : programHost) add(h.value, "host");
         Json stages = Json::array();
         for (const std::string& f : files) stages.push_back(f);
         programs.push_back({{"name", name}, {"files", stages}, {"draw", drawRecipe(program->kind, x, grid)}, {"uniforms", uniforms}});
@@ -337,7 +375,8 @@ Json exportManifest(const ManifestInputs& in) {
     for (const HostUniform& h : host)
         hostList.push_back({{"name", h.value.name}, {"type", h.value.glslType}, {"value", valueJson(h.value.glslType, h.value.value)}, {"meaning", h.meaning}});
     doc["host"] = {{"note", "the surface programs' per-frame uniforms: the host sets these from its own camera and viewport; the values "
-                            "here draw what relevo render draws at this size with this camera"},
+                            "here draw what relevo render draws at this size with this camera (the mesh program's, with a mesh, "
+                            "frame the mesh: see its own uniforms)"},
                    {"uniforms", hostList}};
 
     Json textures = Json::array();
@@ -349,6 +388,7 @@ Json exportManifest(const ManifestInputs& in) {
         textures.push_back(samplerJson("relevo_noiseTable", "usampler2D", kNoiseTableUnit, "the noise table (noiseTable), declared with layout(binding)"));
     doc["textures"] = textures;
     doc["maps"] = mapsJson(x);
+    if (x.mesh.mesh) doc["mesh"] = meshJson(x.mesh);
     doc["images"] = imagesJson(in.images);
     if (usesNoiseTable(in.material, kDefaultNoiseLookup)) doc["noiseTable"] = noiseTableJson();
 

@@ -35,6 +35,14 @@ std::string exportReadme(const Json& m) {
     else
         out << "- no baked maps: " << text(m["maps"]["note"]) << "\n";
     for (const Json& image : m["images"]) out << "- `" << text(image["file"]) << "`: read by node " << text(image["node"]) << ".\n";
+    if (m.contains("mesh")) {
+        const Json& mesh = m["mesh"];
+        out << "- `mesh.bin`: the mesh " << text(mesh["source"]) << " for the `mesh` program, " << text(mesh["vertexCount"])
+            << " vertices and " << text(mesh["triangleCount"]) << " triangles, " << text(mesh["byteOrder"]) << ": " << text(mesh["vertexCount"])
+            << " interleaved vertices of " << text(mesh["vertexStride"]) << " bytes from byte 0, then " << text(mesh["indexCount"])
+            << " indices (" << text(mesh["indexType"]) << ") from byte " << text(mesh["indexOffset"]) << "; positions "
+            << text(mesh["positions"]) << ".\n";
+    }
     out << "- `uniforms.json`: " << text(m["conventions"]["values"]) << ". Matrices: " << text(m["conventions"]["matrices"]) << ".\n\n";
 
     out << "## Conventions\n\n"
@@ -76,6 +84,11 @@ std::string exportReadme(const Json& m) {
             for (const Json& a : d["vertexInput"]["attributes"])
                 out << "   - location " << text(a["location"]) << ": `" << text(a["type"]) << " " << text(a["name"]) << "`, "
                     << text(a["meaning"]) << "\n";
+            if (m.contains("mesh")) {
+                out << "   From `mesh.bin`: one vertex buffer binding of stride " << text(m["mesh"]["vertexStride"]) << " bytes, the attributes at byte offsets";
+                for (const Json& a : m["mesh"]["attributes"]) out << " " << text(a["offset"]) << " (" << text(a["name"]) << ")";
+                out << "; the element buffer from byte " << text(m["mesh"]["indexOffset"]) << ".\n";
+            }
             out << "  ";
         } else {
             out << text(d["vertexInput"]) << ".";

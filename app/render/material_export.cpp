@@ -12,6 +12,7 @@
 #include "core/export_layout.h"
 #include "core/glsl_generator.h"
 #include "core/limits.h"
+#include "core/mesh_vertex.h"
 #include "core/shader_library.h"
 #include "core/surface.h"
 #include "core/validate.h"
@@ -88,6 +89,12 @@ OrbitCamera defaultExportCamera(const RenderSettings& settings, bool mesh) {
     return camera;
 }
 
+ExportMesh exportMeshOf(const TriangleMesh& mesh, const RenderSettings& settings, const DisplacementBounds& bounds) {
+    RenderSettings framed = settings;
+    applyDisplacementBounds(framed, bounds);
+    return {&mesh, fs::path(mesh.source).filename().string(), bounds, defaultExportCamera(framed, true)};
+}
+
 Status exportShaderSet(const Graph& graph, const ExportInputs& inputs, const std::string& dir) {
     const ValidatedGraph validated = validate(graph);
     if (!validated.ok) {
@@ -106,7 +113,8 @@ Status exportShaderSet(const Graph& graph, const ExportInputs& inputs, const std
     std::vector<ExportProgram> forTargets;  // without Relevo's comments, for the further targets
     const std::map<std::string, int> samplerUnits = exportSamplerUnits(material);
     for (const ExportedProgram& program : kExportedPrograms) {
-        auto assembled = assembleProgram(program.kind, material, programVariant(inputs.settings));
+        const RenderSettings drawn = program.kind == ProgramKind::Mesh ? meshDrawSettings(inputs.settings) : inputs.settings;
+        auto assembled = assembleProgram(program.kind, material, programVariant(drawn));
         if (!assembled) return std::move(assembled).error();
         // Explicit OpenGL layouts (core/export_layout.h), so every stage passes glslangValidator -G.
         auto laidOut = layOutProgram(assembled->stages, LayoutFlavour::OpenGl, samplerUnits);
@@ -141,6 +149,7 @@ Status exportShaderSet(const Graph& graph, const ExportInputs& inputs, const std
         files.push_back({"normal.exr", {}, [maps, &write](const std::string& p) { return write(p, maps->normalPixels(), 32); }});
         files.push_back({"normal.png", {}, [maps, &write](const std::string& p) { return write(p, maps->normalPixels(), 16); }});
     }
+    if (inputs.mesh.mesh) files.push_back({"mesh.bin", meshBinary(*inputs.mesh.mesh), {}});
     auto images = exportedImages(graph, material, inputs, files);
     if (!images) return std::move(images).error();
 

@@ -20,6 +20,16 @@ namespace relevo {
 // library needs no image library (the CLI and editor pass the image library's writeImage).
 using MapWriter = std::function<Status(const std::string& path, const ImagePixels& pixels, int bitsPerChannel)>;
 
+// The mesh an export's mesh program is set up for (relevo export --mesh, or the preset's "mesh"
+// setting): written as mesh.bin; the mesh program's uniforms then hold the displacement bounds over it
+// and host values whose camera frames it. Without one they are the parametric surface's.
+struct ExportMesh {
+    const TriangleMesh* mesh = nullptr;
+    std::string sourceName;       // the mesh file's name, recorded in uniforms.json
+    DisplacementBounds bounds;    // MaterialRenderer::meshDisplacementBounds
+    OrbitCamera camera;           // relevo render --mesh's framing
+};
+
 // Everything an export is made from besides the graph.
 struct ExportInputs {
     std::string sourceName;          // the preset's file name, recorded in uniforms.json
@@ -33,14 +43,20 @@ struct ExportInputs {
     MapWriter writeMap;              // needed when maps is set
     ImageLoader* images = nullptr;   // for the headers of the images the graph reads (may be null without images)
     ExportTargetHook targets;        // further targets' files (--target vulkan|hlsl|msl); empty: GLSL only
+    ExportMesh mesh;                 // mesh.bin and the mesh program's values (mesh null: none)
 };
 
 // The standalone export into dir (created): the programs (one entry each in kExportedPrograms),
-// material.glsl, the baked maps, copies of the images, uniforms.json and README.md. All or nothing.
+// material.glsl, the baked maps, copies of the images, mesh.bin (with inputs.mesh), uniforms.json and
+// README.md. All or nothing.
 // The graph must be valid. A file-writing failure (isWriteProblem: FileIo, WriteRefused; the message
 // names the file or folder) is told from a code-generation one by its code. The stages get explicit
 // OpenGL layouts; inputs.targets adds the files of further targets (app/export/export_targets.h).
 Status exportShaderSet(const Graph& graph, const ExportInputs& inputs, const std::string& dir);
+
+// The export's entry for mesh, with the displacement's bounds over it, framed as relevo render --mesh
+// frames it without --camera.
+ExportMesh exportMeshOf(const TriangleMesh& mesh, const RenderSettings& settings, const DisplacementBounds& bounds);
 
 // The codes of a failure to write a file or folder, whose message names it.
 inline bool isWriteProblem(ErrorCode code) { return code == ErrorCode::FileIo || code == ErrorCode::WriteRefused; }

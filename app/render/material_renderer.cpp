@@ -383,9 +383,7 @@ bool MaterialRenderer::drawMesh(const RenderSettings& settings, const OrbitCamer
         diagnostics.push_back(Diagnostic::error(ErrorCode::Internal, "no mesh to draw"));
         return false;
     }
-    RenderSettings s = settings;
-    // The baked normal map is over a parametric surface's uvs, not the mesh's: exact normals instead.
-    if (s.normalSource == NormalSource::NormalMap) s.normalSource = NormalSource::Analytic;
+    RenderSettings s = meshDrawSettings(settings);
     gl::LinkedProgram* p = prepareDraw(ProgramKind::Mesh, s, meshDisplacementBounds(), camera, aspect, diagnostics);
     if (!p) return false;
     p->use();

@@ -1,12 +1,10 @@
-// A triangle mesh (core/mesh.h) on the GPU: one interleaved vertex buffer and an index buffer in a
-// vertex array whose attribute locations are the mesh program's (programs/mesh.vert).
+// A triangle mesh (core/mesh.h) on the GPU: one interleaved vertex buffer (core/mesh_vertex.h) and an
+// index buffer in a vertex array whose attribute locations are the mesh program's (programs/mesh.vert).
 #pragma once
 #include "app/gl/objects.h"
 #include "core/mesh.h"
 
 namespace relevo {
-
-enum class MeshAttribute : GLuint { Position = 0, Normal = 1, Uv = 2, Tangent = 3, DisplaceDirection = 4 };
 
 class MeshBuffers {
 public:

@@ -636,6 +636,9 @@ TEST_F(Editor, MarbleOnTheTorusBesideItsPomVersionSavedReopenedAndExported) {
     s.push_back(act("wait_preview"));
     s.push_back(act("expect", {{"preview_mesh", true}}));
     s.push_back(act("screenshot", {{"path", path("mesh.png")}}));
+    // Saved with its mesh and exported: the export holds mesh.bin, as relevo export of the saved file does.
+    s.push_back(act("save", {{"path", path("marble_rock.json")}}));
+    s.push_back(act("export_glsl", {{"dir", path("glsl-editor-mesh")}}));
     s.push_back(act("undo"));
     s.push_back(act("expect", {{"mesh", ""}}));
     s.push_back(act("wait_preview"));
@@ -668,6 +671,15 @@ TEST_F(Editor, MarbleOnTheTorusBesideItsPomVersionSavedReopenedAndExported) {
         EXPECT_EQ(readFile(e.path()), readFile(dir_ / "glsl-editor" / e.path().filename())) << e.path();
     }
     EXPECT_EQ(files, 21u);  // 14 stages (tessellated, POM, bake, mesh), material.glsl, 4 maps, uniforms.json, README.md
+    r = relevo("export " + path("marble_rock.json") + " -o " + path("glsl-cli-mesh"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    files = 0;
+    for (const auto& e : fs::directory_iterator(path("glsl-cli-mesh"))) {
+        ++files;
+        EXPECT_EQ(readFile(e.path()), readFile(dir_ / "glsl-editor-mesh" / e.path().filename())) << e.path();
+    }
+    EXPECT_EQ(files, 22u);  // and mesh.bin
+    EXPECT_TRUE(fs::exists(path("glsl-cli-mesh") + "/mesh.bin"));
     r = relevo("bake " + path("marble.json") + " -o " + path("h-cli.png") + " --normal " + path("n-cli.png") + " --size 128");
     ASSERT_EQ(r.exitCode, 0) << r.out;
     EXPECT_EQ(readFile(path("h-cli.png")), readFile(path("h-editor.png")));

@@ -3,6 +3,7 @@
 // files, --line-directives, and a preset's image copied with its description.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -241,6 +242,65 @@ TEST(ExportContents, APresetsImageIsCopiedAndDescribed) {
     auto again = test::runShell(relevoCommand("export " + shellQuote((dir.path() / "image.json").string()) + " --bake-size 64 -o " +
                                               shellQuote(out.string())));
     EXPECT_EQ(again.exitCode, 0) << again.out;
+}
+
+// --mesh: mesh.bin holds exactly the vertices and indices uniforms.json describes, the mesh program's
+// bounds and camera are the mesh's (not the surface's), and README.md gives the buffer's layout.
+TEST(ExportContents, AMeshIsWrittenWithItsLayoutBoundsAndFraming) {
+    test::TempDir dir;
+    const fs::path out = exportTo(dir.path(), kMaterials + "waves.json", "--size 64x48 --mesh " + shellQuote(kMaterials + "meshes/vase.obj"));
+    ASSERT_FALSE(out.empty());
+    const nlohmann::json doc = manifest(out);
+    ASSERT_TRUE(doc.contains("mesh")) << doc.dump(2).substr(0, 400);
+    const auto& mesh = doc["mesh"];
+    EXPECT_EQ(mesh.at("source"), "vase.obj");
+    EXPECT_EQ(mesh.at("vertexStride"), 60);
+    EXPECT_EQ(mesh.at("indexCount").get<std::size_t>(), 3 * mesh.at("triangleCount").get<std::size_t>());
+    EXPECT_EQ(mesh.at("indexOffset").get<std::size_t>(), 60 * mesh.at("vertexCount").get<std::size_t>());
+    const std::string bytes = test::readBytes(out / "mesh.bin");
+    EXPECT_EQ(bytes.size(), mesh.at("indexOffset").get<std::size_t>() + 4 * mesh.at("indexCount").get<std::size_t>());
+    // Every index names a vertex, and every position lies inside the unit sphere the mesh was fitted to.
+    const std::size_t vertices = mesh.at("vertexCount");
+    for (std::size_t i = 0; i < mesh.at("indexCount").get<std::size_t>(); ++i) {
+        std::uint32_t index = 0;
+        std::memcpy(&index, bytes.data() + mesh.at("indexOffset").get<std::size_t>() + 4 * i, 4);
+        ASSERT_LT(index, vertices) << "index " << i;
+    }
+    for (std::size_t v = 0; v < vertices; ++v) {
+        float p[3];
+        std::memcpy(p, bytes.data() + 60 * v, sizeof p);
+        ASSERT_LE(p[0] * p[0] + p[1] * p[1] + p[2] * p[2], 1.0f + 1e-4f) << "vertex " << v;
+    }
+    const auto& meshProgram = programNamed(doc, "mesh");
+    EXPECT_EQ(meshProgram.at("draw").at("count"), mesh.at("indexCount"));
+    const auto* meshBounds = uniformNamed(meshProgram, "u_heightBounds");
+    const auto* surfaceBounds = uniformNamed(programNamed(doc, "tessellated"), "u_heightBounds");
+    ASSERT_TRUE(meshBounds && surfaceBounds);
+    const auto* meshView = uniformNamed(meshProgram, "u_viewProjection");
+    const auto* surfaceView = uniformNamed(programNamed(doc, "tessellated"), "u_viewProjection");
+    ASSERT_TRUE(meshView && surfaceView);
+    EXPECT_NE(meshView->at("value"), surfaceView->at("value")) << "the mesh program's camera frames the mesh, not waves' plane";
+    const std::string readme = test::readBytes(out / "README.md");
+    EXPECT_NE(readme.find("`mesh.bin`"), std::string::npos);
+    EXPECT_NE(readme.find("stride 60 bytes"), std::string::npos);
+    // Without --mesh: no mesh.bin, no "mesh" entry.
+    test::TempDir plain;
+    const fs::path without = exportTo(plain.path(), kMaterials + "ridge.json", "--size 64x48");
+    ASSERT_FALSE(without.empty());
+    EXPECT_FALSE(fs::exists(without / "mesh.bin"));
+    EXPECT_FALSE(manifest(without).contains("mesh"));
+}
+
+// A bad mesh stops the export before anything is written, with the mesh loader's located message.
+TEST(ExportContents, ABadMeshWritesNothing) {
+    test::TempDir dir;
+    test::writeBytes(dir.path() / "broken.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
+    const fs::path out = dir.path() / "export";
+    auto r = test::runShell(relevoCommand("export " + shellQuote(kMaterials + "lumpy.json") + " --mesh " +
+                                          shellQuote((dir.path() / "broken.obj").string()) + " -o " + shellQuote(out.string())));
+    EXPECT_EQ(r.exitCode, 1) << r.out;
+    EXPECT_NE(r.out.find("broken.obj:3"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace

@@ -105,6 +105,60 @@ TEST(ExportHost, PresetsDrawAsRelevoRenderDraws) {
     EXPECT_EQ(checked, static_cast<int>(presets.size()));
 }
 
+// The mesh program: an export made with --mesh carries mesh.bin and the mesh program's bounds and
+// framing for it; the host draws it with glDrawElements and must match relevo render --mesh exactly.
+// By default three cases, one shipped mesh each: glTF (rock), uv seams (rounded box), normals computed
+// by Relevo (vase); RELEVO_EXPORT_HOST_ALL=1 draws every shipped preset, on the meshes in turn.
+std::vector<std::pair<std::string, std::string>> meshCases() {
+    const char* const meshes[] = {"rock.glb", "rounded_box.obj", "vase.obj"};
+    const char* all = std::getenv("RELEVO_EXPORT_HOST_ALL");
+    if (!all || std::string(all) != "1") return {{"marble.json", meshes[0]}, {"brick_wall.json", meshes[1]}, {"ridge.json", meshes[2]}};
+    std::vector<std::pair<std::string, std::string>> cases;
+    for (const auto& preset : shippedPresets()) cases.emplace_back(preset.filename().string(), meshes[cases.size() % 3]);
+    return cases;
+}
+
+TEST(ExportHost, MeshesDrawAsRelevoRenderDrawsThem) {
+    const std::string materials = std::string(RELEVO_SOURCE_DIR) + "/materials/";
+    for (const auto& [presetName, meshName] : meshCases()) {
+        const std::string what = presetName + " on " + meshName;
+        const std::string preset = materials + presetName, mesh = materials + "meshes/" + meshName;
+        test::TempDir dir;
+        const std::string exported = (dir.path() / "export").string();
+        const std::string flags = " --size " + kSize + " --mesh " + shellQuote(mesh);
+        auto ex = test::runShell(relevoCommand("export " + shellQuote(preset) + flags + " --bake-size " + kBake + " -o " + shellQuote(exported)));
+        ASSERT_EQ(ex.exitCode, 0) << what << ": " << ex.out;
+        ASSERT_TRUE(std::filesystem::exists(dir.path() / "export" / "mesh.bin")) << what;
+        const std::string reference = (dir.path() / "render.png").string(), drawn = (dir.path() / "host.png").string();
+        auto r = test::runShell(relevoCommand("render " + shellQuote(preset) + flags + " -o " + shellQuote(reference)));
+        ASSERT_EQ(r.exitCode, 0) << what << ": " << r.out;
+        auto h = test::runShell(shellQuote(RELEVO_EXPORT_HOST) + " " + shellQuote(exported) + " mesh " + shellQuote(drawn));
+        ASSERT_EQ(h.exitCode, 0) << what << ": " << h.out;
+        const Rgba8 expected = readPng(reference), actual = readPng(drawn);
+        ASSERT_FALSE(expected.data.empty()) << what;
+        ASSERT_EQ(actual.width, expected.width) << what;
+        ASSERT_EQ(actual.height, expected.height) << what;
+        const Comparison c = compare(expected, actual);
+        EXPECT_GT(c.covered, c.pixels / 20) << what << ": the mesh hardly shows";
+        EXPECT_EQ(c.differing, 0u) << what << ": the host's mesh image differs from relevo render --mesh's in " << c.differing << " of "
+                                   << c.pixels << " pixels (largest " << c.largest << ")";
+        std::printf("%-32s mesh: %zu/%zu pixels differ, largest %d, %zu covered\n", what.c_str(), c.differing, c.pixels, c.largest, c.covered);
+    }
+}
+
+// Without a mesh the mesh program is there but mesh.bin is not, and the host says why it cannot draw it.
+TEST(ExportHost, TheMeshProgramWithoutAMeshIsRefusedByTheHost) {
+    test::TempDir dir;
+    const std::string exported = (dir.path() / "export").string();
+    auto ex = test::runShell(relevoCommand("export " + shellQuote(std::string(RELEVO_SOURCE_DIR) + "/materials/lumpy.json") +
+                                           " --size 64x48 --bake-size 16 -o " + shellQuote(exported)));
+    ASSERT_EQ(ex.exitCode, 0) << ex.out;
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "export" / "mesh.bin"));
+    auto h = test::runShell(shellQuote(RELEVO_EXPORT_HOST) + " " + shellQuote(exported) + " mesh " + shellQuote((dir.path() / "x.png").string()));
+    EXPECT_EQ(h.exitCode, 1);
+    EXPECT_NE(h.out.find("no mesh.bin"), std::string::npos) << h.out;
+}
+
 // An image the graph reads: the host uploads the copy in images/ as uniforms.json describes it (rows
 // flipped, float, the last channel repeated), and the picture is relevo render's.
 TEST(ExportHost, AnImageDrawsAsRelevoRenderDrawsIt) {

@@ -5,12 +5,14 @@
 //
 //   export_host DIR PROGRAM OUT.png [--height exr|png]
 //
-// Exit 0 when drawn; 1 with a message on stderr otherwise.
+// PROGRAM is tessellated, pom, or mesh (an export made with --mesh: mesh.bin). Exit 0 when drawn; 1 with a message on stderr otherwise.
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -213,6 +215,31 @@ void bindTextures(const std::string& dir, const Json& doc, const std::string& he
     }
 }
 
+// The mesh program's vertex array from mesh.bin as uniforms.json's "mesh" lays it out; returns the
+// index count.
+GLsizei bindMesh(const std::string& dir, const Json& doc, GLuint vao) {
+    if (!doc.contains("mesh")) fail("this export has no mesh.bin (export with --mesh FILE)");
+    const Json& mesh = doc["mesh"];
+    const std::string bytes = readText(dir + "/" + mesh.at("file").get<std::string>());
+    const std::size_t stride = mesh.at("vertexStride"), vertices = mesh.at("vertexCount"), indexOffset = mesh.at("indexOffset");
+    const std::size_t indices = mesh.at("indexCount");
+    if (mesh.at("indexType") != "GL_UNSIGNED_INT" || bytes.size() != indexOffset + 4 * indices || indexOffset != stride * vertices)
+        fail("mesh.bin does not have the size uniforms.json gives");
+    GLuint buffers[2] = {};
+    glCreateBuffers(2, buffers);
+    glNamedBufferStorage(buffers[0], static_cast<GLsizeiptr>(indexOffset), bytes.data(), 0);
+    glNamedBufferStorage(buffers[1], static_cast<GLsizeiptr>(4 * indices), bytes.data() + indexOffset, 0);
+    glVertexArrayVertexBuffer(vao, 0, buffers[0], mesh.at("vertexOffset").get<GLintptr>(), static_cast<GLsizei>(stride));
+    glVertexArrayElementBuffer(vao, buffers[1]);
+    for (const Json& a : mesh.at("attributes")) {
+        const GLuint location = a.at("location");
+        glEnableVertexArrayAttrib(vao, location);
+        glVertexArrayAttribFormat(vao, location, a.at("components").get<GLint>(), GL_FLOAT, GL_FALSE, a.at("offset").get<GLuint>());
+        glVertexArrayAttribBinding(vao, location, 0);
+    }
+    return static_cast<GLsizei>(indices);
+}
+
 int run(const std::string& dir, const std::string& name, const std::string& out, const std::string& heightFormat) {
     const Json doc = Json::parse(readText(dir + "/uniforms.json"));
     if (doc.at("format") != "relevo-shader-export" || doc.at("version") != 2) fail("not a version 2 Relevo export");
@@ -254,7 +281,17 @@ int run(const std::string& dir, const std::string& name, const std::string& out,
     glBindVertexArray(vao);
     glUseProgram(gl);
     glPatchParameteri(GL_PATCH_VERTICES, draw.at("patchVertices").get<int>());
-    glDrawArraysInstanced(GL_PATCHES, draw.at("first").get<int>(), draw.at("count").get<int>(), draw.at("instances").get<int>());
+    if (draw.at("vertexInput").is_object()) {  // the mesh program: glDrawElements over mesh.bin
+        const GLsizei count = bindMesh(dir, doc, vao);
+        // The draw's note: Mesa's llvmpipe drops tessellated vertices past ~65 536 a draw, so split there.
+        const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+        const GLsizei step = renderer && std::string(renderer).find("llvmpipe") != std::string::npos ? 60 : count;
+        for (GLsizei first = 0; first < count; first += step)
+            glDrawElements(GL_PATCHES, std::min(step, count - first), GL_UNSIGNED_INT,
+                           reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) * 4));
+    } else {
+        glDrawArraysInstanced(GL_PATCHES, draw.at("first").get<int>(), draw.at("count").get<int>(), draw.at("instances").get<int>());
+    }
     if (const GLenum e = glGetError(); e != GL_NO_ERROR) fail("GL error " + std::to_string(e));
 
     std::vector<std::uint8_t> rgba(static_cast<std::size_t>(w) * h * 4);
