@@ -336,6 +336,35 @@ private:
     std::size_t index_ = 0;
 };
 
+// Mutes or unmutes nodes (Blender's M): the graph bypasses a muted node (validate()).
+class SetMuted final : public EditCommand {
+public:
+    SetMuted(std::set<NodeId> nodes, bool muted) : nodes_(std::move(nodes)), muted_(muted) {}
+    Status apply(Preset& p) override {
+        for (NodeId id : nodes_)
+            if (!p.graph.findNode(id)) return Diagnostic::error(ErrorCode::Edit, "no node " + std::to_string(id));
+        was_.clear();
+        for (NodeId id : nodes_) {
+            Node* n = p.graph.findNode(id);
+            was_[id] = n->muted;
+            n->muted = muted_;
+        }
+        return {};
+    }
+    void revert(Preset& p) override {
+        for (const auto& [id, muted] : was_)
+            if (Node* n = p.graph.findNode(id)) n->muted = muted;
+    }
+    std::string description() const override {
+        return std::string(muted_ ? "Mute" : "Unmute") + (nodes_.size() == 1 ? " node " + std::to_string(*nodes_.begin()) : " " + std::to_string(nodes_.size()) + " nodes");
+    }
+
+private:
+    std::set<NodeId> nodes_;
+    bool muted_;
+    std::map<NodeId, bool> was_;
+};
+
 class SetParam final : public EditCommand {
 public:
     SetParam(NodeId node, std::string param, ParamValue value) : node_(node), param_(std::move(param)), to_(std::move(value)) {}
@@ -528,6 +557,7 @@ std::unique_ptr<EditCommand> makeMoveNodes(std::map<NodeId, CanvasPoint> positio
 }
 std::unique_ptr<EditCommand> makeConnect(Link link) { return std::make_unique<Connect>(std::move(link)); }
 std::unique_ptr<EditCommand> makeDisconnect(PinRef input) { return std::make_unique<Disconnect>(std::move(input)); }
+std::unique_ptr<EditCommand> makeSetMuted(std::set<NodeId> nodes, bool muted) { return std::make_unique<SetMuted>(std::move(nodes), muted); }
 std::unique_ptr<EditCommand> makeSetParam(NodeId node, std::string param, ParamValue value) {
     return std::make_unique<SetParam>(node, std::move(param), std::move(value));
 }

@@ -74,6 +74,8 @@ std::unique_ptr<EditCommand> makeMoveNodes(std::map<NodeId, CanvasPoint> positio
 std::unique_ptr<EditCommand> makeConnect(Link link);  // replaces a link into the same input
 std::unique_ptr<EditCommand> makeDisconnect(PinRef input);
 std::unique_ptr<EditCommand> makeSetParam(NodeId node, std::string param, ParamValue value);
+// Mutes (or unmutes) the nodes: a muted node passes its first input of each output's type through.
+std::unique_ptr<EditCommand> makeSetMuted(std::set<NodeId> nodes, bool muted);
 // what names the setting for History and merging, e.g. "height scale".
 std::unique_ptr<EditCommand> makeSetSettings(MaterialSettings settings, std::string what);
 // Pastes clipboard text (see copyNodes) with its nodes' top-left at `at`; ids are remapped to free ones.

@@ -31,6 +31,9 @@ struct Node {
     NodeId id = 0;
     std::string type;
     std::map<std::string, ParamValue> params;  // by parameter name; missing ones take the default
+    // Muted (bypassed): not evaluated; each output passes on what the node's first input of the same
+    // type receives, or nothing (its consumers read their own defaults). validate() does the bypass.
+    bool muted = false;
     bool operator==(const Node&) const = default;
 };
 

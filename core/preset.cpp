@@ -159,7 +159,7 @@ bool readNode(Reader& r, const json& j, const std::string& pointer, Node& node) 
         r.error(ErrorCode::Schema, pointer, "expected a node object, got " + describeJson(j));
         return false;
     }
-    r.unknownKeys(j, pointer, {"id", "type", "params"});
+    r.unknownKeys(j, pointer, {"id", "type", "muted", "params"});
     bool ok = true;
     if (!j.contains("id")) ok = (r.error(ErrorCode::Schema, pointer, "node has no 'id'"), false);
     else ok = r.integer(j["id"], pointer + "/id", 1, limits::kMaxNodeId, node.id, ErrorCode::Schema) && ok;
@@ -171,6 +171,7 @@ bool readNode(Reader& r, const json& j, const std::string& pointer, Node& node) 
         return false;
     }
     for (const ParamDef& p : def->params) node.params[p.name] = p.defaultValue;
+    if (j.contains("muted")) ok = r.boolean(j["muted"], pointer + "/muted", node.muted) && ok;
     if (!j.contains("params")) return ok;
     const json& params = j["params"];
     if (!params.is_object()) {

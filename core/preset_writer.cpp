@@ -45,6 +45,7 @@ std::string serializePreset(const Preset& preset) {
         ordered node;
         node["id"] = n.id;
         node["type"] = n.type;
+        if (n.muted) node["muted"] = true;
         ordered params = ordered::object();
         if (const NodeDef* def = findNodeDef(n.type))
             for (const ParamDef& p : def->params) {

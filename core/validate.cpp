@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <optional>
 #include <queue>
 #include <set>
 
@@ -28,6 +30,7 @@ public:
         checkOutput();
         order();
         if (cycleFree_) resolveTypes();
+        if (cycleFree_ && !hasErrors(result_.diagnostics)) bypassMuted();
         result_.ok = !hasErrors(result_.diagnostics);
         if (!result_.ok) result_.order.clear();
         if (result_.ok) checkCost();
@@ -195,7 +198,7 @@ private:
         for (const Node& n : graph_.nodes) {
             const std::size_t slot = slotIndex(n.id);
             const NodeDef* def = slots_[slot].def;
-            if (!def) continue;
+            if (!def || n.muted) continue;  // a muted node is not evaluated
             for (std::size_t p = 0; p < def->inputs.size(); ++p)
                 if (const PinDef& pin = def->inputs[p]; pin.fallback == InputDefault::Required && !linkInto(slot, p))
                     error(ErrorCode::MissingInput, "missing required input '" + pin.name + "' of node " + std::to_string(n.id) + " (" + def->type + ")",
@@ -213,6 +216,9 @@ private:
                       std::to_string(outputs[i]) + ")",
                   outputs[i], nodePointer(outputs[i]));
         if (!outputs.empty()) result_.outputNode = outputs[0];
+        for (NodeId id : outputs)
+            if (const Node* n = graph_.findNode(id); n && n->muted)
+                error(ErrorCode::Output, "the material output (node " + std::to_string(id) + ") cannot be muted", id, nodePointer(id));
     }
 
     // Kahn's algorithm, always taking the smallest ready id, so the order never depends on file
@@ -308,6 +314,58 @@ private:
             names += std::to_string(cycle.front());
             error(ErrorCode::Cycle, "cycle through nodes " + names, cycle.front(), nodePointer(cycle.front()));
         }
+    }
+
+    // [SECTION] Muted nodes (Blender's mute). A muted node leaves the order; a link out of it becomes
+    // the link into its first input of the output's type (followed through further muted nodes), or
+    // goes, so that its consumer reads its own default — an error where that input is required.
+    // Runs once types are resolved: "the same type" is the pins' concrete types.
+    void bypassMuted() {
+        std::set<NodeId> muted;
+        for (const Node& n : graph_.nodes)
+            if (n.muted && slots_[slotIndex(n.id)].def) muted.insert(n.id);
+        if (muted.empty()) return;
+        const std::map<PinRef, PinRef> linked = result_.sourceOf;
+        // What output `out` of a muted node passes on; the chain ends since the graph has no cycle.
+        auto passedOn = [&](PinRef out) -> std::optional<PinRef> {
+            while (muted.count(out.node)) {
+                const Node& node = *graph_.findNode(out.node);
+                const NodeDef& def = *slots_[slotIndex(out.node)].def;
+                const int o = def.outputIndex(out.pin);
+                if (o < 0) return std::nullopt;
+                const PinType type = result_.pinType(node, def.outputs[static_cast<std::size_t>(o)]);
+                auto through = std::find_if(def.inputs.begin(), def.inputs.end(), [&](const PinDef& in) { return result_.pinType(node, in) == type; });
+                if (through == def.inputs.end()) return std::nullopt;
+                auto source = linked.find({out.node, through->name});
+                if (source == linked.end()) return std::nullopt;
+                out = source->second;
+            }
+            return out;
+        };
+        for (auto it = result_.sourceOf.begin(); it != result_.sourceOf.end();) {
+            if (muted.count(it->first.node)) {  // a muted node's own inputs: nothing reads them
+                it = result_.sourceOf.erase(it);
+                continue;
+            }
+            if (!muted.count(it->second.node)) {
+                ++it;
+                continue;
+            }
+            if (auto source = passedOn(it->second)) {
+                it->second = *source;
+                ++it;
+                continue;
+            }
+            const NodeDef& def = *slots_[slotIndex(it->first.node)].def;
+            const int input = def.inputIndex(it->first.pin);
+            if (input >= 0 && def.inputs[static_cast<std::size_t>(input)].fallback == InputDefault::Required)
+                error(ErrorCode::MissingInput, "input '" + it->first.pin + "' of node " + std::to_string(it->first.node) + " (" + def.type +
+                          ") needs a value, but muted node " + std::to_string(it->second.node) +
+                          " passes none on (none of its inputs of that type is linked): unmute it or link one",
+                      it->first.node, nodePointer(it->first.node));
+            it = result_.sourceOf.erase(it);
+        }
+        std::erase_if(result_.order, [&](NodeId id) { return muted.count(id) > 0; });
     }
 
     // The concrete type of output `output` of the node in slot `slot`, once its types are resolved.

@@ -4,6 +4,7 @@
 
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "app/editor/canvas_layout.h"
@@ -293,10 +294,12 @@ void NodeCanvas::drawNode(ImDrawList* dl, const Node& node, const NodeBadges& ba
     const float rounding = f(5 * zoom_);
     const bool selected = selection_.count(node.id) > 0;
     const bool hasBadge = badges.count(node.id) > 0;
-    dl->AddRectFilled(a, b, IM_COL32(52, 54, 62, 240), rounding);
+    // A muted node is drawn dim, with a grey title bar saying so (it is bypassed: validate()).
+    dl->AddRectFilled(a, b, node.muted ? IM_COL32(40, 40, 44, 200) : IM_COL32(52, 54, 62, 240), rounding);
     drawThumbnail(dl, node);
     const ImVec2 titleMax{b.x, a.y + f(kTitleHeight * zoom_)};
-    const ImU32 titleCol = def->category == NodeCategory::Noise    ? IM_COL32(70, 95, 140, 255)
+    const ImU32 titleCol = node.muted                               ? IM_COL32(75, 75, 75, 255)
+                           : def->category == NodeCategory::Noise    ? IM_COL32(70, 95, 140, 255)
                            : def->category == NodeCategory::Texture ? IM_COL32(120, 90, 50, 255)
                            : def->category == NodeCategory::Color  ? IM_COL32(110, 80, 120, 255)
                            : def->category == NodeCategory::Output ? IM_COL32(140, 70, 70, 255)
@@ -317,7 +320,7 @@ void NodeCanvas::drawNode(ImDrawList* dl, const Node& node, const NodeBadges& ba
     const bool showRows = baseSize * zoom_ >= 9.0;
     const float pad = f(6 * zoom_);
     if (showTitle) {
-        const std::string title = def->title + "  #" + std::to_string(node.id);
+        const std::string title = def->title + "  #" + std::to_string(node.id) + (node.muted ? "  (muted)" : "");
         dl->PushClipRect(a, {titleMax.x - f(4 * zoom_), titleMax.y}, true);
         dl->AddText(font, textSize, {a.x + pad, a.y + (titleMax.y - a.y - textSize) * 0.5f}, IM_COL32(240, 240, 240, 255),
                     title.c_str());
@@ -462,6 +465,15 @@ void NodeCanvas::duplicate() {
 void NodeCanvas::deleteSelection() {
     if (selection_.empty()) return;
     if (run(makeRemoveNodes(selection_))) selection_.clear();
+}
+
+void NodeCanvas::toggleMuteSelection() {
+    if (selection_.empty()) return;
+    const bool allMuted = std::all_of(selection_.begin(), selection_.end(), [&](NodeId id) {
+        const Node* n = doc_.graph().findNode(id);
+        return n && n->muted;
+    });
+    run(makeSetMuted(selection_, !allMuted));
 }
 
 void NodeCanvas::frame(const std::set<NodeId>& nodes) {

@@ -53,6 +53,8 @@ public:
     void paste();  // at the mouse when it is over the canvas, else at the view's centre
     void duplicate();
     void deleteSelection();
+    // M: mutes the selected nodes, or unmutes them when every one is muted (one undo step).
+    void toggleMuteSelection();
     void frameSelection();  // everything when nothing is selected
     void frameAll();
     // Every node's whole rectangle is inside the canvas's region.

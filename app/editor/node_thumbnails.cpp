@@ -26,7 +26,7 @@ std::map<NodeId, std::string> NodeThumbnails::upstreamKeys(const Graph& graph) {
         out.precision(17);
         const Node* n = graph.findNode(id);
         if (!n) return keys[id] = "missing";
-        out << n->type << '{';
+        out << n->type << (n->muted ? "(muted)" : "") << '{';
         for (const auto& [name, v] : n->params) out << name << '=' << v.number[0] << ',' << v.number[1] << ',' << v.number[2] << ',' << v.text << ';';
         std::vector<std::string> inputs;
         for (const Link* l : into[id]) inputs.push_back(l->to.pin + "<-" + l->from.pin + ":" + key(l->from.node));

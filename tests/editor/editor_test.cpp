@@ -686,6 +686,45 @@ TEST_F(Editor, MarbleOnTheTorusBesideItsPomVersionSavedReopenedAndExported) {
     EXPECT_EQ(readFile(path("n-cli.png")), readFile(path("n-editor.png")));
 }
 
+TEST_F(Editor, MKeyMutesTheSelectionWhichThePreviewBypassesAndThePresetKeeps) {
+    // #17 item 4, mute/bypass: marble's add #5 (turbulence + constant) muted passes the turbulence on.
+    json s = json::array();
+    s.push_back(act("wait_preview"));
+    s.push_back(act("save_preview", {{"path", path("unmuted.png")}, {"viewport", "tess"}}));
+    s.push_back(act("select", {{"nodes", {5}}}));
+    s.push_back(act("key", {{"keys", "m"}}));
+    s.push_back(act("expect", {{"muted", {5}}, {"dirty", true}, {"history", 1}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("save_preview", {{"path", path("muted.png")}, {"viewport", "tess"}}));
+    s.push_back(act("screenshot", {{"path", path("muted_editor.png")}}));
+    s.push_back(act("undo"));
+    s.push_back(act("expect", {{"muted", json::array()}}));
+    s.push_back(act("redo"));
+    s.push_back(act("select", {{"nodes", {5, 8}}}));
+    s.push_back(act("key", {{"keys", "m"}}));  // not all muted: mutes both
+    s.push_back(act("expect", {{"muted", {5, 8}}}));
+    s.push_back(act("key", {{"keys", "m"}}));  // all muted: unmutes both
+    s.push_back(act("expect", {{"muted", json::array()}}));
+    s.push_back(act("undo"));
+    s.push_back(act("undo"));
+    s.push_back(act("expect", {{"muted", {5}}}));
+    s.push_back(act("save", {{"path", path("marble_muted.json")}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    CommandRun r = relevo("edit " + marblePath() + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    PresetLoad saved = loadPresetFile(path("marble_muted.json"));
+    ASSERT_TRUE(saved.preset);
+    EXPECT_TRUE(saved.preset->graph.findNode(5)->muted);
+    EXPECT_FALSE(saved.preset->graph.findNode(8)->muted);
+    EXPECT_FALSE(samePixels(loadPng(path("unmuted.png")), loadPng(path("muted.png")))) << "muting add #5 did not change the preview";
+    // The preview draws what relevo render draws for the saved, muted preset (the bypass is the graph's, not the editor's).
+    r = relevo("render " + path("marble_muted.json") + " --variant tess --size 160x120 -o " + path("cli_muted.png"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    r = relevo("render " + marblePath() + " --variant tess --size 160x120 -o " + path("cli_unmuted.png"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_FALSE(samePixels(loadPng(path("cli_muted.png")), loadPng(path("cli_unmuted.png"))));
+}
+
 TEST_F(Editor, AGpuResetAutosavesTheWorkAndMakesTheContextsAnew) {
     // llvmpipe never resets, so the reset is simulated where the editor reads
     // glGetGraphicsResetStatus; everything after it is the real recovery: the autosave, new windows

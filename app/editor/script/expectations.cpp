@@ -51,6 +51,17 @@ std::string paramHolds(ScriptHost& h, const json& p) {
     return want && g.param(*n, p[1].get<std::string>()) == *want ? std::string() : "param " + p.dump() + " does not hold";
 }
 
+std::string mutedAre(ScriptHost& h, const json& v) {
+    std::set<NodeId> want, got;
+    for (const json& e : v) want.insert(e.get<int>());
+    for (const Node& n : h.document().graph().nodes)
+        if (n.muted) got.insert(n.id);
+    if (want == got) return {};
+    std::string list;
+    for (NodeId id : got) list += (list.empty() ? "" : ",") + std::to_string(id);
+    return mismatch("muted", v, "[" + list + "]");
+}
+
 std::string selectionIs(ScriptHost& h, const json& v) {
     std::set<NodeId> want;
     for (const json& e : v) want.insert(e.get<int>());
@@ -197,6 +208,7 @@ const std::vector<Expectation>& expectations() {
              return n == v.get<std::size_t>() ? std::string() : mismatch("links", v, std::to_string(n));
          }},
         {"selected", Field::Ids, selectionIs},
+        {"muted", Field::Ids, mutedAre},
         {"can_undo", Field::Bool, [](ScriptHost& h, const json& v) {
              const bool got = h.document().stack().canUndo();
              return got == v.get<bool>() ? std::string() : mismatch("can_undo", v, yesNo(got));
