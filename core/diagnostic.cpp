@@ -88,6 +88,17 @@ std::string formatDiagnostic(const Diagnostic& d) {
     return out;
 }
 
+std::string formatNodeDiagnostic(const Diagnostic& d, const std::string& nodeLabel) {
+    if (d.nodeId < 0 || nodeLabel.empty()) return formatDiagnostic(d);
+    std::string rest;
+    if (d.pointer.rfind("/nodes/", 0) == 0) {
+        const std::size_t end = d.pointer.find('/', 7);  // past the array index
+        if (end != std::string::npos) rest = " " + escapeControlCharacters(d.pointer.substr(end + 1));
+    }
+    return escapeControlCharacters(nodeLabel) + rest + ": " + (d.severity == Severity::Error ? "error: " : "warning: ") +
+           escapeControlCharacters(d.message);
+}
+
 std::string locatedMessage(const Diagnostic& d) { return locationPrefix(d) + escapeControlCharacters(d.message); }
 
 Diagnostic Diagnostic::error(ErrorCode code, std::string message) {

@@ -86,6 +86,11 @@ std::string formatDiagnostic(const Diagnostic& d);
 // diagnostic quoted in a longer message or a log line ("cannot use image …: " + locatedMessage(d)).
 std::string locatedMessage(const Diagnostic& d);
 
+// For the editor, which names nodes as the canvas does: a node's diagnostic as "<nodeLabel>[ <rest of
+// the pointer>]: error: message" ("/nodes/8/params/octaves" of node 9 → "Fbm #9 params/octaves: …"),
+// without the array index a user never sees; any other diagnostic as formatDiagnostic gives it.
+std::string formatNodeDiagnostic(const Diagnostic& d, const std::string& nodeLabel);
+
 // Text made safe to print on one line of a terminal: C0 controls and DEL become \n, \r, \t or \xNN
 // (ESC is \x1b), C1 controls (U+0080–U+009F, e.g. the 8-bit CSI U+009B) become \uNNNN, and bytes that
 // are not UTF-8 become \xNN. Everything else, other UTF-8 included, is kept; a backslash is kept as it

@@ -71,6 +71,7 @@ public:
         if (node.type == "position") return kPosition;
         if (node.type == "uv") return kUv;
         if (node.type == "normal") return kNormal;
+        if (node.type == "reroute") return input(node, findNodeDef(node.type)->inputs.front());  // no instruction: its input's value
         const auto key = std::make_pair(node.id, o);
         if (auto it = values_.find(key); it != values_.end()) return it->second;
         const NodeDef& def = *findNodeDef(node.type);
@@ -357,7 +358,9 @@ Result<GraphProgram> lowerGraphForTrace(const Graph& graph, const ValidatedGraph
     for (NodeId id : validated.order) {
         const Node& node = *graph.findNode(id);
         const NodeDef& def = *findNodeDef(node.type);
-        if (def.outputs.empty() || def.readsSurfacePoint) continue;  // the output; position, uv, normal
+        // The output; position, uv, normal; a reroute, whose value is its input's (tracing it would
+        // take the upstream node's trace slot).
+        if (def.outputs.empty() || def.readsSurfacePoint || node.type == "reroute") continue;
         last = lowering.output(node, 0);
         lowering.trace(last, static_cast<int>(program.traced.size()));
         program.traced.push_back(id);

@@ -275,6 +275,11 @@ std::vector<NodeDef> buildLibrary() {
                                 },
                                 [=](const ValueBounds& x, Params p) { return clampBounds(x, num(p, min), num(p, max)); }));
     }
+    // A reroute bends a link (#17 item 4): its value is its input's, of any type. The interpreter
+    // lowers it to nothing (core/graph_program.cpp); the generated code passes the value on.
+    lib.push_back(unaryMath("reroute", "Reroute", "Passes its input on unchanged: a point to bend a link through", {},
+                            [](double x, Params) { return x; }, [](double, double dx, Params) { return dx; },
+                            [](const ValueBounds& x, Params) { return x; }));
     lib.push_back(unaryMath("abs", "Absolute", "|x|", {}, [](double x, Params) { return std::abs(x); },
                             [](double x, double dx, Params) { return signOf(x) * dx; },
                             [](const ValueBounds& x, Params) { return absBounds(x); }));

@@ -61,6 +61,8 @@ void NodeCanvas::handleMouse() {
                         linkFrom_ = {l.from, false};
                     }
             }
+        } else if (auto link = io.KeyAlt && !nodeAt(mouse) ? linkAt(mouse) : std::nullopt) {
+            insertReroute(*link, toCanvas(mouse));  // Alt+click on a link: bend it through a reroute
         } else if (auto node = nodeAt(mouse)) {
             if (io.KeyCtrl || io.KeyShift) {
                 if (!selection_.erase(*node)) selection_.insert(*node);
@@ -117,7 +119,7 @@ void NodeCanvas::handleMouse() {
                 const NodeDef* def = findNodeDef(n.type);
                 if (!def) continue;
                 const CanvasPoint p = nodePosition(n.id);
-                if (p[0] <= x1 && p[0] + kNodeWidth >= x0 && p[1] <= y1 && p[1] + boxHeight(n, *def) >= y0) selection_.insert(n.id);
+                if (p[0] <= x1 && p[0] + nodeWidth(n) >= x0 && p[1] <= y1 && p[1] + boxHeight(n, *def) >= y0) selection_.insert(n.id);
             }
         }
     }

@@ -21,6 +21,10 @@ inline constexpr double kThumbnailPad = 6.0;
 inline constexpr double kGridStep = 32.0;
 inline constexpr double kMinZoom = 0.2, kMaxZoom = 3.0;
 
+// A reroute is drawn narrow: a bend in a link, its two pins and a short title.
+inline constexpr double kRerouteWidth = 72.0;
+inline double nodeWidth(const Node& node) { return node.type == "reroute" ? kRerouteWidth : kNodeWidth; }
+
 inline float f(double x) { return static_cast<float>(x); }
 inline ImVec2 add(ImVec2 a, ImVec2 b) { return {a.x + b.x, a.y + b.y}; }
 inline ImVec2 sub(ImVec2 a, ImVec2 b) { return {a.x - b.x, a.y - b.y}; }

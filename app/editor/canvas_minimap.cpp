@@ -15,7 +15,7 @@ std::optional<NodeCanvas::Minimap> NodeCanvas::minimap() const {
         const CanvasPoint p = nodePosition(n.id);
         x0 = std::min(x0, p[0]);
         y0 = std::min(y0, p[1]);
-        x1 = std::max(x1, p[0] + kNodeWidth);
+        x1 = std::max(x1, p[0] + nodeWidth(n));
         y1 = std::max(y1, p[1] + boxHeight(n, *def));
     }
     // The view's outline belongs in the map too.
@@ -45,7 +45,7 @@ void NodeCanvas::drawMinimap(ImDrawList* dl) const {
         if (!def) continue;
         const CanvasPoint p = nodePosition(n.id);
         const ImU32 col = selection_.count(n.id) ? IM_COL32(255, 200, 80, 255) : IM_COL32(120, 124, 140, 255);
-        dl->AddRectFilled(at(p), at({p[0] + kNodeWidth, p[1] + boxHeight(n, *def)}), col);
+        dl->AddRectFilled(at(p), at({p[0] + nodeWidth(n), p[1] + boxHeight(n, *def)}), col);
     }
     dl->AddRect(at(toCanvas(regionMin_)), at(toCanvas(regionMax_)), IM_COL32(230, 230, 235, 255), 0.0f, 0, 1.5f);
 }

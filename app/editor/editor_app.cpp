@@ -351,7 +351,10 @@ void EditorApp::drawLog() {
         const ImVec4 colour = d.severity == Severity::Error ? ImVec4{1, 0.45f, 0.4f, 1} : ImVec4{1, 0.8f, 0.4f, 1};
         ImGui::PushStyleColor(ImGuiCol_Text, colour);
         ImGui::PushID(shown++);
-        if (ImGui::Selectable(formatDiagnostic(d).c_str()) && d.nodeId >= 0) {
+        const Node* node = d.nodeId >= 0 ? session_.document().graph().findNode(d.nodeId) : nullptr;
+        const NodeDef* def = node ? findNodeDef(node->type) : nullptr;
+        const std::string label = def ? def->title + " #" + std::to_string(node->id) : std::string();  // as the canvas titles it
+        if (ImGui::Selectable(formatNodeDiagnostic(d, label).c_str()) && d.nodeId >= 0) {
             canvas_.setSelection({d.nodeId});
             canvas_.frameSelection();
         }

@@ -108,13 +108,14 @@ std::optional<ImVec2> NodeCanvas::pinScreen(const PinRef& pin, bool input) const
     if (i < 0) return std::nullopt;
     const CanvasPoint p = nodePosition(pin.node);
     const int row = input ? static_cast<int>(def->outputs.size()) + i : i;  // nodeHeight's rows
-    return toScreen({p[0] + (input ? 0.0 : kNodeWidth), p[1] + kTitleHeight + (row + 0.5) * kRowHeight});
+    return toScreen({p[0] + (input ? 0.0 : nodeWidth(*n)), p[1] + kTitleHeight + (row + 0.5) * kRowHeight});
 }
 
 std::optional<ImVec2> NodeCanvas::nodeTitleScreen(NodeId node) const {
-    if (!doc_.graph().findNode(node)) return std::nullopt;
+    const Node* n = doc_.graph().findNode(node);
+    if (!n) return std::nullopt;
     const CanvasPoint p = nodePosition(node);
-    return toScreen({p[0] + kNodeWidth * 0.4, p[1] + kTitleHeight * 0.5});
+    return toScreen({p[0] + nodeWidth(*n) * 0.4, p[1] + kTitleHeight * 0.5});
 }
 
 std::optional<NodeCanvas::PinHit> NodeCanvas::pinAt(ImVec2 s) const {
@@ -146,7 +147,7 @@ std::optional<NodeId> NodeCanvas::nodeAt(ImVec2 s) const {
         const NodeDef* def = findNodeDef(it->type);
         if (!def) continue;
         const CanvasPoint c = toCanvas(s), p = nodePosition(it->id);
-        if (c[0] >= p[0] && c[0] <= p[0] + kNodeWidth && c[1] >= p[1] && c[1] <= p[1] + boxHeight(*it, *def)) return it->id;
+        if (c[0] >= p[0] && c[0] <= p[0] + nodeWidth(*it) && c[1] >= p[1] && c[1] <= p[1] + boxHeight(*it, *def)) return it->id;
     }
     return std::nullopt;
 }
@@ -171,7 +172,7 @@ std::optional<std::pair<ImVec2, ImVec2>> NodeCanvas::nodeScreenRect(NodeId id) c
     const NodeDef* def = n ? findNodeDef(n->type) : nullptr;
     if (!def) return std::nullopt;
     const CanvasPoint p = nodePosition(id);
-    return std::pair{toScreen(p), toScreen({p[0] + kNodeWidth, p[1] + boxHeight(*n, *def)})};
+    return std::pair{toScreen(p), toScreen({p[0] + nodeWidth(*n), p[1] + boxHeight(*n, *def)})};
 }
 
 std::optional<std::pair<ImVec2, ImVec2>> NodeCanvas::thumbnailScreenRect(NodeId id) const {
@@ -271,6 +272,42 @@ void NodeCanvas::drawGrid(ImDrawList* dl) const {
     }
 }
 
+std::optional<ImVec2> NodeCanvas::linkPointScreen(const Link& link, float t) const {
+    const auto a = pinScreen(link.from, false), b = pinScreen(link.to, true);
+    if (!a || !b) return std::nullopt;
+    // The curve drawLinks draws: a cubic Bézier with horizontal tangents at both pins.
+    const float dx = std::max(f(30 * zoom_), std::abs(b->x - a->x) * 0.5f), s = 1 - t;
+    const ImVec2 c1 = add(*a, {dx, 0}), c2 = sub(*b, {dx, 0});
+    const float w0 = s * s * s, w1 = 3 * s * s * t, w2 = 3 * s * t * t, w3 = t * t * t;
+    return ImVec2{w0 * a->x + w1 * c1.x + w2 * c2.x + w3 * b->x, w0 * a->y + w1 * c1.y + w2 * c2.y + w3 * b->y};
+}
+
+std::optional<Link> NodeCanvas::linkAt(ImVec2 screen) const {
+    std::optional<Link> best;
+    float bestDistance = 6.0f;  // pixels
+    for (const Link& l : doc_.graph().links)
+        for (int i = 0; i <= 32; ++i)
+            if (const auto p = linkPointScreen(l, float(i) / 32.0f); p && length(sub(*p, screen)) < bestDistance) {
+                bestDistance = length(sub(*p, screen));
+                best = l;
+            }
+    return best;
+}
+
+bool NodeCanvas::insertReroute(const Link& link, CanvasPoint at) {
+    Graph preview = doc_.graph();
+    const NodeId id = preview.addNode("reroute");  // the id the add command gives it
+    if (!id) return false;
+    const NodeDef& def = *findNodeDef("reroute");
+    std::vector<std::unique_ptr<EditCommand>> steps;
+    steps.push_back(makeAddNode("reroute", {at[0] - kRerouteWidth / 2, at[1] - kTitleHeight / 2}));
+    steps.push_back(makeConnect({link.from, {id, def.inputs.front().name}}));
+    steps.push_back(makeConnect({{id, def.outputs.front().name}, link.to}));  // replaces the link into link.to
+    if (!run(makeGroup(std::move(steps), "Insert reroute"))) return false;
+    setSelection({id});
+    return true;
+}
+
 void NodeCanvas::drawLinks(ImDrawList* dl) const {
     for (const Link& l : doc_.graph().links) {
         if (drag_ == Drag::Link && detaching_ && l.to == *detaching_) continue;  // picked up by the mouse
@@ -289,7 +326,7 @@ void NodeCanvas::drawNode(ImDrawList* dl, const Node& node, const NodeBadges& ba
     const NodeDef* def = findNodeDef(node.type);
     if (!def) return;
     const CanvasPoint p = nodePosition(node.id);
-    const ImVec2 a = toScreen(p), b = toScreen({p[0] + kNodeWidth, p[1] + boxHeight(node, *def)});
+    const ImVec2 a = toScreen(p), b = toScreen({p[0] + nodeWidth(node), p[1] + boxHeight(node, *def)});
     if (b.x < regionMin_.x || a.x > regionMax_.x || b.y < regionMin_.y || a.y > regionMax_.y) return;
     const float rounding = f(5 * zoom_);
     const bool selected = selection_.count(node.id) > 0;
@@ -484,7 +521,7 @@ void NodeCanvas::frame(const std::set<NodeId>& nodes) {
         const CanvasPoint p = nodePosition(n.id);
         x0 = std::min(x0, p[0]);
         y0 = std::min(y0, p[1]);
-        x1 = std::max(x1, p[0] + kNodeWidth);
+        x1 = std::max(x1, p[0] + nodeWidth(n));
         y1 = std::max(y1, p[1] + boxHeight(n, *def));
     }
     if (x0 > x1) return;

@@ -55,6 +55,12 @@ public:
     void deleteSelection();
     // M: mutes the selected nodes, or unmutes them when every one is muted (one undo step).
     void toggleMuteSelection();
+    // Alt+click on a link: a reroute node centred at `at` (canvas units) that the link now runs
+    // through, selected; one undo step. False (nothing changed) when the graph is full.
+    bool insertReroute(const Link& link, CanvasPoint at);
+    // The link drawn nearest a screen point, within a few pixels; a point on a link's curve (t in [0, 1]).
+    std::optional<Link> linkAt(ImVec2 screen) const;
+    std::optional<ImVec2> linkPointScreen(const Link& link, float t) const;
     void frameSelection();  // everything when nothing is selected
     void frameAll();
     // Every node's whole rectangle is inside the canvas's region.

@@ -54,6 +54,9 @@ void NodeThumbnails::update(const Graph& graph, const std::string& filesVersion)
         // every key (a node's upstream may read it).
         graphValid_ = validate(graph).ok;
         wanted_ = graphValid_ ? upstreamKeys(graph) : std::map<NodeId, std::string>{};
+        // No preview for a reroute (a bend in a link, its value is its input's) or a muted node (not evaluated).
+        for (const Node& n : graph.nodes)
+            if (n.muted || n.type == "reroute") wanted_.erase(n.id);
         if (!filesVersion.empty())
             for (auto& [id, key] : wanted_) key += "|files:" + filesVersion;
         for (auto it = entries_.begin(); it != entries_.end();)

@@ -141,8 +141,9 @@ public:
                                                     const std::array<SurfaceTangent, 2>& tangents,
                                                     const std::optional<PinRef>& probe, Diagnostics& diagnostics);
 
-    // The first output of every node (the output node's displacement excepted) at points, in one pass
-    // of the graph interpreter: node previews of a whole graph without a program or a pass per node.
+    // The first output of every node (the output node's displacement, reroutes and muted nodes
+    // excepted: none has a preview) at points, in one pass of the graph interpreter: node previews of
+    // a whole graph without a program or a pass per node.
     // nullopt (nothing reported) when the graph cannot be traced (e.g. too many live values).
     using NodeValues = std::map<NodeId, std::vector<std::array<double, 3>>>;
     std::optional<NodeValues> evaluateNodes(const std::vector<SurfacePoint>& points, Diagnostics& diagnostics);

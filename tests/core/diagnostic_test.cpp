@@ -181,3 +181,20 @@ TEST(Result, HoldsAValueOrTheDiagnostic) {
 
 }  // namespace
 }  // namespace relevo
+
+namespace relevo {
+namespace {
+
+// #17 item 5: the editor's diagnostics name the node as the canvas does, not by the file's array index.
+TEST(NodeDiagnostics, TheEditorsLineNamesTheNodeWithoutTheArrayIndex) {
+    const Diagnostic d = Diagnostic::error(ErrorCode::ParamRange, "octaves must be in [1, 16]").at("/nodes/8/params/octaves", 9);
+    EXPECT_EQ(formatNodeDiagnostic(d, "Fbm #9"), "Fbm #9 params/octaves: error: octaves must be in [1, 16]");
+    EXPECT_EQ(formatNodeDiagnostic(Diagnostic::warning(ErrorCode::Cycle, "cycle").at("/nodes/3", 4), "Add #4"), "Add #4: warning: cycle");
+    // Not a node's: as every command prints it.
+    const Diagnostic graphWide = Diagnostic::error(ErrorCode::Output, "no material output").at("/nodes", -1);
+    EXPECT_EQ(formatNodeDiagnostic(graphWide, ""), formatDiagnostic(graphWide));
+    EXPECT_EQ(formatDiagnostic(d), "/nodes/8/params/octaves: error: octaves must be in [1, 16] (node 9)");
+}
+
+}  // namespace
+}  // namespace relevo

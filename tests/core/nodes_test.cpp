@@ -132,6 +132,7 @@ TEST(Nodes, UnaryMath) {
     EXPECT_EQ(Rig("clamp").feed("x", 1.7).run()[0], 1.0);
     EXPECT_EQ(Rig("clamp").feed("x", -0.2).set("min", ParamValue::makeFloat(-0.1)).run()[0], -0.1);
     EXPECT_EQ(Rig("abs").feed("x", -0.3).run()[0], 0.3);
+    EXPECT_EQ(Rig("reroute").feed("x", -0.3).run()[0], -0.3);  // passes its input on
     EXPECT_EQ(Rig("pow").feed("x", 3).run()[0], 9.0);
     EXPECT_EQ(Rig("pow").feed("x", -3).run()[0], 0.0);  // negative bases clamp to 0
     EXPECT_NEAR(Rig("pow").feed("x", 4).set("exponent", ParamValue::makeFloat(0.5)).run()[0], 2.0, 1e-15);
@@ -232,7 +233,7 @@ TEST(Nodes, EveryTypeIsCoveredAndWellFormed) {
     // ramp_nodes_test.cpp) must grow with it.
     const std::set<std::string> tested{"abs", "add", "clamp", "color", "color_ramp", "combine", "float_curve", "constant", "constant_vec3", "divide",
                                        "fbm", "image_height", "max", "min", "mix", "multiply", "noise", "normal",
-                                       "output", "parameter", "position", "pow", "remap", "ridged_multifractal", "sin",
+                                       "output", "parameter", "position", "pow", "remap", "ridged_multifractal", "sin", "reroute",
                                        "split", "stripes", "subtract", "transform", "turbulence", "uv",
                                        // tests/core/alu_nodes_test.cpp
                                        "smoothstep", "step", "fract", "floor", "modulo", "terrace", "map_range",

@@ -725,6 +725,30 @@ TEST_F(Editor, MKeyMutesTheSelectionWhichThePreviewBypassesAndThePresetKeeps) {
     EXPECT_FALSE(samePixels(loadPng(path("cli_muted.png")), loadPng(path("cli_unmuted.png"))));
 }
 
+TEST_F(Editor, AltClickOnALinkBendsItThroughARerouteThatChangesNothing) {
+    // #17 item 4, reroute nodes: marble's multiply #11 → output #12 link, Alt+clicked in its middle.
+    json s = json::array();
+    s.push_back(act("wait_preview"));
+    s.push_back(act("save_preview", {{"path", path("before.png")}, {"viewport", "tess"}}));
+    s.push_back(act("alt_click_link", {{"from", {11, "out"}}, {"to", {12, "displacement"}}}));
+    s.push_back(act("expect", {{"nodes", 13}, {"selected", {13}}, {"history", 1}, {"link", {{11, "out"}, {13, "x"}}},
+                               {"no_link", {{11, "out"}, {12, "displacement"}}}}));
+    s.push_back(act("expect", {{"link", {{13, "out"}, {12, "displacement"}}}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("save_preview", {{"path", path("rerouted.png")}, {"viewport", "tess"}}));
+    s.push_back(act("save", {{"path", path("marble_reroute.json")}}));
+    s.push_back(act("undo"));
+    s.push_back(act("expect", {{"nodes", 12}, {"link", {{11, "out"}, {12, "displacement"}}}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    CommandRun r = relevo("edit " + marblePath() + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_TRUE(samePixels(loadPng(path("before.png")), loadPng(path("rerouted.png")))) << "a reroute changed the picture";
+    PresetLoad saved = loadPresetFile(path("marble_reroute.json"));
+    ASSERT_TRUE(saved.preset);
+    ASSERT_TRUE(saved.preset->graph.findNode(13));
+    EXPECT_EQ(saved.preset->graph.findNode(13)->type, "reroute");
+}
+
 TEST_F(Editor, AGpuResetAutosavesTheWorkAndMakesTheContextsAnew) {
     // llvmpipe never resets, so the reset is simulated where the editor reads
     // glGetGraphicsResetStatus; everything after it is the real recovery: the autosave, new windows

@@ -36,10 +36,11 @@ TEST(InterpreterOps, TheGlslOpCodesAreTheLoweringsOps) {
         for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
         EXPECT_EQ(defined.count(name) ? defined[name] : -1, static_cast<int>(i)) << name;
     }
-    // Every node type is an op, except the output and the surface-point nodes (registers 0..2).
+    // Every node type is an op, except the output, the surface-point nodes (registers 0..2) and the
+    // reroute (lowered to its input's value).
     for (const NodeDef& def : nodeLibrary()) {
         const bool register_ = def.type == "position" || def.type == "uv" || def.type == "normal";
-        EXPECT_EQ(interpreterOp(def.type) >= 0, def.type != kOutputNodeType && !register_) << def.type;
+        EXPECT_EQ(interpreterOp(def.type) >= 0, def.type != kOutputNodeType && !register_ && def.type != "reroute") << def.type;
     }
 }
 
@@ -328,6 +329,10 @@ TEST_F(InterpreterTest, OneTracedPassGivesEveryNodesOwnValues) {
         for (const Node& n : g.nodes) {
             const NodeDef& def = *findNodeDef(n.type);
             if (def.outputs.empty()) continue;
+            if (n.type == "reroute") {  // no preview of its own: its value is its input's (core/graph_program.cpp)
+                EXPECT_FALSE(all->count(n.id));
+                continue;
+            }
             ASSERT_TRUE(all->count(n.id)) << n.type;
             const auto one = renderer.evaluate(points, PinRef{n.id, def.outputs.front().name}, d);
             ASSERT_TRUE(one);

@@ -110,6 +110,18 @@ void pressNode(Steps& s, const json& j, const std::function<void()>& between) {
     s.idle();
 }
 
+// Alt+click on the middle of the link from → to: a reroute is inserted there (NodeCanvas::insertReroute).
+void altClickLink(Steps& s, const json& j) {
+    const Link link{pinOf(j["from"]), pinOf(j["to"])};
+    s.moveTo([link](ScriptHost& h) { return h.canvas().linkPointScreen(link, 0.5f); }, "the link " + pinName(link.from) + " → " + pinName(link.to));
+    s.then([](ScriptHost& h) { h.input().alt = true; });
+    s.mouseButton(0, true);
+    s.idle();
+    s.mouseButton(0, false);
+    s.then([](ScriptHost& h) { h.input().alt = false; });
+    s.idle();
+}
+
 void move(Steps& s, const json& j) {
     const NodeId node = j["node"].get<int>();
     const CanvasPoint by = pointOf(j["by"]);
@@ -169,6 +181,8 @@ std::vector<ScriptActionDef> canvasActions() {
          "drag from output pin [id, name] to input pin; expect_refused: the link must be refused (reason: text it contains)", link},
         {"drag_link_to_empty", {{"from", Field::Pin, false}, {"to", Field::Pin, false}, {"at", Field::Point, true}, {"type", Field::String, true}},
          "drag from an output (from) or unlinked input (to) to the empty canvas point `at`, pick `type` in the add menu", dragLinkToEmpty, oneEndOfTheLink},
+        {"alt_click_link", {{"from", Field::Pin, true}, {"to", Field::Pin, true}}, "alt+click the middle of the link from → to (inserts a reroute)",
+         altClickLink},
         {"detach", {{"input", Field::Pin, true}, {"at", Field::Point, false}}, "drag a link off an input onto empty canvas", detach},
         {"move", {{"node", Field::Int, true}, {"by", Field::Point, true}}, "drag a node (and the selection it is in) by [dx, dy] canvas units", move},
         {"click", {{"node", Field::Int, true}, {"shift", Field::Bool, false}}, "click a node's title (shift: add to the selection)",
