@@ -365,6 +365,31 @@ private:
     std::map<NodeId, bool> was_;
 };
 
+// Collapses nodes to their title bar, or expands them (Blender's H): editor state only.
+class SetCollapsed final : public EditCommand {
+public:
+    SetCollapsed(std::set<NodeId> nodes, bool collapsed) : nodes_(std::move(nodes)), collapsed_(collapsed) {}
+    Status apply(Preset& p) override {
+        for (NodeId id : nodes_)
+            if (!p.graph.findNode(id)) return Diagnostic::error(ErrorCode::Edit, "no node " + std::to_string(id));
+        was_ = p.editor.collapsed;
+        for (NodeId id : nodes_) {
+            if (collapsed_) p.editor.collapsed.insert(id);
+            else p.editor.collapsed.erase(id);
+        }
+        return {};
+    }
+    void revert(Preset& p) override { p.editor.collapsed = was_; }
+    std::string description() const override {
+        return std::string(collapsed_ ? "Collapse " : "Expand ") + (nodes_.size() == 1 ? "node " + std::to_string(*nodes_.begin()) : countNodes(nodes_.size()));
+    }
+
+private:
+    std::set<NodeId> nodes_;
+    bool collapsed_;
+    std::set<NodeId> was_;
+};
+
 class SetParam final : public EditCommand {
 public:
     SetParam(NodeId node, std::string param, ParamValue value) : node_(node), param_(std::move(param)), to_(std::move(value)) {}
@@ -557,6 +582,9 @@ std::unique_ptr<EditCommand> makeMoveNodes(std::map<NodeId, CanvasPoint> positio
 }
 std::unique_ptr<EditCommand> makeConnect(Link link) { return std::make_unique<Connect>(std::move(link)); }
 std::unique_ptr<EditCommand> makeDisconnect(PinRef input) { return std::make_unique<Disconnect>(std::move(input)); }
+std::unique_ptr<EditCommand> makeSetCollapsed(std::set<NodeId> nodes, bool collapsed) {
+    return std::make_unique<SetCollapsed>(std::move(nodes), collapsed);
+}
 std::unique_ptr<EditCommand> makeSetMuted(std::set<NodeId> nodes, bool muted) { return std::make_unique<SetMuted>(std::move(nodes), muted); }
 std::unique_ptr<EditCommand> makeSetParam(NodeId node, std::string param, ParamValue value) {
     return std::make_unique<SetParam>(node, std::move(param), std::move(value));

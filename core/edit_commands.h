@@ -76,6 +76,8 @@ std::unique_ptr<EditCommand> makeDisconnect(PinRef input);
 std::unique_ptr<EditCommand> makeSetParam(NodeId node, std::string param, ParamValue value);
 // Mutes (or unmutes) the nodes: a muted node passes its first input of each output's type through.
 std::unique_ptr<EditCommand> makeSetMuted(std::set<NodeId> nodes, bool muted);
+// Collapses the nodes to their title bar (or expands them): the preset's editor state.
+std::unique_ptr<EditCommand> makeSetCollapsed(std::set<NodeId> nodes, bool collapsed);
 // what names the setting for History and merging, e.g. "height scale".
 std::unique_ptr<EditCommand> makeSetSettings(MaterialSettings settings, std::string what);
 // Pastes clipboard text (see copyNodes) with its nodes' top-left at `at`; ids are remapped to free ones.

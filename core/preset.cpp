@@ -291,7 +291,20 @@ void readEditor(Reader& r, const json& j, const Graph& graph, EditorState& e) {
         r.warning(ErrorCode::Schema, at, "expected an object, got " + describeJson(j) + "; editor state ignored");
         return;
     }
-    r.unknownKeys(j, at, {"nodes", "view"}, true);
+    r.unknownKeys(j, at, {"nodes", "collapsed", "view"}, true);
+    if (j.contains("collapsed")) {
+        const json& collapsed = j["collapsed"];
+        if (!collapsed.is_array()) r.warning(ErrorCode::Schema, at + "/collapsed", "expected an array of node ids; ignored");
+        else
+            for (std::size_t i = 0; i < collapsed.size(); ++i) {
+                const json& id = collapsed[i];
+                if (id.is_number_integer() && id.get<long long>() >= 1 && id.get<long long>() <= limits::kMaxNodeId &&
+                    graph.findNode(static_cast<NodeId>(id.get<long long>())))
+                    e.collapsed.insert(static_cast<NodeId>(id.get<long long>()));
+                else
+                    r.warning(ErrorCode::Schema, at + "/collapsed/" + std::to_string(i), "not the id of a node; ignored");
+            }
+    }
     if (j.contains("nodes")) {
         const json& nodes = j["nodes"];
         if (!nodes.is_object()) r.warning(ErrorCode::Schema, at + "/nodes", "expected an object of node positions; ignored");

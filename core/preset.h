@@ -2,6 +2,7 @@
 // (load → save → load gives identical bytes) and atomic writes.
 #pragma once
 #include <map>
+#include <set>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -18,6 +19,7 @@ inline constexpr int kPresetVersion = 1;
 // Editor-only state, kept apart from the material.
 struct EditorState {
     std::map<NodeId, std::array<double, 2>> nodePositions;  // canvas units
+    std::set<NodeId> collapsed;                              // drawn as their title bar alone
     std::array<double, 2> pan{0.0, 0.0};
     double zoom = 1.0;
     bool operator==(const EditorState&) const = default;

@@ -94,6 +94,10 @@ std::string serializePreset(const Preset& preset) {
     auto& entries = static_cast<ordered::object_t::Container&>(positions.get_ref<ordered::object_t&>());
     for (const auto& [id, pos] : preset.editor.nodePositions) entries.emplace_back(std::to_string(id), ordered::array({pos[0], pos[1]}));
     editor["nodes"] = positions;
+    ordered collapsed = ordered::array();
+    for (NodeId id : preset.editor.collapsed)
+        if (preset.graph.findNode(id)) collapsed.push_back(id);  // a removed node's entry (kept for undo) is not saved
+    if (!collapsed.empty()) editor["collapsed"] = collapsed;
     ordered view;
     view["pan"] = ordered::array({preset.editor.pan[0], preset.editor.pan[1]});
     view["zoom"] = preset.editor.zoom;

@@ -60,6 +60,7 @@ void EditorApp::globalShortcuts() {
     if (!io.KeyCtrl && !io.KeyShift && pressed(GLFW_KEY_P)) toggleSelectedPreviews();
     if (!io.KeyCtrl && io.KeyShift && pressed(GLFW_KEY_P)) canvas_.arrange();
     if (!io.KeyCtrl && !io.KeyShift && pressed(GLFW_KEY_M)) canvas_.toggleMuteSelection();
+    if (!io.KeyCtrl && !io.KeyShift && pressed(GLFW_KEY_H)) canvas_.toggleCollapseSelection();
     if (pressed(GLFW_KEY_F1)) showShortcuts_ = !showShortcuts_;
 }
 
@@ -103,6 +104,7 @@ void EditorApp::drawMenus() {
         if (menuItem("Edit/Duplicate", "Duplicate", "Ctrl+D", any)) canvas_.duplicate();
         if (menuItem("Edit/Delete", "Delete", "Del", any)) canvas_.deleteSelection();
         if (menuItem("Edit/Mute", "Mute / unmute (bypass)", "M", any)) canvas_.toggleMuteSelection();
+        if (menuItem("Edit/Collapse", "Collapse / expand", "H", any)) canvas_.toggleCollapseSelection();
         if (menuItem("Edit/Select all", "Select all", "Ctrl+A")) canvas_.selectAll();
         if (menuItem("Edit/Arrange", "Arrange nodes", "Shift+P")) canvas_.arrange();
         ImGui::EndMenu();

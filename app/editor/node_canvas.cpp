@@ -107,6 +107,8 @@ std::optional<ImVec2> NodeCanvas::pinScreen(const PinRef& pin, bool input) const
     const int i = input ? def->inputIndex(pin.pin) : def->outputIndex(pin.pin);
     if (i < 0) return std::nullopt;
     const CanvasPoint p = nodePosition(pin.node);
+    if (collapsed(pin.node))  // every pin on the title bar's edges
+        return toScreen({p[0] + (input ? 0.0 : nodeWidth(*n)), p[1] + kTitleHeight * 0.5});
     const int row = input ? static_cast<int>(def->outputs.size()) + i : i;  // nodeHeight's rows
     return toScreen({p[0] + (input ? 0.0 : nodeWidth(*n)), p[1] + kTitleHeight + (row + 0.5) * kRowHeight});
 }
@@ -160,11 +162,20 @@ PinType NodeCanvas::shownType(const Node& node, const PinDef& pin) const {
 }
 
 double NodeCanvas::thumbnailSpace(NodeId node) const {
-    return thumbnail && thumbnail(node) ? kThumbnailSide + 2 * kThumbnailPad : 0.0;
+    return thumbnail && !collapsed(node) && thumbnail(node) ? kThumbnailSide + 2 * kThumbnailPad : 0.0;
 }
 
+bool NodeCanvas::collapsed(NodeId node) const { return doc_.preset().editor.collapsed.count(node) > 0; }
+
 double NodeCanvas::boxHeight(const Node& node, const NodeDef& def) const {
+    if (collapsed(node.id)) return kTitleHeight;
     return nodeHeight(doc_.graph(), node, def) + thumbnailSpace(node.id);
+}
+
+void NodeCanvas::toggleCollapseSelection() {
+    if (selection_.empty()) return;
+    const bool all = std::all_of(selection_.begin(), selection_.end(), [&](NodeId id) { return collapsed(id); });
+    run(makeSetCollapsed(selection_, !all));
 }
 
 std::optional<std::pair<ImVec2, ImVec2>> NodeCanvas::nodeScreenRect(NodeId id) const {
@@ -186,7 +197,7 @@ std::optional<std::pair<ImVec2, ImVec2>> NodeCanvas::thumbnailScreenRect(NodeId 
 
 // [SECTION] Drawing
 void NodeCanvas::drawThumbnail(ImDrawList* dl, const Node& node) {
-    if (!thumbnail) return;
+    if (!thumbnail || collapsed(node.id)) return;
     const auto t = thumbnail(node.id);
     const auto rect = thumbnailScreenRect(node.id);
     if (!t || !rect) return;
@@ -342,7 +353,7 @@ void NodeCanvas::drawNode(ImDrawList* dl, const Node& node, const NodeBadges& ba
                            : def->category == NodeCategory::Output ? IM_COL32(140, 70, 70, 255)
                            : def->category == NodeCategory::Input  ? IM_COL32(80, 120, 80, 255)
                                                                    : IM_COL32(85, 85, 100, 255);
-    dl->AddRectFilled(a, titleMax, titleCol, rounding, ImDrawFlags_RoundCornersTop);
+    dl->AddRectFilled(a, titleMax, titleCol, rounding, collapsed(node.id) ? ImDrawFlags_RoundCornersAll : ImDrawFlags_RoundCornersTop);
     dl->AddRect(a, b, selected ? IM_COL32(255, 200, 80, 255) : (hasBadge ? IM_COL32(220, 70, 60, 255) : IM_COL32(20, 20, 24, 255)),
                 rounding, 0, selected ? 2.5f : 1.5f);
 
@@ -354,7 +365,7 @@ void NodeCanvas::drawNode(ImDrawList* dl, const Node& node, const NodeBadges& ba
     const bool showTitle = baseSize * zoom_ >= 5.0;
     // Rows only while their text is drawn at the nodes' own scale (never enlarged past the row it is on
     // into the neighbours); titles a little longer, clipped to the title bar.
-    const bool showRows = baseSize * zoom_ >= 9.0;
+    const bool showRows = baseSize * zoom_ >= 9.0 && !collapsed(node.id);
     const float pad = f(6 * zoom_);
     if (showTitle) {
         const std::string title = def->title + "  #" + std::to_string(node.id) + (node.muted ? "  (muted)" : "");

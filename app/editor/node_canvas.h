@@ -55,6 +55,9 @@ public:
     void deleteSelection();
     // M: mutes the selected nodes, or unmutes them when every one is muted (one undo step).
     void toggleMuteSelection();
+    // H: collapses the selected nodes to their title bar, or expands them when every one is collapsed.
+    void toggleCollapseSelection();
+    bool collapsed(NodeId node) const;
     // Alt+click on a link: a reroute node centred at `at` (canvas units) that the link now runs
     // through, selected; one undo step. False (nothing changed) when the graph is full.
     bool insertReroute(const Link& link, CanvasPoint at);

@@ -25,6 +25,7 @@ const Shortcut kShortcuts[] = {
     {"P", "Show or hide the selected nodes' previews"},
     {"M", "Mute or unmute the selected nodes (a muted node passes its first input of the same type through)"},
     {"Alt+click a link", "Bend the link through a reroute node there"},
+    {"H", "Collapse the selected nodes to their title bar, or expand them"},
     {"Shift+P", "Arrange the selected nodes (all when none is selected) in columns from the output"},
     {"Middle drag, Space+drag", "Pan"},
     {"Mouse wheel", "Zoom about the cursor"},

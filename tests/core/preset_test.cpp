@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/edit_commands.h"
 #include "core/graph_builder.h"
 #include "core/preset.h"
 #include "test_support.h"
@@ -230,6 +231,38 @@ TEST(Preset, TheMeshSettingRoundTripsAndOnlyMeshPathsAreTaken) {
         ASSERT_FALSE(refused.diagnostics.empty()) << bad;
         EXPECT_EQ(refused.diagnostics.back().pointer, "/settings/mesh") << bad;
     }
+}
+
+}  // namespace
+}  // namespace relevo
+
+namespace relevo {
+namespace {
+
+// #17 item 4, collapse: the editor state keeps the collapsed nodes; ids of no node are warnings, dropped.
+TEST(PresetEditorState, CollapsedNodesRoundTripAndBadEntriesAreDropped) {
+    Preset preset;
+    preset.graph.addNode("noise");
+    const NodeId out = preset.graph.addNode("output");
+    preset.graph.links.push_back({{1, "out"}, {out, "displacement"}});
+    ASSERT_TRUE(makeSetCollapsed({1}, true)->apply(preset).ok());
+    const std::string text = serializePreset(preset);
+    const PresetLoad loaded = parsePreset(text, "c.json");
+    ASSERT_TRUE(loaded.preset) << text;
+    EXPECT_EQ(loaded.preset->editor.collapsed, std::set<NodeId>{1});
+    std::string bad = text;
+    const std::size_t at = bad.find("\"collapsed\": [");
+    ASSERT_NE(at, std::string::npos) << text;
+    bad.insert(at + 14, "77, \"x\", ");
+    const PresetLoad warned = parsePreset(bad, "c.json");
+    ASSERT_TRUE(warned.preset) << "editor state is cosmetic: a warning, not an error";
+    EXPECT_EQ(warned.preset->editor.collapsed, std::set<NodeId>{1});
+    int warnings = 0;
+    for (const Diagnostic& d : warned.diagnostics) warnings += d.severity == Severity::Warning && d.pointer.rfind("/editor/collapsed/", 0) == 0;
+    EXPECT_EQ(warnings, 2);
+    // A removed node's entry stays for undo but is not saved.
+    preset.graph.nodes.erase(preset.graph.nodes.begin());
+    EXPECT_EQ(serializePreset(preset).find("\"collapsed\""), std::string::npos);
 }
 
 }  // namespace

@@ -749,6 +749,33 @@ TEST_F(Editor, AltClickOnALinkBendsItThroughARerouteThatChangesNothing) {
     EXPECT_EQ(saved.preset->graph.findNode(13)->type, "reroute");
 }
 
+TEST_F(Editor, HCollapsesTheSelectionToItsTitleBarAndThePresetKeepsIt) {
+    // #17 item 4, collapse: marble's turbulence #3 and add #5.
+    json s = json::array();
+    s.push_back(act("wait_preview"));
+    s.push_back(act("select", {{"nodes", {3, 5}}}));
+    s.push_back(act("key", {{"keys", "h"}}));
+    s.push_back(act("expect", {{"collapsed", {3, 5}}, {"history", 1}, {"no_overlaps", true}, {"all_nodes_visible", true}}));
+    s.push_back(act("expect", {{"title_bar_only", 3}}));  // a collapsed node shows its title bar alone
+    s.push_back(act("expect", {{"title_bar_only", 5}}));
+    s.push_back(act("link", {{"from", {3, "out"}}, {"to", {8, "b"}}}));  // its pins still take links
+    s.push_back(act("undo"));
+    s.push_back(act("select", {{"nodes", {3}}}));
+    s.push_back(act("key", {{"keys", "h"}}));  // all of the selection collapsed: expands it
+    s.push_back(act("expect", {{"collapsed", {5}}}));
+    s.push_back(act("undo"));
+    s.push_back(act("expect", {{"collapsed", {3, 5}}}));
+    s.push_back(act("save", {{"path", path("marble_collapsed.json")}}));
+    s.push_back(act("open", {{"path", path("marble_collapsed.json")}}));
+    s.push_back(act("expect", {{"collapsed", {3, 5}}, {"dirty", false}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    CommandRun r = relevo("edit " + marblePath() + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    PresetLoad saved = loadPresetFile(path("marble_collapsed.json"));
+    ASSERT_TRUE(saved.preset);
+    EXPECT_EQ(saved.preset->editor.collapsed, (std::set<NodeId>{3, 5}));
+}
+
 TEST_F(Editor, AGpuResetAutosavesTheWorkAndMakesTheContextsAnew) {
     // llvmpipe never resets, so the reset is simulated where the editor reads
     // glGetGraphicsResetStatus; everything after it is the real recovery: the autosave, new windows

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <set>
 
+#include "app/editor/canvas_layout.h"
 #include "app/editor/node_thumbnails.h"
 #include "app/editor/preview_panel.h"
 #include "app/editor/script/script_actions.h"
@@ -60,6 +61,16 @@ std::string mutedAre(ScriptHost& h, const json& v) {
     std::string list;
     for (NodeId id : got) list += (list.empty() ? "" : ",") + std::to_string(id);
     return mismatch("muted", v, "[" + list + "]");
+}
+
+std::string collapsedAre(ScriptHost& h, const json& v) {
+    std::set<NodeId> want;
+    for (const json& e : v) want.insert(e.get<int>());
+    const std::set<NodeId>& got = h.document().preset().editor.collapsed;
+    if (want == got) return {};
+    std::string list;
+    for (NodeId id : got) list += (list.empty() ? "" : ",") + std::to_string(id);
+    return mismatch("collapsed", v, "[" + list + "]");
 }
 
 std::string selectionIs(ScriptHost& h, const json& v) {
@@ -209,6 +220,14 @@ const std::vector<Expectation>& expectations() {
          }},
         {"selected", Field::Ids, selectionIs},
         {"muted", Field::Ids, mutedAre},
+        {"collapsed", Field::Ids, collapsedAre},
+        {"title_bar_only", Field::Int, [](ScriptHost& h, const json& v) {
+             // The node's drawn rectangle is its title bar: no rows, no preview.
+             const auto rect = h.canvas().nodeScreenRect(v.get<int>());
+             if (!rect) return "no node " + v.dump();
+             const float height = rect->second.y - rect->first.y, title = static_cast<float>(canvas::kTitleHeight * h.canvas().zoom());
+             return height <= title + 0.5f ? std::string() : "node " + v.dump() + " is " + std::to_string(height) + " px tall, its title bar " + std::to_string(title);
+         }},
         {"can_undo", Field::Bool, [](ScriptHost& h, const json& v) {
              const bool got = h.document().stack().canUndo();
              return got == v.get<bool>() ? std::string() : mismatch("can_undo", v, yesNo(got));
