@@ -64,7 +64,9 @@ void NodeCanvas::handleMouse() {
         } else if (auto link = io.KeyAlt && !nodeAt(mouse) ? linkAt(mouse) : std::nullopt) {
             insertReroute(*link, toCanvas(mouse));  // Alt+click on a link: bend it through a reroute
         } else if (auto node = nodeAt(mouse)) {
-            if (io.KeyCtrl || io.KeyShift) {
+            if (io.KeyCtrl && io.KeyShift) {
+                togglePreviewedNode(*node);  // Blender's Ctrl+Shift+click: preview this node in 3D
+            } else if (io.KeyCtrl || io.KeyShift) {
                 if (!selection_.erase(*node)) selection_.insert(*node);
             } else if (!selection_.count(*node)) {
                 selection_ = {*node};

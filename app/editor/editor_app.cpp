@@ -16,6 +16,7 @@
 #include <iostream>
 #include <set>
 
+#include "app/editor/previewed_graph.h"
 #include "app/editor/tool_windows.h"
 #include "app/editor/ui_scale.h"
 #include "app/image/oiio_image_loader.h"
@@ -236,7 +237,8 @@ int EditorApp::run() {
                 // The last frame waits (briefly) for the preview to show the final graph.
                 else {
                     if (settleStart < 0) settleStart = glfwGetTime();
-                    last = preview_->showing(session_.document().graph()) || glfwGetTime() - settleStart > kSettleSeconds;
+                    last = preview_->showing(previewedGraph(session_.document().graph(), canvas_.previewedNode()).graph) ||
+                           glfwGetTime() - settleStart > kSettleSeconds;
                 }
             }
         }
@@ -336,7 +338,11 @@ void EditorApp::drawPanels() {
     ImGui::End();
 
     place(split, inspectorHeight, 1 - split, 1 - inspectorHeight);
-    if (ImGui::Begin("Preview")) preview_->draw(session_.document().graph());
+    if (ImGui::Begin("Preview")) {
+        PreviewedGraph shown = previewedGraph(session_.document().graph(), canvas_.previewedNode());
+        preview_->caption = std::move(shown.caption);
+        preview_->draw(shown.graph);
+    }
     ImGui::End();
 
     place(0, canvasHeight, split, 1 - canvasHeight);

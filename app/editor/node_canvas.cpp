@@ -356,6 +356,8 @@ void NodeCanvas::drawNode(ImDrawList* dl, const Node& node, const NodeBadges& ba
     dl->AddRectFilled(a, titleMax, titleCol, rounding, collapsed(node.id) ? ImDrawFlags_RoundCornersAll : ImDrawFlags_RoundCornersTop);
     dl->AddRect(a, b, selected ? IM_COL32(255, 200, 80, 255) : (hasBadge ? IM_COL32(220, 70, 60, 255) : IM_COL32(20, 20, 24, 255)),
                 rounding, 0, selected ? 2.5f : 1.5f);
+    if (previewedNode_ == node.id)  // what the preview shows instead of the material (the preview's caption)
+        dl->AddRect({a.x - 3, a.y - 3}, {b.x + 3, b.y + 3}, IM_COL32(140, 205, 255, 255), rounding + 3, 0, 2.0f);
 
     // Text scales with the zoom but never below a readable size; when the nodes get too small for
     // it, parameters are hidden first and titles last.

@@ -57,6 +57,10 @@ public:
     void toggleMuteSelection();
     // H: collapses the selected nodes to their title bar, or expands them when every one is collapsed.
     void toggleCollapseSelection();
+    // Ctrl+Shift+click on a node: the preview shows that node's value (previewedGraph) until it is
+    // Ctrl+Shift+clicked again (or another is).
+    void togglePreviewedNode(NodeId node) { previewedNode_ = previewedNode_ == node ? std::nullopt : std::optional<NodeId>(node); }
+    std::optional<NodeId> previewedNode() const { return previewedNode_; }
     bool collapsed(NodeId node) const;
     // Alt+click on a link: a reroute node centred at `at` (canvas units) that the link now runs
     // through, selected; one undo step. False (nothing changed) when the graph is full.
@@ -98,6 +102,7 @@ public:
     std::optional<Minimap> minimap() const;  // nullopt when every node is in view
 
 private:
+    std::optional<NodeId> previewedNode_;
     void drawMinimap(ImDrawList* dl) const;
     bool handleMinimap();  // true when the mouse works the minimap this frame
     struct PinHit {

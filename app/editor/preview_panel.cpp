@@ -280,7 +280,7 @@ void PreviewPanel::draw(const Graph& graph) {
     const bool both = layout == PreviewLayout::SideBySide;
     const int columns = (both ? 2 : 1) + (difference ? 1 : 0);
     const float w = std::max((avail.x - spacing * float(columns - 1)) / float(columns), 16.0f);
-    const float h = std::clamp(avail.y - ImGui::GetTextLineHeightWithSpacing() * 3, 16.0f, w * 1.25f);
+    const float h = std::clamp(avail.y - ImGui::GetTextLineHeightWithSpacing() * (caption.empty() ? 3 : 4), 16.0f, w * 1.25f);
     const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
     // Whole multiples of 8 pixels, so a panel dragged wider asks for a new size now and then, not every frame.
     auto pixels8 = [](float x) { return std::max(16, static_cast<int>(std::lround(x / 8.0f)) * 8); };
@@ -290,6 +290,7 @@ void PreviewPanel::draw(const Graph& graph) {
         if (!first) ImGui::SameLine();
         first = false;
     };
+    if (!caption.empty()) ImGui::TextColored({0.55f, 0.8f, 1.0f, 1.0f}, "%s", caption.c_str());
     if (layout != PreviewLayout::Pom) next(), drawViewport(0, "tessellated", w, h);
     if (layout != PreviewLayout::Tessellated) next(), drawViewport(1, "POM", w, h);
     if (difference) next(), drawViewport(2, "difference", w, h);

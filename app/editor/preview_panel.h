@@ -66,6 +66,8 @@ public:
     // in the preset (relative to its folder).
     std::vector<std::string> shippedMeshes;
     std::function<std::string(const std::string&)> presetPathFor;
+    // A line above the viewports (what is previewed instead of the material); empty: none.
+    std::string caption;
     bool threaded() const { return worker_->threaded(); }
     // The render thread, which node previews share.
     PreviewWorker& worker() { return *worker_; }

@@ -776,6 +776,26 @@ TEST_F(Editor, HCollapsesTheSelectionToItsTitleBarAndThePresetKeepsIt) {
     EXPECT_EQ(saved.preset->editor.collapsed, (std::set<NodeId>{3, 5}));
 }
 
+TEST_F(Editor, CtrlShiftClickPreviewsOneNodeInThePreviewAndAgainTheMaterial) {
+    // #17 item 4, "preview this node in 3D": marble's turbulence #3 as the displacement, then back.
+    json s = json::array();
+    s.push_back(act("wait_preview"));
+    s.push_back(act("save_preview", {{"path", path("material.png")}, {"viewport", "tess"}}));
+    s.push_back(act("preview_node", {{"node", 3}}));
+    s.push_back(act("expect", {{"previewed_node", 3}, {"history", 0}, {"dirty", false}}));  // a view, not an edit
+    s.push_back(act("wait_preview"));
+    s.push_back(act("save_preview", {{"path", path("turbulence.png")}, {"viewport", "tess"}}));
+    s.push_back(act("preview_node", {{"node", 3}}));
+    s.push_back(act("expect", {{"previewed_node", 0}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("save_preview", {{"path", path("material_again.png")}, {"viewport", "tess"}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    CommandRun r = relevo("edit " + marblePath() + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_FALSE(samePixels(loadPng(path("material.png")), loadPng(path("turbulence.png")))) << "the previewed node did not change the preview";
+    EXPECT_TRUE(samePixels(loadPng(path("material.png")), loadPng(path("material_again.png"))));
+}
+
 TEST_F(Editor, AGpuResetAutosavesTheWorkAndMakesTheContextsAnew) {
     // llvmpipe never resets, so the reset is simulated where the editor reads
     // glGetGraphicsResetStatus; everything after it is the real recovery: the autosave, new windows

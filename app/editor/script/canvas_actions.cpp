@@ -181,6 +181,12 @@ std::vector<ScriptActionDef> canvasActions() {
          "drag from output pin [id, name] to input pin; expect_refused: the link must be refused (reason: text it contains)", link},
         {"drag_link_to_empty", {{"from", Field::Pin, false}, {"to", Field::Pin, false}, {"at", Field::Point, true}, {"type", Field::String, true}},
          "drag from an output (from) or unlinked input (to) to the empty canvas point `at`, pick `type` in the add menu", dragLinkToEmpty, oneEndOfTheLink},
+        {"preview_node", {{"node", Field::Int, true}}, "ctrl+shift+click a node's title: preview its value in 3D (again: the material)",
+         [](Steps& s, const json& j) {
+             s.then([](ScriptHost& h) { h.input().ctrl = true; });
+             pressNode(s, json{{"node", j["node"]}, {"shift", true}}, [] {});
+             s.then([](ScriptHost& h) { h.input().ctrl = false; });
+         }},
         {"alt_click_link", {{"from", Field::Pin, true}, {"to", Field::Pin, true}}, "alt+click the middle of the link from → to (inserts a reroute)",
          altClickLink},
         {"detach", {{"input", Field::Pin, true}, {"at", Field::Point, false}}, "drag a link off an input onto empty canvas", detach},

@@ -221,6 +221,10 @@ const std::vector<Expectation>& expectations() {
         {"selected", Field::Ids, selectionIs},
         {"muted", Field::Ids, mutedAre},
         {"collapsed", Field::Ids, collapsedAre},
+        {"previewed_node", Field::Int, [](ScriptHost& h, const json& v) {  // 0: the material
+             const int got = h.canvas().previewedNode().value_or(0);
+             return got == v.get<int>() ? std::string() : mismatch("previewed node", v, std::to_string(got));
+         }},
         {"title_bar_only", Field::Int, [](ScriptHost& h, const json& v) {
              // The node's drawn rectangle is its title bar: no rows, no preview.
              const auto rect = h.canvas().nodeScreenRect(v.get<int>());

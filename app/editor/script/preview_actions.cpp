@@ -3,6 +3,7 @@
 
 #include "app/editor/node_thumbnails.h"
 #include "app/editor/preview_panel.h"
+#include "app/editor/previewed_graph.h"
 #include "app/editor/script/script_actions.h"
 #include "app/image/oiio_image_loader.h"
 
@@ -30,7 +31,8 @@ void waitPreview(Steps& s, const json& j) {
         }
         const PreviewPanel& p = h.preview();
         const bool pathShown = path.empty() || (p.shownPath() && (*p.shownPath() == EvaluationPath::Interpreted) == (path == "interpreted"));
-        return waitOr(p.showing(h.document().graph()) && pathShown, seconds, j, "the preview did not update in time", error);
+        const Graph shown = previewedGraph(h.document().graph(), h.canvas().previewedNode()).graph;
+        return waitOr(p.showing(shown) && pathShown, seconds, j, "the preview did not update in time", error);
     });
 }
 
