@@ -407,6 +407,12 @@ public:
         for (std::size_t c = static_cast<std::size_t>(componentCount(to_.type)); c < to_.number.size(); ++c) to_.number[c] = 0.0;
         if (to_.type != ParamType::String) to_.text.clear();
         if (Status valid = checkParamValue(pd, to_); !valid) return prefixed(titleOf(n->type) + "." + param_ + ": ", std::move(valid).error());
+        if (n->type == "parameter" && param_ == "value") {  // an exposed parameter stays inside the range its author gave it
+            const double lo = p.graph.param(*n, "min").number[0], hi = p.graph.param(*n, "max").number[0];
+            if (to_.number[0] < lo || to_.number[0] > hi)
+                return Diagnostic::error(ErrorCode::ParamRange, "'" + p.graph.param(*n, "name").text + "': " + formatNumber(to_.number[0]) +
+                                                                     " is outside its range [" + formatNumber(lo) + ", " + formatNumber(hi) + "]");
+        }
         if (!recorded_) {
             auto it = n->params.find(param_);
             from_ = it == n->params.end() ? std::nullopt : std::optional<ParamValue>(it->second);

@@ -51,7 +51,36 @@ void InspectorPanel::draw(const std::set<NodeId>& selection) {
         ImGui::TextDisabled("%zu nodes selected.", selection.size());
     }
     ImGui::Spacing();
+    drawExposedParameters();
     drawSettings();
+}
+
+std::vector<ExposedParameter> exposedParameters(const Graph& graph) {
+    std::vector<ExposedParameter> list;
+    for (const Node& n : graph.nodes)
+        if (n.type == "parameter")
+            list.push_back({n.id, graph.param(n, "name").text, graph.param(n, "value").number[0], graph.param(n, "min").number[0],
+                            graph.param(n, "max").number[0]});
+    return list;
+}
+
+// Every exposed parameter as a slider over its own range, the material's controls for its users.
+void InspectorPanel::drawExposedParameters() {
+    const std::vector<ExposedParameter> list = exposedParameters(doc_.graph());
+    if (list.empty() || !ImGui::CollapsingHeader("Exposed parameters", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * (1 - kLabelWidth));
+    for (const ExposedParameter& e : list) {
+        ImGui::PushID(e.node);
+        double v = e.value;
+        const double lo = std::min(e.min, e.max), hi = std::max(e.min, e.max);
+        const bool changed = ImGui::SliderScalar(e.name.c_str(), ImGuiDataType_Double, &v, &lo, &hi, "%.4g", ImGuiSliderFlags_AlwaysClamp);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("Exposed parameter #%d, in [%g, %g]", e.node, e.min, e.max);
+        if (changed)
+            if (Status done = editParam(e.node, "value", ParamValue::makeFloat(v)); !done) log_.error(done.error().message);
+        if (ImGui::IsItemDeactivated()) endEdit();
+        ImGui::PopID();
+    }
+    ImGui::PopItemWidth();
 }
 
 void InspectorPanel::drawNode(const Node& node) {
@@ -82,7 +111,16 @@ void InspectorPanel::drawNode(const Node& node) {
             case ParamType::Vec2:
             case ParamType::Vec3:
             case ParamType::Color:
-            case ParamType::Enum: changed = numericParamWidget(pd.name.c_str(), pd, v); break;
+            case ParamType::Enum: {
+                // An exposed parameter's value: the slider spans the node's own [min, max], not the type's.
+                ParamDef ranged = pd;
+                if (node.type == "parameter" && pd.name == "value") {
+                    ranged.min = std::min(doc_.graph().param(node, "min").number[0], doc_.graph().param(node, "max").number[0]);
+                    ranged.max = std::max(doc_.graph().param(node, "min").number[0], doc_.graph().param(node, "max").number[0]);
+                }
+                changed = numericParamWidget(pd.name.c_str(), ranged, v);
+                break;
+            }
             case ParamType::String: {
                 char buf[limits::kStringBytes + 1];
                 const std::size_t n = std::min(v.text.size(), limits::kStringBytes);

@@ -3,12 +3,22 @@
 #pragma once
 #include <set>
 #include <string>
+#include <vector>
 
 #include "app/editor/document.h"
 #include "app/editor/editor_log.h"
 #include "app/editor/ramp_widgets.h"
 
 namespace relevo::editor {
+
+// An exposed parameter (a `parameter` node) as the Exposed parameters section shows it: its name,
+// value and the range its author gave it, in the graph's node order.
+struct ExposedParameter {
+    NodeId node;
+    std::string name;
+    double value, min, max;
+};
+std::vector<ExposedParameter> exposedParameters(const Graph& graph);
 
 class InspectorPanel {
 public:
@@ -25,6 +35,7 @@ private:
     void drawNode(const Node& node);
     bool isLinked(NodeId node, const std::string& input) const;
     void drawSettings();
+    void drawExposedParameters();
     bool filePicker(std::string& path);
     void after(bool edited, bool released);
 

@@ -796,6 +796,22 @@ TEST_F(Editor, CtrlShiftClickPreviewsOneNodeInThePreviewAndAgainTheMaterial) {
     EXPECT_TRUE(samePixels(loadPng(path("material.png")), loadPng(path("material_again.png"))));
 }
 
+TEST_F(Editor, AnExposedParameterStaysInsideItsOwnRange) {
+    // #17 item 4: waves' "wave height" (parameter #8, [0, 0.1]) in the Exposed parameters section;
+    // edits outside its own range are refused, inside it they are made.
+    json s = json::array();
+    s.push_back(act("expect", {{"exposed_parameters", {"wave height"}}}));
+    s.push_back(act("set_param", {{"node", 8}, {"param", "value"}, {"value", 0.5}, {"refused", "outside its range [0, 0.1]"}}));
+    s.push_back(act("set_param", {{"node", 8}, {"param", "value"}, {"value", -0.01}, {"refused", "outside its range"}}));
+    s.push_back(act("expect", {{"param", {8, "value", 0.02}}, {"history", 0}}));
+    s.push_back(act("set_param", {{"node", 8}, {"param", "value"}, {"value", 0.07}}));
+    s.push_back(act("expect", {{"param", {8, "value", 0.07}}, {"history", 1}}));
+    s.push_back(act("screenshot", {{"path", path("exposed.png")}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    CommandRun r = relevo("edit " + std::string(RELEVO_SOURCE_DIR) + "/materials/waves.json --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+}
+
 TEST_F(Editor, AGpuResetAutosavesTheWorkAndMakesTheContextsAnew) {
     // llvmpipe never resets, so the reset is simulated where the editor reads
     // glGetGraphicsResetStatus; everything after it is the real recovery: the autosave, new windows

@@ -40,19 +40,26 @@ std::string setSettingHelp() {
 }
 
 // set_param, and each drag of begin_drag … end_drag: one inspector edit (a drag's merge into one step).
-void editParam(Steps& s, const json& value, bool once) {
+// refused: the edit must be refused with a message containing it (empty: it must succeed).
+void editParam(Steps& s, const json& value, bool once, const std::string& refused = {}) {
     const NodeId node = s.dragNode;
     const std::string param = s.dragParam;
     if (once) s.dragNode = -1;
-    s.then([&s, node, param, value, once](ScriptHost& h) {
+    s.then([&s, node, param, value, once, refused](ScriptHost& h) {
         const Node* n = h.document().graph().findNode(node);
         const NodeDef* def = n ? findNodeDef(n->type) : nullptr;
         const int pi = def ? def->paramIndex(param) : -1;
         if (pi < 0) return s.fail(n ? "node " + std::to_string(node) + " has no parameter '" + param + "'" : "no node " + std::to_string(node));
         const auto v = paramFromJson(def->params[static_cast<std::size_t>(pi)], value);
         if (!v) return s.fail("value does not fit parameter '" + param + "'");
-        if (Status done = h.inspector().editParam(node, param, *v); !done) return s.fail(done.error().message);
+        Status done = h.inspector().editParam(node, param, *v);
         if (once) h.inspector().endEdit();
+        if (!refused.empty()) {
+            if (done) return s.fail("expected the edit to be refused (\"" + refused + "\"), but it was made");
+            if (done.error().message.find(refused) == std::string::npos) return s.fail("refused with \"" + done.error().message + "\"");
+            return;
+        }
+        if (!done) return s.fail(done.error().message);
     });
 }
 
@@ -60,12 +67,13 @@ void editParam(Steps& s, const json& value, bool once) {
 
 std::vector<ScriptActionDef> editActions() {
     return {
-        {"set_param", {{"node", Field::Int, true}, {"param", Field::String, true}, {"value", Field::Any, true}},
-         "the inspector's edit of one parameter (number, [x, y(, z)], enum name or index, string)",
+        {"set_param", {{"node", Field::Int, true}, {"param", Field::String, true}, {"value", Field::Any, true}, {"refused", Field::String, false}},
+         "the inspector's edit of one parameter (number, [x, y(, z)], enum name or index, string); refused: it must be refused with "
+         "a message containing this",
          [](Steps& s, const json& j) {
              s.dragNode = j["node"].get<int>();
              s.dragParam = j["param"].get<std::string>();
-             editParam(s, j["value"], true);
+             editParam(s, j["value"], true, j.value("refused", std::string()));
          }},
         {"begin_drag", {{"node", Field::Int, true}, {"param", Field::String, true}}, "start dragging a parameter's slider",
          [](Steps& s, const json& j) {

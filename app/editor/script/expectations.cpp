@@ -4,6 +4,7 @@
 #include <set>
 
 #include "app/editor/canvas_layout.h"
+#include "app/editor/inspector_panel.h"
 #include "app/editor/node_thumbnails.h"
 #include "app/editor/preview_panel.h"
 #include "app/editor/script/script_actions.h"
@@ -221,6 +222,11 @@ const std::vector<Expectation>& expectations() {
         {"selected", Field::Ids, selectionIs},
         {"muted", Field::Ids, mutedAre},
         {"collapsed", Field::Ids, collapsedAre},
+        {"exposed_parameters", Field::Strings, [](ScriptHost& h, const json& v) {  // the Exposed parameters section's names
+             std::vector<std::string> got;
+             for (const ExposedParameter& e : exposedParameters(h.document().graph())) got.push_back(e.name);
+             return got == v.get<std::vector<std::string>>() ? std::string() : mismatch("exposed parameters", v, json(got).dump());
+         }},
         {"previewed_node", Field::Int, [](ScriptHost& h, const json& v) {  // 0: the material
              const int got = h.canvas().previewedNode().value_or(0);
              return got == v.get<int>() ? std::string() : mismatch("previewed node", v, std::to_string(got));
