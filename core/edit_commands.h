@@ -76,6 +76,10 @@ std::unique_ptr<EditCommand> makeDisconnect(PinRef input);
 std::unique_ptr<EditCommand> makeSetParam(NodeId node, std::string param, ParamValue value);
 // Mutes (or unmutes) the nodes: a muted node passes its first input of each output's type through.
 std::unique_ptr<EditCommand> makeSetMuted(std::set<NodeId> nodes, bool muted);
+// The canvas frames replaced as a whole (add, remove, rename, recolour), described for History.
+std::unique_ptr<EditCommand> makeSetFrames(std::vector<CanvasFrame> frames, std::string description);
+// Frame `index` moved to rect with the nodes inside it at their new positions; merged while a drag lasts.
+std::unique_ptr<EditCommand> makeMoveFrame(std::size_t index, std::array<double, 4> rect, std::map<NodeId, CanvasPoint> nodes);
 // Collapses the nodes to their title bar (or expands them): the preset's editor state.
 std::unique_ptr<EditCommand> makeSetCollapsed(std::set<NodeId> nodes, bool collapsed);
 // what names the setting for History and merging, e.g. "height scale".

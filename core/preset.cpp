@@ -285,13 +285,36 @@ bool readSettings(Reader& r, const json& j, MaterialSettings& s) {
 }
 
 // [SECTION] Editor state: cosmetic, so problems are warnings and the offending entry is dropped.
+void readFrames(Reader& r, const json& j, const std::string& at, std::vector<CanvasFrame>& frames) {
+    if (!j.is_array()) {
+        r.warning(ErrorCode::Schema, at, "expected an array of frames; ignored");
+        return;
+    }
+    for (std::size_t i = 0; i < j.size() && frames.size() < limits::kEditorFrames; ++i) {
+        const std::string p = at + "/" + std::to_string(i);
+        const json& f = j[i];
+        Diagnostics scratch;
+        Reader quiet(r.file(), scratch);
+        CanvasFrame frame;
+        const bool ok = f.is_object() && f.contains("rect") && quiet.numbers(f["rect"], p + "/rect", 4, -1e7, 1e7, frame.rect.data()) &&
+                        frame.rect[0] < frame.rect[2] && frame.rect[1] < frame.rect[3] &&
+                        (!f.contains("color") || quiet.numbers(f["color"], p + "/color", 3, 0.0, 1.0, frame.color.data())) &&
+                        (!f.contains("title") || quiet.string(f["title"], p + "/title", frame.title, 64));
+        if (ok) frames.push_back(std::move(frame));
+        else r.warning(ErrorCode::Schema, p, "expected {\"title\": text, \"color\": [r, g, b] in [0, 1], \"rect\": [x0, y0, x1, y1]}; frame ignored");
+    }
+    if (j.size() > limits::kEditorFrames)
+        r.warning(ErrorCode::Limit, at, "more than " + std::to_string(limits::kEditorFrames) + " frames; the rest ignored");
+}
+
 void readEditor(Reader& r, const json& j, const Graph& graph, EditorState& e) {
     const std::string at = "/editor";
     if (!j.is_object()) {
         r.warning(ErrorCode::Schema, at, "expected an object, got " + describeJson(j) + "; editor state ignored");
         return;
     }
-    r.unknownKeys(j, at, {"nodes", "collapsed", "view"}, true);
+    r.unknownKeys(j, at, {"nodes", "collapsed", "frames", "view"}, true);
+    if (j.contains("frames")) readFrames(r, j["frames"], at + "/frames", e.frames);
     if (j.contains("collapsed")) {
         const json& collapsed = j["collapsed"];
         if (!collapsed.is_array()) r.warning(ErrorCode::Schema, at + "/collapsed", "expected an array of node ids; ignored");

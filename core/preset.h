@@ -1,11 +1,13 @@
 // JSON material presets: loading with a diagnostic (JSON pointer) for every problem, canonical saving
 // (load → save → load gives identical bytes) and atomic writes.
 #pragma once
+#include <array>
 #include <map>
 #include <set>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/diagnostic.h"
@@ -16,10 +18,20 @@ namespace relevo {
 inline constexpr std::string_view kPresetFormat = "relevo-material";
 inline constexpr int kPresetVersion = 1;
 
+// A titled, coloured box on the canvas behind the nodes it holds (Blender's frame): moving it moves
+// the nodes inside it.
+struct CanvasFrame {
+    std::string title = "Frame";
+    std::array<double, 3> color{0.35, 0.45, 0.6};  // linear RGB in [0, 1]
+    std::array<double, 4> rect{0, 0, 0, 0};         // x0, y0, x1, y1 in canvas units, x0 < x1, y0 < y1
+    bool operator==(const CanvasFrame&) const = default;
+};
+
 // Editor-only state, kept apart from the material.
 struct EditorState {
     std::map<NodeId, std::array<double, 2>> nodePositions;  // canvas units
     std::set<NodeId> collapsed;                              // drawn as their title bar alone
+    std::vector<CanvasFrame> frames;                         // drawn in this order, behind the nodes
     std::array<double, 2> pan{0.0, 0.0};
     double zoom = 1.0;
     bool operator==(const EditorState&) const = default;

@@ -98,6 +98,10 @@ std::string serializePreset(const Preset& preset) {
     for (NodeId id : preset.editor.collapsed)
         if (preset.graph.findNode(id)) collapsed.push_back(id);  // a removed node's entry (kept for undo) is not saved
     if (!collapsed.empty()) editor["collapsed"] = collapsed;
+    ordered frames = ordered::array();
+    for (const CanvasFrame& f : preset.editor.frames)
+        frames.push_back({{"title", f.title}, {"color", {f.color[0], f.color[1], f.color[2]}}, {"rect", {f.rect[0], f.rect[1], f.rect[2], f.rect[3]}}});
+    if (!frames.empty()) editor["frames"] = frames;
     ordered view;
     view["pan"] = ordered::array({preset.editor.pan[0], preset.editor.pan[1]});
     view["zoom"] = preset.editor.zoom;

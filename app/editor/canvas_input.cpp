@@ -2,6 +2,8 @@
 // box select, pan, zoom, delete, copy/paste) or refusals shown at the mouse.
 #include <GLFW/glfw3.h>
 
+#include <cstdio>
+
 #include "app/editor/canvas_layout.h"
 #include "app/editor/node_canvas.h"
 
@@ -32,6 +34,14 @@ void NodeCanvas::handleMouse() {
         return;
     }
 
+    if (hovered_ && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && drag_ == Drag::None && !nodeAt(mouse)) {
+        if (auto frame = frameTitleAt(mouse)) {
+            menuFrame_ = *frame;
+            std::snprintf(frameTitle_, sizeof frameTitle_, "%s", doc_.preset().editor.frames[*frame].title.c_str());
+            ImGui::OpenPopup("##framemenu");
+            return;
+        }
+    }
     if (hovered_ && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && drag_ == Drag::None) {
         if (auto n = nodeAt(mouse); n && !selection_.count(*n)) selection_ = {*n};
         if (!nodeAt(mouse)) openAddMenu();
@@ -74,10 +84,38 @@ void NodeCanvas::handleMouse() {
             drag_ = Drag::Nodes;
             dragNodesStart_.clear();
             for (NodeId id : selection_) dragNodesStart_[id] = nodePosition(id);
+        } else if (auto frame = frameTitleAt(mouse)) {
+            // A frame's title: drag the frame with the nodes inside it.
+            drag_ = Drag::Frame;
+            dragFrame_ = *frame;
+            dragFrameStart_ = doc_.preset().editor.frames[*frame].rect;
+            dragNodesStart_.clear();
+            for (const Node& n : doc_.graph().nodes) {
+                const NodeDef* def = findNodeDef(n.type);
+                const CanvasPoint p = nodePosition(n.id);
+                if (def && p[0] >= dragFrameStart_[0] && p[1] >= dragFrameStart_[1] && p[0] + nodeWidth(n) <= dragFrameStart_[2] &&
+                    p[1] + boxHeight(n, *def) <= dragFrameStart_[3])
+                    dragNodesStart_[n.id] = p;
+            }
         } else {
             drag_ = Drag::Box;
             if (!io.KeyCtrl && !io.KeyShift) selection_.clear();
         }
+    }
+    if (drag_ == Drag::Frame) {
+        const ImVec2 d = sub(mouse, dragStart_);
+        if (length(d) >= 2.0f) {
+            const double dx = double(d.x) / zoom_, dy = double(d.y) / zoom_;
+            std::map<NodeId, CanvasPoint> to;
+            for (const auto& [id, p] : dragNodesStart_) to[id] = {p[0] + dx, p[1] + dy};
+            const auto& s = dragFrameStart_;
+            run(makeMoveFrame(dragFrame_, {s[0] + dx, s[1] + dy, s[2] + dx, s[3] + dy}, std::move(to)));
+        }
+        if (!ImGui::IsMouseDown(0)) {
+            doc_.closeMerge();
+            drag_ = Drag::None;
+        }
+        return;
     }
 
     if (drag_ == Drag::Nodes) {
@@ -175,6 +213,7 @@ void NodeCanvas::handleKeys() {
     if (ctrl && keyPressed(GLFW_KEY_V)) paste();
     if (keyPressed(GLFW_KEY_DELETE) || keyPressed(GLFW_KEY_BACKSPACE)) deleteSelection();
     if (!ctrl && keyPressed(GLFW_KEY_F)) frameSelection();
+    if (ctrl && keyPressed(GLFW_KEY_J)) frameAroundSelection();
     if (keyPressed(GLFW_KEY_HOME)) frameAll();
     if (keyPressed(GLFW_KEY_ESCAPE)) {
         if (drag_ == Drag::Link || drag_ == Drag::Box) drag_ = Drag::None;

@@ -19,6 +19,7 @@ inline constexpr double kPinRadius = 5.0;
 inline constexpr double kThumbnailSide = 64.0;
 inline constexpr double kThumbnailPad = 6.0;
 inline constexpr double kGridStep = 32.0;
+inline constexpr double kFramePad = 16.0;  // between a new frame and the nodes it is made around
 inline constexpr double kMinZoom = 0.2, kMaxZoom = 3.0;
 
 // A reroute is drawn narrow: a bend in a link, its two pins and a short title.

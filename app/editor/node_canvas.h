@@ -3,6 +3,7 @@
 #pragma once
 #include <imgui.h>
 
+#include <array>
 #include <functional>
 #include <map>
 #include <optional>
@@ -57,6 +58,12 @@ public:
     void toggleMuteSelection();
     // H: collapses the selected nodes to their title bar, or expands them when every one is collapsed.
     void toggleCollapseSelection();
+    // Ctrl+J: a frame around the selected nodes (Blender's join in frame), one undo step.
+    void frameAroundSelection();
+    // The frame whose title bar is under a screen point (the topmost), if any.
+    std::optional<std::size_t> frameTitleAt(ImVec2 screen) const;
+    // A point on frame `index`'s title bar, for scripts.
+    std::optional<ImVec2> frameTitleScreen(std::size_t index) const;
     // Ctrl+Shift+click on a node: the preview shows that node's value (previewedGraph) until it is
     // Ctrl+Shift+clicked again (or another is).
     void togglePreviewedNode(NodeId node) { previewedNode_ = previewedNode_ == node ? std::nullopt : std::optional<NodeId>(node); }
@@ -91,7 +98,7 @@ public:
     double zoom() const { return zoom_; }
 
 private:
-    enum class Drag { None, Nodes, Link, Box, Pan, Minimap };
+    enum class Drag { None, Nodes, Link, Box, Pan, Minimap, Frame };
     // The minimap's place (screen) and mapping (canvas point → origin + scale); canvas_minimap.cpp.
     struct Minimap {
         ImVec2 min, max;
@@ -111,6 +118,8 @@ private:
     };
 
     void drawGrid(ImDrawList* dl) const;
+    void drawFrames(ImDrawList* dl);
+    void frameMenu();
     void drawLinks(ImDrawList* dl) const;
     void drawNode(ImDrawList* dl, const Node& node, const NodeBadges& badges);
     void drawThumbnail(ImDrawList* dl, const Node& node);
@@ -149,6 +158,10 @@ private:
     Drag drag_ = Drag::None;
     ImVec2 dragStart_{0, 0};
     std::map<NodeId, CanvasPoint> dragNodesStart_;
+    std::size_t dragFrame_ = 0;                  // Drag::Frame: which frame; its rect at the drag's start
+    std::array<double, 4> dragFrameStart_{};
+    std::size_t menuFrame_ = 0;                  // the frame the frame menu edits
+    char frameTitle_[65] = {};
     bool dragMoved_ = false;
     PinHit linkFrom_;                  // the fixed end of a link being dragged
     std::optional<PinRef> detaching_;  // the input whose link was picked up

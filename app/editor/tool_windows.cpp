@@ -26,6 +26,7 @@ const Shortcut kShortcuts[] = {
     {"M", "Mute or unmute the selected nodes (a muted node passes its first input of the same type through)"},
     {"Alt+click a link", "Bend the link through a reroute node there"},
     {"H", "Collapse the selected nodes to their title bar, or expand them"},
+    {"Ctrl+J", "Put the selected nodes in a frame (drag its title to move it with its nodes; right-click it to rename, recolour, delete)"},
     {"Ctrl+Shift+click a node", "Preview that node's value on the surface (again: the material)"},
     {"Shift+P", "Arrange the selected nodes (all when none is selected) in columns from the output"},
     {"Middle drag, Space+drag", "Pan"},

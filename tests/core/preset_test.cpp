@@ -260,6 +260,23 @@ TEST(PresetEditorState, CollapsedNodesRoundTripAndBadEntriesAreDropped) {
     int warnings = 0;
     for (const Diagnostic& d : warned.diagnostics) warnings += d.severity == Severity::Warning && d.pointer.rfind("/editor/collapsed/", 0) == 0;
     EXPECT_EQ(warnings, 2);
+    // Frames: kept in order; a malformed one is a warning and dropped.
+    CanvasFrame frame;
+    frame.title = "Relief";
+    frame.rect = {-10, -20, 300, 200};
+    frame.color = {0.2, 0.5, 0.3};
+    preset.editor.frames = {frame};
+    const std::string framed = serializePreset(preset);
+    const PresetLoad withFrame = parsePreset(framed, "c.json");
+    ASSERT_TRUE(withFrame.preset);
+    EXPECT_EQ(withFrame.preset->editor.frames, preset.editor.frames);
+    std::string badFrame = framed;
+    badFrame.replace(badFrame.find("-10.0"), 5, "400.0");  // x0 > x1
+    const PresetLoad dropped = parsePreset(badFrame, "c.json");
+    ASSERT_TRUE(dropped.preset) << badFrame;
+    EXPECT_TRUE(dropped.preset->editor.frames.empty());
+    EXPECT_TRUE(std::any_of(dropped.diagnostics.begin(), dropped.diagnostics.end(),
+                            [](const Diagnostic& d) { return d.pointer == "/editor/frames/0" && d.severity == Severity::Warning; }));
     // A removed node's entry stays for undo but is not saved.
     preset.graph.nodes.erase(preset.graph.nodes.begin());
     EXPECT_EQ(serializePreset(preset).find("\"collapsed\""), std::string::npos);

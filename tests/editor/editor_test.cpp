@@ -812,6 +812,34 @@ TEST_F(Editor, AnExposedParameterStaysInsideItsOwnRange) {
     ASSERT_EQ(r.exitCode, 0) << r.out;
 }
 
+TEST_F(Editor, CtrlJFramesTheSelectionAndDraggingTheFrameMovesItsNodes) {
+    // #17 item 4, frames: marble's turbulence #3 and add #5 framed, the frame dragged by its title.
+    json s = json::array();
+    s.push_back(act("select", {{"nodes", {3, 5}}}));
+    s.push_back(act("key", {{"keys", "ctrl+j"}}));
+    s.push_back(act("expect", {{"frames", {"Frame"}}, {"history", 1}}));
+    s.push_back(act("drag_frame", {{"index", 0}, {"by", {40, 30}}}));
+    s.push_back(act("expect", {{"history", 2}}));  // the whole drag is one step
+    s.push_back(act("screenshot", {{"path", path("frame.png")}}));
+    s.push_back(act("save", {{"path", path("marble_frame.json")}}));
+    s.push_back(act("undo"));
+    s.push_back(act("undo"));
+    s.push_back(act("expect", {{"can_undo", false}}));  // the frame and its move undone
+    std::ofstream(path("script.json")) << s.dump(1);
+    CommandRun r = relevo("edit " + marblePath() + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    PresetLoad saved = loadPresetFile(path("marble_frame.json")), original = loadPresetFile(marblePath());
+    ASSERT_TRUE(saved.preset && original.preset);
+    ASSERT_EQ(saved.preset->editor.frames.size(), 1u);
+    EXPECT_EQ(saved.preset->editor.frames[0].title, "Frame");
+    for (NodeId id : {3, 5}) {  // inside the frame: moved with it
+        const auto was = original.preset->editor.nodePositions.at(id), now = saved.preset->editor.nodePositions.at(id);
+        EXPECT_NEAR(now[0] - was[0], 40.0, 1.0) << "node " << id;
+        EXPECT_NEAR(now[1] - was[1], 30.0, 1.0) << "node " << id;
+    }
+    EXPECT_EQ(saved.preset->editor.nodePositions.at(12), original.preset->editor.nodePositions.at(12));  // outside: stays
+}
+
 TEST_F(Editor, AGpuResetAutosavesTheWorkAndMakesTheContextsAnew) {
     // llvmpipe never resets, so the reset is simulated where the editor reads
     // glGetGraphicsResetStatus; everything after it is the real recovery: the autosave, new windows

@@ -1,4 +1,7 @@
 // Script actions that are gestures on the canvas, keys and menus.
+#include <array>
+#include <cmath>
+#include <map>
 #include <memory>
 #include <set>
 
@@ -122,6 +125,34 @@ void altClickLink(Steps& s, const json& j) {
     s.idle();
 }
 
+// Drags frame `index` by its title by [dx, dy] canvas units: the frame and the nodes inside it move.
+void dragFrame(Steps& s, const json& j) {
+    const std::size_t index = j["index"].get<std::size_t>();
+    const CanvasPoint by = pointOf(j["by"]);
+    auto before = std::make_shared<std::pair<std::array<double, 4>, std::map<NodeId, CanvasPoint>>>();
+    s.then([index, before](ScriptHost& h) {
+        const auto& frames = h.document().preset().editor.frames;
+        if (index < frames.size()) before->first = frames[index].rect;
+        for (const Node& n : h.document().graph().nodes) before->second[n.id] = h.canvas().nodePosition(n.id);
+    });
+    s.moveTo([index](ScriptHost& h) { return h.canvas().frameTitleScreen(index); }, "frame " + std::to_string(index) + "'s title");
+    s.mouseButton(0, true);
+    for (int i = 1; i <= 4; ++i)
+        s.then([by](ScriptHost& h) {
+            SyntheticInput& in = h.input();
+            in.mouse.x += static_cast<float>(by[0] * h.canvas().zoom() / 4);
+            in.mouse.y += static_cast<float>(by[1] * h.canvas().zoom() / 4);
+        });
+    s.mouseButton(0, false);
+    s.idle();
+    s.then([&s, index, by, before](ScriptHost& h) {
+        const auto& frames = h.document().preset().editor.frames;
+        if (index >= frames.size()) return s.fail("no frame " + std::to_string(index));
+        if (std::abs(frames[index].rect[0] - (before->first[0] + by[0])) > 1.0 || std::abs(frames[index].rect[1] - (before->first[1] + by[1])) > 1.0)
+            s.fail("frame " + std::to_string(index) + " did not move by the drag");
+    });
+}
+
 void move(Steps& s, const json& j) {
     const NodeId node = j["node"].get<int>();
     const CanvasPoint by = pointOf(j["by"]);
@@ -187,6 +218,8 @@ std::vector<ScriptActionDef> canvasActions() {
              pressNode(s, json{{"node", j["node"]}, {"shift", true}}, [] {});
              s.then([](ScriptHost& h) { h.input().ctrl = false; });
          }},
+        {"drag_frame", {{"index", Field::Int, true}, {"by", Field::Point, true}}, "drag a canvas frame by its title by [dx, dy] canvas units",
+         dragFrame},
         {"alt_click_link", {{"from", Field::Pin, true}, {"to", Field::Pin, true}}, "alt+click the middle of the link from → to (inserts a reroute)",
          altClickLink},
         {"detach", {{"input", Field::Pin, true}, {"at", Field::Point, false}}, "drag a link off an input onto empty canvas", detach},

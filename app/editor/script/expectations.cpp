@@ -222,6 +222,11 @@ const std::vector<Expectation>& expectations() {
         {"selected", Field::Ids, selectionIs},
         {"muted", Field::Ids, mutedAre},
         {"collapsed", Field::Ids, collapsedAre},
+        {"frames", Field::Strings, [](ScriptHost& h, const json& v) {  // the canvas frames' titles, in order
+             std::vector<std::string> got;
+             for (const CanvasFrame& f : h.document().preset().editor.frames) got.push_back(f.title);
+             return got == v.get<std::vector<std::string>>() ? std::string() : mismatch("frames", v, json(got).dump());
+         }},
         {"exposed_parameters", Field::Strings, [](ScriptHost& h, const json& v) {  // the Exposed parameters section's names
              std::vector<std::string> got;
              for (const ExposedParameter& e : exposedParameters(h.document().graph())) got.push_back(e.name);
