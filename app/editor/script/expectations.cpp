@@ -53,35 +53,24 @@ std::string paramHolds(ScriptHost& h, const json& p) {
     return want && g.param(*n, p[1].get<std::string>()) == *want ? std::string() : "param " + p.dump() + " does not hold";
 }
 
+// An expected set of node ids against the one found ("muted", "collapsed", "selection").
+std::string idsAre(const char* what, const json& v, const std::set<NodeId>& got) {
+    std::set<NodeId> want;
+    for (const json& e : v) want.insert(e.get<int>());
+    if (want == got) return {};
+    std::string list;
+    for (NodeId id : got) list += (list.empty() ? "" : ",") + std::to_string(id);
+    return mismatch(what, v, "[" + list + "]");
+}
+
 std::string mutedAre(ScriptHost& h, const json& v) {
-    std::set<NodeId> want, got;
-    for (const json& e : v) want.insert(e.get<int>());
+    std::set<NodeId> muted;
     for (const Node& n : h.document().graph().nodes)
-        if (n.muted) got.insert(n.id);
-    if (want == got) return {};
-    std::string list;
-    for (NodeId id : got) list += (list.empty() ? "" : ",") + std::to_string(id);
-    return mismatch("muted", v, "[" + list + "]");
+        if (n.muted) muted.insert(n.id);
+    return idsAre("muted", v, muted);
 }
-
-std::string collapsedAre(ScriptHost& h, const json& v) {
-    std::set<NodeId> want;
-    for (const json& e : v) want.insert(e.get<int>());
-    const std::set<NodeId>& got = h.document().preset().editor.collapsed;
-    if (want == got) return {};
-    std::string list;
-    for (NodeId id : got) list += (list.empty() ? "" : ",") + std::to_string(id);
-    return mismatch("collapsed", v, "[" + list + "]");
-}
-
-std::string selectionIs(ScriptHost& h, const json& v) {
-    std::set<NodeId> want;
-    for (const json& e : v) want.insert(e.get<int>());
-    if (want == h.canvas().selection()) return {};
-    std::string got;
-    for (NodeId id : h.canvas().selection()) got += (got.empty() ? "" : ",") + std::to_string(id);
-    return mismatch("selection", v, "[" + got + "]");
-}
+std::string collapsedAre(ScriptHost& h, const json& v) { return idsAre("collapsed", v, h.document().preset().editor.collapsed); }
+std::string selectionIs(ScriptHost& h, const json& v) { return idsAre("selection", v, h.canvas().selection()); }
 
 std::string recentStartsWith(ScriptHost& h, const json& v) {
     std::vector<std::string> want;
