@@ -298,6 +298,7 @@ void PreviewPanel::draw(const Graph& graph) {
     for (const Diagnostic& d : diagnostics_) errors += d.severity == Severity::Error;
     if (showingOlder()) ImGui::TextColored({1, 0.4f, 0.3f, 1}, "%d problem(s): showing the last good version (see the nodes)", errors);
     else if (!showing(graph)) ImGui::TextDisabled("updating…");
+    else if (shown_->samples > 1) ImGui::TextDisabled("%d×%d each, %d× MSAA", shown_->width, shown_->height, shown_->samples);
     else ImGui::TextDisabled("%d×%d each", shown_->width, shown_->height);
     if (shown_) {
         // Which code drew the images, and a spinner while the generated programs compile.

@@ -62,6 +62,7 @@ public:
     std::optional<EvaluationPath> shownPath() const { return shown_ ? std::optional(shown_->path) : std::nullopt; }
     // Whether the shown tessellated image is the settings' mesh (not the parametric surface).
     bool showingMesh() const { return shown_ && shown_->hasImage && shown_->mesh; }
+    int shownSamples() const { return shown_ && shown_->hasImage ? shown_->samples : 0; }  // the images' MSAA (1: none)
     // The meshes the surface menu's "Mesh…" offers (the shipped ones), and how a chosen file is named
     // in the preset (relative to its folder).
     std::vector<std::string> shippedMeshes;

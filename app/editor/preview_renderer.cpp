@@ -12,6 +12,7 @@
 namespace relevo::editor {
 namespace {
 constexpr int kBakeSize = 256;  // the POM variant's height map
+constexpr int kPreviewSamples = 4;  // MSAA of the tessellated and POM viewports (#17 item 1)
 const ProgramKind kKinds[] = {ProgramKind::Tessellated, ProgramKind::Bake, ProgramKind::Pom};
 
 Diagnostic previewError(std::string message) { return Diagnostic::error(ErrorCode::Gpu, std::move(message)); }
@@ -43,6 +44,10 @@ bool PreviewRenderer::sizeTargets(int set, std::array<int, 2> size) {
             return false;
         }
         t = std::move(*made);
+    }
+    for (auto& m : multisampled_[static_cast<std::size_t>(set)]) {
+        Result<gl::MultisampleTarget> made = gl::MultisampleTarget::create(size[0], size[1], kPreviewSamples);
+        m = made ? std::optional<gl::MultisampleTarget>(std::move(*made)) : std::nullopt;  // else single-sampled
     }
     setSize_[static_cast<std::size_t>(set)] = size;
     return true;
@@ -160,8 +165,10 @@ bool PreviewRenderer::draw(const Graph& graph, const PreviewView& view, int set,
     for (int i = 0; i < 2 && ok; ++i) {
         if (!drawn[i]) continue;
         gl::RenderTarget& t = *targets_[set][i];
-        t.bind();  // before the timer starts: see GpuTimer's llvmpipe note
-        t.clear(glm::vec4(0.09f, 0.09f, 0.11f, 1.0f));
+        const std::optional<gl::MultisampleTarget>& ms = multisampled_[set][i];
+        // Bound before the timer starts: see GpuTimer's llvmpipe note.
+        if (ms) ms->bind(), ms->clear(glm::vec4(0.09f, 0.09f, 0.11f, 1.0f));
+        else t.bind(), t.clear(glm::vec4(0.09f, 0.09f, 0.11f, 1.0f));
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
         timers[i].begin();
@@ -183,6 +190,8 @@ bool PreviewRenderer::draw(const Graph& graph, const PreviewView& view, int set,
             glDepthFunc(GL_LESS);
         }
         glDisable(GL_DEPTH_TEST);
+        if (ms) ms->resolveInto(t);
+        frame.samples = ms ? ms->samples() : 1;
     }
     if (ok && view.difference && differenceProgram_) {
         targets_[set][2]->bind();

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "app/gl/gpu_timer.h"
+#include "app/gl/multisample_target.h"
 #include "app/gl/program.h"
 #include "app/gl/render_target.h"
 #include "app/image/oiio_image_loader.h"
@@ -59,6 +60,7 @@ struct PreviewFrame {
     int compiles = 0;                    // programs compiled for this frame
     EvaluationPath path = EvaluationPath::Specialised;  // what drew the images
     bool mesh = false;                   // the tessellated image shows the settings' mesh, not the surface
+    int samples = 1;                     // multisampling of the tessellated and POM images (1: none)
     bool contextLost = false;            // the render context reported a GPU reset
 };
 
@@ -91,6 +93,9 @@ private:
     OiioImageLoader images_;
     std::unique_ptr<MaterialRenderer> renderer_;
     std::array<std::array<std::optional<gl::RenderTarget>, 3>, kSets> targets_;  // [set][tess, POM, difference]
+    // The tessellated and POM viewports are drawn with kPreviewSamples-fold multisampling into these and
+    // resolved into targets_ (none where the driver has no multisampling: drawn into targets_ directly).
+    std::array<std::array<std::optional<gl::MultisampleTarget>, 2>, kSets> multisampled_;
     std::shared_ptr<gl::LinkedProgram> differenceProgram_;
     gl::VertexArray vao_;
     Diagnostics setupErrors_;

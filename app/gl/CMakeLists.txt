@@ -4,7 +4,8 @@ add_library(relevo_gl STATIC
   program.cpp
   program_binary_cache.cpp
   gpu_timer.cpp
-  render_target.cpp)
+  render_target.cpp
+  multisample_target.cpp)
 target_include_directories(relevo_gl PUBLIC ${PROJECT_SOURCE_DIR})
 # glm is header-only (uniform helpers take glm types); dl is used to probe for libEGL before epoxy would abort;
 # relevo_core for its atomic file writer (the program binary cache).

@@ -211,6 +211,10 @@ const std::vector<Expectation>& expectations() {
         {"selected", Field::Ids, selectionIs},
         {"muted", Field::Ids, mutedAre},
         {"collapsed", Field::Ids, collapsedAre},
+        {"preview_samples_at_least", Field::Int, [](ScriptHost& h, const json& v) {
+             const int got = h.preview().shownSamples();
+             return got >= v.get<int>() ? std::string() : "expected the preview multisampled at least " + v.dump() + "×, got " + std::to_string(got);
+         }},
         {"frames", Field::Strings, [](ScriptHost& h, const json& v) {  // the canvas frames' titles, in order
              std::vector<std::string> got;
              for (const CanvasFrame& f : h.document().preset().editor.frames) got.push_back(f.title);
