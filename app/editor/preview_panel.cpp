@@ -86,6 +86,7 @@ void PreviewPanel::resetCamera() {
 void PreviewPanel::restore(const ViewState& state) {
     camera_ = state.view.camera;
     wireframe = state.view.wireframe;
+    grid = state.view.grid;
     difference = state.view.difference;
     layout = state.view.layout;
     viewportSize_ = state.view.size;
@@ -263,6 +264,8 @@ void PreviewPanel::draw(const Graph& graph) {
         editSettings(s, "lightDirection");
     }
     ImGui::Checkbox("wireframe", &wireframe);
+    ImGui::SameLine();
+    ImGui::Checkbox("grid", &grid);
     ImGui::SameLine();
     ImGui::Checkbox("difference", &difference);
     ImGui::SameLine();

@@ -2,12 +2,14 @@
 #include "app/editor/preview_renderer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "app/mesh/mesh_loader.h"
 
 #include "core/render_settings.h"
 #include "core/shader_library.h"
+#include "core/surface.h"
 
 namespace relevo::editor {
 namespace {
@@ -31,6 +33,12 @@ PreviewRenderer::PreviewRenderer(std::string baseDir, int width, int height, Eva
     gl::ProgramResult diff = gl::compileProgram(sources);
     if (diff.ok()) differenceProgram_ = diff.program;
     else setupErrors_.push_back(previewError("preview difference view: " + diff.errorText()));
+    gl::ProgramSources grid;
+    grid.vertex = shaderFile("programs/preview_grid.vert").value_or("");
+    grid.fragment = shaderFile("programs/preview_grid.frag").value_or("");
+    gl::ProgramResult gridResult = gl::compileProgram(grid);
+    if (gridResult.ok()) gridProgram_ = gridResult.program;
+    else setupErrors_.push_back(previewError("preview ground grid: " + gridResult.errorText()));
 }
 
 bool PreviewRenderer::sizeTargets(int set, std::array<int, 2> size) {
@@ -144,6 +152,28 @@ void PreviewRenderer::syncMesh(const std::string& mesh, Diagnostics& diagnostics
     if (meshError_) diagnostics.push_back(*meshError_);
 }
 
+void PreviewRenderer::drawGrid(const RenderSettings& settings, const OrbitCamera& camera, double aspect) {
+    if (!gridProgram_) return;
+    // Just below the lowest point the relief can reach (the guaranteed bounds), as wide as the camera sees.
+    const DisplacementBounds& b = renderer_->mesh() ? renderer_->meshDisplacementBounds() : renderer_->displacementBounds(settings.surface, settings.shape);
+    const double relief = settings.heightScale * std::max(std::abs(b.height[0]), std::abs(b.height[1]));
+    const double extent = renderer_->mesh() ? 1.0 : surfaceMaxExtent(settings.surface, settings.shape);
+    const double below = settings.surface == SurfaceKind::Plane && !renderer_->mesh() ? relief : extent + relief;
+    gridProgram_->set("u_viewProjection", camera.viewProjection(aspect));
+    gridProgram_->set("u_height", static_cast<float>(-(std::isfinite(below) ? below : extent) - 0.02));
+    gridProgram_->set("u_extent", static_cast<float>(std::max(camera.distance * 3.0, 4.0)));
+    gridProgram_->set("u_spacing", 0.25f);
+    gridProgram_->use();
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);  // the target's alpha stays
+    glBindVertexArray(vao_.id());
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+}
+
 bool PreviewRenderer::draw(const Graph& graph, const PreviewView& view, int set, PreviewFrame& frame) {
     GLint previousFramebuffer = 0;
     GLint viewport[4];
@@ -176,6 +206,7 @@ bool PreviewRenderer::draw(const Graph& graph, const PreviewView& view, int set,
         ok = renderer_->draw(variants[i], settings, view.camera, aspect, diagnostics) && ok;
         counts[i].end();
         timers[i].end();
+        if (view.grid && ok) drawGrid(settings, view.camera, aspect);
         if (view.wireframe && ok) {
             // Edges over the shaded surface, coloured by the normal shading so they stand out.
             RenderSettings lines = settings;

@@ -30,6 +30,7 @@ struct PreviewView {
     bool difference = false;
     PreviewLayout layout = PreviewLayout::SideBySide;
     std::array<int, 2> size{320, 240};  // pixels of each viewport: the panel's, as it is drawn
+    bool grid = true;                   // a ground grid under the object
     bool operator==(const PreviewView&) const = default;
 };
 
@@ -88,6 +89,9 @@ private:
     void syncMesh(const std::string& mesh, Diagnostics& diagnostics);
     // Makes set's images size[0] × size[1] (a resized panel); false when they cannot be made.
     bool sizeTargets(int set, std::array<int, 2> size);
+    // The ground grid under the drawn object (surface or mesh), into the bound target: depth-tested
+    // against the object, not written, so the difference view compares the objects alone.
+    void drawGrid(const RenderSettings& settings, const OrbitCamera& camera, double aspect);
 
     std::array<std::array<int, 2>, kSets> setSize_{};  // each set's images' size
     OiioImageLoader images_;
@@ -97,6 +101,7 @@ private:
     // resolved into targets_ (none where the driver has no multisampling: drawn into targets_ directly).
     std::array<std::array<std::optional<gl::MultisampleTarget>, 2>, kSets> multisampled_;
     std::shared_ptr<gl::LinkedProgram> differenceProgram_;
+    std::shared_ptr<gl::LinkedProgram> gridProgram_;  // programs/preview_grid.*
     gl::VertexArray vao_;
     Diagnostics setupErrors_;
     std::optional<Graph> rendererGraph_;  // what renderer_ holds

@@ -517,6 +517,11 @@ TEST_F(Editor, PreviewViewportsRenderAtThePanelsSize) {
     s.push_back(act("expect", {{"preview_width_at_least", 280}}));
     s.push_back(act("expect", {{"preview_samples_at_least", 4}}));  // MSAA (#17 item 1; llvmpipe has 4)
     s.push_back(act("save_preview", {{"path", path("side.png")}}));
+    s.push_back(act("preview", {{"grid", false}}));  // the ground grid (#17 item 1) off, then on again
+    s.push_back(act("frames", {{"count", 2}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("save_preview", {{"path", path("no_grid.png")}}));
+    s.push_back(act("preview", {{"grid", true}}));
     s.push_back(act("preview", {{"layout", "tessellated"}}));
     s.push_back(act("frames", {{"count", 2}}));
     s.push_back(act("wait_preview"));
@@ -526,6 +531,22 @@ TEST_F(Editor, PreviewViewportsRenderAtThePanelsSize) {
     std::ofstream(path("script.json")) << s.dump(1);
     const CommandRun r = relevo("edit " + marblePath() + " --script " + path("script.json"));
     ASSERT_EQ(r.exitCode, 0) << r.out;
+    // The grid shows around the sphere, never over it: the images differ in the background, and where
+    // the sphere covers a pixel (bright without the grid) they agree, silhouette pixels excepted.
+    const ImagePixels withGrid = loadPng(path("side.png")), withoutGrid = loadPng(path("no_grid.png"));
+    ASSERT_EQ(withGrid.width, withoutGrid.width);
+    ASSERT_EQ(withGrid.height, withoutGrid.height);
+    int differing = 0, sphere = 0, overSphere = 0;
+    for (std::size_t i = 0; i + 3 < withGrid.data.size(); i += 4) {
+        const bool differs = std::abs(withGrid.data[i] - withoutGrid.data[i]) > 2.0f / 255;
+        const bool onSphere = withoutGrid.data[i] > 0.5f;
+        differing += differs;
+        sphere += onSphere;
+        overSphere += differs && onSphere;
+    }
+    EXPECT_GT(differing, 500) << "no ground grid";
+    EXPECT_GT(sphere, 1000);
+    EXPECT_LE(overSphere * 100, sphere) << "the grid is drawn over the sphere";
     const ImagePixels side = loadPng(path("side.png")), single = loadPng(path("single.png"));
     EXPECT_GE(single.width, 2 * side.width - 16);
 }
