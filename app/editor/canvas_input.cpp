@@ -1,5 +1,6 @@
 // The node canvas's mouse and keyboard handlers: gestures become edit commands (link, move, select,
-// box select, pan, zoom, delete, copy/paste) or refusals shown at the mouse.
+// box select, pan, zoom, delete, copy/paste, reroute, frames) or refusals shown at the mouse, and
+// Ctrl+Shift+click picks the node the preview shows.
 #include <GLFW/glfw3.h>
 
 #include <cstdio>

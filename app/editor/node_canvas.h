@@ -1,4 +1,4 @@
-// The node canvas: draws the graph (grid, nodes, typed pins, links, error badges) and turns mouse and
+// The node canvas: draws the graph (grid, frames, nodes, typed pins, links, error badges) and turns mouse and
 // keyboard input into edit commands on the Document. It never writes to the graph itself.
 #pragma once
 #include <imgui.h>

@@ -1,6 +1,7 @@
 // What the live preview draws, without the UI or any thread: the tessellated and the POM variant of
-// a graph (and their difference view) into one of three sets of offscreen images. It runs where its
-// GL context is current: on the preview's worker thread (PreviewWorker), or inline as a fallback.
+// a graph (and their difference view), multisampled and over a ground grid, into one of three sets
+// of offscreen images. It runs where its GL context is current: on the preview's worker thread
+// (PreviewWorker), or inline as a fallback.
 //
 // A graph that fails (invalid, an unreadable image, a compile or link error) keeps the last good
 // graph on the images, drawn with the asked-for view, and reports the failure's diagnostics mapped
