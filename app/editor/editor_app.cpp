@@ -411,8 +411,7 @@ void EditorApp::drop(const std::vector<std::string>& paths) {
             log_.info("drawing the mesh " + p);
             continue;
         }
-        static const std::set<std::string> images{".png", ".jpg", ".jpeg", ".exr", ".tif", ".tiff", ".hdr"};
-        if (!images.count(ext)) {
+        if (!isReadableImagePath(p)) {
             log_.error("dropped file not used (neither a preset, a mesh nor a PNG, JPEG, TIFF, EXR or HDR image): " + p);
             continue;
         }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/editor/param_widgets.h"
+#include "app/image/oiio_image_loader.h"
 #include "core/limits.h"
 #include "core/node_def.h"
 #include "core/settings_table.h"
@@ -17,11 +18,7 @@ namespace relevo::editor {
 namespace {
 constexpr float kLabelWidth = 0.4f;
 
-bool isImageFile(const std::filesystem::path& p) {
-    std::string ext = p.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return ext == ".png" || ext == ".exr" || ext == ".tif" || ext == ".tiff" || ext == ".jpg" || ext == ".jpeg" || ext == ".hdr";
-}
+bool isImageFile(const std::filesystem::path& p) { return isReadableImagePath(p.string()); }
 }  // namespace
 
 bool InspectorPanel::isLinked(NodeId node, const std::string& input) const {

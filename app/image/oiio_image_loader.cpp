@@ -268,4 +268,6 @@ Status writeImage(const std::string& path, const ImagePixels& pixels, int bitsPe
     return writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), {}, options);
 }
 
+bool isReadableImagePath(const std::string& path) { return formatOfExtension(path) != nullptr; }
+
 }  // namespace relevo

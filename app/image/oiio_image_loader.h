@@ -30,6 +30,10 @@ private:
 // Writes pixels (values in [0, 1], top row first) as an image whose format follows the extension, with
 // 8 or 16 bits per channel, or 32 (float: for OpenEXR). Encoded in memory, then saved by writeFileAtomically (options.force as
 // there). An Image error when it cannot be encoded; writeFileAtomically's when it cannot be saved.
+// Whether the path's extension (any case) names a format the loader reads: .png, .jpg, .jpeg, .tif,
+// .tiff, .exr, .hdr (the one list; the editor's drop and file picker ask this).
+bool isReadableImagePath(const std::string& path);
+
 Status writeImage(const std::string& path, const ImagePixels& pixels, int bitsPerChannel, const AtomicWriteOptions& options = {});
 
 }  // namespace relevo
