@@ -27,18 +27,18 @@ PreviewRenderer::PreviewRenderer(std::string baseDir, int width, int height, Eva
     renderer_ = std::make_unique<MaterialRenderer>(&images_, std::move(baseDir), maxLevel);
     renderer_->setEvaluationPath(path);
     for (int set = 0; set < kSets; ++set) sizeTargets(set, {width, height});
+    differenceProgram_ = previewProgram("programs/fullscreen.vert", "programs/preview_difference.frag", "preview difference view");
+    gridProgram_ = previewProgram("programs/preview_grid.vert", "programs/preview_grid.frag", "preview ground grid");
+}
+
+std::shared_ptr<gl::LinkedProgram> PreviewRenderer::previewProgram(const char* vertex, const char* fragment, const std::string& what) {
     gl::ProgramSources sources;
-    sources.vertex = shaderFile("programs/fullscreen.vert").value_or("");
-    sources.fragment = shaderFile("programs/preview_difference.frag").value_or("");
-    gl::ProgramResult diff = gl::compileProgram(sources);
-    if (diff.ok()) differenceProgram_ = diff.program;
-    else setupErrors_.push_back(previewError("preview difference view: " + diff.errorText()));
-    gl::ProgramSources grid;
-    grid.vertex = shaderFile("programs/preview_grid.vert").value_or("");
-    grid.fragment = shaderFile("programs/preview_grid.frag").value_or("");
-    gl::ProgramResult gridResult = gl::compileProgram(grid);
-    if (gridResult.ok()) gridProgram_ = gridResult.program;
-    else setupErrors_.push_back(previewError("preview ground grid: " + gridResult.errorText()));
+    sources.vertex = shaderFile(vertex).value_or("");
+    sources.fragment = shaderFile(fragment).value_or("");
+    gl::ProgramResult made = gl::compileProgram(sources);
+    if (made.ok()) return made.program;
+    setupErrors_.push_back(previewError(what + ": " + made.errorText()));
+    return nullptr;
 }
 
 bool PreviewRenderer::sizeTargets(int set, std::array<int, 2> size) {

@@ -93,6 +93,8 @@ private:
     // The ground grid under the drawn object (surface or mesh), into the bound target: depth-tested
     // against the object, not written, so the difference view compares the objects alone.
     void drawGrid(const RenderSettings& settings, const OrbitCamera& camera, double aspect);
+    // One of the preview's own programs (difference view, grid); null with a setup error when it fails.
+    std::shared_ptr<gl::LinkedProgram> previewProgram(const char* vertex, const char* fragment, const std::string& what);
 
     std::array<std::array<int, 2>, kSets> setSize_{};  // each set's images' size
     OiioImageLoader images_;
