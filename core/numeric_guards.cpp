@@ -67,12 +67,10 @@ struct ConstantInput {
     std::string source;
 };
 
-ConstantInput constantInputB(const Graph& graph, const Node& node, const NodeDef& def) {
+ConstantInput constantInputB(const Graph& graph, const std::map<PinRef, PinRef>& sourceOf, const Node& node, const NodeDef& def) {
     ConstantInput c;
-    const Link* link = nullptr;
-    for (const Link& l : graph.links)
-        if (l.to.node == node.id && l.to.pin == "b") link = &l;
-    if (!link) {
+    const auto link = sourceOf.find({node.id, "b"});
+    if (link == sourceOf.end()) {
         for (const PinDef& pin : def.inputs)
             if (pin.name == "b" && pin.fallback == InputDefault::Constant) {
                 c.known = true;
@@ -83,7 +81,7 @@ ConstantInput constantInputB(const Graph& graph, const Node& node, const NodeDef
             }
         return c;
     }
-    const Node* from = graph.findNode(link->from.node);
+    const Node* from = graph.findNode(link->second.node);
     if (!from) return c;
     const std::string id = std::to_string(from->id);
     if (from->type == "constant" || from->type == "parameter") {
@@ -101,8 +99,9 @@ ConstantInput constantInputB(const Graph& graph, const Node& node, const NodeDef
     return c;
 }
 
-void checkDivide(const Graph& graph, const Node& node, std::size_t index, const NodeDef& def, const Warner& warn) {
-    const ConstantInput b = constantInputB(graph, node, def);
+void checkDivide(const Graph& graph, const std::map<PinRef, PinRef>& sourceOf, const Node& node, std::size_t index, const NodeDef& def,
+                 const Warner& warn) {
+    const ConstantInput b = constantInputB(graph, sourceOf, node, def);
     if (!b.known) return;
     std::string shown, zeroIn;
     bool zero = false, zeroOnlyInFloat = true;
@@ -124,12 +123,12 @@ void checkDivide(const Graph& graph, const Node& node, std::size_t index, const 
 
 }  // namespace
 
-void appendNumericGuardWarnings(const Graph& graph, Diagnostics& diagnostics) {
+void appendNumericGuardWarnings(const Graph& graph, const std::map<PinRef, PinRef>& sourceOf, Diagnostics& diagnostics) {
     const Warner warn{diagnostics};
     for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
         const Node& node = graph.nodes[i];
         const NodeDef* def = findNodeDef(node.type);
-        if (!def) continue;
+        if (!def || node.muted) continue;
         // The definitions' own rules between parameters (remap's span: remapFloat32Warnings).
         if (def->paramWarnings) {
             std::vector<ParamWarning> found;
@@ -137,7 +136,7 @@ void appendNumericGuardWarnings(const Graph& graph, Diagnostics& diagnostics) {
             for (ParamWarning& w : found) warn(node, i, "/params/" + w.param, std::move(w.message));
         }
         // A rule of the graph around the node (what is linked into b), not of its parameters.
-        if (node.type == "divide") checkDivide(graph, node, i, *def, warn);
+        if (node.type == "divide") checkDivide(graph, sourceOf, node, i, *def, warn);
     }
 }
 

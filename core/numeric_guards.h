@@ -4,6 +4,7 @@
 // are warnings: the material is valid, `relevo validate` prints them and exits 0. docs/LIMITS.md,
 // "Numeric guards", gives the rules.
 #pragma once
+#include <map>
 #include <vector>
 
 #include "core/diagnostic.h"
@@ -14,10 +15,11 @@ namespace relevo {
 
 // Appends a warning for each problem of the graph to diagnostics; each names the node (nodeId), the
 // parameter or input and has the JSON pointer of the node's entry (/nodes/N/params/NAME or /nodes/N).
-// Meant for a graph that validated without errors (ids unique, links resolved); validate() calls it.
-// The rules between a node's parameters are its definition's (NodeDef::paramWarnings); the rule on
-// what a divide's b input is linked from is the graph's, here.
-void appendNumericGuardWarnings(const Graph& graph, Diagnostics& diagnostics);
+// Meant for a graph that validated without errors (ids unique, links resolved); validate() calls it
+// with its sourceOf (input → the output linked into it, muted nodes bypassed), and muted nodes, which
+// are not evaluated, are not judged. The rules between a node's parameters are its definition's
+// (NodeDef::paramWarnings); the rule on what a divide's b input is linked from is the graph's, here.
+void appendNumericGuardWarnings(const Graph& graph, const std::map<PinRef, PinRef>& sourceOf, Diagnostics& diagnostics);
 
 // remap's rule (its NodeDef::paramWarnings): inMax − inMin zero or subnormal in float32, or a scale
 // (outMax − outMin) / (inMax − inMin) beyond float32's range; the warnings are about inMax.

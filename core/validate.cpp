@@ -36,7 +36,7 @@ public:
         if (result_.ok) checkCost();
         if (!result_.ok) result_.order.clear();
         if (result_.ok) checkFloatPrecision();
-        if (result_.ok) appendNumericGuardWarnings(graph_, result_.diagnostics);  // core/numeric_guards.h
+        if (result_.ok) appendNumericGuardWarnings(graph_, result_.sourceOf, result_.diagnostics);  // core/numeric_guards.h
         return std::move(result_);
     }
 

@@ -157,12 +157,28 @@ TEST(NumericGuards, DivideByAVectorWithAZeroComponentWarns) {
     b.set(a, "value", ParamValue::makeVec3(1, 1, 1)).set(zero, "value", ParamValue::makeVec3(1, 0, 2));
     b.link(a, "out", divide, "a").link(zero, "out", divide, "b");
     Diagnostics w;
-    appendNumericGuardWarnings(g, w);
+    appendNumericGuardWarnings(g, validate(g).sourceOf, w);
     ASSERT_EQ(w.size(), 1u);
     EXPECT_EQ(w[0].severity, Severity::Warning);
     EXPECT_EQ(w[0].nodeId, divide);
     EXPECT_NE(w[0].message.find("constant_vec3 node " + std::to_string(zero) + " whose 'value' is (1, 0, 2)"), std::string::npos)
         << w[0].message;
+}
+
+// A constant zero reaching b through a muted node (bypassed: validate()) still warns; a muted divide
+// (not evaluated) does not.
+TEST(NumericGuards, DivideByZeroThroughAMutedNodeWarnsAndAMutedDivideDoesNot) {
+    Graph g;
+    GraphBuilder b(g);
+    const NodeId a = b.constant(1.0), zero = b.constant(0.0), pass = b.add("abs"), divide = b.add("divide"), out = b.add("output");
+    b.link(a, "out", divide, "a").link(zero, "out", pass, "x").link(pass, "out", divide, "b").link(divide, "out", out, "displacement");
+    EXPECT_TRUE(warningsOf(validate(g)).empty()) << "abs(0) is not a constant source";
+    g.findNode(pass)->muted = true;
+    const Diagnostics w = warningsOf(validate(g));
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_NE(w[0].message.find("constant node " + std::to_string(zero)), std::string::npos) << w[0].message;
+    g.findNode(divide)->muted = true;
+    EXPECT_TRUE(warningsOf(validate(g)).empty());
 }
 
 TEST(NumericGuards, DivideByANonZeroOrVaryingInputGivesNoWarning) {
