@@ -290,7 +290,8 @@ void readFrames(Reader& r, const json& j, const std::string& at, std::vector<Can
         r.warning(ErrorCode::Schema, at, "expected an array of frames; ignored");
         return;
     }
-    for (std::size_t i = 0; i < j.size() && frames.size() < limits::kEditorFrames; ++i) {
+    // At most kEditorFrames entries are looked at, valid or not: a huge array costs one warning.
+    for (std::size_t i = 0; i < std::min(j.size(), limits::kEditorFrames); ++i) {
         const std::string p = at + "/" + std::to_string(i);
         const json& f = j[i];
         Diagnostics scratch;
@@ -318,6 +319,8 @@ void readEditor(Reader& r, const json& j, const Graph& graph, EditorState& e) {
     if (j.contains("collapsed")) {
         const json& collapsed = j["collapsed"];
         if (!collapsed.is_array()) r.warning(ErrorCode::Schema, at + "/collapsed", "expected an array of node ids; ignored");
+        else if (collapsed.size() > limits::kNodes)
+            r.warning(ErrorCode::Limit, at + "/collapsed", "more entries than a graph has nodes; ignored");
         else
             for (std::size_t i = 0; i < collapsed.size(); ++i) {
                 const json& id = collapsed[i];

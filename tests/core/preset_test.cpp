@@ -9,6 +9,7 @@
 
 #include "core/edit_commands.h"
 #include "core/graph_builder.h"
+#include "core/limits.h"
 #include "core/preset.h"
 #include "test_support.h"
 #include "tests/support/files.h"
@@ -277,6 +278,14 @@ TEST(PresetEditorState, CollapsedNodesRoundTripAndBadEntriesAreDropped) {
     EXPECT_TRUE(dropped.preset->editor.frames.empty());
     EXPECT_TRUE(std::any_of(dropped.diagnostics.begin(), dropped.diagnostics.end(),
                             [](const Diagnostic& d) { return d.pointer == "/editor/frames/0" && d.severity == Severity::Warning; }));
+    // Past the limit: 256 kept, one warning for the rest.
+    preset.editor.frames.assign(300, frame);
+    const PresetLoad many = parsePreset(serializePreset(preset), "c.json");
+    ASSERT_TRUE(many.preset);
+    EXPECT_EQ(many.preset->editor.frames.size(), limits::kEditorFrames);
+    EXPECT_TRUE(std::any_of(many.diagnostics.begin(), many.diagnostics.end(),
+                            [](const Diagnostic& d) { return d.pointer == "/editor/frames" && d.code == ErrorCode::Limit; }));
+    preset.editor.frames.clear();
     // A removed node's entry stays for undo but is not saved.
     preset.graph.nodes.erase(preset.graph.nodes.begin());
     EXPECT_EQ(serializePreset(preset).find("\"collapsed\""), std::string::npos);
