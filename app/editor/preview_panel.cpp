@@ -1,6 +1,7 @@
 // The preview panel: tessellated and POM variants, rendered offscreen when something changed.
 #include "app/editor/preview_panel.h"
 
+#include <epoxy/gl.h>
 #include <imgui.h>
 
 #include <algorithm>
@@ -38,6 +39,9 @@ PreviewPanel::PreviewPanel(std::string baseDir, int width, int height, std::func
     if (bindCompileContext)
         compiler_ = std::make_unique<PreviewWorker>(std::move(bindCompileContext), std::move(baseDir), width, height,
                                                     EvaluationPath::Specialised, false);
+    // Measured on llvmpipe (2 cores): marble's first preview 1.4 s single-sampled, 3.0 s with 4× MSAA.
+    const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    msaa = !(renderer && std::string(renderer).find("llvmpipe") != std::string::npos);
 }
 
 PreviewPanel::~PreviewPanel() {
@@ -87,6 +91,7 @@ void PreviewPanel::restore(const ViewState& state) {
     camera_ = state.view.camera;
     wireframe = state.view.wireframe;
     grid = state.view.grid;
+    msaa = state.view.msaa;
     difference = state.view.difference;
     layout = state.view.layout;
     viewportSize_ = state.view.size;
@@ -266,6 +271,8 @@ void PreviewPanel::draw(const Graph& graph) {
     ImGui::Checkbox("wireframe", &wireframe);
     ImGui::SameLine();
     ImGui::Checkbox("grid", &grid);
+    ImGui::SameLine();
+    ImGui::Checkbox("MSAA", &msaa);
     ImGui::SameLine();
     ImGui::Checkbox("difference", &difference);
     ImGui::SameLine();

@@ -89,6 +89,8 @@ public:
     void resetCamera();
     bool wireframe = false;
     bool grid = true;  // the ground grid under the object
+    // 4× MSAA; off by default on a software rasteriser (llvmpipe), where it doubles the preview's time.
+    bool msaa = true;
     bool difference = false;
     PreviewLayout layout = PreviewLayout::SideBySide;
     // The size the viewports were last drawn at, in the framebuffer's pixels (what is rendered), and
@@ -105,7 +107,7 @@ private:
     // The surface combo: a parametric surface, or "Mesh…" (a popup of meshes and a path field).
     void drawSurfaceChooser(MaterialSettings s);
     char meshPath_[512] = {};
-    PreviewView view() const { return {camera_, wireframe, difference, layout, viewportSize_, grid}; }
+    PreviewView view() const { return {camera_, wireframe, difference, layout, viewportSize_, grid, msaa}; }
     // The graph's image file versions, looked at again when the graph changes or half a second passed.
     std::vector<std::string> imageFiles(const Graph& graph);
     void drawViewport(int index, const char* label, float w, float h);

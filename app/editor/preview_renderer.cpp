@@ -195,7 +195,7 @@ bool PreviewRenderer::draw(const Graph& graph, const PreviewView& view, int set,
     for (int i = 0; i < 2 && ok; ++i) {
         if (!drawn[i]) continue;
         gl::RenderTarget& t = *targets_[set][i];
-        const std::optional<gl::MultisampleTarget>& ms = multisampled_[set][i];
+        const gl::MultisampleTarget* ms = view.msaa && multisampled_[set][i] ? &*multisampled_[set][i] : nullptr;
         // Bound before the timer starts: see GpuTimer's llvmpipe note.
         if (ms) ms->bind(), ms->clear(glm::vec4(0.09f, 0.09f, 0.11f, 1.0f));
         else t.bind(), t.clear(glm::vec4(0.09f, 0.09f, 0.11f, 1.0f));

@@ -32,6 +32,7 @@ struct PreviewView {
     PreviewLayout layout = PreviewLayout::SideBySide;
     std::array<int, 2> size{320, 240};  // pixels of each viewport: the panel's, as it is drawn
     bool grid = true;                   // a ground grid under the object
+    bool msaa = true;                   // multisampled tessellated and POM images (where the driver has it)
     bool operator==(const PreviewView&) const = default;
 };
 

@@ -515,7 +515,10 @@ TEST_F(Editor, PreviewViewportsRenderAtThePanelsSize) {
     json s = json::array();
     s.push_back(act("wait_preview"));
     s.push_back(act("expect", {{"preview_width_at_least", 280}}));
-    s.push_back(act("expect", {{"preview_samples_at_least", 4}}));  // MSAA (#17 item 1; llvmpipe has 4)
+    s.push_back(act("preview", {{"msaa", true}}));  // MSAA (#17 item 1): off by default on llvmpipe, which has 4×
+    s.push_back(act("frames", {{"count", 2}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("expect", {{"preview_samples_at_least", 4}}));
     s.push_back(act("save_preview", {{"path", path("side.png")}}));
     s.push_back(act("preview", {{"grid", false}}));  // the ground grid (#17 item 1) off, then on again
     s.push_back(act("frames", {{"count", 2}}));

@@ -52,6 +52,7 @@ void previewControls(Steps& s, const json& j) {
         PreviewPanel& p = h.preview();
         if (j.contains("wireframe")) p.wireframe = j["wireframe"].get<bool>();
         if (j.contains("grid")) p.grid = j["grid"].get<bool>();
+        if (j.contains("msaa")) p.msaa = j["msaa"].get<bool>();
         if (j.contains("difference")) p.difference = j["difference"].get<bool>();
         if (j.contains("layout")) {
             const std::string l = j["layout"].get<std::string>();
@@ -102,10 +103,10 @@ std::vector<ScriptActionDef> previewActions() {
          waitPreview},
         {"save_preview", {{"path", Field::String, true}, {"viewport", Field::String, false}},
          "write a preview viewport's image (tess, pom or difference; default tess) as a PNG", savePreview},
-        {"preview", {{"wireframe", Field::Bool, false}, {"grid", Field::Bool, false}, {"difference", Field::Bool, false}, {"reset", Field::Bool, false},
+        {"preview", {{"wireframe", Field::Bool, false}, {"grid", Field::Bool, false}, {"msaa", Field::Bool, false}, {"difference", Field::Bool, false}, {"reset", Field::Bool, false},
                      {"rotate", Field::Point, false}, {"zoom", Field::Number, false}, {"pan", Field::Point, false},
                      {"layout", Field::String, false}},
-         "preview controls: wireframe, ground grid, difference view, reset camera, rotate [daz, del] degrees, zoom factor, pan [dx, dy], layout (side_by_side, tessellated, pom)",
+         "preview controls: wireframe, ground grid, MSAA, difference view, reset camera, rotate [daz, del] degrees, zoom factor, pan [dx, dy], layout (side_by_side, tessellated, pom)",
          previewControls, [](const json& a) -> std::optional<std::pair<std::string, std::string>> {
              if (!a.contains("layout")) return std::nullopt;
              const std::string l = a["layout"].get<std::string>();
