@@ -7,14 +7,8 @@
 namespace relevo::cli {
 
 Result<std::shared_ptr<const TriangleMesh>> meshFrom(const Args& args, const Preset& preset, const std::string& presetPath) {
-    std::string path;
-    if (auto flag = args.value("--mesh")) path = *flag;
-    else if (!preset.graph.settings.mesh.empty())
-        path = (std::filesystem::path(presetPath).parent_path() / preset.graph.settings.mesh).lexically_normal().string();
-    if (path.empty()) return std::shared_ptr<const TriangleMesh>();
-    Result<TriangleMesh> mesh = loadMesh(path);
-    if (!mesh) return std::move(mesh).error();
-    return std::make_shared<const TriangleMesh>(std::move(*mesh));
+    if (auto flag = args.value("--mesh")) return loadMeshShared(*flag);
+    return loadMeshShared(preset.graph.settings.mesh, std::filesystem::path(presetPath).parent_path().string());
 }
 
 }  // namespace relevo::cli

@@ -43,15 +43,6 @@ ExportInputs exportInputs(const std::string& documentPath, const std::string& fo
     return inputs;
 }
 
-// The document's "mesh" setting (relative to its folder), loaded as relevo export loads it; null when
-// there is none.
-Result<std::shared_ptr<const TriangleMesh>> documentMesh(const Graph& graph, const std::string& folder) {
-    if (graph.settings.mesh.empty()) return std::shared_ptr<const TriangleMesh>();
-    Result<TriangleMesh> mesh = loadMesh((fs::path(folder) / graph.settings.mesh).lexically_normal().string());
-    if (!mesh) return std::move(mesh).error();
-    return std::make_shared<const TriangleMesh>(std::move(*mesh));
-}
-
 // Without a GL context: everything but the maps, with the guaranteed bounds sizing and framing.
 Status exportWithoutMaps(const Graph& graph, const std::string& documentPath, const std::string& folder, const std::string& dir) {
     RenderSettings settings = renderSettingsFor(graph.settings);
@@ -59,7 +50,7 @@ Status exportWithoutMaps(const Graph& graph, const std::string& documentPath, co
     const ValidatedGraph validated = validate(graph);
     applyDisplacementBounds(settings, displacementBoundsOf(graphBounds(graph, validated, surfaceDomain(settings.surface, settings.shape),
                                                                        &images, folder)));
-    auto mesh = documentMesh(graph, folder);
+    auto mesh = loadMeshShared(graph.settings.mesh, folder);  // as relevo export loads it
     if (!mesh) return std::move(mesh).error();
     ExportInputs inputs = exportInputs(documentPath, folder, settings, &images);
     if (*mesh)
@@ -82,7 +73,7 @@ Status exportWithMaps(const Graph& graph, const std::string& documentPath, const
     settings.heightRange = {baked->hmin, baked->hmax};
     applyDisplacementBounds(settings, renderer.displacementBounds(settings.surface, settings.shape));
     ExportInputs inputs = exportInputs(documentPath, folder, settings, &images);
-    auto mesh = documentMesh(graph, folder);
+    auto mesh = loadMeshShared(graph.settings.mesh, folder);  // as relevo export loads it
     if (!mesh) return std::move(mesh).error();
     if (*mesh) {
         if (Status uploaded = renderer.setMesh(*mesh); !uploaded) return uploaded;

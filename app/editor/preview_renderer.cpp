@@ -142,9 +142,8 @@ void PreviewRenderer::syncMesh(const std::string& mesh, Diagnostics& diagnostics
         meshError_.reset();
         Status set = renderer_->setMesh(nullptr);
         if (!mesh.empty()) {
-            const std::string path = (std::filesystem::path(baseDir_) / mesh).lexically_normal().string();
-            Result<TriangleMesh> loaded = loadMesh(path);
-            if (loaded) set = renderer_->setMesh(std::make_shared<const TriangleMesh>(std::move(*loaded)));
+            Result<std::shared_ptr<const TriangleMesh>> loaded = loadMeshShared(mesh, baseDir_);
+            if (loaded) set = renderer_->setMesh(std::move(*loaded));
             else set = std::move(loaded).error();
         }
         if (!set) meshError_ = std::move(set).error();

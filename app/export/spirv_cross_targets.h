@@ -6,9 +6,9 @@
 //   vertex                   yes                                yes
 //   tessellation control     no: no hull shaders; it throws     yes: a compute kernel writing the
 //                            "Unsupported builtin in HLSL: 8"   tessellation factors and patch data
-//                            (gl_InvocationID)                  to buffers (Metal's model)
+//                            (the invocation-id built-in)       to buffers (Metal's model)
 //   tessellation evaluation  no: no domain shaders; it throws   yes: a [[patch(quad, N)]] post-
-//                            "... 13" (gl_TessCoord)            tessellation vertex function
+//                            "... 13" (the tess-coord built-in) tessellation vertex function
 //   fragment                 yes                                yes
 #pragma once
 #include <string>

@@ -60,4 +60,11 @@ Result<TriangleMesh> loadMesh(const std::string& path) {
     return std::move(loaded->mesh);
 }
 
+Result<std::shared_ptr<const TriangleMesh>> loadMeshShared(const std::string& setting, const std::string& folder) {
+    if (setting.empty()) return std::shared_ptr<const TriangleMesh>();
+    Result<TriangleMesh> mesh = loadMesh((std::filesystem::path(folder) / setting).lexically_normal().string());
+    if (!mesh) return std::move(mesh).error();
+    return std::make_shared<const TriangleMesh>(std::move(*mesh));
+}
+
 }  // namespace relevo

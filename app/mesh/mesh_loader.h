@@ -3,6 +3,7 @@
 // the unit sphere (core/mesh_geometry.h). Every refusal names the file and the place: the line of an
 // OBJ, the JSON pointer of a glTF. Limits: core/limits.h (docs/LIMITS.md, "Meshes").
 #pragma once
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -39,5 +40,10 @@ Result<LoadedMesh> loadMeshFromMemory(std::string_view bytes, const std::string&
 // FIFO, device or folder is opened blocking or read). A .gltf's external buffers come from its folder.
 Result<LoadedMesh> loadMeshWithFit(const std::string& path);
 Result<TriangleMesh> loadMesh(const std::string& path);
+
+// A preset's "mesh" setting, relative to the preset's folder (or a path to a mesh file: folder ""),
+// loaded as loadMesh loads it; null for an empty setting. The one resolution the command line, the
+// editor's preview and its export share.
+Result<std::shared_ptr<const TriangleMesh>> loadMeshShared(const std::string& setting, const std::string& folder = "");
 
 }  // namespace relevo

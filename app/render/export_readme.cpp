@@ -28,7 +28,7 @@ std::string exportReadme(const Json& m) {
         out << "\n";
     }
     out << "- `material.glsl`: " << m["materialLibrary"]["functions"].size()
-        << " functions (see its header); paste it after your own `#version 450` line.\n";
+        << " functions (see its header); paste it after your own shader's version directive (GLSL 4.50).\n";
     if (m["maps"]["baked"].get<bool>())
         out << "- `height.exr` / `height.png`, `normal.exr` / `normal.png`: the maps baked at " << text(m["maps"]["size"][0])
             << "², height range " << text(m["maps"]["heightRange"]) << ".\n";
