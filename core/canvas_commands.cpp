@@ -1,10 +1,11 @@
 // The edit commands of the canvas's own state (the preset's EditorState beside node positions):
-// collapsed nodes and frames. Like every command, each records what it changed for revert.
+// collapsed nodes, frames and node groups. Like every command, each records what it changed for revert.
 #include <optional>
 
 #include "core/edit_command_support.h"
 #include "core/edit_commands.h"
 #include "core/limits.h"
+#include "core/node_groups.h"
 
 namespace relevo {
 namespace {
@@ -93,8 +94,65 @@ private:
     bool recorded_ = false;
 };
 
+// The node groups replaced as a whole (group, ungroup, rename), checked against the graph.
+class SetNodeGroups final : public EditCommand {
+public:
+    SetNodeGroups(std::vector<NodeGroup> groups, std::string description) : to_(std::move(groups)), description_(std::move(description)) {}
+    Status apply(Preset& p) override {
+        if (auto problem = groupsProblem(p.graph, to_)) return Diagnostic::error(ErrorCode::Edit, *problem);
+        from_ = p.editor.groups;
+        p.editor.groups = to_;
+        return {};
+    }
+    void revert(Preset& p) override { p.editor.groups = from_; }
+    std::string description() const override { return description_; }
+
+private:
+    std::vector<NodeGroup> to_, from_;
+    std::string description_;
+};
+
+// Another command whose new nodes join group `index`: what is added inside an opened group stays in it.
+class IntoNodeGroup final : public EditCommand, public CreatesNodes {
+public:
+    IntoNodeGroup(std::unique_ptr<EditCommand> inner, std::size_t index) : inner_(std::move(inner)), index_(index) {}
+    Status apply(Preset& p) override {
+        if (index_ >= p.editor.groups.size()) return Diagnostic::error(ErrorCode::Edit, "no group " + std::to_string(index_));
+        std::set<NodeId> before;
+        for (const Node& n : p.graph.nodes) before.insert(n.id);
+        groupsBefore_ = p.editor.groups;
+        if (Status done = inner_->apply(p); !done) return done;
+        if (index_ < p.editor.groups.size())
+            for (const Node& n : p.graph.nodes)
+                if (!before.count(n.id)) p.editor.groups[index_].nodes.insert(n.id);
+        return {};
+    }
+    void revert(Preset& p) override {
+        inner_->revert(p);
+        p.editor.groups = groupsBefore_;
+    }
+    std::string description() const override { return inner_->description(); }
+    std::string mergeKey() const override { return inner_->mergeKey(); }
+    void mergeFrom(const EditCommand& later) override {
+        const auto* l = dynamic_cast<const IntoNodeGroup*>(&later);
+        inner_->mergeFrom(l ? *l->inner_ : later);
+    }
+    std::vector<NodeId> created() const override { return createdNodes(*inner_); }
+
+private:
+    std::unique_ptr<EditCommand> inner_;
+    std::size_t index_;
+    std::vector<NodeGroup> groupsBefore_;
+};
+
 }  // namespace
 
+std::unique_ptr<EditCommand> makeSetNodeGroups(std::vector<NodeGroup> groups, std::string description) {
+    return std::make_unique<SetNodeGroups>(std::move(groups), std::move(description));
+}
+std::unique_ptr<EditCommand> makeIntoNodeGroup(std::unique_ptr<EditCommand> command, std::size_t group) {
+    return std::make_unique<IntoNodeGroup>(std::move(command), group);
+}
 std::unique_ptr<EditCommand> makeSetFrames(std::vector<CanvasFrame> frames, std::string description) {
     return std::make_unique<SetFrames>(std::move(frames), std::move(description));
 }

@@ -2,6 +2,7 @@
 #pragma once
 #include <set>
 #include <string>
+#include <vector>
 
 #include "core/graph.h"
 #include "core/result.h"
@@ -21,5 +22,12 @@ inline Status nodesExist(const Graph& graph, const std::set<NodeId>& nodes) {
         if (!graph.findNode(id)) return Diagnostic::error(ErrorCode::Edit, "no node " + std::to_string(id));
     return {};
 }
+
+// A command that makes nodes says which (createdNodes, for the selection after it).
+class CreatesNodes {
+public:
+    virtual ~CreatesNodes() = default;
+    virtual std::vector<NodeId> created() const = 0;
+};
 
 }  // namespace relevo

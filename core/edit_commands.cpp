@@ -155,11 +155,18 @@ struct Removal {
     std::vector<std::pair<std::size_t, Node>> nodes;
     std::vector<std::pair<std::size_t, Link>> links;
     std::map<NodeId, CanvasPoint> positions;
+    std::vector<NodeGroup> groups;  // editor.groups before: removed nodes leave their group, an emptied group goes
 
     void take(Preset& p, const std::set<NodeId>& ids, const std::function<bool(const Link&)>& extraLinks = {}) {
         nodes.clear();
         links.clear();
         positions.clear();
+        groups = p.editor.groups;
+        for (NodeGroup& g : p.editor.groups) {
+            for (NodeId id : ids) g.nodes.erase(id);
+            for (auto* pins : {&g.inputs, &g.outputs}) std::erase_if(*pins, [&](const PinRef& pin) { return ids.count(pin.node) > 0; });
+        }
+        std::erase_if(p.editor.groups, [](const NodeGroup& g) { return g.nodes.empty(); });
         std::vector<Link> keptLinks;
         for (std::size_t i = 0; i < p.graph.links.size(); ++i) {
             const Link& l = p.graph.links[i];
@@ -184,14 +191,10 @@ struct Removal {
         for (const auto& [i, n] : nodes) p.graph.nodes.insert(p.graph.nodes.begin() + static_cast<long>(i), n);
         for (const auto& [i, l] : links) p.graph.links.insert(p.graph.links.begin() + static_cast<long>(i), l);
         for (const auto& [id, pos] : positions) p.editor.nodePositions[id] = pos;
+        p.editor.groups = groups;
     }
 };
 
-class CreatesNodes {
-public:
-    virtual ~CreatesNodes() = default;
-    virtual std::vector<NodeId> created() const = 0;
-};
 
 class AddNode final : public EditCommand, public CreatesNodes {
 public:

@@ -80,6 +80,11 @@ std::unique_ptr<EditCommand> makeSetMuted(std::set<NodeId> nodes, bool muted);
 std::unique_ptr<EditCommand> makeSetFrames(std::vector<CanvasFrame> frames, std::string description);
 // Frame `index` moved to rect with the nodes inside it at their new positions; merged while a drag lasts.
 std::unique_ptr<EditCommand> makeMoveFrame(std::size_t index, std::array<double, 4> rect, std::map<NodeId, CanvasPoint> nodes);
+// The node groups replaced as a whole (group, ungroup, rename); refused when they do not fit the graph
+// (groupsProblem, core/node_groups.h).
+std::unique_ptr<EditCommand> makeSetNodeGroups(std::vector<NodeGroup> groups, std::string description);
+// `command`, with the nodes it creates joining group `group` (the group opened on the canvas).
+std::unique_ptr<EditCommand> makeIntoNodeGroup(std::unique_ptr<EditCommand> command, std::size_t group);
 // Collapses the nodes to their title bar (or expands them): the preset's editor state.
 std::unique_ptr<EditCommand> makeSetCollapsed(std::set<NodeId> nodes, bool collapsed);
 // what names the setting for History and merging, e.g. "height scale".

@@ -10,6 +10,7 @@ inline constexpr std::size_t kNodes = 2048;
 inline constexpr std::size_t kLinks = 8192;
 inline constexpr std::size_t kStringBytes = 1024;  // any string in a preset; node definitions may set less
 inline constexpr int kMaxNodeId = 1'000'000;
+inline constexpr std::size_t kEditorGroups = 256;  // node groups (editor state; more are dropped with a warning)
 inline constexpr std::size_t kEditorFrames = 256;  // frames on the canvas (editor state; more are dropped with a warning)
 inline constexpr int kTessLevel = 64;  // also clamped to GL_MAX_TESS_GEN_LEVEL at draw time
 inline constexpr int kPatchesPerSide = 128;  // patch grid U and V

@@ -308,14 +308,70 @@ void readFrames(Reader& r, const json& j, const std::string& at, std::vector<Can
         r.warning(ErrorCode::Limit, at, "more than " + std::to_string(limits::kEditorFrames) + " frames; the rest ignored");
 }
 
+// Node groups: a malformed group is dropped; a member that is not a node of the graph or is in an
+// earlier group, or a pin that is not one of the group's nodes' pins, is dropped from its group.
+void readGroups(Reader& r, const json& j, const std::string& at, const Graph& graph, std::vector<NodeGroup>& groups) {
+    if (!j.is_array()) {
+        r.warning(ErrorCode::Schema, at, "expected an array of groups; ignored");
+        return;
+    }
+    for (std::size_t i = 0; i < std::min(j.size(), limits::kEditorGroups); ++i) {
+        const std::string p = at + "/" + std::to_string(i);
+        const json& g = j[i];
+        Diagnostics scratch;
+        Reader quiet(r.file(), scratch);
+        NodeGroup group;
+        if (!g.is_object() || !g.contains("nodes") || !g["nodes"].is_array() || g["nodes"].size() > limits::kNodes ||
+            (g.contains("name") && (!quiet.string(g["name"], p + "/name", group.name, 64) || group.name.empty()))) {
+            r.warning(ErrorCode::Schema, p, "expected {\"name\": text, \"nodes\": [ids], \"inputs\": [pins], \"outputs\": [pins]}; group ignored");
+            continue;
+        }
+        r.unknownKeys(g, p, {"name", "nodes", "inputs", "outputs"}, true);
+        const json& ids = g["nodes"];
+        for (std::size_t k = 0; k < ids.size(); ++k) {
+            const json& id = ids[k];
+            const bool isNode = id.is_number_integer() && id.get<long long>() >= 1 && id.get<long long>() <= limits::kMaxNodeId &&
+                                graph.findNode(static_cast<NodeId>(id.get<long long>()));
+            if (!isNode) r.warning(ErrorCode::Schema, p + "/nodes/" + std::to_string(k), "not the id of a node; ignored");
+            else if (const NodeId n = static_cast<NodeId>(id.get<long long>()); std::any_of(groups.begin(), groups.end(), [&](const NodeGroup& o) { return o.nodes.count(n) > 0; }))
+                r.warning(ErrorCode::Schema, p + "/nodes/" + std::to_string(k), "node " + std::to_string(n) + " is in an earlier group; ignored here");
+            else group.nodes.insert(n);
+        }
+        for (int side = 0; side < 2; ++side) {
+            const char* key = side == 0 ? "inputs" : "outputs";
+            if (!g.contains(key)) continue;
+            const json& pins = g[key];
+            if (!pins.is_array() || pins.size() > limits::kLinks) {
+                r.warning(ErrorCode::Schema, p + "/" + key, "expected an array of pins; ignored");
+                continue;
+            }
+            for (std::size_t k = 0; k < pins.size(); ++k) {
+                PinRef pin;
+                const std::string pp = p + "/" + key + "/" + std::to_string(k);
+                const Node* n = readPinRef(quiet, pins[k], pp, pin) ? graph.findNode(pin.node) : nullptr;
+                const NodeDef* def = n ? findNodeDef(n->type) : nullptr;
+                if (def && group.nodes.count(pin.node) && (side == 0 ? def->inputIndex(pin.pin) : def->outputIndex(pin.pin)) >= 0)
+                    (side == 0 ? group.inputs : group.outputs).push_back(pin);
+                else
+                    r.warning(ErrorCode::Schema, pp, std::string("not an ") + (side == 0 ? "input" : "output") + " of one of the group's nodes; ignored");
+            }
+        }
+        if (group.nodes.empty()) r.warning(ErrorCode::Schema, p, "the group has no nodes; ignored");
+        else groups.push_back(std::move(group));
+    }
+    if (j.size() > limits::kEditorGroups)
+        r.warning(ErrorCode::Limit, at, "more than " + std::to_string(limits::kEditorGroups) + " groups; the rest ignored");
+}
+
 void readEditor(Reader& r, const json& j, const Graph& graph, EditorState& e) {
     const std::string at = "/editor";
     if (!j.is_object()) {
         r.warning(ErrorCode::Schema, at, "expected an object, got " + describeJson(j) + "; editor state ignored");
         return;
     }
-    r.unknownKeys(j, at, {"nodes", "collapsed", "frames", "view"}, true);
+    r.unknownKeys(j, at, {"nodes", "collapsed", "frames", "groups", "view"}, true);
     if (j.contains("frames")) readFrames(r, j["frames"], at + "/frames", e.frames);
+    if (j.contains("groups")) readGroups(r, j["groups"], at + "/groups", graph, e.groups);
     if (j.contains("collapsed")) {
         const json& collapsed = j["collapsed"];
         if (!collapsed.is_array()) r.warning(ErrorCode::Schema, at + "/collapsed", "expected an array of node ids; ignored");

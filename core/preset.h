@@ -27,11 +27,24 @@ struct CanvasFrame {
     bool operator==(const CanvasFrame&) const = default;
 };
 
+// A node group (Blender's, without sharing between instances): a named set of nodes the canvas shows as
+// one box with the group's inputs and outputs, and opens to edit inside. The graph itself stays flat, so
+// validation, evaluation, generated code and exports see the same nodes grouped or not: a group is
+// exported flattened by construction (core/node_groups.h).
+struct NodeGroup {
+    std::string name = "Group";
+    std::set<NodeId> nodes;       // in at most one group each
+    std::vector<PinRef> inputs;   // member inputs the box shows even with no link from outside
+    std::vector<PinRef> outputs;  // member outputs it shows even with no link to outside
+    bool operator==(const NodeGroup&) const = default;
+};
+
 // Editor-only state, kept apart from the material.
 struct EditorState {
     std::map<NodeId, std::array<double, 2>> nodePositions;  // canvas units
     std::set<NodeId> collapsed;                              // drawn as their title bar alone
     std::vector<CanvasFrame> frames;                         // drawn in this order, behind the nodes
+    std::vector<NodeGroup> groups;                           // disjoint
     std::array<double, 2> pan{0.0, 0.0};
     double zoom = 1.0;
     bool operator==(const EditorState&) const = default;

@@ -102,6 +102,24 @@ std::string serializePreset(const Preset& preset) {
     for (const CanvasFrame& f : preset.editor.frames)
         frames.push_back({{"title", f.title}, {"color", {f.color[0], f.color[1], f.color[2]}}, {"rect", {f.rect[0], f.rect[1], f.rect[2], f.rect[3]}}});
     if (!frames.empty()) editor["frames"] = frames;
+    ordered groups = ordered::array();
+    for (const NodeGroup& g : preset.editor.groups) {
+        ordered members = ordered::array();
+        for (NodeId id : g.nodes)
+            if (preset.graph.findNode(id)) members.push_back(id);
+        if (members.empty()) continue;
+        ordered group;
+        group["name"] = g.name;
+        group["nodes"] = members;
+        for (int side = 0; side < 2; ++side) {
+            ordered pins = ordered::array();
+            for (const PinRef& pin : side == 0 ? g.inputs : g.outputs)
+                if (g.nodes.count(pin.node) && preset.graph.findNode(pin.node)) pins.push_back(pinRef(pin));
+            group[side == 0 ? "inputs" : "outputs"] = pins;
+        }
+        groups.push_back(group);
+    }
+    if (!groups.empty()) editor["groups"] = groups;
     ordered view;
     view["pan"] = ordered::array({preset.editor.pan[0], preset.editor.pan[1]});
     view["zoom"] = preset.editor.zoom;
