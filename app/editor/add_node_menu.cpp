@@ -42,13 +42,11 @@ CanvasPoint NodeCanvas::freePlace(const std::string& type, CanvasPoint at) const
         p[1] = std::clamp(p[1], lo[1] + margin, std::max(lo[1] + margin, hi[1] - h - margin));
         return p;
     };
+    const std::vector<ShownBox> boxes = shownBoxes();  // what this level draws
     auto overlaps = [&](CanvasPoint p) {
-        for (const Node& n : doc_.graph().nodes) {
-            const NodeDef* d = findNodeDef(n.type);
-            if (!d) continue;
-            const CanvasPoint q = nodePosition(n.id);
-            const double nh = boxHeight(n, *d);
-            if (p[0] < q[0] + kNodeWidth + 10 && q[0] < p[0] + kNodeWidth + 10 && p[1] < q[1] + nh + 10 && q[1] < p[1] + h + 10) return true;
+        for (const ShownBox& box : boxes) {
+            const auto& q = box.rect;
+            if (p[0] < q[2] + 10 && q[0] < p[0] + kNodeWidth + 10 && p[1] < q[3] + 10 && q[1] < p[1] + h + 10) return true;
         }
         return false;
     };

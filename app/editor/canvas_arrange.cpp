@@ -13,9 +13,12 @@ using namespace canvas;
 
 void NodeCanvas::arrange() {
     const Graph& g = doc_.graph();
-    std::set<NodeId> nodes = selection_;
-    if (nodes.empty())
-        for (const Node& n : g.nodes) nodes.insert(n.id);
+    std::set<NodeId> nodes;  // the selected nodes this level draws (a group's box keeps its own layout)
+    for (NodeId id : selection_)
+        if (shown(id)) nodes.insert(id);
+    if (selection_.empty())
+        for (const Node& n : g.nodes)
+            if (shown(n.id)) nodes.insert(n.id);
     if (nodes.empty()) return;
     // Column: the longest path from the node to a node with no consumer among them (0 at the right).
     std::map<NodeId, int> column;

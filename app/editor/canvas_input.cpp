@@ -3,6 +3,7 @@
 // Ctrl+Shift+click picks the node the preview shows.
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "app/editor/canvas_layout.h"
@@ -35,13 +36,20 @@ void NodeCanvas::handleMouse() {
         return;
     }
 
-    if (hovered_ && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && drag_ == Drag::None && !nodeAt(mouse)) {
-        if (auto frame = frameTitleAt(mouse)) {
+    const bool onBox = nodeAt(mouse) || groupAt(mouse);
+    if (hovered_ && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && drag_ == Drag::None && !onBox) {
+        if (auto frame = openGroup_ ? std::nullopt : frameTitleAt(mouse)) {
             menuFrame_ = *frame;
             std::snprintf(frameTitle_, sizeof frameTitle_, "%s", doc_.preset().editor.frames[*frame].title.c_str());
             ImGui::OpenPopup("##framemenu");
             return;
         }
+    }
+    if (hovered_ && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && drag_ == Drag::None && groupAt(mouse)) {
+        menuGroup_ = *groupAt(mouse);
+        std::snprintf(groupName_, sizeof groupName_, "%s", doc_.preset().editor.groups[menuGroup_].name.c_str());
+        ImGui::OpenPopup("##groupmenu");
+        return;
     }
     if (hovered_ && ImGui::IsMouseClicked(ImGuiMouseButton_Right) && drag_ == Drag::None) {
         if (auto n = nodeAt(mouse); n && !selection_.count(*n)) selection_ = {*n};
@@ -54,6 +62,7 @@ void NodeCanvas::handleMouse() {
         if (ImGui::MenuItem("Cut", "Ctrl+X")) cut();
         if (ImGui::MenuItem("Delete", "Del / X")) deleteSelection();
         if (ImGui::MenuItem("Frame", "F")) frameSelection();
+        if (!openGroup_ && ImGui::MenuItem("Group", "Ctrl+G")) groupSelection();
         ImGui::EndPopup();
     }
 
@@ -72,8 +81,26 @@ void NodeCanvas::handleMouse() {
                         linkFrom_ = {l.from, false};
                     }
             }
-        } else if (auto link = io.KeyAlt && !nodeAt(mouse) ? linkAt(mouse) : std::nullopt) {
+        } else if (auto link = io.KeyAlt && !onBox ? linkAt(mouse) : std::nullopt) {
             insertReroute(*link, toCanvas(mouse));  // Alt+click on a link: bend it through a reroute
+        } else if (auto group = groupAt(mouse)) {
+            // A group's box (drawn over the nodes, so hit first) stands for its nodes: they are selected, moved, opened together.
+            const std::set<NodeId>& members = doc_.preset().editor.groups[*group].nodes;
+            const bool all = std::all_of(members.begin(), members.end(), [&](NodeId id) { return selection_.count(id) > 0; });
+            if (ImGui::IsMouseDoubleClicked(0)) {
+                openGroup(*group);
+                return;
+            }
+            if (io.KeyCtrl || io.KeyShift) {
+                for (NodeId id : members)
+                    if (all) selection_.erase(id);
+                    else selection_.insert(id);
+            } else if (!all) {
+                selection_ = members;
+            }
+            drag_ = Drag::Nodes;
+            dragNodesStart_.clear();
+            for (NodeId id : selection_) dragNodesStart_[id] = nodePosition(id);
         } else if (auto node = nodeAt(mouse)) {
             if (io.KeyCtrl && io.KeyShift) {
                 togglePreviewedNode(*node);  // Blender's Ctrl+Shift+click: preview this node in 3D
@@ -85,19 +112,16 @@ void NodeCanvas::handleMouse() {
             drag_ = Drag::Nodes;
             dragNodesStart_.clear();
             for (NodeId id : selection_) dragNodesStart_[id] = nodePosition(id);
-        } else if (auto frame = frameTitleAt(mouse)) {
+        } else if (auto frame = openGroup_ ? std::nullopt : frameTitleAt(mouse)) {
             // A frame's title: drag the frame with the nodes inside it.
             drag_ = Drag::Frame;
             dragFrame_ = *frame;
             dragFrameStart_ = doc_.preset().editor.frames[*frame].rect;
             dragNodesStart_.clear();
-            for (const Node& n : doc_.graph().nodes) {
-                const NodeDef* def = findNodeDef(n.type);
-                const CanvasPoint p = nodePosition(n.id);
-                if (def && p[0] >= dragFrameStart_[0] && p[1] >= dragFrameStart_[1] && p[0] + nodeWidth(n) <= dragFrameStart_[2] &&
-                    p[1] + boxHeight(n, *def) <= dragFrameStart_[3])
-                    dragNodesStart_[n.id] = p;
-            }
+            const auto& r = dragFrameStart_;
+            for (const ShownBox& box : shownBoxes())  // a group's box inside the frame brings its nodes
+                if (box.rect[0] >= r[0] && box.rect[1] >= r[1] && box.rect[2] <= r[2] && box.rect[3] <= r[3])
+                    for (NodeId id : boxNodes(box)) dragNodesStart_[id] = nodePosition(id);
         } else {
             drag_ = Drag::Box;
             if (!io.KeyCtrl && !io.KeyShift) selection_.clear();
@@ -156,12 +180,9 @@ void NodeCanvas::handleMouse() {
             const CanvasPoint a = toCanvas(dragStart_), b = toCanvas(mouse);
             const double x0 = std::min(a[0], b[0]), x1 = std::max(a[0], b[0]);
             const double y0 = std::min(a[1], b[1]), y1 = std::max(a[1], b[1]);
-            for (const Node& n : doc_.graph().nodes) {
-                const NodeDef* def = findNodeDef(n.type);
-                if (!def) continue;
-                const CanvasPoint p = nodePosition(n.id);
-                if (p[0] <= x1 && p[0] + nodeWidth(n) >= x0 && p[1] <= y1 && p[1] + boxHeight(n, *def) >= y0) selection_.insert(n.id);
-            }
+            for (const ShownBox& box : shownBoxes())
+                if (box.rect[0] <= x1 && box.rect[2] >= x0 && box.rect[1] <= y1 && box.rect[3] >= y0)
+                    for (NodeId id : boxNodes(box)) selection_.insert(id);
         }
     }
 }
@@ -171,7 +192,7 @@ void NodeCanvas::finishLinkDrag(ImVec2 mouse) {
     if (!target) {
         if (detaching_) {
             run(makeDisconnect(*detaching_));  // dragged off an input: detach
-        } else if (!nodeAt(mouse)) {
+        } else if (!nodeAt(mouse) && !groupAt(mouse)) {
             addAt_ = toCanvas(mouse);
             addPending_ = linkFrom_;
             addMenuRequested_ = true;  // dropped on empty canvas: add a node and connect it
@@ -205,8 +226,15 @@ void NodeCanvas::handleKeys() {
     if (io.WantTextInput || addMenuOpen_) return;
     if (!hovered_ && !ImGui::IsWindowFocused()) return;
     const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
-    if (keyPressed(GLFW_KEY_TAB) || (shift && keyPressed(GLFW_KEY_A))) openAddMenu();
+    // Tab opens the selected group or closes the opened one (Blender's); else it adds a node, as Shift+A.
+    if (keyPressed(GLFW_KEY_TAB) && openGroup_) closeGroup();
+    else if (keyPressed(GLFW_KEY_TAB) && selectedGroup()) openGroup(*selectedGroup());
+    else if (keyPressed(GLFW_KEY_TAB) || (shift && keyPressed(GLFW_KEY_A))) openAddMenu();
     else if (ctrl && keyPressed(GLFW_KEY_A)) selectAll();
+    if (ctrl && keyPressed(GLFW_KEY_G)) {
+        if (io.KeyAlt) ungroupSelection();
+        else groupSelection();
+    }
     if ((ctrl || shift) && keyPressed(GLFW_KEY_D)) duplicate();
     if (ctrl && keyPressed(GLFW_KEY_C)) copy();
     if (ctrl && keyPressed(GLFW_KEY_X)) cut();
@@ -229,6 +257,7 @@ void NodeCanvas::refuse(const std::string& why) {
 }
 
 bool NodeCanvas::run(std::unique_ptr<EditCommand> command) {
+    if (openGroup_) command = makeIntoNodeGroup(std::move(command), *openGroup_);  // what is made inside stays inside
     if (Status done = doc_.execute(std::move(command)); !done) {
         refuse(done.error().message);
         return false;

@@ -1,5 +1,5 @@
 // The canvas's minimap: when the graph does not fit the view, every node as a rectangle in the lower
-// right corner with the view's outline; a click or drag there moves the view.
+// right corner (a group as its box at the top level) with the view's outline; a click or drag there moves the view.
 #include "app/editor/canvas_layout.h"
 #include "app/editor/node_canvas.h"
 
@@ -9,14 +9,11 @@ using namespace canvas;
 std::optional<NodeCanvas::Minimap> NodeCanvas::minimap() const {
     if (everyNodeVisible()) return std::nullopt;
     double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-    for (const Node& n : doc_.graph().nodes) {
-        const NodeDef* def = findNodeDef(n.type);
-        if (!def) continue;
-        const CanvasPoint p = nodePosition(n.id);
-        x0 = std::min(x0, p[0]);
-        y0 = std::min(y0, p[1]);
-        x1 = std::max(x1, p[0] + nodeWidth(n));
-        y1 = std::max(y1, p[1] + boxHeight(n, *def));
+    for (const ShownBox& box : shownBoxes()) {
+        x0 = std::min(x0, box.rect[0]);
+        y0 = std::min(y0, box.rect[1]);
+        x1 = std::max(x1, box.rect[2]);
+        y1 = std::max(y1, box.rect[3]);
     }
     // The view's outline belongs in the map too.
     const CanvasPoint lo = toCanvas(regionMin_), hi = toCanvas(regionMax_);
@@ -40,12 +37,10 @@ void NodeCanvas::drawMinimap(ImDrawList* dl) const {
     if (!m) return;
     auto at = [&](CanvasPoint p) { return ImVec2{m->min.x + f((p[0] - m->origin[0]) * m->scale), m->min.y + f((p[1] - m->origin[1]) * m->scale)}; };
     dl->AddRectFilled({m->min.x - 4, m->min.y - 4}, {m->max.x + 4, m->max.y + 4}, IM_COL32(20, 21, 25, 220), 4.0f);
-    for (const Node& n : doc_.graph().nodes) {
-        const NodeDef* def = findNodeDef(n.type);
-        if (!def) continue;
-        const CanvasPoint p = nodePosition(n.id);
-        const ImU32 col = selection_.count(n.id) ? IM_COL32(255, 200, 80, 255) : IM_COL32(120, 124, 140, 255);
-        dl->AddRectFilled(at(p), at({p[0] + nodeWidth(n), p[1] + boxHeight(n, *def)}), col);
+    for (const ShownBox& box : shownBoxes()) {
+        const bool selected = box.group ? selectedGroup() == box.group : selection_.count(box.node) > 0;
+        const ImU32 col = selected ? IM_COL32(255, 200, 80, 255) : box.group ? IM_COL32(110, 150, 120, 255) : IM_COL32(120, 124, 140, 255);
+        dl->AddRectFilled(at({box.rect[0], box.rect[1]}), at({box.rect[2], box.rect[3]}), col);
     }
     dl->AddRect(at(toCanvas(regionMin_)), at(toCanvas(regionMax_)), IM_COL32(230, 230, 235, 255), 0.0f, 0, 1.5f);
 }

@@ -105,6 +105,13 @@ void EditorApp::drawMenus() {
         if (menuItem("Edit/Delete", "Delete", "Del", any)) canvas_.deleteSelection();
         if (menuItem("Edit/Mute", "Mute / unmute (bypass)", "M", any)) canvas_.toggleMuteSelection();
         if (menuItem("Edit/Collapse", "Collapse / expand", "H", any)) canvas_.toggleCollapseSelection();
+        if (menuItem("Edit/Group", "Group", "Ctrl+G", any && !canvas_.openedGroup())) canvas_.groupSelection();
+        if (menuItem("Edit/Ungroup", "Ungroup", "Ctrl+Alt+G", canvas_.selectedGroup() || canvas_.openedGroup())) canvas_.ungroupSelection();
+        if (canvas_.openedGroup()) {
+            if (menuItem("Edit/Close group", "Close group", "Tab")) canvas_.closeGroup();
+        } else if (menuItem("Edit/Open group", "Open group", "Tab", canvas_.selectedGroup().has_value())) {
+            canvas_.openGroup(*canvas_.selectedGroup());
+        }
         if (menuItem("Edit/Select all", "Select all", "Ctrl+A")) canvas_.selectAll();
         if (menuItem("Edit/Arrange", "Arrange nodes", "Shift+P")) canvas_.arrange();
         ImGui::EndMenu();

@@ -56,6 +56,8 @@ void NodeCanvas::resetView() {
     zoom_ = std::clamp(doc_.preset().editor.zoom, kMinZoom, kMaxZoom);
     selection_.clear();
     firstFrame_ = true;
+    openGroup_.reset();
+    ++groupViewEpoch_;  // another document: the group view is rebuilt even at the same revision
 }
 
 // [SECTION] Geometry
@@ -106,6 +108,13 @@ std::optional<ImVec2> NodeCanvas::pinScreen(const PinRef& pin, bool input) const
     if (!def) return std::nullopt;
     const int i = input ? def->inputIndex(pin.pin) : def->outputIndex(pin.pin);
     if (i < 0) return std::nullopt;
+    if (!shown(pin.node)) {
+        // At the top level, a grouped node's pin is on its group's box when the box shows it.
+        const GroupView& v = groupView();
+        const auto it = v.pins.find({pin, input});
+        if (openGroup_ || it == v.pins.end()) return std::nullopt;
+        return toScreen(it->second);
+    }
     const CanvasPoint p = nodePosition(pin.node);
     if (collapsed(pin.node))  // every pin on the title bar's edges
         return toScreen({p[0] + (input ? 0.0 : nodeWidth(*n)), p[1] + kTitleHeight * 0.5});
@@ -115,7 +124,7 @@ std::optional<ImVec2> NodeCanvas::pinScreen(const PinRef& pin, bool input) const
 
 std::optional<ImVec2> NodeCanvas::nodeTitleScreen(NodeId node) const {
     const Node* n = doc_.graph().findNode(node);
-    if (!n) return std::nullopt;
+    if (!n || !shown(node)) return std::nullopt;
     const CanvasPoint p = nodePosition(node);
     return toScreen({p[0] + nodeWidth(*n) * 0.4, p[1] + kTitleHeight * 0.5});
 }
@@ -124,19 +133,23 @@ std::optional<NodeCanvas::PinHit> NodeCanvas::pinAt(ImVec2 s) const {
     const float radius = std::max(8.0f, f(kPinRadius * zoom_ * 1.8));
     std::optional<PinHit> best;
     float bestDistance = radius;
+    auto consider = [&](const PinRef& ref, bool input, std::optional<ImVec2> at) {
+        const float d = at ? length(sub(*at, s)) : 1e9f;
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = PinHit{ref, input};
+        }
+    };
+    if (!openGroup_)  // a group box's pins are its nodes' pins
+        for (const auto& [key, at] : groupView().pins) consider(key.first, key.second, toScreen(at));
     for (const Node& n : doc_.graph().nodes) {
         const NodeDef* def = findNodeDef(n.type);
-        if (!def) continue;
+        if (!def || !shown(n.id)) continue;
         for (int side = 0; side < 2; ++side) {
             const auto& pins = side == 0 ? def->inputs : def->outputs;
             for (const PinDef& pd : pins) {
                 const PinRef ref{n.id, pd.name};
-                const auto at = pinScreen(ref, side == 0);
-                const float d = at ? length(sub(*at, s)) : 1e9f;
-                if (d < bestDistance) {
-                    bestDistance = d;
-                    best = PinHit{ref, side == 0};
-                }
+                consider(ref, side == 0, pinScreen(ref, side == 0));
             }
         }
     }
@@ -147,7 +160,7 @@ std::optional<NodeId> NodeCanvas::nodeAt(ImVec2 s) const {
     const auto& nodes = doc_.graph().nodes;
     for (auto it = nodes.rbegin(); it != nodes.rend(); ++it) {
         const NodeDef* def = findNodeDef(it->type);
-        if (!def) continue;
+        if (!def || !shown(it->id)) continue;
         const CanvasPoint c = toCanvas(s), p = nodePosition(it->id);
         if (c[0] >= p[0] && c[0] <= p[0] + nodeWidth(*it) && c[1] >= p[1] && c[1] <= p[1] + boxHeight(*it, *def)) return it->id;
     }
@@ -172,86 +185,6 @@ double NodeCanvas::boxHeight(const Node& node, const NodeDef& def) const {
     return nodeHeight(doc_.graph(), node, def) + thumbnailSpace(node.id);
 }
 
-void NodeCanvas::frameAroundSelection() {
-    if (selection_.empty()) return;
-    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-    for (NodeId id : selection_) {
-        const Node* n = doc_.graph().findNode(id);
-        const NodeDef* def = n ? findNodeDef(n->type) : nullptr;
-        if (!def) continue;
-        const CanvasPoint p = nodePosition(id);
-        x0 = std::min(x0, p[0]);
-        y0 = std::min(y0, p[1]);
-        x1 = std::max(x1, p[0] + nodeWidth(*n));
-        y1 = std::max(y1, p[1] + boxHeight(*n, *def));
-    }
-    if (x0 > x1) return;
-    std::vector<CanvasFrame> frames = doc_.preset().editor.frames;
-    CanvasFrame frame;
-    frame.rect = {x0 - kFramePad, y0 - kFramePad - kTitleHeight, x1 + kFramePad, y1 + kFramePad};
-    frames.push_back(frame);
-    run(makeSetFrames(std::move(frames), "Add frame"));
-}
-
-std::optional<std::size_t> NodeCanvas::frameTitleAt(ImVec2 screen) const {
-    const auto& frames = doc_.preset().editor.frames;
-    const CanvasPoint c = toCanvas(screen);
-    for (std::size_t i = frames.size(); i-- > 0;) {
-        const auto& r = frames[i].rect;
-        if (c[0] >= r[0] && c[0] <= r[2] && c[1] >= r[1] && c[1] <= r[1] + kTitleHeight) return i;
-    }
-    return std::nullopt;
-}
-
-std::optional<ImVec2> NodeCanvas::frameTitleScreen(std::size_t index) const {
-    const auto& frames = doc_.preset().editor.frames;
-    if (index >= frames.size()) return std::nullopt;
-    const auto& r = frames[index].rect;
-    return toScreen({r[0] + 12, r[1] + kTitleHeight * 0.5});
-}
-
-// Behind the nodes: each frame a tinted box with its title, in the order they were made.
-void NodeCanvas::drawFrames(ImDrawList* dl) {
-    ImFont* font = ImGui::GetFont();
-    const float textSize = std::clamp(ImGui::GetFontSize() * f(zoom_), 9.0f, ImGui::GetFontSize() * 2.5f);
-    for (const CanvasFrame& frame : doc_.preset().editor.frames) {
-        const ImVec2 a = toScreen({frame.rect[0], frame.rect[1]}), b = toScreen({frame.rect[2], frame.rect[3]});
-        const int r = int(std::clamp(frame.color[0], 0.0, 1.0) * 255), g = int(std::clamp(frame.color[1], 0.0, 1.0) * 255),
-                  bl = int(std::clamp(frame.color[2], 0.0, 1.0) * 255);
-        dl->AddRectFilled(a, b, IM_COL32(r, g, bl, 55), f(6 * zoom_));
-        dl->AddRectFilled(a, {b.x, a.y + f(kTitleHeight * zoom_)}, IM_COL32(r, g, bl, 130), f(6 * zoom_), ImDrawFlags_RoundCornersTop);
-        dl->PushClipRect(a, {b.x, a.y + f(kTitleHeight * zoom_)}, true);
-        dl->AddText(font, textSize, {a.x + f(8 * zoom_), a.y + (f(kTitleHeight * zoom_) - textSize) * 0.5f}, IM_COL32(235, 235, 240, 255),
-                    frame.title.c_str());
-        dl->PopClipRect();
-    }
-}
-
-// Right-click on a frame's title: rename, recolour, delete (each one undo step).
-void NodeCanvas::frameMenu() {
-    if (!ImGui::BeginPopup("##framemenu")) return;
-    std::vector<CanvasFrame> frames = doc_.preset().editor.frames;
-    if (menuFrame_ >= frames.size()) {
-        ImGui::CloseCurrentPopup();
-        ImGui::EndPopup();
-        return;
-    }
-    if (ImGui::InputText("title", frameTitle_, sizeof frameTitle_, ImGuiInputTextFlags_EnterReturnsTrue)) {
-        frames[menuFrame_].title = frameTitle_;
-        run(makeSetFrames(frames, "Rename frame"));
-    }
-    float colour[3] = {f(frames[menuFrame_].color[0]), f(frames[menuFrame_].color[1]), f(frames[menuFrame_].color[2])};
-    if (ImGui::ColorEdit3("colour", colour)) {
-        frames[menuFrame_].color = {colour[0], colour[1], colour[2]};
-        run(makeSetFrames(frames, "Recolour frame"));
-    }
-    if (ImGui::MenuItem("Delete frame")) {
-        frames.erase(frames.begin() + static_cast<std::ptrdiff_t>(menuFrame_));
-        run(makeSetFrames(std::move(frames), "Delete frame"));
-    }
-    ImGui::EndPopup();
-}
-
 void NodeCanvas::toggleCollapseSelection() {
     if (selection_.empty()) return;
     const bool all = std::all_of(selection_.begin(), selection_.end(), [&](NodeId id) { return collapsed(id); });
@@ -261,7 +194,7 @@ void NodeCanvas::toggleCollapseSelection() {
 std::optional<std::pair<ImVec2, ImVec2>> NodeCanvas::nodeScreenRect(NodeId id) const {
     const Node* n = doc_.graph().findNode(id);
     const NodeDef* def = n ? findNodeDef(n->type) : nullptr;
-    if (!def) return std::nullopt;
+    if (!def || !shown(id)) return std::nullopt;
     const CanvasPoint p = nodePosition(id);
     return std::pair{toScreen(p), toScreen({p[0] + nodeWidth(*n), p[1] + boxHeight(*n, *def)})};
 }
@@ -269,7 +202,7 @@ std::optional<std::pair<ImVec2, ImVec2>> NodeCanvas::nodeScreenRect(NodeId id) c
 std::optional<std::pair<ImVec2, ImVec2>> NodeCanvas::thumbnailScreenRect(NodeId id) const {
     const Node* n = doc_.graph().findNode(id);
     const NodeDef* def = n ? findNodeDef(n->type) : nullptr;
-    if (!def || thumbnailSpace(id) <= 0) return std::nullopt;
+    if (!def || !shown(id) || thumbnailSpace(id) <= 0) return std::nullopt;
     const CanvasPoint p = nodePosition(id);
     const double x0 = p[0] + (kNodeWidth - kThumbnailSide) * 0.5, y0 = p[1] + nodeHeight(doc_.graph(), *n, *def) + kThumbnailPad;
     return std::pair{toScreen({x0, y0}), toScreen({x0 + kThumbnailSide, y0 + kThumbnailSide})};
@@ -320,10 +253,13 @@ void NodeCanvas::draw(const NodeBadges& badges) {
     ImDrawList* dl = ImGui::GetWindowDrawList();
     dl->PushClipRect(regionMin_, regionMax_, true);
     dl->AddRectFilled(regionMin_, regionMax_, IM_COL32(30, 31, 36, 255));
+    if (openGroup_ && *openGroup_ >= doc_.preset().editor.groups.size()) closeGroup();  // undone or deleted meanwhile
     drawGrid(dl);
-    drawFrames(dl);
+    if (!openGroup_) drawFrames(dl);  // frames belong to the top level
     drawLinks(dl);
-    for (const Node& n : doc_.graph().nodes) drawNode(dl, n, badges);
+    for (const Node& n : doc_.graph().nodes)
+        if (shown(n.id)) drawNode(dl, n, badges);
+    drawGroups(dl);
 
     const ImVec2 mouse = ImGui::GetIO().MousePos;
     if (drag_ == Drag::Link) {
@@ -344,6 +280,7 @@ void NodeCanvas::draw(const NodeBadges& badges) {
 
     if (!handleMinimap()) handleMouse();
     frameMenu();
+    groupMenu();
     handleKeys();
     drawAddMenu();
 
@@ -366,8 +303,10 @@ void NodeCanvas::drawGrid(ImDrawList* dl) const {
 }
 
 std::optional<ImVec2> NodeCanvas::linkPointScreen(const Link& link, float t) const {
-    const auto a = pinScreen(link.from, false), b = pinScreen(link.to, true);
-    if (!a || !b) return std::nullopt;
+    const auto ends = linkEnds(link);
+    if (!ends) return std::nullopt;
+    const ImVec2* a = &ends->first;
+    const ImVec2* b = &ends->second;
     // The curve drawLinks draws: a cubic Bézier with horizontal tangents at both pins.
     const float dx = std::max(f(30 * zoom_), std::abs(b->x - a->x) * 0.5f), s = 1 - t;
     const ImVec2 c1 = add(*a, {dx, 0}), c2 = sub(*b, {dx, 0});
@@ -404,8 +343,10 @@ bool NodeCanvas::insertReroute(const Link& link, CanvasPoint at) {
 void NodeCanvas::drawLinks(ImDrawList* dl) const {
     for (const Link& l : doc_.graph().links) {
         if (drag_ == Drag::Link && detaching_ && l.to == *detaching_) continue;  // picked up by the mouse
-        const auto a = pinScreen(l.from, false), b = pinScreen(l.to, true);
-        if (!a || !b) continue;
+        const auto ends = linkEnds(l);
+        if (!ends) continue;
+        const ImVec2* a = &ends->first;
+        const ImVec2* b = &ends->second;
         const Node* from = doc_.graph().findNode(l.from.node);
         const NodeDef* def = from ? findNodeDef(from->type) : nullptr;
         const int oi = def ? def->outputIndex(l.from.pin) : -1;
@@ -554,9 +495,10 @@ void NodeCanvas::setSelection(std::set<NodeId> nodes) {
         if (doc_.graph().findNode(id)) selection_.insert(id);
 }
 
-void NodeCanvas::selectAll() {
+void NodeCanvas::selectAll() {  // inside a group: its nodes; at the top level every node (and so every group)
     selection_.clear();
-    for (const Node& n : doc_.graph().nodes) selection_.insert(n.id);
+    for (const Node& n : doc_.graph().nodes)
+        if (!openGroup_ || shown(n.id)) selection_.insert(n.id);
 }
 
 void NodeCanvas::copy() {
@@ -610,14 +552,18 @@ void NodeCanvas::toggleMuteSelection() {
 
 void NodeCanvas::frame(const std::set<NodeId>& nodes) {
     double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-    for (const Node& n : doc_.graph().nodes) {
-        const NodeDef* def = findNodeDef(n.type);
-        if (!def || (!nodes.empty() && !nodes.count(n.id))) continue;
-        const CanvasPoint p = nodePosition(n.id);
-        x0 = std::min(x0, p[0]);
-        y0 = std::min(y0, p[1]);
-        x1 = std::max(x1, p[0] + nodeWidth(n));
-        y1 = std::max(y1, p[1] + boxHeight(n, *def));
+    std::vector<ShownBox> boxes = shownBoxes();
+    if (openGroup_)  // an opened group's input and output sides belong in the view
+        for (const GroupView::Box& b : groupView().boxes) boxes.push_back({0, std::nullopt, b.rect});
+    for (const ShownBox& box : boxes) {
+        if (!nodes.empty()) {
+            const std::set<NodeId> stands = boxNodes(box);
+            if (std::none_of(stands.begin(), stands.end(), [&](NodeId id) { return nodes.count(id) > 0; })) continue;
+        }
+        x0 = std::min(x0, box.rect[0]);
+        y0 = std::min(y0, box.rect[1]);
+        x1 = std::max(x1, box.rect[2]);
+        y1 = std::max(y1, box.rect[3]);
     }
     if (x0 > x1) return;
     const double margin = 40;
@@ -626,10 +572,11 @@ void NodeCanvas::frame(const std::set<NodeId>& nodes) {
     pan_ = {(x0 + x1) * 0.5 - w * 0.5 / zoom_, (y0 + y1) * 0.5 - h * 0.5 / zoom_};
 }
 
-bool NodeCanvas::everyNodeVisible() const {
-    for (const Node& n : doc_.graph().nodes)
-        if (const auto r = nodeScreenRect(n.id))
-            if (r->first.x < regionMin_.x || r->first.y < regionMin_.y || r->second.x > regionMax_.x || r->second.y > regionMax_.y) return false;
+bool NodeCanvas::everyNodeVisible() const {  // every box this level draws
+    for (const ShownBox& box : shownBoxes()) {
+        const ImVec2 a = toScreen({box.rect[0], box.rect[1]}), b = toScreen({box.rect[2], box.rect[3]});
+        if (a.x < regionMin_.x || a.y < regionMin_.y || b.x > regionMax_.x || b.y > regionMax_.y) return false;
+    }
     return true;
 }
 

@@ -13,6 +13,7 @@
 
 #include "app/editor/document.h"
 #include "app/editor/editor_log.h"
+#include "core/node_groups.h"
 
 namespace relevo::editor {
 
@@ -75,6 +76,22 @@ public:
     // The link drawn nearest a screen point, within a few pixels; a point on a link's curve (t in [0, 1]).
     std::optional<Link> linkAt(ImVec2 screen) const;
     std::optional<ImVec2> linkPointScreen(const Link& link, float t) const;
+    // [SECTION] Node groups (canvas_groups.cpp). At the top level a group is one box with its pins;
+    // opened (Tab, double-click), the canvas shows its nodes alone, with the links that cross its edge
+    // drawn from a "Group input" and to a "Group output" side. A group's box is selected when all its
+    // nodes are, so moving, deleting, muting or copying a box does so to its nodes.
+    void groupSelection();    // Ctrl+G: the selected nodes become a group (one undo step)
+    void ungroupSelection();  // Ctrl+Alt+G: the selected groups, or the opened one, are dissolved
+    void openGroup(std::size_t index);
+    void closeGroup();
+    std::optional<std::size_t> openedGroup() const { return openGroup_; }
+    // The one group whose nodes are all selected, at the top level.
+    std::optional<std::size_t> selectedGroup() const;
+    // Drawn at this level: not hidden in a group at the top level; inside a group, one of its nodes.
+    bool shown(NodeId node) const;
+    std::optional<std::pair<ImVec2, ImVec2>> groupScreenRect(std::size_t index) const;  // its box, at the top level
+    std::optional<std::size_t> groupAt(ImVec2 screen) const;
+
     void frameSelection();  // everything when nothing is selected
     void frameAll();
     // Every node's whole rectangle is inside the canvas's region.
@@ -117,6 +134,37 @@ private:
         bool input = false;
     };
 
+    // What this level draws, for framing, fitting, placing and selecting: each shown node's box and,
+    // at the top level, each group's (group set, node 0).
+    struct ShownBox {
+        NodeId node = 0;
+        std::optional<std::size_t> group;
+        std::array<double, 4> rect{};  // x0, y0, x1, y1 in canvas units
+    };
+    std::vector<ShownBox> shownBoxes() const;
+    // The nodes a shown box stands for: the node, or all the group's nodes.
+    std::set<NodeId> boxNodes(const ShownBox& box) const;
+    // Groups as this level draws them, rebuilt when the document or the opened group changes.
+    struct GroupView {
+        unsigned revision = 0, epoch = ~0u;
+        std::optional<std::size_t> open;
+        std::map<NodeId, std::size_t> groupOf;
+        struct Box {
+            std::size_t group = 0;
+            std::array<double, 4> rect{};
+            std::vector<PinRef> inputs, outputs;
+        };
+        std::vector<Box> boxes;  // top level: every group's; opened: its input side, then its output side
+        // Top level: where a hidden node's pin sits on its group's box. Opened: where a link that
+        // crosses the group's edge meets its input or output side, by the member pin it ends at.
+        std::map<std::pair<PinRef, bool>, CanvasPoint> pins;
+    };
+    const GroupView& groupView() const;
+    // Where a link is drawn from and to at this level; nullopt when it is not drawn (inside a closed
+    // group, or between two nodes outside the opened one).
+    std::optional<std::pair<ImVec2, ImVec2>> linkEnds(const Link& link) const;
+    void drawGroups(ImDrawList* dl);
+    void groupMenu();
     void drawGrid(ImDrawList* dl) const;
     void drawFrames(ImDrawList* dl);
     void frameMenu();
@@ -176,6 +224,14 @@ private:
     std::optional<PinHit> addPending_;
     char addFilter_[64] = {};
     int addHighlight_ = 0;
+
+    std::optional<std::size_t> openGroup_;
+    std::array<double, 2> outerPan_{0, 0};  // the top level's view while a group is open
+    double outerZoom_ = 1.0;
+    mutable GroupView groupView_;
+    unsigned groupViewEpoch_ = 0;  // bumped by resetView: a new document starts at revision 1 again
+    std::size_t menuGroup_ = 0;    // the group the group menu edits
+    char groupName_[65] = {};
 
     unsigned layoutRevision_ = 0;
     std::map<NodeId, CanvasPoint> autoPositions_;  // for nodes the preset gives no position

@@ -11,7 +11,7 @@ struct Shortcut {
     const char* action;
 };
 const Shortcut kShortcuts[] = {
-    {"Tab, Shift+A, right-click", "Add node (type to search, Enter to insert at the cursor)"},
+    {"Tab (no group selected), Shift+A, right-click", "Add node (type to search, Enter to insert at the cursor)"},
     {"Drag pin → pin", "Link (a link into a connected input replaces it)"},
     {"Drag a link off an input", "Detach it; drop on empty canvas to add a linked node"},
     {"Click, Shift/Ctrl+click, drag box", "Select, add to selection, box select"},
@@ -27,6 +27,8 @@ const Shortcut kShortcuts[] = {
     {"Alt+click a link", "Bend the link through a reroute node there"},
     {"H", "Collapse the selected nodes to their title bar, or expand them"},
     {"Ctrl+J", "Put the selected nodes in a frame (drag its title to move it with its nodes; right-click it to rename, recolour, delete)"},
+    {"Ctrl+G, Ctrl+Alt+G", "Group the selected nodes into one box with the group's inputs and outputs; ungroup"},
+    {"Tab, double-click a group", "Open the selected group to edit inside it; Tab again: back to the material"},
     {"Ctrl+Shift+click a node", "Preview that node's value on the surface (again: the material)"},
     {"Shift+P", "Arrange the selected nodes (all when none is selected) in columns from the output"},
     {"Middle drag, Space+drag", "Pan"},

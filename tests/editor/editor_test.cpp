@@ -774,6 +774,62 @@ TEST_F(Editor, AltClickOnALinkBendsItThroughARerouteThatChangesNothing) {
     EXPECT_EQ(saved.preset->graph.findNode(13)->type, "reroute");
 }
 
+TEST_F(Editor, CtrlGGroupsNodesIntoABoxThatOpensUngroupsAndIsSavedWhileTheMaterialStaysTheSame) {
+    // #17 item 4, node groups: marble's turbulence part (3–7) becomes one box with one output, 7.out.
+    const json members = {3, 4, 5, 6, 7};
+    json s = json::array();
+    s.push_back(act("wait_preview"));
+    s.push_back(act("save_preview", {{"path", path("before.png")}}));
+    s.push_back(act("select", {{"nodes", members}}));
+    s.push_back(act("key", {{"keys", "ctrl+g"}}));
+    s.push_back(act("expect", {{"groups", {{{"name", "Group 1"}, {"nodes", members}}}}, {"hidden", members}, {"history", 1}}));
+    s.push_back(act("expect", {{"group_pins", {{"index", 0}, {"inputs", json::array()}, {"outputs", {pin(7, "out")}}}}}));
+    s.push_back(act("expect", {{"group_box_in_view", 0}, {"opened_group", -1}, {"no_overlaps", true}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("save_preview", {{"path", path("grouped.png")}}));
+    // The box's pins are its nodes' pins: a link dragged from its output links 7.out.
+    s.push_back(act("link", {{"from", pin(7, "out")}, {"to", pin(11, "b")}}));
+    s.push_back(act("undo"));
+    s.push_back(act("click_group", {{"index", 0}, {"by", {-40, 60}}}));  // moves all five nodes
+    s.push_back(act("expect", {{"selected", members}, {"history", 2}}));
+    s.push_back(act("click_group", {{"index", 0}, {"double", true}}));  // opens it
+    s.push_back(act("expect", {{"opened_group", 0}, {"hidden", {1, 2, 8, 9, 10, 11, 12}}, {"all_nodes_visible", true}}));
+    s.push_back(act("add_node", {{"type", "noise"}, {"at", {300, 80}}}));  // made inside: joins the group
+    s.push_back(act("expect", {{"groups", {{{"name", "Group 1"}, {"nodes", {3, 4, 5, 6, 7, 13}}}}}}));
+    s.push_back(act("key", {{"keys", "tab"}}));
+    s.push_back(act("expect", {{"opened_group", -1}, {"selected", {3, 4, 5, 6, 7, 13}}, {"hidden", {3, 4, 5, 6, 7, 13}}}));
+    s.push_back(act("save", {{"path", path("marble_grouped.json")}}));
+    s.push_back(act("key", {{"keys", "ctrl+alt+g"}}));
+    s.push_back(act("expect", {{"groups", json::array()}, {"hidden", json::array()}}));
+    s.push_back(act("undo"));
+    s.push_back(act("expect", {{"groups", {{{"name", "Group 1"}, {"nodes", {3, 4, 5, 6, 7, 13}}}}}}));
+    s.push_back(act("open", {{"path", path("marble_grouped.json")}}));
+    s.push_back(act("expect", {{"groups", {{{"name", "Group 1"}, {"nodes", {3, 4, 5, 6, 7, 13}}}}}, {"dirty", false}, {"opened_group", -1}}));
+    std::ofstream(path("script.json")) << s.dump(1);
+    CommandRun r = relevo("edit " + marblePath() + " --script " + path("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_TRUE(samePixels(loadPng(path("before.png")), loadPng(path("grouped.png")))) << "grouping changed the picture";
+    // Exported flattened: the grouped preset's programs are byte for byte those of the same graph ungrouped.
+    PresetLoad saved = loadPresetFile(path("marble_grouped.json"));
+    ASSERT_TRUE(saved.preset);
+    ASSERT_EQ(saved.preset->editor.groups.size(), 1u);
+    Preset plain = *saved.preset;
+    plain.editor.groups.clear();
+    fs::create_directories(path("plain"));  // the same file name: exports name the preset they come from
+    ASSERT_TRUE(relevo::test::succeeded(savePresetFile(plain, path("plain/marble_grouped.json"))));
+    ASSERT_EQ(relevo("export " + path("marble_grouped.json") + " -o " + path("grouped_export")).exitCode, 0);
+    ASSERT_EQ(relevo("export " + path("plain/marble_grouped.json") + " -o " + path("plain_export")).exitCode, 0);
+    std::size_t compared = 0;
+    for (const auto& e : fs::directory_iterator(path("plain_export"))) {
+        const std::string name = e.path().filename().string();
+        std::ifstream a(e.path(), std::ios::binary), b(path("grouped_export/" + name), std::ios::binary);
+        const std::string ta((std::istreambuf_iterator<char>(a)), {}), tb((std::istreambuf_iterator<char>(b)), {});
+        EXPECT_TRUE(!ta.empty() && ta == tb) << name << " differs";
+        ++compared;
+    }
+    EXPECT_GE(compared, 20u);  // programs, material library, maps, uniforms.json, README
+}
+
 TEST_F(Editor, HCollapsesTheSelectionToItsTitleBarAndThePresetKeepsIt) {
     // #17 item 4, collapse: marble's turbulence #3 and add #5.
     json s = json::array();

@@ -5,6 +5,7 @@
 #include <memory>
 #include <set>
 
+#include "app/editor/canvas_layout.h"
 #include "app/editor/script/script_actions.h"
 
 namespace relevo::editor {
@@ -27,7 +28,7 @@ void addNode(Steps& s, const json& j) {
     s.then([&s](ScriptHost& h) { s.nodesBefore = h.document().graph().nodes.size(); });
     s.moveTo(canvasAt(pointOf(j["at"])), "canvas point");
     s.idle();
-    s.keys("tab");
+    s.keys("shift+a");  // Tab would close an opened group
     s.typeAndEnter(type);
     s.expectNewNode(type);
 }
@@ -153,6 +154,55 @@ void dragFrame(Steps& s, const json& j) {
     });
 }
 
+// Clicks group `index`'s box by its title (twice: opens it), at the top level.
+void clickGroup(Steps& s, const json& j) {
+    const std::size_t index = j["index"].get<std::size_t>();
+    s.moveTo([index](ScriptHost& h) -> std::optional<ImVec2> {
+        const auto r = h.canvas().groupScreenRect(index);
+        if (!r) return std::nullopt;
+        return ImVec2{r->first.x + 12, r->first.y + static_cast<float>(canvas::kTitleHeight * h.canvas().zoom() * 0.5)};
+    }, "group " + std::to_string(index) + "'s box");
+    if (!j.contains("by")) {
+        for (int i = 0; i < (j.value("double", false) ? 2 : 1); ++i) {
+            s.mouseButton(0, true);
+            s.mouseButton(0, false);
+        }
+        s.idle();
+        return;
+    }
+    // Dragged by [dx, dy] canvas units: every node of the group moves by as much.
+    const CanvasPoint by = pointOf(j["by"]);
+    auto before = std::make_shared<std::map<NodeId, CanvasPoint>>();
+    s.then([index, before](ScriptHost& h) {
+        const auto& groups = h.document().preset().editor.groups;
+        if (index < groups.size())
+            for (NodeId id : groups[index].nodes) (*before)[id] = h.canvas().nodePosition(id);
+    });
+    s.mouseButton(0, true);
+    for (int i = 1; i <= 4; ++i)
+        s.then([by](ScriptHost& h) {
+            SyntheticInput& in = h.input();
+            in.mouse.x += static_cast<float>(by[0] * h.canvas().zoom() / 4);
+            in.mouse.y += static_cast<float>(by[1] * h.canvas().zoom() / 4);
+        });
+    s.mouseButton(0, false);
+    s.idle();
+    s.then([&s, by, before](ScriptHost& h) {
+        // All of them by the same amount, the drag's within the mouse's whole-pixel steps.
+        if (before->empty()) return s.fail("no group to drag");
+        const CanvasPoint first = h.canvas().nodePosition(before->begin()->first);
+        const double dx = first[0] - before->begin()->second[0], dy = first[1] - before->begin()->second[1];
+        const double slack = 2.0 / h.canvas().zoom();
+        if (std::abs(dx - by[0]) > slack || std::abs(dy - by[1]) > slack)
+            return s.fail("the group's nodes moved by (" + std::to_string(dx) + ", " + std::to_string(dy) + "), not by the drag");
+        for (const auto& [id, p] : *before) {
+            const CanvasPoint q = h.canvas().nodePosition(id);
+            if (std::abs(q[0] - p[0] - dx) > 1e-6 || std::abs(q[1] - p[1] - dy) > 1e-6)
+                return s.fail("node " + std::to_string(id) + " did not move with its group's box");
+        }
+    });
+}
+
 void move(Steps& s, const json& j) {
     const NodeId node = j["node"].get<int>();
     const CanvasPoint by = pointOf(j["by"]);
@@ -207,7 +257,7 @@ constexpr char kUndo[] = "ctrl+z", kRedo[] = "ctrl+shift+z", kCopy[] = "ctrl+c",
 
 std::vector<ScriptActionDef> canvasActions() {
     return {
-        {"add_node", {{"type", Field::String, true}, {"at", Field::Point, true}}, "Tab at the canvas point `at`, type `type`, Enter", addNode},
+        {"add_node", {{"type", Field::String, true}, {"at", Field::Point, true}}, "Shift+A at the canvas point `at`, type `type`, Enter", addNode},
         {"link", {{"from", Field::Pin, true}, {"to", Field::Pin, true}, {"expect_refused", Field::Bool, false}, {"reason", Field::String, false}},
          "drag from output pin [id, name] to input pin; expect_refused: the link must be refused (reason: text it contains)", link},
         {"drag_link_to_empty", {{"from", Field::Pin, false}, {"to", Field::Pin, false}, {"at", Field::Point, true}, {"type", Field::String, true}},
@@ -220,6 +270,9 @@ std::vector<ScriptActionDef> canvasActions() {
          }},
         {"drag_frame", {{"index", Field::Int, true}, {"by", Field::Point, true}}, "drag a canvas frame by its title by [dx, dy] canvas units",
          dragFrame},
+        {"click_group", {{"index", Field::Int, true}, {"double", Field::Bool, false}, {"by", Field::Point, false}},
+         "click a group's box by its title (double: open the group; by [dx, dy]: drag it, its nodes must move as much)",
+         clickGroup},
         {"alt_click_link", {{"from", Field::Pin, true}, {"to", Field::Pin, true}}, "alt+click the middle of the link from → to (inserts a reroute)",
          altClickLink},
         {"detach", {{"input", Field::Pin, true}, {"at", Field::Point, false}}, "drag a link off an input onto empty canvas", detach},

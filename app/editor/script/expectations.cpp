@@ -10,6 +10,7 @@
 #include "app/editor/script/script_actions.h"
 #include "app/editor/script/script_values.h"
 #include "app/editor/work_session.h"
+#include "core/node_groups.h"
 
 namespace relevo::editor {
 namespace fs = std::filesystem;
@@ -219,6 +220,38 @@ const std::vector<Expectation>& expectations() {
              std::vector<std::string> got;
              for (const CanvasFrame& f : h.document().preset().editor.frames) got.push_back(f.title);
              return got == v.get<std::vector<std::string>>() ? std::string() : mismatch("frames", v, json(got).dump());
+         }},
+        {"groups", Field::Any, [](ScriptHost& h, const json& v) {  // [{"name", "nodes": [ids]}], in order
+             json got = json::array();
+             for (const NodeGroup& g : h.document().preset().editor.groups) got.push_back({{"name", g.name}, {"nodes", g.nodes}});
+             return got == v ? std::string() : mismatch("groups", v, got.dump());
+         }},
+        {"group_pins", Field::Any, [](ScriptHost& h, const json& v) {  // {"index", "inputs": [pins], "outputs": [pins]}: what its box shows
+             const auto& groups = h.document().preset().editor.groups;
+             const std::size_t i = v.value("index", std::size_t(0));
+             if (i >= groups.size()) return "no group " + std::to_string(i);
+             const GroupPins pins = groupPins(h.document().graph(), groups[i]);
+             json got{{"index", i}, {"inputs", json::array()}, {"outputs", json::array()}};
+             for (const PinRef& p : pins.inputs) got["inputs"].push_back({p.node, p.pin});
+             for (const PinRef& p : pins.outputs) got["outputs"].push_back({p.node, p.pin});
+             return got == v ? std::string() : mismatch("group pins", v, got.dump());
+         }},
+        {"opened_group", Field::Int, [](ScriptHost& h, const json& v) {  // -1: the top level
+             const int got = h.canvas().openedGroup() ? static_cast<int>(*h.canvas().openedGroup()) : -1;
+             return got == v.get<int>() ? std::string() : mismatch("opened group", v, std::to_string(got));
+         }},
+        {"hidden", Field::Ids, [](ScriptHost& h, const json& v) {  // the nodes this level of the canvas does not draw
+             std::set<NodeId> hidden;
+             for (const Node& n : h.document().graph().nodes)
+                 if (!h.canvas().shown(n.id)) hidden.insert(n.id);
+             return idsAre("hidden", v, hidden);
+         }},
+        {"group_box_in_view", Field::Int, [](ScriptHost& h, const json& v) {  // group v's box is drawn, whole, on the canvas
+             const auto r = h.canvas().groupScreenRect(v.get<std::size_t>());
+             if (!r) return "group " + v.dump() + " has no box at this level";
+             const ImVec2 lo = h.canvas().regionMin(), hi = h.canvas().regionMax();
+             return r->first.x >= lo.x && r->first.y >= lo.y && r->second.x <= hi.x && r->second.y <= hi.y ? std::string()
+                                                                                                          : "group " + v.dump() + "'s box is not wholly in view";
          }},
         {"exposed_parameters", Field::Strings, [](ScriptHost& h, const json& v) {  // the Exposed parameters section's names
              std::vector<std::string> got;
