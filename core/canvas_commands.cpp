@@ -1,5 +1,7 @@
 // The edit commands of the canvas's own state (the preset's EditorState beside node positions):
 // collapsed nodes, frames and node groups. Like every command, each records what it changed for revert.
+#include <algorithm>
+#include <map>
 #include <optional>
 
 #include "core/edit_command_support.h"
@@ -112,19 +114,47 @@ private:
     std::string description_;
 };
 
-// Another command whose new nodes join group `index`: what is added inside an opened group stays in it.
+// Another command whose new nodes join group `index` (what is added inside an opened group stays in
+// it), or become a new group like a given one (a duplicated group: its name and its kept pins).
 class IntoNodeGroup final : public EditCommand, public CreatesNodes {
 public:
     IntoNodeGroup(std::unique_ptr<EditCommand> inner, std::size_t index) : inner_(std::move(inner)), index_(index) {}
+    IntoNodeGroup(std::unique_ptr<EditCommand> inner, NodeGroup like) : inner_(std::move(inner)), like_(std::move(like)) {}
     Status apply(Preset& p) override {
-        if (index_ >= p.editor.groups.size()) return Diagnostic::error(ErrorCode::Edit, "no group " + std::to_string(index_));
-        std::set<NodeId> before;
-        for (const Node& n : p.graph.nodes) before.insert(n.id);
+        if (!like_ && index_ >= p.editor.groups.size()) return Diagnostic::error(ErrorCode::Edit, "no group " + std::to_string(index_));
+        std::set<NodeId> before, made;
+        std::vector<std::pair<NodeId, std::string>> sources;  // like's nodes (id, type) in graph order: a paste's order
+        for (const Node& n : p.graph.nodes) {
+            before.insert(n.id);
+            if (like_ && like_->nodes.count(n.id)) sources.emplace_back(n.id, n.type);
+        }
         groupsBefore_ = p.editor.groups;
         if (Status done = inner_->apply(p); !done) return done;
-        if (index_ < p.editor.groups.size())
-            for (const Node& n : p.graph.nodes)
-                if (!before.count(n.id)) p.editor.groups[index_].nodes.insert(n.id);
+        for (const Node& n : p.graph.nodes)
+            if (!before.count(n.id)) made.insert(n.id);
+        if (!like_) {
+            if (index_ < p.editor.groups.size()) p.editor.groups[index_].nodes.insert(made.begin(), made.end());
+            return {};
+        }
+        if (made.empty()) return {};
+        auto group = makeNodeGroup(p, made, like_->name);
+        if (!group) {
+            inner_->revert(p);
+            p.editor.groups = groupsBefore_;
+            return group.error();
+        }
+        // The copy shows the pins the original kept, where each copied node matches its original.
+        const std::vector<NodeId> copies = createdNodes(*inner_);
+        std::map<NodeId, NodeId> copyOf;
+        for (std::size_t i = 0; i < copies.size() && copies.size() == sources.size(); ++i) {
+            const Node* c = p.graph.findNode(copies[i]);
+            if (c && c->type == sources[i].second) copyOf[sources[i].first] = copies[i];
+        }
+        for (auto [from, to] : {std::pair{&like_->inputs, &group->inputs}, std::pair{&like_->outputs, &group->outputs}})
+            for (const PinRef& pin : *from)
+                if (auto it = copyOf.find(pin.node); it != copyOf.end() && std::find(to->begin(), to->end(), PinRef{it->second, pin.pin}) == to->end())
+                    to->push_back({it->second, pin.pin});
+        p.editor.groups.push_back(std::move(*group));
         return {};
     }
     void revert(Preset& p) override {
@@ -141,7 +171,8 @@ public:
 
 private:
     std::unique_ptr<EditCommand> inner_;
-    std::size_t index_;
+    std::size_t index_ = 0;
+    std::optional<NodeGroup> like_;  // a new group like this one (a copy of it) instead of joining group index_
     std::vector<NodeGroup> groupsBefore_;
 };
 
@@ -152,6 +183,9 @@ std::unique_ptr<EditCommand> makeSetNodeGroups(std::vector<NodeGroup> groups, st
 }
 std::unique_ptr<EditCommand> makeIntoNodeGroup(std::unique_ptr<EditCommand> command, std::size_t group) {
     return std::make_unique<IntoNodeGroup>(std::move(command), group);
+}
+std::unique_ptr<EditCommand> makeAsNewNodeGroup(std::unique_ptr<EditCommand> command, NodeGroup like) {
+    return std::make_unique<IntoNodeGroup>(std::move(command), std::move(like));
 }
 std::unique_ptr<EditCommand> makeSetFrames(std::vector<CanvasFrame> frames, std::string description) {
     return std::make_unique<SetFrames>(std::move(frames), std::move(description));

@@ -85,6 +85,9 @@ std::unique_ptr<EditCommand> makeMoveFrame(std::size_t index, std::array<double,
 std::unique_ptr<EditCommand> makeSetNodeGroups(std::vector<NodeGroup> groups, std::string description);
 // `command`, with the nodes it creates joining group `group` (the group opened on the canvas).
 std::unique_ptr<EditCommand> makeIntoNodeGroup(std::unique_ptr<EditCommand> command, std::size_t group);
+// `command` (a paste of `like`'s nodes), with the nodes it creates made a new group with like's name and
+// the kept pins of like's nodes on their copies: a group duplicated whole.
+std::unique_ptr<EditCommand> makeAsNewNodeGroup(std::unique_ptr<EditCommand> command, NodeGroup like);
 // Collapses the nodes to their title bar (or expands them): the preset's editor state.
 std::unique_ptr<EditCommand> makeSetCollapsed(std::set<NodeId> nodes, bool collapsed);
 // what names the setting for History and merging, e.g. "height scale".

@@ -532,8 +532,14 @@ void NodeCanvas::duplicate() {
         const CanvasPoint p = nodePosition(id);
         minPos = {std::min(minPos[0], p[0]), std::min(minPos[1], p[1])};
     }
-    if (run(makePaste(copyNodes(doc_.preset(), selection_), {minPos[0] + 30, minPos[1] + 30}, "Duplicate")))
-        setSelection({doc_.lastCreated().begin(), doc_.lastCreated().end()});
+    auto paste = makePaste(copyNodes(doc_.preset(), selection_), {minPos[0] + 30, minPos[1] + 30}, "Duplicate");
+    const auto group = selectedGroup();  // a whole group duplicated is a group again
+    if (group && doc_.preset().editor.groups[*group].nodes == selection_) {
+        NodeGroup like = doc_.preset().editor.groups[*group];
+        like.name += " copy";
+        paste = makeAsNewNodeGroup(std::move(paste), std::move(like));
+    }
+    if (run(std::move(paste))) setSelection({doc_.lastCreated().begin(), doc_.lastCreated().end()});
 }
 
 void NodeCanvas::deleteSelection() {

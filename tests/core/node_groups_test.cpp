@@ -153,6 +153,19 @@ TEST(NodeGroups, WhatIsAddedInsideAnOpenedGroupJoinsIt) {
     ASSERT_TRUE(stack.undo(p));
     EXPECT_EQ(p.editor.groups[0].nodes, (std::set<NodeId>{8, 9}));
     EXPECT_FALSE(stack.execute(p, makeIntoNodeGroup(makeAddNode("noise", {0, 0}), 5))) << "no group 5";
+    // A group duplicated whole: its copies are a new group with the same kind of pins.
+    NodeGroup like = p.editor.groups[0];
+    like.name = "Stripes copy";
+    ASSERT_TRUE(stack.execute(p, makeAsNewNodeGroup(makePaste(copyNodes(p, {8, 9}), {0, 300}), like)));
+    ASSERT_EQ(p.editor.groups.size(), 2u);
+    EXPECT_EQ(p.editor.groups[1].name, "Stripes copy");
+    const std::vector<NodeId> copies(p.editor.groups[1].nodes.begin(), p.editor.groups[1].nodes.end());
+    ASSERT_EQ(copies.size(), 2u);
+    EXPECT_EQ(p.editor.groups[1].inputs, (std::vector<PinRef>{{copies[0], "a"}, {copies[0], "b"}})) << "the original's kept pins, on the copies";
+    EXPECT_EQ(p.editor.groups[1].outputs, (std::vector<PinRef>{{copies[1], "out"}}));
+    EXPECT_EQ(groupsProblem(p.graph, p.editor.groups), std::nullopt);
+    ASSERT_TRUE(stack.undo(p));
+    EXPECT_EQ(p.editor.groups.size(), 1u);
     NodeGroup bad = p.editor.groups[0];
     bad.nodes.insert(4321);
     EXPECT_FALSE(stack.execute(p, makeSetNodeGroups({bad}, "Bad")));

@@ -792,6 +792,10 @@ TEST_F(Editor, CtrlGGroupsNodesIntoABoxThatOpensUngroupsAndIsSavedWhileTheMateri
     s.push_back(act("undo"));
     s.push_back(act("click_group", {{"index", 0}, {"by", {-40, 60}}}));  // moves all five nodes
     s.push_back(act("expect", {{"selected", members}, {"history", 2}}));
+    s.push_back(act("duplicate"));  // a whole group duplicated is a group again
+    s.push_back(act("expect", {{"groups", {{{"name", "Group 1"}, {"nodes", members}}, {{"name", "Group 1 copy"}, {"nodes", {13, 14, 15, 16, 17}}}}}}));
+    s.push_back(act("expect", {{"group_pins", {{"index", 1}, {"inputs", json::array()}, {"outputs", {pin(17, "out")}}}}}));
+    s.push_back(act("undo"));
     s.push_back(act("click_group", {{"index", 0}, {"double", true}}));  // opens it
     s.push_back(act("expect", {{"opened_group", 0}, {"hidden", {1, 2, 8, 9, 10, 11, 12}}, {"all_nodes_visible", true}}));
     s.push_back(act("add_node", {{"type", "noise"}, {"at", {300, 80}}}));  // made inside: joins the group
