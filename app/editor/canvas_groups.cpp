@@ -148,6 +148,13 @@ std::optional<std::pair<ImVec2, ImVec2>> NodeCanvas::groupScreenRect(std::size_t
     return std::nullopt;
 }
 
+std::optional<ImVec2> NodeCanvas::groupSideScreen(bool input) const {
+    const auto& boxes = groupView().boxes;
+    if (!openGroup_ || boxes.size() != 2) return std::nullopt;
+    const auto& r = boxes[input ? 0 : 1].rect;
+    return toScreen({(r[0] + r[2]) * 0.5, (r[1] + r[3]) * 0.5});
+}
+
 std::optional<std::size_t> NodeCanvas::selectedGroup() const {
     if (openGroup_ || selection_.empty()) return std::nullopt;
     std::optional<std::size_t> found;
@@ -201,6 +208,30 @@ void NodeCanvas::closeGroup() {
     zoom_ = outerZoom_;
     const auto& groups = doc_.preset().editor.groups;
     selection_ = was < groups.size() ? groups[was].nodes : std::set<NodeId>{};  // the box stays selected
+}
+
+bool NodeCanvas::exposeOnGroupSide(ImVec2 mouse) {
+    if (!openGroup_ || detaching_) return false;  // a link picked up off an input and dropped: detached as anywhere
+    const GroupView& v = groupView();
+    const CanvasPoint c = toCanvas(mouse);
+    for (std::size_t k = 0; k < v.boxes.size(); ++k) {
+        const auto& r = v.boxes[k].rect;
+        if (c[0] < r[0] || c[0] > r[2] || c[1] < r[1] || c[1] > r[3]) continue;
+        const PinRef pin = linkFrom_.pin;  // the pin the drag started from
+        const bool input = linkFrom_.input;
+        if (input != (k == 0)) {
+            refuse(input ? "an input joins the group's input side" : "an output joins the group's output side");
+            return true;
+        }
+        std::vector<NodeGroup> groups = doc_.preset().editor.groups;
+        auto& pins = input ? groups[*openGroup_].inputs : groups[*openGroup_].outputs;
+        if (std::find(pins.begin(), pins.end(), pin) == pins.end()) {
+            pins.push_back(pin);
+            run(makeSetNodeGroups(std::move(groups), std::string("Expose ") + (input ? "input " : "output ") + std::to_string(pin.node) + "." + pin.pin));
+        }
+        return true;
+    }
+    return false;
 }
 
 // [SECTION] Drawing

@@ -189,6 +189,10 @@ void NodeCanvas::handleMouse() {
 
 void NodeCanvas::finishLinkDrag(ImVec2 mouse) {
     const auto target = pinAt(mouse);
+    if (!target && exposeOnGroupSide(mouse)) {
+        detaching_.reset();
+        return;
+    }
     if (!target) {
         if (detaching_) {
             run(makeDisconnect(*detaching_));  // dragged off an input: detach

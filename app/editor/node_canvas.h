@@ -91,6 +91,8 @@ public:
     bool shown(NodeId node) const;
     std::optional<std::pair<ImVec2, ImVec2>> groupScreenRect(std::size_t index) const;  // its box, at the top level
     std::optional<std::size_t> groupAt(ImVec2 screen) const;
+    // The middle of the opened group's input side (input) or output side, for scripts.
+    std::optional<ImVec2> groupSideScreen(bool input) const;
 
     void frameSelection();  // everything when nothing is selected
     void frameAll();
@@ -163,6 +165,10 @@ private:
     // Where a link is drawn from and to at this level; nullopt when it is not drawn (inside a closed
     // group, or between two nodes outside the opened one).
     std::optional<std::pair<ImVec2, ImVec2>> linkEnds(const Link& link) const;
+    // A link dragged from a pin of one of the opened group's nodes (not picked up off a linked input)
+    // and dropped on its input side (an input pin) or output side (an output pin): the pin joins the
+    // group's box (Blender's group interface). True when the drop was on a side.
+    bool exposeOnGroupSide(ImVec2 mouse);
     void drawGroups(ImDrawList* dl);
     void groupMenu();
     void drawGrid(ImDrawList* dl) const;

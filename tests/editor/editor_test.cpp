@@ -798,10 +798,15 @@ TEST_F(Editor, CtrlGGroupsNodesIntoABoxThatOpensUngroupsAndIsSavedWhileTheMateri
     s.push_back(act("undo"));
     s.push_back(act("click_group", {{"index", 0}, {"double", true}}));  // opens it
     s.push_back(act("expect", {{"opened_group", 0}, {"hidden", {1, 2, 8, 9, 10, 11, 12}}, {"all_nodes_visible", true}}));
+    // Dragged onto the input side, turbulence's p becomes one of the group's inputs.
+    s.push_back(act("expose_on_group", {{"input", pin(3, "p")}}));
+    s.push_back(act("expect", {{"group_pins", {{"index", 0}, {"inputs", {pin(3, "p")}}, {"outputs", {pin(7, "out")}}}}}));
     s.push_back(act("add_node", {{"type", "noise"}, {"at", {300, 80}}}));  // made inside: joins the group
     s.push_back(act("expect", {{"groups", {{{"name", "Group 1"}, {"nodes", {3, 4, 5, 6, 7, 13}}}}}}));
     s.push_back(act("key", {{"keys", "tab"}}));
     s.push_back(act("expect", {{"opened_group", -1}, {"selected", {3, 4, 5, 6, 7, 13}}, {"hidden", {3, 4, 5, 6, 7, 13}}}));
+    s.push_back(act("link", {{"from", pin(1, "out")}, {"to", pin(3, "p")}}));  // into the box's new input
+    s.push_back(act("undo"));
     s.push_back(act("save", {{"path", path("marble_grouped.json")}}));
     s.push_back(act("key", {{"keys", "ctrl+alt+g"}}));
     s.push_back(act("expect", {{"groups", json::array()}, {"hidden", json::array()}}));

@@ -154,6 +154,17 @@ void dragFrame(Steps& s, const json& j) {
     });
 }
 
+// Drags from a pin of the opened group's nodes onto its input side (an input) or output side (an output).
+void exposeOnGroup(Steps& s, const json& j) {
+    const bool input = j.contains("input");
+    const PinRef pin = pinOf(input ? j["input"] : j["output"]);
+    s.moveTo(pinAt(pin, input), pinName(pin));
+    s.mouseButton(0, true);
+    s.dragTo([input](ScriptHost& h) -> std::optional<ImVec2> { return h.canvas().groupSideScreen(input); }, input ? "the group's input side" : "the group's output side", 3);
+    s.mouseButton(0, false);
+    s.idle();
+}
+
 // Clicks group `index`'s box by its title (twice: opens it), at the top level.
 void clickGroup(Steps& s, const json& j) {
     const std::size_t index = j["index"].get<std::size_t>();
@@ -273,6 +284,12 @@ std::vector<ScriptActionDef> canvasActions() {
         {"click_group", {{"index", Field::Int, true}, {"double", Field::Bool, false}, {"by", Field::Point, false}},
          "click a group's box by its title (double: open the group; by [dx, dy]: drag it, its nodes must move as much)",
          clickGroup},
+        {"expose_on_group", {{"input", Field::Pin, false}, {"output", Field::Pin, false}},
+         "in an opened group, drag from a node's input (or output) onto the group's input (output) side: the pin joins the group's box",
+         exposeOnGroup, [](const json& a) -> Check {
+             if (a.contains("input") == a.contains("output")) return std::pair{std::string(), std::string("expose_on_group needs exactly one of \"input\" and \"output\"")};
+             return std::nullopt;
+         }},
         {"alt_click_link", {{"from", Field::Pin, true}, {"to", Field::Pin, true}}, "alt+click the middle of the link from → to (inserts a reroute)",
          altClickLink},
         {"detach", {{"input", Field::Pin, true}, {"at", Field::Point, false}}, "drag a link off an input onto empty canvas", detach},
