@@ -101,6 +101,16 @@ void detach(Steps& s, const json& j) {
     });
 }
 
+// The mouse (a button held) moves by [dx, dy] canvas units in four steps.
+void moveBy(Steps& s, CanvasPoint by) {
+    for (int i = 1; i <= 4; ++i)
+        s.then([by](ScriptHost& h) {
+            SyntheticInput& in = h.input();
+            in.mouse.x += static_cast<float>(by[0] * h.canvas().zoom() / 4);
+            in.mouse.y += static_cast<float>(by[1] * h.canvas().zoom() / 4);
+        });
+}
+
 // Presses a node's title (shift held for shift), then runs between() with the button down.
 void pressNode(Steps& s, const json& j, const std::function<void()>& between) {
     const NodeId node = j["node"].get<int>();
@@ -138,12 +148,7 @@ void dragFrame(Steps& s, const json& j) {
     });
     s.moveTo([index](ScriptHost& h) { return h.canvas().frameTitleScreen(index); }, "frame " + std::to_string(index) + "'s title");
     s.mouseButton(0, true);
-    for (int i = 1; i <= 4; ++i)
-        s.then([by](ScriptHost& h) {
-            SyntheticInput& in = h.input();
-            in.mouse.x += static_cast<float>(by[0] * h.canvas().zoom() / 4);
-            in.mouse.y += static_cast<float>(by[1] * h.canvas().zoom() / 4);
-        });
+    moveBy(s, by);
     s.mouseButton(0, false);
     s.idle();
     s.then([&s, index, by, before](ScriptHost& h) {
@@ -190,12 +195,7 @@ void clickGroup(Steps& s, const json& j) {
             for (NodeId id : groups[index].nodes) (*before)[id] = h.canvas().nodePosition(id);
     });
     s.mouseButton(0, true);
-    for (int i = 1; i <= 4; ++i)
-        s.then([by](ScriptHost& h) {
-            SyntheticInput& in = h.input();
-            in.mouse.x += static_cast<float>(by[0] * h.canvas().zoom() / 4);
-            in.mouse.y += static_cast<float>(by[1] * h.canvas().zoom() / 4);
-        });
+    moveBy(s, by);
     s.mouseButton(0, false);
     s.idle();
     s.then([&s, by, before](ScriptHost& h) {
@@ -223,12 +223,7 @@ void move(Steps& s, const json& j) {
             const CanvasPoint p = h.canvas().nodePosition(node);
             *target = {p[0] + by[0], p[1] + by[1]};
         });
-        for (int i = 1; i <= 4; ++i)
-            s.then([by](ScriptHost& h) {
-                SyntheticInput& in = h.input();
-                in.mouse.x += static_cast<float>(by[0] * h.canvas().zoom() / 4);
-                in.mouse.y += static_cast<float>(by[1] * h.canvas().zoom() / 4);
-            });
+        moveBy(s, by);
     });
     s.then([&s, node, target](ScriptHost& h) {
         const CanvasPoint p = h.canvas().nodePosition(node);
