@@ -13,15 +13,7 @@ using namespace canvas;
 void NodeCanvas::frameAroundSelection() {
     if (selection_.empty()) return;
     if (openGroup_) return refuse("frames are drawn at the top level: close the group first (Tab)");
-    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-    for (const ShownBox& box : shownBoxes()) {
-        const std::set<NodeId> stands = boxNodes(box);
-        if (std::none_of(stands.begin(), stands.end(), [&](NodeId id) { return selection_.count(id) > 0; })) continue;
-        x0 = std::min(x0, box.rect[0]);
-        y0 = std::min(y0, box.rect[1]);
-        x1 = std::max(x1, box.rect[2]);
-        y1 = std::max(y1, box.rect[3]);
-    }
+    const auto [x0, y0, x1, y1] = shownExtent(selection_, false);
     if (x0 > x1) return;
     std::vector<CanvasFrame> frames = doc_.preset().editor.frames;
     CanvasFrame frame;

@@ -556,21 +556,20 @@ void NodeCanvas::toggleMuteSelection() {
     run(makeSetMuted(selection_, !allMuted));
 }
 
-void NodeCanvas::frame(const std::set<NodeId>& nodes) {
-    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-    std::vector<ShownBox> boxes = shownBoxes();
-    if (openGroup_)  // an opened group's input and output sides belong in the view
-        for (const GroupView::Box& b : groupView().boxes) boxes.push_back({0, std::nullopt, b.rect});
-    for (const ShownBox& box : boxes) {
-        if (!nodes.empty()) {
-            const std::set<NodeId> stands = boxNodes(box);
-            if (std::none_of(stands.begin(), stands.end(), [&](NodeId id) { return nodes.count(id) > 0; })) continue;
-        }
-        x0 = std::min(x0, box.rect[0]);
-        y0 = std::min(y0, box.rect[1]);
-        x1 = std::max(x1, box.rect[2]);
-        y1 = std::max(y1, box.rect[3]);
+std::array<double, 4> NodeCanvas::shownExtent(const std::set<NodeId>& nodes, bool withGroupSides) const {
+    std::array<double, 4> r{1e300, 1e300, -1e300, -1e300};
+    auto grow = [&](const std::array<double, 4>& b) { r = {std::min(r[0], b[0]), std::min(r[1], b[1]), std::max(r[2], b[2]), std::max(r[3], b[3])}; };
+    for (const ShownBox& box : shownBoxes()) {
+        const std::set<NodeId> stands = boxNodes(box);
+        if (nodes.empty() || std::any_of(stands.begin(), stands.end(), [&](NodeId id) { return nodes.count(id) > 0; })) grow(box.rect);
     }
+    if (withGroupSides && openGroup_)
+        for (const GroupView::Box& b : groupView().boxes) grow(b.rect);
+    return r;
+}
+
+void NodeCanvas::frame(const std::set<NodeId>& nodes) {
+    const auto [x0, y0, x1, y1] = shownExtent(nodes, nodes.empty());  // framing all: an opened group's sides too
     if (x0 > x1) return;
     const double margin = 40;
     const double w = std::max(1.0, double(regionMax_.x - regionMin_.x)), h = std::max(1.0, double(regionMax_.y - regionMin_.y));

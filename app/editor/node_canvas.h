@@ -144,6 +144,9 @@ private:
         std::array<double, 4> rect{};  // x0, y0, x1, y1 in canvas units
     };
     std::vector<ShownBox> shownBoxes() const;
+    // The rectangle around the shown boxes that stand for any of `nodes` (every box when it is empty),
+    // and around an opened group's input and output sides when asked; x0 > x1 when there is none.
+    std::array<double, 4> shownExtent(const std::set<NodeId>& nodes, bool withGroupSides) const;
     // The nodes a shown box stands for: the node, or all the group's nodes.
     std::set<NodeId> boxNodes(const ShownBox& box) const;
     // Groups as this level draws them, rebuilt when the document or the opened group changes.
