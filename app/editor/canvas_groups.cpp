@@ -58,7 +58,8 @@ const NodeCanvas::GroupView& NodeCanvas::groupView() const {
             const std::array<double, 4> r = extent(groups[i]);
             if (r[0] > r[2]) continue;
             const GroupPins pins = groupPins(graph, groups[i]);
-            const double h = boxHeightFor(pins.inputs.size() + pins.outputs.size());
+            // Room for the preview of its first output's node, as a node has for its own.
+            const double h = boxHeightFor(pins.inputs.size() + pins.outputs.size()) + (pins.outputs.empty() ? 0.0 : thumbnailSpace(pins.outputs[0].node));
             const double x = std::round((r[0] + r[2] - kNodeWidth) * 0.5), y = std::round((r[1] + r[3] - h) * 0.5);
             GroupView::Box box{i, {x, y, x + kNodeWidth, y + h}, pins.inputs, pins.outputs};
             for (std::size_t k = 0; k < pins.outputs.size(); ++k)
@@ -255,6 +256,11 @@ void NodeCanvas::drawGroups(ImDrawList* dl) {
         dl->AddRectFilled(a, titleMax, IM_COL32(60, 110, 80, 255), rounding, ImDrawFlags_RoundCornersTop);
         const bool isSelected = !side && selected == box.group;
         dl->AddRect(a, b, isSelected ? IM_COL32(255, 200, 80, 255) : IM_COL32(20, 20, 24, 255), rounding, 0, isSelected ? 2.5f : 1.5f);
+        if (!side && !box.outputs.empty() && thumbnail && thumbnailSpace(box.outputs[0].node) > 0)
+            if (const auto t = thumbnail(box.outputs[0].node)) {
+                const double x0 = box.rect[0] + (kNodeWidth - kThumbnailSide) * 0.5, y0 = box.rect[3] - kThumbnailPad - kThumbnailSide;
+                drawThumbnailAt(dl, *t, toScreen({x0, y0}), toScreen({x0 + kThumbnailSide, y0 + kThumbnailSide}));
+            }
         const std::string title = side ? (k == 0 ? "Group input" : "Group output") : groups[box.group].name + "  (group)";
         dl->PushClipRect(a, {titleMax.x - f(4 * zoom_), titleMax.y}, true);
         dl->AddText(font, textSize, {a.x + pad, a.y + (titleMax.y - a.y - textSize) * 0.5f}, IM_COL32(240, 240, 240, 255), title.c_str());

@@ -213,8 +213,11 @@ void NodeCanvas::drawThumbnail(ImDrawList* dl, const Node& node) {
     if (!thumbnail || collapsed(node.id)) return;
     const auto t = thumbnail(node.id);
     const auto rect = thumbnailScreenRect(node.id);
-    if (!t || !rect) return;
-    const auto [t0, t1] = *rect;
+    if (t && rect) drawThumbnailAt(dl, *t, rect->first, rect->second);
+}
+
+void NodeCanvas::drawThumbnailAt(ImDrawList* dl, const Thumbnail& thumb, ImVec2 t0, ImVec2 t1) {
+    const Thumbnail* t = &thumb;
     if (t->texture) dl->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(t->texture)), t0, t1);
     else dl->AddRectFilled(t0, t1, IM_COL32(40, 42, 48, 255));
     dl->AddRect(t0, t1, IM_COL32(20, 20, 24, 255));

@@ -180,6 +180,7 @@ private:
     void drawLinks(ImDrawList* dl) const;
     void drawNode(ImDrawList* dl, const Node& node, const NodeBadges& badges);
     void drawThumbnail(ImDrawList* dl, const Node& node);
+    void drawThumbnailAt(ImDrawList* dl, const Thumbnail& thumbnail, ImVec2 min, ImVec2 max);
     void drawInlineValue(const Node& node, const PinDef& pin, ImVec2 centreLeft, float x1, float fontScale);
     void drawAddMenu();
     void handleMouse();
