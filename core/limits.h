@@ -25,6 +25,11 @@ inline constexpr std::size_t kImageDecodedBytes = std::size_t(1) << 30;
 // read by several nodes, through hard links too, counts once) of their decoded bytes, checked on the
 // headers before any pixel is decoded. Rendering keeps a GL texture of the same size per file.
 inline constexpr std::size_t kMaterialImageBytes = std::size_t(1) << 30;
+// An environment map (core/environment_map.cpp): at most this many bytes decoded to float, checked on
+// the header first (8192 × 4096 × 4 channels), and halved (2 × 2 box filter) until it is at most this
+// wide before its projection and its texture, so a preview pays for 2048 × 1024 texels at most.
+inline constexpr std::size_t kEnvironmentDecodedBytes = std::size_t(512) << 20;
+inline constexpr int kEnvironmentTextureWidth = 2048;
 // `relevo eval --points FILE` (app/cli/cmd_eval.cpp): the file's size and its number of points.
 inline constexpr std::size_t kPointsFileBytes = std::size_t(64) << 20;
 inline constexpr std::size_t kEvalPoints = std::size_t(1) << 20;

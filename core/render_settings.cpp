@@ -93,6 +93,16 @@ std::vector<UniformValue> templateUniforms(ProgramKind kind, const RenderSetting
         if (kind == ProgramKind::Tessellated) u.push_back(i("u_refineSteps", s.refineSteps));
         if (!mesh) u.push_back(sampler("u_normalMap", kNormalMapUnit));
         u.push_back(i("u_shading", static_cast<int>(s.shading)));
+        // The environment light (lib/lighting.glsl); each mat3 holds one channel's nine coefficients.
+        const EnvironmentLighting& e = s.environment;
+        u.push_back(i("u_environment", e.enabled ? 1 : 0));
+        u.push_back(f("u_environmentStrength", e.enabled ? e.strength : 0.0));
+        for (std::size_t c = 0; c < 3; ++c) {
+            UniformValue m{std::string("u_environmentSh") + "RGB"[c], "mat3", {}};
+            for (std::size_t k = 0; k < 9; ++k) m.value.push_back(e.enabled ? e.diffuse[k][c] : 0.0);
+            u.push_back(std::move(m));
+        }
+        u.push_back(sampler("u_environmentMap", kEnvironmentMapUnit));
     }
     if (kind == ProgramKind::Pom) {
         u.push_back(v2("u_heightRange", s.heightRange));

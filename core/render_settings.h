@@ -8,6 +8,7 @@
 #include "core/bounds.h"
 #include "core/glsl_generator.h"
 #include "core/graph.h"
+#include "core/spherical_harmonics.h"
 #include "core/surface.h"
 
 namespace relevo {
@@ -18,6 +19,16 @@ enum class Shading { Lit = 0, Normals = 1, SurfaceUv = 2 };
 
 // Newton steps onto the true surface per pixel in adaptive mode (lib/true_surface.glsl).
 inline constexpr int kDefaultRefineSteps = 2;
+
+// Image-based light from an environment map (core/environment_map.h), added to the directional Phong
+// light by shaders/lib/lighting.glsl: the diffuse part from the map's spherical harmonics, the
+// specular part sampled from the map's texture (kEnvironmentMapUnit). Off by default: relevo render,
+// export and the benchmark draw exactly what they drew without it.
+struct EnvironmentLighting {
+    bool enabled = false;
+    double strength = 1.0;   // scales both parts; 0 adds nothing
+    ShCoefficients diffuse{};  // diffuseCoefficients of the map's projection
+};
 
 struct RenderSettings {
     SurfaceKind surface = SurfaceKind::Sphere;
@@ -54,6 +65,7 @@ struct RenderSettings {
     double specular = 0.4;
     double shininess = 75.0;
     Shading shading = Shading::Lit;
+    EnvironmentLighting environment;
     int instanceCount = 1;
     // Instances per draw call; 0: all in one instanced draw. Splitting keeps each GPU submission
     // short (the NVIDIA driver resets a context whose single draw runs for about a second).
@@ -97,6 +109,9 @@ struct UniformValue {
 inline constexpr int kHeightTextureUnit = 0;
 inline constexpr int kNormalMapUnit = 1;
 inline constexpr int kFirstImageUnit = 2;
+// The environment map (u_environmentMap): above the interpreter's and the noise tables' reserved
+// units (app/render/interpreter_buffers.h: 30, 31; app/render/noise_tables.h: 32, 33).
+inline constexpr int kEnvironmentMapUnit = 34;
 
 // The stage templates' uniforms for a program kind (camera and model matrices excepted: they are
 // the renderer's per-frame state).

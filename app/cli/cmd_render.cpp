@@ -11,6 +11,7 @@
 #include "app/gl/gpu_timer.h"
 #include "app/gl/render_target.h"
 #include "core/atomic_file.h"
+#include "core/environment_map.h"
 #include "core/graph_builder.h"
 #include "core/limits.h"
 
@@ -70,11 +71,32 @@ int drawAndWrite(MaterialRenderer& renderer, const std::vector<ProgramKind>& var
     return kOk;
 }
 
+// --environment FILE|default (the shipped materials/environments/default.hdr) and its strength: the
+// map uploaded and its light in settings. False, with the error printed, when it cannot be used.
+bool useEnvironment(const Args& args, OiioImageLoader& images, MaterialRenderer& renderer, RenderSettings& settings) {
+    const auto file = args.value("--environment");
+    const auto strength = args.number("--environment-strength");
+    if (!file) {
+        if (strength) throw UsageError{"--environment-strength needs --environment FILE"};
+        return true;
+    }
+    if (strength && !(*strength >= 0.0 && *strength <= 1000.0)) throw UsageError{"--environment-strength: a number in [0, 1000]"};
+    const std::string path = *file == "default" ? materialsDir() + "/environments/default.hdr" : std::filesystem::absolute(*file).string();
+    Result<std::shared_ptr<const EnvironmentMap>> map = loadEnvironmentMap(images, path);
+    Status uploaded = map ? renderer.setEnvironment(*map) : Status(map.error());
+    if (!uploaded) {
+        std::cerr << "relevo render: " << locatedMessage(uploaded.error()) << "\n";
+        return false;
+    }
+    settings.environment = environmentLighting(**map, strength.value_or(1.0));
+    return true;
+}
+
 }  // namespace
 
 int runRender(const std::vector<std::string>& argv) {
     auto flags = renderValueFlags();
-    flags.insert({"-o", "--variant", "--size", "--bake-size", "--height-map", "--normal-map", "--mesh", kPathFlag});
+    flags.insert({"-o", "--variant", "--size", "--bake-size", "--height-map", "--normal-map", "--mesh", "--environment", "--environment-strength", kPathFlag});
     auto switches = renderSwitches();
     switches.insert("--force");
     Args args(argv, flags, switches);
@@ -111,6 +133,7 @@ int runRender(const std::vector<std::string>& argv) {
     auto session = GpuSession::open(*preset, path, evaluationPathFrom(args), !heightMap);
     if (!session) return kBadInput;
     MaterialRenderer& renderer = *session->renderer;
+    if (!useEnvironment(args, *session->images, renderer, settings)) return kBadInput;
 
     Diagnostics diagnostics;
     if (*mesh) {

@@ -44,7 +44,8 @@ const std::vector<Command>& commands() {
          runNodes},
         {"render", "draw the tessellated and POM variants headless to an image",
          "usage: relevo render PRESET -o out.png [--variant tess|pom|both] [--size WxH] [--bake-size N]\n"
-         "                     [--height-map FILE [--normal-map FILE]] [--mesh FILE] [--path P] [--force] [drawing options]\n"
+         "                     [--height-map FILE [--normal-map FILE]] [--mesh FILE] [--environment FILE|default\n"
+         "                     [--environment-strength S]] [--path P] [--force] [drawing options]\n"
          "Renders through EGL without a window. both: the two variants side by side, one camera.\n"
          "--mesh FILE: a triangle mesh (.obj, .gltf, .glb; centred and fitted to the unit sphere) displaced\n"
          "instead of the surface (default: the preset's \"mesh\" setting, relative to its folder); POM draws\n"
@@ -52,6 +53,9 @@ const std::vector<Command>& commands() {
          "The POM height comes from a GPU bake of the graph over the uv domain (--bake-size, default 1024).\n"
          "--height-map: the thesis's precomputed-map mode; the image is the displacement, --normal-map its\n"
          "tangent-space normals. Prints the GPU time of each variant on stderr.\n"
+         "--environment FILE: also light with an equirectangular .hdr/.exr environment map (z up; default: the\n"
+         "shipped materials/environments/default.hdr); --environment-strength S scales it (default 1). Off\n"
+         "without the flag: the thesis's directional light alone.\n"
          "--path specialised|interpreted: the programs generated for the graph (default), or the graph\n"
          "interpreter, compiled once for every graph (the same pixels; what the editor draws first).\n"
          "--force: replace an output that is a symbolic link (the link itself), a FIFO or a read-only file;\n"

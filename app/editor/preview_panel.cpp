@@ -92,6 +92,10 @@ void PreviewPanel::restore(const ViewState& state) {
     wireframe = state.view.wireframe;
     grid = state.view.grid;
     msaa = state.view.msaa;
+    environment = state.view.environment;
+    environmentStrength = state.view.environmentStrength;
+    environmentPath = state.view.environmentPath;
+    background = state.view.background;
     difference = state.view.difference;
     layout = state.view.layout;
     viewportSize_ = state.view.size;
@@ -241,6 +245,32 @@ void PreviewPanel::drawSurfaceChooser(MaterialSettings s) {
     }
 }
 
+void PreviewPanel::drawEnvironmentControls() {
+    ImGui::Checkbox("environment", &environment);
+    ImGui::SameLine();
+    float strength = static_cast<float>(environmentStrength);
+    ImGui::SetNextItemWidth(90);
+    if (ImGui::DragFloat("strength", &strength, 0.01f, 0.0f, 100.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp)) environmentStrength = strength;
+    ImGui::SameLine();
+    ImGui::Checkbox("background", &background);
+    ImGui::SameLine();
+    if (ImGui::Button(environmentPath.empty() ? "Map…" : ("Map: " + std::filesystem::path(environmentPath).filename().string()).c_str()))
+        ImGui::OpenPopup("Environment map");
+    if (ImGui::BeginPopup("Environment map")) {
+        ImGui::TextUnformatted("An equirectangular environment map (.hdr, .exr): z up, its middle column along +x.");
+        ImGui::SetNextItemWidth(360);
+        const bool entered = ImGui::InputTextWithHint("##envpath", "path of a .hdr or .exr file", environmentPathEdit_,
+                                                      sizeof environmentPathEdit_, ImGuiInputTextFlags_EnterReturnsTrue);
+        ImGui::SameLine();
+        if ((ImGui::Button("Use") || entered) && environmentPathEdit_[0]) {
+            environmentPath = std::filesystem::absolute(environmentPathEdit_).lexically_normal().string();
+            environment = true;
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+}
+
 void PreviewPanel::draw(const Graph& graph) {
     update(graph);
 
@@ -282,6 +312,7 @@ void PreviewPanel::draw(const Graph& graph) {
     if (ImGui::Combo("##layout", &shownLayout, layouts, 3)) layout = static_cast<PreviewLayout>(shownLayout);
     ImGui::SameLine();
     if (ImGui::Button("Reset camera")) resetCamera();
+    drawEnvironmentControls();
 
     // Each viewport as large as the panel allows (the images are rendered at that size, in the
     // framebuffer's pixels): the columns share the width, the captions and status take three lines.
@@ -290,7 +321,7 @@ void PreviewPanel::draw(const Graph& graph) {
     const bool both = layout == PreviewLayout::SideBySide;
     const int columns = (both ? 2 : 1) + (difference ? 1 : 0);
     const float w = std::max((avail.x - spacing * float(columns - 1)) / float(columns), 16.0f);
-    const float h = std::clamp(avail.y - ImGui::GetTextLineHeightWithSpacing() * (caption.empty() ? 3 : 4), 16.0f, w * 1.25f);
+    const float h = std::clamp(avail.y - ImGui::GetTextLineHeightWithSpacing() * float((caption.empty() ? 3 : 4) + (environmentError().empty() ? 0 : 1)), 16.0f, w * 1.25f);
     const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
     // Whole multiples of 8 pixels, so a panel dragged wider asks for a new size now and then, not every frame.
     auto pixels8 = [](float x) { return std::max(16, static_cast<int>(std::lround(x / 8.0f)) * 8); };
@@ -306,6 +337,8 @@ void PreviewPanel::draw(const Graph& graph) {
     if (difference) next(), drawViewport(2, "difference", w, h);
     int errors = 0;
     for (const Diagnostic& d : diagnostics_) errors += d.severity == Severity::Error;
+    // A map that cannot be used: the images are lit by the directional light alone.
+    if (const std::string why = environmentError(); !why.empty()) ImGui::TextColored({1, 0.4f, 0.3f, 1}, "%s", why.c_str());
     if (showingOlder()) ImGui::TextColored({1, 0.4f, 0.3f, 1}, "%d problem(s): showing the last good version (see the nodes)", errors);
     else if (!showing(graph)) ImGui::TextDisabled("updating…");
     else if (shown_->samples > 1) ImGui::TextDisabled("%d×%d each, %d× MSAA", shown_->width, shown_->height, shown_->samples);

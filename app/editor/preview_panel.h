@@ -93,6 +93,15 @@ public:
     bool msaa = true;
     bool difference = false;
     PreviewLayout layout = PreviewLayout::SideBySide;
+    // Environment light (an equirectangular .hdr/.exr; the editor sets the shipped default,
+    // materials/environments/default.hdr), its strength, and the map drawn as the background.
+    bool environment = true;
+    double environmentStrength = 1.0;
+    std::string environmentPath;
+    bool background = false;
+    // Whether the shown images are lit by the environment map, and why not when its file cannot be used.
+    bool showingEnvironment() const { return shown_ && shown_->hasImage && shown_->environmentLit; }
+    std::string environmentError() const { return shown_ ? shown_->environmentError : std::string(); }
     // The size the viewports were last drawn at, in the framebuffer's pixels (what is rendered), and
     // the shown images' size.
     std::array<int, 2> viewportSize() const { return viewportSize_; }
@@ -107,7 +116,12 @@ private:
     // The surface combo: a parametric surface, or "Mesh…" (a popup of meshes and a path field).
     void drawSurfaceChooser(MaterialSettings s);
     char meshPath_[512] = {};
-    PreviewView view() const { return {camera_, wireframe, difference, layout, viewportSize_, grid, msaa}; }
+    PreviewView view() const {
+        return {camera_, wireframe, difference, layout, viewportSize_, grid, msaa, environment, environmentStrength, environmentPath, background};
+    }
+    // The environment's controls: on/off, strength, background, and a path field.
+    void drawEnvironmentControls();
+    char environmentPathEdit_[512] = {};
     // The graph's image file versions, looked at again when the graph changes or half a second passed.
     std::vector<std::string> imageFiles(const Graph& graph);
     void drawViewport(int index, const char* label, float w, float h);

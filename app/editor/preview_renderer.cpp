@@ -7,6 +7,8 @@
 
 #include "app/mesh/mesh_loader.h"
 
+#include "core/environment_map.h"
+#include "core/glsl_generator.h"
 #include "core/render_settings.h"
 #include "core/shader_library.h"
 #include "core/surface.h"
@@ -29,12 +31,19 @@ PreviewRenderer::PreviewRenderer(std::string baseDir, int width, int height, Eva
     for (int set = 0; set < kSets; ++set) sizeTargets(set, {width, height});
     differenceProgram_ = previewProgram("programs/fullscreen.vert", "programs/preview_difference.frag", "preview difference view");
     gridProgram_ = previewProgram("programs/preview_grid.vert", "programs/preview_grid.frag", "preview ground grid");
+    backgroundProgram_ = previewProgram("programs/fullscreen.vert", "programs/preview_environment.frag", "preview environment background");
 }
 
 std::shared_ptr<gl::LinkedProgram> PreviewRenderer::previewProgram(const char* vertex, const char* fragment, const std::string& what) {
     gl::ProgramSources sources;
     sources.vertex = shaderFile(vertex).value_or("");
-    sources.fragment = shaderFile(fragment).value_or("");
+    // Expanded like a test's stage text: the background includes lib/environment.glsl.
+    Result<std::string> expanded = assembleStageText(shaderFile(fragment).value_or(""), kDefaultNoiseLookup);
+    if (!expanded) {
+        setupErrors_.push_back(previewError(what + ": " + expanded.error().message));
+        return nullptr;
+    }
+    sources.fragment = std::move(*expanded);
     gl::ProgramResult made = gl::compileProgram(sources);
     if (made.ok()) return made.program;
     setupErrors_.push_back(previewError(what + ": " + made.errorText()));
@@ -134,6 +143,8 @@ void PreviewRenderer::keepLastGood(const PreviewRequest& request, int set, Previ
         frame.stats = redrawn.stats;
         frame.hasImage = true;
     }
+    frame.environmentLit = redrawn.environmentLit;
+    frame.environmentError = redrawn.environmentError;
 }
 
 void PreviewRenderer::syncMesh(const std::string& mesh, Diagnostics& diagnostics) {
@@ -149,6 +160,44 @@ void PreviewRenderer::syncMesh(const std::string& mesh, Diagnostics& diagnostics
         if (!set) meshError_ = std::move(set).error();
     }
     if (meshError_) diagnostics.push_back(*meshError_);
+}
+
+EnvironmentLighting PreviewRenderer::syncEnvironment(const PreviewView& view, PreviewFrame& frame) {
+    const std::string path = view.environment ? view.environmentPath : std::string();
+    if (path != environmentSetting_) {
+        environmentSetting_ = path;
+        environmentError_.reset();
+        Status set = renderer_->setEnvironment(nullptr);
+        if (!path.empty()) {
+            Result<std::shared_ptr<const EnvironmentMap>> loaded = loadEnvironmentMap(images_, path);
+            if (loaded) set = renderer_->setEnvironment(std::move(*loaded));
+            else set = std::move(loaded).error();
+        }
+        if (!set) environmentError_ = std::move(set).error();
+    }
+    if (environmentError_) {
+        frame.diagnostics.push_back(*environmentError_);
+        frame.environmentError = environmentError_->message;
+    }
+    const EnvironmentMap* map = renderer_->environment();
+    if (!view.environment || !map) return {};
+    frame.environmentLit = true;
+    return environmentLighting(*map, std::max(view.environmentStrength, 0.0));
+}
+
+void PreviewRenderer::drawBackground(const OrbitCamera& camera, double aspect, const std::array<int, 2>& size, double strength) {
+    if (!backgroundProgram_) return;
+    backgroundProgram_->set("u_inverseViewProjection", glm::inverse(camera.viewProjection(aspect)));
+    backgroundProgram_->set("u_viewportSize", glm::vec2(size[0], size[1]));
+    backgroundProgram_->set("u_environmentStrength", static_cast<float>(strength));
+    backgroundProgram_->set("u_environmentMap", kEnvironmentMapUnit);
+    glBindTextureUnit(kEnvironmentMapUnit, renderer_->environmentTexture());
+    backgroundProgram_->use();
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glBindVertexArray(vao_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthMask(GL_TRUE);
 }
 
 void PreviewRenderer::drawGrid(const RenderSettings& settings, const OrbitCamera& camera, double aspect) {
@@ -179,6 +228,7 @@ bool PreviewRenderer::draw(const Graph& graph, const PreviewView& view, int set,
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previousFramebuffer);
     glGetIntegerv(GL_VIEWPORT, viewport);
     RenderSettings settings = renderSettingsFor(graph.settings);
+    settings.environment = syncEnvironment(view, frame);
     Diagnostics diagnostics;
     bool ok = true;
     if (auto maps = renderer_->bake(kBakeSize, settings, diagnostics)) settings.heightRange = {maps->hmin, maps->hmax};
@@ -198,6 +248,7 @@ bool PreviewRenderer::draw(const Graph& graph, const PreviewView& view, int set,
         // Bound before the timer starts: see GpuTimer's llvmpipe note.
         if (ms) ms->bind(), ms->clear(glm::vec4(0.09f, 0.09f, 0.11f, 1.0f));
         else t.bind(), t.clear(glm::vec4(0.09f, 0.09f, 0.11f, 1.0f));
+        if (view.background && settings.environment.enabled) drawBackground(view.camera, aspect, {frame.width, frame.height}, settings.environment.strength);
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
         timers[i].begin();

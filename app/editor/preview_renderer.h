@@ -33,6 +33,12 @@ struct PreviewView {
     std::array<int, 2> size{320, 240};  // pixels of each viewport: the panel's, as it is drawn
     bool grid = true;                   // a ground grid under the object
     bool msaa = true;                   // multisampled tessellated and POM images (where the driver has it)
+    // Image-based light from an equirectangular .hdr/.exr map (core/environment_map.h) besides the
+    // directional light, and optionally the map as the background. An empty path: none.
+    bool environment = false;
+    double environmentStrength = 1.0;
+    std::string environmentPath;
+    bool background = false;
     bool operator==(const PreviewView&) const = default;
 };
 
@@ -65,6 +71,8 @@ struct PreviewFrame {
     bool mesh = false;                   // the tessellated image shows the settings' mesh, not the surface
     int samples = 1;                     // multisampling of the tessellated and POM images (1: none)
     bool contextLost = false;            // the render context reported a GPU reset
+    bool environmentLit = false;         // the images are lit by request.view's environment map
+    std::string environmentError;        // why it is not, when its file cannot be used ("" otherwise)
 };
 
 class PreviewRenderer {
@@ -89,6 +97,12 @@ private:
     // be read is an error in diagnostics (every frame, until the setting changes) and the surface
     // is drawn instead.
     void syncMesh(const std::string& mesh, Diagnostics& diagnostics);
+    // Loads the view's environment map when its path changed; a file that cannot be used is an error
+    // in diagnostics and frame.environmentError (every frame, until the path changes) and the images
+    // are lit by the directional light alone. The lighting to draw with (disabled when off or failed).
+    EnvironmentLighting syncEnvironment(const PreviewView& view, PreviewFrame& frame);
+    // The environment map behind the object, into the bound target (before the object: no depth).
+    void drawBackground(const OrbitCamera& camera, double aspect, const std::array<int, 2>& size, double strength);
     // Makes set's images size[0] × size[1] (a resized panel); false when they cannot be made.
     bool sizeTargets(int set, std::array<int, 2> size);
     // The ground grid under the drawn object (surface or mesh), into the bound target: depth-tested
@@ -106,6 +120,7 @@ private:
     std::array<std::array<std::optional<gl::MultisampleTarget>, 2>, kSets> multisampled_;
     std::shared_ptr<gl::LinkedProgram> differenceProgram_;
     std::shared_ptr<gl::LinkedProgram> gridProgram_;  // programs/preview_grid.*
+    std::shared_ptr<gl::LinkedProgram> backgroundProgram_;  // programs/preview_environment.frag
     gl::VertexArray vao_;
     Diagnostics setupErrors_;
     std::optional<Graph> rendererGraph_;  // what renderer_ holds
@@ -114,6 +129,8 @@ private:
     std::string baseDir_;
     std::string meshSetting_;                // the setting the renderer's mesh (or meshError_) is for
     std::optional<Diagnostic> meshError_;
+    std::optional<std::string> environmentSetting_;  // the path the renderer's map (or environmentError_) is for
+    std::optional<Diagnostic> environmentError_;
 };
 
 }  // namespace relevo::editor

@@ -382,6 +382,9 @@ Json exportManifest(const ManifestInputs& in) {
     Json textures = Json::array();
     textures.push_back(samplerJson("u_heightTexture", "sampler2D", kHeightTextureUnit, "the baked height map (maps.height)"));
     textures.push_back(samplerJson("u_normalMap", "sampler2D", kNormalMapUnit, "the baked normal map (maps.normal)"));
+    textures.push_back(samplerJson("u_environmentMap", "sampler2D", kEnvironmentMapUnit,
+                                   "an equirectangular environment map (RGB float, mipmapped, rows flipped): sampled only where the "
+                                   "setting u_environment is 1; this export has it 0, so nothing needs binding"));
     for (const ExportedImage& image : in.images)
         textures.push_back(samplerJson(image.sampler->name, "sampler2D", kFirstImageUnit + image.sampler->unit, "the image " + image.file + " (images)"));
     if (usesNoiseTable(in.material, kDefaultNoiseLookup))

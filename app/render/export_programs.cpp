@@ -18,7 +18,8 @@ bool isExportTargetFile(const std::string& path) {
 }
 
 std::map<std::string, int> exportSamplerUnits(const MaterialGlsl& material) {
-    std::map<std::string, int> units{{"u_heightTexture", kHeightTextureUnit}, {"u_normalMap", kNormalMapUnit}};
+    std::map<std::string, int> units{{"u_heightTexture", kHeightTextureUnit}, {"u_normalMap", kNormalMapUnit},
+                                     {"u_environmentMap", kEnvironmentMapUnit}};
     for (const SamplerBinding& s : material.samplers) units[s.name] = kFirstImageUnit + s.unit;
     return units;
 }

@@ -9,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "app/gl/render_target.h"
+#include "app/render/environment_texture.h"
 #include "core/bounds.h"
 #include "core/eval.h"
 #include "core/material_images.h"
@@ -57,15 +58,15 @@ MaterialRenderer::MaterialRenderer(ImageLoader* images, std::string baseDir, int
 }
 
 bool MaterialRenderer::checkTextureUnits(const MaterialGlsl& material, Diagnostics& diagnostics) const {
-    // A texture noise lookup takes one of the units per stage too.
-    const int maxImageNodes = maxImageNodes_ - (usesNoiseTable(material, noiseLookup_) ? 1 : 0);
+    // A texture noise lookup takes one of the units per stage too, and the fragment stages' environment map one.
+    const int maxImageNodes = maxImageNodes_ - (usesNoiseTable(material, noiseLookup_) ? 1 : 0) - 1;
     if (material.samplers.size() <= static_cast<std::size_t>(maxImageNodes)) return true;
     const SamplerBinding& first = material.samplers[static_cast<std::size_t>(maxImageNodes)];
     diagnostics.push_back(Diagnostic::error(ErrorCode::Gpu, std::to_string(material.samplers.size()) +
                                                                 " image nodes reach the output, but this GPU samples at most " +
                                                                 std::to_string(maxImageNodes_ + kFirstImageUnit) + " textures per shader stage, " +
-                                                                std::to_string(kFirstImageUnit) + " of them the height and normal maps" +
-                                                                (maxImageNodes < maxImageNodes_ ? ", one the noise table" : "") + ": at most " +
+                                                                std::to_string(kFirstImageUnit) + " of them the height and normal maps, one the environment map" +
+                                                                (maxImageNodes + 1 < maxImageNodes_ ? ", one the noise table" : "") + ": at most " +
                                                                 std::to_string(maxImageNodes) + " image nodes (this one is number " +
                                                                 std::to_string(maxImageNodes + 1) + ")")
                               .onNode(first.node));
@@ -255,12 +256,19 @@ void MaterialRenderer::applyUniforms(gl::LinkedProgram& program, ProgramKind kin
         else if (u.glslType == "vec2") program.set(u.name, glm::vec2(v[0], v[1]));
         else if (u.glslType == "vec3") program.set(u.name, glm::vec3(v[0], v[1], v[2]));
         else if (u.glslType == "vec4") program.set(u.name, glm::vec4(v[0], v[1], v[2], v[3]));
+        else if (u.glslType == "mat3") {
+            glm::mat3 m;
+            for (int c = 0; c < 3; ++c)
+                for (int r = 0; r < 3; ++r) m[c][r] = static_cast<float>(v[static_cast<std::size_t>(3 * c + r)]);
+            program.set(u.name, m);
+        }
     };
     for (const UniformValue& u : templateUniforms(kind, settings)) apply(u);
     for (const UniformValue& u : material) apply(u);
     glBindTextureUnit(kHeightTextureUnit, heightTexture_.id());
     glBindTextureUnit(kNormalMapUnit, normalTexture_.id());
     noiseTables_.bind();
+    glBindTextureUnit(kEnvironmentMapUnit, environmentTexture_ ? environmentTexture_.id() : 0);
     if (!interpreterBuffers_.empty()) interpreterBuffers_.bind();
     // The samplers of the program's own material: a probe's can differ from the drawn material's.
     for (const SamplerBinding& s : generated.samplers) {
@@ -269,6 +277,18 @@ void MaterialRenderer::applyUniforms(gl::LinkedProgram& program, ProgramKind kin
         if (auto it = imageTextures_.find(image->second.get()); it != imageTextures_.end())
             glBindTextureUnit(static_cast<GLuint>(kFirstImageUnit + s.unit), it->second.texture.id());
     }
+}
+
+Status MaterialRenderer::setEnvironment(std::shared_ptr<const EnvironmentMap> map) {
+    if (map == environment_) return {};
+    environment_.reset();
+    environmentTexture_ = gl::Texture();
+    if (!map) return {};
+    Result<gl::Texture> texture = uploadEnvironmentTexture(map->pixels);
+    if (!texture) return std::move(texture).error();
+    environmentTexture_ = std::move(*texture);
+    environment_ = std::move(map);
+    return {};
 }
 
 // [SECTION] Bake

@@ -18,6 +18,7 @@
 #include "app/render/mesh_buffers.h"
 #include "app/render/noise_tables.h"
 #include "core/diagnostic.h"
+#include "core/environment_map.h"
 #include "core/eval.h"
 #include "core/glsl_generator.h"
 #include "core/graph_program.h"
@@ -116,6 +117,14 @@ public:
     // the graph or the mesh changes.
     const DisplacementBounds& meshDisplacementBounds();
 
+    // The environment map that lights draws whose settings enable it (null: none, and its unit holds
+    // no texture); uploaded now, once per map, and kept across setGraph. An Image error when the
+    // driver refuses the texture (then there is none). The settings carry its coefficients and
+    // strength (environmentLighting in core/environment_map.h); this is its texture.
+    Status setEnvironment(std::shared_ptr<const EnvironmentMap> map);
+    const EnvironmentMap* environment() const { return environment_.get(); }
+    unsigned environmentTexture() const { return environmentTexture_.id(); }  // 0: none
+
     // The largest image side this renderer makes a texture of: the context's GL_MAX_TEXTURE_SIZE, or
     // less when set (tests fake a small limit instead of a huge image). Takes effect at the next setGraph.
     int maxTextureSize() const { return maxTextureSize_; }
@@ -206,6 +215,8 @@ private:
     std::map<std::pair<int, std::array<float, 4>>, DisplacementBounds> bounds_;  // by surface and shape
     std::shared_ptr<const TriangleMesh> mesh_;
     std::optional<MeshBuffers> meshBuffers_;
+    std::shared_ptr<const EnvironmentMap> environment_;
+    gl::Texture environmentTexture_;
     std::optional<DisplacementBounds> meshBounds_;
 };
 

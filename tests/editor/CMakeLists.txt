@@ -5,7 +5,7 @@ target_link_libraries(relevo_edit_commands_tests PRIVATE relevo_core GTest::gtes
 target_compile_options(relevo_edit_commands_tests PRIVATE ${RELEVO_WARNINGS})
 gtest_discover_tests(relevo_edit_commands_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(relevo_editor_tests editor_test.cpp)
+add_executable(relevo_editor_tests editor_test.cpp preview_environment_test.cpp)
 target_link_libraries(relevo_editor_tests PRIVATE relevo_core relevo_image relevo_test_support GTest::gtest_main)
 target_compile_definitions(relevo_editor_tests PRIVATE
   RELEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RELEVO_BINARY="$<TARGET_FILE:relevo>")

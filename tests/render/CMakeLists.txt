@@ -19,7 +19,8 @@ add_executable(relevo_render_tests
   cli_test.cpp
   test_meshes.cpp
   mesh_render_test.cpp
-  multisample_test.cpp)
+  multisample_test.cpp
+  environment_test.cpp)
 target_link_libraries(relevo_render_tests PRIVATE relevo_render relevo_core relevo_image relevo_test_support relevo_test_gl_support GTest::gtest_main)
 target_compile_options(relevo_render_tests PRIVATE ${RELEVO_WARNINGS})
 

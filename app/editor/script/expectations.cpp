@@ -106,6 +106,16 @@ const std::vector<Expectation>& expectations() {
              const std::string& got = h.document().graph().settings.mesh;
              return got == v.get<std::string>() ? std::string() : mismatch("mesh setting", v, "\"" + got + "\"");
          }},
+        {"preview_environment", Field::Bool, [](ScriptHost& h, const json& v) {
+             if (h.preview().showingEnvironment() == v.get<bool>()) return std::string();
+             return std::string("expected the preview ") + (v.get<bool>() ? "lit by the environment map" : "without environment light") +
+                    (h.preview().environmentError().empty() ? "" : " (" + h.preview().environmentError() + ")");
+         }},
+        {"environment_error", Field::String, [](ScriptHost& h, const json& v) {  // a part of the message; "": none
+             const std::string got = h.preview().environmentError(), want = v.get<std::string>();
+             if (want.empty() ? got.empty() : got.find(want) != std::string::npos) return std::string();
+             return "expected the environment error to contain \"" + want + "\", got \"" + got + "\"";
+         }},
         {"preview_path", Field::String, [](ScriptHost& h, const json& v) {
              const std::string got = shownPathName(h.preview());
              return got == v.get<std::string>() ? std::string() : "expected the preview drawn " + v.get<std::string>() + ", got " + got;

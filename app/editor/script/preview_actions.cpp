@@ -1,5 +1,6 @@
 // Script actions on the preview and the node previews: waits, images, camera and switches.
 #include <algorithm>
+#include <filesystem>
 
 #include "app/editor/node_thumbnails.h"
 #include "app/editor/preview_panel.h"
@@ -54,6 +55,13 @@ void previewControls(Steps& s, const json& j) {
         if (j.contains("grid")) p.grid = j["grid"].get<bool>();
         if (j.contains("msaa")) p.msaa = j["msaa"].get<bool>();
         if (j.contains("difference")) p.difference = j["difference"].get<bool>();
+        if (j.contains("environment")) p.environment = j["environment"].get<bool>();
+        if (j.contains("environment_strength")) p.environmentStrength = std::max(j["environment_strength"].get<double>(), 0.0);
+        if (j.contains("environment_path")) {
+            const std::string path = j["environment_path"].get<std::string>();
+            p.environmentPath = path.empty() ? path : std::filesystem::absolute(path).lexically_normal().string();
+        }
+        if (j.contains("background")) p.background = j["background"].get<bool>();
         if (j.contains("layout")) {
             const std::string l = j["layout"].get<std::string>();
             p.layout = l == "tessellated" ? PreviewLayout::Tessellated : l == "pom" ? PreviewLayout::Pom : PreviewLayout::SideBySide;
@@ -104,9 +112,12 @@ std::vector<ScriptActionDef> previewActions() {
         {"save_preview", {{"path", Field::String, true}, {"viewport", Field::String, false}},
          "write a preview viewport's image (tess, pom or difference; default tess) as a PNG", savePreview},
         {"preview", {{"wireframe", Field::Bool, false}, {"grid", Field::Bool, false}, {"msaa", Field::Bool, false}, {"difference", Field::Bool, false}, {"reset", Field::Bool, false},
+                     {"environment", Field::Bool, false}, {"environment_strength", Field::Number, false}, {"environment_path", Field::String, false},
+                     {"background", Field::Bool, false},
                      {"rotate", Field::Point, false}, {"zoom", Field::Number, false}, {"pan", Field::Point, false},
                      {"layout", Field::String, false}},
-         "preview controls: wireframe, ground grid, MSAA, difference view, reset camera, rotate [daz, del] degrees, zoom factor, pan [dx, dy], layout (side_by_side, tessellated, pom)",
+         "preview controls: wireframe, ground grid, MSAA, difference view, reset camera, environment light on/off, its strength, "
+         "its .hdr/.exr map (environment_path; \"\": none), the map as background, rotate [daz, del] degrees, zoom factor, pan [dx, dy], layout (side_by_side, tessellated, pom)",
          previewControls, [](const json& a) -> std::optional<std::pair<std::string, std::string>> {
              if (!a.contains("layout")) return std::nullopt;
              const std::string l = a["layout"].get<std::string>();
