@@ -321,7 +321,7 @@ void PreviewPanel::draw(const Graph& graph) {
     const bool both = layout == PreviewLayout::SideBySide;
     const int columns = (both ? 2 : 1) + (difference ? 1 : 0);
     const float w = std::max((avail.x - spacing * float(columns - 1)) / float(columns), 16.0f);
-    const float h = std::clamp(avail.y - ImGui::GetTextLineHeightWithSpacing() * float((caption.empty() ? 3 : 4) + (environmentError().empty() ? 0 : 1)), 16.0f, w * 1.25f);
+    const float h = std::clamp(avail.y - ImGui::GetTextLineHeightWithSpacing() * (caption.empty() ? 3 : 4), 16.0f, w * 1.25f);
     const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
     // Whole multiples of 8 pixels, so a panel dragged wider asks for a new size now and then, not every frame.
     auto pixels8 = [](float x) { return std::max(16, static_cast<int>(std::lround(x / 8.0f)) * 8); };
@@ -337,8 +337,6 @@ void PreviewPanel::draw(const Graph& graph) {
     if (difference) next(), drawViewport(2, "difference", w, h);
     int errors = 0;
     for (const Diagnostic& d : diagnostics_) errors += d.severity == Severity::Error;
-    // A map that cannot be used: the images are lit by the directional light alone.
-    if (const std::string why = environmentError(); !why.empty()) ImGui::TextColored({1, 0.4f, 0.3f, 1}, "%s", why.c_str());
     if (showingOlder()) ImGui::TextColored({1, 0.4f, 0.3f, 1}, "%d problem(s): showing the last good version (see the nodes)", errors);
     else if (!showing(graph)) ImGui::TextDisabled("updating…");
     else if (shown_->samples > 1) ImGui::TextDisabled("%d×%d each, %d× MSAA", shown_->width, shown_->height, shown_->samples);
@@ -353,6 +351,13 @@ void PreviewPanel::draw(const Graph& graph) {
         } else {
             ImGui::TextDisabled("· %s", path);
         }
+    }
+    // A map that cannot be used, on the status line and unwrapped, so the viewports keep their size
+    // (the whole message in its tooltip): the images are lit by the directional light alone.
+    if (const std::string why = environmentError(); !why.empty()) {
+        ImGui::SameLine();
+        ImGui::TextColored({1, 0.4f, 0.3f, 1}, "· %s; lit without it", why.c_str());
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", why.c_str());
     }
 }
 

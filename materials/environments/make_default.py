@@ -15,9 +15,12 @@ WIDTH, HEIGHT = 128, 64
 SUN = (0.4, 0.5, 0.77)
 SUN_RADIUS_DEGREES = 3.0
 SUN_RADIANCE = (22.0, 20.0, 16.0)
-ZENITH = (0.10, 0.22, 0.55)
-HORIZON = (0.55, 0.62, 0.72)
-GROUND = (0.16, 0.14, 0.12)
+# A fill light beside the directional key light: the sky about as bright as the key light's ambient
+# (core/render_settings.h's 0.15), so lit sides do not wash out in the preview's 8-bit images; the
+# ground as bright as a grey-brown ground of albedo ~0.2 lit by that key light (irradiance ~1) would be.
+ZENITH = (0.05, 0.10, 0.26)
+HORIZON = (0.22, 0.25, 0.30)
+GROUND = (0.20, 0.17, 0.14)
 
 
 def normalised(v):
@@ -35,8 +38,8 @@ def radiance(d):
         sky = tuple(h + (zc - h) * t for h, zc in zip(HORIZON, ZENITH))
     else:
         t = min(1.0, -z * 8.0)  # a quick blend from the horizon down to the ground's colour
-        sky = tuple(h * 0.5 * (1.0 - t) + g * t for h, g in zip(HORIZON, GROUND))
-    glow = 0.6 * math.exp(-angle / 12.0)  # the bright sky around the sun
+        sky = tuple(h * (1.0 - t) + g * t for h, g in zip(HORIZON, GROUND))
+    glow = 0.25 * math.exp(-angle / 12.0)  # the bright sky around the sun
     sky = tuple(c + glow * s / SUN_RADIANCE[0] for c, s in zip(sky, SUN_RADIANCE))
     if angle < SUN_RADIUS_DEGREES:
         edge = min(1.0, (SUN_RADIUS_DEGREES - angle) / 1.0)  # one degree of soft edge

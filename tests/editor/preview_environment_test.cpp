@@ -83,9 +83,10 @@ TEST(PreviewEnvironment, TheScriptTurnsItOffReportsABadMapAndShowsTheBackground)
     // The environment adds light: the lit image is brighter; the missing map draws what "off" draws.
     EXPECT_GT(meanRgb(lit), meanRgb(off) + 3.0) << "lit " << meanRgb(lit) << ", off " << meanRgb(off);
     EXPECT_NEAR(meanRgb(bad), meanRgb(off), 0.5);
-    // The background replaces the dark clear colour (about 24/255) in the corners with the sky.
+    // The background replaces the dark clear colour (about 24/255) in the corners: the preview looks
+    // down at the map's ground (about 0.2 · 0.8 there, 41/255).
     EXPECT_LT(meanRgb(lit, true), 40.0);
-    EXPECT_GT(meanRgb(back, true), meanRgb(lit, true) + 20.0) << "no environment behind the object";
+    EXPECT_GT(meanRgb(back, true), meanRgb(lit, true) + 10.0) << "no environment behind the object";
     if (!HasFailure()) fs::remove_all(dir);
 }
 

@@ -29,7 +29,10 @@ std::shared_ptr<const EnvironmentMap> mapOf(int w, int h, const std::function<st
 
 Graph flatSphere() {
     Graph g;
-    GraphBuilder(g).add("output");  // displacement 0, base colour 0.8 grey
+    GraphBuilder b(g);
+    const NodeId zero = b.add("constant");  // displacement 0; the output's base colour stays 0.8 grey
+    b.set(zero, "value", ParamValue::makeFloat(0.0));
+    b.link(zero, "out", b.add("output"), "displacement");
     return g;
 }
 
@@ -127,7 +130,8 @@ TEST_F(RenderTest, EnvironmentReflectionsShowTheSkyAboveAndTheGroundBelow) {
     for (int y = 0; y < 64; ++y)
         for (int x = 0; x < 64; ++x) {
             const double reflected = double(shiny.at(x, y, 0)) - double(flat.at(x, y, 0));
-            (y < 28 ? upper : y > 36 ? lower : reflected) += reflected;
+            if (y < 28) upper += reflected;
+            else if (y > 36) lower += reflected;
         }
     EXPECT_GT(upper, 50.0 * 255.0) << "no sky in the upper half's reflections";
     EXPECT_LT(lower, 0.1 * upper) << "the lower half reflects the sky";
