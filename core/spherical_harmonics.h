@@ -2,7 +2,7 @@
 // spherical harmonics of bands 0..2, and the irradiance they give (Ramamoorthi and Hanrahan's "An
 // Efficient Representation for Irradiance Environment Maps", 2001). Nine coefficients per channel
 // are all the irradiance of any map needs to within a few percent, cheap to compute once on the CPU
-// and to evaluate per pixel (shaders/lib/lighting.glsl, relevo_environmentDiffuse, is the GLSL twin).
+// and to evaluate per pixel (relevo_environmentDiffuse, shaders/lib/environment.glsl, sums the same).
 //
 // Directions are in world space, z up (the renderer's object space, core/surface.h). The map is
 // equirectangular: column u in [0, 1) is the azimuth φ = 2π (u − ½) measured from +x towards +y, so

@@ -150,7 +150,8 @@ void EditorApp::makePreview(const std::string& folder) {
         if (isMeshPath(entry.path().string())) preview_->shippedMeshes.push_back(entry.path().string());
     std::sort(preview_->shippedMeshes.begin(), preview_->shippedMeshes.end());
     // Lit by the shipped environment by default (materials/environments/README.md says where it comes from).
-    preview_->environmentPath = (fs::path(options_.materialsDir) / "environments" / "default.hdr").string();
+    preview_->shippedEnvironment = (fs::path(options_.materialsDir) / "environments" / "default.hdr").string();
+    preview_->environmentPath = preview_->shippedEnvironment;
     preview_->presetPathFor = [this](const std::string& file) { return presetPathFor(file, session_.document().path()); };
     preview_->editSettings = [this](const MaterialSettings& s, const std::string& what) {
         if (Status done = inspector_.editSettings(s, what); !done) log_.error(done.error().message);

@@ -258,6 +258,10 @@ void PreviewPanel::drawEnvironmentControls() {
         ImGui::OpenPopup("Environment map");
     if (ImGui::BeginPopup("Environment map")) {
         ImGui::TextUnformatted("An equirectangular environment map (.hdr, .exr): z up, its middle column along +x.");
+        if (!shippedEnvironment.empty() && ImGui::Selectable((std::filesystem::path(shippedEnvironment).filename().string() + " (shipped)").c_str())) {
+            environmentPath = shippedEnvironment;
+            environment = true;
+        }
         ImGui::SetNextItemWidth(360);
         const bool entered = ImGui::InputTextWithHint("##envpath", "path of a .hdr or .exr file", environmentPathEdit_,
                                                       sizeof environmentPathEdit_, ImGuiInputTextFlags_EnterReturnsTrue);

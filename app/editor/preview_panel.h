@@ -98,6 +98,7 @@ public:
     bool environment = true;
     double environmentStrength = 1.0;
     std::string environmentPath;
+    std::string shippedEnvironment;  // what the map popup offers first (the editor's default map)
     bool background = false;
     // Whether the shown images are lit by the environment map, and why not when its file cannot be used.
     bool showingEnvironment() const { return shown_ && shown_->hasImage && shown_->environmentLit; }

@@ -133,7 +133,7 @@ TEST_F(FailureTest, MoreImageNodesThanTextureUnitsFailOnTheFirstNodeWithoutOne) 
         units = units ? std::min(units, n) : n;
     }
     ASSERT_GE(units, 16);  // GL 4.5's minimum
-    const int allowed = units - kFirstImageUnit;
+    const int allowed = units - kFirstImageUnit - 1;  // the surface programs' fragment stages sample the environment map too
     auto graphWith = [](int images, std::vector<NodeId>& imageNodes) {
         Graph g;
         GraphBuilder b(g);
