@@ -14,7 +14,8 @@ import struct
 WIDTH, HEIGHT = 128, 64
 SUN = (0.4, 0.5, 0.77)
 SUN_RADIUS_DEGREES = 3.0
-SUN_RADIANCE = (22.0, 20.0, 16.0)
+# Modest: the directional light is this sun's main highlight already; the map adds a soft glint.
+SUN_RADIANCE = (6.0, 5.5, 4.5)
 # A fill light beside the directional key light: the sky about as bright as the key light's ambient
 # (core/render_settings.h's 0.15), so lit sides do not wash out in the preview's 8-bit images; the
 # ground as bright as a grey-brown ground of albedo ~0.2 lit by that key light (irradiance ~1) would be.
