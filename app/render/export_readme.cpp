@@ -54,7 +54,8 @@ std::string exportReadme(const Json& m) {
         << "uniforms.json are the camera `camera` at the aspect " << text(size[0]) << " / " << text(size[1])
         << " (export --size), which draw what `relevo render --size " << text(size[0]) << "x" << text(size[1]) << "` draws.\n"
         << "- Every texture: rows flipped on upload (an image file's first row is v = 1), linear filtering, no mipmaps, "
-        << "GL_REPEAT (the noise table: nearest). Bind each on the unit `textures` gives; the samplers' uniforms hold those units.\n\n";
+        << "GL_REPEAT (the noise table: nearest). Bind each on the unit `textures` gives; the samplers' uniforms hold those units. "
+        << "The environment map's unit may stay empty: the programs sample it only where u_environment is 1, and it is 0 here.\n\n";
 
     out << "## Textures\n\n";
     for (const Json& t : m["textures"])

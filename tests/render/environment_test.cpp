@@ -10,6 +10,7 @@
 #include "core/environment_map.h"
 #include "core/graph_builder.h"
 #include "render_test_support.h"
+#include "test_meshes.h"
 #include "tests/support/files.h"
 
 namespace relevo::render_test {
@@ -44,12 +45,13 @@ TEST_F(RenderTest, EnvironmentOffOrAtStrengthZeroChangesNoPixel) {
         renderer.setEvaluationPath(path);
         Diagnostics d;
         ASSERT_TRUE(renderer.setGraph(graph, d));
+        ASSERT_TRUE(renderer.setMesh(std::make_shared<const TriangleMesh>(uvSphereMesh(12, 24))));
         RenderSettings settings = renderSettingsFor(graph.settings);
         auto maps = renderer.bake(64, settings, d);
         ASSERT_TRUE(maps);
         settings.heightRange = {maps->hmin, maps->hmax};
         const OrbitCamera camera = cameraAt(200, -20, 4.0);  // mostly the side the light does not reach
-        for (ProgramKind kind : {ProgramKind::Tessellated, ProgramKind::Pom}) {
+        for (ProgramKind kind : {ProgramKind::Tessellated, ProgramKind::Pom, ProgramKind::Mesh}) {
             const Image plain = drawVariant(renderer, kind, settings, camera, 80, 60);
             const auto map = mapOf(32, 16, [](const auto& dir) { return std::array<double, 3>{2.0, 1.0 + dir[2], 0.5}; });
             ASSERT_TRUE(renderer.setEnvironment(map));
