@@ -97,6 +97,8 @@ std::vector<UniformValue> templateUniforms(ProgramKind kind, const RenderSetting
         const EnvironmentLighting& e = s.environment;
         u.push_back(i("u_environment", e.enabled ? 1 : 0));
         u.push_back(f("u_environmentStrength", e.enabled ? e.strength : 0.0));
+        const double turn = e.enabled ? e.rotationDegrees * 3.14159265358979323846 / 180.0 : 0.0;
+        u.push_back(v2("u_environmentRotation", {std::cos(turn), std::sin(turn)}));
         for (std::size_t c = 0; c < 3; ++c) {
             UniformValue m{std::string("u_environmentSh") + "RGB"[c], "mat3", {}};
             for (std::size_t k = 0; k < 9; ++k) m.value.push_back(e.enabled ? e.diffuse[k][c] : 0.0);

@@ -27,6 +27,7 @@ inline constexpr int kDefaultRefineSteps = 2;
 struct EnvironmentLighting {
     bool enabled = false;
     double strength = 1.0;   // scales both parts; 0 adds nothing
+    double rotationDegrees = 0.0;  // the map turned about z, counter-clockwise seen from above
     ShCoefficients diffuse{};  // diffuseCoefficients of the map's projection
 };
 

@@ -71,16 +71,18 @@ int drawAndWrite(MaterialRenderer& renderer, const std::vector<ProgramKind>& var
     return kOk;
 }
 
-// --environment FILE|default (the shipped materials/environments/default.hdr) and its strength: the
+// --environment FILE|default (the shipped materials/environments/default.hdr), its strength and rotation: the
 // map uploaded and its light in settings. False, with the error printed, when it cannot be used.
 bool useEnvironment(const Args& args, OiioImageLoader& images, MaterialRenderer& renderer, RenderSettings& settings) {
     const auto file = args.value("--environment");
     const auto strength = args.number("--environment-strength");
+    const auto rotation = args.number("--environment-rotation");
     if (!file) {
-        if (strength) throw UsageError{"--environment-strength needs --environment FILE"};
+        if (strength || rotation) throw UsageError{"--environment-strength and --environment-rotation need --environment FILE"};
         return true;
     }
     if (strength && !(*strength >= 0.0 && *strength <= 1000.0)) throw UsageError{"--environment-strength: a number in [0, 1000]"};
+    if (rotation && !(*rotation >= -360.0 && *rotation <= 360.0)) throw UsageError{"--environment-rotation: degrees in [-360, 360]"};
     const std::string path = *file == "default" ? materialsDir() + "/environments/default.hdr" : std::filesystem::absolute(*file).string();
     Result<std::shared_ptr<const EnvironmentMap>> map = loadEnvironmentMap(images, path);
     Status uploaded = map ? renderer.setEnvironment(*map) : Status(map.error());
@@ -89,6 +91,7 @@ bool useEnvironment(const Args& args, OiioImageLoader& images, MaterialRenderer&
         return false;
     }
     settings.environment = environmentLighting(**map, strength.value_or(1.0));
+    settings.environment.rotationDegrees = rotation.value_or(0.0);
     return true;
 }
 
@@ -96,7 +99,7 @@ bool useEnvironment(const Args& args, OiioImageLoader& images, MaterialRenderer&
 
 int runRender(const std::vector<std::string>& argv) {
     auto flags = renderValueFlags();
-    flags.insert({"-o", "--variant", "--size", "--bake-size", "--height-map", "--normal-map", "--mesh", "--environment", "--environment-strength", kPathFlag});
+    flags.insert({"-o", "--variant", "--size", "--bake-size", "--height-map", "--normal-map", "--mesh", "--environment", "--environment-strength", "--environment-rotation", kPathFlag});
     auto switches = renderSwitches();
     switches.insert("--force");
     Args args(argv, flags, switches);

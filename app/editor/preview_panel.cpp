@@ -94,6 +94,7 @@ void PreviewPanel::restore(const ViewState& state) {
     msaa = state.view.msaa;
     environment = state.view.environment;
     environmentStrength = state.view.environmentStrength;
+    environmentRotation = state.view.environmentRotation;
     environmentPath = state.view.environmentPath;
     background = state.view.background;
     difference = state.view.difference;
@@ -251,6 +252,10 @@ void PreviewPanel::drawEnvironmentControls() {
     float strength = static_cast<float>(environmentStrength);
     ImGui::SetNextItemWidth(90);
     if (ImGui::DragFloat("strength", &strength, 0.01f, 0.0f, 100.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp)) environmentStrength = strength;
+    ImGui::SameLine();
+    float rotation = static_cast<float>(environmentRotation);
+    ImGui::SetNextItemWidth(90);
+    if (ImGui::SliderFloat("rotation", &rotation, -180.0f, 180.0f, "%.0f°", ImGuiSliderFlags_AlwaysClamp)) environmentRotation = rotation;
     ImGui::SameLine();
     ImGui::Checkbox("background", &background);
     ImGui::SameLine();

@@ -97,6 +97,7 @@ public:
     // materials/environments/default.hdr), its strength, and the map drawn as the background.
     bool environment = true;
     double environmentStrength = 1.0;
+    double environmentRotation = 0.0;  // degrees about z
     std::string environmentPath;
     std::string shippedEnvironment;  // what the map popup offers first (the editor's default map)
     bool background = false;
@@ -118,7 +119,8 @@ private:
     void drawSurfaceChooser(MaterialSettings s);
     char meshPath_[512] = {};
     PreviewView view() const {
-        return {camera_, wireframe, difference, layout, viewportSize_, grid, msaa, environment, environmentStrength, environmentPath, background};
+        return {camera_, wireframe, difference, layout, viewportSize_, grid, msaa,
+                environment, environmentStrength, environmentRotation, environmentPath, background};
     }
     // The environment's controls: on/off, strength, background, and a path field.
     void drawEnvironmentControls();

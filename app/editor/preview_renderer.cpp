@@ -182,14 +182,18 @@ EnvironmentLighting PreviewRenderer::syncEnvironment(const PreviewView& view, Pr
     const EnvironmentMap* map = renderer_->environment();
     if (!view.environment || !map) return {};
     frame.environmentLit = true;
-    return environmentLighting(*map, std::max(view.environmentStrength, 0.0));
+    EnvironmentLighting lighting = environmentLighting(*map, std::max(view.environmentStrength, 0.0));
+    lighting.rotationDegrees = view.environmentRotation;
+    return lighting;
 }
 
-void PreviewRenderer::drawBackground(const OrbitCamera& camera, double aspect, const std::array<int, 2>& size, double strength) {
+void PreviewRenderer::drawBackground(const OrbitCamera& camera, double aspect, const std::array<int, 2>& size, const EnvironmentLighting& lighting) {
     if (!backgroundProgram_) return;
     backgroundProgram_->set("u_inverseViewProjection", glm::inverse(camera.viewProjection(aspect)));
     backgroundProgram_->set("u_viewportSize", glm::vec2(size[0], size[1]));
-    backgroundProgram_->set("u_environmentStrength", static_cast<float>(strength));
+    backgroundProgram_->set("u_environmentStrength", static_cast<float>(lighting.strength));
+    const double turn = glm::radians(lighting.rotationDegrees);
+    backgroundProgram_->set("u_environmentRotation", glm::vec2(std::cos(turn), std::sin(turn)));
     backgroundProgram_->set("u_environmentMap", kEnvironmentMapUnit);
     glBindTextureUnit(kEnvironmentMapUnit, renderer_->environmentTexture());
     backgroundProgram_->use();
@@ -248,7 +252,7 @@ bool PreviewRenderer::draw(const Graph& graph, const PreviewView& view, int set,
         // Bound before the timer starts: see GpuTimer's llvmpipe note.
         if (ms) ms->bind(), ms->clear(glm::vec4(0.09f, 0.09f, 0.11f, 1.0f));
         else t.bind(), t.clear(glm::vec4(0.09f, 0.09f, 0.11f, 1.0f));
-        if (view.background && settings.environment.enabled) drawBackground(view.camera, aspect, {frame.width, frame.height}, settings.environment.strength);
+        if (view.background && settings.environment.enabled) drawBackground(view.camera, aspect, {frame.width, frame.height}, settings.environment);
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
         timers[i].begin();

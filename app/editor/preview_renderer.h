@@ -37,6 +37,7 @@ struct PreviewView {
     // directional light, and optionally the map as the background. An empty path: none.
     bool environment = false;
     double environmentStrength = 1.0;
+    double environmentRotation = 0.0;  // degrees about z, counter-clockwise seen from above
     std::string environmentPath;
     bool background = false;
     bool operator==(const PreviewView&) const = default;
@@ -102,7 +103,7 @@ private:
     // are lit by the directional light alone. The lighting to draw with (disabled when off or failed).
     EnvironmentLighting syncEnvironment(const PreviewView& view, PreviewFrame& frame);
     // The environment map behind the object, into the bound target (before the object: no depth).
-    void drawBackground(const OrbitCamera& camera, double aspect, const std::array<int, 2>& size, double strength);
+    void drawBackground(const OrbitCamera& camera, double aspect, const std::array<int, 2>& size, const EnvironmentLighting& lighting);
     // Makes set's images size[0] × size[1] (a resized panel); false when they cannot be made.
     bool sizeTargets(int set, std::array<int, 2> size);
     // The ground grid under the drawn object (surface or mesh), into the bound target: depth-tested

@@ -11,5 +11,5 @@ void main() {
     vec4 near = u_inverseViewProjection * vec4(ndc, -1.0, 1.0);
     vec4 far = u_inverseViewProjection * vec4(ndc, 1.0, 1.0);
     vec3 d = normalize(far.xyz / far.w - near.xyz / near.w);
-    fragColor = vec4(u_environmentStrength * textureLod(u_environmentMap, relevo_environmentUv(d), 0.0).rgb, 1.0);
+    fragColor = vec4(u_environmentStrength * textureLod(u_environmentMap, relevo_environmentUv(relevo_environmentFrame(d)), 0.0).rgb, 1.0);
 }

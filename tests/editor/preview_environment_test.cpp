@@ -68,7 +68,8 @@ TEST(PreviewEnvironment, TheScriptTurnsItOffReportsABadMapAndShowsTheBackground)
     s.push_back(act("expect", {{"preview_environment", false}, {"environment_error", at("missing.hdr")}}));
     s.push_back(act("save_preview", {{"path", at("bad.png")}}));
     s.push_back(act("screenshot", {{"path", at("bad_window.png")}}));
-    s.push_back(act("preview", {{"environment_path", shipped}, {"background", true}, {"environment_strength", 0.8}}));
+    s.push_back(act("preview", {{"environment_path", shipped}, {"background", true}, {"environment_strength", 0.8},
+                                {"environment_rotation", 90.0}}));
     s.push_back(act("frames", {{"count", 2}}));
     s.push_back(act("wait_preview"));
     s.push_back(act("expect", {{"preview_environment", true}, {"environment_error", ""}}));

@@ -76,7 +76,8 @@ TEST_F(RenderTest, EnvironmentOffOrAtStrengthZeroChangesNoPixel) {
 
 // With the directional light behind the sphere and no specular, a pixel shows 0.8 · E(n)/π: the
 // CPU's irradiance of the map at the pixel's normal. The map's three channels grow along +x, +y and
-// +z, so each view's brightest channel says the GPU reads the coefficients in the CPU's directions.
+// +z, so each view's brightest channel says the GPU reads the coefficients in the CPU's directions;
+// turned by 90°, the map's +x light shows along +y.
 TEST_F(RenderTest, EnvironmentDiffuseIsTheCpuIrradianceInEachDirection) {
     FakeImageLoader images;
     MaterialRenderer renderer(&images, kFakeBaseDir, maxTessLevel());
@@ -93,15 +94,19 @@ TEST_F(RenderTest, EnvironmentDiffuseIsTheCpuIrradianceInEachDirection) {
     struct View {
         double azimuth, elevation;
         std::array<double, 3> normal;  // the normal at the sphere's centre pixel: towards the eye
+        double rotation = 0.0;         // the map's turn about z; then the map's +x shows along +y
+        std::array<double, 3> inMap = normal;  // that normal in the map's frame
     };
-    for (const View& v : {View{0, 0, {1, 0, 0}}, View{90, 0, {0, 1, 0}}, View{180, 0, {-1, 0, 0}}, View{0, 89, {0, 0, 1}}}) {
+    for (const View& v : {View{0, 0, {1, 0, 0}}, View{90, 0, {0, 1, 0}}, View{180, 0, {-1, 0, 0}}, View{0, 89, {0, 0, 1}},
+                          View{90, 0, {0, 1, 0}, 90.0, {1, 0, 0}}}) {
+        settings.environment.rotationDegrees = v.rotation;
         settings.lightDirection = {-v.normal[0], -v.normal[1], -v.normal[2]};  // the seen side is unlit
         const Image image = drawVariant(renderer, ProgramKind::Tessellated, settings, cameraAt(v.azimuth, v.elevation, 4.0), 65, 65);
         ASSERT_EQ(image.width, 65);
-        const std::array<double, 3> e = irradiance(map->radiance, v.normal);
+        const std::array<double, 3> e = irradiance(map->radiance, v.inMap);
         for (int c = 0; c < 3; ++c)
             EXPECT_NEAR(image.at(32, 32, c), 255.0 * 0.8 * e[static_cast<std::size_t>(c)] / std::numbers::pi, 3.0)
-                << "view az " << v.azimuth << " el " << v.elevation << ", channel " << c;
+                << "view az " << v.azimuth << " el " << v.elevation << ", map turned " << v.rotation << ", channel " << c;
     }
 }
 
@@ -187,10 +192,14 @@ TEST(CliEnvironment, RenderReadsTheShippedDefaultAndOtherMaps) {
     ASSERT_EQ(relevo("render " + marble + " --variant tess --size 96x72 --bake-size 32 --environment " +
                          shellQuote((sourceDir() / "materials" / "environments" / "default.hdr").string()) +
                          " --environment-strength 0 -o " + shellQuote((dir / "zero.png").string()), out), 0) << out;
+    ASSERT_EQ(relevo("render " + marble + " --variant tess --size 96x72 --bake-size 32 --environment default --environment-rotation 180 -o " +
+                         shellQuote((dir / "turned.png").string()), out), 0) << out;
     std::string error;
     const auto plain = readPng(dir / "plain.png", error), lit = readPng(dir / "lit.png", error), zero = readPng(dir / "zero.png", error);
-    ASSERT_TRUE(plain && lit && zero) << error;
+    const auto turned = readPng(dir / "turned.png", error);
+    ASSERT_TRUE(plain && lit && zero && turned) << error;
     EXPECT_GT(compareImages(*plain, *lit, 8).fractionOver, 0.1) << "the default environment changed nothing";
+    EXPECT_GT(compareImages(*lit, *turned, 2).fractionOver, 0.01) << "turning the map (its sun) changed nothing";
     EXPECT_TRUE(plain->rgba == zero->rgba) << "strength 0 changed pixels";
 }
 

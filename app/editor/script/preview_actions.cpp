@@ -57,6 +57,7 @@ void previewControls(Steps& s, const json& j) {
         if (j.contains("difference")) p.difference = j["difference"].get<bool>();
         if (j.contains("environment")) p.environment = j["environment"].get<bool>();
         if (j.contains("environment_strength")) p.environmentStrength = std::max(j["environment_strength"].get<double>(), 0.0);
+        if (j.contains("environment_rotation")) p.environmentRotation = std::clamp(j["environment_rotation"].get<double>(), -180.0, 180.0);
         if (j.contains("environment_path")) {
             const std::string path = j["environment_path"].get<std::string>();
             p.environmentPath = path.empty() ? path : std::filesystem::absolute(path).lexically_normal().string();
@@ -112,11 +113,12 @@ std::vector<ScriptActionDef> previewActions() {
         {"save_preview", {{"path", Field::String, true}, {"viewport", Field::String, false}},
          "write a preview viewport's image (tess, pom or difference; default tess) as a PNG", savePreview},
         {"preview", {{"wireframe", Field::Bool, false}, {"grid", Field::Bool, false}, {"msaa", Field::Bool, false}, {"difference", Field::Bool, false}, {"reset", Field::Bool, false},
-                     {"environment", Field::Bool, false}, {"environment_strength", Field::Number, false}, {"environment_path", Field::String, false},
+                     {"environment", Field::Bool, false}, {"environment_strength", Field::Number, false}, {"environment_rotation", Field::Number, false},
+                     {"environment_path", Field::String, false},
                      {"background", Field::Bool, false},
                      {"rotate", Field::Point, false}, {"zoom", Field::Number, false}, {"pan", Field::Point, false},
                      {"layout", Field::String, false}},
-         "preview controls: wireframe, ground grid, MSAA, difference view, reset camera, environment light on/off, its strength, "
+         "preview controls: wireframe, ground grid, MSAA, difference view, reset camera, environment light on/off, its strength, its rotation (degrees about z), "
          "its .hdr/.exr map (environment_path; \"\": none), the map as background, rotate [daz, del] degrees, zoom factor, pan [dx, dy], layout (side_by_side, tessellated, pom)",
          previewControls, [](const json& a) -> std::optional<std::pair<std::string, std::string>> {
              if (!a.contains("layout")) return std::nullopt;
