@@ -247,20 +247,31 @@ void PreviewPanel::drawSurfaceChooser(MaterialSettings s) {
 }
 
 void PreviewPanel::drawEnvironmentControls() {
+    // One row where the panel is wide enough; an item that would run past its right edge starts the next.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    auto sameLineIfFits = [&](float width) {
+        const float right = ImGui::GetItemRectMax().x + style.ItemSpacing.x + width;
+        if (right <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
+    };
+    auto labelled = [&](const char* label, float field) { return field + style.ItemInnerSpacing.x + ImGui::CalcTextSize(label).x; };
+    const float box = ImGui::GetFrameHeight();
     ImGui::Checkbox("environment", &environment);
-    ImGui::SameLine();
+    const std::string map = environmentPath.empty() ? "Map…" : "Map: " + std::filesystem::path(environmentPath).filename().string();
+    // A fixed width (a long name is clipped), so the row's wrapping and the viewports' size do not
+    // depend on the file's name.
+    sameLineIfFits(140);
+    if (ImGui::Button(map.c_str(), {140, 0})) ImGui::OpenPopup("Environment map");
+    if (ImGui::IsItemHovered() && !environmentPath.empty()) ImGui::SetTooltip("%s", environmentPath.c_str());
     float strength = static_cast<float>(environmentStrength);
-    ImGui::SetNextItemWidth(90);
+    sameLineIfFits(labelled("strength", 70));
+    ImGui::SetNextItemWidth(70);
     if (ImGui::DragFloat("strength", &strength, 0.01f, 0.0f, 100.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp)) environmentStrength = strength;
-    ImGui::SameLine();
     float rotation = static_cast<float>(environmentRotation);
-    ImGui::SetNextItemWidth(90);
+    sameLineIfFits(labelled("rotation", 70));
+    ImGui::SetNextItemWidth(70);
     if (ImGui::SliderFloat("rotation", &rotation, -180.0f, 180.0f, "%.0f°", ImGuiSliderFlags_AlwaysClamp)) environmentRotation = rotation;
-    ImGui::SameLine();
+    sameLineIfFits(labelled("background", box));
     ImGui::Checkbox("background", &background);
-    ImGui::SameLine();
-    if (ImGui::Button(environmentPath.empty() ? "Map…" : ("Map: " + std::filesystem::path(environmentPath).filename().string()).c_str()))
-        ImGui::OpenPopup("Environment map");
     if (ImGui::BeginPopup("Environment map")) {
         ImGui::TextUnformatted("An equirectangular environment map (.hdr, .exr): z up, its middle column along +x.");
         if (!shippedEnvironment.empty() && ImGui::Selectable((std::filesystem::path(shippedEnvironment).filename().string() + " (shipped)").c_str())) {
