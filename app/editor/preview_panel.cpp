@@ -64,6 +64,15 @@ std::vector<std::string> PreviewPanel::imageFiles(const Graph& graph) {
     return imageFiles_;
 }
 
+void PreviewPanel::checkEnvironmentVersion() {
+    const auto now = std::chrono::steady_clock::now();
+    if (environmentPath != environmentVersionOf_ || now - environmentCheckedAt_ > std::chrono::milliseconds(500)) {
+        environmentVersion_ = environmentPath.empty() ? std::string() : ImageCache::fileKey(environmentPath);
+        environmentVersionOf_ = environmentPath;
+        environmentCheckedAt_ = now;
+    }
+}
+
 std::string PreviewPanel::imageFilesVersion() const {
     std::string joined;
     for (const std::string& k : imageFiles_) joined += k + ";";
@@ -115,6 +124,7 @@ void PreviewPanel::update(const Graph& graph) {
         framed_ = true;
         framedSurface_ = settings.surface;
     }
+    checkEnvironmentVersion();
     PreviewRequest request{graph, view(), imageFiles(graph)};
     if (!(submitted_ && *submitted_ == request)) {
         if (compiler_) compiler_->submit(request);

@@ -120,13 +120,17 @@ private:
     char meshPath_[512] = {};
     PreviewView view() const {
         return {camera_, wireframe, difference, layout, viewportSize_, grid, msaa,
-                environment, environmentStrength, environmentRotation, environmentPath, background};
+                environment, environmentStrength, environmentRotation, environmentPath, environmentVersion_, background};
     }
     // The environment's controls: on/off, strength, background, and a path field.
     void drawEnvironmentControls();
     char environmentPathEdit_[512] = {};
     // The graph's image file versions, looked at again when the graph changes or half a second passed.
     std::vector<std::string> imageFiles(const Graph& graph);
+    // The same for the environment map's file (environmentVersion_).
+    void checkEnvironmentVersion();
+    std::string environmentVersion_, environmentVersionOf_;
+    std::chrono::steady_clock::time_point environmentCheckedAt_{};
     void drawViewport(int index, const char* label, float w, float h);
     // Shows a finished frame unless the shown one is better: for the newest request where the frame
     // is not, or compiled where the frame is interpreted.

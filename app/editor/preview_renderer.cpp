@@ -164,8 +164,8 @@ void PreviewRenderer::syncMesh(const std::string& mesh, Diagnostics& diagnostics
 
 EnvironmentLighting PreviewRenderer::syncEnvironment(const PreviewView& view, PreviewFrame& frame) {
     const std::string path = view.environment ? view.environmentPath : std::string();
-    if (path != environmentSetting_) {
-        environmentSetting_ = path;
+    if (const std::string setting = path.empty() ? path : path + "\n" + view.environmentVersion; setting != environmentSetting_) {
+        environmentSetting_ = setting;
         environmentError_.reset();
         Status set = renderer_->setEnvironment(nullptr);
         if (!path.empty()) {

@@ -39,6 +39,7 @@ struct PreviewView {
     double environmentStrength = 1.0;
     double environmentRotation = 0.0;  // degrees about z, counter-clockwise seen from above
     std::string environmentPath;
+    std::string environmentVersion;  // ImageCache::fileKey of the map: a file changed on disk is read again
     bool background = false;
     bool operator==(const PreviewView&) const = default;
 };
@@ -130,7 +131,7 @@ private:
     std::string baseDir_;
     std::string meshSetting_;                // the setting the renderer's mesh (or meshError_) is for
     std::optional<Diagnostic> meshError_;
-    std::optional<std::string> environmentSetting_;  // the path the renderer's map (or environmentError_) is for
+    std::optional<std::string> environmentSetting_;  // the path and version the renderer's map (or environmentError_) is for
     std::optional<Diagnostic> environmentError_;
 };
 

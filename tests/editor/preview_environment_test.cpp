@@ -91,4 +91,47 @@ TEST(PreviewEnvironment, TheScriptTurnsItOffReportsABadMapAndShowsTheBackground)
     if (!HasFailure()) fs::remove_all(dir);
 }
 
+// Mean of one channel over the image, in 1/255 units.
+double meanChannel(const ImagePixels& img, int channel) {
+    double sum = 0;
+    for (std::size_t i = std::size_t(channel); i < img.data.size(); i += std::size_t(img.channels)) sum += img.data[i] * 255.0;
+    return img.data.empty() ? 0.0 : sum / double(img.data.size() / std::size_t(img.channels));
+}
+
+// A map saved again by another program reaches the preview (the panel looks at its file twice a
+// second, as at the graph's images).
+TEST(PreviewEnvironment, AMapChangedOnDiskIsReadAgain) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "run through with_xvfb.sh";
+    const fs::path dir = fs::temp_directory_path() / ("relevo-editor-env-change-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    auto at = [&](const std::string& name) { return (dir / name).string(); };
+    auto flat = [](float r, float g, float b) {
+        ImagePixels p{16, 8, 3, {}};
+        for (int i = 0; i < 16 * 8; ++i) p.data.insert(p.data.end(), {r, g, b});
+        return p;
+    };
+    ASSERT_TRUE(relevo::test::succeeded(writeImage(at("red.exr"), flat(0.8f, 0.0f, 0.0f), 32)));
+    ASSERT_TRUE(relevo::test::succeeded(writeImage(at("blue.exr"), flat(0.0f, 0.0f, 0.8f), 32)));
+    fs::copy_file(at("red.exr"), at("sky.exr"));
+    json s = json::array();
+    s.push_back(act("preview", {{"environment_path", at("sky.exr")}}));
+    s.push_back(act("frames", {{"count", 2}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("expect", {{"preview_environment", true}}));
+    s.push_back(act("save_preview", {{"path", at("red.png")}}));
+    s.push_back(act("copy_file", {{"from", at("blue.exr")}, {"to", at("sky.exr")}}));
+    s.push_back(act("frames", {{"count", 150}}));
+    s.push_back(act("wait_preview"));
+    s.push_back(act("save_preview", {{"path", at("blue.png")}}));
+    std::ofstream(at("script.json")) << s.dump(1);
+    const relevo::test::CommandResult r = relevo::test::runShell(std::string(RELEVO_BINARY) + " edit " + RELEVO_SOURCE_DIR +
+                                                                 "/materials/marble.json --script " + at("script.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    const ImagePixels red = loadPng(at("red.png")), blue = loadPng(at("blue.png"));
+    EXPECT_GT(meanChannel(blue, 2) - meanChannel(blue, 0), meanChannel(red, 2) - meanChannel(red, 0) + 10.0)
+        << "the map saved again did not reach the preview";
+    if (!HasFailure()) fs::remove_all(dir);
+}
+
 }  // namespace
