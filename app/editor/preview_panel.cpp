@@ -64,6 +64,15 @@ std::vector<std::string> PreviewPanel::imageFiles(const Graph& graph) {
     return imageFiles_;
 }
 
+void PreviewPanel::checkEnvironmentVersion() {
+    const auto now = std::chrono::steady_clock::now();
+    if (environmentPath != environmentVersionOf_ || now - environmentCheckedAt_ > std::chrono::milliseconds(500)) {
+        environmentVersion_ = environmentPath.empty() ? std::string() : ImageCache::fileKey(environmentPath);
+        environmentVersionOf_ = environmentPath;
+        environmentCheckedAt_ = now;
+    }
+}
+
 std::string PreviewPanel::imageFilesVersion() const {
     std::string joined;
     for (const std::string& k : imageFiles_) joined += k + ";";
@@ -92,6 +101,11 @@ void PreviewPanel::restore(const ViewState& state) {
     wireframe = state.view.wireframe;
     grid = state.view.grid;
     msaa = state.view.msaa;
+    environment = state.view.environment;
+    environmentStrength = state.view.environmentStrength;
+    environmentRotation = state.view.environmentRotation;
+    environmentPath = state.view.environmentPath;
+    background = state.view.background;
     difference = state.view.difference;
     layout = state.view.layout;
     viewportSize_ = state.view.size;
@@ -110,6 +124,7 @@ void PreviewPanel::update(const Graph& graph) {
         framed_ = true;
         framedSurface_ = settings.surface;
     }
+    checkEnvironmentVersion();
     PreviewRequest request{graph, view(), imageFiles(graph)};
     if (!(submitted_ && *submitted_ == request)) {
         if (compiler_) compiler_->submit(request);
@@ -241,6 +256,51 @@ void PreviewPanel::drawSurfaceChooser(MaterialSettings s) {
     }
 }
 
+void PreviewPanel::drawEnvironmentControls() {
+    // One row where the panel is wide enough; an item that would run past its right edge starts the next.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    auto sameLineIfFits = [&](float width) {
+        const float right = ImGui::GetItemRectMax().x + style.ItemSpacing.x + width;
+        if (right <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
+    };
+    auto labelled = [&](const char* label, float field) { return field + style.ItemInnerSpacing.x + ImGui::CalcTextSize(label).x; };
+    const float box = ImGui::GetFrameHeight();
+    ImGui::Checkbox("environment", &environment);
+    const std::string map = environmentPath.empty() ? "Map…" : "Map: " + std::filesystem::path(environmentPath).filename().string();
+    // A fixed width (a long name is clipped), so the row's wrapping and the viewports' size do not
+    // depend on the file's name.
+    sameLineIfFits(140);
+    if (ImGui::Button(map.c_str(), {140, 0})) ImGui::OpenPopup("Environment map");
+    if (ImGui::IsItemHovered() && !environmentPath.empty()) ImGui::SetTooltip("%s", environmentPath.c_str());
+    float strength = static_cast<float>(environmentStrength);
+    sameLineIfFits(labelled("strength", 70));
+    ImGui::SetNextItemWidth(70);
+    if (ImGui::DragFloat("strength", &strength, 0.01f, 0.0f, 100.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp)) environmentStrength = strength;
+    float rotation = static_cast<float>(environmentRotation);
+    sameLineIfFits(labelled("rotation", 70));
+    ImGui::SetNextItemWidth(70);
+    if (ImGui::SliderFloat("rotation", &rotation, -180.0f, 180.0f, "%.0f°", ImGuiSliderFlags_AlwaysClamp)) environmentRotation = rotation;
+    sameLineIfFits(labelled("background", box));
+    ImGui::Checkbox("background", &background);
+    if (ImGui::BeginPopup("Environment map")) {
+        ImGui::TextUnformatted("An equirectangular environment map (.hdr, .exr): z up, its middle column along +x.");
+        if (!shippedEnvironment.empty() && ImGui::Selectable((std::filesystem::path(shippedEnvironment).filename().string() + " (shipped)").c_str())) {
+            environmentPath = shippedEnvironment;
+            environment = true;
+        }
+        ImGui::SetNextItemWidth(360);
+        const bool entered = ImGui::InputTextWithHint("##envpath", "path of a .hdr or .exr file", environmentPathEdit_,
+                                                      sizeof environmentPathEdit_, ImGuiInputTextFlags_EnterReturnsTrue);
+        ImGui::SameLine();
+        if ((ImGui::Button("Use") || entered) && environmentPathEdit_[0]) {
+            environmentPath = std::filesystem::absolute(environmentPathEdit_).lexically_normal().string();
+            environment = true;
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+}
+
 void PreviewPanel::draw(const Graph& graph) {
     update(graph);
 
@@ -282,6 +342,7 @@ void PreviewPanel::draw(const Graph& graph) {
     if (ImGui::Combo("##layout", &shownLayout, layouts, 3)) layout = static_cast<PreviewLayout>(shownLayout);
     ImGui::SameLine();
     if (ImGui::Button("Reset camera")) resetCamera();
+    drawEnvironmentControls();
 
     // Each viewport as large as the panel allows (the images are rendered at that size, in the
     // framebuffer's pixels): the columns share the width, the captions and status take three lines.
@@ -320,6 +381,13 @@ void PreviewPanel::draw(const Graph& graph) {
         } else {
             ImGui::TextDisabled("· %s", path);
         }
+    }
+    // A map that cannot be used, on the status line and unwrapped, so the viewports keep their size
+    // (the whole message in its tooltip): the images are lit by the directional light alone.
+    if (const std::string why = environmentError(); !why.empty()) {
+        ImGui::SameLine();
+        ImGui::TextColored({1, 0.4f, 0.3f, 1}, "· %s; lit without it", why.c_str());
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", why.c_str());
     }
 }
 

@@ -93,6 +93,17 @@ public:
     bool msaa = true;
     bool difference = false;
     PreviewLayout layout = PreviewLayout::SideBySide;
+    // Environment light (an equirectangular .hdr/.exr; the editor sets the shipped default,
+    // materials/environments/default.hdr), its strength, and the map drawn as the background.
+    bool environment = true;
+    double environmentStrength = 1.0;
+    double environmentRotation = 0.0;  // degrees about z
+    std::string environmentPath;
+    std::string shippedEnvironment;  // what the map popup offers first (the editor's default map)
+    bool background = false;
+    // Whether the shown images are lit by the environment map, and why not when its file cannot be used.
+    bool showingEnvironment() const { return shown_ && shown_->hasImage && shown_->environmentLit; }
+    std::string environmentError() const { return shown_ ? shown_->environmentError : std::string(); }
     // The size the viewports were last drawn at, in the framebuffer's pixels (what is rendered), and
     // the shown images' size.
     std::array<int, 2> viewportSize() const { return viewportSize_; }
@@ -107,9 +118,19 @@ private:
     // The surface combo: a parametric surface, or "Mesh…" (a popup of meshes and a path field).
     void drawSurfaceChooser(MaterialSettings s);
     char meshPath_[512] = {};
-    PreviewView view() const { return {camera_, wireframe, difference, layout, viewportSize_, grid, msaa}; }
+    PreviewView view() const {
+        return {camera_, wireframe, difference, layout, viewportSize_, grid, msaa,
+                environment, environmentStrength, environmentRotation, environmentPath, environmentVersion_, background};
+    }
+    // The environment's controls: on/off, strength, background, and a path field.
+    void drawEnvironmentControls();
+    char environmentPathEdit_[512] = {};
     // The graph's image file versions, looked at again when the graph changes or half a second passed.
     std::vector<std::string> imageFiles(const Graph& graph);
+    // The same for the environment map's file (environmentVersion_).
+    void checkEnvironmentVersion();
+    std::string environmentVersion_, environmentVersionOf_;
+    std::chrono::steady_clock::time_point environmentCheckedAt_{};
     void drawViewport(int index, const char* label, float w, float h);
     // Shows a finished frame unless the shown one is better: for the newest request where the frame
     // is not, or compiled where the frame is interpreted.
