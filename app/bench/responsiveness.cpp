@@ -86,9 +86,11 @@ struct Row {
 }  // namespace
 
 int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::ostream& log) {
-    // Mesa's on-disk shader cache (and ours) would turn a rerun's compiles into cache hits.
+    // Mesa's and NVIDIA's on-disk shader caches (and ours) would turn a rerun's compiles into cache
+    // hits: on the H200, a second run's structural edits compiled in 22 ms instead of 1 034.
     ::setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
     ::setenv("MESA_GLSL_CACHE_DISABLE", "true", 0);
+    ::setenv("__GL_SHADER_DISK_CACHE", "0", 0);
     ::setenv("RELEVO_PROGRAM_CACHE", "off", 0);
     auto created = gl::HeadlessContext::create();
     if (!created) {
