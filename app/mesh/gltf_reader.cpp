@@ -149,6 +149,9 @@ Result<std::string> preparedJson(std::string_view text, const std::string& name,
         int line = 0, column = 0;
         lineColumn(text, e.byte > 0 ? e.byte - 1 : 0, line, column);
         return Diagnostic::error(ErrorCode::Syntax, "not JSON: " + std::string(e.what()).substr(0, 200)).inFile(name).atLine(line, column);
+    } catch (const Json::exception& e) {
+        // e.g. out_of_range 406 for a number too large for a double (1e999); these carry no position.
+        return Diagnostic::error(ErrorCode::Syntax, "not JSON: " + std::string(e.what()).substr(0, 200)).inFile(name);
     }
     const auto bad = [&](const std::string& pointer, const std::string& m) { return Diagnostic::error(ErrorCode::Mesh, m).inFile(name).at(pointer); };
     if (!root.is_object()) return bad("", "the glTF's JSON is not an object");

@@ -263,6 +263,11 @@ TEST_F(Editor, BadScriptsNameTheFileAndTheAction) {
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.out.find("bad.json:/1/action: error: unknown action 'explode'"), std::string::npos) << r.out;
 
+    std::ofstream(path("huge.json")) << R"([{"action": "frames", "count": 1e999}])";  // out of a double's range: not JSON
+    r = relevo("edit " + path("empty.json") + " --script " + path("huge.json"));
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.out.find("huge.json: error: not valid JSON"), std::string::npos) << r.out;
+
     std::ofstream(path("bad2.json")) << R"([{"action": "add_node", "type": "noise"}])";
     r = relevo("edit " + path("empty.json") + " --script " + path("bad2.json"));
     EXPECT_EQ(r.exitCode, 1);

@@ -92,7 +92,7 @@ Result<Script> parseScript(const std::string& text, const std::string& file) {
     json root;
     try {
         root = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // a syntax error, or a number out of range (1e999)
         return Diagnostic::error(ErrorCode::Syntax, std::string("not valid JSON: ") + e.what()).inFile(file);
     }
     if (root.is_object() && root.contains("actions")) root = root["actions"];
