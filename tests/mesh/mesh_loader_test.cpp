@@ -289,7 +289,7 @@ TEST(MeshLoader, FuzzSeedsLoadAndRegressionsReplay) {
 // A fuzzer find: a number too large for a double is nlohmann's out_of_range, not a parse_error; it
 // escaped the loader and ended the process. Now a syntax error in the file like any other.
 TEST(MeshLoader, ANumberTooLargeForADoubleIsASyntaxError) {
-    for (const std::string text : {std::string(R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 1e999}]})"),
+    for (const std::string& text : {std::string(R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 1e999}]})"),
                                    std::string("{\n \"accescors\": [\n 333333333333333e333G")}) {
         const Result<LoadedMesh> m = loadMeshFromMemory(text, "huge.gltf", MeshFormat::Gltf);
         ASSERT_FALSE(m.ok());
