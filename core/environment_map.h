@@ -1,7 +1,7 @@
 // An equirectangular HDR/EXR environment that lights the preview (shaders/lib/lighting.glsl): its
 // pixels, reduced to what the GPU needs, and their spherical-harmonic projection for the diffuse part
 // (core/spherical_harmonics.h). Decoding is the ImageLoader's (OpenImageIO in app/); this file checks
-// the budget and prepares what the renderer uploads (app/render/environment_texture.h).
+// the budget and prepares what the renderer uploads (uploadImageTexture, app/render/material_renderer.h).
 #pragma once
 #include <memory>
 #include <string>

@@ -72,7 +72,7 @@ bool PreviewRenderer::sizeTargets(int set, std::array<int, 2> size) {
 
 void PreviewRenderer::setBaseDir(std::string baseDir) {
     baseDir_ = baseDir;
-    meshSetting_.clear();  // a relative mesh path may now be another file
+    meshSetting_.reset();  // a relative mesh path may now be another file
     meshError_.reset();
     (void)renderer_->setMesh(nullptr);
     renderer_->setBaseDir(std::move(baseDir));
@@ -147,34 +147,38 @@ void PreviewRenderer::keepLastGood(const PreviewRequest& request, int set, Previ
     frame.environmentError = redrawn.environmentError;
 }
 
-void PreviewRenderer::syncMesh(const std::string& mesh, Diagnostics& diagnostics) {
-    if (mesh != meshSetting_) {
-        meshSetting_ = mesh;
-        meshError_.reset();
-        Status set = renderer_->setMesh(nullptr);
-        if (!mesh.empty()) {
-            Result<std::shared_ptr<const TriangleMesh>> loaded = loadMeshShared(mesh, baseDir_);
-            if (loaded) set = renderer_->setMesh(std::move(*loaded));
-            else set = std::move(loaded).error();
-        }
-        if (!set) meshError_ = std::move(set).error();
+namespace {
+
+// A file the renderer holds (the mesh, the environment map), read again when its setting changes: the
+// old one goes first, an empty setting reads none, and a failure is kept to be reported every frame.
+template <class Load, class Set>
+void syncFile(const std::string& setting, std::optional<std::string>& held, std::optional<Diagnostic>& error, Load load, Set set) {
+    if (held == setting) return;
+    held = setting;
+    error.reset();
+    Status done = set(nullptr);
+    if (!setting.empty()) {
+        auto loaded = load();
+        if (loaded) done = set(std::move(*loaded));
+        else done = std::move(loaded).error();
     }
+    if (!done) error = std::move(done).error();
+}
+
+}  // namespace
+
+void PreviewRenderer::syncMesh(const std::string& mesh, Diagnostics& diagnostics) {
+    syncFile(mesh, meshSetting_, meshError_, [&] { return loadMeshShared(mesh, baseDir_); },
+             [&](std::shared_ptr<const TriangleMesh> m) { return renderer_->setMesh(std::move(m)); });
     if (meshError_) diagnostics.push_back(*meshError_);
 }
 
 EnvironmentLighting PreviewRenderer::syncEnvironment(const PreviewView& view, PreviewFrame& frame) {
     const std::string path = view.environment ? view.environmentPath : std::string();
-    if (const std::string setting = path.empty() ? path : path + "\n" + view.environmentVersion; setting != environmentSetting_) {
-        environmentSetting_ = setting;
-        environmentError_.reset();
-        Status set = renderer_->setEnvironment(nullptr);
-        if (!path.empty()) {
-            Result<std::shared_ptr<const EnvironmentMap>> loaded = loadEnvironmentMap(images_, path);
-            if (loaded) set = renderer_->setEnvironment(std::move(*loaded));
-            else set = std::move(loaded).error();
-        }
-        if (!set) environmentError_ = std::move(set).error();
-    }
+    // The file's version is part of the setting: a map saved again is read again.
+    syncFile(path.empty() ? path : path + "\n" + view.environmentVersion, environmentSetting_, environmentError_,
+             [&] { return loadEnvironmentMap(images_, path); },
+             [&](std::shared_ptr<const EnvironmentMap> m) { return renderer_->setEnvironment(std::move(m)); });
     if (environmentError_) {
         frame.diagnostics.push_back(*environmentError_);
         frame.environmentError = environmentError_->message;

@@ -129,7 +129,7 @@ private:
     std::vector<std::string> rendererImageFiles_;  // the versions of its images
     std::optional<Graph> lastGood_;
     std::string baseDir_;
-    std::string meshSetting_;                // the setting the renderer's mesh (or meshError_) is for
+    std::optional<std::string> meshSetting_;  // the setting the renderer's mesh (or meshError_) is for
     std::optional<Diagnostic> meshError_;
     std::optional<std::string> environmentSetting_;  // the path and version the renderer's map (or environmentError_) is for
     std::optional<Diagnostic> environmentError_;

@@ -63,7 +63,7 @@ std::string glErrorText(GLenum e) {
 
 }  // namespace
 
-Result<gl::Texture> uploadImageTexture(const ImagePixels& pixels) {
+Result<gl::Texture> uploadImageTexture(const ImagePixels& pixels, const ImageTextureOptions& options) {
     static constexpr GLenum kInternal[4] = {GL_R32F, GL_RG32F, GL_RGB32F, GL_RGBA32F};
     static constexpr GLenum kFormat[4] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
     static constexpr GLint kChannel[4] = {GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA};
@@ -73,17 +73,19 @@ Result<gl::Texture> uploadImageTexture(const ImagePixels& pixels) {
         return Diagnostic::error(ErrorCode::Image, "image of " + std::to_string(w) + "×" + std::to_string(h) + " has no pixels to upload");
     clearGlErrors();
     gl::Texture t = gl::Texture::create(GL_TEXTURE_2D);
-    glTextureStorage2D(t.id(), 1, kInternal[n - 1], w, h);
+    const int levels = options.mipmapped ? std::bit_width(static_cast<unsigned>(std::max(w, h))) : 1;
+    glTextureStorage2D(t.id(), levels, kInternal[n - 1], w, h);
     // Row by row, flipped, straight from the decoded pixels: no second full-size copy in memory.
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     for (int y = 0; y < h; ++y)
         glTextureSubImage2D(t.id(), 0, 0, h - 1 - y, w, 1, kFormat[n - 1], GL_FLOAT, pixels.data.data() + rowFloats * static_cast<std::size_t>(y));
     const GLint swizzle[4] = {kChannel[0], kChannel[std::min(1, n - 1)], kChannel[std::min(2, n - 1)], kChannel[std::min(3, n - 1)]};
     glTextureParameteriv(t.id(), GL_TEXTURE_SWIZZLE_RGBA, swizzle);
-    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    if (options.mipmapped) glGenerateTextureMipmap(t.id());
+    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, options.mipmapped ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
     glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, options.clampRows ? GL_CLAMP_TO_EDGE : GL_REPEAT);
     if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
         const ImageHeader size{{}, w, h, n};
         clearGlErrors();

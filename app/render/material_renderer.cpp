@@ -9,7 +9,6 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "app/gl/render_target.h"
-#include "app/render/environment_texture.h"
 #include "core/bounds.h"
 #include "core/eval.h"
 #include "core/material_images.h"
@@ -284,7 +283,7 @@ Status MaterialRenderer::setEnvironment(std::shared_ptr<const EnvironmentMap> ma
     environment_.reset();
     environmentTexture_ = gl::Texture();
     if (!map) return {};
-    Result<gl::Texture> texture = uploadEnvironmentTexture(map->pixels);
+    Result<gl::Texture> texture = uploadImageTexture(map->pixels, {.mipmapped = true, .clampRows = true});
     if (!texture) return std::move(texture).error();
     environmentTexture_ = std::move(*texture);
     environment_ = std::move(map);

@@ -227,7 +227,13 @@ gl::Texture uploadTexture(const ImagePixels& pixels, bool precise);
 // An image node's texture: float32 with the image's own channel count (GL_R32F … GL_RGBA32F, so it
 // takes what the decoded image takes), the channels past it swizzled to repeat the last one, rows
 // flipped; linear filtering, repeat. An Image error when the driver refuses it (GL_OUT_OF_MEMORY),
-// which would otherwise leave a texture that samples as 0, or there are no pixels.
-Result<gl::Texture> uploadImageTexture(const ImagePixels& pixels);
+// which would otherwise leave a texture that samples as 0, or there are no pixels. The environment
+// map's texture is one too, with a mip chain (its reflections blur by level) and clamped rows (the
+// poles do not wrap into each other).
+struct ImageTextureOptions {
+    bool mipmapped = false;
+    bool clampRows = false;
+};
+Result<gl::Texture> uploadImageTexture(const ImagePixels& pixels, const ImageTextureOptions& options = {});
 
 }  // namespace relevo
