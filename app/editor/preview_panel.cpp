@@ -54,34 +54,24 @@ PreviewPanel::~PreviewPanel() {
 }
 
 std::vector<std::string> PreviewPanel::imageFiles(const Graph& graph) {
-    // Looked at twice a second (a stat per image node), and at once when the graph changes.
-    const auto now = std::chrono::steady_clock::now();
-    if (!(imageFilesGraph_ && *imageFilesGraph_ == graph) || now - imageFilesCheckedAt_ > std::chrono::milliseconds(500)) {
-        imageFiles_ = imageFileKeys(graph, baseDir_);
-        imageFilesGraph_ = graph;
-        imageFilesCheckedAt_ = now;
-    }
-    return imageFiles_;
+    return imageFiles_.get(graph, [&] { return imageFileKeys(graph, baseDir_); });
 }
 
 void PreviewPanel::checkEnvironmentVersion() {
-    const auto now = std::chrono::steady_clock::now();
-    if (environmentPath != environmentVersionOf_ || now - environmentCheckedAt_ > std::chrono::milliseconds(500)) {
-        environmentVersion_ = environmentPath.empty() ? std::string() : ImageCache::fileKey(environmentPath);
-        environmentVersionOf_ = environmentPath;
-        environmentCheckedAt_ = now;
-    }
+    environmentVersion_ = environmentFile_.get(environmentPath, [&] {
+        return environmentPath.empty() ? std::string() : ImageCache::fileKey(environmentPath);
+    });
 }
 
 std::string PreviewPanel::imageFilesVersion() const {
     std::string joined;
-    for (const std::string& k : imageFiles_) joined += k + ";";
+    for (const std::string& k : imageFiles_.last()) joined += k + ";";
     return joined;
 }
 
 void PreviewPanel::setBaseDir(const std::string& baseDir) {
     baseDir_ = baseDir;
-    imageFilesGraph_.reset();
+    imageFiles_.forget();
     worker_->setBaseDir(baseDir);
     if (compiler_) compiler_->setBaseDir(baseDir);
     compiledStructure_.reset();
@@ -114,7 +104,7 @@ void PreviewPanel::restore(const ViewState& state) {
 }
 
 bool PreviewPanel::showing(const Graph& graph) const {
-    return shown_ && shown_->request.graph == graph && shown_->request.view == view() && shown_->request.imageFiles == imageFiles_;
+    return shown_ && shown_->request.graph == graph && shown_->request.view == view() && shown_->request.imageFiles == imageFiles_.last();
 }
 
 void PreviewPanel::update(const Graph& graph) {

@@ -125,12 +125,36 @@ private:
     // The environment's controls: on/off, strength, background, and a path field.
     void drawEnvironmentControls();
     char environmentPathEdit_[512] = {};
-    // The graph's image file versions, looked at again when the graph changes or half a second passed.
+    // Versions of files on disk (ImageCache::fileKey), looked at again when what they are the files of
+    // changes, else at most twice a second (a stat per file): a file saved again reaches the preview.
+    template <class Of, class Versions>
+    class PolledVersions {
+    public:
+        template <class Look>
+        const Versions& get(const Of& of, Look look) {
+            const auto now = std::chrono::steady_clock::now();
+            if (!(of_ && *of_ == of) || now - checkedAt_ > std::chrono::milliseconds(500)) {
+                versions_ = look();
+                of_ = of;
+                checkedAt_ = now;
+            }
+            return versions_;
+        }
+        const Versions& last() const { return versions_; }
+        void forget() { of_.reset(); }  // looked at again next time
+
+    private:
+        std::optional<Of> of_;
+        Versions versions_{};
+        std::chrono::steady_clock::time_point checkedAt_{};
+    };
+    // The graph's image files' versions.
     std::vector<std::string> imageFiles(const Graph& graph);
-    // The same for the environment map's file (environmentVersion_).
+    PolledVersions<Graph, std::vector<std::string>> imageFiles_;
+    // The environment map's file's version (environmentVersion_).
     void checkEnvironmentVersion();
-    std::string environmentVersion_, environmentVersionOf_;
-    std::chrono::steady_clock::time_point environmentCheckedAt_{};
+    PolledVersions<std::string, std::string> environmentFile_;
+    std::string environmentVersion_;
     void drawViewport(int index, const char* label, float w, float h);
     // Shows a finished frame unless the shown one is better: for the newest request where the frame
     // is not, or compiled where the frame is interpreted.
@@ -138,9 +162,6 @@ private:
 
     std::array<int, 2> viewportSize_{320, 240};
     std::string baseDir_;
-    std::optional<Graph> imageFilesGraph_;
-    std::vector<std::string> imageFiles_;
-    std::chrono::steady_clock::time_point imageFilesCheckedAt_{};
     std::unique_ptr<PreviewWorker> worker_;    // the interpreter's thread (and the node previews')
     std::unique_ptr<PreviewWorker> compiler_;  // the generated programs' thread; null without a context for it
     // The graph structure whose generated programs the compiler last drew: later requests of the same
