@@ -340,7 +340,8 @@ Result<LaidOutProgram> layOutProgram(const StageSources& sources, LayoutFlavour 
                             ") uniform " + kVulkanUniformBlock + " {  // every loose uniform of the program, the same block in each stage\n";
         for (const Member& m : members) {
             offset = roundUp(offset, m.layout.align);
-            result.uniforms.push_back({m.name, m.global->type, m.global->arraySize, -1, offset});
+            const int stride = m.global->arraySize > 0 ? m.layout.size / m.global->arraySize : 0;
+            result.uniforms.push_back({m.name, m.global->type, m.global->arraySize, -1, offset, stride});
             block += "    " + m.global->type + " " + m.name + (m.global->arraySize ? "[" + std::to_string(m.global->arraySize) + "]" : "") +
                      ";  // std140 offset " + std::to_string(offset) + "\n";
             offset += m.layout.size;

@@ -46,6 +46,7 @@ struct LaidOutUniform {
     int arraySize = 0;   // 0: not an array
     int location = -1;   // OpenGL flavour
     int offset = -1;     // Vulkan flavour: std140 offset in RelevoUniforms
+    int arrayStride = 0; // Vulkan flavour, arrays: bytes from one element to the next (std140 pads to 16)
 };
 
 struct LaidOutSampler {

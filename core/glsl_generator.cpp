@@ -1,4 +1,4 @@
-// GLSL generation in passes: prune → order → name → emit (template assembly and log mapping:
+// GLSL generation in passes: prune → order → schedule → name → emit (template assembly and log mapping:
 // core/glsl_assembly.cpp).
 #include "core/glsl_generator.h"
 
@@ -112,7 +112,67 @@ Nodes inOrder(const NodeSet& nodes, const Nodes& order) {
     return out;
 }
 
-// [SECTION] Pass 3: name — every identifier from node ids and definition indices only. Names are
+// [SECTION] Pass 3: schedule — the order a function's nodes go out in, and which go together.
+// Nodes go out in topological order, except that the Perlin family and the fractal nodes
+// (NodeDef::octaveLoop) wait until no other node can go. Then, when kPerlinBatchMin or more nodes of
+// the Perlin family are ready, they go out as one Perlin batch (Emitter::perlinBatch); else a ready
+// Perlin noise goes out alone; and only when nothing else can go does every ready fractal node run
+// its octaves in one shared loop (an octave group). The loops in a function are then as many as the
+// graph's noise nodes are deep, not as many as they are: a long sequence of loops is what makes
+// Mesa's LLVM back end (loop strength reduction over scalar evolution) take exponential time.
+constexpr std::size_t kPerlinBatchMin = 3;
+
+// The GLSL rule constant (lib/fractal.glsl) of a node of the Perlin family; null for other types.
+const char* perlinRule(const NodeDef& def) {
+    if (def.type == "noise") return "RELEVO_PERLIN_NOISE";
+    if (def.type == "fbm") return "RELEVO_PERLIN_FBM";
+    if (def.type == "turbulence") return "RELEVO_PERLIN_TURBULENCE";
+    if (def.type == "ridged_multifractal") return "RELEVO_PERLIN_RIDGED";
+    return nullptr;
+}
+
+struct Step {
+    enum Kind { Call, PerlinBatch, OctaveGroup } kind;
+    Nodes nodes;  // one for a call
+};
+using Schedule = std::vector<Step>;
+
+Schedule schedule(const Nodes& nodes, std::size_t indexSize) {
+    Schedule steps;
+    NodeSet done(indexSize, false);
+    Nodes pending = nodes;
+    auto ready = [&](const NodeEntry* n) {
+        for (const Source& s : n->inputs)
+            if (s.node && !done[s.node->slot]) return false;
+        return true;
+    };
+    // Takes the ready nodes `pick` accepts out of pending, in order.
+    auto take = [&](auto pick) {
+        Nodes taken, rest;
+        for (const NodeEntry* n : pending) (ready(n) && pick(n) ? taken : rest).push_back(n);
+        pending = std::move(rest);
+        for (const NodeEntry* n : taken) done[n->slot] = true;
+        return taken;
+    };
+    auto calls = [&](const Nodes& taken) {
+        for (const NodeEntry* n : taken) steps.push_back({Step::Call, {n}});
+        return !taken.empty();
+    };
+    while (!pending.empty()) {
+        if (calls(take([](const NodeEntry* n) { return !n->def->octaveLoop && !perlinRule(*n->def); }))) continue;
+        std::size_t perlin = 0;
+        for (const NodeEntry* n : pending) perlin += ready(n) && perlinRule(*n->def);
+        if (perlin >= kPerlinBatchMin) {
+            steps.push_back({Step::PerlinBatch, take([](const NodeEntry* n) { return perlinRule(*n->def) != nullptr; })});
+            continue;
+        }
+        if (calls(take([](const NodeEntry* n) { return !n->def->octaveLoop; }))) continue;
+        steps.push_back({Step::OctaveGroup, take([](const NodeEntry*) { return true; })});
+    }
+    return steps;
+}
+
+// [SECTION] Pass 4: name — every identifier from node ids and definition indices only. Names are
 // appended in place (the emitter writes thousands of them); the string forms are for the bindings.
 // What a function computes: values, or jets (values with their derivatives, shaders/lib/jet.glsl).
 enum class Flavour { Value, Jet };
@@ -169,7 +229,7 @@ private:
     bool first_ = true;
 };
 
-// [SECTION] Pass 4: emit. Lines are written straight into the output, piece by piece.
+// [SECTION] Pass 5: emit. Lines are written straight into the output, piece by piece.
 class Emitter {
 public:
     Emitter(const NodeIndex& index, const ValidatedGraph& v) : index_(index), validated_(v) {}
@@ -228,7 +288,7 @@ public:
         for (std::size_t p = 0; p < def.params.size(); ++p) {
             if (def.params[p].type == ParamType::String || def.params[p].inputValue) continue;
             if (isSpecialised(def, p)) appendNumber(args.next(), specialisedValue(n, p));
-            else appendUniformName(args.next(), n.id, static_cast<int>(p));
+            else appendParamUniform(args.next(), n, p);
         }
         if (def.readsImage) appendSamplerName(args.next(), n.id);
     }
@@ -312,49 +372,110 @@ public:
         return text;
     }
 
-    void function(const std::string& signature, const Nodes& nodes, const std::string& result,
+    void function(const std::string& signature, const Schedule& steps, const std::string& result,
                   Flavour flavour = Flavour::Value) {
         line(signature + " {");
-        emitScheduled(nodes, flavour);
+        for (const Step& step : steps) {
+            switch (step.kind) {
+                case Step::Call: emitCall(*step.nodes.front(), flavour); break;
+                case Step::PerlinBatch: perlinBatch(step.nodes, flavour); break;
+                case Step::OctaveGroup: octaveGroup(step.nodes, flavour); break;
+            }
+        }
         line("    return " + result + ";");
         line("}");
     }
 
     std::string text() && { return std::move(out_); }
 
-    // [SECTION] Octave groups. Nodes go out in topological order, except that the fractal nodes
-    // (NodeDef::octaveLoop) wait until no other node can go, and then every fractal node whose inputs
-    // are ready runs its octaves in one shared loop. The loops in a function are then as many as the
-    // graph's fractal nodes are deep, not as many as they are: a long sequence of loops is what makes
-    // Mesa's LLVM back end (loop strength reduction over scalar evolution) take exponential time.
-    void emitScheduled(const Nodes& nodes, Flavour flavour) {
-        NodeSet done(index_.size(), false);
-        Nodes pending = nodes;
-        auto ready = [&](const NodeEntry* n) {
-            for (const Source& s : n->inputs)
-                if (s.node && !done[s.node->slot]) return false;
-            return true;
-        };
-        while (!pending.empty()) {
-            Nodes group, rest;
-            bool progressed = false;
-            for (const NodeEntry* n : pending) {
-                if (ready(n) && !n->def->octaveLoop) {
-                    emitCall(*n, flavour);
-                    done[n->slot] = true;
-                    progressed = true;
-                } else {
-                    rest.push_back(n);
-                }
-            }
-            pending = rest;
-            if (progressed) continue;  // more plain nodes may be ready now
-            rest.clear();
-            for (const NodeEntry* n : pending) (ready(n) ? group : rest).push_back(n);
-            octaveGroup(group, flavour);
-            for (const NodeEntry* n : group) done[n->slot] = true;
-            pending = rest;
+    // [SECTION] Perlin batches. noise, fbm, turbulence and ridged multifractal are one function with
+    // the octave rule as an argument (lib/fractal.glsl, relevo_perlinFractal; noise is a one-octave
+    // fBm shifted by its offset). When kPerlinBatchMin or more are ready together, one loop calls that
+    // function for each of them: the driver sees one noise body for the whole batch instead of one
+    // inlined per node, so 64 noise nodes compile about as fast as three. The loop reads the nodes'
+    // parameters from uniform arrays (u_perlin_frequency[slot], …; every node that is in a batch in
+    // any function has its slot there, perlinSlots) because a dynamically indexed local array is what
+    // Mesa compiles worst: it lowers each access to a ladder over the whole array.
+    // The uniform array that carries parameter `name` of the Perlin family, and its GLSL type.
+    struct PerlinArray {
+        const char* param;     // the node parameter
+        const char* uniform;   // the array
+        const char* glslType;
+        bool ridgeOnly;        // "offset" means two things: the ridged multifractal's ridge, noise's shift
+    };
+    static constexpr PerlinArray kPerlinArrays[] = {
+        {"frequency", "u_perlin_frequency", "float", false}, {"amplitude", "u_perlin_amplitude", "float", false},
+        {"octaves", "u_perlin_octaves", "int", false},       {"lacunarity", "u_perlin_lacunarity", "float", false},
+        {"gain", "u_perlin_gain", "float", false},           {"offset", "u_perlin_ridge", "float", true},
+        {"offset", "u_perlin_offset", "vec3", false},
+    };
+    static const PerlinArray& perlinArray(const NodeDef& def, std::string_view param) {
+        const bool ridged = def.type == "ridged_multifractal";
+        for (const PerlinArray& a : kPerlinArrays)
+            if (param == a.param && (param != "offset" || a.ridgeOnly == ridged)) return a;
+        return kPerlinArrays[0];  // unreachable: the family's parameters are all listed
+    }
+    // Each node's slot in the uniform arrays (-1: its parameters are uniforms of their own).
+    void setPerlinSlots(std::vector<int> slots) { perlinSlots_ = std::move(slots); }
+    int perlinSlot(const NodeEntry& n) const { return perlinSlots_.empty() ? -1 : perlinSlots_[n.slot]; }
+
+    // Parameter p's uniform: its own (u_n5_p1) or its element of a Perlin array (u_perlin_gain[3]).
+    void appendParamUniform(std::string& out, const NodeEntry& n, std::size_t p) const {
+        const int slot = perlinSlot(n);
+        if (slot < 0) {
+            appendUniformName(out, n.id, static_cast<int>(p));
+            return;
         }
+        out += perlinArray(*n.def, n.def->params[p].name).uniform;
+        out += '[';
+        appendNumber(out, slot);
+        out += ']';
+    }
+    std::string paramUniform(const NodeEntry& n, std::string_view param) const {
+        std::string text;
+        appendParamUniform(text, n, static_cast<std::size_t>(n.def->paramIndex(param)));
+        return text;
+    }
+
+    void perlinBatch(const Nodes& batch, Flavour flavour) {
+        const bool jet = flavour == Flavour::Jet;
+        const std::string size = std::to_string(batch.size());
+        const std::string results = "perlin" + std::to_string(batch.front()->id);
+        // The sample points: one for the batch when every node reads the same (the usual case), else
+        // one per node in a local array.
+        std::vector<std::string> points;
+        for (const NodeEntry* n : batch) {
+            std::string& p = points.emplace_back();
+            appendInputExpression(p, *n, static_cast<std::size_t>(n->def->inputIndex("p")), flavour);
+        }
+        const bool shared = std::all_of(points.begin(), points.end(), [&](const std::string& p) { return p == points.front(); });
+        const std::string pointType = jet ? "mat3" : "vec3";
+        line(std::string("    ") + (jet ? "vec3 " : "float ") + results + "[" + size + "];");
+        line("    {");
+        std::string slots = "        const int slot[" + size + "] = int[" + size + "](", rules = "        const int rule[" + size + "] = int[" + size + "](";
+        for (std::size_t k = 0; k < batch.size(); ++k) {
+            slots += (k ? ", " : "") + std::to_string(perlinSlot(*batch[k]));
+            rules += std::string(k ? ", " : "") + perlinRule(*batch[k]->def);
+        }
+        line(slots + ");");
+        line(rules + ");");
+        if (shared) {
+            line("        " + pointType + " p = " + points.front() + ";");
+        } else {
+            line("        " + pointType + " p[" + size + "];");
+            for (std::size_t k = 0; k < batch.size(); ++k) nodeLine(batch[k]->id, "        p[" + std::to_string(k) + "] = " + points[k] + ";");
+        }
+        line("        for (int k = 0; k < " + size + "; ++k) {");
+        line("            int s = slot[k];");
+        line(std::string("            ") + results + "[k] = " + (jet ? "relevo_perlinFractalJet" : "relevo_perlinFractal") + "(rule[k], " +
+             (shared ? "p" : "p[k]") +
+             ", u_perlin_frequency[s], u_perlin_amplitude[s], u_perlin_octaves[s], u_perlin_lacunarity[s], u_perlin_gain[s], "
+             "u_perlin_ridge[s], u_perlin_offset[s]);");
+        line("        }");
+        line("    }");
+        for (std::size_t k = 0; k < batch.size(); ++k)
+            nodeLine(batch[k]->id, "    " + declaration(*batch[k], 0, flavour) + outputName(batch[k]->id, 0, flavour) + " = " + results + "[" +
+                                       std::to_string(k) + "];");
     }
 
     void octaveGroup(const Nodes& group, Flavour flavour) {
@@ -365,8 +486,7 @@ public:
                                 "(" + inputsAndParams(*n, flavour, false) + ", " + stateName(n->id) + ");");
         line("    {");
         line("        int octaves = 0;");
-        for (const NodeEntry* n : group)
-            nodeLine(n->id, "        octaves = max(octaves, " + uniformName(n->id, n->def->paramIndex("octaves")) + ");");
+        for (const NodeEntry* n : group) nodeLine(n->id, "        octaves = max(octaves, " + paramUniform(*n, "octaves") + ");");
         line("        for (int i = 0; i < RELEVO_MAX_OCTAVES; ++i) {");
         line("            if (i >= octaves) break;");
         for (const NodeEntry* n : group)
@@ -382,6 +502,7 @@ public:
 private:
     const NodeIndex& index_;
     const ValidatedGraph& validated_;
+    std::vector<int> perlinSlots_;  // per NodeEntry::slot
     std::string out_;
     int glueLine_ = 0;
 };
@@ -421,14 +542,34 @@ MaterialGlsl generateMaterial(const Graph& graph, const ValidatedGraph& validate
     const Nodes emitted = inOrder(all, order);
     for (const NodeEntry* n : emitted) result.emittedNodes.push_back(n->id);
 
+    // The schedules (the value and jet forms of a function share one), and a slot in the Perlin
+    // uniform arrays for each node that is in a batch anywhere, in order of first appearance.
+    const Schedule displacementSteps = schedule(displacementNodes, index.size()), colorSteps = schedule(colorNodes, index.size()),
+                   probeSteps = schedule(probeNodes, index.size());
+    std::vector<int> perlinSlots(index.size(), -1);
+    Nodes batched;
+    for (const Schedule* steps : {&displacementSteps, &colorSteps, &probeSteps})
+        for (const Step& step : *steps)
+            if (step.kind == Step::PerlinBatch)
+                for (const NodeEntry* n : step.nodes)
+                    if (perlinSlots[n->slot] < 0) {
+                        perlinSlots[n->slot] = static_cast<int>(batched.size());
+                        batched.push_back(n);
+                    }
+
     Emitter e(index, validated);
+    e.setPerlinSlots(perlinSlots);
     e.resumeGlue();
     // One include per node type used, sorted, so the text never depends on graph order.
     std::set<std::string_view> types;
     for (const NodeEntry* n : emitted) types.insert(n->def->type);
     e.line(glsl::includeLine("lib/jet.glsl"));  // the jet functions' constants need it even without nodes
     for (std::string_view type : types) e.line(glsl::includeLine("nodes/" + std::string(type) + ".glsl"));
+    if (!batched.empty()) e.line(glsl::includeLine("lib/fractal.glsl"));  // a batch may hold only noise nodes
     e.resumeGlue();
+    if (!batched.empty())
+        for (const auto& a : Emitter::kPerlinArrays)
+            e.line(std::string("uniform ") + a.glslType + " " + a.uniform + "[" + std::to_string(batched.size()) + "];");
 
     int unit = 0;
     Nodes declared = emitted;  // and the output node: its unlinked inputs read inline values
@@ -441,9 +582,13 @@ MaterialGlsl generateMaterial(const Graph& graph, const ValidatedGraph& validate
             if (param.type == ParamType::String || Emitter::isSpecialised(def, p) ||
                 (param.inputValue && n->inputs[static_cast<std::size_t>(def.inputIndex(param.name))].node))
                 continue;  // text never reaches GLSL; constants are literals; a linked input's inline value is not read
-            UniformBinding u{uniformName(id, static_cast<int>(p)), glsl::typeName(param.type), id, param.name, param.type};
-            e.beginNodeLine(id).append("uniform ").append(u.glslType).append(" ").append(u.name).append(";");
-            e.endNodeLine();
+            std::string name;
+            e.appendParamUniform(name, *n, p);
+            UniformBinding u{name, glsl::typeName(param.type), id, param.name, param.type};
+            if (e.perlinSlot(*n) < 0) {  // else an element of a Perlin array, declared above
+                e.beginNodeLine(id).append("uniform ").append(u.glslType).append(" ").append(u.name).append(";");
+                e.endNodeLine();
+            }
             result.uniforms.push_back(std::move(u));
         }
         if (def.readsImage) {
@@ -453,10 +598,10 @@ MaterialGlsl generateMaterial(const Graph& graph, const ValidatedGraph& validate
         }
     }
 
-    e.function("float relevo_displacement" + std::string(kArguments), displacementNodes, e.outputInput("displacement"));
-    e.function("vec3 relevo_displacementJet" + std::string(kJetArguments), displacementNodes,
+    e.function("float relevo_displacement" + std::string(kArguments), displacementSteps, e.outputInput("displacement"));
+    e.function("vec3 relevo_displacementJet" + std::string(kJetArguments), displacementSteps,
                e.outputInput("displacement", Flavour::Jet), Flavour::Jet);
-    e.function("vec3 relevo_baseColor" + std::string(kArguments), colorNodes, e.outputInput("base_color"));
+    e.function("vec3 relevo_baseColor" + std::string(kArguments), colorSteps, e.outputInput("base_color"));
     // relevo_probe (and its jet) always exists, so one evaluation program serves both: by default it is
     // the displacement.
     for (Flavour flavour : {Flavour::Value, Flavour::Jet}) {
@@ -479,7 +624,7 @@ MaterialGlsl generateMaterial(const Graph& graph, const ValidatedGraph& validate
                 value = pad(e.outputInput(options.probe->pin, flavour),
                             def.inputs[static_cast<std::size_t>(def.inputIndex(options.probe->pin))].type);
         }
-        e.function(signature, probeNodes, value, flavour);
+        e.function(signature, probeSteps, value, flavour);
     }
     result.code = std::move(e).text();
     return result;

@@ -238,17 +238,30 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
     row("node_previews_200", "node previews of every node of a 200-node graph (32² points each, one traced interpreter pass)",
         previews);
 
-    // The 64-noise-node graph of item 1, generated programs: compile, link and first draw of the tessellated variant.
+    // The 64-noise-node graph of item 1, generated programs. Its compile: setGraph, a 16² bake and both
+    // draws into a 16² target, so every program compiles and links (Mesa finishes compiling at the
+    // first draw) while shading costs next to nothing; then its first full frame, apart.
     {
         const Graph g = summedNoise(64);
         MaterialRenderer fresh(&images, o.presetsDir, context->maxTessGenLevel());
+        auto tiny = gl::RenderTarget::create({16, 16, {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24});
         t0 = Clock::now();
-        bool ok = fresh.setGraph(g, d);
-        target->bind();
-        ok = ok && fresh.draw(ProgramKind::Tessellated, renderSettingsFor(g.settings), camera, aspect, d);
-        glFinish();
-        if (ok) row("compile_64_noise", "64 summed noise nodes: compile + link + first tessellated frame, generated programs", {msSince(t0)});
-        else log << "relevo bench: the 64-noise-node graph does not draw\n";
+        bool ok = tiny && fresh.setGraph(g, d);
+        if (ok) {
+            RenderSettings s = renderSettingsFor(g.settings);
+            if (auto maps = fresh.bake(16, s, d)) s.heightRange = {maps->hmin, maps->hmax};
+            tiny->bind();
+            ok = fresh.draw(ProgramKind::Tessellated, s, camera, 1.0, d) && fresh.draw(ProgramKind::Pom, s, camera, 1.0, d);
+            glFinish();
+        }
+        if (ok) {
+            row("compile_64_noise", "64 summed noise nodes: compile + link of the tessellated, POM and bake programs (drawn at 16²)", {msSince(t0)});
+            t0 = Clock::now();
+            frame(fresh, g);
+            row("frame_64_noise", "  then its first full frame (bake 256² + both viewports), generated programs", {msSince(t0)});
+        } else {
+            log << "relevo bench: the 64-noise-node graph does not draw\n";
+        }
         t0 = Clock::now();
         interpreted.setGraph(g, d);
         frame(interpreted, g);

@@ -24,7 +24,10 @@ nlohmann::ordered_json layoutJson(const LaidOutProgram& program, const std::vect
     nlohmann::ordered_json members = nlohmann::ordered_json::array();
     for (const LaidOutUniform& u : program.uniforms) {
         nlohmann::ordered_json m{{"name", u.name}, {"type", u.glslType}, {"offset", u.offset}};
-        if (u.arraySize > 0) m["arraySize"] = u.arraySize;
+        if (u.arraySize > 0) {
+            m["arraySize"] = u.arraySize;
+            m["arrayStride"] = u.arrayStride;  // element i of uniforms.json's "name[i]" is at offset + i · arrayStride
+        }
         members.push_back(m);
     }
     nlohmann::ordered_json samplers = nlohmann::ordered_json::array();

@@ -126,49 +126,38 @@ mat3 relevo_interpJetRegister(vec3 floatJet) { return relevo_jetPad3(floatJet); 
 mat3 relevo_interpJetRegister(mat3x2 vec2Jet) { return relevo_jetPad3(vec2Jet); }
 
 // Perlin noise, fBm, turbulence and ridged multifractal share one octave loop and one noise sample
-// per octave: noise is a one-octave fBm whose sample point is shifted by its offset (sum = 0 + a · n
-// is a · n exactly). They run in a loop of their own, apart from the other instructions (phases,
-// core/graph_program.cpp): drivers that run every branch of a SIMD group (llvmpipe masks branches;
-// only a loop's back edge really jumps) then pay for a noise sample per octave, not per instruction.
-struct RelevoInterpOctaves {
-    int octaves;
-    vec3 offset;
-    float lacunarity, gain, ridge;
+// per octave (lib/fractal.glsl's relevo_perlinFractal). They run in a loop of their own, apart from
+// the other instructions (phases, core/graph_program.cpp): drivers that run every branch of a SIMD
+// group (llvmpipe masks branches; only a loop's back edge really jumps) then pay for a noise sample
+// per octave, not per instruction.
+// The parameter texels of such an instruction: frequency, amplitude, then noise's shift or the
+// fractals' octaves, lacunarity, gain and (ridged) ridge offset, in definition order.
+struct RelevoInterpPerlin {
+    int rule;
+    vec4 shiftOrOctaves;
+    float frequency, amplitude, lacunarity, gain, ridge;
 };
-RelevoInterpOctaves relevo_interpOctaves(int op, int params) {
-    bool single = op == RELEVO_OP_NOISE;
-    vec4 c = relevo_interpParam(params, 2);
-    int octaves = op == RELEVO_OP_FBM || op == RELEVO_OP_TURBULENCE || op == RELEVO_OP_RIDGED_MULTIFRACTAL ? int(c.x) : 0;
-    return RelevoInterpOctaves(single ? 1 : octaves, single ? c.xyz : vec3(0.0), relevo_interpParam(params, 3).x,
-                               relevo_interpParam(params, 4).x, relevo_interpParam(params, 5).x);
+RelevoInterpPerlin relevo_interpPerlin(int op, int params) {
+    int rule = op == RELEVO_OP_NOISE ? RELEVO_PERLIN_NOISE : op == RELEVO_OP_TURBULENCE ? RELEVO_PERLIN_TURBULENCE
+             : op == RELEVO_OP_RIDGED_MULTIFRACTAL ? RELEVO_PERLIN_RIDGED : RELEVO_PERLIN_FBM;
+    return RelevoInterpPerlin(rule, relevo_interpParam(params, 2), relevo_interpParam(params, 0).x, relevo_interpParam(params, 1).x,
+                              relevo_interpParam(params, 3).x, relevo_interpParam(params, 4).x, relevo_interpParam(params, 5).x);
+}
+// Octaves 0 for an op outside the family (rule fBm), so a masked case runs no octaves; noise's rule
+// runs its one octave whatever this says.
+int relevo_interpPerlinOctaves(int op, RelevoInterpPerlin o) {
+    bool fractal = op == RELEVO_OP_FBM || op == RELEVO_OP_TURBULENCE || op == RELEVO_OP_RIDGED_MULTIFRACTAL;
+    return fractal ? int(o.shiftOrOctaves.x) : 0;
 }
 float relevo_interpNoise(int op, vec3 p, int params) {
-    RelevoInterpOctaves o = relevo_interpOctaves(op, params);
-    RelevoOctaves s = relevo_octavesBegin(relevo_interpParam(params, 0).x, relevo_interpParam(params, 1).x);
-    for (int i = 0; i < RELEVO_MAX_OCTAVES; ++i) {
-        if (i >= o.octaves) break;
-        float n = relevo_noise(p * s.freq + o.offset);
-        if (op == RELEVO_OP_TURBULENCE) relevo_turbulenceAdd(n, s);
-        else if (op == RELEVO_OP_RIDGED_MULTIFRACTAL) relevo_ridgedAdd(n, o.ridge, s);
-        else relevo_fbmAdd(n, s);
-        relevo_octaveAdvance(s, o.lacunarity, o.gain);
-    }
-    return s.sum;
+    RelevoInterpPerlin o = relevo_interpPerlin(op, params);
+    return relevo_perlinFractal(o.rule, p, o.frequency, o.amplitude, relevo_interpPerlinOctaves(op, o), o.lacunarity, o.gain, o.ridge,
+                                o.shiftOrOctaves.xyz);
 }
 vec3 relevo_interpNoiseJet(int op, mat3 p, int params) {
-    RelevoInterpOctaves o = relevo_interpOctaves(op, params);
-    RelevoOctaveJets s = relevo_octaveJetsBegin(relevo_interpParam(params, 0).x, relevo_interpParam(params, 1).x);
-    for (int i = 0; i < RELEVO_MAX_OCTAVES; ++i) {
-        if (i >= o.octaves) break;
-        vec3 gradient;
-        float value = relevo_noiseGradient(p[0] * s.freq + o.offset, gradient);
-        vec3 n = vec3(value, s.freq * dot(gradient, p[1]), s.freq * dot(gradient, p[2]));  // relevo_noiseJet, shifted
-        if (op == RELEVO_OP_TURBULENCE) relevo_turbulenceAdd(n, s);
-        else if (op == RELEVO_OP_RIDGED_MULTIFRACTAL) relevo_ridgedAdd(n, o.ridge, s);
-        else relevo_fbmAdd(n, s);
-        relevo_octaveAdvance(s, o.lacunarity, o.gain);
-    }
-    return s.sum;
+    RelevoInterpPerlin o = relevo_interpPerlin(op, params);
+    return relevo_perlinFractalJet(o.rule, p, o.frequency, o.amplitude, relevo_interpPerlinOctaves(op, o), o.lacunarity, o.gain, o.ridge,
+                                   o.shiftOrOctaves.xyz);
 }
 
 // The cheap ALU nodes with several outputs or many parameters: output `o` of one, from its parameter

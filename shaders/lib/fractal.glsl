@@ -73,3 +73,50 @@ void relevo_turbulenceOctave(vec3 p, inout RelevoOctaves s) { relevo_turbulenceA
 void relevo_turbulenceOctave(mat3 p, inout RelevoOctaveJets s) { relevo_turbulenceAdd(relevo_noiseJet(p, s.freq), s); }
 void relevo_ridgedOctave(vec3 p, float offset, inout RelevoOctaves s) { relevo_ridgedAdd(relevo_noise(p * s.freq), offset, s); }
 void relevo_ridgedOctave(mat3 p, float offset, inout RelevoOctaveJets s) { relevo_ridgedAdd(relevo_noiseJet(p, s.freq), offset, s); }
+
+// The Perlin family — noise, fBm, turbulence, ridged multifractal — as one fractal sum whose octave
+// rule is an argument. Noise is a one-octave fBm whose sample point is shifted by its offset (0 + a·n
+// is a·n exactly); the other rules sample at p · freq (no shift). One call site thus computes any of
+// them with the snippets' own operations: the graph interpreter calls it for each such instruction,
+// the generated programs in a loop over a batch of such nodes (core/glsl_generator.cpp, "Perlin
+// batches"), so a graph of many noise nodes gives the driver one noise body, not one per node. The
+// parameters a rule does not use are ignored (octaves, lacunarity and gain for noise; the ridge
+// offset but for the ridged multifractal; the shift but for noise).
+const int RELEVO_PERLIN_FBM = 0;
+const int RELEVO_PERLIN_TURBULENCE = 1;
+const int RELEVO_PERLIN_RIDGED = 2;
+const int RELEVO_PERLIN_NOISE = 3;
+float relevo_perlinFractal(int rule, vec3 p, float frequency, float amplitude, int octaves, float lacunarity, float gain,
+                           float ridgeOffset, vec3 offset) {
+    bool single = rule == RELEVO_PERLIN_NOISE;
+    int count = single ? 1 : octaves;
+    vec3 shift = single ? offset : vec3(0.0);
+    RelevoOctaves s = relevo_octavesBegin(frequency, amplitude);
+    for (int i = 0; i < RELEVO_MAX_OCTAVES; ++i) {
+        if (i >= count) break;
+        float n = relevo_noise(p * s.freq + shift);
+        if (rule == RELEVO_PERLIN_TURBULENCE) relevo_turbulenceAdd(n, s);
+        else if (rule == RELEVO_PERLIN_RIDGED) relevo_ridgedAdd(n, ridgeOffset, s);
+        else relevo_fbmAdd(n, s);
+        relevo_octaveAdvance(s, lacunarity, gain);
+    }
+    return s.sum;
+}
+vec3 relevo_perlinFractalJet(int rule, mat3 p, float frequency, float amplitude, int octaves, float lacunarity, float gain,
+                             float ridgeOffset, vec3 offset) {
+    bool single = rule == RELEVO_PERLIN_NOISE;
+    int count = single ? 1 : octaves;
+    vec3 shift = single ? offset : vec3(0.0);
+    RelevoOctaveJets s = relevo_octaveJetsBegin(frequency, amplitude);
+    for (int i = 0; i < RELEVO_MAX_OCTAVES; ++i) {
+        if (i >= count) break;
+        vec3 gradient;
+        float value = relevo_noiseGradient(p[0] * s.freq + shift, gradient);
+        vec3 n = vec3(value, s.freq * dot(gradient, p[1]), s.freq * dot(gradient, p[2]));  // relevo_noiseJet, shifted
+        if (rule == RELEVO_PERLIN_TURBULENCE) relevo_turbulenceAdd(n, s);
+        else if (rule == RELEVO_PERLIN_RIDGED) relevo_ridgedAdd(n, ridgeOffset, s);
+        else relevo_fbmAdd(n, s);
+        relevo_octaveAdvance(s, lacunarity, gain);
+    }
+    return s.sum;
+}

@@ -6,6 +6,7 @@ add_executable(relevo_render_tests
   gpu_eval_test.cpp
   gpu_jet_test.cpp
   interpreter_test.cpp
+  perlin_batch_test.cpp
   shader_cost_test.cpp
   noise_lookup_test.cpp
   float_precision_gpu_test.cpp

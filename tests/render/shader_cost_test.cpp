@@ -1,7 +1,7 @@
-// Issue #13 item 1 (the part this stage delivers): the code each driver compiles grows linearly with
-// the graph — octave groups share one loop among the fractal nodes, noise tables are textures, and
-// a stage holds one copy of the graph — and a 64-noise-node graph compiles and draws on llvmpipe in
-// bounded time (before octave groups, four summed fbm nodes did not finish in 300 s).
+// Issue #13 item 1: the code each driver compiles grows linearly with the graph — Perlin batches and
+// octave groups share one loop among the noise nodes, noise tables are textures, and a stage holds
+// one copy of the graph — and a 64-noise-node graph compiles and draws on llvmpipe in bounded time
+// (before octave groups, four summed fbm nodes did not finish in 300 s).
 #include <chrono>
 
 #include "core/graph_builder.h"
@@ -67,8 +67,8 @@ TEST_F(ShaderCostTest, FractalNodesShareOneLoop) {
     ASSERT_TRUE(renderer.setGraph(summedNoise(64), diagnostics));
     const auto source = renderer.source(ProgramKind::Tessellated, ProgramVariant{});
     ASSERT_TRUE(source) << source.error().message;
-    // The material's value and jet functions (the probes only call them): one octave loop each for
-    // the 48 fractal nodes, where each node had a loop of its own before.
+    // The material's value and jet functions (the probes only call them): one loop each, the Perlin
+    // batch of all 64 nodes, where each fractal node had a loop of its own before octave groups.
     EXPECT_EQ(loopsIn(renderer.material().code), 2);
 }
 
@@ -91,9 +91,11 @@ TEST_F(ShaderCostTest, SixtyFourNoiseNodesCompileAndDrawInBoundedTime) {
     EXPECT_TRUE(std::filesystem::exists(dir / "noise64.png"));
     RecordProperty("compile_and_draw_64_noise_nodes_s", std::to_string(seconds));
     // A hang guard, not a benchmark (docs/ARCHITECTURE.md, "Bounded shader cost", has the timings):
-    // on llvmpipe this takes about 40 s on 2 cores (the tessellated and bake programs); without
-    // octave groups four fractal nodes did not finish in 300 s.
-    EXPECT_LT(seconds, 120.0);
+    // on llvmpipe this takes about 2 s on 2 cores (the tessellated and bake programs) since Perlin
+    // batches give the driver one noise body for all 64 nodes — 11 to 40 s with one per node, and
+    // without octave groups four fractal nodes did not finish in 300 s. 30 s leaves room for a
+    // loaded CI machine, and fails if the code per node comes back.
+    EXPECT_LT(seconds, 30.0);
 }
 
 }  // namespace
