@@ -88,10 +88,12 @@ namespace {
 constexpr int kTemplateUniformComponents = 256;
 
 // Why the generated programs' uniforms do not fit a stage ("" when they do). Components are counted
-// as the default uniform block may lay them out: a vec3 takes a whole vec4.
+// as the default uniform block may lay them out: a vec3 takes a whole vec4, and so does an element
+// of an array (a Perlin batch's u_perlin_frequency[3]: drivers may pad array elements to vec4).
 std::string uniformOverflow(const MaterialGlsl& material, int limit) {
     int components = kTemplateUniformComponents;
-    for (const UniformBinding& u : material.uniforms) components += u.glslType == "vec2" ? 2 : u.glslType == "vec3" || u.glslType == "vec4" ? 4 : 1;
+    for (const UniformBinding& u : material.uniforms)
+        components += u.name.back() == ']' || u.glslType == "vec3" || u.glslType == "vec4" ? 4 : u.glslType == "vec2" ? 2 : 1;
     if (components <= limit) return {};
     return "the generated programs would need " + std::to_string(components) + " uniform components in a stage (the driver allows " +
            std::to_string(limit) + ")";
