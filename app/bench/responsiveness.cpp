@@ -239,23 +239,26 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
         previews);
 
     // The 64-noise-node graph of item 1, generated programs. Its compile: setGraph, a 16² bake and both
-    // draws into a 16² target, so every program compiles and links (Mesa finishes compiling at the
-    // first draw) while shading costs next to nothing; then its first full frame, apart.
+    // draws with the camera turned away from the surface, so every program compiles and links (Mesa
+    // finishes compiling at the first draw) while the culled patches cost no shading — a draw in view,
+    // even into 16² pixels, evaluates the graph at every tessellated vertex, seconds of llvmpipe's
+    // time; then its first full frame, apart.
     {
         const Graph g = summedNoise(64);
         MaterialRenderer fresh(&images, o.presetsDir, context->maxTessGenLevel());
-        auto tiny = gl::RenderTarget::create({16, 16, {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24});
+        OrbitCamera away = camera;
+        away.target = glm::vec3(1e4f, 0.0f, 0.0f);  // far beyond the far plane: every patch culled
         t0 = Clock::now();
-        bool ok = tiny && fresh.setGraph(g, d);
+        bool ok = fresh.setGraph(g, d);
         if (ok) {
             RenderSettings s = renderSettingsFor(g.settings);
             if (auto maps = fresh.bake(16, s, d)) s.heightRange = {maps->hmin, maps->hmax};
-            tiny->bind();
-            ok = fresh.draw(ProgramKind::Tessellated, s, camera, 1.0, d) && fresh.draw(ProgramKind::Pom, s, camera, 1.0, d);
+            target->bind();
+            ok = fresh.draw(ProgramKind::Tessellated, s, away, aspect, d) && fresh.draw(ProgramKind::Pom, s, away, aspect, d);
             glFinish();
         }
         if (ok) {
-            row("compile_64_noise", "64 summed noise nodes: compile + link of the tessellated, POM and bake programs (drawn at 16²)", {msSince(t0)});
+            row("compile_64_noise", "64 summed noise nodes: compile + link of the tessellated, POM and bake programs (drawn culled)", {msSince(t0)});
             t0 = Clock::now();
             frame(fresh, g);
             row("frame_64_noise", "  then its first full frame (bake 256² + both viewports), generated programs", {msSince(t0)});
