@@ -288,6 +288,12 @@ unsigned interpreterFamilies(const Graph& graph, const Node& node) {
         type == "mix_color" || type == "hsv")
         return kInterpPatterns;
     if (type == "color_ramp" || type == "float_curve") return kInterpRamps;
+    static constexpr std::string_view kShaping[] = {"pow", "remap", "sin", "smoothstep", "step", "fract", "floor", "modulo", "terrace", "map_range"};
+    static constexpr std::string_view kVectors[] = {"transform", "dot_product", "cross_product", "length", "distance", "normalize",
+                                                    "vector_scale", "vector_rotate"};
+    if (std::find(std::begin(kShaping), std::end(kShaping), type) != std::end(kShaping)) return kInterpShaping;
+    if (std::find(std::begin(kVectors), std::end(kVectors), type) != std::end(kVectors)) return kInterpVectors;
+    if (type == "image_height") return kInterpImages;
     return 0;
 }
 
@@ -377,6 +383,9 @@ MaterialGlsl interpreterMaterial(const GraphProgram& program, bool traced) {
     if (program.families & kInterpCellular) m.code += glsl::defineLine(kInterpCellularDefine);
     if (program.families & kInterpPatterns) m.code += glsl::defineLine(kInterpPatternsDefine);
     if (program.families & kInterpRamps) m.code += glsl::defineLine(kInterpRampsDefine);
+    if (program.families & kInterpShaping) m.code += glsl::defineLine(kInterpShapingDefine);
+    if (program.families & kInterpVectors) m.code += glsl::defineLine(kInterpVectorsDefine);
+    if (program.families & kInterpImages) m.code += glsl::defineLine(kInterpImagesDefine);
     m.code += glsl::includeLine(traced ? "interpreter/trace_material.glsl" : "interpreter/material.glsl") + "\n";
     m.samplers = program.images;
     return m;

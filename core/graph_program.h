@@ -41,20 +41,31 @@ std::span<const std::string_view> interpreterOps();
 inline constexpr std::string_view kSplatOp = "splat";
 int interpreterOp(std::string_view name);  // -1 when the interpreter has no such op
 
-// Families of heavy node types whose interpreter cases sit behind a #define
+// Families of node types whose interpreter cases sit behind a #define
 // (shaders/interpreter/interpreter.glsl), so that graphs without them do not pay for them (llvmpipe
-// runs every case of the switch, masked, for every instruction; every driver compiles them): value,
-// simplex, fractal over simplex or value, domain warp → gradient noise; voronoi, fractal over
-// Voronoi F1 → cellular; the pattern and colour nodes (checker, bricks, hex tiles, wave, gradient
-// texture, mix colour, hsv) → patterns; colour ramp and float curve → ramps.
+// runs every case of the switch, masked, for every instruction — and once per evaluation even when
+// there is no such instruction; every driver compiles them). Only the Perlin family and the core
+// arithmetic (abs, add, subtract, multiply, divide, min, max, clamp, mix, constants, colour,
+// parameter, split, combine, stripes) are always there: value, simplex, fractal over simplex or
+// value, domain warp → gradient noise; voronoi, fractal over Voronoi F1 → cellular; the pattern and
+// colour nodes (checker, bricks, hex tiles, wave, gradient texture, mix colour, hsv) → patterns;
+// colour ramp and float curve → ramps; pow, remap, sin, smoothstep, step, fract, floor, modulo,
+// terrace, map range → shaping; transform and the vector nodes (dot, cross, length, distance,
+// normalize, vector scale, vector rotate) → vectors; image height (a texture fetch) → images.
 inline constexpr unsigned kInterpGradientNoise = 1u;
 inline constexpr unsigned kInterpCellular = 2u;
 inline constexpr unsigned kInterpPatterns = 4u;
 inline constexpr unsigned kInterpRamps = 8u;
+inline constexpr unsigned kInterpShaping = 16u;
+inline constexpr unsigned kInterpVectors = 32u;
+inline constexpr unsigned kInterpImages = 64u;
 inline constexpr std::string_view kInterpGradientNoiseDefine = "RELEVO_INTERP_GRADIENT_NOISE";
 inline constexpr std::string_view kInterpCellularDefine = "RELEVO_INTERP_CELLULAR";
 inline constexpr std::string_view kInterpPatternsDefine = "RELEVO_INTERP_PATTERNS";
 inline constexpr std::string_view kInterpRampsDefine = "RELEVO_INTERP_RAMPS";
+inline constexpr std::string_view kInterpShapingDefine = "RELEVO_INTERP_SHAPING";
+inline constexpr std::string_view kInterpVectorsDefine = "RELEVO_INTERP_VECTORS";
+inline constexpr std::string_view kInterpImagesDefine = "RELEVO_INTERP_IMAGES";
 // The families one node's instruction needs (0 for the others).
 unsigned interpreterFamilies(const Graph& graph, const Node& node);
 
@@ -66,7 +77,7 @@ struct GraphProgram {
     int instructions = 0;                // over all entries
     int phases = 0;                      // over all entries
     std::vector<NodeId> traced;          // lowerGraphForTrace: the node whose first output each trace slot holds
-    unsigned families = 0;               // kInterpGradientNoise | kInterpCellular: what interpreterMaterial enables
+    unsigned families = 0;               // kInterp* bits: the case families interpreterMaterial enables
 };
 
 // Lowers the displacement, base colour and probe (options.probe; else the displacement) of a

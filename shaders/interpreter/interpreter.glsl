@@ -329,25 +329,21 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
                 case RELEVO_OP_CONSTANT: node_constant(p0.x, f); v.x = f; break;
                 case RELEVO_OP_CONSTANT_VEC3: node_constant_vec3(p0.xyz, v); break;
                 case RELEVO_OP_DIVIDE: node_divide(x, y, v); break;
-                case RELEVO_OP_IMAGE_HEIGHT:
-                    node_image_height(x.xy, p0.xy, int(p1.x), u_interpImages[clamp(ins.w, 0, RELEVO_INTERPRETER_IMAGES - 1)], f);
-                    v.x = f;
-                    break;
                 case RELEVO_OP_MAX: node_max(x, y, v); break;
                 case RELEVO_OP_MIN: node_min(x, y, v); break;
                 case RELEVO_OP_MIX: node_mix(x, y, z, v); break;
                 case RELEVO_OP_MULTIPLY: node_multiply(x, y, v); break;
                 case RELEVO_OP_PARAMETER: node_parameter(p0.x, p1.x, relevo_interpParam(p, 2).x, f); v.x = f; break;
+                case RELEVO_OP_SPLIT: v.x = x[clamp(ins.w, 0, 2)]; break;
+                case RELEVO_OP_STRIPES: node_stripes(x.x, p0.x, f); v.x = f; break;
+                case RELEVO_OP_SUBTRACT: node_subtract(x, y, v); break;
+                case RELEVO_OP_SPLAT: v = vec3(x.x); break;
+#ifdef RELEVO_INTERP_SHAPING
                 case RELEVO_OP_POW: node_pow(x, p0.x, v); break;
                 case RELEVO_OP_REMAP:
                     node_remap(x, p0.x, p1.x, relevo_interpParam(p, 2).x, relevo_interpParam(p, 3).x, v);
                     break;
                 case RELEVO_OP_SIN: node_sin(x, v); break;
-                case RELEVO_OP_SPLIT: v.x = x[clamp(ins.w, 0, 2)]; break;
-                case RELEVO_OP_STRIPES: node_stripes(x.x, p0.x, f); v.x = f; break;
-                case RELEVO_OP_SUBTRACT: node_subtract(x, y, v); break;
-                case RELEVO_OP_TRANSFORM: node_transform(x, p0.xyz, p1.xyz, v); break;
-                case RELEVO_OP_SPLAT: v = vec3(x.x); break;
                 case RELEVO_OP_SMOOTHSTEP: node_smoothstep(x, p0.x, p1.x, v); break;
                 case RELEVO_OP_STEP: node_step(x, p0.x, v); break;
                 case RELEVO_OP_FRACT: node_fract(x, v); break;
@@ -355,6 +351,9 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
                 case RELEVO_OP_MODULO: node_modulo(x, p0.x, v); break;
                 case RELEVO_OP_TERRACE: node_terrace(x, int(p0.x), p1.x, v); break;
                 case RELEVO_OP_MAP_RANGE: v = relevo_interpMapRange(x, p); break;
+#endif
+#ifdef RELEVO_INTERP_VECTORS
+                case RELEVO_OP_TRANSFORM: node_transform(x, p0.xyz, p1.xyz, v); break;
                 case RELEVO_OP_DOT_PRODUCT: node_dot_product(x, y, f); v.x = f; break;
                 case RELEVO_OP_CROSS_PRODUCT: node_cross_product(x, y, v); break;
                 case RELEVO_OP_LENGTH: node_length(x, f); v.x = f; break;
@@ -362,6 +361,13 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
                 case RELEVO_OP_NORMALIZE: node_normalize(x, v); break;
                 case RELEVO_OP_VECTOR_SCALE: node_vector_scale(x, y.x, v); break;
                 case RELEVO_OP_VECTOR_ROTATE: node_vector_rotate(x, y, z.x, p0.xyz, v); break;
+#endif
+#ifdef RELEVO_INTERP_IMAGES
+                case RELEVO_OP_IMAGE_HEIGHT:
+                    node_image_height(x.xy, p0.xy, int(p1.x), u_interpImages[clamp(ins.w, 0, RELEVO_INTERPRETER_IMAGES - 1)], f);
+                    v.x = f;
+                    break;
+#endif
 #ifdef RELEVO_INTERP_PATTERNS
                 case RELEVO_OP_CHECKER: v = relevo_interpChecker(x, p, ins.w); break;
                 case RELEVO_OP_BRICKS: v = relevo_interpBricksJet(relevo_jetConstant(x.xy), p, ins.w)[0]; break;
@@ -451,11 +457,6 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
                 case RELEVO_OP_CONSTANT: node_constant_jet(p0.x, f); scalar = true; break;
                 case RELEVO_OP_CONSTANT_VEC3: node_constant_vec3_jet(p0.xyz, v); break;
                 case RELEVO_OP_DIVIDE: node_divide_jet(x, y, v); break;
-                case RELEVO_OP_IMAGE_HEIGHT:
-                    node_image_height_jet(relevo_interpVec2Jet(x), p0.xy, int(p1.x),
-                                          u_interpImages[clamp(ins.w, 0, RELEVO_INTERPRETER_IMAGES - 1)], f);
-                    scalar = true;
-                    break;
                 case RELEVO_OP_MAX: node_max_jet(x, y, v); break;
                 case RELEVO_OP_MIN: node_min_jet(x, y, v); break;
                 case RELEVO_OP_MIX: node_mix_jet(x, y, z, v); break;
@@ -464,16 +465,16 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
                     node_parameter_jet(p0.x, p1.x, relevo_interpParam(p, 2).x, f);
                     scalar = true;
                     break;
+                case RELEVO_OP_SPLIT: f = relevo_jetComponent(x, clamp(ins.w, 0, 2)); scalar = true; break;
+                case RELEVO_OP_STRIPES: node_stripes_jet(relevo_interpFloatJet(x), p0.x, f); scalar = true; break;
+                case RELEVO_OP_SUBTRACT: node_subtract_jet(x, y, v); break;
+                case RELEVO_OP_SPLAT: v = relevo_jetSplat3(relevo_interpFloatJet(x)); break;
+#ifdef RELEVO_INTERP_SHAPING
                 case RELEVO_OP_POW: node_pow_jet(x, p0.x, v); break;
                 case RELEVO_OP_REMAP:
                     node_remap_jet(x, p0.x, p1.x, relevo_interpParam(p, 2).x, relevo_interpParam(p, 3).x, v);
                     break;
                 case RELEVO_OP_SIN: node_sin_jet(x, v); break;
-                case RELEVO_OP_SPLIT: f = relevo_jetComponent(x, clamp(ins.w, 0, 2)); scalar = true; break;
-                case RELEVO_OP_STRIPES: node_stripes_jet(relevo_interpFloatJet(x), p0.x, f); scalar = true; break;
-                case RELEVO_OP_SUBTRACT: node_subtract_jet(x, y, v); break;
-                case RELEVO_OP_TRANSFORM: node_transform_jet(x, p0.xyz, p1.xyz, v); break;
-                case RELEVO_OP_SPLAT: v = relevo_jetSplat3(relevo_interpFloatJet(x)); break;
                 case RELEVO_OP_SMOOTHSTEP: node_smoothstep_jet(x, p0.x, p1.x, v); break;
                 case RELEVO_OP_STEP: node_step_jet(x, p0.x, v); break;
                 case RELEVO_OP_FRACT: node_fract_jet(x, v); break;
@@ -481,6 +482,9 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
                 case RELEVO_OP_MODULO: node_modulo_jet(x, p0.x, v); break;
                 case RELEVO_OP_TERRACE: node_terrace_jet(x, int(p0.x), p1.x, v); break;
                 case RELEVO_OP_MAP_RANGE: v = relevo_interpMapRangeJet(x, p); break;
+#endif
+#ifdef RELEVO_INTERP_VECTORS
+                case RELEVO_OP_TRANSFORM: node_transform_jet(x, p0.xyz, p1.xyz, v); break;
                 case RELEVO_OP_DOT_PRODUCT: node_dot_product_jet(x, y, f); scalar = true; break;
                 case RELEVO_OP_CROSS_PRODUCT: node_cross_product_jet(x, y, v); break;
                 case RELEVO_OP_LENGTH: node_length_jet(x, f); scalar = true; break;
@@ -488,6 +492,14 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
                 case RELEVO_OP_NORMALIZE: node_normalize_jet(x, v); break;
                 case RELEVO_OP_VECTOR_SCALE: node_vector_scale_jet(x, relevo_interpFloatJet(y), v); break;
                 case RELEVO_OP_VECTOR_ROTATE: node_vector_rotate_jet(x, y, relevo_interpFloatJet(z), p0.xyz, v); break;
+#endif
+#ifdef RELEVO_INTERP_IMAGES
+                case RELEVO_OP_IMAGE_HEIGHT:
+                    node_image_height_jet(relevo_interpVec2Jet(x), p0.xy, int(p1.x),
+                                          u_interpImages[clamp(ins.w, 0, RELEVO_INTERPRETER_IMAGES - 1)], f);
+                    scalar = true;
+                    break;
+#endif
 #ifdef RELEVO_INTERP_PATTERNS
                 case RELEVO_OP_CHECKER: v = relevo_interpCheckerJet(x, p, ins.w); break;
                 case RELEVO_OP_BRICKS: v = relevo_interpBricksJet(relevo_interpVec2Jet(x), p, ins.w); break;

@@ -276,6 +276,15 @@ TEST(NoiseBasisNodes, OnlyGraphsUsingAFamilyEnableItsInterpreterCases) {
     const std::string cellularFractal = material("fractal", {{"basis", ParamValue::makeEnum(2)}});
     EXPECT_NE(cellularFractal.find(cellular), std::string::npos);
     EXPECT_EQ(cellularFractal.find(gradient), std::string::npos);
+    // The ALU families: the core arithmetic needs none; shaping, vectors and images each their own.
+    EXPECT_EQ(material("multiply", {}).find("#define"), std::string::npos);
+    EXPECT_EQ(material("stripes", {}).find("#define"), std::string::npos);
+    EXPECT_EQ(material("pow", {}), "#define RELEVO_INTERP_SHAPING\n#pragma relevo include \"interpreter/material.glsl\"\n");
+    EXPECT_EQ(material("vector_rotate", {}), "#define RELEVO_INTERP_VECTORS\n#pragma relevo include \"interpreter/material.glsl\"\n");
+    EXPECT_EQ(material("transform", {}).find("#define RELEVO_INTERP_VECTORS\n"), 0u);
+    // Every interpreter case outside the core sits behind one of the families' #ifdefs.
+    for (const char* family : {"RELEVO_INTERP_SHAPING", "RELEVO_INTERP_VECTORS", "RELEVO_INTERP_IMAGES"})
+        EXPECT_NE(perlinProgram.find(std::string("#ifdef ") + family), std::string::npos) << family;
 }
 
 }  // namespace
