@@ -294,6 +294,7 @@ unsigned interpreterFamilies(const Graph& graph, const Node& node) {
     if (std::find(std::begin(kShaping), std::end(kShaping), type) != std::end(kShaping)) return kInterpShaping;
     if (std::find(std::begin(kVectors), std::end(kVectors), type) != std::end(kVectors)) return kInterpVectors;
     if (type == "image_height") return kInterpImages;
+    if (type == "abs" || type == "divide" || type == "clamp" || type == "mix" || type == "combine") return kInterpArithmetic;
     return 0;
 }
 
@@ -305,11 +306,12 @@ int interpreterOp(std::string_view name) {
 namespace {
 
 // The displacement and base colour entries every lowered program has.
-void lowerOutputs(Lowering& lowering, const Node& out) {
+void lowerOutputs(Lowering& lowering, const Node& out, const ValidatedGraph& validated, GraphProgram& program) {
     const NodeDef& def = *findNodeDef(out.type);
     auto pin = [&](std::string_view name) { return def.inputs[static_cast<std::size_t>(def.inputIndex(name))]; };
     lowering.finishEntry(InterpreterEntry::Displacement, lowering.input(out, pin("displacement")), 1);
     lowering.finishEntry(InterpreterEntry::BaseColor, lowering.input(out, pin("base_color")), 3);
+    program.constantBaseColor = !validated.sourceOf.count({out.id, "base_color"});  // one constant_vec3 instruction
 }
 
 Result<GraphProgram> checked(GraphProgram program, const Lowering& lowering) {
@@ -328,7 +330,7 @@ Result<GraphProgram> lowerGraph(const Graph& graph, const ValidatedGraph& valida
     program.code.assign(4 * kInterpreterEntries, 0);
     Lowering lowering(graph, validated, program);
     const Node& out = *graph.findNode(validated.outputNode);
-    lowerOutputs(lowering, out);
+    lowerOutputs(lowering, out, validated, program);
 
     // The probe, as relevo_probe in core/glsl_generator.cpp: a node's output, an input of the output
     // node, the displacement when there is none, zero when it names nothing.
@@ -359,7 +361,7 @@ Result<GraphProgram> lowerGraphForTrace(const Graph& graph, const ValidatedGraph
     GraphProgram program;
     program.code.assign(4 * kInterpreterEntries, 0);
     Lowering lowering(graph, validated, program);
-    lowerOutputs(lowering, *graph.findNode(validated.outputNode));
+    lowerOutputs(lowering, *graph.findNode(validated.outputNode), validated, program);
     int last = -1;
     for (NodeId id : validated.order) {
         const Node& node = *graph.findNode(id);
@@ -386,6 +388,8 @@ MaterialGlsl interpreterMaterial(const GraphProgram& program, bool traced) {
     if (program.families & kInterpShaping) m.code += glsl::defineLine(kInterpShapingDefine);
     if (program.families & kInterpVectors) m.code += glsl::defineLine(kInterpVectorsDefine);
     if (program.families & kInterpImages) m.code += glsl::defineLine(kInterpImagesDefine);
+    if (program.families & kInterpArithmetic) m.code += glsl::defineLine(kInterpArithmeticDefine);
+    if (program.constantBaseColor) m.code += glsl::defineLine(kInterpConstantBaseColorDefine);
     m.code += glsl::includeLine(traced ? "interpreter/trace_material.glsl" : "interpreter/material.glsl") + "\n";
     m.samplers = program.images;
     return m;

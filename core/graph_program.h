@@ -45,8 +45,8 @@ int interpreterOp(std::string_view name);  // -1 when the interpreter has no suc
 // (shaders/interpreter/interpreter.glsl), so that graphs without them do not pay for them (llvmpipe
 // runs every case of the switch, masked, for every instruction — and once per evaluation even when
 // there is no such instruction; every driver compiles them). Only the Perlin family and the core
-// arithmetic (abs, add, subtract, multiply, divide, min, max, clamp, mix, constants, colour,
-// parameter, split, combine, stripes) are always there: value, simplex, fractal over simplex or
+// arithmetic (add, subtract, multiply, min, max, constants, colour, parameter, split, stripes) are
+// always there: abs, divide, clamp, mix, combine → arithmetic; value, simplex, fractal over simplex or
 // value, domain warp → gradient noise; voronoi, fractal over Voronoi F1 → cellular; the pattern and
 // colour nodes (checker, bricks, hex tiles, wave, gradient texture, mix colour, hsv) → patterns;
 // colour ramp and float curve → ramps; pow, remap, sin, smoothstep, step, fract, floor, modulo,
@@ -59,6 +59,7 @@ inline constexpr unsigned kInterpRamps = 8u;
 inline constexpr unsigned kInterpShaping = 16u;
 inline constexpr unsigned kInterpVectors = 32u;
 inline constexpr unsigned kInterpImages = 64u;
+inline constexpr unsigned kInterpArithmetic = 128u;
 inline constexpr std::string_view kInterpGradientNoiseDefine = "RELEVO_INTERP_GRADIENT_NOISE";
 inline constexpr std::string_view kInterpCellularDefine = "RELEVO_INTERP_CELLULAR";
 inline constexpr std::string_view kInterpPatternsDefine = "RELEVO_INTERP_PATTERNS";
@@ -66,6 +67,8 @@ inline constexpr std::string_view kInterpRampsDefine = "RELEVO_INTERP_RAMPS";
 inline constexpr std::string_view kInterpShapingDefine = "RELEVO_INTERP_SHAPING";
 inline constexpr std::string_view kInterpVectorsDefine = "RELEVO_INTERP_VECTORS";
 inline constexpr std::string_view kInterpImagesDefine = "RELEVO_INTERP_IMAGES";
+inline constexpr std::string_view kInterpArithmeticDefine = "RELEVO_INTERP_ARITHMETIC";
+inline constexpr std::string_view kInterpConstantBaseColorDefine = "RELEVO_INTERP_CONSTANT_BASE_COLOR";
 // The families one node's instruction needs (0 for the others).
 unsigned interpreterFamilies(const Graph& graph, const Node& node);
 
@@ -78,6 +81,9 @@ struct GraphProgram {
     int phases = 0;                      // over all entries
     std::vector<NodeId> traced;          // lowerGraphForTrace: the node whose first output each trace slot holds
     unsigned families = 0;               // kInterp* bits: the case families interpreterMaterial enables
+    // The base colour is the output node's own colour (its input is unlinked): its entry is one
+    // constant, which the material then reads without a pass of the interpreter (kInterpConstantBaseColorDefine).
+    bool constantBaseColor = false;
 };
 
 // Lowers the displacement, base colour and probe (options.probe; else the displacement) of a

@@ -296,6 +296,14 @@ vec3 relevo_interpFractalAnyJet(mat3 p, int params, bool running) {
 float relevo_interpFractal(vec3 p, int params, bool running) { return relevo_interpFractalAnyJet(relevo_jetConstant(p), params, running).x; }
 #endif
 
+// An entry that is one constant (GraphProgram::constantBaseColor): that instruction's parameter,
+// read without a pass of the interpreter, which a driver that runs every branch (llvmpipe) would
+// run in full — its noise and ALU loops once each, masked — at every pixel for a fixed colour.
+vec3 relevo_interpConstantEntry(int entry) {
+    ivec4 ins = texelFetch(u_interpCode, relevo_interpPhase(relevo_interpEntry(entry), 0).z);
+    return relevo_interpParam(ins.z, 0).xyz;
+}
+
 // Runs one entry at a surface point and returns its result register, padded.
 vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
     ivec4 header = relevo_interpEntry(entry);
@@ -321,23 +329,25 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
             vec3 v = vec3(0.0);
             float f = 0.0;
             switch (ins.x) {
-                case RELEVO_OP_ABS: node_abs(x, v); break;
                 case RELEVO_OP_ADD: node_add(x, y, v); break;
-                case RELEVO_OP_CLAMP: node_clamp(x, p0.x, p1.x, v); break;
                 case RELEVO_OP_COLOR: node_color(p0.xyz, v); break;
-                case RELEVO_OP_COMBINE: node_combine(x.x, y.x, z.x, v); break;
                 case RELEVO_OP_CONSTANT: node_constant(p0.x, f); v.x = f; break;
                 case RELEVO_OP_CONSTANT_VEC3: node_constant_vec3(p0.xyz, v); break;
-                case RELEVO_OP_DIVIDE: node_divide(x, y, v); break;
                 case RELEVO_OP_MAX: node_max(x, y, v); break;
                 case RELEVO_OP_MIN: node_min(x, y, v); break;
-                case RELEVO_OP_MIX: node_mix(x, y, z, v); break;
                 case RELEVO_OP_MULTIPLY: node_multiply(x, y, v); break;
                 case RELEVO_OP_PARAMETER: node_parameter(p0.x, p1.x, relevo_interpParam(p, 2).x, f); v.x = f; break;
                 case RELEVO_OP_SPLIT: v.x = x[clamp(ins.w, 0, 2)]; break;
                 case RELEVO_OP_STRIPES: node_stripes(x.x, p0.x, f); v.x = f; break;
                 case RELEVO_OP_SUBTRACT: node_subtract(x, y, v); break;
                 case RELEVO_OP_SPLAT: v = vec3(x.x); break;
+#ifdef RELEVO_INTERP_ARITHMETIC
+                case RELEVO_OP_ABS: node_abs(x, v); break;
+                case RELEVO_OP_CLAMP: node_clamp(x, p0.x, p1.x, v); break;
+                case RELEVO_OP_COMBINE: node_combine(x.x, y.x, z.x, v); break;
+                case RELEVO_OP_DIVIDE: node_divide(x, y, v); break;
+                case RELEVO_OP_MIX: node_mix(x, y, z, v); break;
+#endif
 #ifdef RELEVO_INTERP_SHAPING
                 case RELEVO_OP_POW: node_pow(x, p0.x, v); break;
                 case RELEVO_OP_REMAP:
@@ -447,19 +457,12 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
             vec3 f = vec3(0.0);
             bool scalar = false;  // the result is a float jet in f
             switch (ins.x) {
-                case RELEVO_OP_ABS: node_abs_jet(x, v); break;
                 case RELEVO_OP_ADD: node_add_jet(x, y, v); break;
-                case RELEVO_OP_CLAMP: node_clamp_jet(x, p0.x, p1.x, v); break;
                 case RELEVO_OP_COLOR: node_color_jet(p0.xyz, v); break;
-                case RELEVO_OP_COMBINE:
-                    node_combine_jet(relevo_interpFloatJet(x), relevo_interpFloatJet(y), relevo_interpFloatJet(z), v);
-                    break;
                 case RELEVO_OP_CONSTANT: node_constant_jet(p0.x, f); scalar = true; break;
                 case RELEVO_OP_CONSTANT_VEC3: node_constant_vec3_jet(p0.xyz, v); break;
-                case RELEVO_OP_DIVIDE: node_divide_jet(x, y, v); break;
                 case RELEVO_OP_MAX: node_max_jet(x, y, v); break;
                 case RELEVO_OP_MIN: node_min_jet(x, y, v); break;
-                case RELEVO_OP_MIX: node_mix_jet(x, y, z, v); break;
                 case RELEVO_OP_MULTIPLY: node_multiply_jet(x, y, v); break;
                 case RELEVO_OP_PARAMETER:
                     node_parameter_jet(p0.x, p1.x, relevo_interpParam(p, 2).x, f);
@@ -469,6 +472,15 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
                 case RELEVO_OP_STRIPES: node_stripes_jet(relevo_interpFloatJet(x), p0.x, f); scalar = true; break;
                 case RELEVO_OP_SUBTRACT: node_subtract_jet(x, y, v); break;
                 case RELEVO_OP_SPLAT: v = relevo_jetSplat3(relevo_interpFloatJet(x)); break;
+#ifdef RELEVO_INTERP_ARITHMETIC
+                case RELEVO_OP_ABS: node_abs_jet(x, v); break;
+                case RELEVO_OP_CLAMP: node_clamp_jet(x, p0.x, p1.x, v); break;
+                case RELEVO_OP_COMBINE:
+                    node_combine_jet(relevo_interpFloatJet(x), relevo_interpFloatJet(y), relevo_interpFloatJet(z), v);
+                    break;
+                case RELEVO_OP_DIVIDE: node_divide_jet(x, y, v); break;
+                case RELEVO_OP_MIX: node_mix_jet(x, y, z, v); break;
+#endif
 #ifdef RELEVO_INTERP_SHAPING
                 case RELEVO_OP_POW: node_pow_jet(x, p0.x, v); break;
                 case RELEVO_OP_REMAP:

@@ -246,9 +246,11 @@ TEST(NoiseBasisNodes, OnlyGraphsUsingAFamilyEnableItsInterpreterCases) {
         return program ? interpreterMaterial(*program).code : std::string();
     };
     const std::string cellular = "#define RELEVO_INTERP_CELLULAR\n", gradient = "#define RELEVO_INTERP_GRADIENT_NOISE\n";
-    // A Perlin-only graph's interpreter material is exactly what it was before the families.
-    EXPECT_EQ(material("fbm", {}), "#pragma relevo include \"interpreter/material.glsl\"\n");
-    EXPECT_EQ(material("noise", {}).find("#define"), std::string::npos);
+    // A Perlin-only graph's interpreter material enables no family; these graphs' base colour is the
+    // output's own, which the material reads without running the interpreter.
+    const std::string constantColor = "#define RELEVO_INTERP_CONSTANT_BASE_COLOR\n", include = "#pragma relevo include \"interpreter/material.glsl\"\n";
+    EXPECT_EQ(material("fbm", {}), constantColor + include);
+    EXPECT_EQ(material("noise", {}), constantColor + include);
     const std::string voronoi = material("voronoi", {});
     EXPECT_NE(voronoi.find(cellular), std::string::npos);
     EXPECT_EQ(voronoi.find(gradient), std::string::npos);
@@ -277,13 +279,28 @@ TEST(NoiseBasisNodes, OnlyGraphsUsingAFamilyEnableItsInterpreterCases) {
     EXPECT_NE(cellularFractal.find(cellular), std::string::npos);
     EXPECT_EQ(cellularFractal.find(gradient), std::string::npos);
     // The ALU families: the core arithmetic needs none; shaping, vectors and images each their own.
-    EXPECT_EQ(material("multiply", {}).find("#define"), std::string::npos);
-    EXPECT_EQ(material("stripes", {}).find("#define"), std::string::npos);
-    EXPECT_EQ(material("pow", {}), "#define RELEVO_INTERP_SHAPING\n#pragma relevo include \"interpreter/material.glsl\"\n");
-    EXPECT_EQ(material("vector_rotate", {}), "#define RELEVO_INTERP_VECTORS\n#pragma relevo include \"interpreter/material.glsl\"\n");
+    EXPECT_EQ(material("multiply", {}), constantColor + include);
+    EXPECT_EQ(material("stripes", {}), constantColor + include);
+    EXPECT_EQ(material("pow", {}), "#define RELEVO_INTERP_SHAPING\n" + constantColor + include);
+    EXPECT_EQ(material("vector_rotate", {}), "#define RELEVO_INTERP_VECTORS\n" + constantColor + include);
+    EXPECT_EQ(material("mix", {}), "#define RELEVO_INTERP_ARITHMETIC\n" + constantColor + include);
+    EXPECT_EQ(material("divide", {}), "#define RELEVO_INTERP_ARITHMETIC\n" + constantColor + include);
     EXPECT_EQ(material("transform", {}).find("#define RELEVO_INTERP_VECTORS\n"), 0u);
+    // A base colour linked from a node runs through the interpreter like the displacement.
+    {
+        Graph g;
+        GraphBuilder b(g);
+        const NodeId color = b.add("color"), out = b.add("output");
+        b.link(b.add("fbm"), "out", out, "displacement");
+        b.link(color, "out", out, "base_color");
+        const ValidatedGraph v = validate(g);
+        const Result<GraphProgram> linked = lowerGraph(g, v, {});
+        ASSERT_TRUE(test::succeeded(linked));
+        EXPECT_FALSE(linked->constantBaseColor);
+        EXPECT_EQ(interpreterMaterial(*linked).code, include);
+    }
     // Every interpreter case outside the core sits behind one of the families' #ifdefs.
-    for (const char* family : {"RELEVO_INTERP_SHAPING", "RELEVO_INTERP_VECTORS", "RELEVO_INTERP_IMAGES"})
+    for (const char* family : {"RELEVO_INTERP_ARITHMETIC", "RELEVO_INTERP_SHAPING", "RELEVO_INTERP_VECTORS", "RELEVO_INTERP_IMAGES"})
         EXPECT_NE(perlinProgram.find(std::string("#ifdef ") + family), std::string::npos) << family;
 }
 
