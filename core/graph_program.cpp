@@ -3,6 +3,7 @@
 #include "core/graph_program.h"
 
 #include <algorithm>
+#include <utility>
 #include <array>
 #include <map>
 #include <optional>
@@ -278,24 +279,27 @@ private:
 std::span<const std::string_view> interpreterOps() { return kOps; }
 
 unsigned interpreterFamilies(const Graph& graph, const Node& node) {
-    const std::string_view type = node.type;
-    if (type == "voronoi" || type == "voronoi_2d") return kInterpCellular;
     // A fractal's basis is a parameter, known here: its case holds each basis under its own family.
-    if (type == "fractal") return graph.param(node, "basis").asInt() == 2 ? kInterpCellular : kInterpGradientNoise;
-    if (type == "value_noise" || type == "value_noise_2d" || type == "simplex" || type == "simplex_2d" || type == "domain_warp")
-        return kInterpGradientNoise;
-    if (type == "checker" || type == "bricks" || type == "hex_tiles" || type == "wave" || type == "gradient_texture" ||
-        type == "mix_color" || type == "hsv")
-        return kInterpPatterns;
-    if (type == "color_ramp" || type == "float_curve") return kInterpRamps;
-    static constexpr std::string_view kShaping[] = {"pow", "remap", "sin", "smoothstep", "step", "fract", "floor", "modulo", "terrace", "map_range"};
-    static constexpr std::string_view kVectors[] = {"transform", "dot_product", "cross_product", "length", "distance", "normalize",
-                                                    "vector_scale", "vector_rotate"};
-    if (std::find(std::begin(kShaping), std::end(kShaping), type) != std::end(kShaping)) return kInterpShaping;
-    if (std::find(std::begin(kVectors), std::end(kVectors), type) != std::end(kVectors)) return kInterpVectors;
-    if (type == "image_height") return kInterpImages;
-    if (type == "abs" || type == "divide" || type == "clamp" || type == "mix" || type == "combine") return kInterpArithmetic;
-    return 0;
+    if (node.type == "fractal") return graph.param(node, "basis").asInt() == 2 ? kInterpCellular : kInterpGradientNoise;
+    static constexpr std::pair<std::string_view, unsigned> kFamilies[] = {
+        {"voronoi", kInterpCellular},         {"voronoi_2d", kInterpCellular},       {"value_noise", kInterpGradientNoise},
+        {"value_noise_2d", kInterpGradientNoise}, {"simplex", kInterpGradientNoise}, {"simplex_2d", kInterpGradientNoise},
+        {"domain_warp", kInterpGradientNoise}, {"checker", kInterpPatterns},         {"bricks", kInterpPatterns},
+        {"hex_tiles", kInterpPatterns},       {"wave", kInterpPatterns},             {"gradient_texture", kInterpPatterns},
+        {"mix_color", kInterpPatterns},       {"hsv", kInterpPatterns},              {"color_ramp", kInterpRamps},
+        {"float_curve", kInterpRamps},        {"pow", kInterpShaping},               {"remap", kInterpShaping},
+        {"sin", kInterpShaping},              {"smoothstep", kInterpShaping},        {"step", kInterpShaping},
+        {"fract", kInterpShaping},            {"floor", kInterpShaping},             {"modulo", kInterpShaping},
+        {"terrace", kInterpShaping},          {"map_range", kInterpShaping},         {"transform", kInterpVectors},
+        {"dot_product", kInterpVectors},      {"cross_product", kInterpVectors},     {"length", kInterpVectors},
+        {"distance", kInterpVectors},         {"normalize", kInterpVectors},         {"vector_scale", kInterpVectors},
+        {"vector_rotate", kInterpVectors},    {"image_height", kInterpImages},       {"abs", kInterpArithmetic},
+        {"divide", kInterpArithmetic},        {"clamp", kInterpArithmetic},          {"mix", kInterpArithmetic},
+        {"combine", kInterpArithmetic},
+    };
+    for (const auto& [type, family] : kFamilies)
+        if (type == node.type) return family;
+    return 0;  // the Perlin family and the core arithmetic
 }
 
 int interpreterOp(std::string_view name) {
