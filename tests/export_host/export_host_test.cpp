@@ -51,6 +51,9 @@ std::vector<std::filesystem::path> presetsToCheck() {
     std::vector<std::filesystem::path> subset;
     for (const char* name : {"bark.json", "brick_wall.json", "hammered_metal.json", "marble.json", "ridge.json", "waves.json"})
         subset.push_back(std::string(RELEVO_SOURCE_DIR) + "/materials/" + name);
+    // No shipped preset has three noise nodes ready together: this one makes the exported programs
+    // run a Perlin batch, whose parameters the host sets as uniform array elements (u_perlin_gain[2]).
+    subset.push_back(std::string(RELEVO_SOURCE_DIR) + "/tests/export_host/perlin_batch.json");
     return subset;
 }
 
