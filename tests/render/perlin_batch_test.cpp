@@ -119,6 +119,44 @@ TEST_F(PerlinBatchTest, BatchesWithASharedPointMatchTheCpu) { compare(perlinGrap
 
 TEST_F(PerlinBatchTest, BatchesWithAPointPerNodeMatchTheCpu) { compare(perlinGraph(10, true, 8), "point per node"); }
 
+// A batch in the base colour's function too: three noise nodes combined into the colour, one of
+// them shared with the displacement's batch (one slot, read by both functions).
+TEST_F(PerlinBatchTest, TheBaseColoursBatchMatchesTheCpu) {
+    Graph g;
+    GraphBuilder b(g);
+    std::mt19937 rng(21);
+    const NodeId a = b.add("turbulence"), c = b.add("fbm"), d = b.add("noise"), e = b.add("ridged_multifractal");
+    for (NodeId id : {a, c, d, e}) randomiseParams(g, id, rng);
+    const NodeId combine = b.add("combine"), out = b.add("output"), sum = b.add("add"), sum2 = b.add("add");
+    b.link(a, "out", combine, "x");
+    b.link(c, "out", combine, "y");
+    b.link(d, "out", combine, "z");
+    b.link(combine, "out", out, "base_color");
+    b.link(a, "out", sum, "a");
+    b.link(e, "out", sum, "b");
+    b.link(sum, "out", sum2, "a");
+    b.link(c, "out", sum2, "b");
+    b.link(sum2, "out", out, "displacement");
+    MaterialRenderer renderer(nullptr, {}, maxTessLevel());
+    Diagnostics diagnostics;
+    ASSERT_TRUE(renderer.setGraph(g, diagnostics));
+    EXPECT_EQ(occurrences(renderer.material().code, "relevo_perlinFractal("), 2);  // the displacement's and the colour's
+    auto cpu = Evaluator::create(g, diagnostics, nullptr, {});
+    ASSERT_TRUE(cpu);
+    const std::vector<SurfacePoint> points = randomPoints(kPoints, 3.0, 5);
+    for (const char* pin : {"displacement", "base_color"}) {
+        auto gpu = renderer.evaluate(points, PinRef{out, pin}, diagnostics);
+        ASSERT_TRUE(gpu) << pin;
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const MaterialSample want = cpu->evaluate(points[i]);
+            const std::array<double, 3> expected =
+                std::string(pin) == "displacement" ? std::array<double, 3>{want.displacement, 0, 0} : want.baseColor;
+            for (int k = 0; k < 3; ++k)
+                EXPECT_NEAR((*gpu)[i][k], expected[k], kTolerance * std::max(1.0, std::abs(expected[k]))) << pin << "[" << k << "] at point " << i;
+        }
+    }
+}
+
 TEST_F(PerlinBatchTest, AParameterEditReachesTheNodesArrayElement) {
     PerlinGraph t = perlinGraph(6, false, 9);
     MaterialRenderer renderer(nullptr, {}, maxTessLevel());
