@@ -74,7 +74,7 @@ struct Pragma {
 bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r'; }
 
 // Reads a line as `#pragma relevo include "file"` (file of [A-Za-z0-9_./]), `#pragma relevo material`
-// or `#pragma relevo spacing|triangle_spacing|noise_lookup|lattice_hash|normals|pom_height`, with blanks around and between the
+// or `#pragma relevo spacing|triangle_spacing|noise_lookup|lattice_hash|normals|pom_height|bake_normals`, with blanks around and between the
 // words; any other line is kind None and stays as it is.
 Pragma parsePragma(std::string_view line) {
     std::size_t i = 0;
@@ -108,7 +108,8 @@ Pragma parsePragma(std::string_view line) {
     skipBlanks();
     if (i != line.size()) return {};
     if (name == "material") return {PragmaKind::Material, {}};
-    if (name == "spacing" || name == "triangle_spacing" || name == "noise_lookup" || name == "lattice_hash" || name == "normals" || name == "pom_height")
+    if (name == "spacing" || name == "triangle_spacing" || name == "noise_lookup" || name == "lattice_hash" || name == "normals" ||
+        name == "pom_height" || name == "bake_normals")
         return {PragmaKind::Choice, name};
     return {};
 }
@@ -172,7 +173,7 @@ const Runs* embeddedRuns(std::string_view path) {
 }
 
 // Expands `#pragma relevo include "file"` (each file once per stage), `#pragma relevo material` and
-// the variant's choices (`#pragma relevo spacing|noise_lookup|normals|pom_height`), inserting #line
+// the variant's choices (`#pragma relevo spacing|noise_lookup|normals|pom_height|bake_normals`), inserting #line
 // markers so every line keeps its true origin.
 //
 // Each text is expanded twice: a first pass only measures it, the second writes it into a string
@@ -304,6 +305,7 @@ private:
         // The lattice hashes' single-entry permutation lookup where the noise lookup has none (lib/lattice_hash.glsl).
         if (pragma == "lattice_hash") return "lib/lattice_hash_" + std::string(noiseLookupName(variant_.noise)) + ".glsl";
         if (pragma == "normals") return "normals/" + std::string(normalSourceName(variant_.normals)) + ".glsl";
+        if (pragma == "bake_normals") return variant_.bakeNormals ? "bake/normals.glsl" : "bake/heights.glsl";
         return "pom_height/" + std::string(pomHeightSourceName(variant_.pomHeight)) + ".glsl";
     }
 

@@ -95,6 +95,7 @@ struct ProgramVariant {
     NoiseLookup noise = kDefaultNoiseLookup;
     NormalSource normals = NormalSource::Analytic;
     PomHeightSource pomHeight = PomHeightSource::BakedTexture;
+    bool bakeNormals = true;  // the bake program: heights and normals, or heights alone (shaders/bake/)
     auto operator<=>(const ProgramVariant&) const = default;
 };
 

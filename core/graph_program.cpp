@@ -295,7 +295,7 @@ unsigned interpreterFamilies(const Graph& graph, const Node& node) {
         {"distance", kInterpVectors},         {"normalize", kInterpVectors},         {"vector_scale", kInterpVectors},
         {"vector_rotate", kInterpVectors},    {"image_height", kInterpImages},       {"abs", kInterpArithmetic},
         {"divide", kInterpArithmetic},        {"clamp", kInterpArithmetic},          {"mix", kInterpArithmetic},
-        {"combine", kInterpArithmetic},
+        {"combine", kInterpArithmetic},      {"parameter", kInterpArithmetic},
     };
     for (const auto& [type, family] : kFamilies)
         if (type == node.type) return family;

@@ -45,8 +45,8 @@ int interpreterOp(std::string_view name);  // -1 when the interpreter has no suc
 // (shaders/interpreter/interpreter.glsl), so that graphs without them do not pay for them (llvmpipe
 // runs every case of the switch, masked, for every instruction — and once per evaluation even when
 // there is no such instruction; every driver compiles them). Only the Perlin family and the core
-// arithmetic (add, subtract, multiply, min, max, constants, colour, parameter, split, stripes) are
-// always there: abs, divide, clamp, mix, combine → arithmetic; value, simplex, fractal over simplex or
+// arithmetic (add, subtract, multiply, min, max, constants, colour, split, stripes) are always
+// there: abs, divide, clamp, mix, combine, parameter → arithmetic; value, simplex, fractal over simplex or
 // value, domain warp → gradient noise; voronoi, fractal over Voronoi F1 → cellular; the pattern and
 // colour nodes (checker, bricks, hex tiles, wave, gradient texture, mix colour, hsv) → patterns;
 // colour ramp and float curve → ramps; pow, remap, sin, smoothstep, step, fract, floor, modulo,

@@ -130,8 +130,8 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
     const int bakeSize = o.quick ? 64 : 256, edits = o.quick ? 2 : o.edits, framesPerMaterial = o.quick ? 2 : 10;
     auto frame = [&](MaterialRenderer& r, const Graph& g, bool bake = true) {
         RenderSettings s = renderSettingsFor(g.settings);
-        if (bake)
-            if (auto maps = r.bake(bakeSize, s, d)) s.heightRange = {maps->hmin, maps->hmax};
+        if (bake)  // as the preview bakes: heights alone unless the normals come from the map
+            if (auto maps = r.bake(bakeSize, s, d, !MaterialRenderer::heightsSuffice(s))) s.heightRange = {maps->hmin, maps->hmax};
         target->bind();
         target->clear(glm::vec4(0.1f));
         bool ok = r.draw(ProgramKind::Tessellated, s, camera, aspect, d);

@@ -239,7 +239,9 @@ bool PreviewRenderer::draw(const Graph& graph, const PreviewView& view, int set,
     settings.environment = syncEnvironment(view, frame);
     Diagnostics diagnostics;
     bool ok = true;
-    if (auto maps = renderer_->bake(kBakeSize, settings, diagnostics)) settings.heightRange = {maps->hmin, maps->hmax};
+    // POM's heights (and the height range) come from the bake; its normals only in the normal-map mode.
+    if (auto maps = renderer_->bake(kBakeSize, settings, diagnostics, !MaterialRenderer::heightsSuffice(settings)))
+        settings.heightRange = {maps->hmin, maps->hmax};
     else ok = false;
     const double aspect = double(frame.width) / frame.height;
     // With a mesh the tessellated view draws it; POM draws only the parametric surfaces.

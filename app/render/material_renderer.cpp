@@ -298,8 +298,10 @@ void MaterialRenderer::setMaps(const ImagePixels& height, const ImagePixels& nor
     normalTexture_ = uploadTexture(normal, false);
 }
 
-std::optional<BakedMaps> MaterialRenderer::bake(int size, const RenderSettings& settings, Diagnostics& diagnostics) {
-    gl::LinkedProgram* p = program(ProgramKind::Bake, programVariant(settings), diagnostics, drawnPath());
+std::optional<BakedMaps> MaterialRenderer::bake(int size, const RenderSettings& settings, Diagnostics& diagnostics, bool normals) {
+    ProgramVariant variant = programVariant(settings);
+    variant.bakeNormals = normals;
+    gl::LinkedProgram* p = program(ProgramKind::Bake, variant, diagnostics, drawnPath());
     if (!p) return std::nullopt;
     auto target = gl::RenderTarget::create({size, size, {gl::ColorFormat::RGBA32F}, gl::DepthFormat::None});
     if (!target) {

@@ -96,8 +96,12 @@ public:
     Result<ShaderProgramSource> source(ProgramKind kind, const ProgramVariant& variant, EvaluationPath path = EvaluationPath::Specialised) const;
 
     // Bakes the current graph at size × size on the GPU, uploads the result as the POM height texture
-    // and the normal map, and returns it.
-    std::optional<BakedMaps> bake(int size, const RenderSettings& settings, Diagnostics& diagnostics);
+    // and the normal map, and returns it. Heights alone (the undisplaced normal beside them) when
+    // `normals` is false: a value evaluation per texel instead of a jet, for draws whose normals do
+    // not come from the map (heightsSuffice).
+    std::optional<BakedMaps> bake(int size, const RenderSettings& settings, Diagnostics& diagnostics, bool normals = true);
+    // Whether draws with these settings read only the baked heights, not the baked normals.
+    static bool heightsSuffice(const RenderSettings& settings) { return settings.normalSource != NormalSource::NormalMap; }
     // Uses these maps (e.g. loaded from files) as the POM height texture and the normal map instead.
     void setMaps(const ImagePixels& height, const ImagePixels& normal);
 

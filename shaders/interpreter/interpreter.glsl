@@ -304,6 +304,16 @@ vec3 relevo_interpConstantEntry(int entry) {
     return relevo_interpParam(ins.z, 0).xyz;
 }
 
+// An instruction's second parameter texel, fetched only where a compiled case reads it: the core's
+// cases read one at most, and llvmpipe pays for every fetch at every instruction.
+#if defined(RELEVO_INTERP_ARITHMETIC) || defined(RELEVO_INTERP_SHAPING) || defined(RELEVO_INTERP_VECTORS) || \
+    defined(RELEVO_INTERP_IMAGES) || defined(RELEVO_INTERP_PATTERNS) || defined(RELEVO_INTERP_RAMPS) || \
+    defined(RELEVO_INTERP_GRADIENT_NOISE) || defined(RELEVO_INTERP_CELLULAR)
+#define RELEVO_INTERP_SECOND_PARAM(p) relevo_interpParam(p, 1)
+#else
+#define RELEVO_INTERP_SECOND_PARAM(p) vec4(0.0)
+#endif
+
 // Runs one entry at a surface point and returns its result register, padded.
 vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
     ivec4 header = relevo_interpEntry(entry);
@@ -325,7 +335,7 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
             ivec4 args = texelFetch(u_interpCode, batches.z + 2 * k + 1);
             vec3 x = r[relevo_interpRegister(args.x)], y = r[relevo_interpRegister(args.y)], z = r[relevo_interpRegister(args.z)];
             int p = ins.z;
-            vec4 p0 = relevo_interpParam(p, 0), p1 = relevo_interpParam(p, 1);
+            vec4 p0 = relevo_interpParam(p, 0), p1 = RELEVO_INTERP_SECOND_PARAM(p);
             vec3 v = vec3(0.0);
             float f = 0.0;
             switch (ins.x) {
@@ -336,12 +346,12 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
                 case RELEVO_OP_MAX: node_max(x, y, v); break;
                 case RELEVO_OP_MIN: node_min(x, y, v); break;
                 case RELEVO_OP_MULTIPLY: node_multiply(x, y, v); break;
-                case RELEVO_OP_PARAMETER: node_parameter(p0.x, p1.x, relevo_interpParam(p, 2).x, f); v.x = f; break;
                 case RELEVO_OP_SPLIT: v.x = x[clamp(ins.w, 0, 2)]; break;
                 case RELEVO_OP_STRIPES: node_stripes(x.x, p0.x, f); v.x = f; break;
                 case RELEVO_OP_SUBTRACT: node_subtract(x, y, v); break;
                 case RELEVO_OP_SPLAT: v = vec3(x.x); break;
 #ifdef RELEVO_INTERP_ARITHMETIC
+                case RELEVO_OP_PARAMETER: node_parameter(p0.x, p1.x, relevo_interpParam(p, 2).x, f); v.x = f; break;
                 case RELEVO_OP_ABS: node_abs(x, v); break;
                 case RELEVO_OP_CLAMP: node_clamp(x, p0.x, p1.x, v); break;
                 case RELEVO_OP_COMBINE: node_combine(x.x, y.x, z.x, v); break;
@@ -452,7 +462,7 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
             ivec4 args = texelFetch(u_interpCode, batches.z + 2 * k + 1);
             mat3 x = r[relevo_interpRegister(args.x)], y = r[relevo_interpRegister(args.y)], z = r[relevo_interpRegister(args.z)];
             int p = ins.z;
-            vec4 p0 = relevo_interpParam(p, 0), p1 = relevo_interpParam(p, 1);
+            vec4 p0 = relevo_interpParam(p, 0), p1 = RELEVO_INTERP_SECOND_PARAM(p);
             mat3 v = mat3(0.0);
             vec3 f = vec3(0.0);
             bool scalar = false;  // the result is a float jet in f
@@ -464,15 +474,15 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
                 case RELEVO_OP_MAX: node_max_jet(x, y, v); break;
                 case RELEVO_OP_MIN: node_min_jet(x, y, v); break;
                 case RELEVO_OP_MULTIPLY: node_multiply_jet(x, y, v); break;
-                case RELEVO_OP_PARAMETER:
-                    node_parameter_jet(p0.x, p1.x, relevo_interpParam(p, 2).x, f);
-                    scalar = true;
-                    break;
                 case RELEVO_OP_SPLIT: f = relevo_jetComponent(x, clamp(ins.w, 0, 2)); scalar = true; break;
                 case RELEVO_OP_STRIPES: node_stripes_jet(relevo_interpFloatJet(x), p0.x, f); scalar = true; break;
                 case RELEVO_OP_SUBTRACT: node_subtract_jet(x, y, v); break;
                 case RELEVO_OP_SPLAT: v = relevo_jetSplat3(relevo_interpFloatJet(x)); break;
 #ifdef RELEVO_INTERP_ARITHMETIC
+                case RELEVO_OP_PARAMETER:
+                    node_parameter_jet(p0.x, p1.x, relevo_interpParam(p, 2).x, f);
+                    scalar = true;
+                    break;
                 case RELEVO_OP_ABS: node_abs_jet(x, v); break;
                 case RELEVO_OP_CLAMP: node_clamp_jet(x, p0.x, p1.x, v); break;
                 case RELEVO_OP_COMBINE:

@@ -1,9 +1,11 @@
 #version 450 core
 // Bakes the material over the surface's uv domain: R = displacement h, GBA = the displaced surface's
 // tangent-space normal (T = Su/|Su|, B = N × T): exact, from the graph's jet, or with the thesis's
-// normals (differences) from central differences half a texel wide.
+// normals (differences) from central differences half a texel wide — or, heights alone
+// (bake/heights.glsl), the undisplaced normal (0, 0, 1).
 #pragma relevo include "lib/surface.glsl"
 #pragma relevo normals
+#pragma relevo bake_normals
 #pragma relevo material
 #pragma relevo include "lib/displaced_surface.glsl"
 
@@ -16,7 +18,10 @@ void main() {
     relevo_surface(uv, position, du, dv, normal);
     float h;
     vec3 n;
-    if (RELEVO_NORMAL_SOURCE != 0) {
+    if (!RELEVO_BAKE_NORMALS) {
+        h = relevo_displacement(position, uv, normal);
+        n = normal;
+    } else if (RELEVO_NORMAL_SOURCE != 0) {
         vec3 point, pu, pv;  // h and the normal from one jet evaluation
         h = relevo_analyticFrame(uv, point, pu, pv, n);
     } else {

@@ -150,6 +150,37 @@ TEST_F(InterpreterTest, ShippedPresetsDrawTheSamePixelsOnBothPaths) {
     }
 }
 
+// The preview bakes heights alone when its normals do not come from the map (a value evaluation per
+// texel instead of a jet): the same heights and range as the full bake, on both paths, with the
+// undisplaced normal (0, 0, 1) beside them.
+TEST_F(InterpreterTest, AHeightsOnlyBakeGivesTheFullBakesHeights) {
+    for (const char* name : {"marble.json", "ridge.json", "rock.json"}) {
+        const std::filesystem::path path = std::filesystem::path(RELEVO_SOURCE_DIR) / "materials" / name;
+        const Graph graph = loadPresetGraph(path);
+        MaterialRenderer renderer(nullptr, path.parent_path().string(), maxTessLevel());
+        Diagnostics d;
+        ASSERT_TRUE(renderer.setGraph(graph, d)) << name;
+        const RenderSettings s = presetSettings(graph);
+        ASSERT_TRUE(MaterialRenderer::heightsSuffice(s)) << name;
+        for (EvaluationPath evaluation : {EvaluationPath::Specialised, EvaluationPath::Interpreted}) {
+            renderer.setEvaluationPath(evaluation);
+            const auto full = renderer.bake(48, s, d), heights = renderer.bake(48, s, d, false);
+            ASSERT_TRUE(full && heights) << name;
+            const double tolerance = 1e-5 * std::max(1.0, std::abs(full->hmax - full->hmin));
+            EXPECT_NEAR(heights->hmin, full->hmin, tolerance) << name;
+            EXPECT_NEAR(heights->hmax, full->hmax, tolerance) << name;
+            int tilted = 0;
+            for (std::size_t i = 0; i < full->heightNormal.size(); i += 4) {
+                EXPECT_NEAR(heights->heightNormal[i], full->heightNormal[i], tolerance) << name << " texel " << i / 4;
+                EXPECT_NEAR(heights->heightNormal[i + 3], 1.0f, 1e-6) << name;
+                tilted += full->heightNormal[i + 3] < 0.9999f;
+            }
+            EXPECT_GT(tilted, 0) << name << ": the full bake's normals follow the relief";
+            if (HasFailure()) return;
+        }
+    }
+}
+
 TEST_F(InterpreterTest, AStructuralEditDrawsWithoutACompile) {
     const Graph marble = loadPresetGraph(sourceDir() / "materials" / "marble.json");
     MaterialRenderer renderer(nullptr, (sourceDir() / "materials").string(), maxTessLevel());
