@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -14,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -111,24 +113,26 @@ std::optional<std::string> formatRefusal(const std::string& path, const ImageFor
 // The file's identity: equal for two paths of one file (hard links, symbolic links), so that it is
 // counted against budgets and decoded once. Empty when it cannot be stat'ed.
 // The header's problems against the per-image limits, or nothing.
-std::optional<std::string> specRefusal(const std::string& path, const OIIO::ImageSpec& spec) {
+std::optional<std::string> specRefusal(const std::string& path, const OIIO::ImageSpec& spec, std::size_t decodedBytesLimit) {
     if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension)
         return "image '" + path + "' is " + std::to_string(spec.width) + "×" + std::to_string(spec.height) + "; the limit is " +
                std::to_string(kMaxImageDimension) + " on a side";
+    if (spec.depth > 1)
+        return "image '" + path + "' is a volume of " + std::to_string(spec.depth) + " slices; a height map is one";
     if (spec.nchannels <= 0 || spec.nchannels > kMaxImageChannels)
         return "image '" + path + "' has " + std::to_string(spec.nchannels) + " channels; a height map has 1 to " +
                std::to_string(kMaxImageChannels);
     const ImageHeader header{{}, spec.width, spec.height, spec.nchannels};
-    if (header.decodedBytes() > limits::kImageDecodedBytes)
+    if (header.decodedBytes() > decodedBytesLimit)
         return "image '" + path + "' is " + std::to_string(spec.width) + "×" + std::to_string(spec.height) + " with " +
                std::to_string(spec.nchannels) + " channels: " + std::to_string(header.decodedBytes() >> 20) +
-               " MiB decoded; the limit is " + std::to_string(limits::kImageDecodedBytes >> 20) + " MiB";
+               " MiB decoded; the limit is " + std::to_string(decodedBytesLimit >> 20) + " MiB";
     return std::nullopt;
 }
 
 // The file opened by the one reader its extension names, its header within the per-image limits; else
 // an Image error naming the path. No pixel is decoded.
-Result<std::unique_ptr<OIIO::ImageInput>> openChecked(const std::string& path) {
+Result<std::unique_ptr<OIIO::ImageInput>> openChecked(const std::string& path, std::size_t decodedBytesLimit) {
     const auto refused = [&](const std::string& why) { return Diagnostic::error(ErrorCode::Image, "cannot read image '" + path + "': " + why); };
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) return refused(std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
@@ -140,20 +144,24 @@ Result<std::unique_ptr<OIIO::ImageInput>> openChecked(const std::string& path) {
     // let it pick by extension and, if that reader fails, try every other plugin on the file).
     std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::create(format->oiioName);
     OIIO::ImageSpec spec;
-    if (!input || !input->open(path, spec)) return refused(oneLine(input ? input->geterror() : OIIO::geterror()));
+    // Values as stored: a height map's second channel is data, not an alpha to multiply the first by.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    if (!input || !input->open(path, spec, config)) return refused(oneLine(input ? input->geterror() : OIIO::geterror()));
     if (input->format_name() != std::string_view(format->oiioName))  // never expected: create() took the name
         return refused("read as '" + std::string(input->format_name()) + "', not " + format->label);
-    if (auto refusal = specRefusal(path, input->spec())) return Diagnostic::error(ErrorCode::Image, *refusal);
+    if (auto refusal = specRefusal(path, input->spec(), decodedBytesLimit)) return Diagnostic::error(ErrorCode::Image, *refusal);
     return input;
 }
 
 }  // namespace
 
-OiioImageLoader::OiioImageLoader(ImageCache& cache) : cache_(cache) {
+OiioImageLoader::OiioImageLoader(ImageCache& cache, std::size_t decodedBytesLimit)
+    : cache_(cache), decodedBytesLimit_(decodedBytesLimit) {
     // Refuse absurd images before OIIO allocates for them (our own checks below are stricter), and
     // never let OIIO try other readers on a file (openChecked names the reader; this is the backstop).
     OIIO::attribute("limits:channels", kMaxImageChannels * 4);
-    OIIO::attribute("limits:imagesize_MB", static_cast<int>(limits::kImageDecodedBytes >> 20));
+    OIIO::attribute("limits:imagesize_MB", static_cast<int>(limits::kImageDecodedBytes >> 20));  // the process-wide backstop
     OIIO::attribute("try_all_readers", 0);
 }
 
@@ -163,7 +171,7 @@ Result<ImageHeader> OiioImageLoader::inspect(const std::string& path) {
         const ImagePixels& p = cached->pixels();
         return ImageHeader{identity, p.width, p.height, p.channels};
     }
-    Result<std::unique_ptr<OIIO::ImageInput>> input = openChecked(path);
+    Result<std::unique_ptr<OIIO::ImageInput>> input = openChecked(path, decodedBytesLimit_);
     if (!input) return std::move(input).error();
     const OIIO::ImageSpec& spec = (*input)->spec();
     return ImageHeader{identity.empty() ? path : identity, spec.width, spec.height, spec.nchannels};
@@ -172,7 +180,7 @@ Result<ImageHeader> OiioImageLoader::inspect(const std::string& path) {
 Result<std::shared_ptr<const ImageSampler>> OiioImageLoader::load(const std::string& path) {
     const std::string identity = ImageCache::fileKey(path);
     if (auto cached = identity.empty() ? nullptr : cache_.find(identity)) return cached;
-    Result<std::unique_ptr<OIIO::ImageInput>> opened = openChecked(path);
+    Result<std::unique_ptr<OIIO::ImageInput>> opened = openChecked(path, decodedBytesLimit_);
     if (!opened) return std::move(opened).error();
     const std::unique_ptr<OIIO::ImageInput>& input = *opened;
     const OIIO::ImageSpec& spec = input->spec();
@@ -180,21 +188,37 @@ Result<std::shared_ptr<const ImageSampler>> OiioImageLoader::load(const std::str
     pixels.width = spec.width;
     pixels.height = spec.height;
     pixels.channels = spec.nchannels;
-    // Decoded in bands of rows, so that a tiny file with a huge header (found by fuzzing: 67 bytes
-    // claiming ~1 GiB) fails at its first band instead of after filling the whole buffer. OIIO can
-    // return true yet record an error (a truncated TIFF strip): both are checked for every band.
-    const std::size_t rowFloats = static_cast<std::size_t>(pixels.width) * pixels.channels;
-    pixels.data.reserve(rowFloats * pixels.height);
-    std::vector<float> band;
-    for (int y = 0; y < pixels.height; y += 64) {
-        const int end = std::min(pixels.height, y + 64);
-        band.resize(rowFloats * static_cast<std::size_t>(end - y));
-        const bool read = input->read_scanlines(0, 0, spec.y + y, spec.y + end, spec.z, 0, pixels.channels,
-                                                OIIO::TypeDesc::FLOAT, band.data());
+    // Decoded in bands of rows (about 16 MiB of floats; whole rows of tiles in a tiled file), so that
+    // a tiny file with a huge header (found by fuzzing: 67 bytes claiming ~1 GiB) fails at its first
+    // band, having cost what it holds rather than what it claims: the whole image is reserved only
+    // once a first band has decoded. Each band is read in the file's own pixel format
+    // (TypeDesc::UNKNOWN) and converted here, because asked for floats OIIO converts through a 64 MiB
+    // buffer of its own at every call (channels of different formats, possible in OpenEXR, are left
+    // to OIIO's conversion). OIIO can return true yet record an error (a truncated TIFF strip): both
+    // are checked for every band.
+    const std::size_t rowValues = static_cast<std::size_t>(pixels.width) * pixels.channels;
+    int bandRows = static_cast<int>(std::clamp<std::size_t>((std::size_t(1) << 22) / rowValues, 1, pixels.height));
+    if (spec.tile_width > 0) bandRows = (bandRows + spec.tile_height - 1) / spec.tile_height * spec.tile_height;  // whole tiles
+    const bool oneFormat = spec.channelformats.empty();
+    const OIIO::TypeDesc fileFormat = oneFormat ? spec.format : OIIO::TypeDesc::FLOAT;
+    const OIIO::TypeDesc request = oneFormat ? OIIO::TypeDesc::UNKNOWN : OIIO::TypeDesc::FLOAT;
+    const std::unique_ptr<unsigned char[]> band(new unsigned char[rowValues * bandRows * fileFormat.size()]);
+    for (int y = 0; y < pixels.height; y += bandRows) {
+        const int end = std::min(pixels.height, y + bandRows);
+        const bool read = spec.tile_width > 0
+                              ? input->read_tiles(0, 0, spec.x, spec.x + spec.width, spec.y + y, spec.y + end, spec.z, spec.z + 1, 0,
+                                                  pixels.channels, request, band.get())
+                              : input->read_scanlines(0, 0, spec.y + y, spec.y + end, spec.z, 0, pixels.channels, request, band.get());
         const std::string readError = input->geterror();
         if (!read || !readError.empty())
             return Diagnostic::error(ErrorCode::Image, "cannot read the pixels of image '" + path + "': " + oneLine(readError));
-        pixels.data.insert(pixels.data.end(), band.begin(), band.end());
+        if (y == 0) pixels.data.reserve(rowValues * static_cast<std::size_t>(pixels.height));
+        const std::size_t at = pixels.data.size();
+        const std::size_t values = rowValues * static_cast<std::size_t>(end - y);
+        pixels.data.resize(at + values);
+        if (!OIIO::convert_pixel_values(fileFormat, band.get(), OIIO::TypeDesc::FLOAT, pixels.data.data() + at, static_cast<int>(values)))
+            return Diagnostic::error(ErrorCode::Image, "cannot read the pixels of image '" + path + "': its pixel format " +
+                                                           fileFormat.c_str() + " cannot be converted to float");
     }
     // Every format is read through the float conversion above, so this covers them all: EXR and float
     // TIFF can hold NaN/inf, and a height map must not.

@@ -6,6 +6,7 @@
 #include "app/image/image_cache.h"
 #include "core/atomic_file.h"
 #include "core/image.h"
+#include "core/limits.h"
 
 namespace relevo {
 
@@ -14,8 +15,10 @@ inline constexpr int kMaxImageChannels = 4;
 
 class OiioImageLoader : public ImageLoader {
 public:
-    // Decoded images are kept in cache (the process's shared one unless a test gives its own).
-    explicit OiioImageLoader(ImageCache& cache = ImageCache::shared());
+    // Decoded images are kept in cache (the process's shared one unless a test gives its own). An image
+    // whose decoded size exceeds decodedBytesLimit is refused from its header (the fuzz target lowers it
+    // so that its time goes to the decoders rather than to allocating for what a header claims).
+    explicit OiioImageLoader(ImageCache& cache = ImageCache::shared(), std::size_t decodedBytesLimit = limits::kImageDecodedBytes);
     // Decodes the whole image to float, checking every step (format, open, spec limits, pixel read).
     // Only PNG, JPEG, TIFF, OpenEXR and Radiance HDR, chosen by the extension and confirmed by the
     // file's signature, each through its own OpenImageIO reader and no other (docs/LIMITS.md, "Images").
@@ -25,6 +28,7 @@ public:
 
 private:
     ImageCache& cache_;  // by file version: one decode per file, again when it changes
+    std::size_t decodedBytesLimit_;
 };
 
 // Writes pixels (values in [0, 1], top row first) as an image whose format follows the extension, with

@@ -72,6 +72,47 @@ TEST(ImageFormats, DocumentedExtensionsInAnyCaseAreRead) {
     }
 }
 
+// Every pixel format a file can hold reads back as its values in [0, 1], scanline and tiled, and a
+// second channel (alpha to PNG and TIFF) is data, not multiplied into the first: the loader reads the
+// file's own format and converts it itself (OIIO's converting read allocates 64 MiB a call), so each
+// format and layout is checked against what was written.
+TEST(ImageFormats, EveryPixelFormatReadsBackItsValues) {
+    relevo::test::TempDir dir;
+    const int width = 37, height = 21, channels = 2;  // tiles of 16 do not divide it
+    std::vector<float> values(static_cast<std::size_t>(width) * height * channels);
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = static_cast<float>((i * 7919) % 256) / 255.0f;
+    struct Case {
+        const char* name;
+        OIIO::TypeDesc type;
+        bool tiled;
+        float tolerance;
+    };
+    for (const Case& c : {Case{"u8.png", OIIO::TypeDesc::UINT8, false, 0.5f / 255}, Case{"u16.png", OIIO::TypeDesc::UINT16, false, 1e-4f},
+                          Case{"u8.tif", OIIO::TypeDesc::UINT8, false, 0.5f / 255}, Case{"u16-tiled.tif", OIIO::TypeDesc::UINT16, true, 1e-4f},
+                          Case{"float-tiled.tif", OIIO::TypeDesc::FLOAT, true, 0.0f}, Case{"half.exr", OIIO::TypeDesc::HALF, false, 1e-3f},
+                          Case{"float-tiled.exr", OIIO::TypeDesc::FLOAT, true, 0.0f}}) {
+        SCOPED_TRACE(c.name);
+        const std::string path = (dir.path() / c.name).string();
+        auto out = OIIO::ImageOutput::create(path);
+        ASSERT_TRUE(out);
+        OIIO::ImageSpec spec(width, height, channels, c.type);
+        if (c.tiled) spec.tile_width = spec.tile_height = 16;
+        spec.attribute("oiio:UnassociatedAlpha", 1);  // the second channel is data: written as it is
+        ASSERT_TRUE(out->open(path, spec));
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
+        ASSERT_TRUE(out->close());
+        OiioImageLoader loader;
+        auto image = loader.load(path);
+        ASSERT_TRUE(relevo::test::succeeded(image));
+        const ImagePixels& read = (*image)->pixels();
+        ASSERT_EQ(read.width, width);
+        ASSERT_EQ(read.height, height);
+        ASSERT_EQ(read.channels, channels);
+        ASSERT_EQ(read.data.size(), values.size());
+        for (std::size_t i = 0; i < values.size(); ++i) ASSERT_NEAR(read.data[i], values[i], c.tolerance) << "value " << i;
+    }
+}
+
 // EXR (half and float) and float TIFF hold NaN and ±inf; the decoded image holds 0 there.
 TEST(ImageFormats, NonFinitePixelsBecomeZeroInEveryFloatFormat) {
     relevo::test::TempDir dir;
