@@ -119,6 +119,13 @@ std::optional<std::string> specRefusal(const std::string& path, const OIIO::Imag
                std::to_string(kMaxImageDimension) + " on a side";
     if (spec.depth > 1)
         return "image '" + path + "' is a volume of " + std::to_string(spec.depth) + " slices; a height map is one";
+    // A tile is decoded whole (OpenImageIO allocates one per read): it must fit the image's own limits.
+    if (spec.tile_width > 0 &&
+        (spec.tile_width > kMaxImageDimension || spec.tile_height <= 0 || spec.tile_height > kMaxImageDimension || spec.tile_depth > 1 ||
+         ImageHeader{{}, spec.tile_width, spec.tile_height, std::max(spec.nchannels, 1)}.decodedBytes() > decodedBytesLimit))
+        return "image '" + path + "' has tiles of " + std::to_string(spec.tile_width) + "×" + std::to_string(spec.tile_height) + "×" +
+               std::to_string(spec.tile_depth) + " pixels; a tile is at most " + std::to_string(kMaxImageDimension) +
+               " on a side, one slice deep and within the decoded-size limit";
     if (spec.nchannels <= 0 || spec.nchannels > kMaxImageChannels)
         return "image '" + path + "' has " + std::to_string(spec.nchannels) + " channels; a height map has 1 to " +
                std::to_string(kMaxImageChannels);
@@ -202,7 +209,8 @@ Result<std::shared_ptr<const ImageSampler>> OiioImageLoader::load(const std::str
     const bool oneFormat = spec.channelformats.empty();
     const OIIO::TypeDesc fileFormat = oneFormat ? spec.format : OIIO::TypeDesc::FLOAT;
     const OIIO::TypeDesc request = oneFormat ? OIIO::TypeDesc::UNKNOWN : OIIO::TypeDesc::FLOAT;
-    const std::unique_ptr<unsigned char[]> band(new unsigned char[rowValues * bandRows * fileFormat.size()]);
+    const std::size_t bandValues = rowValues * static_cast<std::size_t>(std::min(bandRows, pixels.height));
+    const std::unique_ptr<unsigned char[]> band(new unsigned char[bandValues * fileFormat.size()]);
     for (int y = 0; y < pixels.height; y += bandRows) {
         const int end = std::min(pixels.height, y + bandRows);
         const bool read = spec.tile_width > 0

@@ -89,5 +89,19 @@ TEST(FuzzRegressions, ImagesDecodeOrAreRefusedCleanly) {
     fs::remove_all(folder);
 }
 
+// Found by .ci/fuzz-long: a 3×3 tiled TIFF whose tiles claim 471 million pixels a side. OpenImageIO
+// allocates a whole tile per read, so the loader must refuse it from the header (it ran out of memory).
+TEST(FuzzRegressions, ATiffWhoseTilesExceedTheLimitsIsRefusedFromItsHeader) {
+    const fs::path folder = fs::temp_directory_path() / ("relevo-fuzz-tile-" + std::to_string(::getpid()));
+    fs::create_directories(folder);
+    const fs::path copy = folder / "input.tif";
+    fs::copy_file(fs::path(RELEVO_FUZZ_DIR) / "regressions/image-tiff-tile-larger-than-memory.tif", copy);
+    OiioImageLoader loader;
+    auto image = loader.load(copy.string());
+    ASSERT_FALSE(image);
+    EXPECT_NE(image.error().message.find("has tiles of"), std::string::npos) << image.error().message;
+    fs::remove_all(folder);
+}
+
 }  // namespace
 }  // namespace relevo
