@@ -97,63 +97,55 @@ public:
     }
 
     // Lowers one entry whose root is `root` of the given dimension, and appends it to the program:
-    // its phases, then its instructions in phase order.
+    // its preloads, its phases, then its instructions in phase order. Constants are preloaded — one
+    // texel each, copied into their registers before the phases run, without a pass of the
+    // instruction switch — unless holding them from the start would take more registers than there
+    // are; then they stay instructions.
     void finishEntry(InterpreterEntry entry, int root, int dimension) {
-        const std::vector<Phase> phases = schedule();
-        std::vector<std::size_t> order;
-        for (const Phase& ph : phases) {
-            order.insert(order.end(), ph.noise.begin(), ph.noise.end());
-            order.insert(order.end(), ph.alu.begin(), ph.alu.end());
+        std::optional<Allocation> allocation = allocate(root, true);
+        if (!allocation) allocation = allocate(root, false);
+        if (!allocation) {
+            overflow_ = true;
+            return;
         }
-        // Last readers, then registers: a value's register is free once its last reader has read it
-        // (an instruction reads every input before it writes its output, so it may reuse one).
-        std::map<int, std::size_t> lastUse;
-        for (std::size_t at = 0; at < order.size(); ++at)
-            for (int in : entry_[order[at]].inputs)
-                if (in >= kFirstValue) lastUse[in] = at;
-        lastUse[root] = order.size();
-        std::map<int, int> reg;
-        for (int s = 0; s < kInterpreterSurfaceRegisters; ++s) reg[s] = s;
-        std::set<int> free;
-        for (int r = kInterpreterSurfaceRegisters; r < kInterpreterRegisters; ++r) free.insert(r);
-        std::vector<std::int32_t> texels;
-        int used = kInterpreterSurfaceRegisters;
-        for (std::size_t at = 0; at < order.size(); ++at) {
-            const Instruction& ins = entry_[order[at]];
-            std::array<int, 3> in{0, 0, 0};
-            for (std::size_t k = 0; k < in.size(); ++k)
-                if (ins.inputs[k] >= 0) in[k] = reg.at(ins.inputs[k]);
-            for (int v : ins.inputs)
-                if (v >= kFirstValue && lastUse.at(v) == at) free.insert(reg.at(v));
-            if (free.empty()) {
-                overflow_ = true;
-                return;
-            }
-            const int out = *free.begin();
-            free.erase(free.begin());
-            reg[ins.output] = out;
-            used = std::max(used, out + 1);
-            if (!lastUse.count(ins.output)) free.insert(out);  // nobody reads it (e.g. an unused split part)
-            texels.insert(texels.end(), {ins.op, out, ins.params, ins.aux, in[0], in[1], in[2], ins.trace});
+        const Allocation& a = *allocation;
+        const std::map<int, int>& reg = a.reg;
+        // The preloads: (register, parameter texel, trace slot, dimension).
+        const int firstPreload = static_cast<int>(program_.code.size() / 4);
+        for (std::size_t i : a.preloads) {
+            const Instruction& ins = entry_[i];
+            program_.code.insert(program_.code.end(), {reg.at(ins.output), ins.params, ins.trace, ins.op == interpreterOp("constant") ? 1 : 3});
         }
         // The phase table: (first noise instruction texel, count, first other instruction texel, count).
         const int firstPhase = static_cast<int>(program_.code.size() / 4);
-        int next = firstPhase + static_cast<int>(phases.size());
-        for (const Phase& ph : phases) {
+        int next = firstPhase + static_cast<int>(a.phases.size());
+        for (const Phase& ph : a.phases) {
             const int noise = static_cast<int>(ph.noise.size()), alu = static_cast<int>(ph.alu.size());
             program_.code.insert(program_.code.end(), {next, noise, next + 2 * noise, alu});
             next += 2 * (noise + alu);
         }
-        program_.code.insert(program_.code.end(), texels.begin(), texels.end());
+        for (const Phase& ph : a.phases)
+            for (const std::vector<std::size_t>* batch : {&ph.noise, &ph.alu})
+                for (std::size_t i : *batch) {
+                    const Instruction& ins = entry_[i];
+                    std::array<int, 3> in{0, 0, 0};
+                    for (std::size_t k = 0; k < in.size(); ++k)
+                        if (ins.inputs[k] >= 0) in[k] = reg.at(ins.inputs[k]);
+                    program_.code.insert(program_.code.end(), {ins.op, reg.at(ins.output), ins.params, ins.aux, in[0], in[1], in[2], ins.trace});
+                }
         const std::size_t header = static_cast<std::size_t>(4 * static_cast<int>(entry));
         program_.code[header] = firstPhase;
-        program_.code[header + 1] = static_cast<int>(phases.size());
+        program_.code[header + 1] = static_cast<int>(a.phases.size());
         program_.code[header + 2] = reg.at(root);
         program_.code[header + 3] = dimension;
+        const std::size_t preloadHeader = static_cast<std::size_t>(4 * (kInterpreterEntries + static_cast<int>(entry)));
+        program_.code[preloadHeader] = firstPreload;
+        program_.code[preloadHeader + 1] = static_cast<int>(a.preloads.size());
         const int count = static_cast<int>(entry_.size());
-        program_.registers = std::max(program_.registers, used);
+        program_.registers = std::max(program_.registers, a.used);
         program_.instructions += count;
-        program_.phases += static_cast<int>(phases.size());
+        program_.phases += static_cast<int>(a.phases.size());
+        if (entry == InterpreterEntry::BaseColor) baseColorIsOnePreload_ = a.phases.empty() && a.preloads.size() == 1;
         tooLong_ = tooLong_ || count > kInterpreterInstructions;
         entry_.clear();
         values_.clear();
@@ -167,6 +159,8 @@ public:
 
     bool overflow() const { return overflow_; }
     bool tooLong() const { return tooLong_; }
+    // The base colour entry is a single preloaded constant (GraphProgram::constantBaseColor).
+    bool baseColorIsOnePreload() const { return baseColorIsOnePreload_; }
 
 private:
     // A phase runs its noise instructions, then the others (interpreter.glsl). Drivers that run every
@@ -184,11 +178,12 @@ private:
     // the run of others after it. Only to fill an empty noise batch does a noise instruction move up,
     // before the others of the current phase (none of which it reads), so a graph that starts with
     // other nodes wastes no pass; the next noise instruction after the others opens a new phase.
-    std::vector<Phase> schedule() const {
+    std::vector<Phase> schedule(bool preload) const {
         std::vector<Phase> phases(1);
         std::set<int> others;  // outputs of the current phase's non-noise batch
         for (std::size_t i = 0; i < entry_.size(); ++i) {
             const Instruction& ins = entry_[i];
+            if (preload && isConstant(ins.op)) continue;
             Phase& current = phases.back();
             if (!isNoise(ins.op)) {
                 current.alu.push_back(i);
@@ -204,7 +199,57 @@ private:
             phases.emplace_back().noise.push_back(i);
             others.clear();
         }
+        if (phases.front().noise.empty() && phases.front().alu.empty()) phases.clear();  // only constants: no pass at all
         return phases;
+    }
+
+    static bool isConstant(int op) {
+        return op == interpreterOp("constant") || op == interpreterOp("constant_vec3") || op == interpreterOp("color");
+    }
+
+    // An entry's schedule and registers: its preloaded constants (none unless preload), its phases,
+    // and the register of every value; empty when the values live at once need more registers than
+    // there are.
+    struct Allocation {
+        std::vector<std::size_t> preloads;
+        std::vector<Phase> phases;
+        std::map<int, int> reg;  // value → register
+        int used = kInterpreterSurfaceRegisters;
+    };
+    std::optional<Allocation> allocate(int root, bool preload) const {
+        Allocation a;
+        a.phases = schedule(preload);
+        std::vector<std::size_t> order;
+        if (preload)
+            for (std::size_t i = 0; i < entry_.size(); ++i)
+                if (isConstant(entry_[i].op)) order.push_back(i);
+        a.preloads = order;
+        for (const Phase& ph : a.phases) {
+            order.insert(order.end(), ph.noise.begin(), ph.noise.end());
+            order.insert(order.end(), ph.alu.begin(), ph.alu.end());
+        }
+        // Last readers, then registers: a value's register is free once its last reader has read it
+        // (an instruction reads every input before it writes its output, so it may reuse one).
+        std::map<int, std::size_t> lastUse;
+        for (std::size_t at = 0; at < order.size(); ++at)
+            for (int in : entry_[order[at]].inputs)
+                if (in >= kFirstValue) lastUse[in] = at;
+        lastUse[root] = order.size();
+        for (int s = 0; s < kInterpreterSurfaceRegisters; ++s) a.reg[s] = s;
+        std::set<int> free;
+        for (int r = kInterpreterSurfaceRegisters; r < kInterpreterRegisters; ++r) free.insert(r);
+        for (std::size_t at = 0; at < order.size(); ++at) {
+            const Instruction& ins = entry_[order[at]];
+            for (int v : ins.inputs)
+                if (v >= kFirstValue && lastUse.at(v) == at) free.insert(a.reg.at(v));
+            if (free.empty()) return std::nullopt;
+            const int out = *free.begin();
+            free.erase(free.begin());
+            a.reg[ins.output] = out;
+            a.used = std::max(a.used, out + 1);
+            if (!lastUse.count(ins.output)) free.insert(out);  // nobody reads it (e.g. an unused split part)
+        }
+        return a;
     }
 
     // Sethi–Ullman: the input whose subgraph needs the most registers first, so a value waits in a
@@ -271,7 +316,7 @@ private:
     std::map<NodeId, int> needs_;
     std::map<int, std::size_t> producers_;  // value → its instruction in entry_
     int next_ = 0;
-    bool overflow_ = false, tooLong_ = false;
+    bool overflow_ = false, tooLong_ = false, baseColorIsOnePreload_ = false;
 };
 
 }  // namespace
@@ -315,7 +360,7 @@ void lowerOutputs(Lowering& lowering, const Node& out, const ValidatedGraph& val
     auto pin = [&](std::string_view name) { return def.inputs[static_cast<std::size_t>(def.inputIndex(name))]; };
     lowering.finishEntry(InterpreterEntry::Displacement, lowering.input(out, pin("displacement")), 1);
     lowering.finishEntry(InterpreterEntry::BaseColor, lowering.input(out, pin("base_color")), 3);
-    program.constantBaseColor = !validated.sourceOf.count({out.id, "base_color"});  // one constant_vec3 instruction
+    program.constantBaseColor = !validated.sourceOf.count({out.id, "base_color"}) && lowering.baseColorIsOnePreload();
 }
 
 Result<GraphProgram> checked(GraphProgram program, const Lowering& lowering) {
@@ -331,7 +376,7 @@ Result<GraphProgram> checked(GraphProgram program, const Lowering& lowering) {
 
 Result<GraphProgram> lowerGraph(const Graph& graph, const ValidatedGraph& validated, const GenerateOptions& options) {
     GraphProgram program;
-    program.code.assign(4 * kInterpreterEntries, 0);
+    program.code.assign(4 * kInterpreterHeaderTexels, 0);
     Lowering lowering(graph, validated, program);
     const Node& out = *graph.findNode(validated.outputNode);
     lowerOutputs(lowering, out, validated, program);
@@ -363,7 +408,7 @@ Result<GraphProgram> lowerGraph(const Graph& graph, const ValidatedGraph& valida
 
 Result<GraphProgram> lowerGraphForTrace(const Graph& graph, const ValidatedGraph& validated) {
     GraphProgram program;
-    program.code.assign(4 * kInterpreterEntries, 0);
+    program.code.assign(4 * kInterpreterHeaderTexels, 0);
     Lowering lowering(graph, validated, program);
     lowerOutputs(lowering, *graph.findNode(validated.outputNode), validated, program);
     int last = -1;

@@ -6,11 +6,14 @@
 // Layout, shared with shaders/interpreter/interpreter.glsl:
 //   code    — 4-int texels (an RGBA32I buffer texture). Texels 0..2 are the entries' headers
 //             (first phase texel, phase count, result register, result dimension) for the
-//             displacement, the base colour and the probe. Each entry then has its phase table, one
-//             texel per phase (first noise instruction texel, their count, first other instruction
-//             texel, their count): a phase runs its Perlin-noise instructions, then the others; and
-//             its instructions, two texels each: (op, output register, first parameter texel, aux)
-//             and (input registers 0..2, trace slot or -1).
+//             displacement, the base colour and the probe; texels 3..5 their preload headers (first
+//             preload texel, preload count, 0, 0). Each entry then has its preloads, one texel per
+//             constant (register, parameter texel, trace slot or -1, dimension), copied into their
+//             registers before anything runs; its phase table, one texel per phase (first noise
+//             instruction texel, their count, first other instruction texel, their count): a phase
+//             runs its Perlin-noise instructions, then the others; and its instructions, two texels
+//             each: (op, output register, first parameter texel, aux) and (input registers 0..2,
+//             trace slot or -1).
 //   params  — 4-float texels (RGBA32F): the parameters of each instruction, one texel each.
 // Registers 0, 1 and 2 hold the surface point (position, uv, normal); the nodes that read them
 // take no instruction. Every value sits in a vec3 register (a float in .x, a vec2 in .xy; jets in a
@@ -32,7 +35,8 @@ inline constexpr int kInterpreterInstructions = 16384;  // RELEVO_INTERPRETER_IN
 inline constexpr int kInterpreterSurfaceRegisters = 3;  // position, uv, normal
 
 enum class InterpreterEntry { Displacement = 0, BaseColor = 1, Probe = 2 };
-inline constexpr int kInterpreterEntries = 3;
+inline constexpr int kInterpreterEntries = 3;                          // RELEVO_INTERPRETER_ENTRIES
+inline constexpr int kInterpreterHeaderTexels = 2 * kInterpreterEntries;  // headers, then preload headers
 
 // The interpreter's op codes, in the order of their numbers: the node types it evaluates, then the
 // float → vecN splat. shaders/interpreter/ops.glsl defines RELEVO_OP_<NAME> with the same numbers

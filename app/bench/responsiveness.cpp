@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <memory>
 #include <optional>
 
 #include "app/bench/memory_image_loader.h"
@@ -85,6 +86,26 @@ struct Row {
 
 }  // namespace
 
+namespace {
+
+// One render thread's context, its target and its renderer, released in that context.
+struct Side {
+    std::unique_ptr<gl::HeadlessContext> context;
+    std::optional<gl::RenderTarget> target;
+    std::unique_ptr<MaterialRenderer> renderer;
+    Side() = default;
+    Side(const Side&) = delete;
+    Side& operator=(const Side&) = delete;
+    ~Side() {
+        if (!context) return;
+        context->makeCurrent();
+        renderer.reset();
+        target.reset();
+    }
+};
+
+}  // namespace
+
 int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::ostream& log) {
     // Mesa's and NVIDIA's on-disk shader caches (and ours) would turn a rerun's compiles into cache
     // hits: on the H200, a second run's structural edits compiled in 22 ms instead of 1 034.
@@ -92,12 +113,27 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
     ::setenv("MESA_GLSL_CACHE_DISABLE", "true", 0);
     ::setenv("__GL_SHADER_DISK_CACHE", "0", 0);
     ::setenv("RELEVO_PROGRAM_CACHE", "off", 0);
-    auto created = gl::HeadlessContext::create();
-    if (!created) {
-        log << "relevo bench: cannot create an OpenGL 4.5 context: " << created.error().message << "\n";
-        return 1;
+    // Two contexts, one per renderer, as the editor's interpreter and compiler render threads have
+    // (app/editor/preview_panel.h). In one shared context each renderer's draws change the driver
+    // state the other's programs were built for: llvmpipe then recompiled every interpreter program
+    // (0.8 s) at the first structural edit after the generated programs had drawn, which the editor,
+    // whose interpreter context never draws them, does not see.
+    Side interpreterSide, compilerSide;
+    for (Side* side : {&compilerSide, &interpreterSide}) {  // the interpreter's is current afterwards
+        auto created = gl::HeadlessContext::create();
+        if (!created) {
+            log << "relevo bench: cannot create an OpenGL 4.5 context: " << created.error().message << "\n";
+            return 1;
+        }
+        side->context = std::move(*created);
+        auto target = gl::RenderTarget::create({o.width, o.height, {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24});
+        if (!target) {
+            log << "relevo bench: " << target.error().message << "\n";
+            return 1;
+        }
+        side->target = std::move(*target);
     }
-    const std::unique_ptr<gl::HeadlessContext> context = std::move(*created);
+    const gl::HeadlessContext* context = interpreterSide.context.get();
     auto loadGraph = [&](const char* name) -> std::optional<Graph> {
         PresetLoad load = loadPresetFile((std::filesystem::path(o.presetsDir) / name).string());
         if (!load.preset) {
@@ -110,14 +146,20 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
     };
     const std::optional<Graph> marble = loadGraph("marble.json");
     if (!marble) return 1;
-    auto target = gl::RenderTarget::create({o.width, o.height, {gl::ColorFormat::RGBA8}, gl::DepthFormat::Depth24});
-    if (!target) {
-        log << "relevo bench: " << target.error().message << "\n";
-        return 1;
-    }
     MemoryImageLoader images;
-    MaterialRenderer specialised(&images, o.presetsDir, context->maxTessGenLevel());
-    MaterialRenderer interpreted(&images, o.presetsDir, context->maxTessGenLevel());
+    compilerSide.context->makeCurrent();
+    compilerSide.renderer = std::make_unique<MaterialRenderer>(&images, o.presetsDir, context->maxTessGenLevel());
+    interpreterSide.context->makeCurrent();
+    interpreterSide.renderer = std::make_unique<MaterialRenderer>(&images, o.presetsDir, context->maxTessGenLevel());
+    MaterialRenderer& specialised = *compilerSide.renderer;
+    MaterialRenderer& interpreted = *interpreterSide.renderer;
+    // Makes r's context current (the compiler's for any renderer but the interpreter) and returns its
+    // render target.
+    auto use = [&](const MaterialRenderer& r) -> gl::RenderTarget& {
+        Side& side = &r == &interpreted ? interpreterSide : compilerSide;
+        side.context->makeCurrent();
+        return *side.target;
+    };
     interpreted.setEvaluationPath(EvaluationPath::Interpreted);
     const RenderSettings settings = renderSettingsFor(marble->settings);
     OrbitCamera camera;
@@ -129,13 +171,14 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
     // the draws alone).
     const int bakeSize = o.quick ? 64 : 256, edits = o.quick ? 2 : o.edits, framesPerMaterial = o.quick ? 2 : 10;
     auto frame = [&](MaterialRenderer& r, const Graph& g, bool bake = true) {
+        gl::RenderTarget& target = use(r);
         RenderSettings s = renderSettingsFor(g.settings);
         if (bake)  // as the preview bakes: heights alone unless the normals come from the map
             if (auto maps = r.bake(bakeSize, s, d, !MaterialRenderer::heightsSuffice(s))) s.heightRange = {maps->hmin, maps->hmax};
-        target->bind();
-        target->clear(glm::vec4(0.1f));
+        target.bind();
+        target.clear(glm::vec4(0.1f));
         bool ok = r.draw(ProgramKind::Tessellated, s, camera, aspect, d);
-        target->clear(glm::vec4(0.1f));
+        target.clear(glm::vec4(0.1f));
         ok = r.draw(ProgramKind::Pom, s, camera, aspect, d) && ok;
         glFinish();
         return ok;
@@ -145,12 +188,14 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
 
     // The interpreter's programs compile once per driver (the editor's first frame ever, then Mesa's
     // and Relevo's program caches): reported apart, not part of any edit below.
+    use(interpreted);
     auto t0 = Clock::now();
     if (!interpreted.setGraph(*marble, d) || !frame(interpreted, *marble)) {
         log << "relevo bench: the marble does not draw through the interpreter\n";
         return 1;
     }
     row("interpreter_first_compile", "the interpreter's programs: compile, link and first frame (once per driver)", {msSince(t0)});
+    use(specialised);
     if (!specialised.setGraph(*marble, d) || !frame(specialised, *marble)) {
         log << "relevo bench: the marble does not draw\n";
         return 1;
@@ -169,10 +214,12 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
         }
     std::vector<double> firstFrame, specialisedFrame, generate;
     for (const Graph& g : structures) {
+        use(interpreted);
         t0 = Clock::now();
         if (!interpreted.setGraph(g, d)) continue;
         frame(interpreted, g);
         firstFrame.push_back(msSince(t0));
+        use(specialised);
         t0 = Clock::now();
         specialised.setGraph(g, d);
         generate.push_back(msSince(t0));
@@ -188,6 +235,7 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
 
     // Parameter edits: constant #10's value; same source, so only uniforms, the bake and the draws.
     for (MaterialRenderer* r : {&specialised, &interpreted}) {
+        use(*r);
         r->setGraph(*marble, d);
         frame(*r, *marble);
         std::vector<double> parameter;
@@ -229,6 +277,7 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
             const SurfaceFrame f = evaluateSurface(SurfaceKind::Plane, u, v);
             points[i] = {f.position, {u, v}, f.normal};
         }
+        use(interpreted);
         t0 = Clock::now();
         interpreted.setGraph(g, d);
         interpreted.evaluateNodes(points, d);                        // every node but the output, one pass
@@ -245,7 +294,9 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
     // time; then its first full frame, apart.
     {
         const Graph g = summedNoise(64);
-        MaterialRenderer fresh(&images, o.presetsDir, context->maxTessGenLevel());
+        use(specialised);
+        auto freshRenderer = std::make_unique<MaterialRenderer>(&images, o.presetsDir, context->maxTessGenLevel());
+        MaterialRenderer& fresh = *freshRenderer;
         OrbitCamera away = camera;
         away.target = glm::vec3(1e4f, 0.0f, 0.0f);  // far beyond the far plane: every patch culled
         t0 = Clock::now();
@@ -253,7 +304,7 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
         if (ok) {
             RenderSettings s = renderSettingsFor(g.settings);
             if (auto maps = fresh.bake(16, s, d)) s.heightRange = {maps->hmin, maps->hmax};
-            target->bind();
+            use(fresh).bind();
             ok = fresh.draw(ProgramKind::Tessellated, s, away, aspect, d) && fresh.draw(ProgramKind::Pom, s, away, aspect, d);
             glFinish();
         }
@@ -265,6 +316,9 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
         } else {
             log << "relevo bench: the 64-noise-node graph does not draw\n";
         }
+        use(fresh);
+        freshRenderer.reset();  // in its own context
+        use(interpreted);
         t0 = Clock::now();
         interpreted.setGraph(g, d);
         frame(interpreted, g);
@@ -276,6 +330,7 @@ int runResponsiveness(const ResponsivenessOptions& o, std::ostream& out, std::os
         const std::optional<Graph> g = loadGraph((std::string(name) + ".json").c_str());
         if (!g) return 1;
         for (MaterialRenderer* r : {&specialised, &interpreted}) {
+            use(*r);
             r->setGraph(*g, d);
             frame(*r, *g);  // compiles and bakes
             std::vector<double> frames;

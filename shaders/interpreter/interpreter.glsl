@@ -81,6 +81,7 @@
 #define RELEVO_INTERPRETER_GLSL
 
 const int RELEVO_INTERPRETER_REGISTERS = 32;  // a power of two: indices are masked with it
+const int RELEVO_INTERPRETER_ENTRIES = 3;     // their headers, then their preload headers
 const int RELEVO_INTERPRETER_IMAGES = 8;
 const int RELEVO_INTERPRETER_INSTRUCTIONS = 16384;
 
@@ -106,6 +107,11 @@ ivec4 relevo_interpEntry(int entry) {
     ivec4 h = texelFetch(u_interpCode, entry);
     return ivec4(h.x, clamp(h.y, 0, RELEVO_INTERPRETER_INSTRUCTIONS), relevo_interpRegister(h.z), h.w);
 }
+// An entry's preloads: (first preload texel, their count).
+ivec2 relevo_interpPreloads(int entry) {
+    ivec4 h = texelFetch(u_interpCode, RELEVO_INTERPRETER_ENTRIES + entry);
+    return ivec2(h.x, clamp(h.y, 0, RELEVO_INTERPRETER_INSTRUCTIONS));
+}
 // A phase: (first noise instruction texel, their count, first other instruction texel, their count).
 ivec4 relevo_interpPhase(ivec4 header, int phase) {
     ivec4 p = texelFetch(u_interpCode, header.x + phase);
@@ -118,6 +124,8 @@ vec3 relevo_interpPad(vec3 v, int dimension) { return vec3(v.x, dimension > 1 ? 
 mat3 relevo_interpPad(mat3 j, int dimension) {
     return mat3(relevo_interpPad(j[0], dimension), relevo_interpPad(j[1], dimension), relevo_interpPad(j[2], dimension));
 }
+// A preload (register, parameter texel, trace slot, dimension): the constant it puts in its register.
+vec3 relevo_interpPreloadValue(ivec4 preload) { return relevo_interpPad(relevo_interpParam(preload.y, 0).xyz, preload.w); }
 
 // Float and vec2 jets in and out of a mat3 register.
 vec3 relevo_interpFloatJet(mat3 r) { return vec3(r[0].x, r[1].x, r[2].x); }
@@ -300,8 +308,7 @@ float relevo_interpFractal(vec3 p, int params, bool running) { return relevo_int
 // read without a pass of the interpreter, which a driver that runs every branch (llvmpipe) would
 // run in full — its noise and ALU loops once each, masked — at every pixel for a fixed colour.
 vec3 relevo_interpConstantEntry(int entry) {
-    ivec4 ins = texelFetch(u_interpCode, relevo_interpPhase(relevo_interpEntry(entry), 0).z);
-    return relevo_interpParam(ins.z, 0).xyz;
+    return relevo_interpPreloadValue(texelFetch(u_interpCode, relevo_interpPreloads(entry).x));
 }
 
 // An instruction's second parameter texel, fetched only where a compiled case reads it: the core's
@@ -321,6 +328,13 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
     r[0] = posObject;
     r[1] = vec3(uv, 0.0);
     r[2] = normalObject;
+    ivec2 preloads = relevo_interpPreloads(entry);
+    for (int k = 0; k < preloads.y; ++k) {  // the constants, without a pass of the switch
+        ivec4 c = texelFetch(u_interpCode, preloads.x + k);
+        vec3 v = relevo_interpPreloadValue(c);
+        RELEVO_INTERP_TRACE(c.z, v);
+        r[relevo_interpRegister(c.x)] = v;
+    }
     for (int phase = 0; phase < header.y; ++phase) {
         ivec4 batches = relevo_interpPhase(header, phase);
         for (int k = 0; k < batches.y; ++k) {  // Perlin noise and the fractal sums
@@ -450,6 +464,11 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
     r[0] = posObject;
     r[1] = relevo_interpJetRegister(uv);
     r[2] = normalObject;
+    ivec2 preloads = relevo_interpPreloads(entry);
+    for (int k = 0; k < preloads.y; ++k) {
+        ivec4 c = texelFetch(u_interpCode, preloads.x + k);
+        r[relevo_interpRegister(c.x)] = relevo_jetConstant(relevo_interpPreloadValue(c));
+    }
     for (int phase = 0; phase < header.y; ++phase) {
         ivec4 batches = relevo_interpPhase(header, phase);
         for (int k = 0; k < batches.y; ++k) {
