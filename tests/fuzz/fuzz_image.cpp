@@ -1,9 +1,9 @@
 // libFuzzer target: arbitrary bytes as an image file (named .png, .exr or .tif after its magic bytes,
 // else by size) through OiioImageLoader, which must refuse or decode without crashing or overreading.
-// Images are capped at 4 MiB decoded (the product's limit is 1 GiB, tested in tests/hostile/): under
-// ASan every allocation of a few hundred MiB that a forged header asks of a reader costs milliseconds
-// of shadow poisoning, which kept this target at ~300 inputs/s; with the cap the time goes to the
-// decoders' parsing. A header over the cap still goes through open and the refusal.
+// Images are capped at 256 KiB decoded (the product's limit is 1 GiB, tested in tests/hostile/): under
+// ASan every large allocation a forged header asks of a reader costs page faults and shadow
+// poisoning (hundreds of MiB kept this target at ~300 inputs/s; 4 MiB at ~2 400), so with the cap the
+// time goes to the decoders' parsing. A header over the cap still goes through open and the refusal.
 #include <unistd.h>
 
 #include <cmath>
@@ -17,7 +17,7 @@
 #include "app/image/image_cache.h"
 #include "app/image/oiio_image_loader.h"
 
-constexpr std::size_t kDecodedBytesLimit = std::size_t(4) << 20;
+constexpr std::size_t kDecodedBytesLimit = std::size_t(256) << 10;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const char* extension = nullptr;
