@@ -78,7 +78,7 @@ void PreviewPanel::setBaseDir(const std::string& baseDir) {
 }
 
 bool PreviewPanel::compiling() const {
-    return compiler_ && compiler_->busy() && !(shown_ && submitted_ && shown_->request == *submitted_ && shown_->path == EvaluationPath::Specialised);
+    return compiler_ && (deferredCompile_ || compiler_->busy()) && !(shown_ && submitted_ && shown_->request == *submitted_ && shown_->path == EvaluationPath::Specialised);
 }
 
 void PreviewPanel::resetCamera() {
@@ -117,9 +117,23 @@ void PreviewPanel::update(const Graph& graph) {
     checkEnvironmentVersion();
     PreviewRequest request{graph, view(), imageFiles(graph)};
     if (!(submitted_ && *submitted_ == request)) {
-        if (compiler_) compiler_->submit(request);
-        if (!(compiler_ && compiledStructure_ && *compiledStructure_ == structureOf(graph))) worker_->submit(request);
+        const bool interpreterDraws = !(compiler_ && compiledStructure_ && *compiledStructure_ == structureOf(graph));
+        if (interpreterDraws) worker_->submit(request);
+        deferredCompile_.reset();
+        if (compiler_ && interpreterDraws) {
+            deferredCompile_ = request;
+            deferredSince_ = std::chrono::steady_clock::now();
+        } else if (compiler_) {
+            compiler_->submit(request);
+        }
         submitted_ = std::move(request);
+    }
+    // A new structure's compile starts once the interpreter's frame is out, or after kCompileDelay: on
+    // a machine of few cores (llvmpipe on two) a compile beside that frame slows the frame the user
+    // is waiting for, while the compiled images come later anyway.
+    if (deferredCompile_ && (!worker_->busy() || std::chrono::steady_clock::now() - deferredSince_ > kCompileDelay)) {
+        compiler_->submit(*deferredCompile_);
+        deferredCompile_.reset();
     }
     if (compiler_)
         if (auto frame = compiler_->takeFinished()) {

@@ -55,7 +55,7 @@ public:
     bool showingOlder() const { return shown_ && shown_->failed; }
     bool hasImage() const { return shown_ && shown_->hasImage; }
     // A request is waiting for, or being drawn by, a render thread.
-    bool updating() const { return worker_->busy() || (compiler_ && compiler_->busy()); }
+    bool updating() const { return worker_->busy() || deferredCompile_ || (compiler_ && compiler_->busy()); }
     // The generated programs of the newest graph are being compiled (the interpreter draws meanwhile).
     bool compiling() const;
     // What drew the shown images.
@@ -168,6 +168,10 @@ private:
     // structure (parameter edits, camera moves) draw there alone, without the interpreter.
     std::optional<Graph> compiledStructure_;
     std::optional<PreviewRequest> submitted_;
+    // A new structure's request for the compiler, held until the interpreter has drawn it (update()).
+    std::optional<PreviewRequest> deferredCompile_;
+    std::chrono::steady_clock::time_point deferredSince_;
+    static constexpr std::chrono::milliseconds kCompileDelay{250};
     std::optional<PreviewFrame> shown_;
     ViewportStats stats_[2];
     Diagnostics diagnostics_;
