@@ -334,6 +334,41 @@ TEST(InterpreterLowering, ARightLeaningChainNeedsFewRegisters) {
     EXPECT_EQ(program->instructions, 2 * 401 + 1);
 }
 
+// Constants are preloaded into their registers (no pass of the instruction switch) unless holding
+// them all from the start would overflow the registers: forty constants summed one by one fit only as
+// instructions, each read right after it is made.
+TEST(InterpreterLowering, ConstantsArePreloadedUnlessTheyWouldOverflowTheRegisters) {
+    auto preloads = [](const GraphProgram& p, InterpreterEntry e) {  // the entry's preload header's count
+        return p.code[static_cast<std::size_t>(4 * (kInterpreterEntries + static_cast<int>(e)) + 1)];
+    };
+    auto chainOfConstants = [](int n) {
+        Graph g;
+        GraphBuilder b(g);
+        NodeId chain = b.add("noise");
+        for (int i = 0; i < n; ++i) {
+            const NodeId a = b.add("add"), c = b.add("constant");
+            b.set(c, "value", ParamValue::makeFloat(0.01 * i));
+            b.link(c, "out", a, "a");
+            b.link(chain, "out", a, "b");
+            chain = a;
+        }
+        b.link(chain, "out", b.add("output"), "displacement");
+        return g;
+    };
+    const Graph few = chainOfConstants(3), many = chainOfConstants(40);
+    const ValidatedGraph vf = validate(few), vm = validate(many);
+    ASSERT_TRUE(vf.ok && vm.ok);
+    auto small = lowerGraph(few, vf, {});
+    ASSERT_TRUE(small) << small.error().message;
+    EXPECT_EQ(preloads(*small, InterpreterEntry::Displacement), 3);
+    EXPECT_EQ(preloads(*small, InterpreterEntry::BaseColor), 1);  // the output's own colour
+    EXPECT_TRUE(small->constantBaseColor);
+    auto large = lowerGraph(many, vm, {});
+    ASSERT_TRUE(large) << large.error().message;  // interpretable: the constants stayed instructions
+    EXPECT_EQ(preloads(*large, InterpreterEntry::Displacement), 0);
+    EXPECT_LE(large->registers, kInterpreterRegisters);
+}
+
 }  // namespace
 }  // namespace relevo::render_test
 
