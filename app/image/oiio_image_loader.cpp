@@ -110,9 +110,7 @@ std::optional<std::string> formatRefusal(const std::string& path, const ImageFor
     return std::string("not a ") + format->label + " file (it does not start with the " + format->label + " signature)";
 }
 
-// The file's identity: equal for two paths of one file (hard links, symbolic links), so that it is
-// counted against budgets and decoded once. Empty when it cannot be stat'ed.
-// The header's problems against the per-image limits, or nothing.
+// The header's problems against the per-image limits (decodedBytesLimit: the loader's), or nothing.
 std::optional<std::string> specRefusal(const std::string& path, const OIIO::ImageSpec& spec, std::size_t decodedBytesLimit) {
     if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxImageDimension || spec.height > kMaxImageDimension)
         return "image '" + path + "' is " + std::to_string(spec.width) + "×" + std::to_string(spec.height) + "; the limit is " +
