@@ -39,6 +39,7 @@ struct Instruction {
     std::array<int, 3> inputs{-1, -1, -1};  // values
     int output = -1;                        // value
     int trace = -1;                         // trace slot
+    bool floatCore = false;                 // a float op of the core (GraphProgram::floatValues)
 };
 
 // A value is a surface register (0..2) or an instruction's output (kFirstValue + index).
@@ -84,6 +85,7 @@ public:
             if (p.type != ParamType::String && !p.inputValue) param(graph_.param(node, p.name).number);
         if (def.outputs.size() > 1) ins.aux = o;  // which output: split's component, a pattern's fac or colour, voronoi's distance or colour
         if (def.readsImage) ins.aux = imageSlot(node);
+        ins.floatCore = isFloatCoreOp(def.type) && validated_.pinType(node, def.outputs[static_cast<std::size_t>(o)]) == PinType::Float;
         program_.families |= interpreterFamilies(graph_, node);
         return values_[key] = emit(ins);
     }
@@ -125,6 +127,8 @@ public:
             next += 2 * (noise + alu);
         }
         for (const Phase& ph : a.phases)
+            for (std::size_t i : ph.alu) vectorValues_ = vectorValues_ || !entry_[i].floatCore;
+        for (const Phase& ph : a.phases)
             for (const std::vector<std::size_t>* batch : {&ph.noise, &ph.alu})
                 for (std::size_t i : *batch) {
                     const Instruction& ins = entry_[i];
@@ -161,6 +165,8 @@ public:
     bool tooLong() const { return tooLong_; }
     // The base colour entry is a single preloaded constant (GraphProgram::constantBaseColor).
     bool baseColorIsOnePreload() const { return baseColorIsOnePreload_; }
+    // Some entry's switch runs an instruction that is not a float op of the core.
+    bool vectorValues() const { return vectorValues_; }
 
 private:
     // A phase runs its noise instructions, then the others (interpreter.glsl). Drivers that run every
@@ -316,7 +322,7 @@ private:
     std::map<NodeId, int> needs_;
     std::map<int, std::size_t> producers_;  // value → its instruction in entry_
     int next_ = 0;
-    bool overflow_ = false, tooLong_ = false, baseColorIsOnePreload_ = false;
+    bool overflow_ = false, tooLong_ = false, baseColorIsOnePreload_ = false, vectorValues_ = false;
 };
 
 }  // namespace
@@ -347,6 +353,11 @@ unsigned interpreterFamilies(const Graph& graph, const Node& node) {
     return 0;  // the Perlin family and the core arithmetic
 }
 
+bool isFloatCoreOp(std::string_view type) {
+    static constexpr std::string_view kFloatCore[] = {"add", "subtract", "multiply", "max", "min", "constant", "split", "stripes"};
+    return std::find(std::begin(kFloatCore), std::end(kFloatCore), type) != std::end(kFloatCore);
+}
+
 int interpreterOp(std::string_view name) {
     const auto it = std::find(kOps.begin(), kOps.end(), name);
     return it == kOps.end() ? -1 : static_cast<int>(it - kOps.begin());
@@ -364,6 +375,7 @@ void lowerOutputs(Lowering& lowering, const Node& out, const ValidatedGraph& val
 }
 
 Result<GraphProgram> checked(GraphProgram program, const Lowering& lowering) {
+    program.floatValues = program.families == 0 && !lowering.vectorValues();
     const auto over = [](std::string why) { return Diagnostic::error(ErrorCode::Limit, std::move(why)); };
     if (program.images.size() > static_cast<std::size_t>(kInterpreterImages))
         return over(std::to_string(program.images.size()) + " image nodes; the interpreter samples at most " + std::to_string(kInterpreterImages));
@@ -439,6 +451,7 @@ MaterialGlsl interpreterMaterial(const GraphProgram& program, bool traced) {
     if (program.families & kInterpImages) m.code += glsl::defineLine(kInterpImagesDefine);
     if (program.families & kInterpArithmetic) m.code += glsl::defineLine(kInterpArithmeticDefine);
     if (program.constantBaseColor) m.code += glsl::defineLine(kInterpConstantBaseColorDefine);
+    if (program.floatValues) m.code += glsl::defineLine(kInterpFloatValuesDefine);
     m.code += glsl::includeLine(traced ? "interpreter/trace_material.glsl" : "interpreter/material.glsl") + "\n";
     m.samplers = program.images;
     return m;

@@ -73,6 +73,11 @@ inline constexpr std::string_view kInterpVectorsDefine = "RELEVO_INTERP_VECTORS"
 inline constexpr std::string_view kInterpImagesDefine = "RELEVO_INTERP_IMAGES";
 inline constexpr std::string_view kInterpArithmeticDefine = "RELEVO_INTERP_ARITHMETIC";
 inline constexpr std::string_view kInterpConstantBaseColorDefine = "RELEVO_INTERP_CONSTANT_BASE_COLOR";
+// Every instruction the switch runs is a float op of the core (GraphProgram::floatValues): the
+// interpreter's loops then read and write only the first lane of each register.
+inline constexpr std::string_view kInterpFloatValuesDefine = "RELEVO_INTERP_FLOAT_VALUES";
+// The core's ops that have a float form the interpreter's float loops run (kInterpFloatValuesDefine).
+bool isFloatCoreOp(std::string_view type);
 // The families one node's instruction needs (0 for the others).
 unsigned interpreterFamilies(const Graph& graph, const Node& node);
 
@@ -88,6 +93,10 @@ struct GraphProgram {
     // The base colour is the output node's own colour (its input is unlinked): its entry is one
     // constant, which the material then reads without a pass of the interpreter (kInterpConstantBaseColorDefine).
     bool constantBaseColor = false;
+    // No family, and every instruction but the preloaded constants and the Perlin family is a float
+    // op of the core (isFloatCoreOp with a float result): the usual displacement graph. Its
+    // interpreter touches a third of the register lanes (kInterpFloatValuesDefine).
+    bool floatValues = false;
 };
 
 // Lowers the displacement, base colour and probe (options.probe; else the displacement) of a

@@ -369,6 +369,90 @@ TEST(InterpreterLowering, ConstantsArePreloadedUnlessTheyWouldOverflowTheRegiste
     EXPECT_LE(large->registers, kInterpreterRegisters);
 }
 
+// A float graph of every float op of the core: split of the position, Perlin noise, add, subtract,
+// multiply, max, min with constants, stripes; then `summedConstants` constants added one by one.
+Graph floatCoreGraph(int summedConstants = 0) {
+    Graph g;
+    GraphBuilder b(g);
+    const NodeId split = b.add("split"), noise = b.add("noise");
+    b.link(b.add("position"), "out", split, "v");
+    auto binary = [&](const char* type, NodeId a, const char* pinA, NodeId c, const char* pinB) {
+        const NodeId n = b.add(type);
+        b.link(a, pinA, n, "a");
+        b.link(c, pinB, n, "b");
+        return n;
+    };
+    NodeId n = binary("add", split, "x", noise, "out");
+    n = binary("subtract", n, "out", split, "y");
+    n = binary("multiply", n, "out", split, "z");
+    n = binary("max", n, "out", b.constant(-0.3), "out");
+    n = binary("min", n, "out", b.constant(0.4), "out");
+    const NodeId stripes = b.add("stripes");
+    b.link(n, "out", stripes, "x");
+    n = stripes;
+    for (int i = 0; i < summedConstants; ++i) n = binary("add", b.constant(0.01 * i), "out", n, "out");
+    b.link(n, "out", b.add("output"), "displacement");
+    return g;
+}
+
+// Graphs whose switch runs only float ops of the core take the float loops; a vector value, a splat
+// or a family's node takes the full ones.
+TEST(InterpreterLowering, GraphsOfFloatCoreOpsTakeTheFloatLoops) {
+    auto floatValues = [](const Graph& g) {
+        const ValidatedGraph v = validate(g);
+        EXPECT_TRUE(v.ok);
+        auto program = lowerGraph(g, v, {});
+        EXPECT_TRUE(program) << program.error().message;
+        return program && program->floatValues;
+    };
+    EXPECT_TRUE(floatValues(floatCoreGraph()));
+    EXPECT_TRUE(floatValues(loadPresetGraph(std::filesystem::path(RELEVO_SOURCE_DIR) / "materials" / "marble.json")));
+    auto withNode = [](const char* type, const char* pin) {  // position → type → split.x → output
+        Graph g;
+        GraphBuilder b(g);
+        const NodeId n = b.add(type), split = b.add("split");
+        b.link(b.add("position"), "out", n, pin);
+        b.link(n, "out", split, "v");
+        b.link(split, "x", b.add("output"), "displacement");
+        return g;
+    };
+    EXPECT_FALSE(floatValues(withNode("add", "a")));  // a vec3 add
+    EXPECT_FALSE(floatValues(withNode("abs", "x")));  // the arithmetic family
+    Graph splat;  // a float into a vec3 pin
+    GraphBuilder b(splat);
+    const NodeId add = b.add("add"), split = b.add("split");
+    b.link(b.add("noise"), "out", add, "a");
+    b.link(b.add("position"), "out", add, "b");
+    b.link(add, "out", split, "v");
+    b.link(split, "y", b.add("output"), "displacement");
+    EXPECT_FALSE(floatValues(splat));
+}
+
+// The float loops give the generated programs' values and derivatives for every node of the float
+// graph, with its constants preloaded and, past the registers, as instructions.
+TEST_F(InterpreterTest, TheFloatLoopsGiveTheGeneratedProgramsValuesAndDerivatives) {
+    // Forty constants summed one by one overflow the registers if preloaded: they stay instructions.
+    const Graph many = floatCoreGraph(40);
+    {
+        const ValidatedGraph v = validate(many);
+        auto program = lowerGraph(many, v, {});
+        ASSERT_TRUE(program) << program.error().message;
+        ASSERT_TRUE(program->floatValues);
+        ASSERT_EQ(program->code[static_cast<std::size_t>(4 * kInterpreterEntries + 1)], 0);  // no preloads
+    }
+    for (const Graph& g : {floatCoreGraph(), many}) {
+        MaterialRenderer renderer(nullptr, {}, maxTessLevel());
+        Diagnostics d;
+        ASSERT_TRUE(renderer.setGraph(g, d));
+        ASSERT_TRUE(renderer.interpretable()) << renderer.notInterpretable();
+        const std::vector<SurfacePoint> points = randomPoints(kPoints, 4.0, 17);
+        compareProbe(renderer, points, std::nullopt, "displacement");
+        for (const Node& node : g.nodes)
+            for (const PinDef& pin : findNodeDef(node.type)->outputs)
+                compareProbe(renderer, points, PinRef{node.id, pin.name}, node.type + "." + pin.name);
+    }
+}
+
 }  // namespace
 }  // namespace relevo::render_test
 
