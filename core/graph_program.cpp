@@ -98,11 +98,11 @@ public:
         return emit(ins);
     }
 
-    // Lowers one entry whose root is `root` of the given dimension, and appends it to the program:
-    // its preloads, its phases, then its instructions in phase order. Constants are preloaded — one
-    // texel each, copied into their registers before the phases run, without a pass of the
-    // instruction switch — unless holding them from the start would take more registers than there
-    // are; then they stay instructions.
+    // Lowers one entry whose root is `root` of the given dimension: its schedule and registers, kept
+    // until write() appends every entry to the program. Constants are preloaded — one texel each,
+    // copied into their registers before the phases run, without a pass of the instruction switch —
+    // unless holding them from the start would take more registers than there are; then they stay
+    // instructions.
     void finishEntry(InterpreterEntry entry, int root, int dimension) {
         std::optional<Allocation> allocation = allocate(root, true);
         if (!allocation) allocation = allocate(root, false);
@@ -111,49 +111,64 @@ public:
             return;
         }
         const Allocation& a = *allocation;
-        const std::map<int, int>& reg = a.reg;
-        // The preloads: (register, parameter texel, trace slot, dimension).
-        const int firstPreload = static_cast<int>(program_.code.size() / 4);
-        for (std::size_t i : a.preloads) {
-            const Instruction& ins = entry_[i];
-            program_.code.insert(program_.code.end(), {reg.at(ins.output), ins.params, ins.trace, ins.op == interpreterOp("constant") ? 1 : 3});
-        }
-        // The phase table: (first noise instruction texel, count, first other instruction texel, count).
-        const int firstPhase = static_cast<int>(program_.code.size() / 4);
-        int next = firstPhase + static_cast<int>(a.phases.size());
-        for (const Phase& ph : a.phases) {
-            const int noise = static_cast<int>(ph.noise.size()), alu = static_cast<int>(ph.alu.size());
-            program_.code.insert(program_.code.end(), {next, noise, next + 2 * noise, alu});
-            next += 2 * (noise + alu);
-        }
         for (const Phase& ph : a.phases)
             for (std::size_t i : ph.alu) vectorValues_ = vectorValues_ || !entry_[i].floatCore;
-        for (const Phase& ph : a.phases)
-            for (const std::vector<std::size_t>* batch : {&ph.noise, &ph.alu})
-                for (std::size_t i : *batch) {
-                    const Instruction& ins = entry_[i];
-                    std::array<int, 3> in{0, 0, 0};
-                    for (std::size_t k = 0; k < in.size(); ++k)
-                        if (ins.inputs[k] >= 0) in[k] = reg.at(ins.inputs[k]);
-                    program_.code.insert(program_.code.end(), {ins.op, reg.at(ins.output), ins.params, ins.aux, in[0], in[1], in[2], ins.trace});
-                }
-        const std::size_t header = static_cast<std::size_t>(4 * static_cast<int>(entry));
-        program_.code[header] = firstPhase;
-        program_.code[header + 1] = static_cast<int>(a.phases.size());
-        program_.code[header + 2] = reg.at(root);
-        program_.code[header + 3] = dimension;
-        const std::size_t preloadHeader = static_cast<std::size_t>(4 * (kInterpreterEntries + static_cast<int>(entry)));
-        program_.code[preloadHeader] = firstPreload;
-        program_.code[preloadHeader + 1] = static_cast<int>(a.preloads.size());
+        for (std::size_t i : a.preloads)
+            if (entry_[i].op != interpreterOp("constant")) (entry == InterpreterEntry::BaseColor ? baseColorVectorPreload_ : vectorPreload_) = true;
         const int count = static_cast<int>(entry_.size());
         program_.registers = std::max(program_.registers, a.used);
         program_.instructions += count;
         program_.phases += static_cast<int>(a.phases.size());
         if (entry == InterpreterEntry::BaseColor) baseColorIsOnePreload_ = a.phases.empty() && a.preloads.size() == 1;
         tooLong_ = tooLong_ || count > kInterpreterInstructions;
+        finished_.push_back({entry, root, dimension, std::move(*allocation), std::move(entry_)});
         entry_.clear();
         values_.clear();
         producers_.clear();
+    }
+
+    // Appends every finished entry to the program: its preloads, its phases, then its instructions in
+    // phase order. With float loops (floatOperands) an operand may also be the previous instruction's
+    // result or an immediate, and a result nobody reads from its register is not stored (encode).
+    void write(bool floatOperands) {
+        for (FinishedEntry& e : finished_) {
+            if (floatOperands) encode(e);
+            const Allocation& a = e.allocation;
+            const std::map<int, int>& reg = a.reg;
+            // A value's register; an unused input reads register 0, or in the float loops stays the code encode() gave it.
+            auto registerOf = [&](int value) { return value >= 0 ? reg.at(value) : floatOperands ? value : 0; };
+            // The preloads: (register, parameter texel, trace slot, dimension).
+            const int firstPreload = static_cast<int>(program_.code.size() / 4);
+            for (std::size_t i : a.preloads) {
+                const Instruction& ins = e.instructions[i];
+                program_.code.insert(program_.code.end(),
+                                     {reg.at(ins.output), ins.params, ins.trace, ins.op == interpreterOp("constant") ? 1 : 3});
+            }
+            // The phase table: (first noise instruction texel, count, first other instruction texel, count).
+            const int firstPhase = static_cast<int>(program_.code.size() / 4);
+            int next = firstPhase + static_cast<int>(a.phases.size());
+            for (const Phase& ph : a.phases) {
+                const int noise = static_cast<int>(ph.noise.size()), alu = static_cast<int>(ph.alu.size());
+                program_.code.insert(program_.code.end(), {next, noise, next + 2 * noise, alu});
+                next += 2 * (noise + alu);
+            }
+            for (const Phase& ph : a.phases)
+                for (const std::vector<std::size_t>* batch : {&ph.noise, &ph.alu})
+                    for (std::size_t i : *batch) {
+                        const Instruction& ins = e.instructions[i];
+                        program_.code.insert(program_.code.end(), {ins.op, registerOf(ins.output), ins.params, ins.aux, registerOf(ins.inputs[0]),
+                                                                   registerOf(ins.inputs[1]), registerOf(ins.inputs[2]), ins.trace});
+                    }
+            const std::size_t header = static_cast<std::size_t>(4 * static_cast<int>(e.entry));
+            program_.code[header] = firstPhase;
+            program_.code[header + 1] = static_cast<int>(a.phases.size());
+            program_.code[header + 2] = reg.at(e.root);
+            program_.code[header + 3] = e.dimension;
+            const std::size_t preloadHeader = static_cast<std::size_t>(4 * (kInterpreterEntries + static_cast<int>(e.entry)));
+            program_.code[preloadHeader] = firstPreload;
+            program_.code[preloadHeader + 1] = static_cast<int>(a.preloads.size());
+        }
+        finished_.clear();
     }
 
     // Marks the instruction that made `value` (if one did) to write it to a trace slot.
@@ -165,8 +180,11 @@ public:
     bool tooLong() const { return tooLong_; }
     // The base colour entry is a single preloaded constant (GraphProgram::constantBaseColor).
     bool baseColorIsOnePreload() const { return baseColorIsOnePreload_; }
-    // Some entry's switch runs an instruction that is not a float op of the core.
-    bool vectorValues() const { return vectorValues_; }
+    // The float loops can run the program (GraphProgram::floatValues) but for its families.
+    bool floatLoopsFit(const GraphProgram& program) const {
+        return !vectorValues_ && !vectorPreload_ && (!baseColorVectorPreload_ || program.constantBaseColor) &&
+               program.registers <= kInterpreterSurfaceRegisters + kInterpreterFloatRegisters;
+    }
 
 private:
     // A phase runs its noise instructions, then the others (interpreter.glsl). Drivers that run every
@@ -258,6 +276,69 @@ private:
         return a;
     }
 
+    struct FinishedEntry {
+        InterpreterEntry entry;
+        int root, dimension;
+        Allocation allocation;
+        std::vector<Instruction> instructions;
+    };
+
+    // The float loops' operands and stores (kInterpAccumulator, kInterpImmediate, kInterpNoStore): an
+    // input that is the previous instruction's result in the same batch, or that the op does not
+    // read, comes from the accumulator; a preloaded float constant read by an op without parameters
+    // comes as an immediate, in a parameter texel of the instruction's own; the rest from registers.
+    // Only the results and constants some instruction reads from a register (or the entry returns,
+    // or a trace records at its preload) are then stored or preloaded: llvmpipe pays for each
+    // register access in every lane.
+    void encode(FinishedEntry& e) {
+        std::vector<Instruction>& list = e.instructions;
+        std::map<int, const Instruction*> constants;  // value → its preloaded float constant
+        for (std::size_t i : e.allocation.preloads)
+            if (list[i].op == interpreterOp("constant")) constants[list[i].output] = &list[i];
+        std::set<int> fromRegister{e.root};
+        for (const Phase& ph : e.allocation.phases) {
+            for (std::size_t i : ph.noise)
+                for (int in : list[i].inputs)
+                    if (in >= 0) fromRegister.insert(in);
+            int previous = -1;  // the value in the accumulator
+            for (std::size_t i : ph.alu) {
+                Instruction& ins = list[i];
+                std::array<double, 3> immediate{0.0, 0.0, 0.0};
+                bool immediates = false;
+                for (std::size_t k = 0; k < ins.inputs.size(); ++k) {
+                    int& in = ins.inputs[k];
+                    const auto constant = constants.find(in);
+                    if (in < 0 || (in == previous && ins.op != interpreterOp("split"))) {
+                        in = kInterpAccumulator;
+                    } else if (takesImmediates(ins.op) && k < 2 && constant != constants.end()) {
+                        immediate[k] = program_.params[4 * static_cast<std::size_t>(constant->second->params)];
+                        in = kInterpImmediate;
+                        immediates = true;
+                    } else {
+                        fromRegister.insert(in);
+                    }
+                }
+                if (immediates) {
+                    ins.params = static_cast<int>(program_.params.size() / 4);
+                    param(immediate);
+                }
+                previous = ins.output;
+            }
+        }
+        for (const Phase& ph : e.allocation.phases)
+            for (std::size_t i : ph.alu)
+                if (!fromRegister.count(list[i].output)) list[i].output = kInterpNoStore;
+        std::vector<std::size_t>& preloads = e.allocation.preloads;
+        preloads.erase(std::remove_if(preloads.begin(), preloads.end(),
+                                      [&](std::size_t i) { return !fromRegister.count(list[i].output) && list[i].trace < 0; }),
+                       preloads.end());
+    }
+    // The float ops of the core without parameters: their parameter texel may hold immediates.
+    static bool takesImmediates(int op) {
+        return op == interpreterOp("add") || op == interpreterOp("subtract") || op == interpreterOp("multiply") ||
+               op == interpreterOp("max") || op == interpreterOp("min");
+    }
+
     // Sethi–Ullman: the input whose subgraph needs the most registers first, so a value waits in a
     // register only while smaller subgraphs run (a right-leaning chain of adds needs two, not its depth).
     std::vector<std::size_t> inputOrder(const Node& node) {
@@ -321,8 +402,11 @@ private:
     std::map<std::pair<NodeId, int>, int> values_;
     std::map<NodeId, int> needs_;
     std::map<int, std::size_t> producers_;  // value → its instruction in entry_
+    std::vector<FinishedEntry> finished_;   // lowered entries, until write()
     int next_ = 0;
-    bool overflow_ = false, tooLong_ = false, baseColorIsOnePreload_ = false, vectorValues_ = false;
+    bool overflow_ = false, tooLong_ = false, baseColorIsOnePreload_ = false;
+    bool vectorValues_ = false;             // some entry's switch runs an instruction that is not a float op of the core
+    bool vectorPreload_ = false, baseColorVectorPreload_ = false;  // a vec3 constant (outside, inside the base colour)
 };
 
 }  // namespace
@@ -374,14 +458,16 @@ void lowerOutputs(Lowering& lowering, const Node& out, const ValidatedGraph& val
     program.constantBaseColor = !validated.sourceOf.count({out.id, "base_color"}) && lowering.baseColorIsOnePreload();
 }
 
-Result<GraphProgram> checked(GraphProgram program, const Lowering& lowering) {
-    program.floatValues = program.families == 0 && !lowering.vectorValues();
+// Writes the lowered entries into the program (the lowering holds it by reference) and checks its limits.
+Result<GraphProgram> finished(GraphProgram& program, Lowering& lowering) {
+    program.floatValues = program.families == 0 && lowering.floatLoopsFit(program);
+    lowering.write(program.floatValues);
     const auto over = [](std::string why) { return Diagnostic::error(ErrorCode::Limit, std::move(why)); };
     if (program.images.size() > static_cast<std::size_t>(kInterpreterImages))
         return over(std::to_string(program.images.size()) + " image nodes; the interpreter samples at most " + std::to_string(kInterpreterImages));
     if (lowering.overflow()) return over("more values live at once than the interpreter's " + std::to_string(kInterpreterRegisters) + " registers");
     if (lowering.tooLong()) return over("more than " + std::to_string(kInterpreterInstructions) + " instructions in one function");
-    return program;
+    return std::move(program);
 }
 
 }  // namespace
@@ -415,7 +501,7 @@ Result<GraphProgram> lowerGraph(const Graph& graph, const ValidatedGraph& valida
         probeDimension = 3;
     }
     lowering.finishEntry(InterpreterEntry::Probe, probe, probeDimension);
-    return checked(std::move(program), lowering);
+    return finished(program, lowering);
 }
 
 Result<GraphProgram> lowerGraphForTrace(const Graph& graph, const ValidatedGraph& validated) {
@@ -435,7 +521,7 @@ Result<GraphProgram> lowerGraphForTrace(const Graph& graph, const ValidatedGraph
         program.traced.push_back(id);
     }
     lowering.finishEntry(InterpreterEntry::Probe, last < 0 ? lowering.constant({0.0, 0.0, 0.0}) : last, 3);
-    return checked(std::move(program), lowering);
+    return finished(program, lowering);
 }
 
 MaterialGlsl interpreterMaterial(const GraphProgram& program, bool traced) {

@@ -73,11 +73,19 @@ inline constexpr std::string_view kInterpVectorsDefine = "RELEVO_INTERP_VECTORS"
 inline constexpr std::string_view kInterpImagesDefine = "RELEVO_INTERP_IMAGES";
 inline constexpr std::string_view kInterpArithmeticDefine = "RELEVO_INTERP_ARITHMETIC";
 inline constexpr std::string_view kInterpConstantBaseColorDefine = "RELEVO_INTERP_CONSTANT_BASE_COLOR";
-// Every instruction the switch runs is a float op of the core (GraphProgram::floatValues): the
-// interpreter's loops then read and write only the first lane of each register.
+// A float program (GraphProgram::floatValues): the interpreter's float loops
+// (shaders/interpreter/float_interpreter.glsl) run it, with its float values in
+// kInterpreterFloatRegisters variables (registers 3..10) instead of an indexed array.
 inline constexpr std::string_view kInterpFloatValuesDefine = "RELEVO_INTERP_FLOAT_VALUES";
+inline constexpr int kInterpreterFloatRegisters = 8;  // RELEVO_INTERP_FLOAT_REGISTERS
 // The core's ops that have a float form the interpreter's float loops run (kInterpFloatValuesDefine).
 bool isFloatCoreOp(std::string_view type);
+// In the float loops an input register may also be one of these (RELEVO_INTERP_ACCUMULATOR,
+// RELEVO_INTERP_IMMEDIATE): the previous instruction's result in the same batch, or lane k of the
+// instruction's first parameter texel; an output register kInterpNoStore is not stored.
+inline constexpr int kInterpAccumulator = -1;
+inline constexpr int kInterpImmediate = -2;
+inline constexpr int kInterpNoStore = -1;
 // The families one node's instruction needs (0 for the others).
 unsigned interpreterFamilies(const Graph& graph, const Node& node);
 
@@ -93,9 +101,10 @@ struct GraphProgram {
     // The base colour is the output node's own colour (its input is unlinked): its entry is one
     // constant, which the material then reads without a pass of the interpreter (kInterpConstantBaseColorDefine).
     bool constantBaseColor = false;
-    // No family, and every instruction but the preloaded constants and the Perlin family is a float
-    // op of the core (isFloatCoreOp with a float result): the usual displacement graph. Its
-    // interpreter touches a third of the register lanes (kInterpFloatValuesDefine).
+    // No family; every instruction but the Perlin family's is a float op of the core (isFloatCoreOp
+    // with a float result); every constant a float (but a constant base colour); and at most
+    // kInterpreterFloatRegisters values live at once: the usual displacement graph, which the float
+    // loops run (kInterpFloatValuesDefine).
     bool floatValues = false;
 };
 

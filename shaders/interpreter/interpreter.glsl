@@ -321,23 +321,9 @@ vec3 relevo_interpConstantEntry(int entry) {
 #define RELEVO_INTERP_SECOND_PARAM(p) vec4(0.0)
 #endif
 
-// The float loops (RELEVO_INTERP_FLOAT_VALUES, GraphProgram::floatValues): every value they make
-// is a float, so they read and write the first lane of a register only — a third of the lanes of a
-// vec3 register, of a mat3 jet register — which llvmpipe, gathering and scattering every lane an
-// instruction touches through a register index it cannot know, pays for at every instruction.
-// Split reads its component, every other op lane 0.
-int relevo_interpFloatLane(ivec4 ins) { return ins.x == RELEVO_OP_SPLIT ? clamp(ins.w, 0, 2) : 0; }
-// A float jet into the first lane of register `reg` (the other lanes keep what they held; no float
-// op reads them, and results are padded by their dimension).
-#define RELEVO_INTERP_SET_FLOAT_JET(reg, jet) \
-    { \
-        int o_ = relevo_interpRegister(reg); \
-        vec3 j_ = (jet); \
-        r[o_][0].x = j_.x; \
-        r[o_][1].x = j_.y; \
-        r[o_][2].x = j_.z; \
-    }
-
+#ifdef RELEVO_INTERP_FLOAT_VALUES
+#pragma relevo include "interpreter/float_interpreter.glsl"
+#else
 // Runs one entry at a surface point and returns its result register, padded.
 vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
     ivec4 header = relevo_interpEntry(entry);
@@ -359,33 +345,8 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
             ivec4 args = texelFetch(u_interpCode, batches.x + 2 * k + 1);
             vec3 v = vec3(relevo_interpNoise(ins.x, r[relevo_interpRegister(args.x)], ins.z), 0.0, 0.0);
             RELEVO_INTERP_TRACE(args.w, v);
-#ifdef RELEVO_INTERP_FLOAT_VALUES
-            r[relevo_interpRegister(ins.y)].x = v.x;
-#else
             r[relevo_interpRegister(ins.y)] = v;
-#endif
         }
-#ifdef RELEVO_INTERP_FLOAT_VALUES
-        for (int k = 0; k < batches.w; ++k) {  // everything else: float ops of the core
-            ivec4 ins = texelFetch(u_interpCode, batches.z + 2 * k);
-            ivec4 args = texelFetch(u_interpCode, batches.z + 2 * k + 1);
-            float x = r[relevo_interpRegister(args.x)][relevo_interpFloatLane(ins)], y = r[relevo_interpRegister(args.y)].x;
-            float p0 = relevo_interpParam(ins.z, 0).x, v = 0.0;
-            switch (ins.x) {
-                case RELEVO_OP_ADD: node_add(x, y, v); break;
-                case RELEVO_OP_CONSTANT: node_constant(p0, v); break;
-                case RELEVO_OP_MAX: node_max(x, y, v); break;
-                case RELEVO_OP_MIN: node_min(x, y, v); break;
-                case RELEVO_OP_MULTIPLY: node_multiply(x, y, v); break;
-                case RELEVO_OP_SPLIT: v = x; break;
-                case RELEVO_OP_STRIPES: node_stripes(x, p0, v); break;
-                case RELEVO_OP_SUBTRACT: node_subtract(x, y, v); break;
-                default: break;
-            }
-            RELEVO_INTERP_TRACE(args.w, vec3(v, 0.0, 0.0));
-            r[relevo_interpRegister(ins.y)].x = v;
-        }
-#else
         for (int k = 0; k < batches.w; ++k) {  // everything else
             ivec4 ins = texelFetch(u_interpCode, batches.z + 2 * k);  // op, output, params, aux
             ivec4 args = texelFetch(u_interpCode, batches.z + 2 * k + 1);
@@ -495,7 +456,6 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
             RELEVO_INTERP_TRACE(args.w, v);
             r[relevo_interpRegister(ins.y)] = v;
         }
-#endif
     }
     return relevo_interpPad(r[header.z], header.w);
 }
@@ -517,34 +477,8 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
         for (int k = 0; k < batches.y; ++k) {
             ivec4 ins = texelFetch(u_interpCode, batches.x + 2 * k);
             mat3 x = r[relevo_interpRegister(texelFetch(u_interpCode, batches.x + 2 * k + 1).x)];
-#ifdef RELEVO_INTERP_FLOAT_VALUES
-            RELEVO_INTERP_SET_FLOAT_JET(ins.y, relevo_interpNoiseJet(ins.x, x, ins.z));
-#else
             r[relevo_interpRegister(ins.y)] = relevo_interpJetRegister(relevo_interpNoiseJet(ins.x, x, ins.z));
-#endif
         }
-#ifdef RELEVO_INTERP_FLOAT_VALUES
-        for (int k = 0; k < batches.w; ++k) {  // float ops of the core, on float jets
-            ivec4 ins = texelFetch(u_interpCode, batches.z + 2 * k);
-            ivec4 args = texelFetch(u_interpCode, batches.z + 2 * k + 1);
-            int lane = relevo_interpFloatLane(ins), rx = relevo_interpRegister(args.x), ry = relevo_interpRegister(args.y);
-            vec3 x = vec3(r[rx][0][lane], r[rx][1][lane], r[rx][2][lane]), y = vec3(r[ry][0].x, r[ry][1].x, r[ry][2].x);
-            float p0 = relevo_interpParam(ins.z, 0).x;
-            vec3 f = vec3(0.0);
-            switch (ins.x) {
-                case RELEVO_OP_ADD: node_add_jet(x, y, f); break;
-                case RELEVO_OP_CONSTANT: node_constant_jet(p0, f); break;
-                case RELEVO_OP_MAX: node_max_jet(x, y, f); break;
-                case RELEVO_OP_MIN: node_min_jet(x, y, f); break;
-                case RELEVO_OP_MULTIPLY: node_multiply_jet(x, y, f); break;
-                case RELEVO_OP_SPLIT: f = x; break;
-                case RELEVO_OP_STRIPES: node_stripes_jet(x, p0, f); break;
-                case RELEVO_OP_SUBTRACT: node_subtract_jet(x, y, f); break;
-                default: break;
-            }
-            RELEVO_INTERP_SET_FLOAT_JET(ins.y, f);
-        }
-#else
         for (int k = 0; k < batches.w; ++k) {
             ivec4 ins = texelFetch(u_interpCode, batches.z + 2 * k);
             ivec4 args = texelFetch(u_interpCode, batches.z + 2 * k + 1);
@@ -676,9 +610,10 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
             }
             r[relevo_interpRegister(ins.y)] = scalar ? relevo_interpJetRegister(f) : v;
         }
-#endif
     }
     return relevo_interpPad(r[header.z], header.w);
 }
+
+#endif  // RELEVO_INTERP_FLOAT_VALUES
 
 #endif  // RELEVO_INTERPRETER_GLSL

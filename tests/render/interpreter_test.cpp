@@ -334,28 +334,36 @@ TEST(InterpreterLowering, ARightLeaningChainNeedsFewRegisters) {
     EXPECT_EQ(program->instructions, 2 * 401 + 1);
 }
 
+int preloads(const GraphProgram& p, InterpreterEntry e) {  // the entry's preload header's count
+    return p.code[static_cast<std::size_t>(4 * (kInterpreterEntries + static_cast<int>(e)) + 1)];
+}
+// noise + c0 + c1 + … (n constants added one by one), through abs (the arithmetic family: the full
+// loops) when `full`.
+Graph chainOfConstants(int n, bool full) {
+    Graph g;
+    GraphBuilder b(g);
+    NodeId chain = b.add("noise");
+    for (int i = 0; i < n; ++i) {
+        const NodeId a = b.add("add"), c = b.add("constant");
+        b.set(c, "value", ParamValue::makeFloat(0.01 * i));
+        b.link(c, "out", a, "a");
+        b.link(chain, "out", a, "b");
+        chain = a;
+    }
+    if (full) {
+        const NodeId abs = b.add("abs");
+        b.link(chain, "out", abs, "x");
+        chain = abs;
+    }
+    b.link(chain, "out", b.add("output"), "displacement");
+    return g;
+}
+
 // Constants are preloaded into their registers (no pass of the instruction switch) unless holding
 // them all from the start would overflow the registers: forty constants summed one by one fit only as
 // instructions, each read right after it is made.
 TEST(InterpreterLowering, ConstantsArePreloadedUnlessTheyWouldOverflowTheRegisters) {
-    auto preloads = [](const GraphProgram& p, InterpreterEntry e) {  // the entry's preload header's count
-        return p.code[static_cast<std::size_t>(4 * (kInterpreterEntries + static_cast<int>(e)) + 1)];
-    };
-    auto chainOfConstants = [](int n) {
-        Graph g;
-        GraphBuilder b(g);
-        NodeId chain = b.add("noise");
-        for (int i = 0; i < n; ++i) {
-            const NodeId a = b.add("add"), c = b.add("constant");
-            b.set(c, "value", ParamValue::makeFloat(0.01 * i));
-            b.link(c, "out", a, "a");
-            b.link(chain, "out", a, "b");
-            chain = a;
-        }
-        b.link(chain, "out", b.add("output"), "displacement");
-        return g;
-    };
-    const Graph few = chainOfConstants(3), many = chainOfConstants(40);
+    const Graph few = chainOfConstants(3, true), many = chainOfConstants(40, true);
     const ValidatedGraph vf = validate(few), vm = validate(many);
     ASSERT_TRUE(vf.ok && vm.ok);
     auto small = lowerGraph(few, vf, {});
@@ -367,6 +375,34 @@ TEST(InterpreterLowering, ConstantsArePreloadedUnlessTheyWouldOverflowTheRegiste
     ASSERT_TRUE(large) << large.error().message;  // interpretable: the constants stayed instructions
     EXPECT_EQ(preloads(*large, InterpreterEntry::Displacement), 0);
     EXPECT_LE(large->registers, kInterpreterRegisters);
+}
+
+// In the float loops a chain reads the previous instruction's result from the accumulator and its
+// constants as immediates: no constant is preloaded, and only the entry's result is stored.
+TEST(InterpreterLowering, FloatLoopsReadTheAccumulatorAndImmediatesAndStoreOnlyWhatIsRead) {
+    const Graph g = chainOfConstants(3, false);
+    const ValidatedGraph v = validate(g);
+    ASSERT_TRUE(v.ok);
+    auto program = lowerGraph(g, v, {});
+    ASSERT_TRUE(program) << program.error().message;
+    ASSERT_TRUE(program->floatValues);
+    EXPECT_EQ(preloads(*program, InterpreterEntry::Displacement), 0);
+    const auto texel = [&](int t, int lane) { return program->code[static_cast<std::size_t>(4 * t + lane)]; };
+    const int phase = texel(0, 0);  // the displacement's only phase: the noise, then the three adds
+    ASSERT_EQ(texel(0, 1), 1);
+    ASSERT_EQ(texel(phase, 1), 1);
+    ASSERT_EQ(texel(phase, 3), 3);
+    for (int k = 0; k < 3; ++k) {
+        const int ins = texel(phase, 2) + 2 * k;
+        SCOPED_TRACE("add " + std::to_string(k));
+        EXPECT_EQ(texel(ins, 0), interpreterOp("add"));
+        EXPECT_EQ(texel(ins + 1, 0), kInterpImmediate);  // a: the constant
+        EXPECT_FLOAT_EQ(program->params[static_cast<std::size_t>(4 * texel(ins, 2))], static_cast<float>(0.01 * k));
+        if (k == 0) EXPECT_GE(texel(ins + 1, 1), 0);  // b: the noise, from its register
+        else EXPECT_EQ(texel(ins + 1, 1), kInterpAccumulator);  // b: the previous add
+        if (k < 2) EXPECT_EQ(texel(ins, 1), kInterpNoStore);
+        else EXPECT_EQ(texel(ins, 1), texel(0, 2));  // the result, in the entry's result register
+    }
 }
 
 // A float graph of every float op of the core: split of the position, Perlin noise, add, subtract,
@@ -426,19 +462,46 @@ TEST(InterpreterLowering, GraphsOfFloatCoreOpsTakeTheFloatLoops) {
     b.link(add, "out", split, "v");
     b.link(split, "y", b.add("output"), "displacement");
     EXPECT_FALSE(floatValues(splat));
+    Graph vectorConstant;  // a vec3 constant, preloaded, split
+    GraphBuilder c(vectorConstant);
+    const NodeId split3 = c.add("split");
+    c.link(c.add("constant_vec3"), "out", split3, "v");
+    c.link(split3, "z", c.add("output"), "displacement");
+    EXPECT_FALSE(floatValues(vectorConstant));
+    // A balanced sum of 512 noise nodes holds ten values at once: more than the float registers; one
+    // of 32 holds six.
+    auto balancedSum = [](int n) {
+        Graph g;
+        GraphBuilder w(g);
+        std::vector<NodeId> level;
+        for (int i = 0; i < n; ++i) level.push_back(w.add("noise"));
+        while (level.size() > 1) {
+            std::vector<NodeId> sums;
+            for (std::size_t i = 0; i < level.size(); i += 2) {
+                const NodeId add = w.add("add");
+                w.link(level[i], "out", add, "a");
+                w.link(level[i + 1], "out", add, "b");
+                sums.push_back(add);
+            }
+            level = sums;
+        }
+        w.link(level[0], "out", w.add("output"), "displacement");
+        return g;
+    };
+    EXPECT_FALSE(floatValues(balancedSum(512)));
+    EXPECT_TRUE(floatValues(balancedSum(32)));
 }
 
 // The float loops give the generated programs' values and derivatives for every node of the float
 // graph, with its constants preloaded and, past the registers, as instructions.
 TEST_F(InterpreterTest, TheFloatLoopsGiveTheGeneratedProgramsValuesAndDerivatives) {
-    // Forty constants summed one by one overflow the registers if preloaded: they stay instructions.
+    // Forty constants summed one by one: read as immediates.
     const Graph many = floatCoreGraph(40);
     {
         const ValidatedGraph v = validate(many);
         auto program = lowerGraph(many, v, {});
         ASSERT_TRUE(program) << program.error().message;
         ASSERT_TRUE(program->floatValues);
-        ASSERT_EQ(program->code[static_cast<std::size_t>(4 * kInterpreterEntries + 1)], 0);  // no preloads
     }
     for (const Graph& g : {floatCoreGraph(), many}) {
         MaterialRenderer renderer(nullptr, {}, maxTessLevel());
