@@ -83,6 +83,7 @@ public:
         ins.params = static_cast<int>(program_.params.size() / 4);
         for (const ParamDef& p : def.params)
             if (p.type != ParamType::String && !p.inputValue) param(graph_.param(node, p.name).number);
+        if (isNoise(ins.op)) packPerlinParams(ins.params);
         if (def.outputs.size() > 1) ins.aux = o;  // which output: split's component, a pattern's fac or colour, voronoi's distance or colour
         if (def.readsImage) ins.aux = imageSlot(node);
         ins.floatCore = isFloatCoreOp(def.type) && validated_.pinType(node, def.outputs[static_cast<std::size_t>(o)]) == PinType::Float;
@@ -225,6 +226,19 @@ private:
         }
         if (phases.front().noise.empty() && phases.front().alu.empty()) phases.clear();  // only constants: no pass at all
         return phases;
+    }
+
+    // The Perlin family's parameter texels, one per parameter in definition order (frequency,
+    // amplitude, then noise's offset or the fractals' octaves, lacunarity, gain and ridge offset),
+    // packed into two: (frequency, amplitude, lacunarity, gain) and (offset or octaves, ridge offset
+    // in w), so each instruction fetches two texels instead of six (relevo_interpPerlin).
+    void packPerlinParams(int first) {
+        const std::size_t at = 4 * static_cast<std::size_t>(first);
+        std::array<float, 24> t{};
+        std::copy_n(program_.params.begin() + static_cast<std::ptrdiff_t>(at), std::min<std::size_t>(t.size(), program_.params.size() - at), t.begin());
+        program_.params.resize(at);
+        const auto lane = [&](int texel, int k) { return t[static_cast<std::size_t>(4 * texel + k)]; };
+        program_.params.insert(program_.params.end(), {lane(0, 0), lane(1, 0), lane(3, 0), lane(4, 0), lane(2, 0), lane(2, 1), lane(2, 2), lane(5, 0)});
     }
 
     static bool isConstant(int op) {

@@ -138,8 +138,9 @@ mat3 relevo_interpJetRegister(mat3x2 vec2Jet) { return relevo_jetPad3(vec2Jet); 
 // the other instructions (phases, core/graph_program.cpp): drivers that run every branch of a SIMD
 // group (llvmpipe masks branches; only a loop's back edge really jumps) then pay for a noise sample
 // per octave, not per instruction.
-// The parameter texels of such an instruction: frequency, amplitude, then noise's shift or the
-// fractals' octaves, lacunarity, gain and (ridged) ridge offset, in definition order.
+// The parameter texels of such an instruction, packed by the lowering (packPerlinParams in
+// core/graph_program.cpp): (frequency, amplitude, lacunarity, gain), then (noise's shift or the
+// fractals' octaves in x, the ridge offset in w).
 struct RelevoInterpPerlin {
     int rule;
     vec4 shiftOrOctaves;
@@ -148,8 +149,8 @@ struct RelevoInterpPerlin {
 RelevoInterpPerlin relevo_interpPerlin(int op, int params) {
     int rule = op == RELEVO_OP_NOISE ? RELEVO_PERLIN_NOISE : op == RELEVO_OP_TURBULENCE ? RELEVO_PERLIN_TURBULENCE
              : op == RELEVO_OP_RIDGED_MULTIFRACTAL ? RELEVO_PERLIN_RIDGED : RELEVO_PERLIN_FBM;
-    return RelevoInterpPerlin(rule, relevo_interpParam(params, 2), relevo_interpParam(params, 0).x, relevo_interpParam(params, 1).x,
-                              relevo_interpParam(params, 3).x, relevo_interpParam(params, 4).x, relevo_interpParam(params, 5).x);
+    vec4 scales = relevo_interpParam(params, 0), shape = relevo_interpParam(params, 1);
+    return RelevoInterpPerlin(rule, vec4(shape.xyz, 0.0), scales.x, scales.y, scales.z, scales.w, shape.w);
 }
 // Octaves 0 for an op outside the family (rule fBm), so a masked case runs no octaves; noise's rule
 // runs its one octave whatever this says.
