@@ -13,8 +13,10 @@
 //             instruction texel, their count, first other instruction texel, their count): a phase
 //             runs its Perlin-noise instructions, then the others; and its instructions, two texels
 //             each: (op, output register, first parameter texel, aux) and (input registers 0..2,
-//             trace slot or -1).
-//   params  — 4-float texels (RGBA32F): the parameters of each instruction, one texel each.
+//             trace slot or -1); in float programs (GraphProgram::floatValues) an input may be
+//             kInterpAccumulator or kInterpImmediate and the output kInterpNoStore.
+//   params  — 4-float texels (RGBA32F): the parameters of each instruction, one texel each (the
+//             Perlin family's packed into two; a float program's immediates in a texel of their own).
 // Registers 0, 1 and 2 hold the surface point (position, uv, normal); the nodes that read them
 // take no instruction. Every value sits in a vec3 register (a float in .x, a vec2 in .xy; jets in a
 // mat3, lane by lane), so componentwise generic nodes run their vec3 form for any type.

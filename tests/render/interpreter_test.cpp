@@ -22,6 +22,20 @@ bool near(double a, double b, double scale) {
     return std::abs(a - b) <= kValueTolerance * std::max(1.0, scale);
 }
 
+// The float loops' operand codes and register count are the lowering's.
+TEST(InterpreterOps, TheFloatLoopsConstantsAreTheLoweringsConstants) {
+    const std::optional<std::string> text = shaderFile("interpreter/float_interpreter.glsl");
+    ASSERT_TRUE(text);
+    auto constant = [&](const std::string& name) {
+        std::smatch m;
+        const std::regex declaration("const int " + name + R"( = (-?\d+);)");
+        return std::regex_search(*text, m, declaration) ? std::stoi(m[1].str()) : -1000;
+    };
+    EXPECT_EQ(constant("RELEVO_INTERP_FLOAT_REGISTERS"), kInterpreterFloatRegisters);
+    EXPECT_EQ(constant("RELEVO_INTERP_ACCUMULATOR"), kInterpAccumulator);
+    EXPECT_EQ(constant("RELEVO_INTERP_IMMEDIATE"), kInterpImmediate);
+}
+
 TEST(InterpreterOps, TheGlslOpCodesAreTheLoweringsOps) {
     const std::optional<std::string> text = shaderFile("interpreter/ops.glsl");
     ASSERT_TRUE(text);
