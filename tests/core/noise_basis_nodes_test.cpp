@@ -247,10 +247,12 @@ TEST(NoiseBasisNodes, OnlyGraphsUsingAFamilyEnableItsInterpreterCases) {
     };
     const std::string cellular = "#define RELEVO_INTERP_CELLULAR\n", gradient = "#define RELEVO_INTERP_GRADIENT_NOISE\n";
     // A Perlin-only graph's interpreter material enables no family; these graphs' base colour is the
-    // output's own, which the material reads without running the interpreter.
+    // output's own, which the material reads without running the interpreter, and they are float
+    // programs (GraphProgram::floatValues).
     const std::string constantColor = "#define RELEVO_INTERP_CONSTANT_BASE_COLOR\n", include = "#pragma relevo include \"interpreter/material.glsl\"\n";
-    EXPECT_EQ(material("fbm", {}), constantColor + include);
-    EXPECT_EQ(material("noise", {}), constantColor + include);
+    const std::string floatValues = "#define RELEVO_INTERP_FLOAT_VALUES\n";
+    EXPECT_EQ(material("fbm", {}), constantColor + floatValues + include);
+    EXPECT_EQ(material("noise", {}), constantColor + floatValues + include);
     const std::string voronoi = material("voronoi", {});
     EXPECT_NE(voronoi.find(cellular), std::string::npos);
     EXPECT_EQ(voronoi.find(gradient), std::string::npos);
