@@ -13,7 +13,7 @@
 
 const int RELEVO_INTERP_FLOAT_REGISTERS = 8;  // kInterpreterFloatRegisters
 const int RELEVO_INTERP_ACCUMULATOR = -1;     // kInterpAccumulator
-const int RELEVO_INTERP_IMMEDIATE = -2;       // kInterpImmediate
+const int RELEVO_INTERP_IMMEDIATE = -2;       // kInterpImmediate: any input neither a register nor the accumulator reads it
 
 // file[i] into value, file[i] = value; nothing where i is out of range (bad buffer contents). Selects,
 // not branches: a masked branch costs llvmpipe more than the select it guards. Arguments are
@@ -23,8 +23,8 @@ const int RELEVO_INTERP_IMMEDIATE = -2;       // kInterpImmediate
 #define RELEVO_INTERP_WRITE(file, size, i, value) \
     for (int j_ = 0; j_ < (size); ++j_) file[j_] = j_ == (i) ? (value) : file[j_]
 
-// Split reads its component of a surface register; every other op reads float registers.
-int relevo_interpFloatLane(ivec4 ins) { return ins.x == RELEVO_OP_SPLIT ? clamp(ins.w, 0, 2) : 0; }
+// Split reads its component (aux) of a surface register; every other op reads float registers.
+int relevo_interpSplitLane(ivec4 ins) { return clamp(ins.w, 0, 2); }
 
 vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
     ivec4 header = relevo_interpEntry(entry);
@@ -67,7 +67,7 @@ vec3 relevo_interpret(int entry, vec3 posObject, vec2 uv, vec3 normalObject) {
                 case RELEVO_OP_MAX: node_max(x, y, v); break;
                 case RELEVO_OP_MIN: node_min(x, y, v); break;
                 case RELEVO_OP_MULTIPLY: node_multiply(x, y, v); break;
-                case RELEVO_OP_SPLIT: v = point[relevo_interpFloatLane(ins)]; break;
+                case RELEVO_OP_SPLIT: v = point[relevo_interpSplitLane(ins)]; break;
                 case RELEVO_OP_STRIPES: node_stripes(x, p0.x, v); break;
                 case RELEVO_OP_SUBTRACT: node_subtract(x, y, v); break;
                 default: break;
@@ -123,7 +123,7 @@ mat3 relevo_interpretJet(int entry, mat3 posObject, mat3x2 uv, mat3 normalObject
                 case RELEVO_OP_MAX: node_max_jet(x, y, v); break;
                 case RELEVO_OP_MIN: node_min_jet(x, y, v); break;
                 case RELEVO_OP_MULTIPLY: node_multiply_jet(x, y, v); break;
-                case RELEVO_OP_SPLIT: v = relevo_jetComponent(point, relevo_interpFloatLane(ins)); break;
+                case RELEVO_OP_SPLIT: v = relevo_jetComponent(point, relevo_interpSplitLane(ins)); break;
                 case RELEVO_OP_STRIPES: node_stripes_jet(x, p0.x, v); break;
                 case RELEVO_OP_SUBTRACT: node_subtract_jet(x, y, v); break;
                 default: break;
